@@ -1,0 +1,83 @@
+#include "cli/cli_values.hpp"
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+#include <cstdio>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::cli {
+
+double parse_option(const std::string& option, const std::string& text, quantity q) {
+    try {
+        return parse_quantity(text, q);
+    } catch (const usage_error&) {
+        throw value_error(option, fmt::format("'{}'", text),
+                          q == quantity::plain
+                              ? std::string("a plain number")
+                              : fmt::format("a number with an optional unit: {}", allowed_units(q)));
+    }
+}
+
+void add_model_options(CLI::App& app, model_options& o, bool with_state) {
+    app.add_option("--model", o.model, "Model: linear, linear-damped, simple, damped, double")
+        ->capture_default_str();
+    app.add_option("--l", o.l, "Rod length, m (cm, mm accepted); single-pendulum models")
+        ->capture_default_str();
+    app.add_option("--g", o.g, "Gravitational acceleration, m/s^2")->capture_default_str();
+    app.add_option("--c", o.c, "Damping coefficient, 1/s (linear-damped, damped)")
+        ->capture_default_str();
+    app.add_option("--m1", o.m1, "Double pendulum: upper mass, kg")->capture_default_str();
+    app.add_option("--m2", o.m2, "Double pendulum: lower mass, kg")->capture_default_str();
+    app.add_option("--l1", o.l1, "Double pendulum: upper rod length, m")->capture_default_str();
+    app.add_option("--l2", o.l2, "Double pendulum: lower rod length, m")->capture_default_str();
+    if (!with_state) return;
+    app.add_option("--phi0", o.phi0, "Initial angle from the downward vertical: rad (default), deg, pi/2")
+        ->capture_default_str();
+    app.add_option("--dphi0", o.dphi0, "Initial angular velocity: rad/s (default), deg/s")
+        ->capture_default_str();
+    app.add_option("--gamma0", o.gamma0, "Double pendulum: initial lower angle, rad or deg")
+        ->capture_default_str();
+    app.add_option("--dgamma0", o.dgamma0, "Double pendulum: initial lower angular velocity, rad/s or deg/s")
+        ->capture_default_str();
+}
+
+sim::model to_model(const model_options& o) {
+    sim::model m;
+    const auto kind = sim::parse_model_kind(o.model);
+    if (!kind)
+        throw value_error("--model", fmt::format("'{}'", o.model),
+                          std::string(sim::model_kind_names));
+    m.kind = *kind;
+    m.l = parse_option("--l", o.l, quantity::length);
+    m.g = parse_option("--g", o.g, quantity::acceleration);
+    m.c = parse_option("--c", o.c, quantity::rate);
+    m.m1 = parse_option("--m1", o.m1, quantity::mass);
+    m.m2 = parse_option("--m2", o.m2, quantity::mass);
+    m.l1 = parse_option("--l1", o.l1, quantity::length);
+    m.l2 = parse_option("--l2", o.l2, quantity::length);
+    sim::validate(m);
+    return m;
+}
+
+sim::initial_state to_state(const model_options& o) {
+    sim::initial_state s;
+    s.phi0 = parse_option("--phi0", o.phi0, quantity::angle);
+    s.dphi0 = parse_option("--dphi0", o.dphi0, quantity::angular_velocity);
+    s.gamma0 = parse_option("--gamma0", o.gamma0, quantity::angle);
+    s.dgamma0 = parse_option("--dgamma0", o.dgamma0, quantity::angular_velocity);
+    sim::validate(s);
+    return s;
+}
+
+void emit(const std::string& path, const std::string& text) {
+    if (path.empty() || path == "-") {
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        std::fflush(stdout);
+        return;
+    }
+    write_file_atomic(path, text);
+}
+
+}  // namespace kyvadlo::cli

@@ -1,0 +1,31 @@
+// Command-line values with units, and the model options shared by several subcommands.
+#pragma once
+
+#include "core/units.hpp"
+#include "sim/params.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace kyvadlo::cli {
+
+// Parses an option's text as a quantity; on failure throws value_error naming the option.
+double parse_option(const std::string& option, const std::string& text, quantity q);
+
+// The model parameters and initial state as typed on the command line.
+struct model_options {
+    std::string model = "simple";
+    std::string l = "1", g = "9.8", c = "0";
+    std::string m1 = "1", m2 = "1", l1 = "1", l2 = "1";
+    std::string phi0 = "0", dphi0 = "0", gamma0 = "0", dgamma0 = "0";
+};
+
+void add_model_options(CLI::App& app, model_options& o, bool with_state);
+sim::model to_model(const model_options& o);
+sim::initial_state to_state(const model_options& o);
+
+// Writes text to the file (atomically) or, for an empty path or "-", to standard output.
+void emit(const std::string& path, const std::string& text);
+
+}  // namespace kyvadlo::cli

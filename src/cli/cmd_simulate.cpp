@@ -1,0 +1,133 @@
+// kyvadlo simulate: a trajectory of any model at N equally spaced times, as CSV or JSON.
+#include "cli/cli_values.hpp"
+#include "cli/commands.hpp"
+#include "cli/json_writer.hpp"
+#include "core/error.hpp"
+#include "sim/simulate.hpp"
+
+#include <array>
+#include <chrono>
+#include <span>
+#include <string_view>
+#include <memory>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace kyvadlo::cli {
+
+namespace {
+
+struct simulate_args {
+    model_options model;
+    std::string t_end, method = "auto", tol = "1e-10", step = "0", out;
+    long long samples = 0;
+    long long max_steps = 100'000'000;
+    bool no_error_estimate = false;
+};
+
+constexpr std::array<std::string_view, 4> single_columns{"t", "phi", "dphi", "energy"};
+constexpr std::array<std::string_view, 6> double_columns{"t", "phi", "dphi", "gamma", "dgamma", "energy"};
+
+std::span<const std::string_view> columns(bool two) {
+    if (two) return double_columns;
+    return single_columns;
+}
+
+std::string to_csv(const sim::trajectory& tr) {
+    const bool two = tr.m.is_double();
+    std::string s = fmt::format("{}\n", fmt::join(columns(two), ","));
+    for (std::size_t i = 0; i < tr.t.size(); ++i) {
+        const auto& x = tr.x[i];
+        const double e = sim::energy(tr.m, x);
+        if (two)
+            s += fmt::format("{},{},{},{},{},{}\n", tr.t[i], x[0],
+                             x[1], x[2], x[3], e);
+        else
+            s += fmt::format("{},{},{},{}\n", tr.t[i], x[0], x[1], e);
+    }
+    return s;
+}
+
+std::string to_json(const sim::trajectory& tr, double seconds) {
+    const bool two = tr.m.is_double();
+    json_writer j;
+    j.begin_object().field("model", sim::to_string(tr.m.kind));
+    j.key("parameters").begin_object();
+    if (two)
+        j.field("m1", tr.m.m1).field("m2", tr.m.m2).field("l1", tr.m.l1).field("l2", tr.m.l2);
+    else
+        j.field("l", tr.m.l).field("c", tr.m.c);
+    j.field("g", tr.m.g).end_object();
+    j.field("method", sim::to_string(tr.used));
+    if (tr.tol > 0) j.field("tol", tr.tol);
+    if (tr.step > 0) j.field("step", tr.step);
+    j.field("error_estimate", tr.error_estimate).field("error_basis", tr.error_basis);
+    j.field("rhs_evaluations", tr.rhs_evals).field("steps", tr.steps).field("seconds", seconds);
+    j.key("columns").begin_array();
+    for (const auto c : columns(two)) j.value(c);
+    j.end_array().key("samples").begin_array();
+    for (std::size_t i = 0; i < tr.t.size(); ++i) {
+        const auto& x = tr.x[i];
+        j.begin_array().value(tr.t[i]).value(x[0]).value(x[1]);
+        if (two) j.value(x[2]).value(x[3]);
+        j.value(sim::energy(tr.m, x)).end_array();
+    }
+    j.end_array().end_object();
+    return j.str() + "\n";
+}
+
+void run_simulate(const simulate_args& a) {
+    const sim::model m = to_model(a.model);
+    const sim::initial_state s = to_state(a.model);
+    const double t_end = parse_option("--t-end", a.t_end, quantity::time);
+    if (!(t_end > 0.0))
+        throw value_error("--t-end", a.t_end, "a duration > 0 s");
+    if (a.samples < 2 || a.samples > 100'000'000)
+        throw value_error("--samples", fmt::format("{}", a.samples), "an integer from 2 to 100000000");
+    const auto how = sim::parse_method(a.method);
+    if (!how) throw value_error("--method", fmt::format("'{}'", a.method), std::string(sim::method_names));
+    sim::integrate_options opt;
+    opt.how = *how;
+    opt.tol = parse_option("--tol", a.tol, quantity::plain);
+    opt.step = parse_option("--step", a.step, quantity::time);
+    if (a.max_steps < 1) throw value_error("--max-steps", fmt::format("{}", a.max_steps), "an integer >= 1");
+    opt.max_steps = std::size_t(a.max_steps);
+    opt.estimate_error = !a.no_error_estimate;
+
+    const auto times = sim::sample_times(t_end, std::size_t(a.samples));
+    const auto t0 = std::chrono::steady_clock::now();
+    const sim::trajectory tr = sim::simulate(m, s, times, opt);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const bool json = a.out.size() >= 5 && a.out.ends_with(".json");
+    emit(a.out, json ? to_json(tr, seconds) : to_csv(tr));
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+    auto a = std::make_shared<simulate_args>();
+    auto* sub = app.add_subcommand(
+        "simulate", "Trajectory at N equally spaced times over [0, T] (both ends), as CSV "
+                    "(t,phi,dphi,energy; double: t,phi,dphi,gamma,dgamma,energy) or JSON (-o "
+                    "FILE.json, with the method and the error estimate). Output is SI.");
+    add_model_options(*sub, a->model, true);
+    sub->add_option("--t-end", a->t_end, "End time T, s")->required();
+    sub->add_option("--samples", a->samples, "Number of samples N >= 2, both ends included")->required();
+    sub->add_option("--method", a->method,
+                    "auto | exact | dopri5 | rkf78 | bulirsch-stoer | symplectic | rk4; auto: the "
+                    "closed form where one exists, else dopri5")
+        ->capture_default_str();
+    sub->add_option("--tol", a->tol, "Local error tolerance per step of the adaptive methods, absolute (rad, rad/s); the resulting global error is estimated and reported in JSON")
+        ->capture_default_str();
+    sub->add_option("--step", a->step, "Fixed step of rk4 and symplectic, s; 0: (T0/2pi) tol^(1/4)")
+        ->capture_default_str();
+    sub->add_option("--max-steps", a->max_steps, "Refuse integrations needing more steps")
+        ->capture_default_str();
+    sub->add_flag("--no-error-estimate", a->no_error_estimate,
+                  "Skip the companion run that estimates the global error (about half the time)");
+    sub->add_option("-o,--output", a->out, "Output file (.json for JSON); standard output if absent");
+    sub->callback([a] { run_simulate(*a); });
+}
+
+}  // namespace kyvadlo::cli

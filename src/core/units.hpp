@@ -1,0 +1,28 @@
+// Parsing of physical quantities written with units ("170deg", "15cm", "pi/2").
+// Every value is returned in SI: radians, rad/s, metres, seconds, kilograms, m/s^2, 1/s.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace kyvadlo {
+
+enum class quantity {
+    angle,             // rad (default), deg, °; also multiples of pi: "pi/2", "3pi", "-2pi"
+    angular_velocity,  // rad/s (default), deg/s
+    length,            // m (default), cm, mm, km
+    time,              // s (default), ms, min
+    mass,              // kg (default), g
+    acceleration,      // m/s^2 (default), also written m/s2
+    rate,              // 1/s (default): damping coefficients
+    plain              // a bare number, no unit allowed
+};
+
+// The units accepted for a quantity, for error messages: "rad, deg, °, pi".
+std::string allowed_units(quantity q);
+
+// Parses text as a quantity of kind q and returns its SI value. A bare number is SI.
+// Throws usage_error("...") naming the text and the allowed units; the caller adds where.
+double parse_quantity(std::string_view text, quantity q);
+
+}  // namespace kyvadlo

@@ -1,0 +1,34 @@
+// Complete and incomplete elliptic integrals of the first kind and the Jacobi elliptic
+// functions, evaluated in long double from the complementary modulus k' so that they stay
+// accurate as k -> 1 (the pendulum near its separatrix).
+//
+// Why not Boost.Math: ellint_1(k) takes k, and k = sin(phi0/2) rounds away the digits of
+// k' = cos(phi0/2) that K depends on near the separatrix (9 digits lost at 179.99 deg);
+// Boost 1.74's jacobi_elliptic returns dn 0.2-0.6 % off near u = K (mod 2K). See NOTES.md.
+#pragma once
+
+namespace kyvadlo::sim {
+
+// Arithmetic-geometric mean of a, b >= 0.
+long double agm(long double a, long double b);
+
+// K(k) = pi / (2 AGM(1, k')), from the complementary modulus k' in (0, 1].
+long double ellint_k_from_kp(long double kp);
+
+// F(a | k) for the amplitude a given by its sine and cosine (s, c; scaled to s^2 + c^2 = 1),
+// a in (-pi, pi], from the complementary modulus k' in (0, 1], through Carlson's R_F.
+// Taking sin and cos rather than a keeps F accurate near a = pi/2 where k' is tiny: there F
+// depends on cos a to relative, not absolute, accuracy.
+long double ellint_f(long double s, long double c, long double kp);
+
+struct jacobi_values {
+    long double am;  // amplitude am(u | k), continuous and unbounded in u
+    long double sn, cn, dn;
+};
+
+// am, sn, cn, dn of u for the modulus k (0 <= k < 1) with k' = sqrt(1 - k^2) given,
+// through the descending Landen (AGM) transformation; dn is formed as sqrt(k'^2 + k^2 cn^2),
+// which keeps full relative accuracy near u = K.
+jacobi_values jacobi(long double u, long double k, long double kp);
+
+}  // namespace kyvadlo::sim

@@ -1,0 +1,44 @@
+// The exact solution of the simple (nonlinear, undamped) pendulum phi'' + w^2 sin phi = 0
+// for any initial state, through Jacobi elliptic functions evaluated from k' (elliptic.hpp).
+//
+// With H = v^2/2 - w^2 cos phi and k^2 = (H + w^2) / (2 w^2) = sin^2(phi0/2) + (v0/2w)^2:
+// - libration (k < 1):  sin(phi/2) = k sn(w t + u0 | k),  v = 2 k w cn(w t + u0 | k);
+//                       phi is formed as 2 atan2(k sn, dn), dn = sqrt(k'^2 + k^2 cn^2).
+// - rotation (k > 1):   phi/2 = am(k w t + u0 | 1/k),  v = 2 k w dn(k w t + u0 | 1/k), signed
+//                       by the direction of motion; phi is continuous (not wrapped).
+// - separatrix (k = 1): phi = 4 atan(tanh((w t + u0)/2)),  v = 2 w / cosh(w t + u0).
+// k'^2 = cos^2(phi0/2) - (v0/2w)^2 is formed directly, never as 1 - k^2.
+#pragma once
+
+#include "sim/models.hpp"
+
+namespace kyvadlo::sim {
+
+enum class motion_regime { libration, separatrix, rotation };
+
+class simple_exact {
+public:
+    // w2 = g/l, the same double that the equations of motion use, so that the closed form and
+    // an integration solve exactly the same problem (near the separatrix a 1-ulp difference in
+    // w^2 is visible).
+    simple_exact(double w2, double phi0, double v0);
+
+    state2 at(double t) const;
+    motion_regime regime() const { return regime_; }
+    // Libration: the full period 4K/w. Rotation: the time of one turn 2K(1/k)/(k w).
+    // Separatrix: infinity.
+    double period() const;
+
+private:
+    motion_regime regime_ = motion_regime::libration;
+    long double w_ = 1.0L;
+    long double k_ = 0.0L, kp_ = 1.0L;  // modulus and complementary modulus used by sn, cn
+    long double scale_ = 1.0L;          // u = scale_ t + u0_
+    long double u0_ = 0.0L;
+    long double sign_ = 1.0L;           // direction of rotation / separatrix motion
+    long double offset_ = 0.0L;         // multiple of 2 pi removed from phi0
+    long double phi0r_ = 0.0L;          // phi0 reduced to (-pi, pi]
+    long double kk_ = 1.0L;             // k for the velocity amplitude 2 k w
+};
+
+}  // namespace kyvadlo::sim

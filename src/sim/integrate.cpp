@@ -1,0 +1,352 @@
+#include "sim/integrate.hpp"
+
+#include "core/error.hpp"
+
+// GCC 12 reports odeint's stepper copies (inside make_controlled) as "maybe uninitialized":
+// a false positive in Boost's headers, silenced for this file only.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/numeric/odeint.hpp>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::sim {
+
+namespace odeint = boost::numeric::odeint;
+
+std::string_view to_string(method m) {
+    switch (m) {
+    case method::automatic: return "auto";
+    case method::exact: return "exact";
+    case method::dopri5: return "dopri5";
+    case method::rkf78: return "rkf78";
+    case method::bulirsch_stoer: return "bulirsch-stoer";
+    case method::symplectic: return "symplectic";
+    case method::rk4: return "rk4";
+    }
+    return "?";
+}
+
+std::optional<method> parse_method(std::string_view name) {
+    for (auto m : {method::automatic, method::exact, method::dopri5, method::rkf78,
+                   method::bulirsch_stoer, method::symplectic, method::rk4})
+        if (to_string(m) == name) return m;
+    return std::nullopt;
+}
+
+int nominal_order(method m) {
+    switch (m) {
+    case method::dopri5: return 5;
+    case method::rkf78: return 8;
+    case method::symplectic: return 4;
+    case method::rk4: return 4;
+    case method::bulirsch_stoer: return 0;  // variable order
+    default: return 0;
+    }
+}
+
+bool is_fixed_step(method m) { return m == method::rk4 || m == method::symplectic; }
+
+namespace {
+
+template <class State> bool finite(const State& x) {
+    for (const auto v : x)
+        if (!std::isfinite(v)) return false;
+    return true;
+}
+
+// Guards shared by every driver: step count, step-size underflow, non-finite states.
+struct run_guard {
+    method how;
+    std::size_t max_steps;
+    std::size_t steps = 0;
+
+    void step_taken(double t, double dt) {
+        if (++steps > max_steps)
+            throw numeric_error(fmt::format(
+                "{}: more than {} steps needed to reach t = {} s; raise the limit (--max-steps) "
+                "or loosen the tolerance",
+                to_string(how), max_steps, t));
+        if (!(std::fabs(dt) > 64.0 * std::numeric_limits<double>::epsilon() * std::fmax(1.0, std::fabs(t))))
+            throw numeric_error(fmt::format(
+                "{}: step size underflow (dt = {:g} s) at t = {} s: the equations are too stiff "
+                "or singular there for this method",
+                to_string(how), dt, t));
+    }
+    template <class State> void check(const State& x, double t) const {
+        if (!finite(x))
+            throw numeric_error(fmt::format(
+                "{}: the state became NaN or infinite at t = {} s", to_string(how), t));
+    }
+};
+
+// Adaptive steppers with dense output: free steps, samples from the interpolant.
+template <class Dense, class Sys, class State>
+void drive_dense(Dense stepper, Sys sys, const State& x0, std::span<const double> times,
+                 double dt0, run_guard& guard, std::vector<State>& out) {
+    std::size_t i = 0;
+    while (i < times.size() && times[i] <= 0.0) out[i++] = x0;
+    if (i == times.size()) return;
+    stepper.initialize(x0, 0.0, dt0);
+    while (i < times.size()) {
+        const auto [t_old, t_new] = stepper.do_step(sys);
+        guard.step_taken(t_new, t_new - t_old);
+        guard.check(stepper.current_state(), t_new);
+        while (i < times.size() && times[i] <= t_new) {
+            if (times[i] == t_new)
+                out[i] = stepper.current_state();
+            else
+                stepper.calc_state(times[i], out[i]);
+            ++i;
+        }
+    }
+}
+
+// Adaptive stepper without dense output: free steps; a sample inside a step is computed from
+// the step's start by `partial(stepper, sys, x, t, dt)`.
+template <class Controlled, class Sys, class State, class Partial>
+void drive_controlled(Controlled stepper, Sys sys, const State& x0, std::span<const double> times,
+                      double dt0, run_guard& guard, std::vector<State>& out, Partial partial) {
+    std::size_t i = 0;
+    while (i < times.size() && times[i] <= 0.0) out[i++] = x0;
+    State x = x0, trial{};
+    double t = 0.0, dt = dt0;
+    int fails = 0;
+    while (i < times.size()) {
+        double t_try = t;
+        trial = x;
+        if (stepper.try_step(sys, trial, t_try, dt) == odeint::fail) {
+            if (++fails > 500)
+                throw numeric_error(fmt::format(
+                    "{}: 500 step-size reductions in a row at t = {} s (dt = {:g} s)",
+                    to_string(guard.how), t, dt));
+            guard.step_taken(t, dt);
+            --guard.steps;  // a rejected step is no step
+            continue;
+        }
+        fails = 0;
+        guard.step_taken(t_try, t_try - t);
+        guard.check(trial, t_try);
+        while (i < times.size() && times[i] <= t_try) {
+            if (times[i] == t_try) {
+                out[i] = trial;
+            } else {
+                out[i] = x;
+                partial(stepper, sys, out[i], t, times[i] - t);
+            }
+            ++i;
+        }
+        x = trial;
+        t = t_try;
+    }
+}
+
+// rkf78's partial step: one plain step of the 8th-order method.
+struct one_plain_step {
+    template <class Controlled, class Sys, class State>
+    void operator()(Controlled& stepper, Sys& sys, State& x, double t, double dt) const {
+        stepper.stepper().do_step(sys, x, t, dt);
+    }
+};
+
+// Bulirsch-Stoer's partial step: a controlled sub-integration over [t, t + dt] with a copy of
+// the stepper, so the sample has the tolerance's accuracy. (odeint's bulirsch_stoer_dense_out
+// was measured at 1e-7 errors for tolerance 1e-11 at 170 deg; see the README.)
+struct controlled_sub_run {
+    template <class Controlled, class Sys, class State>
+    void operator()(const Controlled& stepper, Sys& sys, State& x, double t, double dt) const {
+        Controlled sub = stepper;
+        const double t_end = t + dt;
+        double h = dt;
+        for (int n = 0; t < t_end; ++n) {
+            if (n > 100000) throw numeric_error("bulirsch-stoer: a sample's sub-integration stalled");
+            h = std::fmin(h, t_end - t);
+            sub.try_step(sys, x, t, h);  // on success t advances, else h shrinks
+        }
+    }
+};
+
+// Fixed-step steppers: t_n = n h; a sample inside a step is one partial step from t_n.
+template <class Stepper, class Sys, class State>
+void drive_fixed(Stepper stepper, Sys sys, const State& x0, std::span<const double> times,
+                 double h, run_guard& guard, std::vector<State>& out) {
+    const double t_end = times.empty() ? 0.0 : times.back();
+    const double n_needed = std::ceil(t_end / h);
+    if (n_needed > double(guard.max_steps))
+        throw numeric_error(fmt::format(
+            "{}: step {:g} s over {} s needs {:.3g} steps, more than the limit {}; raise the "
+            "limit (--max-steps) or take a larger step",
+            to_string(guard.how), h, t_end, n_needed, guard.max_steps));
+    std::size_t i = 0;
+    State x = x0;
+    double t = 0.0;
+    for (std::size_t n = 0; i < times.size(); ++n) {
+        while (i < times.size() && times[i] <= t) out[i++] = x;
+        if (i == times.size()) break;
+        const double t_next = double(n + 1) * h;
+        // Samples strictly inside (t, t_next): partial steps from x.
+        while (i < times.size() && times[i] < t_next) {
+            out[i] = x;
+            stepper.do_step(sys, out[i], t, times[i] - t);
+            ++i;
+        }
+        stepper.do_step(sys, x, t, t_next - t);
+        guard.step_taken(t_next, h);
+        guard.check(x, t_next);
+        t = t_next;
+    }
+}
+
+// odeint's symplectic RKN steppers take (q, p) pairs and a force p' = f(q); this adapter
+// presents them as steppers on the {phi, dphi} state.
+template <class Force> struct symplectic_adapter {
+    using coor = std::array<double, 1>;
+    odeint::symplectic_rkn_sb3a_mclachlan<coor> stepper;
+    Force force;
+    template <class Sys> void do_step(Sys, state2& x, double t, double dt) {
+        std::pair<coor, coor> qp{coor{x[0]}, coor{x[1]}};
+        stepper.do_step(force, qp, t, dt);
+        x = {qp.first[0], qp.second[0]};
+    }
+};
+
+struct linear_force {
+    double w2;
+    rhs_counter counter;
+    void operator()(const std::array<double, 1>& q, std::array<double, 1>& dp) const {
+        counter.tick();
+        dp[0] = -w2 * q[0];
+    }
+};
+struct pendulum_force {
+    double w2;
+    rhs_counter counter;
+    void operator()(const std::array<double, 1>& q, std::array<double, 1>& dp) const {
+        counter.tick();
+        dp[0] = -w2 * std::sin(q[0]);
+    }
+};
+
+template <class State, class Sys, class MakeForce>
+run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double> times,
+                                method how, double tol, double step, std::size_t max_steps,
+                                MakeForce make_force) {
+    run_result<State> res;
+    res.x.resize(times.size());
+    sys.count = &res.rhs_evals;
+    run_guard guard{how, max_steps};
+    const double dt0 = 1e-3;
+    try {
+        switch (how) {
+        case method::dopri5:
+            drive_dense(odeint::make_dense_output(tol, 0.0, odeint::runge_kutta_dopri5<State>()),
+                        sys, x0, times, dt0, guard, res.x);
+            break;
+        case method::bulirsch_stoer:
+            drive_controlled(odeint::bulirsch_stoer<State>(tol, 0.0), sys, x0, times, dt0, guard,
+                             res.x, controlled_sub_run{});
+            break;
+        case method::rkf78:
+            drive_controlled(odeint::make_controlled(tol, 0.0,
+                                                     odeint::runge_kutta_fehlberg78<State>()),
+                             sys, x0, times, dt0, guard, res.x, one_plain_step{});
+            break;
+        case method::rk4:
+            drive_fixed(odeint::runge_kutta4<State>(), sys, x0, times, step, guard, res.x);
+            break;
+        case method::symplectic:
+            if constexpr (std::is_same_v<State, state2>) {
+                auto adapter = make_force(&res.rhs_evals);
+                drive_fixed(adapter, sys, x0, times, step, guard, res.x);
+                break;
+            } else {
+                throw usage_error("symplectic: the double pendulum's Hamiltonian is not "
+                                  "separable; use dopri5, rkf78, bulirsch-stoer or rk4");
+            }
+        case method::automatic:
+        case method::exact:
+            throw usage_error(fmt::format("integrate: '{}' is not an integration method",
+                                          to_string(how)));
+        }
+    } catch (const odeint::odeint_error& e) {
+        throw numeric_error(fmt::format("{} at tolerance {:g}: {}", to_string(how), tol, e.what()));
+    }
+    res.steps = guard.steps;
+    return res;
+}
+
+struct no_force {
+    int operator()(std::size_t*) const { return 0; }
+};
+
+}  // namespace
+
+run_result<state2> integrate(const linear_rhs& sys, const state2& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps) {
+    if (how == method::symplectic && sys.c != 0.0)
+        throw usage_error("symplectic: the model is damped (c > 0) and has no symplectic structure");
+    auto make_force = [&](std::size_t* count) {
+        return symplectic_adapter<linear_force>{{}, linear_force{sys.w2, rhs_counter{count}}};
+    };
+    return integrate_any(sys, x0, times, how, tol, step, max_steps, make_force);
+}
+
+run_result<state2> integrate(const pendulum_rhs& sys, const state2& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps) {
+    if (how == method::symplectic && sys.c != 0.0)
+        throw usage_error("symplectic: the model is damped (c > 0) and has no symplectic structure");
+    auto make_force = [&](std::size_t* count) {
+        return symplectic_adapter<pendulum_force>{{}, pendulum_force{sys.w2, rhs_counter{count}}};
+    };
+    return integrate_any(sys, x0, times, how, tol, step, max_steps, make_force);
+}
+
+run_result<state4> integrate(const double_rhs& sys, const state4& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps) {
+    return integrate_any(sys, x0, times, how, tol, step, max_steps, no_force{});
+}
+
+}  // namespace kyvadlo::sim
+
+namespace kyvadlo::sim {
+
+namespace {
+
+template <std::size_t N, class Sys>
+std::vector<state4> reference_run(Sys sys, const state4& x0, std::span<const double> times) {
+    using lstate = std::array<long double, N>;
+    using stepper_t = odeint::runge_kutta_fehlberg78<lstate, long double, lstate, double>;
+    lstate y0{};
+    for (std::size_t i = 0; i < N; ++i) y0[i] = x0[i];
+    std::vector<lstate> out(times.size());
+    run_guard guard{method::rkf78, 1'000'000'000};
+    drive_controlled(odeint::make_controlled(1e-17L, 1e-17L, stepper_t()), sys, y0, times, 1e-4,
+                     guard, out, one_plain_step{});
+    std::vector<state4> r(times.size());
+    for (std::size_t k = 0; k < times.size(); ++k)
+        for (std::size_t i = 0; i < N; ++i) r[k][i] = double(out[k][i]);
+    return r;
+}
+
+}  // namespace
+
+std::vector<state4> integrate_reference(const model& m, const state4& x0,
+                                        std::span<const double> times) {
+    switch (m.kind) {
+    case model_kind::linear:
+    case model_kind::linear_damped: return reference_run<2>(make_linear_rhs(m), x0, times);
+    case model_kind::simple:
+    case model_kind::damped: return reference_run<2>(make_pendulum_rhs(m), x0, times);
+    case model_kind::double_pendulum: return reference_run<4>(make_double_rhs(m), x0, times);
+    }
+    return {};
+}
+
+}  // namespace kyvadlo::sim

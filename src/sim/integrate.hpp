@@ -1,0 +1,84 @@
+// Integration of a model's equations with a named Boost.Odeint method, sampled at exactly
+// the requested times.
+//
+// Sampling never steps at the sampling rate and never interpolates linearly:
+// - dopri5 takes free adaptive steps and evaluates its dense output (a 4th-order interpolant);
+// - rkf78 takes free adaptive steps; a sample inside a step is computed by one extra rkf78 step
+//   of the partial length from the step's start (8th order, smaller than the step itself);
+// - bulirsch-stoer takes free adaptive steps; a sample inside a step is a controlled
+//   sub-integration from the step's start (odeint's bulirsch_stoer_dense_out interpolant was
+//   measured 1e4x less accurate than its tolerance, so it is not used);
+// - rk4 and symplectic take fixed steps t_n = n h; a sample is one partial step from t_n.
+#pragma once
+
+#include "sim/models.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace kyvadlo::sim {
+
+enum class method {
+    automatic,       // the closed form where one exists, else dopri5 at the tolerance
+    exact,           // the closed form (linear, linear-damped, simple)
+    dopri5,          // Dormand-Prince 5(4), adaptive, dense output
+    rkf78,           // Runge-Kutta-Fehlberg 7(8), adaptive
+    bulirsch_stoer,  // Bulirsch-Stoer extrapolation, adaptive, any time by sub-integration
+    symplectic,      // McLachlan's symmetric 4th-order RKN (odeint symplectic_rkn_sb3a_mclachlan), fixed step
+    rk4              // classical Runge-Kutta, fixed step
+};
+
+std::string_view to_string(method m);
+std::optional<method> parse_method(std::string_view name);
+inline constexpr std::string_view method_names =
+    "auto, exact, dopri5, rkf78, bulirsch-stoer, symplectic, rk4";
+// Nominal order of convergence of a method's global error (0 for exact/automatic).
+int nominal_order(method m);
+bool is_fixed_step(method m);
+
+struct integrate_options {
+    method how = method::automatic;
+    // Local error tolerance per step of the adaptive methods, absolute, in the state's units
+    // (rad, rad/s). Absolute, not relative: an angle that has turned over many times must not
+    // lose accuracy because it has grown. The global error it leads to is estimated and
+    // reported (trajectory::error_estimate); near the separatrix or in chaos it is far larger.
+    double tol = 1e-10;
+    double step = 0.0;       // fixed step of rk4 and symplectic, s; 0: h = (T/2pi) tol^(1/4)
+    bool estimate_error = true;  // run a companion integration to estimate the global error
+    std::size_t max_steps = 100'000'000;  // an integration needing more steps is refused
+};
+
+// The raw result of one integration run: states at the requested times and its cost.
+template <class State> struct run_result {
+    std::vector<State> x;
+    std::size_t rhs_evals = 0;
+    std::size_t steps = 0;
+};
+
+// Integrates sys from x0 at t = 0 and returns the states at `times` (ascending, >= 0).
+// Throws numeric_error on step-size underflow, a non-finite state or too many steps.
+// For method::symplectic the system must be a single-pendulum model without damping.
+run_result<state2> integrate(const linear_rhs& sys, const state2& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps);
+run_result<state2> integrate(const pendulum_rhs& sys, const state2& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps);
+run_result<state4> integrate(const double_rhs& sys, const state4& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps);
+
+}  // namespace kyvadlo::sim
+
+namespace kyvadlo::sim {
+
+// An independent high-precision reference: rkf78 in long double (64-bit mantissa) at
+// tolerance 1e-17, with the same partial-step sampling. Slow; for tests and benchmarks.
+// The state is returned rounded to double; single-pendulum states use elements 0 and 1.
+std::vector<state4> integrate_reference(const model& m, const state4& x0,
+                                        std::span<const double> times);
+
+}  // namespace kyvadlo::sim

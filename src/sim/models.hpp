@@ -1,0 +1,106 @@
+// The equations of motion as Boost.Odeint System functors, and each model's energy.
+// State layout: single pendulum {phi, dphi}; double pendulum {phi, dphi, gamma, dgamma}.
+// The functors are templates on the state type so that the same equations serve double,
+// long double (high-precision references) and dual numbers (exact Jacobians).
+#pragma once
+
+#include "sim/params.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+namespace kyvadlo::sim {
+
+using state2 = std::array<double, 2>;
+using state4 = std::array<double, 4>;
+
+// Counts right-hand-side evaluations when a counter is attached (odeint copies systems, so
+// the count lives outside the functor).
+struct rhs_counter {
+    std::size_t* count = nullptr;
+    void tick() const {
+        if (count) ++*count;
+    }
+};
+
+// phi'' = -w^2 phi - c phi'   (linear; c = 0 gives the undamped linear model)
+struct linear_rhs : rhs_counter {
+    double w2 = 1.0, c = 0.0;
+    template <class S, class T> void operator()(const S& x, S& dx, T /*t*/) const {
+        using V = typename S::value_type;
+        tick();
+        dx[0] = x[1];
+        dx[1] = -V(w2) * x[0] - V(c) * x[1];
+    }
+};
+
+// phi'' = -w^2 sin phi - c phi'   (nonlinear; c = 0 gives the simple pendulum)
+struct pendulum_rhs : rhs_counter {
+    double w2 = 1.0, c = 0.0;
+    template <class S, class T> void operator()(const S& x, S& dx, T /*t*/) const {
+        using V = typename S::value_type;
+        using std::sin;
+        tick();
+        dx[0] = x[1];
+        dx[1] = -V(w2) * sin(x[0]) - V(c) * x[1];
+    }
+};
+
+// The double pendulum, equations (5.17) of the thesis (y axis down, angles from the
+// downward vertical), with D = 2 m1 + m2 - m2 cos(2 gamma - 2 phi).
+struct double_rhs : rhs_counter {
+    double m1 = 1.0, m2 = 1.0, l1 = 1.0, l2 = 1.0, g = 9.8;
+    template <class S, class T> void operator()(const S& x, S& dx, T /*t*/) const {
+        using V = typename S::value_type;
+        using std::cos;
+        using std::sin;
+        tick();
+        const V phi = x[0], dphi = x[1], gam = x[2], dgam = x[3];
+        const V M1(m1), M2(m2), L1(l1), L2(l2), G(g);
+        const V d = gam - phi;
+        const V sd = sin(d), cd = cos(d);
+        const V den = V(2) * M1 + M2 - M2 * cos(V(2) * d);
+        dx[0] = dphi;
+        dx[1] = -(G * (V(2) * M1 + M2) * sin(phi) - G * M2 * sin(V(2) * gam - phi) -
+                  V(2) * M2 * sd * (L1 * dphi * dphi * cd + L2 * dgam * dgam)) /
+                (L1 * den);
+        dx[2] = dgam;
+        dx[3] = -(V(2) * sd * ((M1 + M2) * (G * cos(phi) + L1 * dphi * dphi) +
+                               L2 * M2 * dgam * dgam * cd)) /
+                (L2 * den);
+    }
+};
+
+// The right-hand sides for a model's parameters.
+inline linear_rhs make_linear_rhs(const model& m) {
+    linear_rhs r;
+    r.w2 = m.g / m.l;
+    r.c = m.c;
+    return r;
+}
+inline pendulum_rhs make_pendulum_rhs(const model& m) {
+    pendulum_rhs r;
+    r.w2 = m.g / m.l;
+    r.c = m.c;
+    return r;
+}
+inline double_rhs make_double_rhs(const model& m) {
+    double_rhs r;
+    r.m1 = m.m1;
+    r.m2 = m.m2;
+    r.l1 = m.l1;
+    r.l2 = m.l2;
+    r.g = m.g;
+    return r;
+}
+
+// Energy of a state.
+// - simple, damped: the thesis's first integral H = v^2/2 - w^2 cos phi (4.2), in 1/s^2
+//   (energy per m l^2).
+// - linear, linear-damped: its quadratic counterpart v^2/2 + w^2 phi^2/2 - w^2, the
+//   second-order Taylor form of H, so both agree near the bottom; in 1/s^2.
+// - double: the mechanical energy E = T + V in joules, V = -(m1+m2) g l1 cos phi - m2 g l2 cos gamma.
+double energy(const model& m, const state4& x);
+
+}  // namespace kyvadlo::sim

@@ -1,0 +1,56 @@
+// Model choice and physical parameters, in SI units, with validation.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace kyvadlo::sim {
+
+enum class model_kind {
+    linear,         // phi'' + w^2 phi = 0                      (thesis 3.1)
+    linear_damped,  // phi'' + c phi' + w^2 phi = 0             (thesis 3.6), any c >= 0
+    simple,         // phi'' + (g/l) sin phi = 0                (thesis 2.4)
+    damped,         // phi'' + c phi' + (g/l) sin phi = 0       (thesis 2.13), any c >= 0
+    double_pendulum // the thesis's equations (5.17)
+};
+
+std::string_view to_string(model_kind k);
+std::optional<model_kind> parse_model_kind(std::string_view name);
+inline constexpr std::string_view model_kind_names = "linear, linear-damped, simple, damped, double";
+
+// Every model's parameters. Single-pendulum models read l, g, c; the double pendulum reads
+// m1, m2, l1, l2, g.
+struct model {
+    model_kind kind = model_kind::simple;
+    double l = 1.0;   // rod length, m (> 0)
+    double g = 9.8;   // gravitational acceleration, m/s^2 (> 0)
+    double c = 0.0;   // damping coefficient, 1/s (>= 0; only linear-damped and damped)
+    double m1 = 1.0;  // upper bob mass, kg (> 0)
+    double m2 = 1.0;  // lower bob mass, kg (> 0)
+    double l1 = 1.0;  // upper rod length, m (> 0)
+    double l2 = 1.0;  // lower rod length, m (> 0)
+
+    bool is_double() const { return kind == model_kind::double_pendulum; }
+    bool is_damped() const { return kind == model_kind::linear_damped || kind == model_kind::damped; }
+    bool has_closed_form() const { return kind != model_kind::damped && !is_double(); }
+    // Angular frequency of small oscillations, w = sqrt(g/l), 1/s (single pendulum models).
+    double omega() const;
+    // A time scale of the motion, s: 2 pi / w, or for the double pendulum 2 pi sqrt(min(l1,l2)/g).
+    double time_scale() const;
+};
+
+// Initial state. Angles in rad from the downward vertical, angular velocities in rad/s.
+struct initial_state {
+    double phi0 = 0.0;
+    double dphi0 = 0.0;
+    double gamma0 = 0.0;   // double pendulum only
+    double dgamma0 = 0.0;  // double pendulum only
+};
+
+// Throws value_error naming the first parameter that is not allowed for this model.
+void validate(const model& m);
+void validate(const initial_state& s);
+
+}  // namespace kyvadlo::sim

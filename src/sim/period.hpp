@@ -1,0 +1,33 @@
+// The period of the simple pendulum released from rest at amplitude phi0: exact, and the
+// approximations of the thesis and of the literature, each as the ratio T / T0.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+namespace kyvadlo::sim {
+
+// Small-angle period T0 = 2 pi sqrt(l/g) (thesis 3.5), s.
+double period_small_angle(double l, double g);
+
+// Exact period T = T0 / AGM(1, cos(phi0/2)) (equivalent to thesis 4.6, T = 4 sqrt(l/g) K(k)),
+// s. Accurate to rounding for every |phi0| < pi; throws value_error("phi0", ...) otherwise.
+double period_exact(double phi0, double l, double g);
+
+// Exact T / T0 for release from rest at phi0, |phi0| < pi.
+double period_ratio_exact(double phi0);
+
+// Partial sum with n_terms terms of T/T0 = sum_n [(2n)! / (2^n n!)^2]^2 sin^(2n)(phi0/2).
+double period_ratio_series(double phi0, int n_terms);
+
+struct period_approximation {
+    std::string_view name;    // key used on the command line and in JSON
+    std::string_view label;   // short label for figures: "T_BR", "T_log", ...
+    std::string_view source;  // where it comes from
+    double (*ratio)(double phi0);  // T / T0 as a function of the amplitude, rad
+};
+
+// Every implemented approximation, the thesis's three first.
+std::span<const period_approximation> period_approximations();
+
+}  // namespace kyvadlo::sim

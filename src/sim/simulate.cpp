@@ -1,0 +1,175 @@
+#include "sim/simulate.hpp"
+
+#include "core/error.hpp"
+#include "sim/exact_linear.hpp"
+#include "sim/exact_simple.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::sim {
+
+std::vector<double> sample_times(double t_end, std::size_t n) {
+    std::vector<double> t(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = t_end * double(i) / double(n - 1);
+    if (n > 0) t.back() = t_end;
+    return t;
+}
+
+double default_fixed_step(const model& m, double tol) {
+    return m.time_scale() / (2.0 * std::numbers::pi) * std::pow(tol, 0.25);
+}
+
+namespace {
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+void validate_options(const model& m, const integrate_options& o, std::span<const double> times) {
+    const std::string how{to_string(o.how)};
+    if (o.how == method::exact && !m.has_closed_form())
+        throw value_error("method", how,
+                          fmt::format("auto, dopri5, rkf78, bulirsch-stoer, rk4{} (the {} model "
+                                      "has no closed form)",
+                                      m.is_double() ? "" : ", symplectic (c = 0 only)",
+                                      to_string(m.kind)));
+    if (o.how == method::symplectic && m.is_double())
+        throw value_error("method", how,
+                          "auto, dopri5, rkf78, bulirsch-stoer, rk4 (the double pendulum's "
+                          "Hamiltonian is not separable, so the symplectic RKN does not apply)");
+    if (o.how == method::symplectic && m.c > 0.0)
+        throw value_error("method", how,
+                          "auto, exact, dopri5, rkf78, bulirsch-stoer, rk4 (symplectic needs an "
+                          "undamped model; c > 0 here)");
+    if (!(std::isfinite(o.tol) && o.tol >= 1e-15 && o.tol <= 1e-1))
+        throw value_error("tol", fmt::format("{}", o.tol), "a tolerance in [1e-15, 0.1]");
+    if (!(std::isfinite(o.step) && o.step >= 0.0))
+        throw value_error("step", fmt::format("{}", o.step), "a step > 0 s (or 0 for automatic)");
+    if (o.max_steps < 1)
+        throw value_error("max-steps", fmt::format("{}", o.max_steps), "an integer >= 1");
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        if (!(std::isfinite(times[i]) && times[i] >= 0.0) || (i > 0 && times[i] < times[i - 1]))
+            throw value_error("times", fmt::format("{}", times[i]),
+                              "finite, ascending times >= 0 s");
+    }
+}
+
+// Rounding-level error of a closed form: a few ulps of the largest angle, growing with the
+// number of periods spanned (the phase w t is known to a relative eps).
+double closed_form_error(const model& m, std::span<const double> times,
+                         const std::vector<state4>& x) {
+    double amp = 1.0;
+    for (const auto& s : x) amp = std::fmax(amp, std::fabs(s[0]));
+    const double periods = times.empty() ? 0.0 : times.back() / m.time_scale();
+    return 16.0 * eps * amp * (1.0 + periods);
+}
+
+double max_angle_diff(const std::vector<state4>& a, const std::vector<state4>& b, bool two) {
+    double e = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        e = std::fmax(e, std::fabs(a[i][0] - b[i][0]));
+        if (two) e = std::fmax(e, std::fabs(a[i][2] - b[i][2]));
+    }
+    return e;
+}
+
+template <class Sys, class State>
+void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<const double> times,
+                     const integrate_options& o) {
+    auto to4 = [](const State& s) {
+        state4 r{};
+        std::copy(s.begin(), s.end(), r.begin());
+        return r;
+    };
+    auto run = [&](double tol, double step) {
+        auto res = integrate(sys, x0, times, tr.used, tol, step, o.max_steps);
+        std::vector<state4> out(res.x.size());
+        std::transform(res.x.begin(), res.x.end(), out.begin(), to4);
+        tr.rhs_evals += res.rhs_evals;
+        return std::pair{std::move(out), res.steps};
+    };
+    auto [main_x, main_steps] = run(tr.tol, tr.step);
+    tr.x = std::move(main_x);
+    tr.steps = main_steps;
+    if (!o.estimate_error) {
+        tr.error_basis = "not estimated";
+        return;
+    }
+    const bool two = tr.m.is_double();
+    if (is_fixed_step(tr.used)) {
+        // Richardson: the error of step h is (x_h - x_{h/2}) 2^p / (2^p - 1).
+        auto [half_x, half_steps] = run(0.0, 0.5 * tr.step);
+        const double p = nominal_order(tr.used);
+        const double f = std::pow(2.0, p) / (std::pow(2.0, p) - 1.0);
+        tr.error_estimate = f * max_angle_diff(tr.x, half_x, two);
+        tr.error_basis = fmt::format("step halving (Richardson, order {})", int(p));
+    } else {
+        // A companion run at tol/32 is ~32x more accurate; their difference estimates the error.
+        auto [tight_x, tight_steps] = run(tr.tol / 32.0, 0.0);
+        tr.error_estimate = max_angle_diff(tr.x, tight_x, two);
+        tr.error_basis = "difference to a companion run at tol/32";
+    }
+    tr.error_estimate = std::fmax(tr.error_estimate, closed_form_error(tr.m, times, tr.x));
+}
+
+}  // namespace
+
+trajectory simulate(const model& m, const initial_state& s, std::span<const double> times,
+                    const integrate_options& o) {
+    validate(m);
+    validate(s);
+    validate_options(m, o, times);
+
+    trajectory tr;
+    tr.m = m;
+    tr.t.assign(times.begin(), times.end());
+    tr.used = o.how;
+    if (tr.used == method::automatic) tr.used = m.has_closed_form() ? method::exact : method::dopri5;
+
+    if (tr.used == method::exact) {
+        tr.x.resize(times.size());
+        const double w2 = m.g / m.l;
+        if (m.kind == model_kind::simple) {
+            const simple_exact sol(w2, s.phi0, s.dphi0);
+            for (std::size_t i = 0; i < times.size(); ++i) {
+                const state2 x = sol.at(times[i]);
+                tr.x[i] = {x[0], x[1], 0.0, 0.0};
+            }
+        } else {
+            const double c = m.kind == model_kind::linear ? 0.0 : m.c;
+            for (std::size_t i = 0; i < times.size(); ++i) {
+                const state2 x = linear_exact(w2, c, s.phi0, s.dphi0, times[i]);
+                tr.x[i] = {x[0], x[1], 0.0, 0.0};
+            }
+        }
+        tr.error_estimate = closed_form_error(m, times, tr.x);
+        tr.error_basis = "closed form, rounding level";
+        return tr;
+    }
+
+    if (is_fixed_step(tr.used))
+        tr.step = o.step > 0.0 ? o.step : default_fixed_step(m, o.tol);
+    else
+        tr.tol = o.tol;
+
+    switch (m.kind) {
+    case model_kind::linear:
+    case model_kind::linear_damped:
+        run_integration(tr, make_linear_rhs(m), state2{s.phi0, s.dphi0}, times, o);
+        break;
+    case model_kind::simple:
+    case model_kind::damped:
+        run_integration(tr, make_pendulum_rhs(m), state2{s.phi0, s.dphi0}, times, o);
+        break;
+    case model_kind::double_pendulum:
+        run_integration(tr, make_double_rhs(m), state4{s.phi0, s.dphi0, s.gamma0, s.dgamma0},
+                        times, o);
+        break;
+    }
+    return tr;
+}
+
+}  // namespace kyvadlo::sim

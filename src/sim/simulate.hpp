@@ -1,0 +1,39 @@
+// A model's trajectory at requested times, from the closed form or an integration, with an
+// estimate of its error.
+#pragma once
+
+#include "sim/integrate.hpp"
+#include "sim/params.hpp"
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace kyvadlo::sim {
+
+struct trajectory {
+    model m;
+    std::vector<double> t;   // the requested times, s
+    std::vector<state4> x;   // {phi, dphi, gamma, dgamma}; gamma, dgamma are 0 for one pendulum
+    method used = method::exact;
+    double tol = 0.0;        // tolerance of the adaptive method (0 for exact and fixed step)
+    double step = 0.0;       // fixed step, s (0 for exact and adaptive)
+    // Estimated largest absolute error of the angles over all samples, rad.
+    double error_estimate = 0.0;
+    std::string error_basis;  // how error_estimate was obtained
+    std::size_t rhs_evals = 0;  // right-hand-side evaluations, companion run included
+    std::size_t steps = 0;      // accepted steps of the main run
+};
+
+// n equally spaced times over [0, t_end], both ends included (n >= 2).
+std::vector<double> sample_times(double t_end, std::size_t n);
+
+// Validates the model, the state and the options (value_error on a bad one) and computes the
+// trajectory at `times` (ascending, >= 0). Integration failures throw numeric_error.
+trajectory simulate(const model& m, const initial_state& s, std::span<const double> times,
+                    const integrate_options& opt);
+
+// The fixed step used for rk4/symplectic when none is given: (T / 2 pi) tol^(1/4).
+double default_fixed_step(const model& m, double tol);
+
+}  // namespace kyvadlo::sim

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# End-to-end tests of the command line: outputs, formats, exit statuses and messages.
+set -u
+k=${KYVADLO:?set KYVADLO to the kyvadlo executable}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+# expect_status STATUS PATTERN -- ARGS...: exit status and a pattern in stderr
+expect_status() {
+    local want=$1 pattern=$2; shift 3
+    "$k" "$@" >"$tmp/out" 2>"$tmp/err"
+    local got=$?
+    if [ "$got" -ne "$want" ]; then bad "kyvadlo $* exited $got, wanted $want"; return; fi
+    if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err"; then
+        bad "kyvadlo $*: stderr lacks '$pattern': $(cat "$tmp/err")"; return
+    fi
+    if [ "$want" -eq 2 ] && [ "$(wc -l <"$tmp/err")" -ne 1 ]; then
+        bad "kyvadlo $*: error is not one line: $(cat "$tmp/err")"; return
+    fi
+    ok
+}
+
+# --- bad input: status 2, one line naming the option, the value and what is allowed
+expect_status 2 "--model 'pendel'.*allowed: linear" -- simulate --model pendel --t-end 1 --samples 3
+expect_status 2 "--method 'rk45'.*allowed" -- simulate --t-end 1 --samples 3 --method rk45
+expect_status 2 "--l 0.*> 0" -- simulate --l 0 --t-end 1 --samples 3
+expect_status 2 "--l -1.*> 0" -- simulate --l -1 --t-end 1 --samples 3
+expect_status 2 "--g 0.*> 0" -- simulate --g 0 --t-end 1 --samples 3
+expect_status 2 "--c -0.5.*>= 0" -- simulate --model damped --c -0.5 --t-end 1 --samples 3
+expect_status 2 "--m1 0" -- simulate --model double --m1 0 --t-end 1 --samples 3
+expect_status 2 "--l 'nan'" -- simulate --l nan --t-end 1 --samples 3
+expect_status 2 "--phi0 'inf'" -- simulate --phi0 inf --t-end 1 --samples 3
+expect_status 2 "--samples 1" -- simulate --t-end 1 --samples 1
+expect_status 2 "--t-end 0" -- simulate --t-end 0 --samples 3
+expect_status 2 "--t-end -1" -- simulate --t-end -1 --samples 3
+expect_status 2 "--method exact.*no closed form" -- simulate --model damped --c 1 --method exact --t-end 1 --samples 3
+expect_status 2 "--method exact.*no closed form" -- simulate --model double --method exact --t-end 1 --samples 3
+expect_status 2 "--method symplectic.*undamped" -- simulate --model damped --c 1 --method symplectic --t-end 1 --samples 3
+expect_status 2 "--method symplectic.*not separable" -- simulate --model double --method symplectic --t-end 1 --samples 3
+expect_status 2 "--phi0 '12parsec'.*deg" -- simulate --phi0 12parsec --t-end 1 --samples 3
+expect_status 2 "--phi0.*< pi" -- period --phi0 180deg
+expect_status 2 "--c 1.*damping needs" -- simulate --model simple --c 1 --t-end 1 --samples 3
+expect_status 2 "" -- simulate --samples 3
+expect_status 2 "" -- nosuchcommand
+expect_status 0 "" -- simulate --help
+
+# --- CSV: header, N rows, both ends included, SI output
+"$k" simulate --model simple --phi0 90deg --t-end 2 --samples 5 >"$tmp/a.csv" 2>/dev/null
+[ "$(head -1 "$tmp/a.csv")" = "t,phi,dphi,energy" ] && ok || bad "CSV header: $(head -1 "$tmp/a.csv")"
+[ "$(wc -l <"$tmp/a.csv")" -eq 6 ] && ok || bad "CSV rows"
+[ "$(sed -n 2p "$tmp/a.csv" | cut -d, -f1,2)" = "0,1.5707963267948966" ] && ok || bad "CSV first row $(sed -n 2p "$tmp/a.csv")"
+[ "$(tail -1 "$tmp/a.csv" | cut -d, -f1)" = "2" ] && ok || bad "CSV last time"
+"$k" simulate --model double --phi0 10deg --gamma0 -5deg --t-end 1 --samples 3 >"$tmp/d.csv"
+[ "$(head -1 "$tmp/d.csv")" = "t,phi,dphi,gamma,dgamma,energy" ] && ok || bad "double CSV header"
+
+# --- JSON: method, error estimate, samples; and the period's keys
+"$k" simulate --model damped --c 0.5 --phi0 170deg --t-end 3 --samples 4 -o "$tmp/t.json"
+python3 - "$tmp/t.json" <<'PY' && ok || bad "simulate JSON"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["method"] == "dopri5", d["method"]
+assert 0 < d["error_estimate"] < 1e-7, d["error_estimate"]
+assert d["columns"] == ["t", "phi", "dphi", "energy"]
+assert len(d["samples"]) == 4 and d["samples"][-1][0] == 3
+PY
+"$k" period --phi0 170deg --json >"$tmp/p.json"
+python3 - "$tmp/p.json" <<'PY' && ok || bad "period JSON"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+T0 = 2 * math.pi * math.sqrt(1 / 9.8)
+assert abs(d["T0"] - T0) < 1e-14 * T0
+a, b = 1.0, math.cos(math.radians(85))  # T/T0 = 1/AGM(1, cos(phi0/2)), independently
+for _ in range(30): a, b = (a + b) / 2, math.sqrt(a * b)
+assert abs(d["T"] / d["T0"] - 1 / a) < 1e-14, d["T"] / d["T0"]
+a = d["approximations"]
+assert len(a) >= 8
+for name in ["T0", "bernoulli", "lima-arun", "kidd-fogg", "ganley", "agm-1", "agm-2", "log-asymptote"]:
+    assert abs(a[name]["T"] / d["T"] - 1 - a[name]["relative_error"]) < 1e-12, name
+PY
+"$k" stability --model double --json >"$tmp/s.json"
+python3 - "$tmp/s.json" <<'PY' && ok || bad "stability JSON"
+import json, sys
+d = json.load(open(sys.argv[1]))
+types = sorted(e["type"] for e in d["equilibria"])
+assert types == ["centre", "saddle-centre", "saddle-centre", "saddle-saddle"], types
+assert d["normal_modes"]["in_phase"]["period"] > d["normal_modes"]["anti_phase"]["period"]
+PY
+
+# --- output files are written whole or not at all
+echo "earlier good output" >"$tmp/keep.csv"
+"$k" simulate --model damped --c -1 --t-end 1 --samples 3 -o "$tmp/keep.csv" 2>/dev/null
+[ "$(cat "$tmp/keep.csv")" = "earlier good output" ] && ok || bad "a failed run changed an earlier output"
+[ -z "$(ls -A "$tmp" | grep tmp-)" ] && ok || bad "temporary file left behind"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
