@@ -36,35 +36,48 @@ long double ellint_f(long double s, long double c, long double kp) {
     return s * boost::math::ellint_rf(c * c, c * c + kp * kp * s * s, 1.0L);
 }
 
-jacobi_values jacobi(long double u, long double k, long double kp) {
+jacobi_elliptic::jacobi_elliptic(long double k, long double kp) : k_(k), kp_(kp) {
     // Descending Landen sequence a_n, c_n (Abramowitz & Stegun 16.4), with c_n formed as
     // c_{n-1}^2 / (4 a_n) rather than (a_{n-1} - b_{n-1}) / 2 to avoid cancellation.
-    long double a[max_agm_steps + 1], c[max_agm_steps + 1];
-    a[0] = 1.0L;
-    c[0] = k;
-    long double b = kp;
-    int n = 0;
-    while (n < max_agm_steps && c[n] > eps_l * a[n]) {
-        const long double an = 0.5L * (a[n] + b);
-        c[n + 1] = c[n] * c[n] / (4.0L * an);
-        b = std::sqrt(a[n] * b);
-        a[n + 1] = an;
-        ++n;
+    long double a = 1.0L, c = k, b = kp;
+    ratio_[0] = c;
+    while (n_ < max_steps && c > eps_l * a) {
+        const long double an = 0.5L * (a + b);
+        c = c * c / (4.0L * an);
+        b = std::sqrt(a * b);
+        a = an;
+        ratio_[++n_] = c / a;
     }
-    // Reduce u by the half period 2K: am(u + 2K) = am(u) + pi; 2K = pi / a_N.
-    const long double two_k = pi_l / a[n];
-    const long double m = std::nearbyint(u / two_k);
-    const long double r = u - m * two_k;
+    scale_ = std::ldexp(a, n_);
+    quarter_ = pi_l / (2.0L * a);
+    // Away from the separatrix the descent loses nothing in double, at a fraction of the cost;
+    // near it (c_n / a_n close to 1 in the first steps) it needs the long double.
+    fast_ = kp >= 1e-2L;
+}
 
-    long double phi = std::ldexp(a[n] * r, n);
-    for (int i = n; i > 0; --i) phi = 0.5L * (phi + std::asin(c[i] / a[i] * std::sin(phi)));
-
-    jacobi_values out;
+jacobi_values jacobi_elliptic::at(long double u) const {
+    // Reduce u by the half period 2K: am(u + 2K) = am(u) + pi. The reduction is done in long
+    // double, so many periods cost no accuracy.
+    const long double m = std::nearbyint(u / (2.0L * quarter_));
+    const long double r = u - m * 2.0L * quarter_;
     const long double sign = std::fmod(m, 2.0L) == 0.0L ? 1.0L : -1.0L;
+    jacobi_values out;
+    if (fast_) {
+        double p = double(scale_ * r);
+        for (int i = n_; i > 0; --i) p = 0.5 * (p + std::asin(double(ratio_[i]) * std::sin(p)));
+        const double cn = std::cos(p), kd = double(k_), kpd = double(kp_);
+        out.am = p + m * pi_l;
+        out.sn = sign * std::sin(p);
+        out.cn = sign * cn;
+        out.dn = std::sqrt(kpd * kpd + kd * kd * cn * cn);
+        return out;
+    }
+    long double phi = scale_ * r;
+    for (int i = n_; i > 0; --i) phi = 0.5L * (phi + std::asin(ratio_[i] * std::sin(phi)));
     out.am = phi + m * pi_l;
     out.sn = sign * std::sin(phi);
     out.cn = sign * std::cos(phi);
-    out.dn = std::sqrt(kp * kp + k * k * out.cn * out.cn);
+    out.dn = std::sqrt(kp_ * kp_ + k_ * k_ * out.cn * out.cn);
     return out;
 }
 

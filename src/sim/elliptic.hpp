@@ -26,9 +26,23 @@ struct jacobi_values {
     long double sn, cn, dn;
 };
 
-// am, sn, cn, dn of u for the modulus k (0 <= k < 1) with k' = sqrt(1 - k^2) given,
-// through the descending Landen (AGM) transformation; dn is formed as sqrt(k'^2 + k^2 cn^2),
-// which keeps full relative accuracy near u = K.
-jacobi_values jacobi(long double u, long double k, long double kp);
+// am, sn, cn, dn for the modulus k (0 <= k < 1) with k' = sqrt(1 - k^2) given, through the
+// descending Landen (AGM) transformation; dn is formed as sqrt(k'^2 + k^2 cn^2), which keeps
+// full relative accuracy near u = K. The Landen sequence is computed once per modulus.
+class jacobi_elliptic {
+public:
+    jacobi_elliptic(long double k, long double kp);
+    jacobi_values at(long double u) const;
+    long double quarter_period() const { return quarter_; }  // K(k)
+
+private:
+    static constexpr int max_steps = 64;
+    long double k_, kp_;
+    long double ratio_[max_steps + 1];  // c_n / a_n
+    long double scale_ = 1.0L;          // 2^N a_N
+    long double quarter_ = 0.0L;        // K = pi / (2 a_N)
+    int n_ = 0;
+    bool fast_ = false;                 // descend in double (k' >= 1e-2)
+};
 
 }  // namespace kyvadlo::sim

@@ -33,6 +33,7 @@ simple_exact::simple_exact(double w2, double phi0_in, double v0_in)
         scale_ = w_;
         // sn(u0) = s/k, cn(u0) = p/k.
         u0_ = k_ == 0.0L ? 0.0L : ellint_f(s, p, kp_);
+        if (k_ > 0.0L && kp_ > 0.0L) jac_.emplace(k_, kp_);
     } else if (q < 0.0L) {
         regime_ = motion_regime::rotation;
         sign_ = v0 > 0.0L ? 1.0L : -1.0L;
@@ -41,6 +42,7 @@ simple_exact::simple_exact(double w2, double phi0_in, double v0_in)
         kp_ = std::sqrt(-q) / kk_;           // sqrt(1 - 1/k^2) = sqrt(k^2 - 1)/k
         scale_ = kk_ * w_;
         u0_ = ellint_f(sign_ * s, c, kp_);  // am(u0) = psi0/2, psi = sign * phi
+        jac_.emplace(k_, kp_);
     } else {
         regime_ = motion_regime::separatrix;
         sign_ = v0 > 0.0L ? 1.0L : -1.0L;
@@ -60,13 +62,13 @@ state2 simple_exact::at(double t_in) const {
             phi = phi0r_;
             break;
         }
-        const jacobi_values j = jacobi(u, k_, kp_);
+        const jacobi_values j = jac_->at(u);
         phi = 2.0L * std::atan2(k_ * j.sn, j.dn);
         v = 2.0L * kk_ * w_ * j.cn;
         break;
     }
     case motion_regime::rotation: {
-        const jacobi_values j = jacobi(u, k_, kp_);
+        const jacobi_values j = jac_->at(u);
         phi = sign_ * 2.0L * j.am;
         v = sign_ * 2.0L * kk_ * w_ * j.dn;
         break;

@@ -10,7 +10,10 @@
 // k'^2 = cos^2(phi0/2) - (v0/2w)^2 is formed directly, never as 1 - k^2.
 #pragma once
 
+#include "sim/elliptic.hpp"
 #include "sim/models.hpp"
+
+#include <optional>
 
 namespace kyvadlo::sim {
 
@@ -39,6 +42,7 @@ private:
     long double offset_ = 0.0L;         // multiple of 2 pi removed from phi0
     long double phi0r_ = 0.0L;          // phi0 reduced to (-pi, pi]
     long double kk_ = 1.0L;             // k for the velocity amplitude 2 k w
+    std::optional<jacobi_elliptic> jac_;  // sn, cn, dn of the modulus k_
 };
 
 }  // namespace kyvadlo::sim

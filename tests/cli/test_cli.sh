@@ -90,6 +90,20 @@ assert types == ["centre", "saddle-centre", "saddle-centre", "saddle-saddle"], t
 assert d["normal_modes"]["in_phase"]["period"] > d["normal_modes"]["anti_phase"]["period"]
 PY
 
+# --- integrated and exact agree to 1e-9 rad, in libration and in rotation
+for start in "--phi0 170deg" "--phi0 0 --dphi0 8"; do
+    "$k" simulate --model simple $start --t-end 10 --samples 201 --method exact >"$tmp/ex.csv"
+    "$k" simulate --model simple $start --t-end 10 --samples 201 --method rkf78 --tol 1e-15 >"$tmp/in.csv"
+    python3 - "$tmp/ex.csv" "$tmp/in.csv" <<'PY' && ok || bad "exact against rkf78 for $start"
+import csv, sys
+a = list(csv.DictReader(open(sys.argv[1])))
+b = list(csv.DictReader(open(sys.argv[2])))
+assert len(a) == len(b) == 201
+err = max(abs(float(x["phi"]) - float(y["phi"])) for x, y in zip(a, b))
+assert err < 1e-9, err
+PY
+done
+
 # --- output files are written whole or not at all
 echo "earlier good output" >"$tmp/keep.csv"
 "$k" simulate --model damped --c -1 --t-end 1 --samples 3 -o "$tmp/keep.csv" 2>/dev/null

@@ -88,3 +88,15 @@ TEST_CASE("stability: the double pendulum's four equilibria") {
         for (const auto& z : dd.eigenvalues) CHECK(std::fabs(z.real()) < 1e-12);
     }
 }
+
+TEST_CASE("stability: an attracting focus attracts forward in time, t >= 0 (the slip of Sec. 4.4)") {
+    // Sec. 4.4's plain-words sentence says "for all t <= 0"; attraction is for t >= 0: the
+    // distance to the focus shrinks as t grows (and grows as t runs backwards).
+    const double w = std::sqrt(9.8);
+    const auto m = single(model_kind::damped, 0.5 * w);
+    const auto tr = run(m, {0.5, 0.0}, 20.0, 41, sim::method::dopri5, 1e-10, 0.0, false);
+    auto energy_above_min = [&](const sim::state4& x) { return sim::energy(m, x) + m.g / m.l; };
+    for (std::size_t i = 1; i < tr.x.size(); ++i)
+        REQUIRE(energy_above_min(tr.x[i]) < energy_above_min(tr.x[i - 1]));
+    CHECK(energy_above_min(tr.x.back()) < 1e-6 * energy_above_min(tr.x.front()));
+}
