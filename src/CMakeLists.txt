@@ -21,6 +21,38 @@ add_library(kyvadlo_sim STATIC
   sim/stability.cpp)
 target_link_libraries(kyvadlo_sim PUBLIC kyvadlo_core Boost::headers PRIVATE kyvadlo_options)
 
+# render: Cairo and Pango drawing of described figures; never includes odeint or libav.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+add_library(kyvadlo_render STATIC
+  render/color.cpp
+  render/contour.cpp
+  render/draw_figure.cpp
+  render/rig.cpp
+  render/surface.cpp
+  render/surface3d.cpp
+  render/text.cpp
+  render/ticks.cpp)
+target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgConfig::PANGOCAIRO PRIVATE kyvadlo_options)
+
+# scene: TOML scenes and styles into resolved plain data, and the figures they describe.
+find_package(tomlplusplus QUIET)
+if(NOT TARGET tomlplusplus::tomlplusplus)
+  pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+  add_library(tomlplusplus::tomlplusplus ALIAS PkgConfig::TOMLPP)
+endif()
+add_library(kyvadlo_scene STATIC
+  scene/build_diagrams.cpp
+  scene/build_figure.cpp
+  scene/build_period.cpp
+  scene/build_phase.cpp
+  scene/render_scene.cpp
+  scene/scene_parse.cpp
+  scene/style_file.cpp
+  scene/toml_reader.cpp)
+target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
+
 # The thin command-line executable.
 add_executable(kyvadlo
   cli/main.cpp
@@ -28,5 +60,8 @@ add_executable(kyvadlo
   cli/cmd_period.cpp
   cli/cmd_simulate.cpp
   cli/cmd_stability.cpp
-  cli/cmd_bench.cpp)
-target_link_libraries(kyvadlo PRIVATE kyvadlo_sim CLI11::CLI11 kyvadlo_options)
+  cli/cmd_bench.cpp
+  cli/cmd_render.cpp)
+target_link_libraries(kyvadlo PRIVATE kyvadlo_scene CLI11::CLI11 kyvadlo_options)
+# Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
+target_compile_definitions(kyvadlo PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

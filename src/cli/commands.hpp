@@ -9,5 +9,6 @@ void add_period_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_stability_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_render_commands(CLI::App& app);
 
 }  // namespace kyvadlo::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     kyvadlo::cli::add_simulate_command(app);
     kyvadlo::cli::add_stability_command(app);
     kyvadlo::cli::add_bench_command(app);
+    kyvadlo::cli::add_render_commands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

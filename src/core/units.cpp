@@ -35,6 +35,9 @@ std::span<const unit_factor> units_of(quantity q) {
     static constexpr std::array acceleration{unit_factor{"m/s^2", 1.0},
                                              unit_factor{"m/s2", 1.0}};
     static constexpr std::array rate{unit_factor{"1/s", 1.0}};
+    static constexpr std::array page_length{unit_factor{"pt", 1.0}, unit_factor{"mm", 72.0 / 25.4},
+                                            unit_factor{"cm", 72.0 / 2.54}, unit_factor{"in", 72.0}};
+    static constexpr std::array resolution{unit_factor{"dpi", 1.0}};
     switch (q) {
     case quantity::angle: return angle;
     case quantity::angular_velocity: return angular_velocity;
@@ -43,6 +46,8 @@ std::span<const unit_factor> units_of(quantity q) {
     case quantity::mass: return mass;
     case quantity::acceleration: return acceleration;
     case quantity::rate: return rate;
+    case quantity::page_length: return page_length;
+    case quantity::resolution: return resolution;
     case quantity::plain: return {};
     }
     return {};

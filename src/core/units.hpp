@@ -15,6 +15,8 @@ enum class quantity {
     mass,              // kg (default), g
     acceleration,      // m/s^2 (default), also written m/s2
     rate,              // 1/s (default): damping coefficients
+    page_length,       // pt (default), mm, cm, in: page and font sizes
+    resolution,        // dpi (default)
     plain              // a bare number, no unit allowed
 };
 

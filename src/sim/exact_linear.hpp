@@ -17,4 +17,9 @@ namespace kyvadlo::sim {
 // w2 = g/l as the equations of motion use it.
 state2 linear_exact(double w2, double c, double phi0, double v0, double t);
 
+// The flow of a linear system x' = J x for a real 2x2 matrix J = {j00, j01, j10, j11}:
+// e^{J t} x0 = e^{tau t} [C(t) x0 + S(t) (J - tau I) x0], tau = tr J / 2, with C, S as above
+// for d = tau^2 - det J. Used for the portraits of a model linearised about an equilibrium.
+state2 linear_flow(const std::array<double, 4>& J, const state2& x0, double t);
+
 }  // namespace kyvadlo::sim

@@ -1,0 +1,136 @@
+// kyvadlo render | gallery | list: scenes to figures.
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "scene/render_scene.hpp"
+#include "scene/scene.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace kyvadlo::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The folder holding scenes/ and styles/: $KYVADLO_DATA, else the source tree it was built from.
+fs::path data_dir() {
+    if (const char* d = std::getenv("KYVADLO_DATA"); d && *d) return d;
+    return KYVADLO_SOURCE_DIR;
+}
+
+std::vector<render::format> parse_formats(const std::string& list) {
+    std::vector<render::format> out;
+    if (list.empty()) return out;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const auto comma = list.find(',', start);
+        const std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const auto f = render::parse_format(item);
+        if (!f) throw value_error("--format", fmt::format("'{}'", item), std::string(render::format_names) + " (comma-separated)");
+        out.push_back(*f);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+struct render_args {
+    std::vector<std::string> scenes;
+    std::string out = "output", formats, style, lang = "cs", gallery;
+    bool quiet = false;
+};
+
+void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir) {
+    scene::parse_options po;
+    po.lang = a.lang;
+    po.style_override = a.style;
+    po.style_dirs = {(data_dir() / "styles").string()};
+    scene::render_request req;
+    req.out_dir = out_dir;
+    req.formats = parse_formats(a.formats);
+    // Parse every scene first: a bad file stops the run before anything is written.
+    std::vector<scene::scene> scenes;
+    for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, po));
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& sc : scenes) {
+        const auto rep = scene::render_scene(sc, req);
+        if (!a.quiet)
+            for (const auto& f : rep.files)
+                fmt::print("{}  ({} bytes; computed in {:.1f} ms, drawn in {:.1f} ms)\n", f.path, f.bytes,
+                           1e3 * rep.build_seconds, 1e3 * rep.draw_seconds / double(rep.files.size()));
+    }
+    if (!a.quiet)
+        fmt::print("{} scene(s) rendered in {:.2f} s\n", scenes.size(),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
+std::vector<std::string> scenes_of(const fs::path& dir) {
+    std::vector<std::string> files;
+    if (fs::is_directory(dir))
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".toml") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::vector<std::string> gallery_names() {
+    std::vector<std::string> names;
+    const fs::path dir = data_dir() / "scenes";
+    if (fs::is_directory(dir))
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.is_directory()) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+void add_render_options(CLI::App& sub, render_args& a) {
+    sub.add_option("-o,--output", a.out, "Output folder (created if missing)")->capture_default_str();
+    sub.add_option("--format", a.formats, "Formats, comma-separated: svg,pdf,png,ps,eps (default: the scene's)");
+    sub.add_option("--style", a.style, "Style name (styles/NAME.toml) or a .toml path, instead of the scene's");
+    sub.add_option("--lang", a.lang, "Language of the labels: cs or en")->capture_default_str();
+    sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
+}
+
+}  // namespace
+
+void add_render_commands(CLI::App& app) {
+    auto a = std::make_shared<render_args>();
+    auto* render = app.add_subcommand("render", "Render scene files (TOML) to SVG, PDF, PNG, PS or EPS");
+    render->add_option("scenes", a->scenes, "Scene files")->required();
+    add_render_options(*render, *a);
+    render->callback([a] { render_all(a->scenes, *a, a->out); });
+
+    auto g = std::make_shared<render_args>();
+    auto* gallery = app.add_subcommand("gallery", "Render a ready set of scenes (scenes/NAME/) into output/NAME/");
+    gallery->add_option("name", g->gallery, "Gallery name (see kyvadlo list)")->required();
+    add_render_options(*gallery, *g);
+    g->out.clear();
+    gallery->callback([g] {
+        const auto names = gallery_names();
+        if (std::find(names.begin(), names.end(), g->gallery) == names.end())
+            throw value_error("gallery", fmt::format("'{}'", g->gallery), fmt::format("{}", fmt::join(names, ", ")));
+        const auto files = scenes_of(data_dir() / "scenes" / g->gallery);
+        render_all(files, *g, g->out.empty() ? (fs::path("output") / g->gallery).string() : g->out);
+    });
+
+    auto* list = app.add_subcommand("list", "List the ready galleries, their scenes, and the styles");
+    list->callback([] {
+        for (const auto& name : gallery_names()) {
+            fmt::print("gallery {}:\n", name);
+            for (const auto& f : scenes_of(data_dir() / "scenes" / name)) fmt::print("  {}\n", fs::path(f).stem().string());
+        }
+        fmt::print("styles:");
+        std::vector<std::string> styles;
+        for (const auto& f : scenes_of(data_dir() / "styles")) styles.push_back(fs::path(f).stem().string());
+        fmt::print(" {}\n", fmt::join(styles, ", "));
+    });
+}
+
+}  // namespace kyvadlo::cli

@@ -1,0 +1,374 @@
+#include "render/contour.hpp"
+#include "render/draw.hpp"
+#include "render/draw_parts.hpp"
+#include "render/ticks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kyvadlo::render {
+
+namespace detail {
+
+double transform::fx(double x) const {
+    if (xa.scale == axis_scale::log)
+        return plot.x + (std::log10(x) - std::log10(xa.min)) / (std::log10(xa.max) - std::log10(xa.min)) * plot.w;
+    return plot.x + (x - xa.min) / (xa.max - xa.min) * plot.w;
+}
+
+double transform::fy(double y) const {
+    if (ya.scale == axis_scale::log)
+        return plot.y + plot.h - (std::log10(y) - std::log10(ya.min)) / (std::log10(ya.max) - std::log10(ya.min)) * plot.h;
+    return plot.y + plot.h - (y - ya.min) / (ya.max - ya.min) * plot.h;
+}
+
+font body_font(const style& st) { return {st.font_family, st.font_size_pt}; }
+font tick_font(const style& st) { return {st.font_family, st.tick_font_size_pt}; }
+font title_font(const style& st) { return {st.font_family, st.title_font_size_pt}; }
+
+void set_color(cairo_t* cr, const color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
+
+color stroke_color(const stroke& s, const style& st) {
+    if (s.c) return *s.c;
+    return st.palette.empty() ? st.foreground : st.palette[std::size_t(s.series) % st.palette.size()];
+}
+
+// Past the palette's length the dash cycle shifts by one, so that no two series of a figure
+// share both colour and dash.
+std::size_t dash_index(int series, const style& st) {
+    const std::size_t n = std::size_t(series), np = std::max<std::size_t>(1, st.palette.size());
+    return (n + n / np) % st.dashes.size();
+}
+
+void apply_stroke(cairo_t* cr, const stroke& s, const style& st) {
+    set_color(cr, stroke_color(s, st));
+    cairo_set_line_width(cr, s.width_pt.value_or(st.line_width_pt));
+    const std::vector<double> dash =
+        s.dash_pt ? *s.dash_pt
+                  : (st.dashes.empty() ? std::vector<double>{} : st.dashes[dash_index(s.series, st)]);
+    cairo_set_dash(cr, dash.data(), int(dash.size()), 0);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_cap(cr, dash.empty() ? CAIRO_LINE_CAP_ROUND : CAIRO_LINE_CAP_BUTT);
+}
+
+void arrow_head(cairo_t* cr, point tip, double dx, double dy, double size) {
+    const double n = std::hypot(dx, dy);
+    if (!(n > 0)) return;
+    dx /= n;
+    dy /= n;
+    const double back = size, half = 0.38 * size;
+    cairo_save(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_move_to(cr, tip.x, tip.y);
+    cairo_line_to(cr, tip.x - back * dx + half * dy, tip.y - back * dy - half * dx);
+    cairo_line_to(cr, tip.x - 0.7 * back * dx, tip.y - 0.7 * back * dy);
+    cairo_line_to(cr, tip.x - back * dx - half * dy, tip.y - back * dy + half * dx);
+    cairo_close_path(cr);
+    cairo_fill(cr);
+    cairo_restore(cr);
+}
+
+void stroke_polyline(cairo_t* cr, const transform& tr, const polyline& pl) {
+    bool pen = false;
+    for (const auto& p : pl) {
+        const point q = tr(p);
+        if (!(std::isfinite(q.x) && std::isfinite(q.y))) {
+            pen = false;
+            continue;
+        }
+        if (pen) cairo_line_to(cr, q.x, q.y);
+        else cairo_move_to(cr, q.x, q.y);
+        pen = true;
+    }
+    cairo_stroke(cr);
+}
+
+void arrows_along(cairo_t* cr, const std::vector<point>& pts, int n, double size) {
+    if (n <= 0 || pts.size() < 2) return;
+    std::vector<double> s(pts.size(), 0.0);
+    for (std::size_t i = 1; i < pts.size(); ++i)
+        s[i] = s[i - 1] + std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+    if (s.back() < 4 * size) return;  // too short to carry an arrow
+    for (int k = 0; k < n; ++k) {
+        const double target = s.back() * (k + 0.5) / n;
+        const auto it = std::lower_bound(s.begin(), s.end(), target);
+        const std::size_t i = std::clamp<std::size_t>(std::size_t(it - s.begin()), 1, pts.size() - 1);
+        const double f = (target - s[i - 1]) / std::max(1e-12, s[i] - s[i - 1]);
+        const point tip{pts[i - 1].x + f * (pts[i].x - pts[i - 1].x), pts[i - 1].y + f * (pts[i].y - pts[i - 1].y)};
+        arrow_head(cr, tip, pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y, size);
+    }
+}
+
+}  // namespace detail
+
+namespace {
+
+using namespace detail;
+
+std::vector<point> to_page(const transform& tr, const polyline& pl) {
+    std::vector<point> out;
+    out.reserve(pl.size());
+    for (const auto& p : pl) out.push_back(tr(p));
+    return out;
+}
+
+void draw_layer(cairo_t* cr, const transform& tr, const line_layer& l, const style& st) {
+    apply_stroke(cr, l.s, st);
+    for (const auto& pl : l.lines) stroke_polyline(cr, tr, pl);
+    if (l.arrows_per_line > 0) {
+        set_color(cr, stroke_color(l.s, st));
+        for (const auto& pl : l.lines) arrows_along(cr, to_page(tr, pl), l.arrows_per_line, st.arrow_size_pt);
+    }
+}
+
+void draw_layer(cairo_t* cr, const transform& tr, const contour_layer& c, const style& st) {
+    apply_stroke(cr, c.s, st);
+    std::vector<polyline> all;
+    for (double lv : c.levels)
+        for (auto& pl : contour_lines(c.grid, lv)) all.push_back(std::move(pl));
+    for (const auto& pl : all) stroke_polyline(cr, tr, pl);
+    if (!c.direction || c.arrows_per_curve <= 0) return;
+    set_color(cr, stroke_color(c.s, st));
+    for (const auto& pl : all) {
+        // Orient each curve along the motion: compare its tangent with the field at its middle.
+        if (pl.size() < 3) continue;
+        const std::size_t m = pl.size() / 2;
+        const point d = c.direction(pl[m]);
+        const double dot = d.x * (pl[m + 1].x - pl[m - 1].x) + d.y * (pl[m + 1].y - pl[m - 1].y);
+        std::vector<point> page = to_page(tr, pl);
+        if (dot < 0) std::reverse(page.begin(), page.end());
+        arrows_along(cr, page, c.arrows_per_curve, st.arrow_size_pt);
+    }
+}
+
+void draw_layer(cairo_t* cr, const transform& tr, const quiver_layer& q, const style& st) {
+    apply_stroke(cr, q.s, st);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    double longest = 0;
+    for (const auto& v : q.vec) longest = std::max(longest, std::hypot(v.x * tr.plot.w / (tr.xa.max - tr.xa.min), v.y * tr.plot.h / (tr.ya.max - tr.ya.min)));
+    if (!(longest > 0)) return;
+    const double cell = 0.9 * std::sqrt(tr.plot.w * tr.plot.h / double(std::max<std::size_t>(1, q.at.size())));
+    const double k = cell / longest;
+    for (std::size_t i = 0; i < q.at.size(); ++i) {
+        const point a = tr(q.at[i]);
+        const double dx = q.vec[i].x * tr.plot.w / (tr.xa.max - tr.xa.min) * k;
+        const double dy = -q.vec[i].y * tr.plot.h / (tr.ya.max - tr.ya.min) * k;
+        cairo_move_to(cr, a.x, a.y);
+        cairo_line_to(cr, a.x + dx, a.y + dy);
+        cairo_stroke(cr);
+        arrow_head(cr, {a.x + dx, a.y + dy}, dx, dy, std::min(st.arrow_size_pt, 0.5 * std::hypot(dx, dy)));
+    }
+}
+
+void draw_layer(cairo_t* cr, const transform& tr, const fill_layer& f, const style&) {
+    bool first = true;
+    for (const auto& p : f.outline) {
+        const point q = tr(p);
+        if (first) cairo_move_to(cr, q.x, q.y);
+        else cairo_line_to(cr, q.x, q.y);
+        first = false;
+    }
+    cairo_close_path(cr);
+    set_color(cr, f.fill);
+    cairo_fill(cr);
+}
+
+void draw_layer(cairo_t* cr, const transform& tr, const text_layer& t, const style& st) {
+    font f = body_font(st);
+    if (t.size_pt > 0) f.size_pt = t.size_pt;
+    const point q = tr(t.at);
+    draw_text(cr, t.markup, f, st.foreground, q.x, q.y, t.anchor_x, t.anchor_y, 0.0,
+              t.boxed ? st.background : color{0, 0, 0, 0});
+}
+
+struct legend_entry {
+    stroke s;
+    std::string label;
+};
+
+std::vector<legend_entry> legend_entries(const panel& p) {
+    std::vector<legend_entry> entries;
+    for (const auto& l : p.layers) {
+        if (const auto* ll = std::get_if<line_layer>(&l); ll && !ll->legend.empty()) entries.push_back({ll->s, ll->legend});
+        if (const auto* cl = std::get_if<contour_layer>(&l); cl && !cl->legend.empty()) entries.push_back({cl->s, cl->legend});
+    }
+    return entries;
+}
+
+// Width and height of the legend box, pt.
+std::pair<double, double> legend_size(cairo_t* cr, const std::vector<legend_entry>& entries, const style& st) {
+    const font f = body_font(st);
+    const double sample_w = 2.4 * st.font_size_pt, gap = 0.5 * st.font_size_pt, pad = 0.5 * st.font_size_pt;
+    double text_w = 0, row_h = 0;
+    for (const auto& e : entries) {
+        const auto b = measure_text(cr, e.label, f);
+        text_w = std::max(text_w, b.width);
+        row_h = std::max(row_h, b.height);
+    }
+    return {pad + sample_w + gap + text_w + pad, pad + row_h * double(entries.size()) + pad * 0.6};
+}
+
+void draw_legend(cairo_t* cr, const panel& p, const rect& plot, const style& st) {
+    const auto entries = legend_entries(p);
+    if (entries.empty() || p.legend == panel::legend_pos::none) return;
+    const font f = body_font(st);
+    const double sample_w = 2.4 * st.font_size_pt, gap = 0.5 * st.font_size_pt, pad = 0.5 * st.font_size_pt;
+    const auto [box_w, box_h] = legend_size(cr, entries, st);
+    const double row_h = (box_h - 1.6 * pad) / double(entries.size());
+    const bool outside = p.legend == panel::legend_pos::outside_right;
+    const bool right = p.legend == panel::legend_pos::top_right || p.legend == panel::legend_pos::bottom_right;
+    const bool bottom = p.legend == panel::legend_pos::bottom_left || p.legend == panel::legend_pos::bottom_right;
+    const double inset = 0.6 * st.font_size_pt;
+    const double bx = outside ? plot.x + plot.w + inset : right ? plot.x + plot.w - inset - box_w : plot.x + inset;
+    const double by = outside ? plot.y : bottom ? plot.y + plot.h - inset - box_h : plot.y + inset;
+    cairo_rectangle(cr, bx, by, box_w, box_h);
+    set_color(cr, st.background);
+    cairo_fill_preserve(cr);
+    set_color(cr, st.foreground);
+    cairo_set_line_width(cr, 0.5 * st.axis_width_pt);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_stroke(cr);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const double cy = by + pad + row_h * (double(i) + 0.5);
+        apply_stroke(cr, entries[i].s, st);
+        cairo_move_to(cr, bx + pad, cy);
+        cairo_line_to(cr, bx + pad + sample_w, cy);
+        cairo_stroke(cr);
+        draw_text(cr, entries[i].label, f, st.foreground, bx + pad + sample_w + gap, cy, 0.0, 0.5);
+    }
+}
+
+void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
+    const auto xt = make_ticks(p.x), yt = make_ticks(p.y);
+    const font tf = tick_font(st), bf = body_font(st);
+    double ytick_w = 0, xtick_h = 0;
+    for (const auto& t : yt)
+        if (!t.label.empty()) ytick_w = std::max(ytick_w, measure_text(cr, t.label, tf).width);
+    for (const auto& t : xt)
+        if (!t.label.empty()) xtick_h = std::max(xtick_h, measure_text(cr, t.label, tf).height);
+    const double gap = 0.35 * st.tick_font_size_pt;
+    const double xlabel_h = p.x.label.empty() ? 0 : measure_text(cr, p.x.label, bf).height + gap;
+    const double ylabel_h = p.y.label.empty() ? 0 : measure_text(cr, p.y.label, bf).height + gap;
+    const double title_h = p.title.empty() ? 0 : measure_text(cr, p.title, title_font(st)).height + gap;
+    // Half a tick label's width of room on the right, so the last x label is not clipped.
+    const double right_pad = xt.empty() ? 2 : 0.5 * measure_text(cr, xt.back().label, tf).width + 2;
+    rect plot{outer.x + ylabel_h + ytick_w + gap, outer.y + title_h + 0.5 * st.tick_font_size_pt,
+              0, 0};
+    plot.w = outer.x + outer.w - right_pad - plot.x;
+    if (p.legend == panel::legend_pos::outside_right) {
+        const auto entries = legend_entries(p);
+        if (!entries.empty()) plot.w -= legend_size(cr, entries, st).first + 0.6 * st.font_size_pt;
+    }
+    plot.h = outer.y + outer.h - xlabel_h - xtick_h - gap - plot.y;
+    if (p.equal_aspect) {
+        const double sx = plot.w / (p.x.max - p.x.min), sy = plot.h / (p.y.max - p.y.min);
+        const double s = std::min(sx, sy);
+        const double w = s * (p.x.max - p.x.min), h = s * (p.y.max - p.y.min);
+        plot.x += 0.5 * (plot.w - w);
+        plot.y += 0.5 * (plot.h - h);
+        plot.w = w;
+        plot.h = h;
+    }
+    const transform tr{p.x, p.y, plot};
+
+    // Grid at the major ticks.
+    if (st.grid) {
+        set_color(cr, st.grid_color);
+        cairo_set_line_width(cr, st.grid_width_pt);
+        cairo_set_dash(cr, nullptr, 0, 0);
+        for (const auto& t : xt)
+            if (t.major) {
+                cairo_move_to(cr, tr.fx(t.value), plot.y);
+                cairo_line_to(cr, tr.fx(t.value), plot.y + plot.h);
+            }
+        for (const auto& t : yt)
+            if (t.major) {
+                cairo_move_to(cr, plot.x, tr.fy(t.value));
+                cairo_line_to(cr, plot.x + plot.w, tr.fy(t.value));
+            }
+        cairo_stroke(cr);
+    }
+    // Layers, clipped to the plot area.
+    cairo_save(cr);
+    cairo_rectangle(cr, plot.x, plot.y, plot.w, plot.h);
+    cairo_clip(cr);
+    for (const auto& l : p.layers)
+        std::visit([&](const auto& layer) {
+            using T = std::decay_t<decltype(layer)>;
+            if constexpr (std::is_same_v<T, surface_layer> || std::is_same_v<T, rig_layer>) {
+                (void)layer;
+            } else {
+                draw_layer(cr, tr, layer, st);
+            }
+        }, l);
+    cairo_restore(cr);
+    // Frame, inward ticks, labels.
+    set_color(cr, st.foreground);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_line_width(cr, st.axis_width_pt);
+    cairo_rectangle(cr, plot.x, plot.y, plot.w, plot.h);
+    cairo_stroke(cr);
+    for (const auto& t : xt) {
+        const double x = tr.fx(t.value), len = t.major ? st.tick_length_pt : 0.55 * st.tick_length_pt;
+        cairo_move_to(cr, x, plot.y + plot.h);
+        cairo_line_to(cr, x, plot.y + plot.h - len);
+        cairo_move_to(cr, x, plot.y);
+        cairo_line_to(cr, x, plot.y + len);
+    }
+    for (const auto& t : yt) {
+        const double y = tr.fy(t.value), len = t.major ? st.tick_length_pt : 0.55 * st.tick_length_pt;
+        cairo_move_to(cr, plot.x, y);
+        cairo_line_to(cr, plot.x + len, y);
+        cairo_move_to(cr, plot.x + plot.w, y);
+        cairo_line_to(cr, plot.x + plot.w - len, y);
+    }
+    cairo_stroke(cr);
+    for (const auto& t : xt)
+        if (!t.label.empty())
+            draw_text(cr, t.label, tf, st.foreground, tr.fx(t.value), plot.y + plot.h + gap, 0.5, 0.0);
+    for (const auto& t : yt)
+        if (!t.label.empty())
+            draw_text(cr, t.label, tf, st.foreground, plot.x - gap, tr.fy(t.value), 1.0, 0.5);
+    if (!p.x.label.empty())
+        draw_text(cr, p.x.label, bf, st.foreground, plot.x + 0.5 * plot.w,
+                  plot.y + plot.h + gap + xtick_h + gap, 0.5, 0.0);
+    if (!p.y.label.empty())
+        draw_text(cr, p.y.label, bf, st.foreground, outer.x, plot.y + 0.5 * plot.h, 0.5, 0.0,
+                  1.5707963267948966);
+    if (!p.title.empty())
+        draw_text(cr, p.title, title_font(st), st.foreground, plot.x + 0.5 * plot.w, outer.y, 0.5, 0.0);
+    draw_legend(cr, p, plot, st);
+}
+
+}  // namespace
+
+void draw_figure(cairo_t* cr, const figure& fig, const style& st) {
+    set_color(cr, st.background);
+    cairo_paint(cr);
+    const double m = st.margin_pt;
+    const rect inner{m, m, fig.width_pt - 2 * m, fig.height_pt - 2 * m};
+    for (const auto& p : fig.panels) {
+        const double gx = p.left > 0 ? 0.5 * st.panel_gap_pt : 0, gy = p.top > 0 ? 0.5 * st.panel_gap_pt : 0;
+        const double gx2 = p.left + p.width < 0.999 ? 0.5 * st.panel_gap_pt : 0;
+        const double gy2 = p.top + p.height < 0.999 ? 0.5 * st.panel_gap_pt : 0;
+        const rect outer{inner.x + p.left * inner.w + gx, inner.y + p.top * inner.h + gy,
+                         p.width * inner.w - gx - gx2, p.height * inner.h - gy - gy2};
+        if (p.axes_shown) {
+            draw_axes_panel(cr, p, outer, st);
+            continue;
+        }
+        rect area = outer;
+        if (!p.title.empty()) {
+            draw_text(cr, p.title, title_font(st), st.foreground, outer.x + 0.5 * outer.w, outer.y, 0.5, 0.0);
+            const double th = measure_text(cr, p.title, title_font(st)).height + 0.5 * st.font_size_pt;
+            area.y += th;
+            area.h -= th;
+        }
+        for (const auto& l : p.layers) {
+            if (const auto* s = std::get_if<surface_layer>(&l)) draw_surface3d(cr, *s, area, st);
+            if (const auto* r = std::get_if<rig_layer>(&l)) draw_rig(cr, *r, area, st);
+        }
+    }
+}
+
+}  // namespace kyvadlo::render

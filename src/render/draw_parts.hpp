@@ -1,0 +1,44 @@
+// Internal pieces of draw_figure, shared between its files.
+#pragma once
+
+#include "render/figure.hpp"
+#include "render/style.hpp"
+#include "render/text.hpp"
+
+#include <cairo.h>
+
+namespace kyvadlo::render::detail {
+
+struct rect {
+    double x = 0, y = 0, w = 0, h = 0;  // pt, top left origin
+};
+
+// Data to page coordinates of a panel's plot area.
+struct transform {
+    axis xa, ya;
+    rect plot;
+    double fx(double x) const;
+    double fy(double y) const;
+    point operator()(point p) const { return {fx(p.x), fy(p.y)}; }
+};
+
+font body_font(const style& st);
+font tick_font(const style& st);
+font title_font(const style& st);
+
+void set_color(cairo_t* cr, const color& c);
+// Applies a stroke's colour, width and dash, resolving unset parts from the style.
+void apply_stroke(cairo_t* cr, const stroke& s, const style& st);
+color stroke_color(const stroke& s, const style& st);
+
+// A filled arrow head with its tip at `tip`, pointing along (dx, dy) in page units.
+void arrow_head(cairo_t* cr, point tip, double dx, double dy, double size);
+// Strokes a polyline in page coordinates, breaking it at non-finite points.
+void stroke_polyline(cairo_t* cr, const transform& tr, const polyline& pl);
+// Arrow heads at n evenly spaced arc-length positions of a page-space polyline.
+void arrows_along(cairo_t* cr, const std::vector<point>& page_pts, int n, double size);
+
+void draw_surface3d(cairo_t* cr, const surface_layer& s, const rect& area, const style& st);
+void draw_rig(cairo_t* cr, const rig_layer& r, const rect& area, const style& st);
+
+}  // namespace kyvadlo::render::detail

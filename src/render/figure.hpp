@@ -1,0 +1,129 @@
+// A figure described as plain data: panels, their axes and layers. The scene stage builds it
+// from simulation results; draw_figure() renders it onto any cairo_t*.
+#pragma once
+
+#include "render/color.hpp"
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace kyvadlo::render {
+
+struct point {
+    double x = 0.0, y = 0.0;
+};
+using polyline = std::vector<point>;
+
+enum class axis_scale { linear, log };
+enum class tick_kind { automatic, pi, degrees };
+
+struct axis {
+    double min = 0.0, max = 1.0;
+    axis_scale scale = axis_scale::linear;
+    tick_kind ticks = tick_kind::automatic;
+    std::string label;  // Pango markup
+};
+
+// How a curve is stroked; unset members come from the style's palette by series index.
+struct stroke {
+    std::optional<color> c;
+    std::optional<double> width_pt;
+    std::optional<std::vector<double>> dash_pt;
+    int series = 0;  // index into the style's palette and dash cycle
+};
+
+// Curves in data coordinates, all stroked alike. Arrows (if any) show the direction of
+// increasing index along each curve.
+struct line_layer {
+    std::vector<polyline> lines;
+    stroke s;
+    std::string legend;   // markup; empty: not in the legend
+    int arrows_per_line = 0;
+};
+
+// Level curves of a function sampled on a regular grid, by marching squares.
+struct grid2d {
+    double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+    int nx = 2, ny = 2;          // samples in x and y (>= 2)
+    std::vector<double> values;  // row-major, values[j * nx + i] at (x_i, y_j)
+};
+struct contour_layer {
+    grid2d grid;
+    std::vector<double> levels;
+    stroke s;
+    std::string legend;
+    // Direction of motion at a point, for arrows along the curves; none: no arrows.
+    std::function<point(point)> direction;
+    int arrows_per_curve = 0;
+};
+
+// Arrows of a vector field at grid points, scaled to fit the cell.
+struct quiver_layer {
+    std::vector<point> at;
+    std::vector<point> vec;
+    stroke s;
+};
+
+// A filled polygon in data coordinates.
+struct fill_layer {
+    polyline outline;
+    color fill;
+};
+
+// Text at a data position; anchor (0..1, 0..1) is the point of the text's box placed there.
+struct text_layer {
+    point at;
+    std::string markup;
+    double anchor_x = 0.5, anchor_y = 0.5;
+    double size_pt = 0;  // 0: the style's font size
+    bool boxed = false;  // white box behind (inline contour labels)
+};
+
+// A 3-D surface z(x, y) with shading, a mesh, an axes box and an optional cutting plane.
+struct surface_layer {
+    grid2d grid;
+    double z_min = 0, z_max = 1;
+    std::optional<double> plane_z;  // the horizontal cutting plane
+    std::string plane_label;        // markup
+    double azimuth_deg = -37.5, elevation_deg = 30;  // MATLAB's default 3-D view
+    std::string x_label, y_label, z_label;
+    tick_kind x_ticks = tick_kind::automatic, y_ticks = tick_kind::automatic;
+    int mesh_every = 4;  // draw every n-th grid line of the mesh
+};
+
+// Pendulum rig diagrams (Figures 2.1 and 5.1), in metres with y down from the pivot.
+struct rig_layer {
+    enum class kind { simple, double_pendulum } which = kind::simple;
+    double l1 = 1, l2 = 1;        // rod lengths, m
+    double phi = 0.6, gamma = 0.3;  // angles, rad
+    bool forces = true;           // F_g, F_gR, F_gT, T (simple only)
+    bool axes = true;             // x right, y down
+    // Label markup by key; a missing key gets its default (the key in italics or with a
+    // subscript). Keys: O R l m phi Fg FgR FgT T x y (simple); O l1 l2 m1 m2 phi gamma x y (double).
+    std::map<std::string, std::string> labels;
+};
+
+using layer = std::variant<line_layer, contour_layer, quiver_layer, fill_layer, text_layer,
+                           surface_layer, rig_layer>;
+
+struct panel {
+    // Position within the figure as fractions of its inner area: x, y from the top left.
+    double left = 0, top = 0, width = 1, height = 1;
+    axis x, y;
+    bool axes_shown = true;     // false: a diagram (rig, surface) without the 2-D frame
+    bool equal_aspect = false;  // one data unit the same length in x and y
+    std::string title;          // markup
+    enum class legend_pos { none, top_left, top_right, bottom_left, bottom_right, outside_right } legend = legend_pos::none;
+    std::vector<layer> layers;
+};
+
+struct figure {
+    double width_pt = 425, height_pt = 283;  // 15 cm x 10 cm
+    std::vector<panel> panels;
+};
+
+}  // namespace kyvadlo::render

@@ -1,0 +1,43 @@
+// A figure's style: one struct, every field with its unit and default. Style files
+// (styles/*.toml) override fields; scenes override fields of the style they name.
+#pragma once
+
+#include "render/color.hpp"
+
+#include <string>
+#include <vector>
+
+namespace kyvadlo::render {
+
+struct style {
+    std::string name = "default";
+    // Text
+    std::string font_family = "CMU Serif";  // Pango family; must have Greek (see NOTES.md)
+    double font_size_pt = 10.0;             // axis labels and legend, pt
+    double tick_font_size_pt = 9.0;         // tick labels, pt
+    double title_font_size_pt = 11.0;       // panel titles, pt
+    // Colours
+    color background{1, 1, 1, 1};           // page background
+    color foreground{0, 0, 0, 1};           // axes, ticks, text
+    color grid_color{0.82, 0.82, 0.82, 1};  // grid lines
+    std::vector<color> palette{{0, 0, 0, 1}, {0.0, 0.27, 0.68, 1}, {0.75, 0.1, 0.1, 1},
+                               {0.0, 0.5, 0.2, 1}, {0.55, 0.3, 0.0, 1}, {0.45, 0.1, 0.55, 1}};
+    // Dash pattern per series, pt ({} = solid); cycled with the palette, so curves stay
+    // apart in black and white.
+    std::vector<std::vector<double>> dashes{{}, {5, 2.5}, {1.2, 1.8}, {6, 2, 1.2, 2}, {3, 1.5}, {8, 3}};
+    color highlight{0.75, 0.0, 0.0, 1};     // a highlighted curve (the separatrix)
+    colormap map = colormap::viridis;       // heat maps and surfaces
+    // Lines
+    double line_width_pt = 1.0;             // data curves, pt
+    double highlight_width_pt = 1.6;        // the highlighted curve, pt
+    double axis_width_pt = 0.6;             // axis frame, pt
+    double grid_width_pt = 0.35;            // grid lines, pt
+    double tick_length_pt = 3.5;            // major ticks, pt (inward)
+    double arrow_size_pt = 5.0;             // arrow heads along curves, pt
+    bool grid = true;                       // draw grid lines at major ticks
+    // Layout
+    double margin_pt = 4.0;                 // space around the whole figure, pt
+    double panel_gap_pt = 14.0;             // space between panels, pt
+};
+
+}  // namespace kyvadlo::render

@@ -1,0 +1,108 @@
+#include "render/text.hpp"
+
+#include "core/error.hpp"
+
+#include <pango/pangocairo.h>
+
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::render {
+
+namespace {
+
+struct layout_deleter {
+    void operator()(PangoLayout* l) const { g_object_unref(l); }
+};
+using layout_ptr = std::unique_ptr<PangoLayout, layout_deleter>;
+
+// <sub> and <sup> as explicit sizes and rises. Pango 1.50 takes them from the font's OS/2
+// table, and CMU Serif's values there make a subscript larger than the text around it.
+std::string expand_scripts(std::string_view markup, double size_pt) {
+    const long small = std::lround(0.7 * size_pt * PANGO_SCALE);
+    const std::string sub = fmt::format("<span size=\"{}\" rise=\"{}\">", small, std::lround(-0.22 * size_pt * PANGO_SCALE));
+    const std::string sup = fmt::format("<span size=\"{}\" rise=\"{}\">", small, std::lround(0.38 * size_pt * PANGO_SCALE));
+    std::string out;
+    out.reserve(markup.size() + 64);
+    for (std::size_t i = 0; i < markup.size();) {
+        auto starts = [&](std::string_view t) { return markup.substr(i, t.size()) == t; };
+        if (starts("<sub>")) { out += sub; i += 5; }
+        else if (starts("<sup>")) { out += sup; i += 5; }
+        else if (starts("</sub>") || starts("</sup>")) { out += "</span>"; i += 6; }
+        else out += markup[i++];
+    }
+    return out;
+}
+
+// One layout per call, with the same font options on every surface so that PNG, SVG and PDF
+// lay text out identically: no hinting, no hinted metrics, 72 dpi (1 pt = 1 unit).
+layout_ptr make_layout(cairo_t* cr, std::string_view markup, const font& f) {
+    layout_ptr layout(pango_cairo_create_layout(cr));
+    PangoContext* ctx = pango_layout_get_context(layout.get());
+    pango_cairo_context_set_resolution(ctx, 72.0);
+    cairo_font_options_t* opt = cairo_font_options_create();
+    cairo_font_options_set_hint_style(opt, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(opt, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_antialias(opt, CAIRO_ANTIALIAS_GRAY);
+    pango_cairo_context_set_font_options(ctx, opt);
+    cairo_font_options_destroy(opt);
+    pango_layout_context_changed(layout.get());
+    // "Family, size": the comma keeps Pango from reading family words as style words.
+    PangoFontDescription* desc =
+        pango_font_description_from_string(fmt::format("{}, {}", f.family, f.size_pt).c_str());
+    pango_layout_set_font_description(layout.get(), desc);
+    pango_font_description_free(desc);
+    const std::string m = expand_scripts(markup, f.size_pt);
+    pango_layout_set_markup(layout.get(), m.data(), int(m.size()));
+    pango_layout_set_alignment(layout.get(), PANGO_ALIGN_CENTER);  // for multi-line text
+    return layout;
+}
+
+}  // namespace
+
+void check_markup(std::string_view markup) {
+    GError* err = nullptr;
+    if (!pango_parse_markup(markup.data(), int(markup.size()), 0, nullptr, nullptr, nullptr, &err)) {
+        const std::string why = err ? err->message : "unknown error";
+        if (err) g_error_free(err);
+        throw usage_error(fmt::format("bad text markup '{}': {}", markup, why));
+    }
+}
+
+text_box measure_text(cairo_t* cr, std::string_view markup, const font& f) {
+    const layout_ptr layout = make_layout(cr, markup, f);
+    PangoRectangle logical;
+    pango_layout_get_extents(layout.get(), nullptr, &logical);
+    text_box b;
+    b.width = double(logical.width) / PANGO_SCALE;
+    b.height = double(logical.height) / PANGO_SCALE;
+    b.baseline = double(pango_layout_get_baseline(layout.get())) / PANGO_SCALE;
+    return b;
+}
+
+void draw_text(cairo_t* cr, std::string_view markup, const font& f, color fg, double x, double y,
+               double anchor_x, double anchor_y, double angle, color background) {
+    const layout_ptr layout = make_layout(cr, markup, f);
+    PangoRectangle logical;
+    pango_layout_get_extents(layout.get(), nullptr, &logical);
+    const double w = double(logical.width) / PANGO_SCALE, h = double(logical.height) / PANGO_SCALE;
+    cairo_save(cr);
+    cairo_translate(cr, x, y);
+    cairo_rotate(cr, -angle);
+    cairo_translate(cr, -anchor_x * w, -anchor_y * h);
+    if (background.a > 0) {
+        const double pad = 0.15 * f.size_pt;
+        cairo_set_source_rgba(cr, background.r, background.g, background.b, background.a);
+        cairo_rectangle(cr, -pad, -pad * 0.3, w + 2 * pad, h + pad * 0.6);
+        cairo_fill(cr);
+    }
+    cairo_set_source_rgba(cr, fg.r, fg.g, fg.b, fg.a);
+    cairo_move_to(cr, 0, 0);
+    pango_cairo_show_layout(cr, layout.get());
+    cairo_new_path(cr);  // the path is not part of the saved state: leave no current point
+    cairo_restore(cr);
+}
+
+}  // namespace kyvadlo::render

@@ -1,0 +1,25 @@
+// From a resolved scene to a described figure: what each panel shows decides what the
+// simulation stage computes, and nothing more is computed.
+#pragma once
+
+#include "render/figure.hpp"
+#include "scene/scene.hpp"
+
+namespace kyvadlo::scene {
+
+render::figure build_figure(const scene& sc);
+
+namespace detail {
+render::panel frame_of(const panel_spec& p);  // position, axes, title, legend
+void build_phase_portrait(const scene& sc, const panel_spec& p, render::panel& out);
+void build_linearized_portrait(const scene& sc, const panel_spec& p, render::panel& out);
+void build_period_curves(const scene& sc, const panel_spec& p, render::panel& out);
+void build_period_errors(const scene& sc, const panel_spec& p, render::panel& out);
+void build_energy_surface(const scene& sc, const panel_spec& p, render::panel& out);
+void build_rig(const scene& sc, const panel_spec& p, render::panel& out);
+void build_mode_shape(const scene& sc, const panel_spec& p, render::panel& out);
+// Samples along the x axis for curves of this panel: about one per 0.75 pt of its width.
+int samples_for(const scene& sc, const panel_spec& p);
+}  // namespace detail
+
+}  // namespace kyvadlo::scene

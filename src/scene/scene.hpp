@@ -1,0 +1,88 @@
+// A scene file parsed once into plain, resolved data: every default, unit, language and style
+// field settled. Later stages never read files or look up defaults.
+#pragma once
+
+#include "core/error.hpp"
+#include "render/figure.hpp"
+#include "render/style.hpp"
+#include "render/surface.hpp"
+#include "sim/params.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace kyvadlo::scene {
+
+enum class panel_kind {
+    rig_simple,           // Figure 2.1
+    rig_double,           // Figure 5.1
+    phase_portrait,       // Figures 3.1, 3.2, 4.1: level curves or trajectories of the model
+    linearized_portrait,  // Figures 4.5, 4.6: the model linearised about each equilibrium
+    period_curves,        // Figure 4.3: T and approximations against the amplitude
+    period_errors,        // Figure 4.4: relative errors of approximations against the amplitude
+    energy_surface,       // Figure 4.2: H(phi, v) as a surface with the plane h = w^2
+    mode_shape            // the double pendulum's normal modes
+};
+
+struct axis_spec {
+    double min = 0, max = 1;
+    render::axis_scale scale = render::axis_scale::linear;
+    render::tick_kind ticks = render::tick_kind::automatic;
+    std::string label;
+};
+
+struct panel_spec {
+    panel_kind kind = panel_kind::phase_portrait;
+    file_loc loc;
+    std::array<double, 4> position{0, 0, 1, 1};  // left, top, width, height (fractions)
+    std::string title;
+    axis_spec x, y;
+    render::panel::legend_pos legend = render::panel::legend_pos::none;
+    // phase portraits
+    bool trajectories = false;              // false: level curves of the energy
+    std::vector<double> levels;             // energy levels (1/s^2); empty: level_count even levels
+    int level_count = 12;
+    std::vector<std::array<double, 2>> starts;  // (phi0, dphi0) of trajectories
+    double duration = 10;                   // s, of each trajectory
+    bool separatrix = false;                // highlight H = w^2
+    int arrows = 0;                         // arrows per curve
+    // periods
+    std::vector<std::string> approximations;  // names from sim::period_approximations()
+    bool exact = true;                        // draw the exact T
+    // rigs and modes
+    double phi = 0.6, gamma = 0.3;            // rad
+    bool forces = true;
+    std::string mode = "in-phase";
+    std::string period_label;                 // markup before the periods in mode panels
+    // surface
+    double azimuth = -37.5, elevation = 30, z_min = 0, z_max = 1;
+    std::string z_label, plane_label;
+};
+
+struct scene {
+    std::string file;        // the scene file as given
+    std::string name;        // output base name (the file's stem unless set)
+    std::string title;       // in the chosen language; PDF metadata
+    std::string lang = "cs";
+    render::style style;     // resolved: the named style with the scene's overrides
+    double width_pt = 425.2, height_pt = 255.1;
+    double dpi = 300;
+    std::vector<render::format> formats{render::format::svg, render::format::pdf, render::format::png};
+    sim::model model;
+    std::vector<panel_spec> panels;
+};
+
+struct parse_options {
+    std::string lang = "cs";                 // cs | en
+    std::string style_override;              // --style NAME: replaces the scene's style
+    std::vector<std::string> style_dirs;     // where "NAME" is looked up as NAME.toml
+};
+
+// Parses and validates a scene file; throws usage_error naming file:line:column.
+scene parse_scene_file(const std::string& path, const parse_options& opt);
+
+// Reads a style file (styles/NAME.toml) over the defaults.
+render::style load_style(const std::string& name_or_path, const std::vector<std::string>& dirs);
+
+}  // namespace kyvadlo::scene

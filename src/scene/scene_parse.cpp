@@ -1,0 +1,297 @@
+// Scene files: [scene], [model], [style], [[panel]]; see scenes/thesis/*.toml.
+#include "render/text.hpp"
+#include "scene/scene.hpp"
+#include "scene/style_reader.hpp"
+#include "scene/toml_reader.hpp"
+#include "sim/period.hpp"
+
+#include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace kyvadlo::scene {
+
+namespace {
+
+struct kind_info {
+    panel_kind kind;
+    std::vector<std::string> keys;  // beyond the common ones
+    quantity x_quantity, y_quantity;
+};
+
+const std::map<std::string, kind_info>& kinds() {
+    static const std::map<std::string, kind_info> k{
+        {"rig-simple", {panel_kind::rig_simple, {"phi", "forces"}, quantity::angle, quantity::angle}},
+        {"rig-double", {panel_kind::rig_double, {"phi", "gamma"}, quantity::angle, quantity::angle}},
+        {"phase-portrait", {panel_kind::phase_portrait,
+                            {"x", "y", "curves", "levels", "level_count", "starts", "duration", "separatrix", "arrows", "legend"},
+                            quantity::angle, quantity::angular_velocity}},
+        {"linearized-portrait", {panel_kind::linearized_portrait, {"x", "y", "arrows"}, quantity::angle, quantity::angular_velocity}},
+        {"period-curves", {panel_kind::period_curves, {"x", "y", "approximations", "exact", "legend"}, quantity::angle, quantity::time}},
+        {"period-errors", {panel_kind::period_errors, {"x", "y", "approximations", "legend"}, quantity::angle, quantity::plain}},
+        {"energy-surface", {panel_kind::energy_surface, {"x", "y", "z", "z_label", "plane_label", "azimuth", "elevation"},
+                            quantity::angle, quantity::angular_velocity}},
+        {"mode-shape", {panel_kind::mode_shape, {"mode", "phi", "period_label"}, quantity::angle, quantity::angle}},
+    };
+    return k;
+}
+
+std::vector<std::string> kind_names() {
+    std::vector<std::string> n;
+    for (const auto& [name, _] : kinds()) n.push_back(name);
+    return n;
+}
+
+void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup) {
+    try {
+        render::check_markup(markup);
+    } catch (const usage_error& e) {
+        r.fail(key, e.what());
+    }
+}
+
+axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q, axis_spec def) {
+    auto t = panel.table(key, {"range", "ticks", "label", "scale"});
+    if (!t) return def;
+    axis_spec a = def;
+    if (t->has("range")) {
+        const auto r = t->quantities("range", q);
+        if (r.size() != 2 || !(r[1] > r[0])) t->fail("range", "expected [min, max] with min < max");
+        a.min = r[0];
+        a.max = r[1];
+    }
+    const std::string ticks = t->choice("ticks", "auto", {"auto", "pi", "degrees"});
+    a.ticks = ticks == "pi" ? render::tick_kind::pi : ticks == "degrees" ? render::tick_kind::degrees : render::tick_kind::automatic;
+    a.scale = t->choice("scale", "linear", {"linear", "log"}) == "log" ? render::axis_scale::log : render::axis_scale::linear;
+    if (a.scale == render::axis_scale::log && !(a.min > 0)) t->fail("range", "a log axis needs min > 0");
+    a.label = t->text("label", a.label);
+    check_markup_at(*t, "label", a.label);
+    return a;
+}
+
+render::panel::legend_pos read_legend(const table_reader& r) {
+    const std::string v = r.choice("legend", "none", {"none", "top-left", "top-right", "bottom-left", "bottom-right", "outside-right"});
+    using lp = render::panel::legend_pos;
+    if (v == "top-left") return lp::top_left;
+    if (v == "top-right") return lp::top_right;
+    if (v == "bottom-left") return lp::bottom_left;
+    if (v == "bottom-right") return lp::bottom_right;
+    if (v == "outside-right") return lp::outside_right;
+    return lp::none;
+}
+
+panel_spec read_panel(const toml::table& t, const std::string& file, int index, const std::string& lang, const sim::model& m) {
+    const std::string context = fmt::format("[[panel]] {}", index);
+    const std::vector<std::string> common{"kind", "position", "title"};
+    // The kind decides the other keys, so read it before checking them.
+    const auto* kn = t.get("kind");
+    if (!kn || !kn->is_string())
+        throw usage_error(fmt::format("{}: {}: kind: missing or not a string; allowed: {}",
+                                      (kn ? location_of(file, *kn) : location_of(file, t)).str(), context,
+                                      fmt::join(kind_names(), ", ")));
+    const std::string kind(kn->as_string()->get());
+    const auto it = kinds().find(kind);
+    if (it == kinds().end()) {
+        const auto hint = did_you_mean(kind, kind_names());
+        throw usage_error(fmt::format("{}: {}: kind: '{}' is not a panel kind{}; allowed: {}", location_of(file, *kn).str(),
+                                      context, kind, hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
+                                      fmt::join(kind_names(), ", ")));
+    }
+    std::vector<std::string> keys = common;
+    keys.insert(keys.end(), it->second.keys.begin(), it->second.keys.end());
+    const table_reader r(t, file, context, keys, lang);
+
+    panel_spec p;
+    p.kind = it->second.kind;
+    p.loc = location_of(file, t);
+    if (r.has("position")) {
+        const auto pos = r.quantities("position", quantity::plain);
+        if (pos.size() != 4 || pos[0] < 0 || pos[1] < 0 || pos[2] <= 0 || pos[3] <= 0 || pos[0] + pos[2] > 1.0001 || pos[1] + pos[3] > 1.0001)
+            r.fail("position", "expected [left, top, width, height] as fractions of the figure, inside [0, 1]");
+        p.position = {pos[0], pos[1], pos[2], pos[3]};
+    }
+    p.title = r.text("title", "");
+    check_markup_at(r, "title", p.title);
+    const double w = m.is_double() ? std::sqrt(m.g / m.l1) : m.omega();
+    axis_spec dx{-3.5, 3.5, render::axis_scale::linear, render::tick_kind::automatic, "<i>φ</i>"};
+    axis_spec dy{-3 * w, 3 * w, render::axis_scale::linear, render::tick_kind::automatic, "<i>v</i>"};
+    if (p.kind == panel_kind::period_curves || p.kind == panel_kind::period_errors) {
+        dx = {0.0, 1.5707963267948966, render::axis_scale::linear, render::tick_kind::degrees, "<i>φ</i><sub>0</sub>"};
+        dy = {0.0, 1.0, render::axis_scale::linear, render::tick_kind::automatic, ""};
+    }
+    p.x = read_axis(r, "x", it->second.x_quantity, dx);
+    p.y = read_axis(r, "y", it->second.y_quantity, dy);
+    if (r.has("legend")) p.legend = read_legend(r);
+
+    switch (p.kind) {
+    case panel_kind::rig_simple:
+        p.phi = r.quantity("phi", quantity::angle, 0.55, -3.2, 3.2);
+        p.forces = r.boolean("forces", true);
+        break;
+    case panel_kind::rig_double:
+        p.phi = r.quantity("phi", quantity::angle, 0.5, -3.2, 3.2);
+        p.gamma = r.quantity("gamma", quantity::angle, 0.9, -3.2, 3.2);
+        break;
+    case panel_kind::phase_portrait: {
+        p.trajectories = r.choice("curves", "levels", {"levels", "trajectories"}) == "trajectories";
+        p.levels = r.quantities("levels", quantity::plain);
+        p.level_count = int(r.integer("level_count", 12, 1, 500));
+        if (const auto* n = r.node("starts")) {
+            const auto* arr = n->as_array();
+            if (!arr) r.fail("starts", "expected an array of [phi0, dphi0] pairs");
+            for (const auto& e : *arr) {
+                const auto* pair = e.as_array();
+                if (!pair || pair->size() != 2) r.fail_at(e, "starts", "expected [phi0, dphi0], e.g. [\"30deg\", 0]");
+                p.starts.push_back({r.quantity_of(*pair->get(0), "starts", quantity::angle),
+                                    r.quantity_of(*pair->get(1), "starts", quantity::angular_velocity)});
+            }
+        }
+        if (p.trajectories && p.starts.empty()) r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...]");
+        p.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);
+        p.separatrix = r.boolean("separatrix", false);
+        if (p.separatrix && m.kind != sim::model_kind::simple) r.fail("separatrix", "the separatrix exists for the simple model only");
+        p.arrows = int(r.integer("arrows", 0, 0, 20));
+        if (m.is_double()) r.fail("kind", "a phase portrait needs a single-pendulum model");
+        break;
+    }
+    case panel_kind::linearized_portrait:
+        p.arrows = int(r.integer("arrows", 1, 0, 20));
+        if (m.kind != sim::model_kind::simple && m.kind != sim::model_kind::damped)
+            r.fail("kind", "the linearised portrait is drawn for the simple or damped model");
+        break;
+    case panel_kind::period_curves:
+    case panel_kind::period_errors: {
+        std::vector<std::string> names;
+        for (const auto& a : sim::period_approximations()) names.emplace_back(a.name);
+        if (const auto* n = r.node("approximations")) {
+            const auto* arr = n->as_array();
+            if (!arr) r.fail("approximations", "expected an array of names");
+            for (const auto& e : *arr) {
+                if (!e.is_string()) r.fail_at(e, "approximations", "expected a name");
+                const std::string a(e.as_string()->get());
+                if (a == "all") {
+                    for (const auto& nm : names) p.approximations.push_back(nm);
+                    continue;
+                }
+                if (std::find(names.begin(), names.end(), a) == names.end()) {
+                    const auto hint = did_you_mean(a, names);
+                    r.fail_at(e, "approximations", fmt::format("unknown approximation '{}'{}; allowed: all, {}", a,
+                                                               hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
+                                                               fmt::join(names, ", ")));
+                }
+                p.approximations.push_back(a);
+            }
+        } else {
+            p.approximations = {"T0", "lima-arun", "bernoulli"};
+        }
+        p.exact = p.kind == panel_kind::period_curves ? r.boolean("exact", true) : false;
+        if (p.x.max >= 3.14159265358979) r.fail("x", "amplitudes must stay below 180 deg");
+        if (p.x.min < 0) r.fail("x", "amplitudes must be >= 0");
+        if (m.kind != sim::model_kind::simple) r.fail("kind", "period panels need the simple model");
+        break;
+    }
+    case panel_kind::energy_surface: {
+        const auto z = r.quantities("z", quantity::plain);
+        if (!z.empty() && (z.size() != 2 || !(z[1] > z[0]))) r.fail("z", "expected [min, max] with min < max");
+        p.z_min = z.empty() ? -m.omega() * m.omega() : z[0];
+        p.z_max = z.empty() ? 3 * m.omega() * m.omega() : z[1];
+        p.z_label = r.text("z_label", "<i>H</i>(<i>φ</i>, <i>v</i>)");
+        p.plane_label = r.text("plane_label", "<i>h</i> = <i>ω</i><sup>2</sup>");
+        check_markup_at(r, "z_label", p.z_label);
+        check_markup_at(r, "plane_label", p.plane_label);
+        p.azimuth = r.quantity("azimuth", quantity::plain, -37.5, -360, 360);
+        p.elevation = r.quantity("elevation", quantity::plain, 30, 0, 90);
+        if (m.kind != sim::model_kind::simple) r.fail("kind", "the energy surface is drawn for the simple model");
+        break;
+    }
+    case panel_kind::mode_shape:
+        p.mode = r.choice("mode", "in-phase", {"in-phase", "anti-phase"});
+        p.phi = r.quantity("phi", quantity::angle, 0.35, 0.01, 1.2);
+        p.period_label = r.text("period_label", "<i>T</i>");
+        check_markup_at(r, "period_label", p.period_label);
+        if (!m.is_double()) r.fail("kind", "mode shapes need the double model");
+        break;
+    }
+    return p;
+}
+
+}  // namespace
+
+scene parse_scene_file(const std::string& path, const parse_options& opt) {
+    if (opt.lang != "cs" && opt.lang != "en")
+        throw value_error("--lang", opt.lang, "cs, en");
+    if (!std::filesystem::exists(path)) throw usage_error(fmt::format("{}: no such scene file", path));
+    toml::table root;
+    try {
+        root = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        throw usage_error(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
+                                      e.source().begin.column, e.description()));
+    }
+    const table_reader top(root, path, "scene file", {"scene", "model", "style", "panel"}, opt.lang);
+    scene sc;
+    sc.file = path;
+    sc.lang = opt.lang;
+    sc.name = std::filesystem::path(path).stem().string();
+
+    std::string style_name = "thesis";
+    if (auto s = top.table("scene", {"name", "title", "style", "size", "dpi", "formats"})) {
+        sc.name = s->string("name", sc.name);
+        if (sc.name.empty() || sc.name.find_first_of("/\\") != std::string::npos || sc.name.starts_with("."))
+            s->fail("name", "a plain file name (no '/', no leading '.')");
+        sc.title = s->text("title", "");
+        style_name = s->string("style", style_name);
+        if (s->has("size")) {
+            const auto size = s->quantities("size", quantity::page_length);
+            if (size.size() != 2 || !(size[0] >= 36 && size[1] >= 36 && size[0] <= 14400 && size[1] <= 14400))
+                s->fail("size", "expected [width, height], each from 36pt (1.27cm) to 14400pt (5.08m), e.g. [\"15cm\", \"9cm\"]");
+            sc.width_pt = size[0];
+            sc.height_pt = size[1];
+        }
+        sc.dpi = s->quantity("dpi", quantity::resolution, sc.dpi, 10, 2400);
+        if (s->has("formats")) {
+            sc.formats.clear();
+            const auto* arr = s->node("formats")->as_array();
+            if (!arr || arr->empty()) s->fail("formats", fmt::format("expected a non-empty array of: {}", render::format_names));
+            for (const auto& e : *arr) {
+                const auto f = e.is_string() ? render::parse_format(e.as_string()->get()) : std::nullopt;
+                if (!f) s->fail_at(e, "formats", fmt::format("allowed: {}", render::format_names));
+                sc.formats.push_back(*f);
+            }
+        }
+    }
+    if (sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72 > 2.5e8)
+        top.fail("scene", fmt::format("the PNG would have {:.3g} pixels; at most 2.5e8 (lower dpi or size)",
+                                      sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72));
+    if (!opt.style_override.empty()) style_name = opt.style_override;
+    try {
+        sc.style = load_style(style_name, opt.style_dirs);
+    } catch (const usage_error& e) {
+        throw usage_error(fmt::format("{}: {}", top.where("scene").str(), e.what()));
+    }
+    if (auto s = top.table("style", style_keys())) apply_style(*s, sc.style);
+
+    if (auto m = top.table("model", {"kind", "l", "g", "c", "m1", "m2", "l1", "l2"})) {
+        std::vector<std::string> names{"linear", "linear-damped", "simple", "damped", "double"};
+        sc.model.kind = *sim::parse_model_kind(m->choice("kind", "simple", names));
+        sc.model.l = m->quantity("l", quantity::length, 1.0, 1e-6, 1e6);
+        sc.model.g = m->quantity("g", quantity::acceleration, 9.8, 1e-6, 1e6);
+        sc.model.c = m->quantity("c", quantity::rate, 0.0, 0.0, 1e6);
+        sc.model.m1 = m->quantity("m1", quantity::mass, 1.0, 1e-9, 1e9);
+        sc.model.m2 = m->quantity("m2", quantity::mass, 1.0, 1e-9, 1e9);
+        sc.model.l1 = m->quantity("l1", quantity::length, 1.0, 1e-6, 1e6);
+        sc.model.l2 = m->quantity("l2", quantity::length, 1.0, 1e-6, 1e6);
+        if (sc.model.c > 0 && !sc.model.is_damped()) m->fail("c", "damping needs kind = \"linear-damped\" or \"damped\"");
+    }
+    const auto* panels = root.get("panel");
+    if (!panels) top.fail("panel", "a scene needs at least one [[panel]]");
+    const auto* arr = panels->as_array();
+    if (!arr || !arr->is_array_of_tables()) top.fail("panel", "expected [[panel]] tables");
+    int index = 0;
+    for (const auto& e : *arr) sc.panels.push_back(read_panel(*e.as_table(), path, ++index, opt.lang, sc.model));
+    return sc;
+}
+
+}  // namespace kyvadlo::scene

@@ -1,0 +1,114 @@
+// Style files: styles/NAME.toml, every key a field of render::style.
+#include "scene/scene.hpp"
+#include "scene/style_reader.hpp"
+#include "scene/toml_reader.hpp"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace kyvadlo::scene {
+
+const std::vector<std::string>& style_keys() {
+    static const std::vector<std::string> keys{
+        "name", "font_family", "font_size", "tick_font_size", "title_font_size", "background",
+        "foreground", "grid_color", "palette", "dashes", "highlight", "colormap", "line_width",
+        "highlight_width", "axis_width", "grid_width", "tick_length", "arrow_size", "grid",
+        "margin", "panel_gap"};
+    return keys;
+}
+
+namespace {
+
+render::color read_color(const table_reader& r, const toml::node& n, std::string_view key) {
+    render::color c;
+    if (!n.is_string() || !render::parse_color(n.as_string()->get(), c))
+        r.fail_at(n, key, "expected a colour \"#rrggbb\" or \"#rrggbbaa\"");
+    return c;
+}
+
+}  // namespace
+
+void apply_style(const table_reader& r, render::style& st) {
+    st.name = r.string("name", st.name);
+    st.font_family = r.string("font_family", st.font_family);
+    const auto pt = quantity::page_length;
+    st.font_size_pt = r.quantity("font_size", pt, st.font_size_pt, 2, 200);
+    st.tick_font_size_pt = r.quantity("tick_font_size", pt, st.tick_font_size_pt, 2, 200);
+    st.title_font_size_pt = r.quantity("title_font_size", pt, st.title_font_size_pt, 2, 200);
+    for (auto [key, field] : {std::pair{"background", &st.background}, std::pair{"foreground", &st.foreground},
+                              std::pair{"grid_color", &st.grid_color}, std::pair{"highlight", &st.highlight}})
+        if (const auto* n = r.node(key)) *field = read_color(r, *n, key);
+    if (const auto* n = r.node("palette")) {
+        const auto* arr = n->as_array();
+        if (!arr || arr->empty()) r.fail("palette", "expected a non-empty array of colours");
+        st.palette.clear();
+        for (const auto& e : *arr) st.palette.push_back(read_color(r, e, "palette"));
+    }
+    if (const auto* n = r.node("dashes")) {
+        const auto* arr = n->as_array();
+        if (!arr || arr->empty()) r.fail("dashes", "expected a non-empty array of dash arrays (pt), [] for solid");
+        st.dashes.clear();
+        for (const auto& e : *arr) {
+            const auto* d = e.as_array();
+            if (!d) r.fail_at(e, "dashes", "expected an array of dash lengths in pt");
+            std::vector<double> dash;
+            for (const auto& x : *d) {
+                const double v = r.quantity_of(x, "dashes", pt);
+                if (!(v > 0)) r.fail_at(x, "dashes", "dash lengths must be > 0 pt");
+                dash.push_back(v);
+            }
+            st.dashes.push_back(dash);
+        }
+    }
+    if (r.has("colormap")) {
+        const std::string m = r.choice("colormap", "viridis", {"viridis", "cividis", "grey"});
+        render::parse_colormap(m, st.map);
+    }
+    st.line_width_pt = r.quantity("line_width", pt, st.line_width_pt, 0.05, 50);
+    st.highlight_width_pt = r.quantity("highlight_width", pt, st.highlight_width_pt, 0.05, 50);
+    st.axis_width_pt = r.quantity("axis_width", pt, st.axis_width_pt, 0.05, 50);
+    st.grid_width_pt = r.quantity("grid_width", pt, st.grid_width_pt, 0.05, 50);
+    st.tick_length_pt = r.quantity("tick_length", pt, st.tick_length_pt, 0, 50);
+    st.arrow_size_pt = r.quantity("arrow_size", pt, st.arrow_size_pt, 0.5, 100);
+    st.grid = r.boolean("grid", st.grid);
+    st.margin_pt = r.quantity("margin", pt, st.margin_pt, 0, 500);
+    st.panel_gap_pt = r.quantity("panel_gap", pt, st.panel_gap_pt, 0, 500);
+}
+
+render::style load_style(const std::string& name_or_path, const std::vector<std::string>& dirs) {
+    std::string path;
+    if (name_or_path.ends_with(".toml")) {
+        path = name_or_path;
+    } else {
+        std::vector<std::string> known;
+        for (const auto& d : dirs) {
+            const auto p = std::filesystem::path(d) / (name_or_path + ".toml");
+            if (path.empty() && std::filesystem::exists(p)) path = p.string();
+            if (std::filesystem::is_directory(d))
+                for (const auto& e : std::filesystem::directory_iterator(d))
+                    if (e.path().extension() == ".toml") known.push_back(e.path().stem().string());
+        }
+        if (path.empty()) {
+            std::sort(known.begin(), known.end());
+            const auto hint = did_you_mean(name_or_path, known);
+            throw usage_error(fmt::format("style '{}' not found{}; known styles: {}", name_or_path,
+                                          hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
+                                          fmt::join(known, ", ")));
+        }
+    }
+    toml::table t;
+    try {
+        t = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        throw usage_error(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
+                                      e.source().begin.column, e.description()));
+    }
+    render::style st;
+    st.name = std::filesystem::path(path).stem().string();
+    apply_style(table_reader(t, path, "style", style_keys(), "cs"), st);
+    return st;
+}
+
+}  // namespace kyvadlo::scene

@@ -1,0 +1,173 @@
+#include "scene/toml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace kyvadlo::scene {
+
+file_loc location_of(const std::string& file, const toml::node& n) {
+    const auto& b = n.source().begin;
+    return {file, int(b.line), int(b.column)};
+}
+
+namespace {
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        cur[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
+}
+
+std::string type_name(const toml::node& n) {
+    if (n.is_string()) return "a string";
+    if (n.is_integer()) return "an integer";
+    if (n.is_floating_point()) return "a number";
+    if (n.is_boolean()) return "a boolean";
+    if (n.is_array()) return "an array";
+    if (n.is_table()) return "a table";
+    return "a date or time";
+}
+}  // namespace
+
+std::optional<std::string> did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+    std::optional<std::string> best;
+    std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
+    for (const auto& c : candidates) {
+        const std::size_t d = edit_distance(word, c);
+        if (d < best_d) {
+            best_d = d;
+            best = c;
+        }
+    }
+    return best;
+}
+
+table_reader::table_reader(const toml::table& t, std::string file, std::string context,
+                           std::vector<std::string> keys, std::string lang)
+    : t_(&t), file_(std::move(file)), context_(std::move(context)), lang_(std::move(lang)), keys_(std::move(keys)) {
+    for (auto&& [k, v] : t) {
+        const std::string key(k.str());
+        if (std::find(keys_.begin(), keys_.end(), key) != keys_.end()) continue;
+        const auto hint = did_you_mean(key, keys_);
+        const file_loc loc{file_, int(k.source().begin.line), int(k.source().begin.column)};
+        throw usage_error(fmt::format("{}: {}: unknown key '{}'{}; allowed: {}", loc.str(), context_, key,
+                                      hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
+                                      fmt::join(keys_, ", ")));
+    }
+}
+
+bool table_reader::has(std::string_view key) const { return t_->contains(key); }
+const toml::node* table_reader::node(std::string_view key) const { return t_->get(key); }
+
+file_loc table_reader::where(std::string_view key) const {
+    if (const auto* n = node(key)) return location_of(file_, *n);
+    return location_of(file_, *t_);
+}
+
+void table_reader::fail(std::string_view key, const std::string& what) const {
+    throw usage_error(fmt::format("{}: {}: {}: {}", where(key).str(), context_, key, what));
+}
+
+void table_reader::fail_at(const toml::node& n, std::string_view key, const std::string& what) const {
+    throw usage_error(fmt::format("{}: {}: {}: {}", location_of(file_, n).str(), context_, key, what));
+}
+
+std::string table_reader::string(std::string_view key, std::string def) const {
+    const auto* n = node(key);
+    if (!n) return def;
+    if (!n->is_string()) fail(key, fmt::format("expected a string, found {}", type_name(*n)));
+    return std::string(n->as_string()->get());
+}
+
+std::string table_reader::choice(std::string_view key, std::string def, const std::vector<std::string>& allowed) const {
+    const std::string v = string(key, std::move(def));
+    if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
+    const auto hint = did_you_mean(v, allowed);
+    fail(key, fmt::format("'{}' is not allowed{}; allowed: {}", v, hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
+                          fmt::join(allowed, ", ")));
+}
+
+bool table_reader::boolean(std::string_view key, bool def) const {
+    const auto* n = node(key);
+    if (!n) return def;
+    if (!n->is_boolean()) fail(key, fmt::format("expected true or false, found {}", type_name(*n)));
+    return n->as_boolean()->get();
+}
+
+long long table_reader::integer(std::string_view key, long long def, long long lo, long long hi) const {
+    const auto* n = node(key);
+    if (!n) return def;
+    if (!n->is_integer()) fail(key, fmt::format("expected an integer, found {}", type_name(*n)));
+    const long long v = n->as_integer()->get();
+    if (v < lo || v > hi) fail(key, fmt::format("{} is out of range; allowed: {} to {}", v, lo, hi));
+    return v;
+}
+
+double table_reader::quantity_of(const toml::node& n, std::string_view key, kyvadlo::quantity q) const {
+    double v = 0;
+    if (n.is_integer()) v = double(n.as_integer()->get());
+    else if (n.is_floating_point()) v = n.as_floating_point()->get();
+    else if (n.is_string()) {
+        try {
+            v = parse_quantity(n.as_string()->get(), q);
+        } catch (const usage_error& e) {
+            fail_at(n, key, e.what());
+        }
+    } else {
+        fail_at(n, key, fmt::format("expected a number or a string with a unit ({}), found {}", allowed_units(q), type_name(n)));
+    }
+    if (!std::isfinite(v)) fail_at(n, key, "expected a finite number");
+    return v;
+}
+
+double table_reader::quantity(std::string_view key, kyvadlo::quantity q, double def, double lo, double hi) const {
+    const auto* n = node(key);
+    if (!n) return def;
+    const double v = quantity_of(*n, key, q);
+    if (v < lo || v > hi) fail(key, fmt::format("{:g} is out of range; allowed: {:g} to {:g} (SI units)", v, lo, hi));
+    return v;
+}
+
+std::vector<double> table_reader::quantities(std::string_view key, kyvadlo::quantity q) const {
+    const auto* n = node(key);
+    if (!n) return {};
+    const auto* arr = n->as_array();
+    if (!arr) fail(key, fmt::format("expected an array, found {}", type_name(*n)));
+    std::vector<double> out;
+    for (const auto& e : *arr) out.push_back(quantity_of(e, key, q));
+    return out;
+}
+
+std::string table_reader::text(std::string_view key, std::string def) const {
+    const auto* n = node(key);
+    if (!n) return def;
+    if (n->is_string()) return std::string(n->as_string()->get());
+    if (const auto* t = n->as_table()) {
+        for (auto&& [k, v] : *t) {
+            if (k.str() != "cs" && k.str() != "en")
+                fail_at(v, key, fmt::format("unknown language '{}'; allowed: cs, en", k.str()));
+            if (!v.is_string()) fail_at(v, key, "expected a string");
+        }
+        if (const auto* v = t->get(lang_)) return std::string(v->as_string()->get());
+        fail(key, fmt::format("no text for the language '{}'", lang_));
+    }
+    fail(key, fmt::format("expected a string or a table {{ cs = \"...\", en = \"...\" }}, found {}", type_name(*n)));
+}
+
+std::optional<table_reader> table_reader::table(std::string_view key, std::vector<std::string> keys) const {
+    const auto* n = node(key);
+    if (!n) return std::nullopt;
+    const auto* t = n->as_table();
+    if (!t) fail(key, fmt::format("expected a table, found {}", type_name(*n)));
+    return table_reader(*t, file_, fmt::format("{}.{}", context_, key), std::move(keys), lang_);
+}
+
+}  // namespace kyvadlo::scene

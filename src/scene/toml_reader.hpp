@@ -1,0 +1,59 @@
+// Reading TOML tables into plain values with checked keys, types, units and ranges. Every
+// error names file:line:column, the key and what is allowed, and is a usage_error (exit 2).
+#pragma once
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+#include <toml++/toml.h>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace kyvadlo::scene {
+
+// "file:line:column" of a TOML node.
+file_loc location_of(const std::string& file, const toml::node& n);
+
+// The closest of `candidates` to `word` by edit distance, if it is close enough to suggest.
+std::optional<std::string> did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
+
+class table_reader {
+public:
+    // Checks that every key of t is in `keys`; `context` names the table ("[scene]", "[[panel]] 2").
+    table_reader(const toml::table& t, std::string file, std::string context,
+                 std::vector<std::string> keys, std::string lang);
+
+    bool has(std::string_view key) const;
+    const toml::node* node(std::string_view key) const;
+
+    [[noreturn]] void fail(std::string_view key, const std::string& what) const;
+    [[noreturn]] void fail_at(const toml::node& n, std::string_view key, const std::string& what) const;
+
+    std::string string(std::string_view key, std::string def) const;
+    // One of `allowed`, else an error listing them (with a suggestion).
+    std::string choice(std::string_view key, std::string def, const std::vector<std::string>& allowed) const;
+    bool boolean(std::string_view key, bool def) const;
+    long long integer(std::string_view key, long long def, long long lo, long long hi) const;
+    // A number (SI) or a string with a unit; checked against [lo, hi].
+    double quantity(std::string_view key, kyvadlo::quantity q, double def, double lo, double hi) const;
+    double quantity_of(const toml::node& n, std::string_view key, kyvadlo::quantity q) const;
+    // A list of quantities.
+    std::vector<double> quantities(std::string_view key, kyvadlo::quantity q) const;
+    // Text: a string, or a table of languages { cs = "...", en = "..." } resolved to lang.
+    std::string text(std::string_view key, std::string def) const;
+    std::optional<table_reader> table(std::string_view key, std::vector<std::string> keys) const;
+
+    const std::string& file() const { return file_; }
+    const std::string& lang() const { return lang_; }
+    file_loc where(std::string_view key) const;
+
+private:
+    const toml::table* t_;
+    std::string file_, context_, lang_;
+    std::vector<std::string> keys_;
+};
+
+}  // namespace kyvadlo::scene
