@@ -68,18 +68,54 @@ void arrow_head(cairo_t* cr, point tip, double dx, double dy, double size) {
     cairo_restore(cr);
 }
 
+namespace {
+
+// Douglas-Peucker: keeps the points of pts[a..b] that deviate more than tol from the chord.
+void simplify(const std::vector<point>& pts, std::size_t a, std::size_t b, double tol, std::vector<bool>& keep) {
+    if (b <= a + 1) return;
+    const double dx = pts[b].x - pts[a].x, dy = pts[b].y - pts[a].y, len = std::hypot(dx, dy);
+    double worst = -1;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+        const double d = len > 0 ? std::fabs(dy * (pts[i].x - pts[a].x) - dx * (pts[i].y - pts[a].y)) / len
+                                 : std::hypot(pts[i].x - pts[a].x, pts[i].y - pts[a].y);
+        if (d > worst) {
+            worst = d;
+            at = i;
+        }
+    }
+    if (worst <= tol) return;
+    keep[at] = true;
+    simplify(pts, a, at, tol, keep);
+    simplify(pts, at, b, tol, keep);
+}
+
+void stroke_run(cairo_t* cr, const std::vector<point>& run) {
+    if (run.size() < 2) return;
+    // Points closer than 0.02 pt to the drawn line are dropped: invisible, and vector files
+    // stay compact.
+    std::vector<bool> keep(run.size(), false);
+    keep.front() = keep.back() = true;
+    simplify(run, 0, run.size() - 1, 0.02, keep);
+    cairo_move_to(cr, run[0].x, run[0].y);
+    for (std::size_t i = 1; i < run.size(); ++i)
+        if (keep[i]) cairo_line_to(cr, run[i].x, run[i].y);
+}
+
+}  // namespace
+
 void stroke_polyline(cairo_t* cr, const transform& tr, const polyline& pl) {
-    bool pen = false;
+    std::vector<point> run;
     for (const auto& p : pl) {
         const point q = tr(p);
         if (!(std::isfinite(q.x) && std::isfinite(q.y))) {
-            pen = false;
+            stroke_run(cr, run);
+            run.clear();
             continue;
         }
-        if (pen) cairo_line_to(cr, q.x, q.y);
-        else cairo_move_to(cr, q.x, q.y);
-        pen = true;
+        run.push_back(q);
     }
+    stroke_run(cr, run);
     cairo_stroke(cr);
 }
 

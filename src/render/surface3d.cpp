@@ -145,13 +145,24 @@ void draw_surface3d(cairo_t* cr, const surface_layer& s, const rect& area, const
     auto draw_pieces = [&](std::vector<piece>& pieces) {
         std::stable_sort(pieces.begin(), pieces.end(), [](const piece& a, const piece& b) { return a.depth < b.depth; });
         for (const auto& pc : pieces) {
-            move(pc.poly[0]);
-            for (std::size_t k = 1; k < pc.poly.size(); ++k) lineto(pc.poly[k]);
+            // Each cell grown by 0.2 pt about its centre closes the seams between neighbours
+            // without a second (stroked) path per cell.
+            std::vector<point> q;
+            point c{0, 0};
+            for (const auto& p : pc.poly) {
+                q.push_back(page(p));
+                c.x += q.back().x / double(pc.poly.size());
+                c.y += q.back().y / double(pc.poly.size());
+            }
+            for (std::size_t k = 0; k < q.size(); ++k) {
+                const double dx = q[k].x - c.x, dy = q[k].y - c.y, n = std::hypot(dx, dy);
+                const point g2 = n > 0 ? point{q[k].x + 0.2 * dx / n, q[k].y + 0.2 * dy / n} : q[k];
+                if (k == 0) cairo_move_to(cr, g2.x, g2.y);
+                else cairo_line_to(cr, g2.x, g2.y);
+            }
             cairo_close_path(cr);
             set_color(cr, pc.fill);
-            cairo_fill_preserve(cr);
-            cairo_set_line_width(cr, 0.3);  // a hairline of the fill closes the seams between cells
-            cairo_stroke(cr);
+            cairo_fill(cr);
             if (pc.mesh.empty()) continue;
             set_color(cr, {0.1, 0.1, 0.1, 0.55});
             cairo_set_line_width(cr, 0.25 * st.line_width_pt);

@@ -26,8 +26,8 @@ void build_rig(const scene& sc, const panel_spec& p, render::panel& out) {
 void build_energy_surface(const scene& sc, const panel_spec& p, render::panel& out) {
     out.axes_shown = false;
     render::surface_layer s;
-    s.grid.nx = 73;
-    s.grid.ny = 49;
+    s.grid.nx = 61;
+    s.grid.ny = 41;
     s.grid.x0 = p.x.min;
     s.grid.x1 = p.x.max;
     s.grid.y0 = p.y.min;
@@ -49,7 +49,7 @@ void build_energy_surface(const scene& sc, const panel_spec& p, render::panel& o
     s.z_label = p.z_label;
     s.x_ticks = p.x.ticks;
     s.y_ticks = p.y.ticks;
-    s.mesh_every = 4;
+    s.mesh_every = 3;
     out.layers.emplace_back(std::move(s));
 }
 

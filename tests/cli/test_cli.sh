@@ -110,5 +110,27 @@ echo "earlier good output" >"$tmp/keep.csv"
 [ "$(cat "$tmp/keep.csv")" = "earlier good output" ] && ok || bad "a failed run changed an earlier output"
 [ -z "$(ls -A "$tmp" | grep tmp-)" ] && ok || bad "temporary file left behind"
 
+# --- figures: the thesis gallery, languages, formats, determinism, bad scenes
+"$k" gallery thesis -o "$tmp/gal" --quiet && ok || bad "gallery thesis failed"
+[ "$(ls "$tmp/gal" | wc -l)" -eq 36 ] && ok || bad "gallery: $(ls "$tmp/gal" | wc -l) files, wanted 36 (12 figures x svg, pdf, png)"
+for f in "$tmp"/gal/*; do [ -s "$f" ] || bad "empty output $f"; done
+"$k" list | grep -q "fig-4-1" && "$k" list | grep -q "thesis" && ok || bad "list lacks the thesis scenes"
+"$k" render scenes/thesis/fig-4-3.toml -o "$tmp/en" --lang en --format png,svg --quiet && ok || bad "render --lang en"
+[ "$(ls "$tmp/en")" = "$(printf 'fig-4-3.png\nfig-4-3.svg')" ] && ok || bad "--format png,svg wrote: $(ls "$tmp/en")"
+"$k" render scenes/thesis/fig-4-1.toml -o "$tmp/again" --quiet
+for ext in png svg pdf; do
+    cmp -s "$tmp/gal/fig-4-1.$ext" "$tmp/again/fig-4-1.$ext" && ok || bad "fig-4-1.$ext differs between runs"
+done
+mkdir -p "$tmp/bad"
+printf '[[panel]]\nkind = "phase-portrait"\nlevls = [1]\n' >"$tmp/bad/broken.toml"
+cp "$tmp/gal/fig-4-1.png" "$tmp/bad/broken.png"
+expect_status 2 "broken.toml:3:1.*did you mean 'levels'" -- render "$tmp/bad/broken.toml" -o "$tmp/bad"
+cmp -s "$tmp/gal/fig-4-1.png" "$tmp/bad/broken.png" && ok || bad "a failed render changed an earlier output"
+[ "$(ls "$tmp/bad" | wc -l)" -eq 2 ] && ok || bad "a failed render wrote files: $(ls "$tmp/bad")"
+expect_status 2 "--format 'gif'" -- render scenes/thesis/fig-4-1.toml -o "$tmp/x" --format gif
+expect_status 2 "--lang de" -- render scenes/thesis/fig-4-1.toml -o "$tmp/x" --lang de
+expect_status 2 "no such scene file" -- render "$tmp/none.toml" -o "$tmp/x"
+expect_status 2 "gallery 'thesys'" -- gallery thesys -o "$tmp/x"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

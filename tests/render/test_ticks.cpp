@@ -1,0 +1,41 @@
+#include "render/ticks.hpp"
+
+#include <doctest/doctest.h>
+
+#include <numbers>
+
+using namespace kyvadlo::render;
+
+TEST_CASE("ticks: multiples of pi with true minus signs") {
+    const double pi = std::numbers::pi;
+    const auto t = make_ticks(axis{-3 * pi, 3 * pi, axis_scale::linear, tick_kind::pi, ""});
+    std::vector<std::string> labels;
+    for (const auto& x : t) labels.push_back(x.label);
+    CHECK(labels == std::vector<std::string>{"\u22123π", "\u22122π", "\u2212π", "0", "π", "2π", "3π"});
+    const auto half = make_ticks(axis{-pi, pi, axis_scale::linear, tick_kind::pi, ""});
+    labels.clear();
+    for (const auto& x : half) labels.push_back(x.label);
+    CHECK(labels.front() == "\u2212π");
+    CHECK(std::find(labels.begin(), labels.end(), "π/2") != labels.end());
+    CHECK(std::find(labels.begin(), labels.end(), "\u22123π/4") != labels.end());
+    CHECK(pi_label(3, 2) == "3π/2");
+    CHECK(pi_label(-2, 2) == "\u2212π");
+}
+
+TEST_CASE("ticks: nice numbers, degrees and decades") {
+    const auto t = make_ticks(axis{-0.16, 0.02, axis_scale::linear, tick_kind::automatic, ""});
+    REQUIRE(!t.empty());
+    CHECK(t.front().label == "\u22120.15");
+    CHECK(t.back().label == "0");
+    CHECK(format_tick_number(-0.0, 2) == "0");
+    CHECK(format_tick_number(2.5, 1) == "2.5");
+    const auto d = make_ticks(axis{0, std::numbers::pi / 2, axis_scale::linear, tick_kind::degrees, ""});
+    CHECK(d.front().label == "0°");
+    CHECK(d.back().label == "90°");
+    const auto l = make_ticks(axis{1e-12, 10, axis_scale::log, tick_kind::automatic, ""});
+    int labelled = 0;
+    for (const auto& x : l) labelled += x.label.empty() ? 0 : 1;
+    CHECK(labelled >= 5);
+    CHECK(labelled <= 9);
+    CHECK(l.front().label == "10<sup>\u221212</sup>");
+}
