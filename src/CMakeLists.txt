@@ -25,6 +25,7 @@ target_link_libraries(kyvadlo_sim PUBLIC kyvadlo_core Boost::headers PRIVATE kyv
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_library(kyvadlo_render STATIC
   render/color.cpp
   render/contour.cpp
@@ -34,7 +35,7 @@ add_library(kyvadlo_render STATIC
   render/surface3d.cpp
   render/text.cpp
   render/ticks.cpp)
-target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgConfig::PANGOCAIRO PRIVATE kyvadlo_options)
+target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgConfig::PANGOCAIRO PRIVATE PkgConfig::LIBPNG kyvadlo_options)
 
 # scene: TOML scenes and styles into resolved plain data, and the figures they describe.
 find_package(tomlplusplus QUIET)
@@ -62,6 +63,7 @@ add_executable(kyvadlo
   cli/cmd_stability.cpp
   cli/cmd_bench.cpp
   cli/cmd_render.cpp)
-target_link_libraries(kyvadlo PRIVATE kyvadlo_scene CLI11::CLI11 kyvadlo_options)
+find_package(Threads REQUIRED)
+target_link_libraries(kyvadlo PRIVATE kyvadlo_scene CLI11::CLI11 Threads::Threads kyvadlo_options)
 # Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
 target_compile_definitions(kyvadlo PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

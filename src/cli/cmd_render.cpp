@@ -5,6 +5,9 @@
 #include "scene/scene.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -45,6 +48,7 @@ struct render_args {
     std::vector<std::string> scenes;
     std::string out = "output", formats, style, lang = "cs", gallery;
     bool quiet = false;
+    int threads = 0;  // 0: one per core
 };
 
 void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir) {
@@ -58,17 +62,45 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     // Parse every scene first: a bad file stops the run before anything is written.
     std::vector<scene::scene> scenes;
     for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, po));
+    // One job per scene and format; the jobs are independent (each figure is described and
+    // drawn anew) and their bytes do not depend on the order or the thread they run in.
+    struct job {
+        std::size_t scene;
+        render::format f;
+        scene::render_report report;
+        std::exception_ptr failure;
+    };
+    std::vector<job> jobs;
+    for (std::size_t i = 0; i < scenes.size(); ++i)
+        for (const auto f : req.formats.empty() ? scenes[i].formats : req.formats) jobs.push_back({i, f, {}, nullptr});
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t n_threads = std::min<std::size_t>(jobs.size(), a.threads > 0 ? std::size_t(a.threads) : hw);
     const auto t0 = std::chrono::steady_clock::now();
-    for (const auto& sc : scenes) {
-        const auto rep = scene::render_scene(sc, req);
-        if (!a.quiet)
-            for (const auto& f : rep.files)
-                fmt::print("{}  ({} bytes; computed in {:.1f} ms, drawn in {:.1f} ms)\n", f.path, f.bytes,
-                           1e3 * rep.build_seconds, 1e3 * rep.draw_seconds / double(rep.files.size()));
-    }
-    if (!a.quiet)
-        fmt::print("{} scene(s) rendered in {:.2f} s\n", scenes.size(),
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t k = next++; k < jobs.size(); k = next++) {
+            try {
+                scene::render_request one = req;
+                one.formats = {jobs[k].f};
+                jobs[k].report = scene::render_scene(scenes[jobs[k].scene], one);
+            } catch (...) {
+                jobs[k].failure = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < n_threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    for (const auto& j : jobs)
+        if (j.failure) std::rethrow_exception(j.failure);
+    if (a.quiet) return;
+    for (const auto& j : jobs)
+        for (const auto& f : j.report.files)
+            fmt::print("{}  ({} bytes; computed in {:.1f} ms, drawn and encoded in {:.1f} ms)\n", f.path, f.bytes,
+                       1e3 * j.report.build_seconds, 1e3 * j.report.draw_seconds);
+    fmt::print("{} scene(s), {} file(s) in {:.2f} s on {} thread(s)\n", scenes.size(), jobs.size(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), n_threads);
 }
 
 std::vector<std::string> scenes_of(const fs::path& dir) {
@@ -96,6 +128,8 @@ void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("--style", a.style, "Style name (styles/NAME.toml) or a .toml path, instead of the scene's");
     sub.add_option("--lang", a.lang, "Language of the labels: cs or en")->capture_default_str();
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
+    sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")
+        ->check(CLI::Range(1, 256));
 }
 
 }  // namespace
