@@ -23,7 +23,10 @@ target_compile_options(kyvadlo_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough
-  $<$<BOOL:${KYVADLO_WERROR}>:-Werror>)
+  $<$<BOOL:${KYVADLO_WERROR}>:-Werror>
+  # GCC 12 reports std::variant's destructor of a layer holding a std::string as freeing a
+  # non-heap pointer (a known false positive of its -O3 inliner).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-free-nonheap-object>)
 
 add_library(kyvadlo_options INTERFACE)
 target_link_libraries(kyvadlo_options INTERFACE kyvadlo_warnings)

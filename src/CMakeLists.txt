@@ -29,6 +29,7 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_library(kyvadlo_render STATIC
   render/color.cpp
   render/contour.cpp
+  render/draw_fields.cpp
   render/draw_figure.cpp
   render/rig.cpp
   render/surface.cpp

@@ -3,6 +3,8 @@
 #include "render/draw_parts.hpp"
 #include "render/ticks.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -104,6 +106,11 @@ void stroke_run(cairo_t* cr, const std::vector<point>& run) {
 
 }  // namespace
 
+void stroke_page_polyline(cairo_t* cr, const std::vector<point>& pts) {
+    stroke_run(cr, pts);
+    cairo_stroke(cr);
+}
+
 void stroke_polyline(cairo_t* cr, const transform& tr, const polyline& pl) {
     std::vector<point> run;
     for (const auto& p : pl) {
@@ -163,6 +170,22 @@ void draw_layer(cairo_t* cr, const transform& tr, const contour_layer& c, const 
     for (double lv : c.levels)
         for (auto& pl : contour_lines(c.grid, lv)) all.push_back(std::move(pl));
     for (const auto& pl : all) stroke_polyline(cr, tr, pl);
+    if (c.inline_labels) {
+        // The level's value at the middle of each curve long enough to carry it, on a
+        // background-coloured box that cuts the curve.
+        for (double lv : c.levels)
+            for (const auto& pl : contour_lines(c.grid, lv)) {
+                const auto page = to_page(tr, pl);
+                double len = 0;
+                for (std::size_t i = 1; i < page.size(); ++i) len += std::hypot(page[i].x - page[i - 1].x, page[i].y - page[i - 1].y);
+                if (len < 6 * st.tick_font_size_pt) continue;
+                const point m = page[page.size() / 3];
+                std::string label = fmt::format("{:g}", std::fabs(lv));
+                if (lv < 0) label = "\u2212" + label;
+                draw_text(cr, label, tick_font(st), st.foreground, m.x, m.y, 0.5, 0.5, 0.0, st.background);
+            }
+        apply_stroke(cr, c.s, st);
+    }
     if (!c.direction || c.arrows_per_curve <= 0) return;
     set_color(cr, stroke_color(c.s, st));
     for (const auto& pl : all) {
@@ -195,6 +218,9 @@ void draw_layer(cairo_t* cr, const transform& tr, const quiver_layer& q, const s
         arrow_head(cr, {a.x + dx, a.y + dy}, dx, dy, std::min(st.arrow_size_pt, 0.5 * std::hypot(dx, dy)));
     }
 }
+
+void draw_layer(cairo_t* cr, const transform& tr, const heatmap_layer& h, const style& st) { draw_heatmap(cr, tr, h, st); }
+void draw_layer(cairo_t* cr, const transform& tr, const streamline_layer& s, const style& st) { draw_streamlines(cr, tr, s, st); }
 
 void draw_layer(cairo_t* cr, const transform& tr, const fill_layer& f, const style&) {
     bool first = true;
@@ -291,6 +317,10 @@ void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     rect plot{outer.x + ylabel_h + ytick_w + gap, outer.y + title_h + 0.5 * st.tick_font_size_pt,
               0, 0};
     plot.w = outer.x + outer.w - right_pad - plot.x;
+    const heatmap_layer* heat = nullptr;
+    for (const auto& l : p.layers)
+        if (const auto* h = std::get_if<heatmap_layer>(&l)) heat = h;
+    if (heat) plot.w -= colorbar_width(cr, *heat, st);
     if (p.legend == panel::legend_pos::outside_right) {
         const auto entries = legend_entries(p);
         if (!entries.empty()) plot.w -= legend_size(cr, entries, st).first + 0.6 * st.font_size_pt;
@@ -373,6 +403,7 @@ void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
                   1.5707963267948966);
     if (!p.title.empty())
         draw_text(cr, p.title, title_font(st), st.foreground, plot.x + 0.5 * plot.w, outer.y, 0.5, 0.0);
+    if (heat) draw_colorbar(cr, plot, *heat, st);
     draw_legend(cr, p, plot, st);
 }
 

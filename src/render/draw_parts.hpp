@@ -35,8 +35,17 @@ color stroke_color(const stroke& s, const style& st);
 void arrow_head(cairo_t* cr, point tip, double dx, double dy, double size);
 // Strokes a polyline in page coordinates, breaking it at non-finite points.
 void stroke_polyline(cairo_t* cr, const transform& tr, const polyline& pl);
+// Strokes a polyline given in page coordinates, dropping points within 0.02 pt of the line.
+void stroke_page_polyline(cairo_t* cr, const std::vector<point>& pts);
 // Arrow heads at n evenly spaced arc-length positions of a page-space polyline.
 void arrows_along(cairo_t* cr, const std::vector<point>& page_pts, int n, double size);
+
+void draw_heatmap(cairo_t* cr, const transform& tr, const heatmap_layer& h, const style& st);
+// The colour bar of a heat map in the strip right of the plot; returns nothing.
+void draw_colorbar(cairo_t* cr, const rect& plot, const heatmap_layer& h, const style& st);
+// Width the colour bar and its labels take right of the plot, pt.
+double colorbar_width(cairo_t* cr, const heatmap_layer& h, const style& st);
+void draw_streamlines(cairo_t* cr, const transform& tr, const streamline_layer& s, const style& st);
 
 void draw_surface3d(cairo_t* cr, const surface_layer& s, const rect& area, const style& st);
 void draw_rig(cairo_t* cr, const rig_layer& r, const rect& area, const style& st);

@@ -59,12 +59,29 @@ struct contour_layer {
     // Direction of motion at a point, for arrows along the curves; none: no arrows.
     std::function<point(point)> direction;
     int arrows_per_curve = 0;
+    bool inline_labels = false;  // the level's value on each curve, on a cut-out background
 };
 
 // Arrows of a vector field at grid points, scaled to fit the cell.
 struct quiver_layer {
     std::vector<point> at;
     std::vector<point> vec;
+    stroke s;
+};
+
+// A heat map of a sampled function: one cell per grid sample, coloured by the style's colour
+// map over [v_min, v_max], with a colour bar beside the plot.
+struct heatmap_layer {
+    grid2d grid;
+    double v_min = 0, v_max = 1;
+    std::string bar_label;  // markup; the colour bar's label
+};
+
+// Streamlines of a vector field, seeded on a regular grid and traced both ways, with an arrow
+// at the middle of each.
+struct streamline_layer {
+    std::function<point(point)> field;
+    int seeds_x = 12, seeds_y = 8;
     stroke s;
 };
 
@@ -108,7 +125,7 @@ struct rig_layer {
 };
 
 using layer = std::variant<line_layer, contour_layer, quiver_layer, fill_layer, text_layer,
-                           surface_layer, rig_layer>;
+                           heatmap_layer, streamline_layer, surface_layer, rig_layer>;
 
 struct panel {
     // Position within the figure as fractions of its inner area: x, y from the top left.

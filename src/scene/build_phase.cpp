@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace kyvadlo::scene::detail {
@@ -34,11 +35,81 @@ render::stroke solid(int series = 0) {
     return s;
 }
 
+// The model's vector field (phi', v') at a point of the phase plane, from the same equations
+// that are integrated.
+std::function<render::point(render::point)> vector_field(const sim::model& m) {
+    const bool linear = m.kind == sim::model_kind::linear || m.kind == sim::model_kind::linear_damped;
+    if (linear) {
+        const auto rhs = sim::make_linear_rhs(m);
+        return [rhs](render::point q) {
+            sim::state2 x{q.x, q.y}, dx{};
+            rhs(x, dx, 0.0);
+            return render::point{dx[0], dx[1]};
+        };
+    }
+    const auto rhs = sim::make_pendulum_rhs(m);
+    return [rhs](render::point q) {
+        sim::state2 x{q.x, q.y}, dx{};
+        rhs(x, dx, 0.0);
+        return render::point{dx[0], dx[1]};
+    };
+}
+
+render::grid2d energy_grid(const sim::model& m, const panel_spec& p, int nx, int ny) {
+    render::grid2d g;
+    g.nx = nx;
+    g.ny = ny;
+    g.x0 = p.x.min;
+    g.x1 = p.x.max;
+    g.y0 = p.y.min;
+    g.y1 = p.y.max;
+    g.values.reserve(std::size_t(nx) * std::size_t(ny));
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+            g.values.push_back(energy_at(m, g.x0 + (g.x1 - g.x0) * i / (nx - 1), g.y0 + (g.y1 - g.y0) * j / (ny - 1)));
+    return g;
+}
+
 }  // namespace
 
 void build_phase_portrait(const scene& sc, const panel_spec& p, render::panel& out) {
     const sim::model& m = sc.model;
     const double w2 = m.g / m.l;
+    if (p.heatmap) {
+        // One cell per ~3 pt: smooth to the eye, compact in vector files.
+        render::heatmap_layer h;
+        h.grid = energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2] / 3), 20, 600),
+                             std::clamp(int(sc.height_pt * p.position[3] / 3), 20, 600));
+        const auto [lo, hi] = std::minmax_element(h.grid.values.begin(), h.grid.values.end());
+        h.v_min = *lo;
+        h.v_max = *hi;
+        h.bar_label = p.heatmap_label;
+        out.layers.emplace_back(std::move(h));
+    }
+    if (p.field == "quiver") {
+        render::quiver_layer q;
+        q.s = solid();
+        q.s.c = sc.style.palette.size() > 1 ? sc.style.palette[1] : sc.style.foreground;
+        q.s.width_pt = 0.6 * sc.style.line_width_pt;
+        const auto f = vector_field(m);
+        const int nx = 24, ny = 14;
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) {
+                const render::point at{p.x.min + (p.x.max - p.x.min) * (i + 0.5) / nx, p.y.min + (p.y.max - p.y.min) * (j + 0.5) / ny};
+                q.at.push_back(at);
+                q.vec.push_back(f(at));
+            }
+        out.layers.emplace_back(std::move(q));
+    } else if (p.field == "streamlines") {
+        render::streamline_layer sl;
+        sl.field = vector_field(m);
+        sl.seeds_x = 12;
+        sl.seeds_y = 7;
+        sl.s = solid();
+        sl.s.c = sc.style.palette.size() > 1 ? sc.style.palette[1] : sc.style.foreground;
+        sl.s.width_pt = 0.6 * sc.style.line_width_pt;
+        out.layers.emplace_back(std::move(sl));
+    }
     if (p.trajectories) {
         const int n = std::max(400, 4 * samples_for(sc, p));
         sim::integrate_options o;
@@ -58,32 +129,16 @@ void build_phase_portrait(const scene& sc, const panel_spec& p, render::panel& o
     } else {
         // Level curves of the energy on a grid fine enough for the page (~1 pt per cell).
         render::contour_layer c;
-        c.grid.nx = std::clamp(int(sc.width_pt * p.position[2]), 60, 1200);
-        c.grid.ny = std::clamp(int(sc.height_pt * p.position[3]), 60, 1200);
-        c.grid.x0 = p.x.min;
-        c.grid.x1 = p.x.max;
-        c.grid.y0 = p.y.min;
-        c.grid.y1 = p.y.max;
-        c.grid.values.resize(std::size_t(c.grid.nx) * std::size_t(c.grid.ny));
-        double lo = 1e300, hi = -1e300;
-        for (int j = 0; j < c.grid.ny; ++j)
-            for (int i = 0; i < c.grid.nx; ++i) {
-                const double phi = c.grid.x0 + (c.grid.x1 - c.grid.x0) * i / (c.grid.nx - 1);
-                const double v = c.grid.y0 + (c.grid.y1 - c.grid.y0) * j / (c.grid.ny - 1);
-                const double e = energy_at(m, phi, v);
-                c.grid.values[std::size_t(j) * c.grid.nx + i] = e;
-                lo = std::min(lo, e);
-                hi = std::max(hi, e);
-            }
+        c.grid = energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2]), 60, 1200),
+                             std::clamp(int(sc.height_pt * p.position[3]), 60, 1200));
+        const auto [lo, hi] = std::minmax_element(c.grid.values.begin(), c.grid.values.end());
         c.levels = p.levels;
         if (c.levels.empty())
-            for (int k = 0; k < p.level_count; ++k) c.levels.push_back(lo + (hi - lo) * (k + 0.5) / p.level_count);
+            for (int k = 0; k < p.level_count; ++k) c.levels.push_back(*lo + (*hi - *lo) * (k + 0.5) / p.level_count);
         c.s = solid();
         c.arrows_per_curve = p.arrows;
-        const bool linear = m.kind == sim::model_kind::linear || m.kind == sim::model_kind::linear_damped;
-        c.direction = [w2, linear](render::point q) {
-            return render::point{q.y, linear ? -w2 * q.x : -w2 * std::sin(q.x)};
-        };
+        c.direction = vector_field(m);
+        c.inline_labels = p.level_labels;
         out.layers.emplace_back(std::move(c));
     }
     if (p.separatrix) {

@@ -47,6 +47,10 @@ struct panel_spec {
     double duration = 10;                   // s, of each trajectory
     bool separatrix = false;                // highlight H = w^2
     int arrows = 0;                         // arrows per curve
+    std::string field = "none";             // none | quiver | streamlines: the vector field
+    bool heatmap = false;                   // the energy as a heat map with a colour bar
+    std::string heatmap_label;              // the colour bar's label
+    bool level_labels = false;              // the level's value on each level curve
     // periods
     std::vector<std::string> approximations;  // names from sim::period_approximations()
     bool exact = true;                        // draw the exact T

@@ -26,7 +26,8 @@ const std::map<std::string, kind_info>& kinds() {
         {"rig-simple", {panel_kind::rig_simple, {"phi", "forces"}, quantity::angle, quantity::angle}},
         {"rig-double", {panel_kind::rig_double, {"phi", "gamma"}, quantity::angle, quantity::angle}},
         {"phase-portrait", {panel_kind::phase_portrait,
-                            {"x", "y", "curves", "levels", "level_count", "starts", "duration", "separatrix", "arrows", "legend"},
+                            {"x", "y", "curves", "levels", "level_count", "starts", "duration", "separatrix", "arrows", "legend",
+                             "field", "heatmap", "heatmap_label", "level_labels"},
                             quantity::angle, quantity::angular_velocity}},
         {"linearized-portrait", {panel_kind::linearized_portrait, {"x", "y", "arrows"}, quantity::angle, quantity::angular_velocity}},
         {"period-curves", {panel_kind::period_curves, {"x", "y", "approximations", "exact", "legend"}, quantity::angle, quantity::time}},
@@ -153,6 +154,12 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
         p.separatrix = r.boolean("separatrix", false);
         if (p.separatrix && m.kind != sim::model_kind::simple) r.fail("separatrix", "the separatrix exists for the simple model only");
         p.arrows = int(r.integer("arrows", 0, 0, 20));
+        p.field = r.choice("field", "none", {"none", "quiver", "streamlines"});
+        p.heatmap = r.boolean("heatmap", false);
+        p.heatmap_label = r.text("heatmap_label", "<i>H</i>");
+        check_markup_at(r, "heatmap_label", p.heatmap_label);
+        p.level_labels = r.boolean("level_labels", false);
+        if (p.level_labels && p.trajectories) r.fail("level_labels", "level labels need curves = \"levels\"");
         if (m.is_double()) r.fail("kind", "a phase portrait needs a single-pendulum model");
         break;
     }

@@ -150,13 +150,14 @@ TEST_CASE("scene: errors name file:line:column, the key and what is allowed") {
     }
 }
 
-TEST_CASE("scene: every thesis scene parses in both languages") {
+TEST_CASE("scene: every ready scene parses in both languages") {
     int n = 0;
-    for (const auto& e : std::filesystem::directory_iterator(std::string(KYVADLO_SOURCE_DIR) + "/scenes/thesis")) {
-        CAPTURE(e.path().string());
-        CHECK_NOTHROW(scene::parse_scene_file(e.path().string(), opts("cs")));
-        CHECK_NOTHROW(scene::parse_scene_file(e.path().string(), opts("en")));
-        ++n;
-    }
-    CHECK(n == 12);
+    for (const auto& gallery : std::filesystem::directory_iterator(std::string(KYVADLO_SOURCE_DIR) + "/scenes"))
+        for (const auto& e : std::filesystem::directory_iterator(gallery.path())) {
+            CAPTURE(e.path().string());
+            CHECK_NOTHROW(scene::parse_scene_file(e.path().string(), opts("cs")));
+            CHECK_NOTHROW(scene::parse_scene_file(e.path().string(), opts("en")));
+            ++n;
+        }
+    CHECK(n >= 14);
 }
