@@ -8,7 +8,7 @@ packages=(
   libboost-dev libfmt-dev libcli11-dev doctest-dev
   libcairo2-dev libpango1.0-dev libtomlplusplus-dev libpng-dev
   fonts-cmu fonts-dejavu-core
-  poppler-utils librsvg2-bin
+  poppler-utils librsvg2-bin librsvg2-dev libpoppler-glib-dev
   python3
 )
 

@@ -55,6 +55,14 @@ add_library(kyvadlo_scene STATIC
   scene/toml_reader.cpp)
 target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
 
+# compare: image comparison for regression tests (PNG; SVG through librsvg, PDF through poppler).
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
+pkg_check_modules(POPPLER REQUIRED IMPORTED_TARGET poppler-glib)
+add_library(kyvadlo_compare STATIC
+  compare/image.cpp
+  compare/metrics.cpp)
+target_link_libraries(kyvadlo_compare PUBLIC kyvadlo_render PRIVATE PkgConfig::RSVG PkgConfig::POPPLER kyvadlo_options)
+
 # The thin command-line executable.
 add_executable(kyvadlo
   cli/main.cpp
@@ -63,8 +71,9 @@ add_executable(kyvadlo
   cli/cmd_simulate.cpp
   cli/cmd_stability.cpp
   cli/cmd_bench.cpp
-  cli/cmd_render.cpp)
+  cli/cmd_render.cpp
+  cli/cmd_compare.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(kyvadlo PRIVATE kyvadlo_scene CLI11::CLI11 Threads::Threads kyvadlo_options)
+target_link_libraries(kyvadlo PRIVATE kyvadlo_scene kyvadlo_compare CLI11::CLI11 Threads::Threads kyvadlo_options)
 # Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
 target_compile_definitions(kyvadlo PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,10 @@
 find_package(doctest REQUIRED)
 
+# Pinned fonts: every test renders through the project's own fontconfig file.
+set(KYVADLO_FONT_CACHE ${CMAKE_CURRENT_BINARY_DIR}/fontconfig-cache)
+configure_file(fonts/fonts.conf.in ${CMAKE_CURRENT_BINARY_DIR}/fonts.conf @ONLY)
+set(KYVADLO_TEST_ENV "FONTCONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/fonts.conf")
+
 add_executable(kyvadlo_sim_tests
   main.cpp
   sim/test_units.cpp
@@ -23,9 +28,34 @@ add_executable(kyvadlo_render_tests
   scene/test_scene_parse.cpp)
 target_link_libraries(kyvadlo_render_tests PRIVATE kyvadlo_scene doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_render_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-doctest_discover_tests(kyvadlo_render_tests)
+doctest_discover_tests(kyvadlo_render_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
 
 # The command line, end to end: exit codes, formats, messages.
-add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
+add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Image regression: every scene in scenes/ against its reference PNG (frozen test style, 50 dpi),
+# strictly: 1 level per channel, 0 pixels over it. A failure prints the path of the
+# expected | difference | actual image in test-output/. KYVADLO_UPDATE_REFERENCES=1 rewrites the
+# references, and that run still fails.
+file(GLOB KYVADLO_SCENES ${PROJECT_SOURCE_DIR}/scenes/*/*.toml)
+foreach(scene ${KYVADLO_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME reference/${name}
+           COMMAND $<TARGET_FILE:kyvadlo> compare --scenes ${scene}
+                   --references ${CMAKE_CURRENT_SOURCE_DIR}/references
+                   -o ${CMAKE_BINARY_DIR}/test-output --threshold 1 --max-pixels 0 --dpi 50)
+  set_tests_properties(reference/${name} PROPERTIES ENVIRONMENT "${KYVADLO_TEST_ENV}")
+endforeach()
+
+# The suite notices a deliberate change, and every scene gives the same bytes across runs and
+# thread counts.
+add_test(NAME reference-catches-a-change
+         COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/references/test_catches_change.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME determinism
+         COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/references/test_determinism.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

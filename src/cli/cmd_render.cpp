@@ -49,6 +49,7 @@ struct render_args {
     std::string out = "output", formats, style, lang = "cs", gallery;
     bool quiet = false;
     int threads = 0;  // 0: one per core
+    double dpi = 0;   // 0: the scene's
 };
 
 void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir) {
@@ -56,6 +57,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     po.lang = a.lang;
     po.style_override = a.style;
     po.style_dirs = {(data_dir() / "styles").string()};
+    po.dpi = a.dpi;
     scene::render_request req;
     req.out_dir = out_dir;
     req.formats = parse_formats(a.formats);
@@ -128,6 +130,7 @@ void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("--style", a.style, "Style name (styles/NAME.toml) or a .toml path, instead of the scene's");
     sub.add_option("--lang", a.lang, "Language of the labels: cs or en")->capture_default_str();
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
+    sub.add_option("--dpi", a.dpi, "PNG resolution instead of the scene's")->check(CLI::Range(10.0, 2400.0));
     sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")
         ->check(CLI::Range(1, 256));
 }

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     kyvadlo::cli::add_stability_command(app);
     kyvadlo::cli::add_bench_command(app);
     kyvadlo::cli::add_render_commands(app);
+    kyvadlo::cli::add_compare_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -40,5 +41,5 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "kyvadlo: internal error: {}\n", e.what());
         return 1;
     }
-    return 0;
+    return kyvadlo::cli::exit_status;
 }

@@ -46,9 +46,11 @@ void check(cairo_status_t st, std::string_view what) {
         throw error(fmt::format("cairo: {}: {}", what, cairo_status_to_string(st)));
 }
 
+}  // namespace
+
 // PNG through libpng rather than cairo_surface_write_to_png_stream: opaque images are written
-// as RGB (no alpha channel), with compression level 3 and two filters, which is 4-5x faster
-// than Cairo's writer for 300 dpi figures at a few percent larger files.
+// as RGB (no alpha channel), with compression level 2 and the Up filter, about twice as fast
+// as Cairo's writer for 300 dpi figures at 5-30 % larger files.
 std::string encode_png(cairo_surface_t* img) {
     const int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
     const int stride = cairo_image_surface_get_stride(img);
@@ -98,6 +100,8 @@ std::string encode_png(cairo_surface_t* img) {
     png_destroy_write_struct(&png, &info);
     return out;
 }
+
+namespace {
 
 // PostScript carries "%%CreationDate: <now>"; replace it with a fixed date.
 std::string fix_ps_date(std::string ps) {

@@ -28,6 +28,9 @@ struct page {
 // file's bytes. Throws kyvadlo::error with Cairo's status message if drawing failed.
 std::string render_to_bytes(format f, const page& p, const std::function<void(cairo_t*)>& draw);
 
+// PNG bytes of an ARGB32 image surface: RGB when it is opaque, else RGBA; deterministic.
+std::string encode_png(cairo_surface_t* image);
+
 // Renumbers Cairo's process-wide SVG ids (surface12, glyph3-7, clip5, ...) in order of
 // first appearance, so a document's bytes do not depend on what was drawn before it.
 std::string renumber_svg_ids(std::string_view svg);

@@ -81,6 +81,7 @@ struct parse_options {
     std::string lang = "cs";                 // cs | en
     std::string style_override;              // --style NAME: replaces the scene's style
     std::vector<std::string> style_dirs;     // where "NAME" is looked up as NAME.toml
+    double dpi = 0;                          // > 0: replaces the scene's PNG resolution
 };
 
 // Parses and validates a scene file; throws usage_error naming file:line:column.

@@ -269,6 +269,7 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
             }
         }
     }
+    if (opt.dpi > 0) sc.dpi = opt.dpi;
     if (sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72 > 2.5e8)
         top.fail("scene", fmt::format("the PNG would have {:.3g} pixels; at most 2.5e8 (lower dpi or size)",
                                       sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72));
