@@ -25,8 +25,9 @@ add_executable(kyvadlo_render_tests
   render/test_contour.cpp
   render/test_surface.cpp
   render/test_ticks.cpp
-  scene/test_scene_parse.cpp)
-target_link_libraries(kyvadlo_render_tests PRIVATE kyvadlo_scene doctest::doctest kyvadlo_options)
+  scene/test_scene_parse.cpp
+  compare/test_metrics.cpp)
+target_link_libraries(kyvadlo_render_tests PRIVATE kyvadlo_scene kyvadlo_compare doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_render_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_render_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
 

@@ -155,9 +155,47 @@ std::vector<point> to_page(const transform& tr, const polyline& pl) {
     return out;
 }
 
+void marker_path(cairo_t* cr, marker_kind m, point c, double size) {
+    const double r = 0.5 * size;
+    switch (m) {
+    case marker_kind::none: return;
+    case marker_kind::circle:
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, c.x, c.y, r, 0, 6.283185307179586);
+        break;
+    case marker_kind::square: cairo_rectangle(cr, c.x - r, c.y - r, size, size); break;
+    case marker_kind::triangle:
+        cairo_move_to(cr, c.x, c.y - 1.15 * r);
+        cairo_line_to(cr, c.x + r, c.y + 0.6 * r);
+        cairo_line_to(cr, c.x - r, c.y + 0.6 * r);
+        cairo_close_path(cr);
+        break;
+    case marker_kind::diamond:
+        cairo_move_to(cr, c.x, c.y - 1.2 * r);
+        cairo_line_to(cr, c.x + r, c.y);
+        cairo_line_to(cr, c.x, c.y + 1.2 * r);
+        cairo_line_to(cr, c.x - r, c.y);
+        cairo_close_path(cr);
+        break;
+    }
+}
+
+void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const style& st) {
+    if (l.marker == marker_kind::none) return;
+    set_color(cr, stroke_color(l.s, st));
+    for (const auto& pl : l.lines)
+        for (std::size_t i = std::size_t(std::max(0, l.marker_first)); i < pl.size(); i += std::size_t(std::max(1, l.marker_every))) {
+            const point q = tr(pl[i]);
+            if (std::isfinite(q.x) && std::isfinite(q.y)) marker_path(cr, l.marker, q, l.marker_size_pt);
+        }
+    cairo_fill(cr);
+}
+
 void draw_layer(cairo_t* cr, const transform& tr, const line_layer& l, const style& st) {
     apply_stroke(cr, l.s, st);
-    for (const auto& pl : l.lines) stroke_polyline(cr, tr, pl);
+    if (l.line)
+        for (const auto& pl : l.lines) stroke_polyline(cr, tr, pl);
+    draw_markers(cr, tr, l, st);
     if (l.arrows_per_line > 0) {
         set_color(cr, stroke_color(l.s, st));
         for (const auto& pl : l.lines) arrows_along(cr, to_page(tr, pl), l.arrows_per_line, st.arrow_size_pt);
@@ -246,12 +284,16 @@ void draw_layer(cairo_t* cr, const transform& tr, const text_layer& t, const sty
 struct legend_entry {
     stroke s;
     std::string label;
+    marker_kind marker = marker_kind::none;
+    double marker_size_pt = 0;
+    bool line = true;
 };
 
 std::vector<legend_entry> legend_entries(const panel& p) {
     std::vector<legend_entry> entries;
     for (const auto& l : p.layers) {
-        if (const auto* ll = std::get_if<line_layer>(&l); ll && !ll->legend.empty()) entries.push_back({ll->s, ll->legend});
+        if (const auto* ll = std::get_if<line_layer>(&l); ll && !ll->legend.empty())
+            entries.push_back({ll->s, ll->legend, ll->marker, ll->marker_size_pt, ll->line});
         if (const auto* cl = std::get_if<contour_layer>(&l); cl && !cl->legend.empty()) entries.push_back({cl->s, cl->legend});
     }
     return entries;
@@ -293,9 +335,16 @@ void draw_legend(cairo_t* cr, const panel& p, const rect& plot, const style& st)
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const double cy = by + pad + row_h * (double(i) + 0.5);
         apply_stroke(cr, entries[i].s, st);
-        cairo_move_to(cr, bx + pad, cy);
-        cairo_line_to(cr, bx + pad + sample_w, cy);
-        cairo_stroke(cr);
+        if (entries[i].line) {
+            cairo_move_to(cr, bx + pad, cy);
+            cairo_line_to(cr, bx + pad + sample_w, cy);
+            cairo_stroke(cr);
+        }
+        if (entries[i].marker != marker_kind::none) {
+            set_color(cr, stroke_color(entries[i].s, st));
+            marker_path(cr, entries[i].marker, {bx + pad + 0.5 * sample_w, cy}, entries[i].marker_size_pt);
+            cairo_fill(cr);
+        }
         draw_text(cr, entries[i].label, f, st.foreground, bx + pad + sample_w + gap, cy, 0.0, 0.5);
     }
 }

@@ -36,13 +36,20 @@ struct stroke {
     int series = 0;  // index into the style's palette and dash cycle
 };
 
+enum class marker_kind { none, circle, square, triangle, diamond };
+
 // Curves in data coordinates, all stroked alike. Arrows (if any) show the direction of
-// increasing index along each curve.
+// increasing index along each curve; markers sit on every n-th point.
 struct line_layer {
     std::vector<polyline> lines;
     stroke s;
     std::string legend;   // markup; empty: not in the legend
     int arrows_per_line = 0;
+    marker_kind marker = marker_kind::none;
+    int marker_every = 1;        // a marker on every n-th point
+    int marker_first = 0;        // ... starting at this one
+    double marker_size_pt = 4;   // across, pt
+    bool line = true;            // false: markers only
 };
 
 // Level curves of a function sampled on a regular grid, by marching squares.

@@ -40,6 +40,18 @@ std::string legend(const std::string& name, const std::string& lang) {
     return cs ? it->second.first : it->second.second;
 }
 
+// Markers for the k-th approximation: a different shape each, about 12 along the curve,
+// staggered so that curves that meet do not stack their markers.
+void set_markers(render::line_layer& l, const panel_spec& p, int k, std::size_t n_points) {
+    if (!p.markers) return;
+    static constexpr render::marker_kind kinds[] = {render::marker_kind::circle, render::marker_kind::square,
+                                                    render::marker_kind::triangle, render::marker_kind::diamond};
+    l.marker = kinds[std::size_t(k) % 4];
+    l.marker_every = std::max(1, int(n_points / 12));
+    l.marker_size_pt = 3.6;
+    l.marker_first = (k % 4) * l.marker_every / 4;
+}
+
 // Amplitudes across the x axis; the first sample is moved off 0 where the curve needs it.
 std::vector<double> amplitudes(const scene& sc, const panel_spec& p) {
     const int n = samples_for(sc, p);
@@ -72,6 +84,7 @@ void build_period_curves(const scene& sc, const panel_spec& p, render::panel& ou
         render::polyline pl;
         for (double a : amp) pl.push_back({a, T0 * ap.ratio(a)});
         l.lines.push_back(std::move(pl));
+        set_markers(l, p, std::max(0, l.s.series - 1), amp.size());
         out.layers.emplace_back(std::move(l));
     }
 }
@@ -93,6 +106,7 @@ void build_period_errors(const scene& sc, const panel_spec& p, render::panel& ou
             pl.push_back({a, log ? (std::fabs(e) > 0 ? std::fabs(e) : std::numeric_limits<double>::quiet_NaN()) : e});
         }
         l.lines.push_back(std::move(pl));
+        set_markers(l, p, std::max(0, l.s.series - 1), amp.size());
         out.layers.emplace_back(std::move(l));
     }
 }

@@ -54,6 +54,7 @@ struct panel_spec {
     // periods
     std::vector<std::string> approximations;  // names from sim::period_approximations()
     bool exact = true;                        // draw the exact T
+    bool markers = false;                     // markers (circle, square, ...) on the approximations
     // rigs and modes
     double phi = 0.6, gamma = 0.3;            // rad
     bool forces = true;

@@ -30,8 +30,8 @@ const std::map<std::string, kind_info>& kinds() {
                              "field", "heatmap", "heatmap_label", "level_labels"},
                             quantity::angle, quantity::angular_velocity}},
         {"linearized-portrait", {panel_kind::linearized_portrait, {"x", "y", "arrows"}, quantity::angle, quantity::angular_velocity}},
-        {"period-curves", {panel_kind::period_curves, {"x", "y", "approximations", "exact", "legend"}, quantity::angle, quantity::time}},
-        {"period-errors", {panel_kind::period_errors, {"x", "y", "approximations", "legend"}, quantity::angle, quantity::plain}},
+        {"period-curves", {panel_kind::period_curves, {"x", "y", "approximations", "exact", "legend", "markers"}, quantity::angle, quantity::time}},
+        {"period-errors", {panel_kind::period_errors, {"x", "y", "approximations", "legend", "markers"}, quantity::angle, quantity::plain}},
         {"energy-surface", {panel_kind::energy_surface, {"x", "y", "z", "z_label", "plane_label", "azimuth", "elevation"},
                             quantity::angle, quantity::angular_velocity}},
         {"mode-shape", {panel_kind::mode_shape, {"mode", "phi", "period_label"}, quantity::angle, quantity::angle}},
@@ -194,6 +194,7 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
             p.approximations = {"T0", "lima-arun", "bernoulli"};
         }
         p.exact = p.kind == panel_kind::period_curves ? r.boolean("exact", true) : false;
+        p.markers = r.boolean("markers", false);
         if (p.x.max >= 3.14159265358979) r.fail("x", "amplitudes must stay below 180 deg");
         if (p.x.min < 0) r.fail("x", "amplitudes must be >= 0");
         if (m.kind != sim::model_kind::simple) r.fail("kind", "period panels need the simple model");

@@ -133,5 +133,17 @@ expect_status 2 "--lang de" -- render scenes/thesis/fig-4-1.toml -o "$tmp/x" --l
 expect_status 2 "no such scene file" -- render "$tmp/none.toml" -o "$tmp/x"
 expect_status 2 "gallery 'thesys'" -- gallery thesys -o "$tmp/x"
 
+# --- compare: exit statuses 0 same, 1 different (sizes too), 2 error
+"$k" render scenes/thesis/fig-4-3.toml -o "$tmp/cmp" --format png,svg --quiet
+"$k" render scenes/thesis/fig-4-3.toml -o "$tmp/cmp2" --format png --dpi 100 --quiet
+expect_status 0 "" -- compare "$tmp/cmp/fig-4-3.png" "$tmp/cmp/fig-4-3.png"
+expect_status 1 "" -- compare "$tmp/cmp/fig-4-3.png" "$tmp/cmp2/fig-4-3.png" --diff "$tmp/cmp/d.png"
+"$k" compare "$tmp/cmp/fig-4-3.png" "$tmp/cmp2/fig-4-3.png" | grep -q "sizes differ" && ok || bad "size mismatch not said"
+[ -s "$tmp/cmp/d.png" ] && ok || bad "no --diff image"
+expect_status 2 "cannot read" -- compare "$tmp/cmp/none.png" "$tmp/cmp/fig-4-3.png"
+echo "not an image" >"$tmp/cmp/notes.txt"
+expect_status 2 "unknown format" -- compare "$tmp/cmp/fig-4-3.png" "$tmp/cmp/notes.txt"
+expect_status 0 "" -- compare "$tmp/cmp/fig-4-3.svg" "$tmp/cmp/fig-4-3.png" --dpi 300 --threshold 255
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
