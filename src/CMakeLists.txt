@@ -18,8 +18,12 @@ add_library(kyvadlo_sim STATIC
   sim/simulate.cpp
   sim/crossings.cpp
   sim/normal_modes.cpp
-  sim/stability.cpp)
-target_link_libraries(kyvadlo_sim PUBLIC kyvadlo_core Boost::headers PRIVATE kyvadlo_options)
+  sim/stability.cpp
+  sim/lyapunov.cpp
+  sim/flip_map.cpp
+  sim/poincare.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(kyvadlo_sim PUBLIC kyvadlo_core Boost::headers Threads::Threads PRIVATE kyvadlo_options)
 
 # render: Cairo and Pango drawing of described figures; never includes odeint or libav.
 find_package(PkgConfig REQUIRED)
@@ -45,6 +49,7 @@ if(NOT TARGET tomlplusplus::tomlplusplus)
   add_library(tomlplusplus::tomlplusplus ALIAS PkgConfig::TOMLPP)
 endif()
 add_library(kyvadlo_scene STATIC
+  scene/build_chaos.cpp
   scene/build_diagrams.cpp
   scene/build_figure.cpp
   scene/build_period.cpp
@@ -72,8 +77,8 @@ add_executable(kyvadlo
   cli/cmd_stability.cpp
   cli/cmd_bench.cpp
   cli/cmd_render.cpp
-  cli/cmd_compare.cpp)
-find_package(Threads REQUIRED)
+  cli/cmd_compare.cpp
+  cli/cmd_chaos.cpp)
 target_link_libraries(kyvadlo PRIVATE kyvadlo_scene kyvadlo_compare CLI11::CLI11 Threads::Threads kyvadlo_options)
 # Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
 target_compile_definitions(kyvadlo PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

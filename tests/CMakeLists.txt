@@ -14,7 +14,8 @@ add_executable(kyvadlo_sim_tests
   sim/test_integrate.cpp
   sim/test_long_runs.cpp
   sim/test_double.cpp
-  sim/test_stability.cpp)
+  sim/test_stability.cpp
+  sim/test_chaos.cpp)
 target_link_libraries(kyvadlo_sim_tests PRIVATE kyvadlo_sim doctest::doctest kyvadlo_options)
 
 include(doctest)

@@ -64,44 +64,45 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     // Parse every scene first: a bad file stops the run before anything is written.
     std::vector<scene::scene> scenes;
     for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, po));
-    // One job per scene and format; the jobs are independent (each figure is described and
-    // drawn anew) and their bytes do not depend on the order or the thread they run in.
+    // Scenes run on the worker threads, and each scene's formats on the threads left; the
+    // bytes do not depend on the order or the thread anything runs in.
     struct job {
-        std::size_t scene;
-        render::format f;
         scene::render_report report;
         std::exception_ptr failure;
     };
-    std::vector<job> jobs;
-    for (std::size_t i = 0; i < scenes.size(); ++i)
-        for (const auto f : req.formats.empty() ? scenes[i].formats : req.formats) jobs.push_back({i, f, {}, nullptr});
+    std::vector<job> jobs(scenes.size());
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t n_threads = std::min<std::size_t>(jobs.size(), a.threads > 0 ? std::size_t(a.threads) : hw);
+    const std::size_t n_threads = a.threads > 0 ? std::size_t(a.threads) : hw;
+    const std::size_t scene_threads = std::min(n_threads, scenes.size());
+    req.threads = int(std::max<std::size_t>(1, n_threads / scene_threads));
     const auto t0 = std::chrono::steady_clock::now();
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
-        for (std::size_t k = next++; k < jobs.size(); k = next++) {
+        for (std::size_t k = next++; k < scenes.size(); k = next++) {
             try {
-                scene::render_request one = req;
-                one.formats = {jobs[k].f};
-                jobs[k].report = scene::render_scene(scenes[jobs[k].scene], one);
+                jobs[k].report = scene::render_scene(scenes[k], req);
             } catch (...) {
                 jobs[k].failure = std::current_exception();
             }
         }
     };
     std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < n_threads; ++t) pool.emplace_back(worker);
+    for (std::size_t t = 1; t < scene_threads; ++t) pool.emplace_back(worker);
     worker();
     for (auto& t : pool) t.join();
     for (const auto& j : jobs)
         if (j.failure) std::rethrow_exception(j.failure);
-    if (a.quiet) return;
     for (const auto& j : jobs)
-        for (const auto& f : j.report.files)
-            fmt::print("{}  ({} bytes; computed in {:.1f} ms, drawn and encoded in {:.1f} ms)\n", f.path, f.bytes,
+        for (const auto& n : j.report.notes) fmt::print(stderr, "note: {}\n", n);
+    if (a.quiet) return;
+    std::size_t n_files = 0;
+    for (const auto& j : jobs)
+        for (const auto& f : j.report.files) {
+            ++n_files;
+            fmt::print("{}  ({} bytes; computed in {:.1f} ms, drawn and encoded in {:.1f} ms for all formats)\n", f.path, f.bytes,
                        1e3 * j.report.build_seconds, 1e3 * j.report.draw_seconds);
-    fmt::print("{} scene(s), {} file(s) in {:.2f} s on {} thread(s)\n", scenes.size(), jobs.size(),
+        }
+    fmt::print("{} scene(s), {} file(s) in {:.2f} s on {} thread(s)\n", scenes.size(), n_files,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), n_threads);
 }
 

@@ -11,6 +11,7 @@ void add_stability_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_render_commands(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_chaos_commands(CLI::App& app);
 
 // Set by a command whose outcome is not an error but not success either (compare: 1).
 extern int exit_status;

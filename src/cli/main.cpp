@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     kyvadlo::cli::add_bench_command(app);
     kyvadlo::cli::add_render_commands(app);
     kyvadlo::cli::add_compare_command(app);
+    kyvadlo::cli::add_chaos_commands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

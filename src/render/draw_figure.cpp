@@ -350,7 +350,11 @@ void draw_legend(cairo_t* cr, const panel& p, const rect& plot, const style& st)
 }
 
 void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
-    const auto xt = make_ticks(p.x), yt = make_ticks(p.y);
+    // About one labelled tick per 5 tick-font sizes of width (4 of height): narrow panels get
+    // fewer ticks instead of overlapping labels.
+    const int x_target = std::clamp(int(outer.w / (5.0 * st.tick_font_size_pt)), 2, 8);
+    const int y_target = std::clamp(int(outer.h / (4.0 * st.tick_font_size_pt)), 2, 8);
+    const auto xt = make_ticks(p.x, x_target), yt = make_ticks(p.y, y_target);
     const font tf = tick_font(st), bf = body_font(st);
     double ytick_w = 0, xtick_h = 0;
     for (const auto& t : yt)

@@ -148,6 +148,9 @@ struct panel {
 struct figure {
     double width_pt = 425, height_pt = 283;  // 15 cm x 10 cm
     std::vector<panel> panels;
+    // Not drawn: what the builder has to say about the figure (a chaotic motion's
+    // predictability horizon, ...), printed by the command line.
+    std::vector<std::string> notes;
 };
 
 }  // namespace kyvadlo::render

@@ -39,7 +39,7 @@ std::vector<tick> pi_ticks(double lo, double hi, int target) {
     // Steps pi/4, pi/2, pi, 2 pi, ...: the smallest with at most target + 2 ticks.
     long denom = 4, mult = 1;  // step = mult * pi / denom
     auto count = [&] { return (hi - lo) / (double(mult) * pi / double(denom)); };
-    while (count() > target + 2) {
+    while (count() > target + 1) {
         if (denom > 1) denom /= 2;
         else mult *= 2;
     }

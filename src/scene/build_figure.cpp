@@ -42,6 +42,10 @@ render::figure build_figure(const scene& sc) {
         case panel_kind::rig_simple:
         case panel_kind::rig_double: build_rig(sc, p, out); break;
         case panel_kind::mode_shape: build_mode_shape(sc, p, out); break;
+        case panel_kind::flip_map: build_flip_map(sc, p, out, fig); break;
+        case panel_kind::poincare: build_poincare(sc, p, out); break;
+        case panel_kind::lyapunov_energy: build_lyapunov_energy(sc, p, out); break;
+        case panel_kind::lyapunov_convergence: build_lyapunov_convergence(sc, p, out, fig); break;
         }
         fig.panels.push_back(std::move(out));
     }

@@ -4,7 +4,11 @@
 #include "render/draw.hpp"
 #include "scene/build_figure.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <thread>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -21,12 +25,32 @@ render_report render_scene(const scene& sc, const render_request& req) {
     std::filesystem::create_directories(req.out_dir, ec);
     if (ec) throw error(fmt::format("cannot create the output folder '{}': {}", req.out_dir, ec.message()));
     render::page pg{sc.width_pt, sc.height_pt, sc.dpi, sc.title};
-    for (const auto f : req.formats.empty() ? sc.formats : req.formats) {
-        const std::string bytes = render::render_to_bytes(f, pg, [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
-        const std::string path = (std::filesystem::path(req.out_dir) / fmt::format("{}.{}", sc.name, render::extension(f))).string();
-        write_file_atomic(path, bytes);
-        rep.files.push_back({path, bytes.size()});
+    // The figure is described (and its physics computed) once; each format draws it.
+    const auto formats = req.formats.empty() ? sc.formats : req.formats;
+    std::vector<std::string> bytes(formats.size());
+    std::vector<std::exception_ptr> failures(formats.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t k = next++; k < formats.size(); k = next++) {
+            try {
+                bytes[k] = render::render_to_bytes(formats[k], pg, [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
+            } catch (...) {
+                failures[k] = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min<int>(req.threads, int(formats.size())); ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    for (const auto& f : failures)
+        if (f) std::rethrow_exception(f);
+    for (std::size_t k = 0; k < formats.size(); ++k) {
+        const std::string path = (std::filesystem::path(req.out_dir) / fmt::format("{}.{}", sc.name, render::extension(formats[k]))).string();
+        write_file_atomic(path, bytes[k]);
+        rep.files.push_back({path, bytes[k].size()});
     }
+    rep.notes = fig.notes;
     rep.build_seconds = std::chrono::duration<double>(t1 - t0).count();
     rep.draw_seconds = std::chrono::duration<double>(clock::now() - t1).count();
     return rep;

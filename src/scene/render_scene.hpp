@@ -12,6 +12,7 @@ namespace kyvadlo::scene {
 struct render_request {
     std::string out_dir = "output";
     std::vector<render::format> formats;  // empty: the scene's own
+    int threads = 1;                      // formats drawn concurrently (the bytes do not depend on it)
 };
 
 struct rendered_file {
@@ -23,6 +24,7 @@ struct render_report {
     std::vector<rendered_file> files;
     double build_seconds = 0;   // simulation and figure description
     double draw_seconds = 0;    // drawing and encoding all formats
+    std::vector<std::string> notes;  // what the figure's builder reports (render::figure::notes)
 };
 
 render_report render_scene(const scene& sc, const render_request& req);

@@ -22,7 +22,11 @@ enum class panel_kind {
     period_curves,        // Figure 4.3: T and approximations against the amplitude
     period_errors,        // Figure 4.4: relative errors of approximations against the amplitude
     energy_surface,       // Figure 4.2: H(phi, v) as a surface with the plane h = w^2
-    mode_shape            // the double pendulum's normal modes
+    mode_shape,           // the double pendulum's normal modes
+    flip_map,             // time until either arm flips, over (phi0, gamma0) from rest
+    poincare,             // a Poincare section (gamma, gamma') at phi = 0, phi' > 0
+    lyapunov_energy,      // the largest Lyapunov exponent against the energy
+    lyapunov_convergence  // the running exponent of both methods against time
 };
 
 struct axis_spec {
@@ -60,6 +64,13 @@ struct panel_spec {
     bool forces = true;
     std::string mode = "in-phase";
     std::string period_label;                 // markup before the periods in mode panels
+    // chaos
+    int size = 120;                            // flip map: starts per side
+    double t_max = 0;                          // flip map: longest time, s (0: 100 sqrt(l1/g))
+    double tol = 1e-8;                         // integration tolerance of chaos panels
+    double energy = 0;                         // Poincare: the energy, J
+    int count = 12;                            // Poincare: starts; Lyapunov: energies
+    std::vector<double> energies;              // Lyapunov: [min, max] of the energy, J
     // surface
     double azimuth = -37.5, elevation = 30, z_min = 0, z_max = 1;
     std::string z_label, plane_label;

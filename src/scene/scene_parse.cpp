@@ -35,6 +35,10 @@ const std::map<std::string, kind_info>& kinds() {
         {"energy-surface", {panel_kind::energy_surface, {"x", "y", "z", "z_label", "plane_label", "azimuth", "elevation"},
                             quantity::angle, quantity::angular_velocity}},
         {"mode-shape", {panel_kind::mode_shape, {"mode", "phi", "period_label"}, quantity::angle, quantity::angle}},
+        {"flip-map", {panel_kind::flip_map, {"x", "y", "size", "t_max", "tol"}, quantity::angle, quantity::angle}},
+        {"poincare", {panel_kind::poincare, {"x", "y", "energy", "count", "duration", "tol"}, quantity::angle, quantity::angular_velocity}},
+        {"lyapunov-energy", {panel_kind::lyapunov_energy, {"x", "y", "energies", "count", "duration", "tol"}, quantity::plain, quantity::plain}},
+        {"lyapunov-convergence", {panel_kind::lyapunov_convergence, {"x", "y", "phi", "gamma", "duration", "tol", "legend"}, quantity::time, quantity::plain}},
     };
     return k;
 }
@@ -212,6 +216,31 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
         p.azimuth = r.quantity("azimuth", quantity::plain, -37.5, -360, 360);
         p.elevation = r.quantity("elevation", quantity::plain, 30, 0, 90);
         if (m.kind != sim::model_kind::simple) r.fail("kind", "the energy surface is drawn for the simple model");
+        break;
+    }
+    case panel_kind::flip_map:
+    case panel_kind::poincare:
+    case panel_kind::lyapunov_energy:
+    case panel_kind::lyapunov_convergence: {
+        if (!m.is_double()) r.fail("kind", "chaos panels need the double model");
+        p.tol = r.quantity("tol", quantity::plain, 1e-8, 1e-14, 1e-3);
+        p.duration = r.quantity("duration", quantity::time, p.kind == panel_kind::poincare ? 300.0 : 60.0, 1e-3, 1e6);
+        p.count = int(r.integer("count", p.kind == panel_kind::poincare ? 12 : 24, 1, 1000));
+        p.size = int(r.integer("size", 120, 2, 4000));
+        p.t_max = r.quantity("t_max", quantity::time, 0.0, 0.0, 1e6);
+        p.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
+        p.energies = r.quantities("energies", quantity::plain);
+        if (p.kind == panel_kind::lyapunov_energy && p.energies.size() != 2)
+            r.fail("energies", "expected [min, max] energies in J");
+        if (p.kind == panel_kind::poincare && !r.has("energy")) r.fail("energy", "a Poincare section needs the energy (J)");
+        p.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
+        p.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
+        if (p.kind == panel_kind::flip_map && !r.has("x")) {
+            p.x = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>φ</i><sub>0</sub>"};
+        }
+        if (p.kind == panel_kind::flip_map && !r.has("y")) {
+            p.y = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
+        }
         break;
     }
     case panel_kind::mode_shape:

@@ -133,6 +133,27 @@ expect_status 2 "--lang de" -- render scenes/thesis/fig-4-1.toml -o "$tmp/x" --l
 expect_status 2 "no such scene file" -- render "$tmp/none.toml" -o "$tmp/x"
 expect_status 2 "gallery 'thesys'" -- gallery thesys -o "$tmp/x"
 
+# --- chaos: lyapunov JSON, flip map CSV and figure, bad input
+"$k" lyapunov --phi0 120deg --gamma0 120deg --t-end 60 --json >"$tmp/ly.json"
+python3 - "$tmp/ly.json" <<'PY' && ok || bad "lyapunov JSON"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert 0.8 < d["lambda_max"] < 2.5, d["lambda_max"]
+assert d["predictability_horizon"] > 0 and len(d["convergence"]) == 120
+PY
+"$k" flipmap --size 12 --t-max 20 -o "$tmp/fm.csv" >/dev/null
+python3 - "$tmp/fm.csv" <<'PY' && ok || bad "flipmap CSV"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert list(rows[0].keys()) == ["phi0", "gamma0", "t_flip"]
+assert len(rows) == 144
+assert any(r["t_flip"] == "" for r in rows) and any(r["t_flip"] != "" for r in rows)
+PY
+"$k" flipmap --size 12 --t-max 20 -o "$tmp/fm.svg" >/dev/null && [ -s "$tmp/fm.svg" ] && ok || bad "flipmap figure"
+expect_status 2 "--size" -- flipmap --size 1 -o "$tmp/x.csv"
+expect_status 2 "-o" -- flipmap --size 10 -o "$tmp/x.gif"
+expect_status 2 "--method" -- lyapunov --method guess --t-end 1
+
 # --- compare: exit statuses 0 same, 1 different (sizes too), 2 error
 "$k" render scenes/thesis/fig-4-3.toml -o "$tmp/cmp" --format png,svg --quiet
 "$k" render scenes/thesis/fig-4-3.toml -o "$tmp/cmp2" --format png --dpi 100 --quiet

@@ -12,12 +12,16 @@ TEST_CASE("ticks: multiples of pi with true minus signs") {
     std::vector<std::string> labels;
     for (const auto& x : t) labels.push_back(x.label);
     CHECK(labels == std::vector<std::string>{"\u22123π", "\u22122π", "\u2212π", "0", "π", "2π", "3π"});
-    const auto half = make_ticks(axis{-pi, pi, axis_scale::linear, tick_kind::pi, ""});
+    const auto half = make_ticks(axis{-pi, pi, axis_scale::linear, tick_kind::pi, ""}, 8);
     labels.clear();
     for (const auto& x : half) labels.push_back(x.label);
     CHECK(labels.front() == "\u2212π");
     CHECK(std::find(labels.begin(), labels.end(), "π/2") != labels.end());
     CHECK(std::find(labels.begin(), labels.end(), "\u22123π/4") != labels.end());
+    // Fewer ticks wanted (a narrow panel): steps of pi/2 instead of pi/4.
+    labels.clear();
+    for (const auto& x : make_ticks(axis{-pi, pi, axis_scale::linear, tick_kind::pi, ""}, 4)) labels.push_back(x.label);
+    CHECK(labels == std::vector<std::string>{"\u2212π", "\u2212π/2", "0", "π/2", "π"});
     CHECK(pi_label(3, 2) == "3π/2");
     CHECK(pi_label(-2, 2) == "\u2212π");
 }

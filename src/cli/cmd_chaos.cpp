@@ -1,0 +1,131 @@
+// kyvadlo lyapunov | flipmap: the double pendulum's chaos.
+#include "cli/cli_values.hpp"
+#include "cli/commands.hpp"
+#include "cli/json_writer.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "render/draw.hpp"
+#include "render/surface.hpp"
+#include "scene/build_figure.hpp"
+#include "sim/flip_map.hpp"
+#include "sim/lyapunov.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::cli {
+
+namespace {
+
+struct lyapunov_args {
+    model_options model;
+    std::string t_end = "100", tol = "1e-10", renorm = "0.5", method = "variational", limit = "0.01";
+    bool json = false;
+};
+
+void run_lyapunov(const lyapunov_args& a) {
+    sim::model m = to_model(a.model);
+    if (!m.is_double()) throw value_error("--model", fmt::format("'{}'", a.model.model), "double (the exponent is for the double pendulum)");
+    const sim::initial_state s = to_state(a.model);
+    sim::lyapunov_options o;
+    o.t_end = parse_option("--t-end", a.t_end, quantity::time);
+    o.tol = parse_option("--tol", a.tol, quantity::plain);
+    o.renormalise = parse_option("--renormalise", a.renorm, quantity::time);
+    if (!(o.tol >= 1e-15 && o.tol <= 1e-3)) throw value_error("--tol", a.tol, "a tolerance in [1e-15, 1e-3]");
+    if (a.method == "variational") o.how = sim::lyapunov_method::variational;
+    else if (a.method == "two-trajectories") o.how = sim::lyapunov_method::two_trajectories;
+    else throw value_error("--method", fmt::format("'{}'", a.method), "variational, two-trajectories");
+    const double limit = parse_option("--display-limit", a.limit, quantity::angle);
+    const auto r = sim::largest_lyapunov(m, s, o);
+    const double horizon = sim::predictability_horizon(r.lambda_max, o.tol, limit);
+    if (a.json) {
+        json_writer j;
+        j.begin_object().field("lambda_max", r.lambda_max).field("method", a.method).field("t_end", o.t_end);
+        j.field("tol", o.tol).field("display_limit", limit).field("predictability_horizon", horizon);
+        j.key("convergence").begin_array();
+        for (std::size_t i = 0; i < r.t.size(); ++i) j.begin_array().value(r.t[i]).value(r.running[i]).end_array();
+        j.end_array().end_object();
+        fmt::print("{}\n", j.str());
+        return;
+    }
+    fmt::print("largest Lyapunov exponent: {:.6g} 1/s ({}, {} s, tolerance {:g})\n", r.lambda_max, a.method, o.t_end, o.tol);
+    const std::size_t n = r.running.size();
+    fmt::print("convergence: at t = {:g} s: {:.6g}, {:g} s: {:.6g}, {:g} s: {:.6g}\n", r.t[n / 4], r.running[n / 4],
+               r.t[n / 2], r.running[n / 2], r.t[n - 1], r.running[n - 1]);
+    if (std::isfinite(horizon))
+        fmt::print("predictability horizon: {:.3g} s (an error of {:g} grows to {:g} rad)\n", horizon, o.tol, limit);
+    else
+        fmt::print("predictability horizon: none found (the exponent is not positive: regular motion)\n");
+}
+
+struct flipmap_args {
+    model_options model;
+    int size = 200, threads = 0;
+    std::string t_max = "", tol = "1e-8", out, lang = "cs";
+};
+
+void run_flipmap(const flipmap_args& a) {
+    sim::model m = to_model(a.model);
+    m.kind = sim::model_kind::double_pendulum;
+    const double scale = std::sqrt(m.l1 / m.g);  // time unit sqrt(l/g)
+    const double t_max = a.t_max.empty() ? 100 * scale : parse_option("--t-max", a.t_max, quantity::time);
+    const double tol = parse_option("--tol", a.tol, quantity::plain);
+    if (a.out.empty()) throw value_error("-o", "''", "a file name ending in .csv, .png, .svg or .pdf");
+    const std::string ext = std::filesystem::path(a.out).extension().string();
+    if (ext != ".csv" && !render::parse_format(ext.empty() ? "" : ext.substr(1)))
+        throw value_error("-o", a.out, "a file name ending in .csv, .png, .svg, .pdf, .ps or .eps");
+    const auto fm = sim::compute_flip_map(m, a.size, t_max, tol, a.threads);
+    fmt::print("flip map {}x{}: {} of {} starts integrated (the rest cannot flip by energy), {:.2f} s on {} thread(s)\n", a.size,
+               a.size, fm.integrated, std::size_t(a.size) * a.size, fm.seconds, fm.threads);
+    if (ext == ".csv") {
+        std::string csv = "phi0,gamma0,t_flip\n";
+        for (int j = 0; j < a.size; ++j)
+            for (int i = 0; i < a.size; ++i) {
+                const double t = fm.t_flip[std::size_t(j) * a.size + i];
+                csv += t >= 0 ? fmt::format("{},{},{}\n", sim::flip_map_angle(a.size, i), sim::flip_map_angle(a.size, j), t)
+                              : fmt::format("{},{},\n", sim::flip_map_angle(a.size, i), sim::flip_map_angle(a.size, j));
+            }
+        write_file_atomic(a.out, csv);
+    } else {
+        const render::format f = *render::parse_format(ext.substr(1));
+        const render::figure fig = scene::flip_map_figure(fm, m, t_max, a.lang, 15 * 72 / 2.54, 12 * 72 / 2.54);
+        render::style st;  // the built-in defaults: CMU Serif, viridis
+        const std::string bytes = render::render_to_bytes(f, {fig.width_pt, fig.height_pt, 200, "flip map"},
+                                                          [&](cairo_t* cr) { render::draw_figure(cr, fig, st); });
+        write_file_atomic(a.out, bytes);
+    }
+    fmt::print("{}\n", a.out);
+}
+
+}  // namespace
+
+void add_chaos_commands(CLI::App& app) {
+    auto l = std::make_shared<lyapunov_args>();
+    l->model.model = "double";
+    auto* ly = app.add_subcommand("lyapunov", "The double pendulum's largest Lyapunov exponent (1/s), its convergence, and the predictability horizon");
+    add_model_options(*ly, l->model, true);
+    ly->add_option("--t-end", l->t_end, "Duration, s")->capture_default_str();
+    ly->add_option("--tol", l->tol, "dopri5 tolerance")->capture_default_str();
+    ly->add_option("--renormalise", l->renorm, "Interval between renormalisations, s")->capture_default_str();
+    ly->add_option("--method", l->method, "variational | two-trajectories")->capture_default_str();
+    ly->add_option("--display-limit", l->limit, "The angle error a picture can show, for the predictability horizon (rad or deg)")->capture_default_str();
+    ly->add_flag("--json", l->json, "JSON output: lambda_max in 1/s, predictability_horizon in s, convergence [[t, lambda]]");
+    ly->callback([l] { run_lyapunov(*l); });
+
+    auto f = std::make_shared<flipmap_args>();
+    f->model.model = "double";
+    auto* fl = app.add_subcommand("flipmap", "Flip-time map of the double pendulum from rest over (phi0, gamma0) in [-pi, pi]^2, as a figure or CSV");
+    add_model_options(*fl, f->model, false);
+    fl->add_option("--size", f->size, "Starts per side (N x N)")->check(CLI::Range(2, 20000))->capture_default_str();
+    fl->add_option("--t-max", f->t_max, "Longest time integrated, s (default 100 sqrt(l1/g))");
+    fl->add_option("--tol", f->tol, "dopri5 tolerance")->capture_default_str();
+    fl->add_option("--threads", f->threads, "Worker threads (default: one per core)")->check(CLI::Range(1, 256));
+    fl->add_option("--lang", f->lang, "Label language of the figure: cs or en")->capture_default_str();
+    fl->add_option("-o,--output", f->out, "FILE.csv (phi0,gamma0,t_flip; empty t_flip: no flip) or FILE.png/.svg/.pdf")->required();
+    fl->callback([f] { run_flipmap(*f); });
+}
+
+}  // namespace kyvadlo::cli

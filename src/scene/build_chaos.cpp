@@ -1,0 +1,144 @@
+// The double pendulum's chaos: flip-time maps, Poincare sections, Lyapunov exponents.
+#include "scene/build_figure.hpp"
+#include "sim/flip_map.hpp"
+#include "sim/lyapunov.hpp"
+#include "sim/poincare.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::scene {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+render::heatmap_layer flip_heatmap(const sim::flip_map& fm, const sim::model& m, const std::string& lang) {
+    render::heatmap_layer h;
+    h.grid.nx = h.grid.ny = fm.size;
+    h.grid.x0 = h.grid.y0 = sim::flip_map_angle(fm.size, 0);
+    h.grid.x1 = h.grid.y1 = sim::flip_map_angle(fm.size, fm.size - 1);
+    const double unit = std::sqrt(m.l1 / m.g);
+    double hi = 0;
+    for (double t : fm.t_flip) {
+        h.grid.values.push_back(t > 0 ? std::log10(t / unit) : std::numeric_limits<double>::quiet_NaN());
+        if (t > 0) hi = std::max(hi, std::log10(t / unit));
+    }
+    h.v_min = 0;
+    h.v_max = std::max(1.0, std::ceil(hi));
+    h.bar_label = lang == "cs" ? "log<sub>10</sub>(<i>t</i><sub>flip</sub> / √(<i>l</i><sub>1</sub>/<i>g</i>))"
+                               : "log<sub>10</sub>(<i>t</i><sub>flip</sub> / √(<i>l</i><sub>1</sub>/<i>g</i>))";
+    return h;
+}
+
+}  // namespace
+
+render::figure flip_map_figure(const sim::flip_map& fm, const sim::model& m, double t_max, const std::string& lang,
+                               double width_pt, double height_pt) {
+    render::figure fig;
+    fig.width_pt = width_pt;
+    fig.height_pt = height_pt;
+    render::panel p;
+    p.x = {-pi, pi, render::axis_scale::linear, render::tick_kind::pi, "<i>φ</i><sub>0</sub>"};
+    p.y = {-pi, pi, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
+    p.equal_aspect = true;
+    p.title = fmt::format("{} {}×{}, <i>t</i> ≤ {:.3g} s", lang == "cs" ? "čas do převrácení," : "flip time,", fm.size, fm.size, t_max);
+    p.layers.emplace_back(flip_heatmap(fm, m, lang));
+    fig.panels.push_back(std::move(p));
+    return fig;
+}
+
+namespace detail {
+
+void build_flip_map(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
+    const sim::model& m = sc.model;
+    const double t_max = p.t_max > 0 ? p.t_max : 100 * std::sqrt(m.l1 / m.g);
+    const auto fm = sim::compute_flip_map(m, p.size, t_max, p.tol, 0);
+    out.equal_aspect = true;
+    out.layers.emplace_back(flip_heatmap(fm, m, sc.lang));
+    // Chaotic starts lose their individual flip times past the predictability horizon.
+    sim::lyapunov_options lo;
+    lo.t_end = std::min(100.0, t_max);
+    lo.tol = p.tol;
+    const double lambda = sim::largest_lyapunov(m, {2 * pi / 3, 0, 2 * pi / 3, 0}, lo).lambda_max;
+    const double horizon = sim::predictability_horizon(lambda, p.tol, 0.1);
+    fig.notes.push_back(fmt::format(
+        "{}: flip times past the predictability horizon {:.3g} s (lambda = {:.3g} 1/s at phi0 = gamma0 = 120 deg, tolerance "
+        "{:g}, display limit 0.1 rad) are not individually trustworthy; {} shows times up to {:g} s",
+        sc.name, horizon, lambda, p.tol, horizon < t_max ? "the map" : "the map stays within it:", t_max));
+}
+
+void build_poincare(const scene& sc, const panel_spec& p, render::panel& out) {
+    const sim::model& m = sc.model;
+    int series = 0;
+    for (int k = 0; k < p.count; ++k) {
+        const double g0 = -pi + 2 * pi * (k + 0.5) / p.count;
+        sim::initial_state s;
+        if (!sim::section_start(m, p.energy, g0, s)) continue;
+        const auto pts = sim::poincare_section(m, s, p.duration, p.tol);
+        render::line_layer l;
+        l.line = false;
+        l.marker = render::marker_kind::circle;
+        l.marker_size_pt = 1.1;
+        l.s.series = series++;
+        render::polyline pl;
+        for (const auto& q : pts) pl.push_back({q[0], q[1]});
+        l.lines.push_back(std::move(pl));
+        out.layers.emplace_back(std::move(l));
+    }
+}
+
+void build_lyapunov_energy(const scene& sc, const panel_spec& p, render::panel& out) {
+    // Starts from phi = gamma = 0 with phi' = gamma' = w: E = V(0, 0) + w^2 C.
+    const sim::model& m = sc.model;
+    const double v00 = -(m.m1 + m.m2) * m.g * m.l1 - m.m2 * m.g * m.l2;
+    const double c = 0.5 * (m.m1 + m.m2) * m.l1 * m.l1 + 0.5 * m.m2 * m.l2 * m.l2 + m.m2 * m.l1 * m.l2;
+    render::line_layer l;
+    l.marker = render::marker_kind::circle;
+    l.marker_size_pt = 3;
+    l.s.series = 0;
+    render::polyline pl;
+    for (int k = 0; k < p.count; ++k) {
+        const double e = p.energies[0] + (p.energies[1] - p.energies[0]) * k / std::max(1, p.count - 1);
+        if (e <= v00) continue;
+        const double w = std::sqrt((e - v00) / c);
+        sim::lyapunov_options lo;
+        lo.t_end = p.duration;
+        lo.tol = p.tol;
+        pl.push_back({e, sim::largest_lyapunov(m, {0, w, 0, w}, lo).lambda_max});
+    }
+    l.lines.push_back(std::move(pl));
+    out.layers.emplace_back(std::move(l));
+}
+
+void build_lyapunov_convergence(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
+    const sim::model& m = sc.model;
+    const sim::initial_state s{p.phi, 0, p.gamma, 0};
+    int series = 0;
+    double lambda = 0;
+    for (auto how : {sim::lyapunov_method::variational, sim::lyapunov_method::two_trajectories}) {
+        sim::lyapunov_options lo;
+        lo.how = how;
+        lo.t_end = p.duration;
+        lo.tol = p.tol;
+        const auto r = sim::largest_lyapunov(m, s, lo);
+        render::line_layer l;
+        l.s.series = series++;
+        l.legend = how == sim::lyapunov_method::variational ? (sc.lang == "cs" ? "variační rovnice" : "variational equations")
+                                                            : (sc.lang == "cs" ? "dvě blízké trajektorie" : "two nearby trajectories");
+        render::polyline pl;
+        for (std::size_t i = 0; i < r.t.size(); ++i) pl.push_back({r.t[i], r.running[i]});
+        l.lines.push_back(std::move(pl));
+        out.layers.emplace_back(std::move(l));
+        if (how == sim::lyapunov_method::variational) lambda = r.lambda_max;
+    }
+    fig.notes.push_back(fmt::format("{}: lambda_max = {:.4g} 1/s; predictability horizon {:.3g} s at tolerance {:g} for a 0.01 rad display limit",
+                                    sc.name, lambda, sim::predictability_horizon(lambda, p.tol, 0.01), p.tol));
+}
+
+}  // namespace detail
+
+}  // namespace kyvadlo::scene

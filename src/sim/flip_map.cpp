@@ -1,0 +1,109 @@
+#include "sim/flip_map.hpp"
+
+#include "core/error.hpp"
+#include "sim/models.hpp"
+
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/math/tools/roots.hpp>
+#include <boost/numeric/odeint.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <thread>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::sim {
+
+namespace odeint = boost::numeric::odeint;
+
+bool flip_impossible(const model& m, double phi0, double gamma0) {
+    const double e0 = -(m.m1 + m.m2) * m.g * m.l1 * std::cos(phi0) - m.m2 * m.g * m.l2 * std::cos(gamma0);
+    const double lower_over = -(m.m1 + m.m2) * m.g * m.l1 + m.m2 * m.g * m.l2;  // V(0, pi)
+    const double upper_over = (m.m1 + m.m2) * m.g * m.l1 - m.m2 * m.g * m.l2;   // V(pi, 0)
+    return e0 < std::min(lower_over, upper_over);
+}
+
+double flip_time(const model& m, double phi0, double gamma0, double t_max, double tol) {
+    constexpr double pi = std::numbers::pi;
+    if (flip_impossible(m, phi0, gamma0)) return -1;
+    const double_rhs sys = make_double_rhs(m);
+    auto stepper = odeint::make_dense_output(tol, tol, odeint::runge_kutta_dopri5<state4>());
+    stepper.initialize(state4{phi0, 0, gamma0, 0}, 0.0, 1e-3);
+    auto excess = [](const state4& x) { return std::max(std::fabs(x[0]), std::fabs(x[2])) - pi; };
+    std::size_t steps = 0;
+    while (stepper.current_time() < t_max) {
+        const auto [t0, t1] = stepper.do_step(sys);
+        if (++steps > 50'000'000) throw numeric_error("flip map: more than 5e7 steps for one start");
+        const state4& x = stepper.current_state();
+        if (!std::isfinite(x[0]) || !std::isfinite(x[2])) throw numeric_error(fmt::format("flip map: NaN at t = {} s", t1));
+        if (excess(x) >= 0) {
+            state4 probe;
+            auto f = [&](double t) {
+                stepper.calc_state(t, probe);
+                return excess(probe);
+            };
+            const double f0 = f(t0);
+            if (f0 >= 0) return t0 <= t_max ? t0 : -1;
+            std::uintmax_t iters = 60;
+            const auto r = boost::math::tools::toms748_solve(f, t0, t1, f0, excess(x),
+                                                             boost::math::tools::eps_tolerance<double>(40), iters);
+            const double t = 0.5 * (r.first + r.second);
+            return t <= t_max ? t : -1;
+        }
+    }
+    return -1;
+}
+
+double flip_map_angle(int size, int index) {
+    constexpr double pi = std::numbers::pi;
+    return -pi + (index + 0.5) * 2 * pi / size;
+}
+
+flip_map compute_flip_map(const model& m, int size, double t_max, double tol, int threads) {
+    validate(m);
+    if (!m.is_double()) throw usage_error("the flip map is computed for the double pendulum");
+    if (size < 2 || size > 20000) throw value_error("size", fmt::format("{}", size), "an integer from 2 to 20000");
+    if (!(t_max > 0 && std::isfinite(t_max))) throw value_error("t-max", fmt::format("{}", t_max), "a time > 0 s");
+    flip_map fm;
+    fm.size = size;
+    fm.t_flip.assign(std::size_t(size) * std::size_t(size), -1.0);
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    fm.threads = threads > 0 ? threads : int(hw);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::atomic<int> next_row{0};
+    std::atomic<std::size_t> integrated{0};
+    std::exception_ptr failure;
+    std::atomic<bool> failed{false};
+    // The symmetry (phi0, gamma0) -> (-phi0, -gamma0) of the equations is not used to halve the
+    // work: computing every start keeps the map an honest test of it.
+    auto worker = [&] {
+        try {
+            for (int j = next_row++; j < size && !failed; j = next_row++) {
+                const double g0 = flip_map_angle(size, j);
+                for (int i = 0; i < size; ++i) {
+                    const double p0 = flip_map_angle(size, i);
+                    if (flip_impossible(m, p0, g0)) continue;
+                    ++integrated;
+                    fm.t_flip[std::size_t(j) * size + i] = flip_time(m, p0, g0, t_max, tol);
+                }
+            }
+        } catch (...) {
+            failed = true;
+            failure = std::current_exception();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < fm.threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+    fm.integrated = integrated;
+    fm.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return fm;
+}
+
+}  // namespace kyvadlo::sim

@@ -1,0 +1,94 @@
+// The double pendulum's chaos: Lyapunov exponents, flip map, Poincare sections.
+#include "helpers.hpp"
+#include "sim/flip_map.hpp"
+#include "sim/lyapunov.hpp"
+#include "sim/poincare.hpp"
+
+#include <doctest/doctest.h>
+
+using namespace kyvadlo;
+using namespace kyvadlo::test;
+
+TEST_CASE("lyapunov: a regular orbit's exponent tends to zero") {
+    const auto m = double_pendulum();
+    const sim::initial_state s{5 * deg, 0, 5 * deg, 0};
+    // The finite-time estimate of a regular orbit fluctuates about zero with an amplitude that
+    // decays like ln(t)/t.
+    sim::lyapunov_options o;
+    o.t_end = 50;
+    const double early = std::fabs(sim::largest_lyapunov(m, s, o).lambda_max);
+    o.t_end = 800;
+    const double late = std::fabs(sim::largest_lyapunov(m, s, o).lambda_max);
+    MESSAGE("regular orbit: |lambda| after 50 s ", early, ", after 800 s ", late);
+    CHECK(early < 0.1);
+    CHECK(late < 0.005);
+    CHECK(late < early);
+}
+
+TEST_CASE("lyapunov: a chaotic orbit's exponent is reproducible and both methods agree") {
+    const auto m = double_pendulum();
+    const sim::initial_state s{120 * deg, 0, 120 * deg, 0};
+    sim::lyapunov_options o;
+    o.t_end = 1000;
+    const double a = sim::largest_lyapunov(m, s, o).lambda_max;
+    CHECK(sim::largest_lyapunov(m, s, o).lambda_max == a);  // bit for bit
+    o.how = sim::lyapunov_method::two_trajectories;
+    const double b = sim::largest_lyapunov(m, s, o).lambda_max;
+    MESSAGE("variational ", a, " 1/s, two trajectories ", b, " 1/s");
+    CHECK(a > 1.0);
+    CHECK(b == doctest::Approx(a).epsilon(0.05));
+}
+
+TEST_CASE("lyapunov: the predictability horizon") {
+    CHECK(sim::predictability_horizon(2.0, 1e-10, 1e-2) == doctest::Approx(std::log(1e8) / 2));
+    CHECK(std::isinf(sim::predictability_horizon(0.0, 1e-10, 1e-2)));
+    CHECK_THROWS_AS(sim::largest_lyapunov(single(sim::model_kind::simple), {1, 0}, {}), usage_error);
+}
+
+TEST_CASE("flip map: the symmetry (phi0, gamma0) -> (-phi0, -gamma0)") {
+    const auto m = double_pendulum(1.0, 1.0, 1.0, 1.0);
+    const int n = 24;
+    const auto fm = sim::compute_flip_map(m, n, 30.0, 1e-8, 2);
+    int flipped = 0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const double a = fm.t_flip[std::size_t(j) * n + i], b = fm.t_flip[std::size_t(n - 1 - j) * n + (n - 1 - i)];
+            CAPTURE(i);
+            CAPTURE(j);
+            REQUIRE(a == doctest::Approx(b).epsilon(1e-9));
+            flipped += a > 0;
+        }
+    CHECK(flipped > n * n / 4);
+    // The same map on one thread: identical.
+    CHECK(sim::compute_flip_map(m, n, 30.0, 1e-8, 1).t_flip == fm.t_flip);
+}
+
+TEST_CASE("flip map: no start in the energy-forbidden region ever flips") {
+    // Integrated anyway, for 200 s, right up to the boundary 2 cos phi0 + cos gamma0 = 1.
+    const auto m = double_pendulum();
+    int tested = 0;
+    for (double p0 = -170 * deg; p0 <= 170 * deg; p0 += 17 * deg)
+        for (double g0 = -170 * deg; g0 <= 170 * deg; g0 += 17 * deg) {
+            if (!sim::flip_impossible(m, p0, g0)) continue;
+            CHECK(2 * std::cos(p0) + std::cos(g0) > 1);  // the criterion for equal masses and lengths
+            const auto tr = run(m, {p0, 0, g0, 0}, 200.0, 20001, sim::method::dopri5, 1e-9, 0.0, false);
+            for (const auto& x : tr.x) REQUIRE(std::max(std::fabs(x[0]), std::fabs(x[2])) < pi);
+            ++tested;
+        }
+    CHECK(tested > 40);
+}
+
+TEST_CASE("poincare: section points lie where the energy allows") {
+    const auto m = double_pendulum();
+    const double energy = -25;
+    sim::initial_state s;
+    REQUIRE(sim::section_start(m, energy, 0.3, s));
+    CHECK(sim::energy(m, {s.phi0, s.dphi0, s.gamma0, s.dgamma0}) == doctest::Approx(energy).epsilon(1e-12));
+    const auto pts = sim::poincare_section(m, s, 200.0, 1e-10);
+    CHECK(pts.size() > 50);
+    for (const auto& p : pts) {
+        // On the section phi = 0: V(0, gamma) <= E.
+        REQUIRE(-(m.m1 + m.m2) * m.g * m.l1 - m.m2 * m.g * m.l2 * std::cos(p[0]) <= energy + 1e-6);
+    }
+    CHECK_FALSE(sim::section_start(m, -40, 0.0, s));  // below the minimum energy -29.4 J
+}
