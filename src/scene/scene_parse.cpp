@@ -260,13 +260,7 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
     if (opt.lang != "cs" && opt.lang != "en")
         throw value_error("--lang", opt.lang, "cs, en");
     if (!std::filesystem::exists(path)) throw usage_error(fmt::format("{}: no such scene file", path));
-    toml::table root;
-    try {
-        root = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        throw usage_error(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
-                                      e.source().begin.column, e.description()));
-    }
+    const toml::table root = parse_toml_file(path);
     const table_reader top(root, path, "scene file", {"scene", "model", "style", "panel"}, opt.lang);
     scene sc;
     sc.file = path;

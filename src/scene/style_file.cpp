@@ -98,13 +98,7 @@ render::style load_style(const std::string& name_or_path, const std::vector<std:
                                           fmt::join(known, ", ")));
         }
     }
-    toml::table t;
-    try {
-        t = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        throw usage_error(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
-                                      e.source().begin.column, e.description()));
-    }
+    const toml::table t = parse_toml_file(path);
     render::style st;
     st.name = std::filesystem::path(path).stem().string();
     apply_style(table_reader(t, path, "style", style_keys(), "cs"), st);

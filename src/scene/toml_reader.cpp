@@ -8,6 +8,15 @@
 
 namespace kyvadlo::scene {
 
+toml::table parse_toml_file(const std::string& path) {
+    try {
+        return toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        throw usage_error(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
+                                      e.source().begin.column, e.description()));
+    }
+}
+
 file_loc location_of(const std::string& file, const toml::node& n) {
     const auto& b = n.source().begin;
     return {file, int(b.line), int(b.column)};

@@ -1,6 +1,7 @@
 #include "sim/lyapunov.hpp"
 
 #include "core/error.hpp"
+#include "sim/dual.hpp"
 #include "sim/models.hpp"
 
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -18,20 +19,6 @@ namespace odeint = boost::numeric::odeint;
 
 namespace {
 
-// A dual number carrying one directional derivative: f(x + eps d) = f(x) + eps J d.
-struct dual {
-    double v = 0, d = 0;
-    dual() = default;
-    dual(double value) : v(value) {}  // NOLINT: constants of the equations
-    dual(double value, double deriv) : v(value), d(deriv) {}
-};
-dual operator+(dual a, dual b) { return {a.v + b.v, a.d + b.d}; }
-dual operator-(dual a, dual b) { return {a.v - b.v, a.d - b.d}; }
-dual operator-(dual a) { return {-a.v, -a.d}; }
-dual operator*(dual a, dual b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
-dual operator/(dual a, dual b) { return {a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
-dual sin(dual a) { return {std::sin(a.v), a.d * std::cos(a.v)}; }
-dual cos(dual a) { return {std::cos(a.v), -a.d * std::sin(a.v)}; }
 
 using state8 = std::array<double, 8>;
 

@@ -1,5 +1,6 @@
 #include "sim/stability.hpp"
 
+#include "sim/dual.hpp"
 #include "sim/models.hpp"
 
 #include <array>
@@ -10,20 +11,6 @@ namespace kyvadlo::sim {
 
 namespace {
 
-// Forward-mode dual number: value and derivative along one direction.
-struct dual {
-    double v = 0.0, d = 0.0;
-    dual() = default;
-    dual(double value) : v(value) {}  // NOLINT: implicit, constants enter the equations
-    dual(double value, double deriv) : v(value), d(deriv) {}
-};
-dual operator+(dual a, dual b) { return {a.v + b.v, a.d + b.d}; }
-dual operator-(dual a, dual b) { return {a.v - b.v, a.d - b.d}; }
-dual operator-(dual a) { return {-a.v, -a.d}; }
-dual operator*(dual a, dual b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
-dual operator/(dual a, dual b) { return {a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
-dual sin(dual a) { return {std::sin(a.v), a.d * std::cos(a.v)}; }
-dual cos(dual a) { return {std::cos(a.v), -a.d * std::sin(a.v)}; }
 
 template <std::size_t N, class Sys>
 std::vector<std::vector<double>> jacobian_of(const Sys& sys, const std::array<double, N>& x) {
