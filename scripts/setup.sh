@@ -9,6 +9,7 @@ packages=(
   libcairo2-dev libpango1.0-dev libtomlplusplus-dev libpng-dev
   fonts-cmu fonts-dejavu-core
   poppler-utils librsvg2-bin librsvg2-dev libpoppler-glib-dev
+  libavcodec-dev libavformat-dev libavutil-dev ffmpeg
   python3
 )
 

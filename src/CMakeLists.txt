@@ -42,6 +42,11 @@ add_library(kyvadlo_render STATIC
   render/ticks.cpp)
 target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgConfig::PANGOCAIRO PRIVATE PkgConfig::LIBPNG kyvadlo_options)
 
+# video: libavformat/libavcodec encoding of frames given as bytes; never includes Cairo.
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
+add_library(kyvadlo_video STATIC video/encoder.cpp)
+target_link_libraries(kyvadlo_video PUBLIC kyvadlo_core PRIVATE PkgConfig::LIBAV kyvadlo_options)
+
 # scene: TOML scenes and styles into resolved plain data, and the figures they describe.
 find_package(tomlplusplus QUIET)
 if(NOT TARGET tomlplusplus::tomlplusplus)
@@ -49,6 +54,7 @@ if(NOT TARGET tomlplusplus::tomlplusplus)
   add_library(tomlplusplus::tomlplusplus ALIAS PkgConfig::TOMLPP)
 endif()
 add_library(kyvadlo_scene STATIC
+  scene/animate.cpp
   scene/build_chaos.cpp
   scene/build_diagrams.cpp
   scene/build_figure.cpp
@@ -58,7 +64,7 @@ add_library(kyvadlo_scene STATIC
   scene/scene_parse.cpp
   scene/style_file.cpp
   scene/toml_reader.cpp)
-target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
+target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render kyvadlo_video tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
 
 # compare: image comparison for regression tests (PNG; SVG through librsvg, PDF through poppler).
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)

@@ -5,6 +5,7 @@
 #include "compare/metrics.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "scene/animate.hpp"
 #include "scene/render_scene.hpp"
 #include "scene/scene.hpp"
 
@@ -89,57 +90,71 @@ void compare_batch(const compare_args& a) {
     for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, po));
     fs::create_directories(a.work);
     if (update) fs::create_directories(a.references);
-    int failures = 0;
+    int failures = 0, total = 0;
     std::string rows;
     for (const auto& sc : scenes) {
-        scene::render_request req;
-        req.out_dir = a.work;
-        req.formats = {render::format::png};
-        const auto rep = scene::render_scene(sc, req);
-        const std::string actual = rep.files.front().path;
-        const std::string ref = (fs::path(a.references) / (sc.name + ".png")).string();
-        std::string status, detail, diff_file;
-        if (update) {
-            fs::copy_file(actual, ref, fs::copy_options::overwrite_existing);
-            status = "reference rewritten";
-            ++failures;  // a run that rewrites references still fails
-        } else if (!fs::exists(ref)) {
-            status = "no reference";
-            detail = ref;
-            ++failures;
-        } else {
-            const auto e = compare::load_image(ref, a.dpi);
-            const auto x = compare::load_image(actual, a.dpi);
-            const auto r = compare::compare_images(e, x, a.tol);
-            detail = r.same_size ? r.summary() : fmt::format("sizes differ: reference {}x{}, rendered {}x{}", e.width, e.height, x.width, x.height);
-            if (r.within) {
-                status = "ok";
-            } else {
-                status = "DIFFERENT";
-                ++failures;
-                diff_file = (fs::path(a.work) / (sc.name + ".diff.png")).string();
-                compare::save_png(compare::side_by_side(e, x, a.tol.threshold), diff_file);
+        // A figure is compared as its PNG; an animation by three key frames (first, middle, last).
+        std::vector<std::pair<std::string, std::string>> cases;  // name, rendered file
+        if (sc.animation) {
+            const long long n = sc.video.frames;
+            for (long long k : {0LL, n / 2, n - 1}) {
+                const std::string name = fmt::format("{}.frame-{:06d}", sc.name, k);
+                const std::string file = (fs::path(a.work) / (name + ".png")).string();
+                write_file_atomic(file, scene::render_animation_frame(sc, k, a.dpi / 144.0));
+                cases.emplace_back(name, file);
             }
+        } else {
+            scene::render_request req;
+            req.out_dir = a.work;
+            req.formats = {render::format::png};
+            cases.emplace_back(sc.name, scene::render_scene(sc, req).files.front().path);
         }
-        fmt::print("{}: {}{}{}\n", sc.name, status, detail.empty() ? "" : " — " + detail,
-                   diff_file.empty() ? "" : fmt::format("\n  expected | difference | actual: {}", diff_file));
-        rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>\n", html_escape(sc.name), html_escape(status), html_escape(detail));
-        if (!diff_file.empty())
-            rows += fmt::format("<tr><td colspan=\"3\"><img src=\"{}\" alt=\"expected | difference | actual\"></td></tr>\n",
-                                html_escape(fs::relative(diff_file, a.report.empty() ? fs::path(a.work) : fs::absolute(a.report).parent_path()).string()));
+        for (const auto& [name, actual] : cases) {
+            const std::string ref = (fs::path(a.references) / (name + ".png")).string();
+            std::string status, detail, diff_file;
+            if (update) {
+                fs::copy_file(actual, ref, fs::copy_options::overwrite_existing);
+                status = "reference rewritten";
+                ++failures;  // a run that rewrites references still fails
+            } else if (!fs::exists(ref)) {
+                status = "no reference";
+                detail = ref;
+                ++failures;
+            } else {
+                const auto e = compare::load_image(ref, a.dpi);
+                const auto x = compare::load_image(actual, a.dpi);
+                const auto r = compare::compare_images(e, x, a.tol);
+                detail = r.same_size ? r.summary() : fmt::format("sizes differ: reference {}x{}, rendered {}x{}", e.width, e.height, x.width, x.height);
+                if (r.within) {
+                    status = "ok";
+                } else {
+                    status = "DIFFERENT";
+                    ++failures;
+                    diff_file = (fs::path(a.work) / (name + ".diff.png")).string();
+                    compare::save_png(compare::side_by_side(e, x, a.tol.threshold), diff_file);
+                }
+            }
+            ++total;
+            fmt::print("{}: {}{}{}\n", name, status, detail.empty() ? "" : " — " + detail,
+                       diff_file.empty() ? "" : fmt::format("\n  expected | difference | actual: {}", diff_file));
+            rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>\n", html_escape(name), html_escape(status), html_escape(detail));
+            if (!diff_file.empty())
+                rows += fmt::format("<tr><td colspan=\"3\"><img src=\"{}\" alt=\"expected | difference | actual\"></td></tr>\n",
+                                    html_escape(fs::relative(diff_file, a.report.empty() ? fs::path(a.work) : fs::absolute(a.report).parent_path()).string()));
+        }
     }
     if (!a.report.empty()) {
         const std::string html = fmt::format(
             "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>kyvadlo compare</title>"
             "<style>body{{font-family:sans-serif}} td{{padding:2px 8px}} img{{max-width:100%}}</style></head><body>\n"
-            "<h1>kyvadlo compare: {} scene(s), {} failure(s)</h1>\n<p>threshold {} per channel, at most {} pixel(s) over it{}</p>\n"
+            "<h1>kyvadlo compare: {} image(s), {} failure(s)</h1>\n<p>threshold {} per channel, at most {} pixel(s) over it{}</p>\n"
             "<table>\n<tr><th>scene</th><th>status</th><th>measure</th></tr>\n{}</table>\n</body></html>\n",
-            scenes.size(), failures, a.tol.threshold, a.tol.max_pixels,
+            total, failures, a.tol.threshold, a.tol.max_pixels,
             a.tol.max_rms >= 0 ? fmt::format(", RMS at most {}", a.tol.max_rms) : "", rows);
         write_file_atomic(a.report, html);
         fmt::print("report: {}\n", a.report);
     }
-    fmt::print("{} passed, {} failed\n", int(scenes.size()) - failures, failures);
+    fmt::print("{} passed, {} failed\n", total - failures, failures);
     exit_status = failures == 0 ? 0 : 1;
 }
 

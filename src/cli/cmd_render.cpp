@@ -1,6 +1,7 @@
 // kyvadlo render | gallery | list: scenes to figures.
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "scene/animate.hpp"
 #include "scene/render_scene.hpp"
 #include "scene/scene.hpp"
 
@@ -8,6 +9,8 @@
 #include <atomic>
 #include <exception>
 #include <thread>
+
+#include <unistd.h>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -46,7 +49,7 @@ std::vector<render::format> parse_formats(const std::string& list) {
 
 struct render_args {
     std::vector<std::string> scenes;
-    std::string out = "output", formats, style, lang = "cs", gallery;
+    std::string out = "output", formats, style, lang = "cs", gallery, quality;
     bool quiet = false;
     int threads = 0;  // 0: one per core
     double dpi = 0;   // 0: the scene's
@@ -60,10 +63,33 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     po.dpi = a.dpi;
     scene::render_request req;
     req.out_dir = out_dir;
-    req.formats = parse_formats(a.formats);
+    if (!a.quality.empty() && a.quality != "draft" && a.quality != "final")
+        throw value_error("--quality", fmt::format("'{}'", a.quality), "draft, final");
     // Parse every scene first: a bad file stops the run before anything is written.
-    std::vector<scene::scene> scenes;
-    for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, po));
+    std::vector<scene::scene> scenes, animations;
+    for (const auto& f : files) {
+        auto sc = scene::parse_scene_file(f, po);
+        (sc.animation ? animations : scenes).push_back(std::move(sc));
+    }
+    const bool video_format = a.formats == "mp4" || a.formats == "webm" || (a.formats == "png" && !animations.empty() && scenes.empty());
+    if (!animations.empty() && !a.formats.empty() && !video_format)
+        throw value_error("--format", fmt::format("'{}'", a.formats), "mp4, webm or png for an animation");
+    if (!scenes.empty() && video_format && a.formats != "png")
+        throw value_error("--format", fmt::format("'{}'", a.formats), std::string(render::format_names) + " for a figure");
+    if (!video_format) req.formats = parse_formats(a.formats);
+    for (const auto& sc : animations) {
+        scene::animate_request ar;
+        ar.out_dir = out_dir;
+        ar.workers = a.threads;
+        ar.format = video_format ? a.formats : "";
+        ar.quality = a.quality;
+        ar.progress = !a.quiet && ::isatty(2);
+        const auto rep = scene::render_animation(sc, ar);
+        if (!a.quiet)
+            fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s)\n", rep.path, rep.frames,
+                       rep.bytes, 1e3 * rep.sim_seconds, rep.seconds, double(rep.frames) / rep.seconds);
+    }
+    if (scenes.empty()) return;
     // Scenes run on the worker threads, and each scene's formats on the threads left; the
     // bytes do not depend on the order or the thread anything runs in.
     struct job {
@@ -127,10 +153,11 @@ std::vector<std::string> gallery_names() {
 
 void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("-o,--output", a.out, "Output folder (created if missing)")->capture_default_str();
-    sub.add_option("--format", a.formats, "Formats, comma-separated: svg,pdf,png,ps,eps (default: the scene's)");
+    sub.add_option("--format", a.formats, "Figures: svg,pdf,png,ps,eps (comma-separated); animations: mp4, webm or png (frames). Default: the scene's");
     sub.add_option("--style", a.style, "Style name (styles/NAME.toml) or a .toml path, instead of the scene's");
     sub.add_option("--lang", a.lang, "Language of the labels: cs or en")->capture_default_str();
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
+    sub.add_option("--quality", a.quality, "Animations: draft (fast, crf 28, ultrafast) or final (the scene's crf and preset)");
     sub.add_option("--dpi", a.dpi, "PNG resolution instead of the scene's")->check(CLI::Range(10.0, 2400.0));
     sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")
         ->check(CLI::Range(1, 256));

@@ -354,7 +354,8 @@ void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     // fewer ticks instead of overlapping labels.
     const int x_target = std::clamp(int(outer.w / (5.0 * st.tick_font_size_pt)), 2, 8);
     const int y_target = std::clamp(int(outer.h / (4.0 * st.tick_font_size_pt)), 2, 8);
-    const auto xt = make_ticks(p.x, x_target), yt = make_ticks(p.y, y_target);
+    const auto xt = p.frame ? make_ticks(p.x, x_target) : std::vector<tick>{};
+    const auto yt = p.frame ? make_ticks(p.y, y_target) : std::vector<tick>{};
     const font tf = tick_font(st), bf = body_font(st);
     double ytick_w = 0, xtick_h = 0;
     for (const auto& t : yt)
@@ -362,8 +363,8 @@ void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     for (const auto& t : xt)
         if (!t.label.empty()) xtick_h = std::max(xtick_h, measure_text(cr, t.label, tf).height);
     const double gap = 0.35 * st.tick_font_size_pt;
-    const double xlabel_h = p.x.label.empty() ? 0 : measure_text(cr, p.x.label, bf).height + gap;
-    const double ylabel_h = p.y.label.empty() ? 0 : measure_text(cr, p.y.label, bf).height + gap;
+    const double xlabel_h = p.x.label.empty() || !p.frame ? 0 : measure_text(cr, p.x.label, bf).height + gap;
+    const double ylabel_h = p.y.label.empty() || !p.frame ? 0 : measure_text(cr, p.y.label, bf).height + gap;
     const double title_h = p.title.empty() ? 0 : measure_text(cr, p.title, title_font(st)).height + gap;
     // Half a tick label's width of room on the right, so the last x label is not clipped.
     const double right_pad = xt.empty() ? 2 : 0.5 * measure_text(cr, xt.back().label, tf).width + 2;
@@ -391,7 +392,7 @@ void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     const transform tr{p.x, p.y, plot};
 
     // Grid at the major ticks.
-    if (st.grid) {
+    if (st.grid && p.frame) {
         set_color(cr, st.grid_color);
         cairo_set_line_width(cr, st.grid_width_pt);
         cairo_set_dash(cr, nullptr, 0, 0);
@@ -425,8 +426,10 @@ void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     set_color(cr, st.foreground);
     cairo_set_dash(cr, nullptr, 0, 0);
     cairo_set_line_width(cr, st.axis_width_pt);
-    cairo_rectangle(cr, plot.x, plot.y, plot.w, plot.h);
-    cairo_stroke(cr);
+    if (p.frame) {
+        cairo_rectangle(cr, plot.x, plot.y, plot.w, plot.h);
+        cairo_stroke(cr);
+    }
     for (const auto& t : xt) {
         const double x = tr.fx(t.value), len = t.major ? st.tick_length_pt : 0.55 * st.tick_length_pt;
         cairo_move_to(cr, x, plot.y + plot.h);
@@ -448,10 +451,10 @@ void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     for (const auto& t : yt)
         if (!t.label.empty())
             draw_text(cr, t.label, tf, st.foreground, plot.x - gap, tr.fy(t.value), 1.0, 0.5);
-    if (!p.x.label.empty())
+    if (!p.x.label.empty() && p.frame)
         draw_text(cr, p.x.label, bf, st.foreground, plot.x + 0.5 * plot.w,
                   plot.y + plot.h + gap + xtick_h + gap, 0.5, 0.0);
-    if (!p.y.label.empty())
+    if (!p.y.label.empty() && p.frame)
         draw_text(cr, p.y.label, bf, st.foreground, outer.x, plot.y + 0.5 * plot.h, 0.5, 0.0,
                   1.5707963267948966);
     if (!p.title.empty())

@@ -140,6 +140,7 @@ struct panel {
     axis x, y;
     bool axes_shown = true;     // false: a diagram (rig, surface) without the 2-D frame
     bool equal_aspect = false;  // one data unit the same length in x and y
+    bool frame = true;          // false: data coordinates without frame, ticks, grid or labels
     std::string title;          // markup
     enum class legend_pos { none, top_left, top_right, bottom_left, bottom_right, outside_right } legend = legend_pos::none;
     std::vector<layer> layers;

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
+
+#include <fmt/format.h>
+
 namespace kyvadlo::scene {
 
 namespace detail {
@@ -46,6 +50,10 @@ render::figure build_figure(const scene& sc) {
         case panel_kind::poincare: build_poincare(sc, p, out); break;
         case panel_kind::lyapunov_energy: build_lyapunov_energy(sc, p, out); break;
         case panel_kind::lyapunov_convergence: build_lyapunov_convergence(sc, p, out, fig); break;
+        case panel_kind::pendulum_motion:
+        case panel_kind::phase_point:
+        case panel_kind::double_motion:
+            throw usage_error(fmt::format("{}: an animation panel is drawn frame by frame (render the scene as a video)", p.loc.str()));
         }
         fig.panels.push_back(std::move(out));
     }

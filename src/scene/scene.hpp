@@ -26,7 +26,21 @@ enum class panel_kind {
     flip_map,             // time until either arm flips, over (phi0, gamma0) from rest
     poincare,             // a Poincare section (gamma, gamma') at phi = 0, phi' > 0
     lyapunov_energy,      // the largest Lyapunov exponent against the energy
-    lyapunov_convergence  // the running exponent of both methods against time
+    lyapunov_convergence, // the running exponent of both methods against time
+    // animation panels (a scene with [video])
+    pendulum_motion,      // the pendulum swinging, at a fixed scale, with a fading trail of the bob
+    phase_point,          // the state moving along its level curve of H in the phase plane
+    double_motion         // the double pendulum with fading trails of both bobs
+};
+
+// An animation's frames and encoding.
+struct video_spec {
+    int width = 1280, height = 720;  // pixels, even
+    int fps_num = 30, fps_den = 1;   // frames per second, exact
+    long long frames = 0;            // duration * fps, rounded
+    int crf = 20;
+    std::string preset = "veryfast";
+    std::string format = "mp4";      // mp4 | webm | png (a numbered PNG sequence)
 };
 
 struct axis_spec {
@@ -71,6 +85,9 @@ struct panel_spec {
     double energy = 0;                         // Poincare: the energy, J
     int count = 12;                            // Poincare: starts; Lyapunov: energies
     std::vector<double> energies;              // Lyapunov: [min, max] of the energy, J
+    // animation: the start (phi0, dphi0) or (phi0, dphi0, gamma0, dgamma0) of each shown motion
+    std::vector<std::array<double, 4>> motions;
+    double trail = 1.0;                        // s of fading trail
     // surface
     double azimuth = -37.5, elevation = 30, z_min = 0, z_max = 1;
     std::string z_label, plane_label;
@@ -87,6 +104,8 @@ struct scene {
     std::vector<render::format> formats{render::format::svg, render::format::pdf, render::format::png};
     sim::model model;
     std::vector<panel_spec> panels;
+    bool animation = false;  // a [video] table makes the scene an animation
+    video_spec video;
 };
 
 struct parse_options {

@@ -5,6 +5,8 @@
 #include "scene/toml_reader.hpp"
 #include "sim/period.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 
@@ -39,6 +41,9 @@ const std::map<std::string, kind_info>& kinds() {
         {"poincare", {panel_kind::poincare, {"x", "y", "energy", "count", "duration", "tol"}, quantity::angle, quantity::angular_velocity}},
         {"lyapunov-energy", {panel_kind::lyapunov_energy, {"x", "y", "energies", "count", "duration", "tol"}, quantity::plain, quantity::plain}},
         {"lyapunov-convergence", {panel_kind::lyapunov_convergence, {"x", "y", "phi", "gamma", "duration", "tol", "legend"}, quantity::time, quantity::plain}},
+        {"pendulum", {panel_kind::pendulum_motion, {"starts", "trail"}, quantity::length, quantity::length}},
+        {"phase-point", {panel_kind::phase_point, {"x", "y", "starts", "trail", "separatrix"}, quantity::angle, quantity::angular_velocity}},
+        {"double-pendulum", {panel_kind::double_motion, {"starts", "trail"}, quantity::length, quantity::length}},
     };
     return k;
 }
@@ -243,6 +248,28 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
         }
         break;
     }
+    case panel_kind::pendulum_motion:
+    case panel_kind::phase_point:
+    case panel_kind::double_motion: {
+        const bool two = p.kind == panel_kind::double_motion;
+        if (two != m.is_double()) r.fail("kind", two ? "double-pendulum panels need the double model" : "this panel needs a single-pendulum model");
+        const auto* n = r.node("starts");
+        if (!n || !n->as_array() || n->as_array()->empty())
+            r.fail("starts", two ? "expected [[phi0, dphi0, gamma0, dgamma0], ...]" : "expected [[phi0, dphi0], ...]");
+        for (const auto& e : *n->as_array()) {
+            const auto* arr = e.as_array();
+            const std::size_t want = two ? 4 : 2;
+            if (!arr || arr->size() != want)
+                r.fail_at(e, "starts", two ? "expected [phi0, dphi0, gamma0, dgamma0]" : "expected [phi0, dphi0]");
+            std::array<double, 4> st{0, 0, 0, 0};
+            for (std::size_t k = 0; k < want; ++k)
+                st[k] = r.quantity_of(*arr->get(k), "starts", k % 2 == 0 ? quantity::angle : quantity::angular_velocity);
+            p.motions.push_back(st);
+        }
+        p.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
+        p.separatrix = r.boolean("separatrix", m.kind == sim::model_kind::simple);
+        break;
+    }
     case panel_kind::mode_shape:
         p.mode = r.choice("mode", "in-phase", {"in-phase", "anti-phase"});
         p.phi = r.quantity("phi", quantity::angle, 0.35, 0.01, 1.2);
@@ -261,7 +288,7 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
         throw value_error("--lang", opt.lang, "cs, en");
     if (!std::filesystem::exists(path)) throw usage_error(fmt::format("{}: no such scene file", path));
     const toml::table root = parse_toml_file(path);
-    const table_reader top(root, path, "scene file", {"scene", "model", "style", "panel"}, opt.lang);
+    const table_reader top(root, path, "scene file", {"scene", "model", "style", "panel", "video"}, opt.lang);
     scene sc;
     sc.file = path;
     sc.lang = opt.lang;
@@ -293,7 +320,41 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
             }
         }
     }
-    if (opt.dpi > 0) sc.dpi = opt.dpi;
+    if (auto v = top.table("video", {"size", "fps", "duration", "crf", "preset", "format"})) {
+        sc.animation = true;
+        auto& vs = sc.video;
+        if (v->has("size")) {
+            const auto size = v->quantities("size", quantity::plain);
+            if (size.size() != 2 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]) || size[0] < 16 ||
+                size[1] < 16 || size[0] > 7680 || size[1] > 4320 || int(size[0]) % 2 || int(size[1]) % 2)
+                v->fail("size", "expected [width, height] in pixels, even, from 16 to 7680 x 4320");
+            vs.width = int(size[0]);
+            vs.height = int(size[1]);
+        }
+        if (const auto* f = v->node("fps")) {
+            if (f->is_integer()) {
+                vs.fps_num = int(v->integer("fps", 30, 1, 240));
+            } else if (const auto* arr = f->as_array(); arr && arr->size() == 2 && (*arr)[0].is_integer() && (*arr)[1].is_integer()) {
+                vs.fps_num = int((*arr)[0].value_or(std::int64_t{0}));
+                vs.fps_den = int((*arr)[1].value_or(std::int64_t{0}));
+                if (vs.fps_num < 1 || vs.fps_den < 1 || double(vs.fps_num) / vs.fps_den > 240)
+                    v->fail("fps", "a rate from 1 to 240 frames per second");
+            } else {
+                v->fail("fps", "an integer, or [numerator, denominator] such as [30000, 1001]");
+            }
+        }
+        const double duration = v->quantity("duration", quantity::time, 5.0, 0.01, 3600.0);
+        vs.frames = std::llround(duration * vs.fps_num / vs.fps_den);
+        if (vs.frames < 1) v->fail("duration", "at least one frame");
+        vs.crf = int(v->integer("crf", 20, 0, 51));
+        vs.preset = v->choice("preset", "veryfast", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});
+        vs.format = v->choice("format", "mp4", {"mp4", "webm", "png"});
+        // A frame is drawn at 1 pt = 1 pixel.
+        sc.width_pt = vs.width;
+        sc.height_pt = vs.height;
+        sc.dpi = 72;
+    }
+    if (opt.dpi > 0 && !sc.animation) sc.dpi = opt.dpi;
     if (sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72 > 2.5e8)
         top.fail("scene", fmt::format("the PNG would have {:.3g} pixels; at most 2.5e8 (lower dpi or size)",
                                       sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72));
@@ -322,7 +383,15 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
     const auto* arr = panels->as_array();
     if (!arr || !arr->is_array_of_tables()) top.fail("panel", "expected [[panel]] tables");
     int index = 0;
-    for (const auto& e : *arr) sc.panels.push_back(read_panel(*e.as_table(), path, ++index, opt.lang, sc.model));
+    for (const auto& e : *arr) {
+        sc.panels.push_back(read_panel(*e.as_table(), path, ++index, opt.lang, sc.model));
+        const bool animated = sc.panels.back().kind == panel_kind::pendulum_motion || sc.panels.back().kind == panel_kind::phase_point ||
+                              sc.panels.back().kind == panel_kind::double_motion;
+        if (animated != sc.animation)
+            throw usage_error(fmt::format("{}: [[panel]] {}: kind: {}", sc.panels.back().loc.str(), index,
+                                          animated ? "an animation panel needs a [video] table in the scene"
+                                                   : "a figure panel cannot be part of an animation (a scene with [video])"));
+    }
     return sc;
 }
 

@@ -154,6 +154,15 @@ expect_status 2 "--size" -- flipmap --size 1 -o "$tmp/x.csv"
 expect_status 2 "-o" -- flipmap --size 10 -o "$tmp/x.gif"
 expect_status 2 "--method" -- lyapunov --method guess --t-end 1
 
+# --- animation: an MP4 with the exact frame count, the same bytes for 1 and 2 workers
+"$k" render scenes/teaching/01-large-amplitude.toml -o "$tmp/v1" --threads 1 --quiet && ok || bad "animation render"
+"$k" render scenes/teaching/01-large-amplitude.toml -o "$tmp/v2" --threads 2 --quiet
+cmp -s "$tmp/v1/01-large-amplitude.mp4" "$tmp/v2/01-large-amplitude.mp4" && ok || bad "the video differs between 1 and 2 workers"
+[ "$(ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/v1/01-large-amplitude.mp4")" = "180" ] && ok || bad "ffprobe frame count"
+"$k" render scenes/teaching/01-large-amplitude.toml -o "$tmp/v3" --format png --quality draft --quiet
+[ "$(ls "$tmp/v3/01-large-amplitude" | wc -l)" -eq 180 ] && ok || bad "PNG frame sequence"
+expect_status 2 "--format 'svg'" -- render scenes/teaching/01-large-amplitude.toml -o "$tmp/v4" --format svg
+
 # --- compare: exit statuses 0 same, 1 different (sizes too), 2 error
 "$k" render scenes/thesis/fig-4-3.toml -o "$tmp/cmp" --format png,svg --quiet
 "$k" render scenes/thesis/fig-4-3.toml -o "$tmp/cmp2" --format png --dpi 100 --quiet

@@ -1,0 +1,335 @@
+#include "scene/animate.hpp"
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "render/contour.hpp"
+#include "render/draw.hpp"
+#include "render/surface.hpp"
+#include "sim/simulate.hpp"
+#include "video/encoder.hpp"
+#include "video/frame_queue.hpp"
+
+#include <cairo.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::scene {
+
+namespace {
+
+namespace fs = std::filesystem;
+using clock_type = std::chrono::steady_clock;
+
+// What a panel shows, computed once: the states of each motion at every frame time, and the
+// static curves.
+struct panel_plan {
+    const panel_spec* spec = nullptr;
+    std::vector<std::vector<sim::state4>> states;  // [motion][frame]
+    std::vector<render::polyline> static_curves;   // level curves (phase point)
+    std::vector<render::polyline> separatrix;
+    double reach = 1;                              // largest distance of a bob from the pivot, m
+};
+
+render::color with_alpha(render::color c, double a) {
+    c.a = a;
+    return c;
+}
+
+std::vector<panel_plan> plan(const scene& sc, const std::vector<double>& times) {
+    std::vector<panel_plan> plans;
+    for (const auto& p : sc.panels) {
+        panel_plan pp;
+        pp.spec = &p;
+        sim::integrate_options o;
+        o.estimate_error = false;
+        o.tol = 1e-10;
+        for (const auto& m0 : p.motions)
+            pp.states.push_back(sim::simulate(sc.model, {m0[0], m0[1], m0[2], m0[3]}, times, o).x);
+        pp.reach = sc.model.is_double() ? sc.model.l1 + sc.model.l2 : sc.model.l;
+        if (p.kind == panel_kind::phase_point) {
+            // The level curve of each motion's start (its whole orbit when undamped).
+            render::grid2d g{p.x.min, p.x.max, p.y.min, p.y.max, 500, 300, {}};
+            for (int j = 0; j < g.ny; ++j)
+                for (int i = 0; i < g.nx; ++i)
+                    g.values.push_back(sim::energy(sc.model, {g.x0 + (g.x1 - g.x0) * i / (g.nx - 1), g.y0 + (g.y1 - g.y0) * j / (g.ny - 1), 0, 0}));
+            if (!sc.model.is_damped() || sc.model.c == 0)
+                for (const auto& m0 : p.motions)
+                    for (auto& c : render::contour_lines(g, sim::energy(sc.model, {m0[0], m0[1], 0, 0}))) pp.static_curves.push_back(std::move(c));
+            if (p.separatrix && sc.model.kind == sim::model_kind::simple) {
+                const double w = sc.model.omega();
+                for (double sign : {1.0, -1.0}) {
+                    render::polyline pl;
+                    for (int i = 0; i <= 800; ++i) {
+                        const double phi = p.x.min + (p.x.max - p.x.min) * i / 800;
+                        pl.push_back({phi, sign * 2 * w * std::fabs(std::cos(0.5 * phi))});
+                    }
+                    pp.separatrix.push_back(std::move(pl));
+                }
+            }
+        }
+        plans.push_back(std::move(pp));
+    }
+    return plans;
+}
+
+// Bob positions in the panel's data coordinates (y up): simple, or upper and lower bob.
+render::point bob1(const scene& sc, const sim::state4& x) {
+    const double l = sc.model.is_double() ? sc.model.l1 : sc.model.l;
+    return {l * std::sin(x[0]), -l * std::cos(x[0])};
+}
+render::point bob2(const scene& sc, const sim::state4& x) {
+    const render::point b = bob1(sc, x);
+    return {b.x + sc.model.l2 * std::sin(x[2]), b.y - sc.model.l2 * std::cos(x[2])};
+}
+
+// A fading trail: the last `n` positions split into alpha bins (one path per bin, not per
+// segment: NOTES.md measured 0.7 ms against 2-2.6 ms a frame).
+void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width) {
+    const int bins = 16;
+    const std::size_t n = pts.size();
+    if (n < 2) return;
+    for (int b = 0; b < bins; ++b) {
+        const std::size_t i0 = n * b / bins, i1 = std::min(n - 1, n * (b + 1) / bins);
+        if (i1 <= i0) continue;
+        render::line_layer l;
+        l.lines.push_back(render::polyline(pts.begin() + long(i0), pts.begin() + long(i1) + 1));
+        l.s.c = with_alpha(c, 0.85 * (b + 1) / bins);
+        l.s.width_pt = width;
+        l.s.dash_pt = std::vector<double>{};
+        out.layers.emplace_back(std::move(l));
+    }
+}
+
+render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, const std::vector<double>& times, long long k) {
+    render::figure fig;
+    fig.width_pt = sc.width_pt;
+    fig.height_pt = sc.height_pt;
+    const double fps = double(sc.video.fps_num) / sc.video.fps_den;
+    const render::style& st = sc.style;
+    for (const auto& pp : plans) {
+        const panel_spec& p = *pp.spec;
+        render::panel out;
+        out.left = p.position[0];
+        out.top = p.position[1];
+        out.width = p.position[2];
+        out.height = p.position[3];
+        out.title = p.title;
+        const long long trail_frames = std::llround(p.trail * fps);
+        const long long first = std::max(0LL, k - trail_frames);
+        if (p.kind == panel_kind::phase_point) {
+            out.x = {p.x.min, p.x.max, p.x.scale, p.x.ticks, p.x.label};
+            out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
+            render::line_layer orbit;
+            orbit.lines = pp.static_curves;
+            orbit.s.c = with_alpha(st.foreground, 0.45);
+            orbit.s.dash_pt = std::vector<double>{};
+            out.layers.emplace_back(std::move(orbit));
+            if (!pp.separatrix.empty()) {
+                render::line_layer sep;
+                sep.lines = pp.separatrix;
+                sep.s.c = with_alpha(st.highlight, 0.8);
+                sep.s.dash_pt = std::vector<double>{4, 3};
+                out.layers.emplace_back(std::move(sep));
+            }
+            for (std::size_t m = 0; m < pp.states.size(); ++m) {
+                const auto& xs = pp.states[m];
+                std::vector<render::point> trail;
+                for (long long i = first; i <= k; ++i) trail.push_back({xs[std::size_t(i)][0], xs[std::size_t(i)][1]});
+                const render::color c = st.palette[(m + 1) % st.palette.size()];
+                add_trail(out, trail, c, 1.6 * st.line_width_pt);
+                render::line_layer pt;
+                pt.line = false;
+                pt.marker = render::marker_kind::circle;
+                pt.marker_size_pt = 4.5 * st.line_width_pt;
+                pt.s.c = c;
+                pt.lines.push_back({trail.back()});
+                out.layers.emplace_back(std::move(pt));
+            }
+        } else {
+            // The pendulum at a fixed scale, pivot in the middle, y up.
+            const double r = 1.12 * pp.reach;
+            out.x = {-r, r, render::axis_scale::linear, render::tick_kind::automatic, ""};
+            out.y = {-r, r, render::axis_scale::linear, render::tick_kind::automatic, ""};
+            out.equal_aspect = true;
+            out.frame = false;
+            render::line_layer vertical;
+            vertical.lines.push_back({{0, 0}, {0, -pp.reach}});
+            vertical.s.c = st.grid_color;
+            vertical.s.dash_pt = std::vector<double>{4, 4};
+            vertical.s.width_pt = st.axis_width_pt;
+            out.layers.emplace_back(std::move(vertical));
+            const double bob_pt = 0.075 * std::min(sc.width_pt * p.position[2], sc.height_pt * p.position[3]);
+            for (std::size_t m = 0; m < pp.states.size(); ++m) {
+                const auto& xs = pp.states[m];
+                const render::color c = st.palette[(m + 1) % st.palette.size()];
+                const bool two = p.kind == panel_kind::double_motion;
+                std::vector<render::point> t1, t2;
+                for (long long i = first; i <= k; ++i) {
+                    t1.push_back(bob1(sc, xs[std::size_t(i)]));
+                    if (two) t2.push_back(bob2(sc, xs[std::size_t(i)]));
+                }
+                if (two) add_trail(out, t1, st.palette[(m + 2) % st.palette.size()], 1.2 * st.line_width_pt);
+                add_trail(out, two ? t2 : t1, c, 1.2 * st.line_width_pt);
+                const auto& x = xs[std::size_t(k)];
+                render::line_layer rod;
+                rod.lines.push_back(two ? render::polyline{{0, 0}, bob1(sc, x), bob2(sc, x)} : render::polyline{{0, 0}, bob1(sc, x)});
+                rod.s.c = st.foreground;
+                rod.s.width_pt = 2.2 * st.line_width_pt;
+                rod.s.dash_pt = std::vector<double>{};
+                out.layers.emplace_back(std::move(rod));
+                render::line_layer bobs;
+                bobs.line = false;
+                bobs.marker = render::marker_kind::circle;
+                bobs.marker_size_pt = bob_pt;
+                bobs.s.c = c;
+                bobs.lines.push_back(two ? render::polyline{bob1(sc, x), bob2(sc, x)} : render::polyline{bob1(sc, x)});
+                out.layers.emplace_back(std::move(bobs));
+            }
+            render::line_layer pivot;
+            pivot.line = false;
+            pivot.marker = render::marker_kind::square;
+            pivot.marker_size_pt = 0.4 * bob_pt;
+            pivot.s.c = st.foreground;
+            pivot.lines.push_back({{0, 0}});
+            out.layers.emplace_back(std::move(pivot));
+        }
+        fig.panels.push_back(std::move(out));
+    }
+    // The time, in the first panel's top left corner.
+    if (!fig.panels.empty()) {
+        auto& p0 = fig.panels.front();
+        render::text_layer t;
+        t.at = {p0.x.min + 0.03 * (p0.x.max - p0.x.min), p0.y.max - 0.03 * (p0.y.max - p0.y.min)};
+        t.anchor_x = 0;
+        t.anchor_y = 0;
+        t.markup = fmt::format("<i>t</i> = {:.2f} s", times[std::size_t(k)]);
+        p0.layers.emplace_back(std::move(t));
+    }
+    return fig;
+}
+
+void progress_line(long long done, long long total, double seconds) {
+    const double fps = double(done) / std::max(1e-9, seconds);
+    const int width = 30, filled = int(width * done / std::max(1LL, total));
+    std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld frames, %.0f fps, %.0f s left ", filled, "##############################",
+                 width - filled, "", done, total, fps, double(total - done) / std::max(1e-9, fps));
+    std::fflush(stderr);
+}
+
+std::vector<double> frame_times(const video_spec& vs) {
+    std::vector<double> times(static_cast<std::size_t>(vs.frames));
+    for (long long k = 0; k < vs.frames; ++k) times[std::size_t(k)] = double(k) * vs.fps_den / vs.fps_num;
+    return times;
+}
+
+}  // namespace
+
+std::string render_animation_frame(const scene& sc, long long k, double scale) {
+    if (k < 0 || k >= sc.video.frames) throw usage_error(fmt::format("frame {}: the animation has {} frames", k, sc.video.frames));
+    const auto times = frame_times(sc.video);
+    const auto plans = plan(sc, times);
+    const render::figure fig = frame(sc, plans, times, k);
+    return render::render_to_bytes(render::format::png, {sc.width_pt, sc.height_pt, 72.0 * scale, sc.title},
+                                   [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
+}
+
+animate_report render_animation(const scene& sc, const animate_request& req) {
+    const auto t0 = clock_type::now();
+    animate_report rep;
+    const auto& vs = sc.video;
+    const long long n = vs.frames;
+    if (n > 10'000'000) throw usage_error(fmt::format("{}: {} frames: allowed: at most 10^7", sc.file, n));
+    // Frame times exactly k * den / num.
+    const auto times = frame_times(vs);
+    const auto plans = plan(sc, times);
+    rep.sim_seconds = std::chrono::duration<double>(clock_type::now() - t0).count();
+
+    std::string format = req.format.empty() ? vs.format : req.format;
+    video::encoder_options eo;
+    eo.width = vs.width;
+    eo.height = vs.height;
+    eo.fps_num = vs.fps_num;
+    eo.fps_den = vs.fps_den;
+    eo.crf = vs.crf;
+    eo.preset = vs.preset;
+    if (req.quality == "draft") {
+        eo.crf = 28;
+        eo.preset = "ultrafast";
+    }
+    eo.format = format == "webm" ? video::container::webm : video::container::mp4;
+    fs::create_directories(req.out_dir);
+    const bool png = format == "png";
+    rep.path = (fs::path(req.out_dir) / (png ? sc.name : fmt::format("{}.{}", sc.name, format))).string();
+    std::unique_ptr<video::encoder> enc;
+    if (png) fs::create_directories(rep.path);
+    else enc = std::make_unique<video::encoder>(rep.path, eo);
+
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const int workers = req.workers > 0 ? req.workers : int(hw);
+    video::frame_queue queue(2LL * workers + 2);
+    std::atomic<long long> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_m;
+    auto fail = [&](std::exception_ptr e) {
+        std::lock_guard lock(failure_m);
+        if (!failure) failure = e;
+        queue.cancel();
+    };
+    auto worker = [&] {
+        cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, vs.width, vs.height);
+        try {
+            for (long long k = next++; k < n; k = next++) {
+                const render::figure fig = frame(sc, plans, times, k);
+                cairo_t* cr = cairo_create(surface);
+                render::draw_figure(cr, fig, sc.style);
+                const cairo_status_t st = cairo_status(cr);
+                cairo_destroy(cr);
+                if (st != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", k, cairo_status_to_string(st)));
+                cairo_surface_flush(surface);
+                video::yuv_frame f;
+                if (png) {
+                    write_file_atomic((fs::path(rep.path) / fmt::format("frame-{:06d}.png", k)).string(), render::encode_png(surface));
+                } else {
+                    video::bgra_to_yuv420(cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface), vs.width, vs.height, f);
+                }
+                if (!queue.push(k, std::move(f))) break;
+            }
+        } catch (...) {
+            fail(std::current_exception());
+        }
+        cairo_surface_destroy(surface);
+    };
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
+    try {
+        video::yuv_frame f;
+        for (long long k = 0; k < n; ++k) {
+            if (!queue.pop(f)) break;
+            if (enc) enc->write(f);
+            if (req.progress && (k % 10 == 9 || k + 1 == n))
+                progress_line(k + 1, n, std::chrono::duration<double>(clock_type::now() - t0).count());
+        }
+    } catch (...) {
+        fail(std::current_exception());
+    }
+    for (auto& t : pool) t.join();
+    if (req.progress) std::fprintf(stderr, "\n");
+    if (failure) std::rethrow_exception(failure);  // the encoder's destructor removes its temporary file
+    if (enc) {
+        enc->finish();
+        rep.bytes = fs::file_size(rep.path);
+    }
+    rep.frames = n;
+    rep.seconds = std::chrono::duration<double>(clock_type::now() - t0).count();
+    return rep;
+}
+
+}  // namespace kyvadlo::scene

@@ -1,0 +1,33 @@
+// Animations: every frame described from the simulation's states at exactly the frame times,
+// drawn by several workers, handed in order through a bounded queue to the video stage.
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <string>
+
+namespace kyvadlo::scene {
+
+struct animate_request {
+    std::string out_dir = "output";
+    int workers = 0;            // rendering threads; 0: one per core
+    std::string format;         // mp4 | webm | png; empty: the scene's
+    std::string quality;        // draft | final; empty: the scene's crf and preset
+    bool progress = false;      // a progress line on standard error
+};
+
+struct animate_report {
+    std::string path;           // the video, or the folder of PNG frames
+    long long frames = 0;
+    double sim_seconds = 0;     // computing the trajectories (once, at the frame times)
+    double seconds = 0;         // the whole render
+    std::size_t bytes = 0;
+};
+
+animate_report render_animation(const scene& sc, const animate_request& req);
+
+// One frame of an animation as PNG bytes, drawn at `scale` pixels per frame pixel (key frames
+// for image-regression tests).
+std::string render_animation_frame(const scene& sc, long long frame, double scale);
+
+}  // namespace kyvadlo::scene

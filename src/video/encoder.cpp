@@ -1,0 +1,204 @@
+#include "video/encoder.hpp"
+
+#include "core/error.hpp"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/error.h>
+#include <libavutil/log.h>
+#include <libavutil/opt.h>
+}
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::video {
+
+namespace {
+
+void check(int ret, const char* what) {
+    if (ret >= 0) return;
+    char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
+    av_strerror(ret, buf, sizeof buf);
+    throw error(fmt::format("video: {}: {}", what, buf));
+}
+
+}  // namespace
+
+void bgra_to_yuv420(const std::uint8_t* bgra, int stride, int w, int h, yuv_frame& out) {
+    out.width = w;
+    out.height = h;
+    out.y.resize(std::size_t(w) * h);
+    out.u.resize(std::size_t(w / 2) * (h / 2));
+    out.v.resize(out.u.size());
+    // BT.709 limited range, 8-bit, in 16.16 fixed point:
+    // Y = 16 + 219 (0.2126 R + 0.7152 G + 0.0722 B), Cb = 128 + 224 (B - Y')/1.8556, Cr = 128 + 224 (R - Y')/1.5748.
+    constexpr int yr = 11966, yg = 40254, yb = 4064;     // 219/255 * (0.2126, 0.7152, 0.0722) * 65536
+    constexpr int ur = -6596, ug = -22189, ub = 28784;   // 224/255 * (-Kr, -Kg, 1 - Kb) / 1.8556 * 65536
+    constexpr int vr = 28784, vg = -26145, vb = -2639;   // 224/255 * (1 - Kr, -Kg, -Kb) / 1.5748 * 65536
+    for (int j = 0; j < h; ++j) {
+        const std::uint8_t* row = bgra + std::size_t(j) * stride;
+        std::uint8_t* yrow = out.y.data() + std::size_t(j) * w;
+        for (int i = 0; i < w; ++i) {
+            const int b = row[4 * i], g = row[4 * i + 1], r = row[4 * i + 2];
+            yrow[i] = static_cast<std::uint8_t>(16 + ((yr * r + yg * g + yb * b + 32768) >> 16));
+        }
+    }
+    for (int j = 0; j < h / 2; ++j)
+        for (int i = 0; i < w / 2; ++i) {
+            int r = 0, g = 0, b = 0;
+            for (int dy = 0; dy < 2; ++dy) {
+                const std::uint8_t* p = bgra + std::size_t(2 * j + dy) * stride + 8 * i;
+                b += p[0] + p[4];
+                g += p[1] + p[5];
+                r += p[2] + p[6];
+            }
+            // The sums are 4x the 2x2 means: the constants absorb the factor with >> 18.
+            out.u[std::size_t(j) * (w / 2) + i] = static_cast<std::uint8_t>(128 + ((ur * r + ug * g + ub * b + 131072) >> 18));
+            out.v[std::size_t(j) * (w / 2) + i] = static_cast<std::uint8_t>(128 + ((vr * r + vg * g + vb * b + 131072) >> 18));
+        }
+}
+
+struct encoder::impl {
+    std::string path, tmp;
+    AVFormatContext* fmt = nullptr;
+    AVCodecContext* ctx = nullptr;
+    AVStream* stream = nullptr;
+    AVFrame* frame = nullptr;
+    AVPacket* pkt = nullptr;
+    long long next_pts = 0;
+    bool finished = false;
+
+    void drain() {
+        for (;;) {
+            const int ret = avcodec_receive_packet(ctx, pkt);
+            if (ret == AVERROR(EAGAIN) || ret == AVERROR_EOF) return;
+            check(ret, "receiving a packet from the encoder");
+            pkt->duration = 1;  // one frame, in the codec's time base; without it MP4 loses the last frame
+            av_packet_rescale_ts(pkt, ctx->time_base, stream->time_base);
+            pkt->stream_index = stream->index;
+            check(av_interleaved_write_frame(fmt, pkt), "writing a packet");
+        }
+    }
+
+    void release() {
+        if (pkt) av_packet_free(&pkt);
+        if (frame) av_frame_free(&frame);
+        if (ctx) avcodec_free_context(&ctx);
+        if (fmt) {
+            if (fmt->pb) avio_closep(&fmt->pb);
+            avformat_free_context(fmt);
+            fmt = nullptr;
+        }
+    }
+};
+
+encoder::encoder(const std::string& path, const encoder_options& o) : p_(std::make_unique<impl>()) {
+    av_log_set_level(AV_LOG_ERROR);  // libav's own errors still reach us through return codes
+    if (o.width < 16 || o.height < 16 || o.width % 2 || o.height % 2)
+        throw usage_error(fmt::format("video: frame size {}x{}: allowed: even width and height, at least 16", o.width, o.height));
+    if (o.fps_num <= 0 || o.fps_den <= 0) throw usage_error("video: the frame rate must be positive");
+    auto& p = *p_;
+    p.path = path;
+    const std::filesystem::path target(path);
+    p.tmp = (target.parent_path() / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid())).string();
+    const bool mp4 = o.format == container::mp4;
+    try {
+        check(avformat_alloc_output_context2(&p.fmt, nullptr, mp4 ? "mp4" : "webm", p.tmp.c_str()), "creating the container");
+        p.fmt->flags |= AVFMT_FLAG_BITEXACT;  // no version strings or times: the same frames give the same bytes
+        const AVCodec* codec = avcodec_find_encoder_by_name(mp4 ? "libx264" : "libvpx-vp9");
+        if (!codec) throw error(fmt::format("video: the encoder {} is not available in this libavcodec", mp4 ? "libx264" : "libvpx-vp9"));
+        p.stream = avformat_new_stream(p.fmt, nullptr);
+        p.ctx = avcodec_alloc_context3(codec);
+        if (!p.stream || !p.ctx) throw error("video: out of memory");
+        p.ctx->width = o.width;
+        p.ctx->height = o.height;
+        p.ctx->time_base = AVRational{o.fps_den, o.fps_num};
+        p.ctx->framerate = AVRational{o.fps_num, o.fps_den};
+        p.ctx->pix_fmt = AV_PIX_FMT_YUV420P;
+        p.ctx->gop_size = std::max(1, 2 * o.fps_num / o.fps_den);
+        p.ctx->color_primaries = AVCOL_PRI_BT709;
+        p.ctx->color_trc = AVCOL_TRC_BT709;
+        p.ctx->colorspace = AVCOL_SPC_BT709;
+        p.ctx->color_range = AVCOL_RANGE_MPEG;
+        p.ctx->thread_count = o.threads;
+        p.ctx->flags |= AV_CODEC_FLAG_BITEXACT;
+        if (p.fmt->oformat->flags & AVFMT_GLOBALHEADER) p.ctx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+        AVDictionary* copts = nullptr;
+        av_dict_set(&copts, "crf", std::to_string(o.crf).c_str(), 0);
+        if (mp4) {
+            av_dict_set(&copts, "preset", o.preset.c_str(), 0);
+        } else {
+            av_dict_set(&copts, "b", "0", 0);
+            av_dict_set(&copts, "deadline", "good", 0);
+            av_dict_set(&copts, "cpu-used", "5", 0);
+            av_dict_set(&copts, "row-mt", "1", 0);
+        }
+        const int open = avcodec_open2(p.ctx, codec, &copts);
+        av_dict_free(&copts);
+        check(open, "opening the encoder");
+        check(avcodec_parameters_from_context(p.stream->codecpar, p.ctx), "copying the codec parameters");
+        p.stream->time_base = p.ctx->time_base;
+        p.stream->avg_frame_rate = p.ctx->framerate;
+        check(avio_open(&p.fmt->pb, p.tmp.c_str(), AVIO_FLAG_WRITE), fmt::format("opening '{}'", p.tmp).c_str());
+        AVDictionary* mux = nullptr;
+        if (mp4) av_dict_set(&mux, "movflags", "+faststart", 0);
+        const int hdr = avformat_write_header(p.fmt, &mux);
+        av_dict_free(&mux);
+        check(hdr, "writing the header");
+        p.frame = av_frame_alloc();
+        p.pkt = av_packet_alloc();
+        if (!p.frame || !p.pkt) throw error("video: out of memory");
+        p.frame->format = AV_PIX_FMT_YUV420P;
+        p.frame->width = o.width;
+        p.frame->height = o.height;
+        check(av_frame_get_buffer(p.frame, 0), "allocating a frame");
+    } catch (...) {
+        p.release();
+        std::remove(p.tmp.c_str());
+        throw;
+    }
+}
+
+encoder::~encoder() {
+    if (!p_) return;
+    const bool done = p_->finished;
+    p_->release();
+    if (!done) std::remove(p_->tmp.c_str());
+}
+
+void encoder::write(const yuv_frame& f) {
+    auto& p = *p_;
+    if (f.width != p.ctx->width || f.height != p.ctx->height)
+        throw error(fmt::format("video: a {}x{} frame for a {}x{} video", f.width, f.height, p.ctx->width, p.ctx->height));
+    check(av_frame_make_writable(p.frame), "making a frame writable");
+    for (int j = 0; j < f.height; ++j)
+        std::copy_n(f.y.data() + std::size_t(j) * f.width, f.width, p.frame->data[0] + std::size_t(j) * p.frame->linesize[0]);
+    for (int j = 0; j < f.height / 2; ++j) {
+        std::copy_n(f.u.data() + std::size_t(j) * (f.width / 2), f.width / 2, p.frame->data[1] + std::size_t(j) * p.frame->linesize[1]);
+        std::copy_n(f.v.data() + std::size_t(j) * (f.width / 2), f.width / 2, p.frame->data[2] + std::size_t(j) * p.frame->linesize[2]);
+    }
+    p.frame->pts = p.next_pts++;
+    check(avcodec_send_frame(p.ctx, p.frame), "sending a frame to the encoder");
+    p.drain();
+}
+
+void encoder::finish() {
+    auto& p = *p_;
+    check(avcodec_send_frame(p.ctx, nullptr), "flushing the encoder");
+    p.drain();
+    check(av_write_trailer(p.fmt), "writing the trailer");
+    check(avio_closep(&p.fmt->pb), "closing the file");
+    if (std::rename(p.tmp.c_str(), p.path.c_str()) != 0)
+        throw error(fmt::format("video: cannot rename the finished video to '{}'", p.path));
+    p.finished = true;
+}
+
+long long encoder::frames_written() const { return p_->next_pts; }
+
+}  // namespace kyvadlo::video

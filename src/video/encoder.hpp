@@ -1,0 +1,55 @@
+// The video stage: BGRA frames into H.264/MP4 or VP9/WebM through libavformat and libavcodec,
+// called directly. Knows nothing of Cairo: frames arrive as bytes.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kyvadlo::video {
+
+enum class container { mp4, webm };
+
+struct encoder_options {
+    int width = 1280, height = 720;  // pixels, both even
+    int fps_num = 30, fps_den = 1;   // exact rational frame rate
+    int crf = 20;                    // constant rate factor (x264: 0-51; VP9: 0-63)
+    std::string preset = "veryfast"; // x264 preset
+    container format = container::mp4;
+    // Encoder threads: fixed (not the machine's core count) so that the same scene gives the
+    // same bytes on any machine and for any number of rendering workers.
+    int threads = 2;
+};
+
+// One frame in yuv420p, BT.709 limited range.
+struct yuv_frame {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> y, u, v;
+};
+
+// BGRA (Cairo's ARGB32 on little-endian, opaque) to yuv420p with the BT.709 matrix, limited
+// range; chroma is the mean of each 2x2 block.
+void bgra_to_yuv420(const std::uint8_t* bgra, int stride, int width, int height, yuv_frame& out);
+
+// Writes frames in order to a temporary file beside `path`; finish() flushes the encoder,
+// writes the trailer (moov first for MP4: +faststart) and renames the file into place. An
+// encoder destroyed before finish() removes its temporary file, so no half-written video that
+// looks valid is ever left behind. libav failures throw kyvadlo::error with av_strerror's text.
+class encoder {
+public:
+    encoder(const std::string& path, const encoder_options& opt);
+    ~encoder();
+    encoder(const encoder&) = delete;
+    encoder& operator=(const encoder&) = delete;
+
+    void write(const yuv_frame& f);
+    void finish();
+    long long frames_written() const;
+
+private:
+    struct impl;
+    std::unique_ptr<impl> p_;
+};
+
+}  // namespace kyvadlo::video

@@ -1,0 +1,58 @@
+// An ordered, bounded hand-over of frames from rendering workers to the encoder: workers may
+// run ahead of the encoder by at most `capacity` frames, so memory does not grow with the
+// video's length, and the encoder takes frames strictly in order.
+#pragma once
+
+#include "video/encoder.hpp"
+
+#include <condition_variable>
+#include <map>
+#include <mutex>
+
+namespace kyvadlo::video {
+
+class frame_queue {
+public:
+    explicit frame_queue(long long capacity) : capacity_(capacity) {}
+
+    // Blocks while `index` is `capacity` or more frames ahead of the next one to be encoded.
+    // Returns false when the queue was cancelled.
+    bool push(long long index, yuv_frame&& f) {
+        std::unique_lock lock(m_);
+        room_.wait(lock, [&] { return cancelled_ || index < next_ + capacity_; });
+        if (cancelled_) return false;
+        ready_.emplace(index, std::move(f));
+        if (index == next_) have_next_.notify_one();
+        return true;
+    }
+
+    // Blocks until the next frame in order is there; false when cancelled.
+    bool pop(yuv_frame& out) {
+        std::unique_lock lock(m_);
+        have_next_.wait(lock, [&] { return cancelled_ || ready_.count(next_) > 0; });
+        if (cancelled_) return false;
+        auto it = ready_.find(next_);
+        out = std::move(it->second);
+        ready_.erase(it);
+        ++next_;
+        room_.notify_all();
+        return true;
+    }
+
+    void cancel() {
+        std::lock_guard lock(m_);
+        cancelled_ = true;
+        room_.notify_all();
+        have_next_.notify_all();
+    }
+
+private:
+    std::mutex m_;
+    std::condition_variable room_, have_next_;
+    std::map<long long, yuv_frame> ready_;
+    long long next_ = 0;
+    long long capacity_;
+    bool cancelled_ = false;
+};
+
+}  // namespace kyvadlo::video
