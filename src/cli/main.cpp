@@ -3,6 +3,7 @@
 // computation with status 1.
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -21,12 +22,16 @@ int main(int argc, char** argv) {
     kyvadlo::cli::add_render_commands(app);
     kyvadlo::cli::add_compare_command(app);
     kyvadlo::cli::add_chaos_commands(app);
+    kyvadlo::install_interrupt_handlers();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
         fmt::print(stderr, "kyvadlo: error: {} (see kyvadlo --help)\n", e.what());
         return 2;
+    } catch (const kyvadlo::interrupted& e) {
+        fmt::print(stderr, "kyvadlo: {}\n", e.what());
+        return 130;
     } catch (const kyvadlo::value_error& e) {
         const std::string& n = e.name();
         fmt::print(stderr, "kyvadlo: error: {}{} {}: allowed: {}\n", n.starts_with("-") ? "" : "--",

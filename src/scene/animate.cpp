@@ -2,9 +2,11 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "render/contour.hpp"
 #include "render/draw.hpp"
 #include "render/surface.hpp"
+#include "sim/normal_modes.hpp"
 #include "sim/simulate.hpp"
 #include "video/encoder.hpp"
 #include "video/frame_queue.hpp"
@@ -12,6 +14,7 @@
 #include <cairo.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -32,10 +35,12 @@ using clock_type = std::chrono::steady_clock;
 // static curves.
 struct panel_plan {
     const panel_spec* spec = nullptr;
+    sim::model m;                                  // the panel's model
     std::vector<std::vector<sim::state4>> states;  // [motion][frame]
     std::vector<render::polyline> static_curves;   // level curves (phase point)
     std::vector<render::polyline> separatrix;
     double reach = 1;                              // largest distance of a bob from the pivot, m
+    std::string note;                              // shown under the panel's title (a mode's period)
 };
 
 render::color with_alpha(render::color c, double a) {
@@ -48,23 +53,56 @@ std::vector<panel_plan> plan(const scene& sc, const std::vector<double>& times) 
     for (const auto& p : sc.panels) {
         panel_plan pp;
         pp.spec = &p;
+        pp.m = sc.model;
+        if (p.model_kind) {
+            pp.m.kind = *p.model_kind;
+            if (!pp.m.is_damped()) pp.m.c = 0;
+        }
         sim::integrate_options o;
         o.estimate_error = false;
         o.tol = 1e-10;
-        for (const auto& m0 : p.motions)
-            pp.states.push_back(sim::simulate(sc.model, {m0[0], m0[1], m0[2], m0[3]}, times, o).x);
-        pp.reach = sc.model.is_double() ? sc.model.l1 + sc.model.l2 : sc.model.l;
+        std::vector<std::array<double, 4>> starts = p.motions;
+        if (p.kind == panel_kind::double_motion && starts.empty()) {
+            // A normal mode at small amplitude: the start along its exact shape, from rest.
+            const auto md = sim::normal_modes(pp.m);
+            const auto& mode = p.mode == "anti-phase" ? md.anti_phase : md.in_phase;
+            starts.push_back({p.phi, 0, p.phi * mode.shape, 0});
+            pp.note = fmt::format("{} = {:.4f} s (<i>T</i><sub>{}</sub> Pook = {:.4f} s)", "<i>T</i>", mode.period,
+                                  p.mode == "anti-phase" ? 2 : 1, p.mode == "anti-phase" ? md.t2_pook : md.t1_pook);
+        }
+        if (p.cloud_count > 0) {
+            // A cloud of starts on a grid over the given rectangle, carried by the flow.
+            const int side = int(std::ceil(std::sqrt(double(p.cloud_count))));
+            for (int j = 0; j < side; ++j)
+                for (int i = 0; i < side; ++i)
+                    starts.push_back({p.cloud[0] + (p.cloud[1] - p.cloud[0]) * (i + 0.5) / side,
+                                      p.cloud[2] + (p.cloud[3] - p.cloud[2]) * (j + 0.5) / side, 0, 0});
+        }
+        if (p.fan_count > 0) {
+            starts.clear();
+            for (int i = 0; i < p.fan_count; ++i) {
+                auto s0 = p.motions.front();
+                s0[0] += i * p.fan_spread;
+                starts.push_back(s0);
+            }
+        }
+        for (const auto& m0 : starts) pp.states.push_back(sim::simulate(pp.m, {m0[0], m0[1], m0[2], m0[3]}, times, o).x);
+        pp.reach = pp.m.is_double() ? pp.m.l1 + pp.m.l2 : pp.m.l;
         if (p.kind == panel_kind::phase_point) {
             // The level curve of each motion's start (its whole orbit when undamped).
             render::grid2d g{p.x.min, p.x.max, p.y.min, p.y.max, 500, 300, {}};
             for (int j = 0; j < g.ny; ++j)
                 for (int i = 0; i < g.nx; ++i)
-                    g.values.push_back(sim::energy(sc.model, {g.x0 + (g.x1 - g.x0) * i / (g.nx - 1), g.y0 + (g.y1 - g.y0) * j / (g.ny - 1), 0, 0}));
-            if (!sc.model.is_damped() || sc.model.c == 0)
+                    g.values.push_back(sim::energy(pp.m, {g.x0 + (g.x1 - g.x0) * i / (g.nx - 1), g.y0 + (g.y1 - g.y0) * j / (g.ny - 1), 0, 0}));
+            if (p.cloud_count > 0) {
+                const auto [lo, hi] = std::minmax_element(g.values.begin(), g.values.end());
+                for (int k = 1; k <= 12; ++k)
+                    for (auto& c : render::contour_lines(g, *lo + (*hi - *lo) * k / 13.0)) pp.static_curves.push_back(std::move(c));
+            } else if (!pp.m.is_damped() || pp.m.c == 0)
                 for (const auto& m0 : p.motions)
-                    for (auto& c : render::contour_lines(g, sim::energy(sc.model, {m0[0], m0[1], 0, 0}))) pp.static_curves.push_back(std::move(c));
-            if (p.separatrix && sc.model.kind == sim::model_kind::simple) {
-                const double w = sc.model.omega();
+                    for (auto& c : render::contour_lines(g, sim::energy(pp.m, {m0[0], m0[1], 0, 0}))) pp.static_curves.push_back(std::move(c));
+            if (p.separatrix && pp.m.kind == sim::model_kind::simple) {
+                const double w = pp.m.omega();
                 for (double sign : {1.0, -1.0}) {
                     render::polyline pl;
                     for (int i = 0; i <= 800; ++i) {
@@ -81,13 +119,13 @@ std::vector<panel_plan> plan(const scene& sc, const std::vector<double>& times) 
 }
 
 // Bob positions in the panel's data coordinates (y up): simple, or upper and lower bob.
-render::point bob1(const scene& sc, const sim::state4& x) {
-    const double l = sc.model.is_double() ? sc.model.l1 : sc.model.l;
+render::point bob1(const sim::model& m, const sim::state4& x) {
+    const double l = m.is_double() ? m.l1 : m.l;
     return {l * std::sin(x[0]), -l * std::cos(x[0])};
 }
-render::point bob2(const scene& sc, const sim::state4& x) {
-    const render::point b = bob1(sc, x);
-    return {b.x + sc.model.l2 * std::sin(x[2]), b.y - sc.model.l2 * std::cos(x[2])};
+render::point bob2(const sim::model& m, const sim::state4& x) {
+    const render::point b = bob1(m, x);
+    return {b.x + m.l2 * std::sin(x[2]), b.y - m.l2 * std::cos(x[2])};
 }
 
 // A fading trail: the last `n` positions split into alpha bins (one path per bin, not per
@@ -121,7 +159,7 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
         out.top = p.position[1];
         out.width = p.position[2];
         out.height = p.position[3];
-        out.title = p.title;
+        out.title = pp.note.empty() ? p.title : p.title + "\n" + pp.note;
         const long long trail_frames = std::llround(p.trail * fps);
         const long long first = std::max(0LL, k - trail_frames);
         if (p.kind == panel_kind::phase_point) {
@@ -139,7 +177,24 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
                 sep.s.dash_pt = std::vector<double>{4, 3};
                 out.layers.emplace_back(std::move(sep));
             }
-            for (std::size_t m = 0; m < pp.states.size(); ++m) {
+            if (p.cloud_count > 0) {
+                // The cloud: one marker per point, coloured by where it started.
+                const std::size_t n = pp.states.size();
+                const int bins = 8;
+                for (int b = 0; b < bins; ++b) {
+                    render::line_layer cloud;
+                    cloud.line = false;
+                    cloud.marker = render::marker_kind::square;
+                    cloud.marker_size_pt = 1.3;
+                    cloud.s.c = render::sample(st.map, (b + 0.5) / bins);
+                    render::polyline pts;
+                    for (std::size_t m = n * b / bins; m < n * (b + 1) / bins; ++m)
+                        pts.push_back({pp.states[m][std::size_t(k)][0], pp.states[m][std::size_t(k)][1]});
+                    cloud.lines.push_back(std::move(pts));
+                    out.layers.emplace_back(std::move(cloud));
+                }
+            }
+            for (std::size_t m = 0; m < pp.states.size() && p.cloud_count == 0; ++m) {
                 const auto& xs = pp.states[m];
                 std::vector<render::point> trail;
                 for (long long i = first; i <= k; ++i) trail.push_back({xs[std::size_t(i)][0], xs[std::size_t(i)][1]});
@@ -169,28 +224,30 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
             const double bob_pt = 0.075 * std::min(sc.width_pt * p.position[2], sc.height_pt * p.position[3]);
             for (std::size_t m = 0; m < pp.states.size(); ++m) {
                 const auto& xs = pp.states[m];
-                const render::color c = st.palette[(m + 1) % st.palette.size()];
+                const bool fan = p.fan_count > 0;
+                const render::color c = fan ? render::sample(st.map, double(m) / double(pp.states.size() - 1))
+                                            : st.palette[(m + 1) % st.palette.size()];
                 const bool two = p.kind == panel_kind::double_motion;
                 std::vector<render::point> t1, t2;
                 for (long long i = first; i <= k; ++i) {
-                    t1.push_back(bob1(sc, xs[std::size_t(i)]));
-                    if (two) t2.push_back(bob2(sc, xs[std::size_t(i)]));
+                    t1.push_back(bob1(pp.m, xs[std::size_t(i)]));
+                    if (two) t2.push_back(bob2(pp.m, xs[std::size_t(i)]));
                 }
-                if (two) add_trail(out, t1, st.palette[(m + 2) % st.palette.size()], 1.2 * st.line_width_pt);
-                add_trail(out, two ? t2 : t1, c, 1.2 * st.line_width_pt);
+                if (two && !fan) add_trail(out, t1, st.palette[(m + 2) % st.palette.size()], 1.2 * st.line_width_pt);
+                add_trail(out, two ? t2 : t1, c, (fan ? 0.5 : 1.2) * st.line_width_pt);
                 const auto& x = xs[std::size_t(k)];
                 render::line_layer rod;
-                rod.lines.push_back(two ? render::polyline{{0, 0}, bob1(sc, x), bob2(sc, x)} : render::polyline{{0, 0}, bob1(sc, x)});
-                rod.s.c = st.foreground;
-                rod.s.width_pt = 2.2 * st.line_width_pt;
+                rod.lines.push_back(two ? render::polyline{{0, 0}, bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{{0, 0}, bob1(pp.m, x)});
+                rod.s.c = fan ? render::color{c.r, c.g, c.b, 0.5} : st.foreground;
+                rod.s.width_pt = (fan ? 0.8 : 2.2) * st.line_width_pt;
                 rod.s.dash_pt = std::vector<double>{};
                 out.layers.emplace_back(std::move(rod));
                 render::line_layer bobs;
                 bobs.line = false;
                 bobs.marker = render::marker_kind::circle;
-                bobs.marker_size_pt = bob_pt;
+                bobs.marker_size_pt = fan ? 0.35 * bob_pt : bob_pt;
                 bobs.s.c = c;
-                bobs.lines.push_back(two ? render::polyline{bob1(sc, x), bob2(sc, x)} : render::polyline{bob1(sc, x)});
+                bobs.lines.push_back(two ? render::polyline{bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{bob1(pp.m, x)});
                 out.layers.emplace_back(std::move(bobs));
             }
             render::line_layer pivot;
@@ -287,6 +344,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
         cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, vs.width, vs.height);
         try {
             for (long long k = next++; k < n; k = next++) {
+                throw_if_interrupted();
                 const render::figure fig = frame(sc, plans, times, k);
                 cairo_t* cr = cairo_create(surface);
                 render::draw_figure(cr, fig, sc.style);
@@ -312,6 +370,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     try {
         video::yuv_frame f;
         for (long long k = 0; k < n; ++k) {
+            throw_if_interrupted();
             if (!queue.pop(f)) break;
             if (enc) enc->write(f);
             if (req.progress && (k % 10 == 9 || k + 1 == n))

@@ -1,6 +1,7 @@
 #include "scene/render_scene.hpp"
 
 #include "core/atomic_file.hpp"
+#include "core/interrupt.hpp"
 #include "render/draw.hpp"
 #include "scene/build_figure.hpp"
 
@@ -45,6 +46,7 @@ render_report render_scene(const scene& sc, const render_request& req) {
     for (auto& t : pool) t.join();
     for (const auto& f : failures)
         if (f) std::rethrow_exception(f);
+    throw_if_interrupted();  // before anything of this scene is written
     for (std::size_t k = 0; k < formats.size(); ++k) {
         const std::string path = (std::filesystem::path(req.out_dir) / fmt::format("{}.{}", sc.name, render::extension(formats[k]))).string();
         write_file_atomic(path, bytes[k]);

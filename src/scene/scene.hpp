@@ -9,6 +9,7 @@
 #include "sim/params.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,11 @@ struct panel_spec {
     // animation: the start (phi0, dphi0) or (phi0, dphi0, gamma0, dgamma0) of each shown motion
     std::vector<std::array<double, 4>> motions;
     double trail = 1.0;                        // s of fading trail
+    std::optional<sim::model_kind> model_kind; // animation: this panel's model instead of the scene's
+    std::array<double, 4> cloud{0, 0, 0, 0};   // phase flow: phi range and v range of a cloud of starts
+    int cloud_count = 0;                       // ... of this many points (0: no cloud)
+    int fan_count = 0;                         // animation: copies of the first start ...
+    double fan_spread = 0;                     // ... whose phi0 differ by this, rad, coloured by index
     // surface
     double azimuth = -37.5, elevation = 30, z_min = 0, z_max = 1;
     std::string z_label, plane_label;

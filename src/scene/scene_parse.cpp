@@ -41,9 +41,9 @@ const std::map<std::string, kind_info>& kinds() {
         {"poincare", {panel_kind::poincare, {"x", "y", "energy", "count", "duration", "tol"}, quantity::angle, quantity::angular_velocity}},
         {"lyapunov-energy", {panel_kind::lyapunov_energy, {"x", "y", "energies", "count", "duration", "tol"}, quantity::plain, quantity::plain}},
         {"lyapunov-convergence", {panel_kind::lyapunov_convergence, {"x", "y", "phi", "gamma", "duration", "tol", "legend"}, quantity::time, quantity::plain}},
-        {"pendulum", {panel_kind::pendulum_motion, {"starts", "trail"}, quantity::length, quantity::length}},
-        {"phase-point", {panel_kind::phase_point, {"x", "y", "starts", "trail", "separatrix"}, quantity::angle, quantity::angular_velocity}},
-        {"double-pendulum", {panel_kind::double_motion, {"starts", "trail"}, quantity::length, quantity::length}},
+        {"pendulum", {panel_kind::pendulum_motion, {"starts", "trail", "model"}, quantity::length, quantity::length}},
+        {"phase-point", {panel_kind::phase_point, {"x", "y", "starts", "trail", "separatrix", "model", "cloud"}, quantity::angle, quantity::angular_velocity}},
+        {"double-pendulum", {panel_kind::double_motion, {"starts", "trail", "fan", "mode"}, quantity::length, quantity::length}},
     };
     return k;
 }
@@ -253,10 +253,24 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
     case panel_kind::double_motion: {
         const bool two = p.kind == panel_kind::double_motion;
         if (two != m.is_double()) r.fail("kind", two ? "double-pendulum panels need the double model" : "this panel needs a single-pendulum model");
+        if (auto cl = r.table("cloud", {"phi", "v", "count"})) {
+            const auto ph = cl->quantities("phi", quantity::angle), v = cl->quantities("v", quantity::angular_velocity);
+            if (ph.size() != 2 || v.size() != 2 || !(ph[1] > ph[0]) || !(v[1] > v[0]))
+                cl->fail("phi", "expected phi = [min, max] and v = [min, max]");
+            p.cloud = {ph[0], ph[1], v[0], v[1]};
+            p.cloud_count = int(cl->integer("count", 10000, 4, 200000));
+        }
+        if (auto md = r.table("mode", {"shape", "amplitude"})) {
+            const std::string shape = md->choice("shape", "in-phase", {"in-phase", "anti-phase"});
+            const double a = md->quantity("amplitude", quantity::angle, 0.1, 1e-6, 0.5);
+            p.mode = shape;
+            p.phi = a;
+        }
         const auto* n = r.node("starts");
-        if (!n || !n->as_array() || n->as_array()->empty())
+        const bool generated = p.cloud_count > 0 || r.has("mode");
+        if (!generated && (!n || !n->as_array() || n->as_array()->empty()))
             r.fail("starts", two ? "expected [[phi0, dphi0, gamma0, dgamma0], ...]" : "expected [[phi0, dphi0], ...]");
-        for (const auto& e : *n->as_array()) {
+        if (n && n->as_array()) for (const auto& e : *n->as_array()) {
             const auto* arr = e.as_array();
             const std::size_t want = two ? 4 : 2;
             if (!arr || arr->size() != want)
@@ -267,7 +281,17 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
             p.motions.push_back(st);
         }
         p.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
-        p.separatrix = r.boolean("separatrix", m.kind == sim::model_kind::simple);
+        if (r.has("model")) {
+            p.model_kind = sim::parse_model_kind(r.choice("model", "simple", {"linear", "linear-damped", "simple", "damped"}));
+            if (m.is_double()) r.fail("model", "a single-pendulum model, with a single-pendulum scene model");
+        }
+        const auto shown = p.model_kind.value_or(m.kind);
+        p.separatrix = r.boolean("separatrix", shown == sim::model_kind::simple);
+        if (auto fan = r.table("fan", {"count", "spread"})) {
+            if (p.motions.empty()) r.fail("fan", "a fan needs a first start in starts");
+            p.fan_count = int(fan->integer("count", 100, 2, 5000));
+            p.fan_spread = fan->quantity("spread", quantity::angle, 1e-6, 1e-15, 1.0);
+        }
         break;
     }
     case panel_kind::mode_shape:

@@ -1,6 +1,7 @@
 #include "sim/flip_map.hpp"
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "sim/models.hpp"
 
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -83,6 +84,7 @@ flip_map compute_flip_map(const model& m, int size, double t_max, double tol, in
     auto worker = [&] {
         try {
             for (int j = next_row++; j < size && !failed; j = next_row++) {
+                throw_if_interrupted();
                 const double g0 = flip_map_angle(size, j);
                 for (int i = 0; i < size; ++i) {
                     const double p0 = flip_map_angle(size, i);

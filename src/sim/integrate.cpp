@@ -1,6 +1,7 @@
 #include "sim/integrate.hpp"
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 // GCC 12 reports odeint's stepper copies (inside make_controlled) as "maybe uninitialized":
 // a false positive in Boost's headers, silenced for this file only.
@@ -66,6 +67,7 @@ struct run_guard {
     std::size_t steps = 0;
 
     void step_taken(double t, double dt) {
+        if ((steps & 0xFFFF) == 0) throw_if_interrupted();
         if (++steps > max_steps)
             throw numeric_error(fmt::format(
                 "{}: more than {} steps needed to reach t = {} s; raise the limit (--max-steps) "

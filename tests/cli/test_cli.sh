@@ -163,6 +163,19 @@ cmp -s "$tmp/v1/01-large-amplitude.mp4" "$tmp/v2/01-large-amplitude.mp4" && ok |
 [ "$(ls "$tmp/v3/01-large-amplitude" | wc -l)" -eq 180 ] && ok || bad "PNG frame sequence"
 expect_status 2 "--format 'svg'" -- render scenes/teaching/01-large-amplitude.toml -o "$tmp/v4" --format svg
 
+# --- an interrupted render: exit 130, no temporary file, the earlier output intact
+mkdir -p "$tmp/int"
+echo "earlier good video" >"$tmp/int/05-chaos-fan.mp4"
+"$k" render scenes/teaching/05-chaos-fan.toml -o "$tmp/int" --quiet &
+pid=$!
+sleep 1.5
+kill -INT "$pid"
+wait "$pid"
+st=$?
+[ "$st" -eq 130 ] && ok || bad "interrupted render exited $st, wanted 130"
+[ "$(cat "$tmp/int/05-chaos-fan.mp4")" = "earlier good video" ] && ok || bad "an interrupted render changed the earlier output"
+[ "$(ls -A "$tmp/int" | wc -l)" -eq 1 ] && ok || bad "an interrupted render left files: $(ls -A "$tmp/int")"
+
 # --- compare: exit statuses 0 same, 1 different (sizes too), 2 error
 "$k" render scenes/thesis/fig-4-3.toml -o "$tmp/cmp" --format png,svg --quiet
 "$k" render scenes/thesis/fig-4-3.toml -o "$tmp/cmp2" --format png --dpi 100 --quiet

@@ -1,0 +1,21 @@
+// SIGINT and SIGTERM end a render cleanly: the handler only raises a flag; long loops check it
+// and throw `interrupted`, so every temporary file is removed by its owner on the way out and
+// an earlier output stays intact. A second signal ends the process at once.
+#pragma once
+
+#include "core/error.hpp"
+
+namespace kyvadlo {
+
+class interrupted : public error {
+public:
+    interrupted() : error("interrupted by a signal; the output being written was discarded") {}
+};
+
+void install_interrupt_handlers();
+bool interrupt_requested();
+inline void throw_if_interrupted() {
+    if (interrupt_requested()) throw interrupted();
+}
+
+}  // namespace kyvadlo
