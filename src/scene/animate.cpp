@@ -6,7 +6,9 @@
 #include "render/contour.hpp"
 #include "render/draw.hpp"
 #include "render/surface.hpp"
+#include "sim/exact_simple.hpp"
 #include "sim/normal_modes.hpp"
+#include "sim/period.hpp"
 #include "sim/simulate.hpp"
 #include "video/encoder.hpp"
 #include "video/frame_queue.hpp"
@@ -86,6 +88,18 @@ std::vector<panel_plan> plan(const scene& sc, const std::vector<double>& times) 
                 starts.push_back(s0);
             }
         }
+        if (p.sweep[1] > 0 && p.kind == panel_kind::pendulum_motion) {
+            // The amplitude sweeps over the video: at frame k the exact solution released from
+            // rest at a_k, at time t_k (not one trajectory: a sequence of swings, one a frame).
+            std::vector<sim::state4> xs;
+            const double n = double(std::max<std::size_t>(1, times.size() - 1));
+            for (std::size_t k = 0; k < times.size(); ++k) {
+                const double a = p.sweep[0] + (p.sweep[1] - p.sweep[0]) * double(k) / n;
+                const auto x = sim::simple_exact(pp.m.g / pp.m.l, a, 0.0).at(times[k]);
+                xs.push_back({x[0], x[1], 0, 0});
+            }
+            pp.states.push_back(std::move(xs));
+        }
         for (const auto& m0 : starts) pp.states.push_back(sim::simulate(pp.m, {m0[0], m0[1], m0[2], m0[3]}, times, o).x);
         pp.reach = pp.m.is_double() ? pp.m.l1 + pp.m.l2 : pp.m.l;
         if (p.kind == panel_kind::phase_point) {
@@ -162,7 +176,38 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
         out.title = pp.note.empty() ? p.title : p.title + "\n" + pp.note;
         const long long trail_frames = std::llround(p.trail * fps);
         const long long first = std::max(0LL, k - trail_frames);
-        if (p.kind == panel_kind::phase_point) {
+        if (p.kind == panel_kind::period_trace) {
+            // T/T0 and the approximations up to the current amplitude, with a marker on each.
+            out.x = {p.x.min, p.x.max, p.x.scale, render::tick_kind::degrees, p.x.label};
+            out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
+            out.legend = p.legend;
+            const double n = double(std::max<std::size_t>(1, times.size() - 1));
+            const double a_now = p.sweep[0] + (p.sweep[1] - p.sweep[0]) * double(k) / n;
+            auto trace = [&](auto ratio, int series, const std::string& legend) {
+                render::line_layer l;
+                l.s.series = series;
+                l.legend = legend;
+                render::polyline pl;
+                for (int i = 0; i <= 400; ++i) {
+                    const double a = p.sweep[0] + (a_now - p.sweep[0]) * i / 400.0;
+                    pl.push_back({a, ratio(a)});
+                }
+                l.lines.push_back(std::move(pl));
+                out.layers.emplace_back(std::move(l));
+                render::line_layer dot;
+                dot.line = false;
+                dot.marker = render::marker_kind::circle;
+                dot.marker_size_pt = 4 * st.line_width_pt;
+                dot.s.series = series;
+                dot.lines.push_back({{a_now, ratio(a_now)}});
+                out.layers.emplace_back(std::move(dot));
+            };
+            trace([](double a) { return sim::period_ratio_exact(a); }, 0, "<i>T</i>/<i>T</i><sub>0</sub>");
+            int series = 1;
+            for (const auto& name : p.approximations)
+                for (const auto& ap : sim::period_approximations())
+                    if (ap.name == name) trace(ap.ratio, series++, std::string(ap.label));
+        } else if (p.kind == panel_kind::phase_point) {
             out.x = {p.x.min, p.x.max, p.x.scale, p.x.ticks, p.x.label};
             out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
             render::line_layer orbit;
@@ -249,6 +294,20 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
                 bobs.s.c = c;
                 bobs.lines.push_back(two ? render::polyline{bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{bob1(pp.m, x)});
                 out.layers.emplace_back(std::move(bobs));
+            }
+            // Overlay: the model's parameters and the first motion's energy.
+            if (!pp.states.empty() && p.fan_count == 0) {
+                render::text_layer info;
+                info.at = {-r * 0.97, -r * 0.97};
+                info.anchor_x = 0;
+                info.anchor_y = 1;
+                const double e = sim::energy(pp.m, pp.states.front()[std::size_t(k)]);
+                info.markup = pp.m.is_double()
+                                  ? fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, <i>l</i><sub>2</sub> = {:g} m\n<i>E</i> = {:.4f} J",
+                                                pp.m.m1, pp.m.m2, pp.m.l1, pp.m.l2, e)
+                                  : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s\n<i>H</i> = {:.4f} 1/s²", pp.m.l, pp.m.g, pp.m.c, e);
+                info.size_pt = 0.8 * st.font_size_pt;
+                out.layers.emplace_back(std::move(info));
             }
             render::line_layer pivot;
             pivot.line = false;

@@ -53,6 +53,7 @@ render::figure build_figure(const scene& sc) {
         case panel_kind::pendulum_motion:
         case panel_kind::phase_point:
         case panel_kind::double_motion:
+        case panel_kind::period_trace:
             throw usage_error(fmt::format("{}: an animation panel is drawn frame by frame (render the scene as a video)", p.loc.str()));
         }
         fig.panels.push_back(std::move(out));

@@ -31,7 +31,8 @@ enum class panel_kind {
     // animation panels (a scene with [video])
     pendulum_motion,      // the pendulum swinging, at a fixed scale, with a fading trail of the bob
     phase_point,          // the state moving along its level curve of H in the phase plane
-    double_motion         // the double pendulum with fading trails of both bobs
+    double_motion,        // the double pendulum with fading trails of both bobs
+    period_trace          // T/T0 and approximations traced as the amplitude sweeps
 };
 
 // An animation's frames and encoding.
@@ -90,6 +91,7 @@ struct panel_spec {
     std::vector<std::array<double, 4>> motions;
     double trail = 1.0;                        // s of fading trail
     std::optional<sim::model_kind> model_kind; // animation: this panel's model instead of the scene's
+    std::array<double, 2> sweep{0, 0};         // amplitude swept over the video, rad (pendulum, period-trace)
     std::array<double, 4> cloud{0, 0, 0, 0};   // phase flow: phi range and v range of a cloud of starts
     int cloud_count = 0;                       // ... of this many points (0: no cloud)
     int fan_count = 0;                         // animation: copies of the first start ...

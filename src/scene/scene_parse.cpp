@@ -41,7 +41,8 @@ const std::map<std::string, kind_info>& kinds() {
         {"poincare", {panel_kind::poincare, {"x", "y", "energy", "count", "duration", "tol"}, quantity::angle, quantity::angular_velocity}},
         {"lyapunov-energy", {panel_kind::lyapunov_energy, {"x", "y", "energies", "count", "duration", "tol"}, quantity::plain, quantity::plain}},
         {"lyapunov-convergence", {panel_kind::lyapunov_convergence, {"x", "y", "phi", "gamma", "duration", "tol", "legend"}, quantity::time, quantity::plain}},
-        {"pendulum", {panel_kind::pendulum_motion, {"starts", "trail", "model"}, quantity::length, quantity::length}},
+        {"pendulum", {panel_kind::pendulum_motion, {"starts", "trail", "model", "sweep"}, quantity::length, quantity::length}},
+        {"period-trace", {panel_kind::period_trace, {"x", "y", "approximations", "sweep", "legend"}, quantity::angle, quantity::plain}},
         {"phase-point", {panel_kind::phase_point, {"x", "y", "starts", "trail", "separatrix", "model", "cloud"}, quantity::angle, quantity::angular_velocity}},
         {"double-pendulum", {panel_kind::double_motion, {"starts", "trail", "fan", "mode"}, quantity::length, quantity::length}},
     };
@@ -248,6 +249,26 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
         }
         break;
     }
+    case panel_kind::period_trace: {
+        const auto sw = r.quantities("sweep", quantity::angle);
+        if (sw.size() != 2 || !(sw[0] > 0 && sw[1] > sw[0] && sw[1] < 3.14159265358979))
+            r.fail("sweep", "expected [from, to] amplitudes with 0 < from < to < 180 deg");
+        p.sweep = {sw[0], sw[1]};
+        std::vector<std::string> names;
+        for (const auto& a : sim::period_approximations()) names.emplace_back(a.name);
+        if (const auto* n = r.node("approximations"); n && n->as_array()) {
+            for (const auto& e : *n->as_array()) {
+                const std::string a(e.value_or(std::string_view{}));
+                if (std::find(names.begin(), names.end(), a) == names.end())
+                    r.fail_at(e, "approximations", fmt::format("unknown approximation '{}'; allowed: {}", a, fmt::join(names, ", ")));
+                p.approximations.push_back(a);
+            }
+        } else {
+            p.approximations = {"T0", "lima-arun", "bernoulli"};
+        }
+        if (m.kind != sim::model_kind::simple) r.fail("kind", "the period trace needs the simple model");
+        break;
+    }
     case panel_kind::pendulum_motion:
     case panel_kind::phase_point:
     case panel_kind::double_motion: {
@@ -266,8 +287,15 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
             p.mode = shape;
             p.phi = a;
         }
+        if (r.has("sweep")) {
+            const auto sw = r.quantities("sweep", quantity::angle);
+            if (sw.size() != 2 || !(sw[0] > 0 && sw[1] > sw[0] && sw[1] < 3.14159265358979))
+                r.fail("sweep", "expected [from, to] amplitudes with 0 < from < to < 180 deg");
+            if (m.kind != sim::model_kind::simple) r.fail("sweep", "an amplitude sweep needs the simple model");
+            p.sweep = {sw[0], sw[1]};
+        }
         const auto* n = r.node("starts");
-        const bool generated = p.cloud_count > 0 || r.has("mode");
+        const bool generated = p.cloud_count > 0 || r.has("mode") || r.has("sweep");
         if (!generated && (!n || !n->as_array() || n->as_array()->empty()))
             r.fail("starts", two ? "expected [[phi0, dphi0, gamma0, dgamma0], ...]" : "expected [[phi0, dphi0], ...]");
         if (n && n->as_array()) for (const auto& e : *n->as_array()) {
@@ -409,8 +437,9 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
     int index = 0;
     for (const auto& e : *arr) {
         sc.panels.push_back(read_panel(*e.as_table(), path, ++index, opt.lang, sc.model));
-        const bool animated = sc.panels.back().kind == panel_kind::pendulum_motion || sc.panels.back().kind == panel_kind::phase_point ||
-                              sc.panels.back().kind == panel_kind::double_motion;
+        const auto kd = sc.panels.back().kind;
+        const bool animated = kd == panel_kind::pendulum_motion || kd == panel_kind::phase_point || kd == panel_kind::double_motion ||
+                              kd == panel_kind::period_trace;
         if (animated != sc.animation)
             throw usage_error(fmt::format("{}: [[panel]] {}: kind: {}", sc.panels.back().loc.str(), index,
                                           animated ? "an animation panel needs a [video] table in the scene"
