@@ -1,9 +1,19 @@
 // kyvadlo bench sim: for each model and method, the largest error against the exact solution
 // (or the long-double reference) and the time per trajectory. A benchmark, not a test.
 #include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "scene/animate.hpp"
+#include "scene/scene.hpp"
 #include "sim/simulate.hpp"
+#include "video/encoder.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include <sys/resource.h>
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -123,6 +133,65 @@ void run_bench(const bench_args& a) {
     }
 }
 
+struct video_bench_args {
+    std::string scene = "scenes/teaching/01-large-amplitude.toml";
+    int width = 1920, height = 1080, fps = 60;
+    double seconds = 3;
+};
+
+void run_video_bench(const video_bench_args& a) {
+    namespace fs = std::filesystem;
+    const char* data = std::getenv("KYVADLO_DATA");
+    scene::parse_options po;
+    po.style_dirs = {(fs::path(data && *data ? data : KYVADLO_SOURCE_DIR) / "styles").string()};
+    scene::scene sc = scene::parse_scene_file(a.scene, po);
+    if (!sc.animation) throw usage_error(fmt::format("{}: not an animation (no [video] table)", a.scene));
+    sc.video.width = a.width;
+    sc.video.height = a.height;
+    sc.width_pt = a.width;
+    sc.height_pt = a.height;
+    sc.video.fps_num = a.fps;
+    sc.video.fps_den = 1;
+    sc.video.frames = std::llround(a.seconds * a.fps);
+    const fs::path dir = fs::temp_directory_path() / fmt::format("kyvadlo-bench-{}", ::getpid());
+    fs::create_directories(dir);
+    fmt::print("kyvadlo bench video: {} at {}x{}, {} fps, {} frames, CRF {}, preset {}; this machine: {} cores\n\n", sc.name,
+               a.width, a.height, a.fps, sc.video.frames, sc.video.crf, sc.video.preset, std::thread::hardware_concurrency());
+    fmt::print("| run | frames/s | note |\n|---|---|---|\n");
+    double full_fps = 0;
+    for (const std::string quality : {"final", "draft"}) {
+        scene::animate_request req;
+        req.out_dir = dir.string();
+        req.quality = quality == "draft" ? "draft" : "";
+        const auto rep = scene::render_animation(sc, req);
+        const double fps = double(rep.frames) / rep.seconds;
+        if (quality == "final") full_fps = fps;
+        rusage ru{};
+        getrusage(RUSAGE_SELF, &ru);
+        fmt::print("| kyvadlo, whole pipeline ({}) | {:.1f} | peak RSS so far {:.0f} MB |\n", quality == "draft" ? "draft: CRF 28, ultrafast" : "final", fps,
+                   double(ru.ru_maxrss) / 1024.0);
+    }
+    // The encoder-only ceiling: the same frames, already drawn and converted, through the
+    // same encoder settings.
+    const auto frames = scene::render_frames(sc, sc.video.frames);
+    video::encoder_options eo;
+    eo.width = a.width;
+    eo.height = a.height;
+    eo.fps_num = a.fps;
+    eo.crf = sc.video.crf;
+    eo.preset = sc.video.preset;
+    const auto t0 = std::chrono::steady_clock::now();
+    {
+        video::encoder enc((dir / "ceiling.mp4").string(), eo);
+        for (const auto& f : frames) enc.write(f);
+        enc.finish();
+    }
+    const double ceiling = double(frames.size()) / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fmt::print("| libx264 alone on the same frames (the ceiling) | {:.1f} | |\n", ceiling);
+    fmt::print("\nwhole pipeline / encoder-only ceiling = {:.2f}\n", full_fps / ceiling);
+    fs::remove_all(dir);
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
@@ -139,6 +208,15 @@ void add_bench_command(CLI::App& app) {
         ->check(CLI::Range(2, 10'000'000))
         ->capture_default_str();
     sim_cmd->callback([a] { run_bench(*a); });
+
+    auto v = std::make_shared<video_bench_args>();
+    auto* video_cmd = bench->add_subcommand("video", "Frames per second of an animation against the encoder-only ceiling (Markdown table)");
+    video_cmd->add_option("--scene", v->scene, "An animation scene")->capture_default_str();
+    video_cmd->add_option("--width", v->width, "Frame width, px (even)")->capture_default_str();
+    video_cmd->add_option("--height", v->height, "Frame height, px (even)")->capture_default_str();
+    video_cmd->add_option("--fps", v->fps, "Frames per second")->check(CLI::Range(1, 240))->capture_default_str();
+    video_cmd->add_option("--seconds", v->seconds, "Length rendered")->check(CLI::Range(0.1, 600.0))->capture_default_str();
+    video_cmd->callback([v] { run_video_bench(*v); });
 }
 
 }  // namespace kyvadlo::cli

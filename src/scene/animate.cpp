@@ -348,6 +348,24 @@ std::vector<double> frame_times(const video_spec& vs) {
 
 }  // namespace
 
+std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
+    const auto times = frame_times(sc.video);
+    const auto plans = plan(sc, times);
+    std::vector<video::yuv_frame> out(std::size_t(std::min(count, sc.video.frames)));
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, sc.video.width, sc.video.height);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        const render::figure fig = frame(sc, plans, times, static_cast<long long>(k));
+        cairo_t* cr = cairo_create(surface);
+        render::draw_figure(cr, fig, sc.style);
+        cairo_destroy(cr);
+        cairo_surface_flush(surface);
+        video::bgra_to_yuv420(cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface), sc.video.width,
+                              sc.video.height, out[k]);
+    }
+    cairo_surface_destroy(surface);
+    return out;
+}
+
 std::string render_animation_frame(const scene& sc, long long k, double scale) {
     if (k < 0 || k >= sc.video.frames) throw usage_error(fmt::format("frame {}: the animation has {} frames", k, sc.video.frames));
     const auto times = frame_times(sc.video);

@@ -3,6 +3,9 @@
 #pragma once
 
 #include "scene/scene.hpp"
+#include "video/encoder.hpp"
+
+#include <vector>
 
 #include <string>
 
@@ -25,6 +28,9 @@ struct animate_report {
 };
 
 animate_report render_animation(const scene& sc, const animate_request& req);
+
+// The first `count` frames, rendered and converted (for the encoder-only benchmark).
+std::vector<video::yuv_frame> render_frames(const scene& sc, long long count);
 
 // One frame of an animation as PNG bytes, drawn at `scale` pixels per frame pixel (key frames
 // for image-regression tests).

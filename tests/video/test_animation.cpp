@@ -1,0 +1,156 @@
+// An animation read back: every frame there, the same frames for 1 and 2 workers, and the bob
+// where the exact solution puts it (within 1.5 px) in the decoded frames.
+#include "scene/animate.hpp"
+#include "scene/scene.hpp"
+#include "sim/exact_simple.hpp"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+}
+
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+using namespace kyvadlo;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The chroma (Cb) plane of every decoded frame, with its size.
+struct decoded_video {
+    int cw = 0, ch = 0;
+    std::vector<std::vector<std::uint8_t>> cb;
+};
+
+decoded_video decode(const std::string& path) {
+    decoded_video d;
+    AVFormatContext* fmt = nullptr;
+    REQUIRE(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) == 0);
+    REQUIRE(avformat_find_stream_info(fmt, nullptr) >= 0);
+    const AVCodec* codec = avcodec_find_decoder(fmt->streams[0]->codecpar->codec_id);
+    AVCodecContext* ctx = avcodec_alloc_context3(codec);
+    avcodec_parameters_to_context(ctx, fmt->streams[0]->codecpar);
+    REQUIRE(avcodec_open2(ctx, codec, nullptr) == 0);
+    AVPacket* pkt = av_packet_alloc();
+    AVFrame* fr = av_frame_alloc();
+    auto take = [&] {
+        while (avcodec_receive_frame(ctx, fr) == 0) {
+            d.cw = fr->width / 2;
+            d.ch = fr->height / 2;
+            std::vector<std::uint8_t> plane(std::size_t(d.cw) * d.ch);
+            for (int y = 0; y < d.ch; ++y)
+                for (int x = 0; x < d.cw; ++x) plane[std::size_t(y) * d.cw + x] = fr->data[1][y * fr->linesize[1] + x];
+            d.cb.push_back(std::move(plane));
+        }
+    };
+    while (av_read_frame(fmt, pkt) >= 0) {
+        avcodec_send_packet(ctx, pkt);
+        av_packet_unref(pkt);
+        take();
+    }
+    avcodec_send_packet(ctx, nullptr);
+    take();
+    av_frame_free(&fr);
+    av_packet_free(&pkt);
+    avcodec_free_context(&ctx);
+    avformat_close_input(&fmt);
+    return d;
+}
+
+scene::scene test_scene(const fs::path& dir) {
+    const fs::path file = dir / "bob.toml";
+    std::ofstream(file) << R"(
+[scene]
+style = "test"
+[video]
+size = [480, 360]
+fps = 20
+duration = "2s"
+crf = 12
+[model]
+kind = "simple"
+[[panel]]
+kind = "pendulum"
+starts = [["100deg", 0]]
+trail = "0s"
+)";
+    scene::parse_options po;
+    po.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
+    return scene::parse_scene_file(file.string(), po);
+}
+
+}  // namespace
+
+TEST_CASE("animation: frames, workers, and the bob where the exact solution puts it") {
+    const fs::path dir = fs::temp_directory_path() / "kyvadlo-anim-test";
+    fs::create_directories(dir);
+    const auto sc = test_scene(dir);
+    scene::animate_request one;
+    one.out_dir = (dir / "one").string();
+    one.workers = 1;
+    scene::animate_request two = one;
+    two.out_dir = (dir / "two").string();
+    two.workers = 2;
+    const auto r1 = scene::render_animation(sc, one);
+    const auto r2 = scene::render_animation(sc, two);
+    CHECK(r1.frames == 40);
+    const auto a = decode(r1.path), b = decode(r2.path);
+    REQUIRE(a.cb.size() == 40);
+    CHECK(a.cb == b.cb);  // identical decoded frames whatever the worker count
+
+    // The blue bob is where Cb is high. Its centroid (in full-resolution pixels) against the
+    // exact angle: bob = pivot + s (sin phi, cos phi), y down; pivot and scale fitted by least
+    // squares over all frames, the residuals must stay under 1.5 px.
+    const sim::simple_exact ex(sc.model.g / sc.model.l, 100 * 3.14159265358979 / 180, 0.0);
+    std::vector<std::array<double, 4>> rows;  // x, y, sin, cos
+    for (std::size_t k = 0; k < a.cb.size(); ++k) {
+        double sx = 0, sy = 0, n = 0;
+        for (int y = 0; y < a.ch; ++y)
+            for (int x = 0; x < a.cw; ++x)
+                if (a.cb[k][std::size_t(y) * a.cw + x] > 190) {
+                    sx += 2 * x + 1;
+                    sy += 2 * y + 1;
+                    n += 1;
+                }
+        REQUIRE(n > 10);
+        const double phi = ex.at(double(k) / 20.0)[0];
+        rows.push_back({sx / n, sy / n, std::sin(phi), std::cos(phi)});
+    }
+    // Normal equations for (px, py, s): x = px + s sin, y = py + s cos.
+    double m[3][3] = {{0}}, v[3] = {0};
+    for (const auto& r : rows) {
+        const double ex_row[2][3] = {{1, 0, r[2]}, {0, 1, r[3]}};
+        const double rhs[2] = {r[0], r[1]};
+        for (int e = 0; e < 2; ++e)
+            for (int i = 0; i < 3; ++i) {
+                v[i] += ex_row[e][i] * rhs[e];
+                for (int j = 0; j < 3; ++j) m[i][j] += ex_row[e][i] * ex_row[e][j];
+            }
+    }
+    // Solve the 3x3 system by Cramer's rule.
+    auto det3 = [](double q[3][3]) {
+        return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) - q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
+               q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
+    };
+    double sol[3];
+    const double d = det3(m);
+    for (int c = 0; c < 3; ++c) {
+        double q[3][3];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) q[i][j] = j == c ? v[i] : m[i][j];
+        sol[c] = det3(q) / d;
+    }
+    double worst = 0;
+    for (const auto& r : rows) worst = std::max(worst, std::hypot(r[0] - (sol[0] + sol[2] * r[2]), r[1] - (sol[1] + sol[2] * r[3])));
+    MESSAGE("pivot (", sol[0], ", ", sol[1], ") px, rod ", sol[2], " px, largest bob position error ", worst, " px");
+    CHECK(sol[2] > 100);  // the rod is drawn at its scale (about 360 / 2.24 px)
+    CHECK(worst < 1.5);
+    fs::remove_all(dir);
+}
