@@ -4,10 +4,7 @@
 #include "scene/scene.hpp"
 #include "sim/exact_simple.hpp"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-}
+#include "read_video.hpp"
 
 #include <doctest/doctest.h>
 
@@ -31,36 +28,14 @@ struct decoded_video {
 
 decoded_video decode(const std::string& path) {
     decoded_video d;
-    AVFormatContext* fmt = nullptr;
-    REQUIRE(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) == 0);
-    REQUIRE(avformat_find_stream_info(fmt, nullptr) >= 0);
-    const AVCodec* codec = avcodec_find_decoder(fmt->streams[0]->codecpar->codec_id);
-    AVCodecContext* ctx = avcodec_alloc_context3(codec);
-    avcodec_parameters_to_context(ctx, fmt->streams[0]->codecpar);
-    REQUIRE(avcodec_open2(ctx, codec, nullptr) == 0);
-    AVPacket* pkt = av_packet_alloc();
-    AVFrame* fr = av_frame_alloc();
-    auto take = [&] {
-        while (avcodec_receive_frame(ctx, fr) == 0) {
-            d.cw = fr->width / 2;
-            d.ch = fr->height / 2;
-            std::vector<std::uint8_t> plane(std::size_t(d.cw) * d.ch);
-            for (int y = 0; y < d.ch; ++y)
-                for (int x = 0; x < d.cw; ++x) plane[std::size_t(y) * d.cw + x] = fr->data[1][y * fr->linesize[1] + x];
-            d.cb.push_back(std::move(plane));
-        }
-    };
-    while (av_read_frame(fmt, pkt) >= 0) {
-        avcodec_send_packet(ctx, pkt);
-        av_packet_unref(pkt);
-        take();
-    }
-    avcodec_send_packet(ctx, nullptr);
-    take();
-    av_frame_free(&fr);
-    av_packet_free(&pkt);
-    avcodec_free_context(&ctx);
-    avformat_close_input(&fmt);
+    test::read_video(path, [&](const AVFrame& fr) {
+        d.cw = fr.width / 2;
+        d.ch = fr.height / 2;
+        std::vector<std::uint8_t> plane(std::size_t(d.cw) * d.ch);
+        for (int y = 0; y < d.ch; ++y)
+            for (int x = 0; x < d.cw; ++x) plane[std::size_t(y) * d.cw + x] = fr.data[1][y * fr.linesize[1] + x];
+        d.cb.push_back(std::move(plane));
+    });
     return d;
 }
 

@@ -3,10 +3,7 @@
 #include "core/error.hpp"
 #include "video/encoder.hpp"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-}
+#include "read_video.hpp"
 
 #include <doctest/doctest.h>
 
@@ -40,43 +37,20 @@ struct decoded {
 
 decoded read_back(const std::string& path) {
     decoded d;
-    AVFormatContext* fmt = nullptr;
-    REQUIRE(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) == 0);
-    REQUIRE(avformat_find_stream_info(fmt, nullptr) >= 0);
-    AVStream* st = fmt->streams[0];
-    d.duration = double(st->duration) * av_q2d(st->time_base);
-    const AVCodec* codec = avcodec_find_decoder(st->codecpar->codec_id);
-    d.codec = codec->name;
-    d.width = st->codecpar->width;
-    d.height = st->codecpar->height;
-    d.space = st->codecpar->color_space;
-    d.primaries = st->codecpar->color_primaries;
-    AVCodecContext* ctx = avcodec_alloc_context3(codec);
-    avcodec_parameters_to_context(ctx, st->codecpar);
-    REQUIRE(avcodec_open2(ctx, codec, nullptr) == 0);
-    AVPacket* pkt = av_packet_alloc();
-    AVFrame* fr = av_frame_alloc();
-    auto take = [&] {
-        while (avcodec_receive_frame(ctx, fr) == 0) {
-            if (d.frames == 0) {
-                d.pix = AVPixelFormat(fr->format);
-                d.first_luma_corner = fr->data[0][0];
-                d.first_luma_square = fr->data[0][(fr->height / 2) * fr->linesize[0] + fr->width / 8];
-            }
-            ++d.frames;
+    const auto info = test::read_video(path, [&](const AVFrame& fr) {
+        if (d.frames == 0) {
+            d.pix = AVPixelFormat(fr.format);
+            d.first_luma_corner = fr.data[0][0];
+            d.first_luma_square = fr.data[0][(fr.height / 2) * fr.linesize[0] + fr.width / 8];
         }
-    };
-    while (av_read_frame(fmt, pkt) >= 0) {
-        avcodec_send_packet(ctx, pkt);
-        av_packet_unref(pkt);
-        take();
-    }
-    avcodec_send_packet(ctx, nullptr);
-    take();
-    av_frame_free(&fr);
-    av_packet_free(&pkt);
-    avcodec_free_context(&ctx);
-    avformat_close_input(&fmt);
+        ++d.frames;
+    });
+    d.duration = info.duration;
+    d.codec = info.codec;
+    d.width = info.width;
+    d.height = info.height;
+    d.space = info.space;
+    d.primaries = info.primaries;
     return d;
 }
 
