@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -69,6 +70,11 @@ sim::initial_state to_state(const model_options& o) {
     s.dgamma0 = parse_option("--dgamma0", o.dgamma0, quantity::angular_velocity);
     sim::validate(s);
     return s;
+}
+
+std::filesystem::path data_dir() {
+    if (const char* d = std::getenv("KYVADLO_DATA"); d && *d) return d;
+    return KYVADLO_SOURCE_DIR;
 }
 
 void emit(const std::string& path, const std::string& text) {

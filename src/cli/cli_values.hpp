@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <string>
 
 namespace kyvadlo::cli {
@@ -24,6 +25,9 @@ struct model_options {
 void add_model_options(CLI::App& app, model_options& o, bool with_state);
 sim::model to_model(const model_options& o);
 sim::initial_state to_state(const model_options& o);
+
+// The folder holding scenes/ and styles/: $KYVADLO_DATA, else the source tree it was built from.
+std::filesystem::path data_dir();
 
 // Writes text to the file (atomically) or, for an empty path or "-", to standard output.
 void emit(const std::string& path, const std::string& text);

@@ -1,5 +1,6 @@
 // kyvadlo bench sim: for each model and method, the largest error against the exact solution
 // (or the long-double reference) and the time per trajectory. A benchmark, not a test.
+#include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "scene/animate.hpp"
@@ -141,9 +142,8 @@ struct video_bench_args {
 
 void run_video_bench(const video_bench_args& a) {
     namespace fs = std::filesystem;
-    const char* data = std::getenv("KYVADLO_DATA");
     scene::parse_options po;
-    po.style_dirs = {(fs::path(data && *data ? data : KYVADLO_SOURCE_DIR) / "styles").string()};
+    po.style_dirs = {(data_dir() / "styles").string()};
     scene::scene sc = scene::parse_scene_file(a.scene, po);
     if (!sc.animation) throw usage_error(fmt::format("{}: not an animation (no [video] table)", a.scene));
     sc.video.width = a.width;

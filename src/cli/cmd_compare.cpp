@@ -1,5 +1,6 @@
 // kyvadlo compare: image regression testing, one pair of images or a batch of scenes against
 // a folder of reference PNGs. Exit status 0: within tolerance, 1: different, 2: error.
+#include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
 #include "compare/image.hpp"
 #include "compare/metrics.hpp"
@@ -23,11 +24,6 @@ int exit_status = 0;
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path data_dir() {
-    if (const char* d = std::getenv("KYVADLO_DATA"); d && *d) return d;
-    return KYVADLO_SOURCE_DIR;
-}
 
 struct compare_args {
     std::string expected, actual, diff;
@@ -97,10 +93,12 @@ void compare_batch(const compare_args& a) {
         std::vector<std::pair<std::string, std::string>> cases;  // name, rendered file
         if (sc.animation) {
             const long long n = sc.video.frames;
-            for (long long k : {0LL, n / 2, n - 1}) {
-                const std::string name = fmt::format("{}.frame-{:06d}", sc.name, k);
+            const std::vector<long long> keys{0, n / 2, n - 1};
+            const auto pngs = scene::render_animation_frames(sc, keys, a.dpi / 144.0);
+            for (std::size_t i = 0; i < keys.size(); ++i) {
+                const std::string name = fmt::format("{}.frame-{:06d}", sc.name, keys[i]);
                 const std::string file = (fs::path(a.work) / (name + ".png")).string();
-                write_file_atomic(file, scene::render_animation_frame(sc, k, a.dpi / 144.0));
+                write_file_atomic(file, pngs[i]);
                 cases.emplace_back(name, file);
             }
         } else {

@@ -1,4 +1,5 @@
 // kyvadlo render | gallery | list: scenes to figures.
+#include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "scene/animate.hpp"
@@ -24,12 +25,6 @@ namespace kyvadlo::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The folder holding scenes/ and styles/: $KYVADLO_DATA, else the source tree it was built from.
-fs::path data_dir() {
-    if (const char* d = std::getenv("KYVADLO_DATA"); d && *d) return d;
-    return KYVADLO_SOURCE_DIR;
-}
 
 std::vector<render::format> parse_formats(const std::string& list) {
     std::vector<render::format> out;

@@ -366,13 +366,18 @@ std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
     return out;
 }
 
-std::string render_animation_frame(const scene& sc, long long k, double scale) {
-    if (k < 0 || k >= sc.video.frames) throw usage_error(fmt::format("frame {}: the animation has {} frames", k, sc.video.frames));
+std::vector<std::string> render_animation_frames(const scene& sc, const std::vector<long long>& ks, double scale) {
+    for (long long k : ks)
+        if (k < 0 || k >= sc.video.frames) throw usage_error(fmt::format("frame {}: the animation has {} frames", k, sc.video.frames));
     const auto times = frame_times(sc.video);
     const auto plans = plan(sc, times);
-    const render::figure fig = frame(sc, plans, times, k);
-    return render::render_to_bytes(render::format::png, {sc.width_pt, sc.height_pt, 72.0 * scale, sc.title},
-                                   [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
+    std::vector<std::string> out;
+    for (long long k : ks) {
+        const render::figure fig = frame(sc, plans, times, k);
+        out.push_back(render::render_to_bytes(render::format::png, {sc.width_pt, sc.height_pt, 72.0 * scale, sc.title},
+                                              [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); }));
+    }
+    return out;
 }
 
 animate_report render_animation(const scene& sc, const animate_request& req) {

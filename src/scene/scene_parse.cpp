@@ -55,6 +55,14 @@ std::vector<std::string> kind_names() {
     return n;
 }
 
+// An amplitude sweep [from, to], 0 < from < to < 180 deg.
+std::array<double, 2> read_sweep(const table_reader& r) {
+    const auto sw = r.quantities("sweep", quantity::angle);
+    if (sw.size() != 2 || !(sw[0] > 0 && sw[1] > sw[0] && sw[1] < 3.14159265358979))
+        r.fail("sweep", "expected [from, to] amplitudes with 0 < from < to < 180 deg");
+    return {sw[0], sw[1]};
+}
+
 void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup) {
     try {
         render::check_markup(markup);
@@ -250,10 +258,7 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
         break;
     }
     case panel_kind::period_trace: {
-        const auto sw = r.quantities("sweep", quantity::angle);
-        if (sw.size() != 2 || !(sw[0] > 0 && sw[1] > sw[0] && sw[1] < 3.14159265358979))
-            r.fail("sweep", "expected [from, to] amplitudes with 0 < from < to < 180 deg");
-        p.sweep = {sw[0], sw[1]};
+        p.sweep = read_sweep(r);
         std::vector<std::string> names;
         for (const auto& a : sim::period_approximations()) names.emplace_back(a.name);
         if (const auto* n = r.node("approximations"); n && n->as_array()) {
@@ -288,11 +293,8 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
             p.phi = a;
         }
         if (r.has("sweep")) {
-            const auto sw = r.quantities("sweep", quantity::angle);
-            if (sw.size() != 2 || !(sw[0] > 0 && sw[1] > sw[0] && sw[1] < 3.14159265358979))
-                r.fail("sweep", "expected [from, to] amplitudes with 0 < from < to < 180 deg");
+            p.sweep = read_sweep(r);
             if (m.kind != sim::model_kind::simple) r.fail("sweep", "an amplitude sweep needs the simple model");
-            p.sweep = {sw[0], sw[1]};
         }
         const auto* n = r.node("starts");
         const bool generated = p.cloud_count > 0 || r.has("mode") || r.has("sweep");
