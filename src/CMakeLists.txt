@@ -45,7 +45,7 @@ target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgCon
 
 # video: libavformat/libavcodec encoding of frames given as bytes; never includes Cairo.
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
-add_library(kyvadlo_video STATIC video/encoder.cpp)
+add_library(kyvadlo_video STATIC video/encoder.cpp video/yuv.cpp)
 target_link_libraries(kyvadlo_video PUBLIC kyvadlo_core PRIVATE PkgConfig::LIBAV kyvadlo_options)
 
 # scene: TOML scenes and styles into resolved plain data, and the figures they describe.
@@ -61,6 +61,7 @@ add_library(kyvadlo_scene STATIC
   scene/build_figure.cpp
   scene/build_period.cpp
   scene/build_phase.cpp
+  scene/motion_states.cpp
   scene/render_scene.cpp
   scene/scene_parse.cpp
   scene/style_file.cpp

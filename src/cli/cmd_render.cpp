@@ -81,8 +81,9 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         ar.progress = !a.quiet && ::isatty(2);
         const auto rep = scene::render_animation(sc, ar);
         if (!a.quiet)
-            fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s)\n", rep.path, rep.frames,
-                       rep.bytes, 1e3 * rep.sim_seconds, rep.seconds, double(rep.frames) / rep.seconds);
+            fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s, {} drawing thread{})\n", rep.path,
+                       rep.frames, rep.bytes, 1e3 * rep.sim_seconds, rep.seconds, double(rep.frames) / rep.seconds, rep.workers,
+                       rep.workers == 1 ? "" : "s");
     }
     if (scenes.empty()) return;
     // Scenes run on the worker threads, and each scene's formats on the threads left; the

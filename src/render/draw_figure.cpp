@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace kyvadlo::render {
 
@@ -349,7 +350,28 @@ void draw_legend(cairo_t* cr, const panel& p, const rect& plot, const style& st)
     }
 }
 
-void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
+bool has_moving_layers(const panel& p) { return p.fixed_layers < p.layers.size(); }
+
+// A panel's layers in [first, last), clipped to its plot area.
+void draw_layers(cairo_t* cr, const panel& p, const transform& tr, std::size_t first, std::size_t last, const style& st) {
+    if (first >= last) return;
+    cairo_save(cr);
+    cairo_rectangle(cr, tr.plot.x, tr.plot.y, tr.plot.w, tr.plot.h);
+    cairo_clip(cr);
+    for (std::size_t i = first; i < last; ++i)
+        std::visit([&](const auto& layer) {
+            using T = std::decay_t<decltype(layer)>;
+            if constexpr (std::is_same_v<T, surface_layer> || std::is_same_v<T, rig_layer>) {
+                (void)layer;
+            } else {
+                draw_layer(cr, tr, layer, st);
+            }
+        }, p.layers[i]);
+    cairo_restore(cr);
+}
+
+// Everything of a panel with axes but its moving layers; returns the plot area.
+rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
     // About one labelled tick per 5 tick-font sizes of width (4 of height): narrow panels get
     // fewer ticks instead of overlapping labels.
     const int x_target = std::clamp(int(outer.w / (5.0 * st.tick_font_size_pt)), 2, 8);
@@ -408,20 +430,8 @@ void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
             }
         cairo_stroke(cr);
     }
-    // Layers, clipped to the plot area.
-    cairo_save(cr);
-    cairo_rectangle(cr, plot.x, plot.y, plot.w, plot.h);
-    cairo_clip(cr);
-    for (const auto& l : p.layers)
-        std::visit([&](const auto& layer) {
-            using T = std::decay_t<decltype(layer)>;
-            if constexpr (std::is_same_v<T, surface_layer> || std::is_same_v<T, rig_layer>) {
-                (void)layer;
-            } else {
-                draw_layer(cr, tr, layer, st);
-            }
-        }, l);
-    cairo_restore(cr);
+    // The fixed layers, clipped to the plot area.
+    draw_layers(cr, p, tr, 0, std::min(p.fixed_layers, p.layers.size()), st);
     // Frame, inward ticks, labels.
     set_color(cr, st.foreground);
     cairo_set_dash(cr, nullptr, 0, 0);
@@ -460,12 +470,14 @@ void draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     if (!p.title.empty())
         draw_text(cr, p.title, title_font(st), st.foreground, plot.x + 0.5 * plot.w, outer.y, 0.5, 0.0);
     if (heat) draw_colorbar(cr, plot, *heat, st);
-    draw_legend(cr, p, plot, st);
+    if (!has_moving_layers(p)) draw_legend(cr, p, plot, st);
+    return plot;
 }
 
 }  // namespace
 
-void draw_figure(cairo_t* cr, const figure& fig, const style& st) {
+figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
+    figure_layout layout;
     set_color(cr, st.background);
     cairo_paint(cr);
     const double m = st.margin_pt;
@@ -477,9 +489,11 @@ void draw_figure(cairo_t* cr, const figure& fig, const style& st) {
         const rect outer{inner.x + p.left * inner.w + gx, inner.y + p.top * inner.h + gy,
                          p.width * inner.w - gx - gx2, p.height * inner.h - gy - gy2};
         if (p.axes_shown) {
-            draw_axes_panel(cr, p, outer, st);
+            const rect plot = draw_axes_panel(cr, p, outer, st);
+            layout.plots.insert(layout.plots.end(), {plot.x, plot.y, plot.w, plot.h});
             continue;
         }
+        layout.plots.insert(layout.plots.end(), {0, 0, 0, 0});
         rect area = outer;
         if (!p.title.empty()) {
             draw_text(cr, p.title, title_font(st), st.foreground, outer.x + 0.5 * outer.w, outer.y, 0.5, 0.0);
@@ -492,6 +506,20 @@ void draw_figure(cairo_t* cr, const figure& fig, const style& st) {
             if (const auto* r = std::get_if<rig_layer>(&l)) draw_rig(cr, *r, area, st);
         }
     }
+    return layout;
 }
+
+void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout) {
+    if (layout.plots.size() != 4 * fig.panels.size()) throw std::logic_error("draw_moving: the layout is of another figure");
+    for (std::size_t i = 0; i < fig.panels.size(); ++i) {
+        const panel& p = fig.panels[i];
+        if (!p.axes_shown || !has_moving_layers(p)) continue;
+        const rect plot{layout.plots[4 * i], layout.plots[4 * i + 1], layout.plots[4 * i + 2], layout.plots[4 * i + 3]};
+        draw_layers(cr, p, transform{p.x, p.y, plot}, p.fixed_layers, p.layers.size(), st);
+        draw_legend(cr, p, plot, st);
+    }
+}
+
+void draw_figure(cairo_t* cr, const figure& fig, const style& st) { draw_moving(cr, fig, st, draw_fixed(cr, fig, st)); }
 
 }  // namespace kyvadlo::render

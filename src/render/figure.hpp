@@ -144,6 +144,10 @@ struct panel {
     std::string title;          // markup
     enum class legend_pos { none, top_left, top_right, bottom_left, bottom_right, outside_right } legend = legend_pos::none;
     std::vector<layer> layers;
+    // Animations: the layers from this index on move from frame to frame. They are drawn after
+    // the frame, ticks, labels and title (and before the legend, if one of them has an entry),
+    // so that everything else can be drawn once and reused (draw_fixed / draw_moving).
+    std::size_t fixed_layers = static_cast<std::size_t>(-1);
 };
 
 struct figure {

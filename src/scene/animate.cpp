@@ -6,6 +6,7 @@
 #include "render/contour.hpp"
 #include "render/draw.hpp"
 #include "render/surface.hpp"
+#include "scene/motion_states.hpp"
 #include "sim/exact_simple.hpp"
 #include "sim/normal_modes.hpp"
 #include "sim/period.hpp"
@@ -21,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <thread>
 
@@ -33,12 +35,11 @@ namespace {
 namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
-// What a panel shows, computed once: the states of each motion at every frame time, and the
-// static curves.
+// What a panel shows: which motions are its own, and the static curves.
 struct panel_plan {
     const panel_spec* spec = nullptr;
     sim::model m;                                  // the panel's model
-    std::vector<std::vector<sim::state4>> states;  // [motion][frame]
+    std::size_t first_motion = 0, motion_count = 0;  // its motions in the animation's motion_states
     std::vector<render::polyline> static_curves;   // level curves (phase point)
     std::vector<render::polyline> separatrix;
     double reach = 1;                              // largest distance of a bob from the pivot, m
@@ -50,19 +51,37 @@ render::color with_alpha(render::color c, double a) {
     return c;
 }
 
-std::vector<panel_plan> plan(const scene& sc, const std::vector<double>& times) {
+std::vector<double> frame_times(const video_spec& vs) {
+    std::vector<double> times(static_cast<std::size_t>(vs.frames));
+    for (long long k = 0; k < vs.frames; ++k) times[std::size_t(k)] = double(k) * vs.fps_den / vs.fps_num;
+    return times;
+}
+
+// An animation planned: its frame times, each panel's plan, and the states of every motion,
+// computed as the frames ask for them.
+struct animation {
+    const scene& sc;
+    std::vector<double> times;
     std::vector<panel_plan> plans;
+    std::unique_ptr<motion_states> states;
+    long long trail_frames = 0;  // the longest trail, frames
+
+    // `lag`: how many frames rendering workers can be apart; `threads` integrate the motions.
+    animation(const scene& s, long long lag, int threads);
+};
+
+animation::animation(const scene& s, long long lag, int threads) : sc(s), times(frame_times(s.video)) {
+    std::vector<motion> motions;
+    const double fps = double(sc.video.fps_num) / sc.video.fps_den;
     for (const auto& p : sc.panels) {
         panel_plan pp;
         pp.spec = &p;
+        trail_frames = std::max(trail_frames, std::llround(p.trail * fps));
         pp.m = sc.model;
         if (p.model_kind) {
             pp.m.kind = *p.model_kind;
             if (!pp.m.is_damped()) pp.m.c = 0;
         }
-        sim::integrate_options o;
-        o.estimate_error = false;
-        o.tol = 1e-10;
         std::vector<std::array<double, 4>> starts = p.motions;
         if (p.kind == panel_kind::double_motion && starts.empty()) {
             // A normal mode at small amplitude: the start along its exact shape, from rest.
@@ -91,16 +110,20 @@ std::vector<panel_plan> plan(const scene& sc, const std::vector<double>& times) 
         if (p.sweep[1] > 0 && p.kind == panel_kind::pendulum_motion) {
             // The amplitude sweeps over the video: at frame k the exact solution released from
             // rest at a_k, at time t_k (not one trajectory: a sequence of swings, one a frame).
-            std::vector<sim::state4> xs;
             const double n = double(std::max<std::size_t>(1, times.size() - 1));
-            for (std::size_t k = 0; k < times.size(); ++k) {
-                const double a = p.sweep[0] + (p.sweep[1] - p.sweep[0]) * double(k) / n;
-                const auto x = sim::simple_exact(pp.m.g / pp.m.l, a, 0.0).at(times[k]);
-                xs.push_back({x[0], x[1], 0, 0});
-            }
-            pp.states.push_back(std::move(xs));
+            const double w2 = pp.m.g / pp.m.l, a0 = p.sweep[0], a1 = p.sweep[1];
+            const std::vector<double>* ts = &times;
+            motion mo;
+            mo.at_frame = [=](long long k) {
+                const double a = a0 + (a1 - a0) * double(k) / n;
+                const auto x = sim::simple_exact(w2, a, 0.0).at((*ts)[std::size_t(k)]);
+                return sim::state4{x[0], x[1], 0, 0};
+            };
+            motions.push_back(std::move(mo));
         }
-        for (const auto& m0 : starts) pp.states.push_back(sim::simulate(pp.m, {m0[0], m0[1], m0[2], m0[3]}, times, o).x);
+        for (const auto& m0 : starts) motions.push_back({pp.m, {m0[0], m0[1], m0[2], m0[3]}, {}});
+        pp.first_motion = plans.empty() ? 0 : plans.back().first_motion + plans.back().motion_count;
+        pp.motion_count = motions.size() - pp.first_motion;
         pp.reach = pp.m.is_double() ? pp.m.l1 + pp.m.l2 : pp.m.l;
         if (p.kind == panel_kind::phase_point) {
             // The level curve of each motion's start (its whole orbit when undamped).
@@ -129,7 +152,10 @@ std::vector<panel_plan> plan(const scene& sc, const std::vector<double>& times) 
         }
         plans.push_back(std::move(pp));
     }
-    return plans;
+    sim::integrate_options o;
+    o.estimate_error = false;
+    o.tol = 1e-10;
+    states = std::make_unique<motion_states>(std::move(motions), times, o, trail_frames + lag, threads);
 }
 
 // Bob positions in the panel's data coordinates (y up): simple, or upper and lower bob.
@@ -160,13 +186,19 @@ void add_trail(render::panel& out, const std::vector<render::point>& pts, render
     }
 }
 
-render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, const std::vector<double>& times, long long k) {
+// Frame k described. Each panel's layers that stay the same in every frame come first
+// (panel::fixed_layers); with `fixed` false they are left out (the worker draws them from the
+// cached background).
+render::figure frame(const animation& an, long long k, bool fixed = true) {
+    const scene& sc = an.sc;
+    const auto& times = an.times;
+    const motion_states::window xs = an.states->get(std::max(0LL, k - an.trail_frames), k);
     render::figure fig;
     fig.width_pt = sc.width_pt;
     fig.height_pt = sc.height_pt;
     const double fps = double(sc.video.fps_num) / sc.video.fps_den;
     const render::style& st = sc.style;
-    for (const auto& pp : plans) {
+    for (const auto& pp : an.plans) {
         const panel_spec& p = *pp.spec;
         render::panel out;
         out.left = p.position[0];
@@ -181,6 +213,7 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
             out.x = {p.x.min, p.x.max, p.x.scale, render::tick_kind::degrees, p.x.label};
             out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
             out.legend = p.legend;
+            out.fixed_layers = 0;
             const double n = double(std::max<std::size_t>(1, times.size() - 1));
             const double a_now = p.sweep[0] + (p.sweep[1] - p.sweep[0]) * double(k) / n;
             auto trace = [&](auto ratio, int series, const std::string& legend) {
@@ -210,21 +243,24 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
         } else if (p.kind == panel_kind::phase_point) {
             out.x = {p.x.min, p.x.max, p.x.scale, p.x.ticks, p.x.label};
             out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
-            render::line_layer orbit;
-            orbit.lines = pp.static_curves;
-            orbit.s.c = with_alpha(st.foreground, 0.45);
-            orbit.s.dash_pt = std::vector<double>{};
-            out.layers.emplace_back(std::move(orbit));
-            if (!pp.separatrix.empty()) {
-                render::line_layer sep;
-                sep.lines = pp.separatrix;
-                sep.s.c = with_alpha(st.highlight, 0.8);
-                sep.s.dash_pt = std::vector<double>{4, 3};
-                out.layers.emplace_back(std::move(sep));
+            if (fixed) {
+                render::line_layer orbit;
+                orbit.lines = pp.static_curves;
+                orbit.s.c = with_alpha(st.foreground, 0.45);
+                orbit.s.dash_pt = std::vector<double>{};
+                out.layers.emplace_back(std::move(orbit));
+                if (!pp.separatrix.empty()) {
+                    render::line_layer sep;
+                    sep.lines = pp.separatrix;
+                    sep.s.c = with_alpha(st.highlight, 0.8);
+                    sep.s.dash_pt = std::vector<double>{4, 3};
+                    out.layers.emplace_back(std::move(sep));
+                }
             }
+            out.fixed_layers = out.layers.size();
             if (p.cloud_count > 0) {
                 // The cloud: one marker per point, coloured by where it started.
-                const std::size_t n = pp.states.size();
+                const std::size_t n = pp.motion_count;
                 const int bins = 8;
                 for (int b = 0; b < bins; ++b) {
                     render::line_layer cloud;
@@ -234,15 +270,15 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
                     cloud.s.c = render::sample(st.map, (b + 0.5) / bins);
                     render::polyline pts;
                     for (std::size_t m = n * b / bins; m < n * (b + 1) / bins; ++m)
-                        pts.push_back({pp.states[m][std::size_t(k)][0], pp.states[m][std::size_t(k)][1]});
+                        pts.push_back({xs(pp.first_motion + m, k)[0], xs(pp.first_motion + m, k)[1]});
                     cloud.lines.push_back(std::move(pts));
                     out.layers.emplace_back(std::move(cloud));
                 }
             }
-            for (std::size_t m = 0; m < pp.states.size() && p.cloud_count == 0; ++m) {
-                const auto& xs = pp.states[m];
+            for (std::size_t m = 0; m < pp.motion_count && p.cloud_count == 0; ++m) {
+                const std::size_t id = pp.first_motion + m;
                 std::vector<render::point> trail;
-                for (long long i = first; i <= k; ++i) trail.push_back({xs[std::size_t(i)][0], xs[std::size_t(i)][1]});
+                for (long long i = first; i <= k; ++i) trail.push_back({xs(id, i)[0], xs(id, i)[1]});
                 const render::color c = st.palette[(m + 1) % st.palette.size()];
                 add_trail(out, trail, c, 1.6 * st.line_width_pt);
                 render::line_layer pt;
@@ -260,27 +296,30 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
             out.y = {-r, r, render::axis_scale::linear, render::tick_kind::automatic, ""};
             out.equal_aspect = true;
             out.frame = false;
-            render::line_layer vertical;
-            vertical.lines.push_back({{0, 0}, {0, -pp.reach}});
-            vertical.s.c = st.grid_color;
-            vertical.s.dash_pt = std::vector<double>{4, 4};
-            vertical.s.width_pt = st.axis_width_pt;
-            out.layers.emplace_back(std::move(vertical));
+            if (fixed) {
+                render::line_layer vertical;
+                vertical.lines.push_back({{0, 0}, {0, -pp.reach}});
+                vertical.s.c = st.grid_color;
+                vertical.s.dash_pt = std::vector<double>{4, 4};
+                vertical.s.width_pt = st.axis_width_pt;
+                out.layers.emplace_back(std::move(vertical));
+            }
+            out.fixed_layers = out.layers.size();
             const double bob_pt = 0.075 * std::min(sc.width_pt * p.position[2], sc.height_pt * p.position[3]);
-            for (std::size_t m = 0; m < pp.states.size(); ++m) {
-                const auto& xs = pp.states[m];
+            for (std::size_t m = 0; m < pp.motion_count; ++m) {
+                const std::size_t id = pp.first_motion + m;
                 const bool fan = p.fan_count > 0;
-                const render::color c = fan ? render::sample(st.map, double(m) / double(pp.states.size() - 1))
+                const render::color c = fan ? render::sample(st.map, double(m) / double(pp.motion_count - 1))
                                             : st.palette[(m + 1) % st.palette.size()];
                 const bool two = p.kind == panel_kind::double_motion;
                 std::vector<render::point> t1, t2;
                 for (long long i = first; i <= k; ++i) {
-                    t1.push_back(bob1(pp.m, xs[std::size_t(i)]));
-                    if (two) t2.push_back(bob2(pp.m, xs[std::size_t(i)]));
+                    t1.push_back(bob1(pp.m, xs(id, i)));
+                    if (two) t2.push_back(bob2(pp.m, xs(id, i)));
                 }
                 if (two && !fan) add_trail(out, t1, st.palette[(m + 2) % st.palette.size()], 1.2 * st.line_width_pt);
                 add_trail(out, two ? t2 : t1, c, (fan ? 0.5 : 1.2) * st.line_width_pt);
-                const auto& x = xs[std::size_t(k)];
+                const auto& x = xs(id, k);
                 render::line_layer rod;
                 rod.lines.push_back(two ? render::polyline{{0, 0}, bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{{0, 0}, bob1(pp.m, x)});
                 rod.s.c = fan ? render::color{c.r, c.g, c.b, 0.5} : st.foreground;
@@ -296,12 +335,12 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
                 out.layers.emplace_back(std::move(bobs));
             }
             // Overlay: the model's parameters and the first motion's energy.
-            if (!pp.states.empty() && p.fan_count == 0) {
+            if (pp.motion_count > 0 && p.fan_count == 0) {
                 render::text_layer info;
                 info.at = {-r * 0.97, -r * 0.97};
                 info.anchor_x = 0;
                 info.anchor_y = 1;
-                const double e = sim::energy(pp.m, pp.states.front()[std::size_t(k)]);
+                const double e = sim::energy(pp.m, xs(pp.first_motion, k));
                 info.markup = pp.m.is_double()
                                   ? fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, <i>l</i><sub>2</sub> = {:g} m\n<i>E</i> = {:.4f} J",
                                                 pp.m.m1, pp.m.m2, pp.m.l1, pp.m.l2, e)
@@ -332,6 +371,46 @@ render::figure frame(const scene& sc, const std::vector<panel_plan>& plans, cons
     return fig;
 }
 
+// What does not move, drawn once: the background of every frame and the layout that the
+// moving parts are drawn in. Frame k is then a copy of the background with frame k's moving
+// layers drawn over it: the same bytes as drawing the whole frame (tested), for much less work.
+class fixed_background {
+public:
+    explicit fixed_background(const animation& an)
+        : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, an.sc.video.width, an.sc.video.height)) {
+        cairo_t* cr = cairo_create(surface_);
+        layout_ = render::draw_fixed(cr, frame(an, 0), an.sc.style);
+        const cairo_status_t st = cairo_status(cr);
+        cairo_destroy(cr);
+        cairo_surface_flush(surface_);
+        if (st != CAIRO_STATUS_SUCCESS) {
+            cairo_surface_destroy(surface_);
+            throw error(fmt::format("cairo: drawing the fixed background: {}", cairo_status_to_string(st)));
+        }
+    }
+    ~fixed_background() { cairo_surface_destroy(surface_); }
+    fixed_background(const fixed_background&) = delete;
+    fixed_background& operator=(const fixed_background&) = delete;
+
+    // Frame k into `target`, an ARGB32 surface of the video's size.
+    void draw(cairo_surface_t* target, const animation& an, long long k) const {
+        cairo_surface_flush(target);
+        std::memcpy(cairo_image_surface_get_data(target), cairo_image_surface_get_data(surface_),
+                    std::size_t(cairo_image_surface_get_stride(surface_)) * std::size_t(an.sc.video.height));
+        cairo_surface_mark_dirty(target);
+        cairo_t* cr = cairo_create(target);
+        render::draw_moving(cr, frame(an, k, false), an.sc.style, layout_);
+        const cairo_status_t st = cairo_status(cr);
+        cairo_destroy(cr);
+        if (st != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", k, cairo_status_to_string(st)));
+        cairo_surface_flush(target);
+    }
+
+private:
+    cairo_surface_t* surface_;
+    render::figure_layout layout_;
+};
+
 void progress_line(long long done, long long total, double seconds) {
     const double fps = double(done) / std::max(1e-9, seconds);
     const int width = 30, filled = int(width * done / std::max(1LL, total));
@@ -340,25 +419,15 @@ void progress_line(long long done, long long total, double seconds) {
     std::fflush(stderr);
 }
 
-std::vector<double> frame_times(const video_spec& vs) {
-    std::vector<double> times(static_cast<std::size_t>(vs.frames));
-    for (long long k = 0; k < vs.frames; ++k) times[std::size_t(k)] = double(k) * vs.fps_den / vs.fps_num;
-    return times;
-}
-
 }  // namespace
 
 std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
-    const auto times = frame_times(sc.video);
-    const auto plans = plan(sc, times);
+    const animation an(sc, 0, int(std::max(1u, std::thread::hardware_concurrency())));
+    const fixed_background background(an);
     std::vector<video::yuv_frame> out(std::size_t(std::min(count, sc.video.frames)));
     cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, sc.video.width, sc.video.height);
     for (std::size_t k = 0; k < out.size(); ++k) {
-        const render::figure fig = frame(sc, plans, times, static_cast<long long>(k));
-        cairo_t* cr = cairo_create(surface);
-        render::draw_figure(cr, fig, sc.style);
-        cairo_destroy(cr);
-        cairo_surface_flush(surface);
+        background.draw(surface, an, static_cast<long long>(k));
         video::bgra_to_yuv420(cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface), sc.video.width,
                               sc.video.height, out[k]);
     }
@@ -369,13 +438,17 @@ std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
 std::vector<std::string> render_animation_frames(const scene& sc, const std::vector<long long>& ks, double scale) {
     for (long long k : ks)
         if (k < 0 || k >= sc.video.frames) throw usage_error(fmt::format("frame {}: the animation has {} frames", k, sc.video.frames));
-    const auto times = frame_times(sc.video);
-    const auto plans = plan(sc, times);
-    std::vector<std::string> out;
-    for (long long k : ks) {
-        const render::figure fig = frame(sc, plans, times, k);
-        out.push_back(render::render_to_bytes(render::format::png, {sc.width_pt, sc.height_pt, 72.0 * scale, sc.title},
-                                              [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); }));
+    const animation an(sc, 0, int(std::max(1u, std::thread::hardware_concurrency())));
+    // In order of frame (the states are computed forwards), each drawn in one go: the same
+    // pixels as the cached background with the moving parts over it.
+    std::vector<std::size_t> order(ks.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ks[a] < ks[b]; });
+    std::vector<std::string> out(ks.size());
+    for (std::size_t i : order) {
+        const render::figure fig = frame(an, ks[i]);
+        out[i] = render::render_to_bytes(render::format::png, {sc.width_pt, sc.height_pt, 72.0 * scale, sc.title},
+                                         [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
     }
     return out;
 }
@@ -386,10 +459,12 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     const auto& vs = sc.video;
     const long long n = vs.frames;
     if (n > 10'000'000) throw usage_error(fmt::format("{}: {} frames: allowed: at most 10^7", sc.file, n));
-    // Frame times exactly k * den / num.
-    const auto times = frame_times(vs);
-    const auto plans = plan(sc, times);
-    rep.sim_seconds = std::chrono::duration<double>(clock_type::now() - t0).count();
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const int workers = req.workers > 0 ? req.workers : int(hw);  // at most
+    const long long capacity = workers + 2LL;
+    // Frame times exactly k * den / num; the workers can be capacity + workers frames apart.
+    const animation an(sc, capacity + workers, int(hw));
+    const fixed_background background(an);
 
     std::string format = req.format.empty() ? vs.format : req.format;
     video::encoder_options eo;
@@ -411,9 +486,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     if (png) fs::create_directories(rep.path);
     else enc = std::make_unique<video::encoder>(rep.path, eo);
 
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const int workers = req.workers > 0 ? req.workers : int(hw);
-    video::frame_queue queue(2LL * workers + 2);
+    video::frame_queue queue(capacity);
     std::atomic<long long> next{0};
     std::exception_ptr failure;
     std::mutex failure_m;
@@ -427,14 +500,8 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
         try {
             for (long long k = next++; k < n; k = next++) {
                 throw_if_interrupted();
-                const render::figure fig = frame(sc, plans, times, k);
-                cairo_t* cr = cairo_create(surface);
-                render::draw_figure(cr, fig, sc.style);
-                const cairo_status_t st = cairo_status(cr);
-                cairo_destroy(cr);
-                if (st != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", k, cairo_status_to_string(st)));
-                cairo_surface_flush(surface);
-                video::yuv_frame f;
+                background.draw(surface, an, k);
+                video::yuv_frame f = queue.spare();
                 if (png) {
                     write_file_atomic((fs::path(rep.path) / fmt::format("frame-{:06d}.png", k)).string(), render::encode_png(surface));
                 } else {
@@ -447,14 +514,30 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
         }
         cairo_surface_destroy(surface);
     };
+    // libx264 uses both cores of a small machine, and a frame often costs less to draw than to
+    // encode: start with one worker (all of them when asked for a number, or for PNG frames)
+    // and add one whenever the encoder spent more than a fifth of the last 30 frames waiting.
+    // The output does not depend on how many there are.
     std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
+    const int first_workers = req.workers > 0 || png ? workers : 1;
+    for (int w = 0; w < first_workers; ++w) pool.emplace_back(worker);
     try {
         video::yuv_frame f;
+        double waited = 0;
+        auto interval = clock_type::now();
         for (long long k = 0; k < n; ++k) {
             throw_if_interrupted();
+            const auto before = clock_type::now();
             if (!queue.pop(f)) break;
+            waited += std::chrono::duration<double>(clock_type::now() - before).count();
+            if (k % 30 == 29) {
+                const double span = std::chrono::duration<double>(clock_type::now() - interval).count();
+                if (waited > 0.2 * span && int(pool.size()) < workers) pool.emplace_back(worker);
+                waited = 0;
+                interval = clock_type::now();
+            }
             if (enc) enc->write(f);
+            queue.recycle(std::move(f));
             if (req.progress && (k % 10 == 9 || k + 1 == n))
                 progress_line(k + 1, n, std::chrono::duration<double>(clock_type::now() - t0).count());
         }
@@ -469,6 +552,8 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
         rep.bytes = fs::file_size(rep.path);
     }
     rep.frames = n;
+    rep.workers = int(pool.size());
+    rep.sim_seconds = an.states->seconds();
     rep.seconds = std::chrono::duration<double>(clock_type::now() - t0).count();
     return rep;
 }

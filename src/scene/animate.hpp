@@ -13,7 +13,7 @@ namespace kyvadlo::scene {
 
 struct animate_request {
     std::string out_dir = "output";
-    int workers = 0;            // rendering threads; 0: one per core
+    int workers = 0;            // rendering threads; 0: as many as help, up to one per core
     std::string format;         // mp4 | webm | png; empty: the scene's
     std::string quality;        // draft | final; empty: the scene's crf and preset
     bool progress = false;      // a progress line on standard error
@@ -22,6 +22,7 @@ struct animate_request {
 struct animate_report {
     std::string path;           // the video, or the folder of PNG frames
     long long frames = 0;
+    int workers = 0;            // rendering threads used in the end
     double sim_seconds = 0;     // computing the trajectories (once, at the frame times)
     double seconds = 0;         // the whole render
     std::size_t bytes = 0;

@@ -30,40 +30,6 @@ void check(int ret, const char* what) {
 
 }  // namespace
 
-void bgra_to_yuv420(const std::uint8_t* bgra, int stride, int w, int h, yuv_frame& out) {
-    out.width = w;
-    out.height = h;
-    out.y.resize(std::size_t(w) * h);
-    out.u.resize(std::size_t(w / 2) * (h / 2));
-    out.v.resize(out.u.size());
-    // BT.709 limited range, 8-bit, in 16.16 fixed point:
-    // Y = 16 + 219 (0.2126 R + 0.7152 G + 0.0722 B), Cb = 128 + 224 (B - Y')/1.8556, Cr = 128 + 224 (R - Y')/1.5748.
-    constexpr int yr = 11966, yg = 40254, yb = 4064;     // 219/255 * (0.2126, 0.7152, 0.0722) * 65536
-    constexpr int ur = -6596, ug = -22189, ub = 28784;   // 224/255 * (-Kr, -Kg, 1 - Kb) / 1.8556 * 65536
-    constexpr int vr = 28784, vg = -26145, vb = -2639;   // 224/255 * (1 - Kr, -Kg, -Kb) / 1.5748 * 65536
-    for (int j = 0; j < h; ++j) {
-        const std::uint8_t* row = bgra + std::size_t(j) * stride;
-        std::uint8_t* yrow = out.y.data() + std::size_t(j) * w;
-        for (int i = 0; i < w; ++i) {
-            const int b = row[4 * i], g = row[4 * i + 1], r = row[4 * i + 2];
-            yrow[i] = static_cast<std::uint8_t>(16 + ((yr * r + yg * g + yb * b + 32768) >> 16));
-        }
-    }
-    for (int j = 0; j < h / 2; ++j)
-        for (int i = 0; i < w / 2; ++i) {
-            int r = 0, g = 0, b = 0;
-            for (int dy = 0; dy < 2; ++dy) {
-                const std::uint8_t* p = bgra + std::size_t(2 * j + dy) * stride + 8 * i;
-                b += p[0] + p[4];
-                g += p[1] + p[5];
-                r += p[2] + p[6];
-            }
-            // The sums are 4x the 2x2 means: the constants absorb the factor with >> 18.
-            out.u[std::size_t(j) * (w / 2) + i] = static_cast<std::uint8_t>(128 + ((ur * r + ug * g + ub * b + 131072) >> 18));
-            out.v[std::size_t(j) * (w / 2) + i] = static_cast<std::uint8_t>(128 + ((vr * r + vg * g + vb * b + 131072) >> 18));
-        }
-}
-
 struct encoder::impl {
     std::string path, tmp;
     AVFormatContext* fmt = nullptr;

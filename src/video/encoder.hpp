@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "video/yuv.hpp"
+
 namespace kyvadlo::video {
 
 enum class container { mp4, webm };
@@ -21,16 +23,6 @@ struct encoder_options {
     // same bytes on any machine and for any number of rendering workers.
     int threads = 2;
 };
-
-// One frame in yuv420p, BT.709 limited range.
-struct yuv_frame {
-    int width = 0, height = 0;
-    std::vector<std::uint8_t> y, u, v;
-};
-
-// BGRA (Cairo's ARGB32 on little-endian, opaque) to yuv420p with the BT.709 matrix, limited
-// range; chroma is the mean of each 2x2 block.
-void bgra_to_yuv420(const std::uint8_t* bgra, int stride, int width, int height, yuv_frame& out);
 
 // Writes frames in order to a temporary file beside `path`; finish() flushes the encoder,
 // writes the trailer (moov first for MP4: +faststart) and renames the file into place. An

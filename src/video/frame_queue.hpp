@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <vector>
 
 namespace kyvadlo::video {
 
@@ -39,6 +40,20 @@ public:
         return true;
     }
 
+    // A frame whose buffers the encoder is done with (so workers reuse memory that is already
+    // mapped instead of faulting in fresh pages every frame), or an empty one.
+    yuv_frame spare() {
+        std::lock_guard lock(m_);
+        if (spares_.empty()) return {};
+        yuv_frame f = std::move(spares_.back());
+        spares_.pop_back();
+        return f;
+    }
+    void recycle(yuv_frame&& f) {
+        std::lock_guard lock(m_);
+        spares_.push_back(std::move(f));
+    }
+
     void cancel() {
         std::lock_guard lock(m_);
         cancelled_ = true;
@@ -50,6 +65,7 @@ private:
     std::mutex m_;
     std::condition_variable room_, have_next_;
     std::map<long long, yuv_frame> ready_;
+    std::vector<yuv_frame> spares_;
     long long next_ = 0;
     long long capacity_;
     bool cancelled_ = false;

@@ -1,8 +1,11 @@
 // An animation read back: every frame there, the same frames for 1 and 2 workers, and the bob
 // where the exact solution puts it (within 1.5 px) in the decoded frames.
+#include "compare/image.hpp"
 #include "scene/animate.hpp"
+#include "scene/motion_states.hpp"
 #include "scene/scene.hpp"
 #include "sim/exact_simple.hpp"
+#include "sim/simulate.hpp"
 
 #include "read_video.hpp"
 
@@ -12,7 +15,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <vector>
+
+#include <fmt/format.h>
 
 using namespace kyvadlo;
 
@@ -127,5 +133,68 @@ TEST_CASE("animation: frames, workers, and the bob where the exact solution puts
     MESSAGE("pivot (", sol[0], ", ", sol[1], ") px, rod ", sol[2], " px, largest bob position error ", worst, " px");
     CHECK(sol[2] > 100);  // the rod is drawn at its scale (about 360 / 2.24 px)
     CHECK(worst < 1.5);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("animation: motion states computed a chunk at a time agree with one integration, and old ones are forgotten") {
+    sim::model m;
+    m.kind = sim::model_kind::damped;
+    m.c = 0.3;
+    std::vector<double> times;
+    for (int k = 0; k < 200; ++k) times.push_back(k / 30.0);
+    sim::integrate_options o;
+    o.estimate_error = false;
+    o.tol = 1e-11;
+    std::vector<scene::motion> motions;
+    for (double a : {0.5, 2.0, 3.0}) motions.push_back({m, {a, 0, 0, 0}, {}});
+    // A budget of 24 states: chunks of 8 frames for 3 motions.
+    scene::motion_states st(motions, times, o, 10, 2, 24);
+    CHECK(st.chunk_frames() == 8);
+    std::vector<std::vector<sim::state4>> whole;
+    for (const auto& mo : motions) whole.push_back(sim::simulate(m, {mo.start[0], 0, 0, 0}, times, o).x);
+    double worst = 0;
+    for (long long k = 0; k < 200; ++k) {
+        const auto w = st.get(std::max(0LL, k - 10), k);
+        for (std::size_t i = 0; i < motions.size(); ++i) {
+            worst = std::max(worst, std::fabs(w(i, k)[0] - whole[i][std::size_t(k)][0]));
+            if (k >= 10) worst = std::max(worst, std::fabs(w(i, k - 10)[1] - whole[i][std::size_t(k - 10)][1]));
+        }
+    }
+    CHECK(worst < 1e-8);
+    // Frame 0 is far behind the newest frame asked for: forgotten, and said so.
+    CHECK_THROWS_AS(st.get(0, 199), std::logic_error);
+}
+
+TEST_CASE("animation: a frame drawn over the cached background has the pixels of the frame drawn whole") {
+    scene::parse_options po;
+    po.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
+    const fs::path dir = fs::temp_directory_path() / "kyvadlo-cached-background";
+    fs::create_directories(dir);
+    for (const char* name : {"01-large-amplitude", "06-phase-flow", "07-period-error"}) {
+        CAPTURE(name);
+        scene::scene sc = scene::parse_scene_file(std::string(KYVADLO_SOURCE_DIR) + "/scenes/teaching/" + name + ".toml", po);
+        sc.video.width = 320;
+        sc.video.height = 180;
+        sc.width_pt = 320;
+        sc.height_pt = 180;
+        sc.video.frames = 12;
+        const auto cached = scene::render_animation_frames(sc, {0, 11}, 1.0);
+        const auto video_frames = scene::render_frames(sc, 12);
+        for (std::size_t i = 0; i < 2; ++i) {
+            const fs::path png = dir / fmt::format("{}-{}.png", name, i);
+            std::ofstream(png, std::ios::binary) << cached[i];
+            const auto img = compare::load_image(png.string(), 72);
+            REQUIRE(img.width == 320);
+            std::vector<std::uint8_t> bgra(std::size_t(img.width) * img.height * 4, 255);
+            for (std::size_t p = 0; p < std::size_t(img.width) * img.height; ++p)
+                for (int c = 0; c < 3; ++c) bgra[4 * p + std::size_t(2 - c)] = img.rgb[3 * p + std::size_t(c)];
+            video::yuv_frame whole;
+            video::bgra_to_yuv420(bgra.data(), img.width * 4, img.width, img.height, whole);
+            const auto& f = video_frames[i == 0 ? 0 : 11];
+            CHECK(whole.y == f.y);
+            CHECK(whole.u == f.u);
+            CHECK(whole.v == f.v);
+        }
+    }
     fs::remove_all(dir);
 }

@@ -1,0 +1,97 @@
+#include "scene/motion_states.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::scene {
+
+motion_states::motion_states(std::vector<motion> motions, std::vector<double> times, sim::integrate_options opt,
+                             long long keep_back, int threads, long long state_budget)
+    : motions_(std::move(motions)),
+      times_(std::move(times)),
+      chunk_frames_(std::max<long long>(8, state_budget / std::max<long long>(1, static_cast<long long>(motions_.size())))),
+      opt_(opt), keep_back_(keep_back), threads_(std::max(1, threads)) {
+    for (const auto& mo : motions_) last_.push_back(mo.start);
+}
+
+double motion_states::seconds() const {
+    std::lock_guard lock(m_);
+    return seconds_;
+}
+
+std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) {
+    const long long n = static_cast<long long>(times_.size());
+    auto out = std::make_shared<chunk>();
+    out->first = c * chunk_frames_;
+    const long long end = std::min(n, out->first + chunk_frames_);
+    // The chunk's times from the previous chunk's last frame (the models do not depend on t).
+    const double t_prev = c == 0 ? 0.0 : times_[std::size_t(out->first - 1)];
+    std::vector<double> local;
+    for (long long k = out->first; k < end; ++k) local.push_back(times_[std::size_t(k)] - t_prev);
+    out->x.resize(motions_.size());
+    auto run = [&](std::size_t i0, std::size_t i1) {
+        for (std::size_t i = i0; i < i1; ++i) {
+            const motion& mo = motions_[i];
+            if (mo.at_frame) {
+                for (long long k = out->first; k < end; ++k) out->x[i].push_back(mo.at_frame(k));
+            } else {
+                const sim::state4& s = last_[i];
+                out->x[i] = sim::simulate(mo.m, {s[0], s[1], s[2], s[3]}, local, opt_).x;
+            }
+        }
+    };
+    const std::size_t count = motions_.size();
+    const int threads = count >= 64 ? threads_ : 1;
+    if (threads == 1) {
+        run(0, count);
+    } else {
+        std::vector<std::thread> pool;
+        std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
+        for (int w = 0; w < threads; ++w)
+            pool.emplace_back([&, w] {
+                try {
+                    run(count * std::size_t(w) / std::size_t(threads), count * std::size_t(w + 1) / std::size_t(threads));
+                } catch (...) {
+                    failures[std::size_t(w)] = std::current_exception();
+                }
+            });
+        for (auto& t : pool) t.join();
+        for (const auto& f : failures)
+            if (f) std::rethrow_exception(f);
+    }
+    for (std::size_t i = 0; i < count; ++i) last_[i] = out->x[i].back();
+    return out;
+}
+
+motion_states::window motion_states::get(long long first, long long last) {
+    const long long n = static_cast<long long>(times_.size());
+    if (first < 0 || last < first || last >= n) throw std::logic_error(fmt::format("motion_states: frames {}..{} of {}", first, last, n));
+    std::lock_guard lock(m_);
+    const long long c0 = first / chunk_frames_, c1 = last / chunk_frames_;
+    while (next_chunk_ <= c1) {
+        const auto t0 = std::chrono::steady_clock::now();
+        chunks_[next_chunk_] = compute(next_chunk_);
+        ++next_chunk_;
+        seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    window w;
+    w.first_chunk_ = c0;
+    w.chunk_frames_ = chunk_frames_;
+    for (long long c = c0; c <= c1; ++c) {
+        const auto it = chunks_.find(c);
+        if (it == chunks_.end())
+            throw std::logic_error(fmt::format("motion_states: frame {} was forgotten (keep_back {} too short)", c * chunk_frames_, keep_back_));
+        w.chunks_.push_back(it->second);
+    }
+    // Forget chunks that end before any frame that can still be asked for.
+    const long long oldest = (next_chunk_ * chunk_frames_ - 1) - chunk_frames_ - keep_back_;
+    while (!chunks_.empty() && (chunks_.begin()->first + 1) * chunk_frames_ - 1 < oldest) chunks_.erase(chunks_.begin());
+    return w;
+}
+
+}  // namespace kyvadlo::scene

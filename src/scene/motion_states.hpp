@@ -1,0 +1,80 @@
+// The states of an animation's motions at the frame times, computed in order a few frames at a
+// time and forgotten once no frame can still need them: memory stays bounded however long the
+// video (10 000 states a frame over 10 minutes at 60 fps would be 23 GB kept whole).
+#pragma once
+
+#include "sim/models.hpp"
+#include "sim/params.hpp"
+#include "sim/simulate.hpp"
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace kyvadlo::scene {
+
+// One motion: integrated from `start` (each chunk continues from the previous chunk's last
+// state, so a motion is the same whatever asks for it and in whatever order), or, where
+// `at_frame` is set, a state given directly for each frame (a closed form).
+struct motion {
+    sim::model m;
+    sim::state4 start{};
+    std::function<sim::state4(long long frame)> at_frame;
+};
+
+class motion_states {
+public:
+    // `keep_back`: how many frames before the newest one asked for may still be asked for
+    // (trail length plus how far rendering workers can lag); `threads` integrate a chunk's
+    // motions in parallel.
+    motion_states(std::vector<motion> motions, std::vector<double> times, sim::integrate_options opt, long long keep_back,
+                  int threads, long long state_budget = 1LL << 18);
+
+    struct chunk {
+        long long first = 0;                     // its first frame
+        std::vector<std::vector<sim::state4>> x;  // [motion][frame - first]
+    };
+
+    // Frames [first, last] of every motion; holds what it covers alive.
+    class window {
+    public:
+        const sim::state4& operator()(std::size_t motion, long long frame) const {
+            const auto& c = *chunks_[std::size_t(frame / chunk_frames_ - first_chunk_)];
+            return c.x[motion][std::size_t(frame - c.first)];
+        }
+
+    private:
+        friend class motion_states;
+        long long first_chunk_ = 0, chunk_frames_ = 1;
+        std::vector<std::shared_ptr<const chunk>> chunks_;
+    };
+
+    // Thread-safe; computes what is missing (in order) and forgets what is too old.
+    window get(long long first, long long last);
+
+    std::size_t size() const { return motions_.size(); }
+    // Frames computed at a time: about `state_budget` states (2^18: 8 MB), at least 8 frames. It depends only on
+    // the number of motions, so the states are the same for any number of workers; a chaotic
+    // motion is integrated in one piece unless it has thousands of companions.
+    long long chunk_frames() const { return chunk_frames_; }
+    double seconds() const;  // time spent computing states so far
+
+private:
+    std::shared_ptr<const chunk> compute(long long c);
+
+    std::vector<motion> motions_;
+    std::vector<double> times_;
+    long long chunk_frames_;
+    sim::integrate_options opt_;
+    long long keep_back_;
+    int threads_;
+    mutable std::mutex m_;
+    std::map<long long, std::shared_ptr<const chunk>> chunks_;
+    long long next_chunk_ = 0;           // the next chunk to compute
+    std::vector<sim::state4> last_;      // each motion's state at the last computed frame
+    double seconds_ = 0;
+};
+
+}  // namespace kyvadlo::scene
