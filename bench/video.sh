@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The video benchmark: teaching scene 1 at 1080p60 through kyvadlo's pipeline (final and draft)
-# against the encoder-only ceiling, and as whole processes against matplotlib's FuncAnimation
-# (bench/matplotlib_anim.py, where Debian's python3-matplotlib and ffmpeg are installed).
+# The video benchmark: teaching scenes 1 and 6 at 1080p60 through kyvadlo's pipeline (final
+# and draft) against the encoder-only ceiling (medians of 3 interleaved runs), then scene 1 as
+# whole processes against matplotlib's FuncAnimation (bench/matplotlib_anim.py, where Debian's
+# python3-matplotlib and ffmpeg are installed), medians of 3.
 #   bash bench/video.sh [SECONDS]      (default 5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,21 +11,26 @@ k=build/release/src/kyvadlo
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$k" bench video --seconds "$s"
+echo
 sed -e 's/^size = .*/size = [1920, 1080]/' -e 's/^fps = .*/fps = 60/' -e "s/^duration = .*/duration = \"${s}s\"/" \
     scenes/teaching/01-large-amplitude.toml >"$tmp/scene1.toml"
 frames=$(echo "$s * 60" | bc)
-for q in final draft; do
-    start=$(date +%s.%N)
-    "$k" render "$tmp/scene1.toml" -o "$tmp" --quality "$q" --quiet
-    end=$(date +%s.%N)
-    echo "kyvadlo render, whole process ($q): $(echo "$frames / ($end - $start)" | bc -l | xargs printf '%.1f') frames/s"
-done
-if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
-    for preset in "veryfast 20" "ultrafast 28"; do
-        set -- $preset
+median_fps() {  # command...: frames/s of the median of 3 whole-process runs
+    local runs=()
+    for _ in 1 2 3; do
+        local start end
         start=$(date +%s.%N)
-        /usr/bin/python3 bench/matplotlib_anim.py "$tmp/mpl.mp4" "$s" "$1" "$2" >/dev/null
+        "$@" >/dev/null
         end=$(date +%s.%N)
-        echo "matplotlib FuncAnimation, whole process ($1, CRF $2): $(echo "$frames / ($end - $start)" | bc -l | xargs printf '%.1f') frames/s"
+        runs+=("$(echo "$frames / ($end - $start)" | bc -l)")
     done
+    printf '%s\n' "${runs[@]}" | sort -g | sed -n 2p | xargs printf '%.1f'
+}
+echo "| whole process, scene 1, 1080p60, ${s} s | frames/s |"
+echo "|---|---|"
+echo "| kyvadlo render (final: CRF 20, veryfast) | $(median_fps "$k" render "$tmp/scene1.toml" -o "$tmp" --quiet) |"
+echo "| kyvadlo render (draft: CRF 28, ultrafast) | $(median_fps "$k" render "$tmp/scene1.toml" -o "$tmp" --quiet --quality draft) |"
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+    echo "| matplotlib FuncAnimation (CRF 20, veryfast) | $(median_fps /usr/bin/python3 bench/matplotlib_anim.py "$tmp/mpl.mp4" "$s" veryfast 20) |"
+    echo "| matplotlib FuncAnimation (CRF 28, ultrafast) | $(median_fps /usr/bin/python3 bench/matplotlib_anim.py "$tmp/mpl.mp4" "$s" ultrafast 28) |"
 fi

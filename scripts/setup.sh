@@ -10,7 +10,8 @@ packages=(
   fonts-cmu fonts-dejavu-core
   poppler-utils librsvg2-bin librsvg2-dev libpoppler-glib-dev
   libavcodec-dev libavformat-dev libavutil-dev ffmpeg
-  python3
+  python3 bc time
+  clang libclang-rt-14-dev valgrind
 )
 
 missing=()

@@ -61,6 +61,7 @@ add_library(kyvadlo_scene STATIC
   scene/build_figure.cpp
   scene/build_period.cpp
   scene/build_phase.cpp
+  scene/limits.cpp
   scene/motion_states.cpp
   scene/render_scene.cpp
   scene/scene_parse.cpp

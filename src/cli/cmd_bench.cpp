@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <thread>
 
-#include <sys/resource.h>
 #include <unistd.h>
 #include <chrono>
 #include <cmath>
@@ -135,17 +134,24 @@ void run_bench(const bench_args& a) {
 }
 
 struct video_bench_args {
-    std::string scene = "scenes/teaching/01-large-amplitude.toml";
+    std::vector<std::string> scenes = {"scenes/teaching/01-large-amplitude.toml", "scenes/teaching/06-phase-flow.toml"};
     int width = 1920, height = 1080, fps = 60;
     double seconds = 3;
+    int repeat = 3;
 };
 
-void run_video_bench(const video_bench_args& a) {
-    namespace fs = std::filesystem;
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+// One scene: the pipeline (final and draft) and the encoder-only ceiling, each `repeat` times in
+// turn (the machine drifts; interleaving keeps the ratio honest), medians printed.
+void video_bench_scene(const std::string& file, const video_bench_args& a, const std::filesystem::path& dir) {
     scene::parse_options po;
     po.style_dirs = {(data_dir() / "styles").string()};
-    scene::scene sc = scene::parse_scene_file(a.scene, po);
-    if (!sc.animation) throw usage_error(fmt::format("{}: not an animation (no [video] table)", a.scene));
+    scene::scene sc = scene::parse_scene_file(file, po);
+    if (!sc.animation) throw usage_error(fmt::format("{}: not an animation (no [video] table)", file));
     sc.video.width = a.width;
     sc.video.height = a.height;
     sc.width_pt = a.width;
@@ -153,26 +159,7 @@ void run_video_bench(const video_bench_args& a) {
     sc.video.fps_num = a.fps;
     sc.video.fps_den = 1;
     sc.video.frames = std::llround(a.seconds * a.fps);
-    const fs::path dir = fs::temp_directory_path() / fmt::format("kyvadlo-bench-{}", ::getpid());
-    fs::create_directories(dir);
-    fmt::print("kyvadlo bench video: {} at {}x{}, {} fps, {} frames, CRF {}, preset {}; this machine: {} cores\n\n", sc.name,
-               a.width, a.height, a.fps, sc.video.frames, sc.video.crf, sc.video.preset, std::thread::hardware_concurrency());
-    fmt::print("| run | frames/s | note |\n|---|---|---|\n");
-    double full_fps = 0;
-    for (const std::string quality : {"final", "draft"}) {
-        scene::animate_request req;
-        req.out_dir = dir.string();
-        req.quality = quality == "draft" ? "draft" : "";
-        const auto rep = scene::render_animation(sc, req);
-        const double fps = double(rep.frames) / rep.seconds;
-        if (quality == "final") full_fps = fps;
-        rusage ru{};
-        getrusage(RUSAGE_SELF, &ru);
-        fmt::print("| kyvadlo, whole pipeline ({}) | {:.1f} | peak RSS so far {:.0f} MB |\n", quality == "draft" ? "draft: CRF 28, ultrafast" : "final", fps,
-                   double(ru.ru_maxrss) / 1024.0);
-    }
-    // The encoder-only ceiling: the same frames, already drawn and converted, through the
-    // same encoder settings.
+    // The ceiling's frames: the same frames, already drawn and converted.
     const auto frames = scene::render_frames(sc, sc.video.frames);
     video::encoder_options eo;
     eo.width = a.width;
@@ -180,15 +167,46 @@ void run_video_bench(const video_bench_args& a) {
     eo.fps_num = a.fps;
     eo.crf = sc.video.crf;
     eo.preset = sc.video.preset;
-    const auto t0 = std::chrono::steady_clock::now();
-    {
-        video::encoder enc((dir / "ceiling.mp4").string(), eo);
-        for (const auto& f : frames) enc.write(f);
-        enc.finish();
+    std::vector<double> final_fps, draft_fps, ceiling_fps, sim_ms;
+    int workers = 0;
+    for (int r = 0; r < a.repeat; ++r) {
+        for (const bool draft : {false, true}) {
+            scene::animate_request req;
+            req.out_dir = dir.string();
+            req.quality = draft ? "draft" : "";
+            const auto rep = scene::render_animation(sc, req);
+            (draft ? draft_fps : final_fps).push_back(double(rep.frames) / rep.seconds);
+            if (!draft) {
+                sim_ms.push_back(1e3 * rep.sim_seconds);
+                workers = std::max(workers, rep.workers);
+            }
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        {
+            video::encoder enc((dir / "ceiling.mp4").string(), eo);
+            for (const auto& f : frames) enc.write(f);
+            enc.finish();
+        }
+        ceiling_fps.push_back(double(frames.size()) / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    const double ceiling = double(frames.size()) / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fmt::print("| libx264 alone on the same frames (the ceiling) | {:.1f} | |\n", ceiling);
-    fmt::print("\nwhole pipeline / encoder-only ceiling = {:.2f}\n", full_fps / ceiling);
+    const double fin = median(final_fps), dra = median(draft_fps), cei = median(ceiling_fps);
+    fmt::print("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {} | {:.0f} |\n", sc.name, fin, dra, cei, fin / cei, workers, median(sim_ms));
+}
+
+void run_video_bench(const video_bench_args& a) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / fmt::format("kyvadlo-bench-{}", ::getpid());
+    fs::create_directories(dir);
+    fmt::print("kyvadlo bench video: {}x{}, {} fps, {} s ({} frames) a run, median of {}; this machine: {} cores\n\n", a.width, a.height,
+               a.fps, a.seconds, std::llround(a.seconds * a.fps), a.repeat, std::thread::hardware_concurrency());
+    fmt::print("| scene | pipeline, final (frames/s) | pipeline, draft: CRF 28, ultrafast | libx264 alone on the same frames "
+               "(the ceiling) | final / ceiling | drawing threads | trajectories (ms) |\n|---|---|---|---|---|---|---|\n");
+    try {
+        for (const auto& file : a.scenes) video_bench_scene(file, a, dir);
+    } catch (...) {
+        fs::remove_all(dir);
+        throw;
+    }
     fs::remove_all(dir);
 }
 
@@ -211,7 +229,10 @@ void add_bench_command(CLI::App& app) {
 
     auto v = std::make_shared<video_bench_args>();
     auto* video_cmd = bench->add_subcommand("video", "Frames per second of an animation against the encoder-only ceiling (Markdown table)");
-    video_cmd->add_option("--scene", v->scene, "An animation scene")->capture_default_str();
+    video_cmd->add_option("--scene", v->scenes, "Animation scenes")->capture_default_str();
+    video_cmd->add_option("--repeat", v->repeat, "Runs of each measurement (the median is shown)")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
     video_cmd->add_option("--width", v->width, "Frame width, px (even)")->capture_default_str();
     video_cmd->add_option("--height", v->height, "Frame height, px (even)")->capture_default_str();
     video_cmd->add_option("--fps", v->fps, "Frames per second")->check(CLI::Range(1, 240))->capture_default_str();

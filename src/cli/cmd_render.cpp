@@ -48,6 +48,7 @@ struct render_args {
     bool quiet = false;
     int threads = 0;  // 0: one per core
     double dpi = 0;   // 0: the scene's
+    scene::limits limits;
 };
 
 void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir) {
@@ -56,6 +57,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     po.style_override = a.style;
     po.style_dirs = {(data_dir() / "styles").string()};
     po.dpi = a.dpi;
+    po.limits = a.limits;
     scene::render_request req;
     req.out_dir = out_dir;
     if (!a.quality.empty() && a.quality != "draft" && a.quality != "final")
@@ -155,6 +157,15 @@ void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
     sub.add_option("--quality", a.quality, "Animations: draft (fast, crf 28, ultrafast) or final (the scene's crf and preset)");
     sub.add_option("--dpi", a.dpi, "PNG resolution instead of the scene's")->check(CLI::Range(10.0, 2400.0));
+    sub.add_option("--max-pixels", a.limits.max_pixels, "Refuse figures whose PNG would have more pixels")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    sub.add_option("--max-frames", a.limits.max_frames, "Refuse animations with more frames")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    sub.add_option("--max-steps", a.limits.max_steps, "Refuse panels estimated to need more integration steps")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")
         ->check(CLI::Range(1, 256));
 }

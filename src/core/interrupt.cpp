@@ -19,6 +19,9 @@ extern "C" void on_signal(int sig) {
 void install_interrupt_handlers() {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    // A file-size limit (ulimit -f) then makes write() fail with EFBIG, reported like a full
+    // disk with the temporary file removed, instead of killing the process mid-write.
+    std::signal(SIGXFSZ, SIG_IGN);
 }
 
 bool interrupt_requested() { return flag.load(std::memory_order_relaxed); }

@@ -2,6 +2,8 @@
 // field settled. Later stages never read files or look up defaults.
 #pragma once
 
+#include "scene/limits.hpp"
+
 #include "core/error.hpp"
 #include "render/figure.hpp"
 #include "render/style.hpp"
@@ -121,6 +123,7 @@ struct parse_options {
     std::string style_override;              // --style NAME: replaces the scene's style
     std::vector<std::string> style_dirs;     // where "NAME" is looked up as NAME.toml
     double dpi = 0;                          // > 0: replaces the scene's PNG resolution
+    kyvadlo::scene::limits limits;           // what a scene may ask for
 };
 
 // Parses and validates a scene file; throws usage_error naming file:line:column.

@@ -397,9 +397,13 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
                 v->fail("fps", "an integer, or [numerator, denominator] such as [30000, 1001]");
             }
         }
-        const double duration = v->quantity("duration", quantity::time, 5.0, 0.01, 3600.0);
-        vs.frames = std::llround(duration * vs.fps_num / vs.fps_den);
-        if (vs.frames < 1) v->fail("duration", "at least one frame");
+        const double duration = v->quantity("duration", quantity::time, 5.0, 0.01, 1e9);
+        const double frames = std::round(duration * vs.fps_num / vs.fps_den);
+        if (frames < 1) v->fail("duration", "at least one frame");
+        if (frames > double(opt.limits.max_frames))
+            v->fail("duration", fmt::format("{:.4g} frames at {:g} frames/s; at most {} (a shorter duration, or raise --max-frames)", frames,
+                                            double(vs.fps_num) / vs.fps_den, opt.limits.max_frames));
+        vs.frames = static_cast<long long>(frames);
         vs.crf = int(v->integer("crf", 20, 0, 51));
         vs.preset = v->choice("preset", "veryfast", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});
         vs.format = v->choice("format", "mp4", {"mp4", "webm", "png"});
@@ -409,9 +413,9 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
         sc.dpi = 72;
     }
     if (opt.dpi > 0 && !sc.animation) sc.dpi = opt.dpi;
-    if (sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72 > 2.5e8)
-        top.fail("scene", fmt::format("the PNG would have {:.3g} pixels; at most 2.5e8 (lower dpi or size)",
-                                      sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72));
+    if (sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72 > opt.limits.max_pixels)
+        top.fail("scene", fmt::format("the PNG would have {:.3g} pixels; at most {:.3g} (lower dpi or size, or raise --max-pixels)",
+                                      sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72, opt.limits.max_pixels));
     if (!opt.style_override.empty()) style_name = opt.style_override;
     try {
         sc.style = load_style(style_name, opt.style_dirs);
@@ -446,6 +450,11 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
             throw usage_error(fmt::format("{}: [[panel]] {}: kind: {}", sc.panels.back().loc.str(), index,
                                           animated ? "an animation panel needs a [video] table in the scene"
                                                    : "a figure panel cannot be part of an animation (a scene with [video])"));
+        const double steps = estimated_steps(sc, sc.panels.back());
+        if (steps > opt.limits.max_steps)
+            throw usage_error(fmt::format("{}: [[panel]] {}: needs about {:.2g} integration steps; at most {:.2g} (fewer or shorter "
+                                          "trajectories, a looser tol, or raise --max-steps)",
+                                          sc.panels.back().loc.str(), index, steps, opt.limits.max_steps));
     }
     return sc;
 }

@@ -48,7 +48,12 @@ struct encoder::impl {
             pkt->duration = 1;  // one frame, in the codec's time base; without it MP4 loses the last frame
             av_packet_rescale_ts(pkt, ctx->time_base, stream->time_base);
             pkt->stream_index = stream->index;
-            check(av_interleaved_write_frame(fmt, pkt), "writing a packet");
+            if (const int written = av_interleaved_write_frame(fmt, pkt); written < 0) {
+                std::string what = "writing '";
+                what += path;
+                what += "'";
+                check(written, what.c_str());
+            }
         }
     }
 
@@ -158,8 +163,8 @@ void encoder::finish() {
     auto& p = *p_;
     check(avcodec_send_frame(p.ctx, nullptr), "flushing the encoder");
     p.drain();
-    check(av_write_trailer(p.fmt), "writing the trailer");
-    check(avio_closep(&p.fmt->pb), "closing the file");
+    check(av_write_trailer(p.fmt), fmt::format("writing the end of '{}'", p.path).c_str());
+    check(avio_closep(&p.fmt->pb), fmt::format("closing '{}'", p.path).c_str());
     if (std::rename(p.tmp.c_str(), p.path.c_str()) != 0)
         throw error(fmt::format("video: cannot rename the finished video to '{}'", p.path));
     p.finished = true;

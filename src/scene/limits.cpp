@@ -1,0 +1,38 @@
+#include "scene/limits.hpp"
+
+#include "scene/scene.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace kyvadlo::scene {
+
+double estimated_steps(const scene& sc, const panel_spec& p) {
+    const sim::model& m = sc.model;
+    const double l = m.is_double() ? m.l1 : m.l;
+    const double period = 2 * std::numbers::pi * std::sqrt(l / m.g);
+    auto work = [&](double trajectories, double seconds, double tol) {
+        return trajectories * std::max(1.0, seconds / period) * 4 * std::pow(std::max(tol, 1e-16), -0.2);
+    };
+    switch (p.kind) {
+    case panel_kind::phase_portrait: return p.trajectories ? work(double(p.starts.size()), p.duration, 1e-10) : 0;
+    case panel_kind::flip_map: {
+        const double t = p.t_max > 0 ? p.t_max : 100 * std::sqrt(m.l1 / m.g);
+        return work(double(p.size) * p.size, t, p.tol);
+    }
+    case panel_kind::poincare: return work(p.count, p.duration, p.tol);
+    // The variational method integrates 20 equations instead of 4.
+    case panel_kind::lyapunov_energy: return 5 * work(p.count, p.duration, p.tol);
+    case panel_kind::lyapunov_convergence: return 6 * work(1, p.duration, p.tol);
+    case panel_kind::pendulum_motion:
+    case panel_kind::phase_point:
+    case panel_kind::double_motion: {
+        const double seconds = double(sc.video.frames) * sc.video.fps_den / sc.video.fps_num;
+        const double motions = double(p.motions.size()) + p.cloud_count + p.fan_count;
+        return work(motions, seconds, 1e-10);
+    }
+    default: return 0;
+    }
+}
+
+}  // namespace kyvadlo::scene

@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Robustness from the outside: every bad scene in tests/bad-scenes/ (the first line of each
+# says `# expect: TEXT`, the message's start, with its file:line:column) ends with exit status
+# 2, that one-line message and nothing written; then an unwritable output folder, the limits
+# raised on the command line, and a full disk (a file-size limit) for a figure and a video,
+# each leaving no partial file and an earlier output intact.
+set -u
+k=${KYVADLO:?set KYVADLO to the kyvadlo executable}
+here=$(cd "$(dirname "$0")/.." && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+# The output folder holds one earlier file; after a failure it must hold exactly that.
+fresh_out() {
+    rm -rf "$tmp/out"
+    mkdir -p "$tmp/out"
+    echo "earlier good output" >"$tmp/out/keep.txt"
+}
+untouched() {
+    [ "$(ls -A "$tmp/out")" = "keep.txt" ] && [ "$(cat "$tmp/out/keep.txt")" = "earlier good output" ]
+}
+
+scenes=0
+cd "$here/bad-scenes" || exit 1
+for f in *.toml; do
+    scenes=$((scenes + 1))
+    want=$(head -1 "$f" | sed -n 's/^# expect: //p')
+    [ -n "$want" ] || { bad "$f: no '# expect:' line"; continue; }
+    fresh_out
+    timeout 60 "$k" render "$f" -o "$tmp/out" >"$tmp/stdout" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -ne 2 ]; then bad "$f: exit status $rc, wanted 2: $(cat "$tmp/err")"; continue; fi
+    grep -qF -- "$want" "$tmp/err" || { bad "$f: stderr lacks '$want': $(cat "$tmp/err")"; continue; }
+    [ "$(wc -l <"$tmp/err")" -eq 1 ] || { bad "$f: the error is not one line: $(cat "$tmp/err")"; continue; }
+    untouched || { bad "$f: the output folder changed: $(ls -A "$tmp/out")"; continue; }
+    ok
+done
+cd "$here/.." || exit 1
+
+# An output folder that cannot be made (a file stands where it would be).
+echo x >"$tmp/a-file"
+"$k" render scenes/thesis/fig-4-1.toml -o "$tmp/a-file/sub" --format png --dpi 30 >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -ne 0 ] && grep -q "a-file/sub" "$tmp/err" && ok || bad "unwritable output folder: exit $rc: $(cat "$tmp/err")"
+
+# Limits: refused below them (exit 2, nothing written), rendered once raised.
+printf '[video]\nsize = [64, 48]\nfps = 30\nduration = "2s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/short.toml"
+fresh_out
+"$k" render "$tmp/short.toml" -o "$tmp/out" --max-frames 59 --quiet 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "at most 59.*--max-frames" "$tmp/err" && untouched && ok || bad "--max-frames 59: exit $rc: $(cat "$tmp/err")"
+"$k" render "$tmp/short.toml" -o "$tmp/out" --max-frames 60 --quiet && [ -s "$tmp/out/short.mp4" ] && ok || bad "--max-frames 60"
+fresh_out
+"$k" render scenes/thesis/fig-4-1.toml -o "$tmp/out" --format png --dpi 30 --max-pixels 1000 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "raise --max-pixels" "$tmp/err" && untouched && ok || bad "--max-pixels 1000: exit $rc: $(cat "$tmp/err")"
+"$k" render "$here/bad-scenes/absurd-steps.toml" -o "$tmp/out" --max-steps 1e16 --max-pixels 1 >/dev/null 2>"$tmp/err"
+grep -q "pixels" "$tmp/err" && ok || bad "--max-steps 1e16 did not lift the step limit: $(cat "$tmp/err")"
+
+# A full disk: writes beyond 64 KiB fail (ulimit -f, in KiB). A clear message, a non-zero exit,
+# no partial file, and the earlier output stays.
+fresh_out
+echo "earlier figure" >"$tmp/out/fig-4-1.png"
+(ulimit -f 64; "$k" render scenes/thesis/fig-4-1.toml -o "$tmp/out" --format png --dpi 600 --quiet) 2>"$tmp/err"
+rc=$?
+if [ "$rc" -ne 0 ] && grep -q "File too large" "$tmp/err" && [ "$(cat "$tmp/out/fig-4-1.png")" = "earlier figure" ] &&
+    [ "$(ls -A "$tmp/out" | sort | tr '\n' ' ')" = "fig-4-1.png keep.txt " ]; then ok; else
+    bad "full disk, figure: exit $rc: $(cat "$tmp/err"); left: $(ls -A "$tmp/out")"
+fi
+fresh_out
+echo "earlier video" >"$tmp/out/01-large-amplitude.mp4"
+(ulimit -f 64; "$k" render scenes/teaching/01-large-amplitude.toml -o "$tmp/out" --quiet) 2>"$tmp/err"
+rc=$?
+if [ "$rc" -ne 0 ] && grep -q "File too large" "$tmp/err" && [ "$(cat "$tmp/out/01-large-amplitude.mp4")" = "earlier video" ] &&
+    [ "$(ls -A "$tmp/out" | sort | tr '\n' ' ')" = "01-large-amplitude.mp4 keep.txt " ]; then ok; else
+    bad "full disk, video: exit $rc: $(cat "$tmp/err"); left: $(ls -A "$tmp/out")"
+fi
+
+echo "faults: $scenes bad scenes; $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
