@@ -13,6 +13,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kyvadlo::scene {
@@ -128,6 +129,8 @@ struct parse_options {
 
 // Parses and validates a scene file; throws usage_error naming file:line:column.
 scene parse_scene_file(const std::string& path, const parse_options& opt);
+// The same for a scene's text in memory; `path` names it in messages.
+scene parse_scene_text(std::string_view text, const std::string& path, const parse_options& opt);
 
 // Reads a style file (styles/NAME.toml) over the defaults.
 render::style load_style(const std::string& name_or_path, const std::vector<std::string>& dirs);

@@ -337,11 +337,26 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
 
 }  // namespace
 
+namespace {
+scene parse_scene_root(const toml::table& root, const std::string& path, const parse_options& opt);
+}  // namespace
+
 scene parse_scene_file(const std::string& path, const parse_options& opt) {
     if (opt.lang != "cs" && opt.lang != "en")
         throw value_error("--lang", opt.lang, "cs, en");
     if (!std::filesystem::exists(path)) throw usage_error(fmt::format("{}: no such scene file", path));
-    const toml::table root = parse_toml_file(path);
+    return parse_scene_root(parse_toml_file(path), path, opt);
+}
+
+scene parse_scene_text(std::string_view text, const std::string& path, const parse_options& opt) {
+    if (opt.lang != "cs" && opt.lang != "en")
+        throw value_error("--lang", opt.lang, "cs, en");
+    return parse_scene_root(parse_toml_text(text, path), path, opt);
+}
+
+namespace {
+
+scene parse_scene_root(const toml::table& root, const std::string& path, const parse_options& opt) {
     const table_reader top(root, path, "scene file", {"scene", "model", "style", "panel", "video"}, opt.lang);
     scene sc;
     sc.file = path;
@@ -458,5 +473,7 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
     }
     return sc;
 }
+
+}  // namespace
 
 }  // namespace kyvadlo::scene

@@ -17,6 +17,15 @@ toml::table parse_toml_file(const std::string& path) {
     }
 }
 
+toml::table parse_toml_text(std::string_view text, const std::string& path) {
+    try {
+        return toml::parse(text, path);
+    } catch (const toml::parse_error& e) {
+        throw usage_error(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
+                                      e.source().begin.column, e.description()));
+    }
+}
+
 file_loc location_of(const std::string& file, const toml::node& n) {
     const auto& b = n.source().begin;
     return {file, int(b.line), int(b.column)};

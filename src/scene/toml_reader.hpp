@@ -16,6 +16,8 @@ namespace kyvadlo::scene {
 
 // Parses a TOML file; a syntax error becomes a usage_error naming file:line:column.
 toml::table parse_toml_file(const std::string& path);
+// The same for text in memory; `path` names it in messages.
+toml::table parse_toml_text(std::string_view text, const std::string& path);
 
 // "file:line:column" of a TOML node.
 file_loc location_of(const std::string& file, const toml::node& n);

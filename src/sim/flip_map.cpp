@@ -4,7 +4,9 @@
 #include "core/interrupt.hpp"
 #include "sim/models.hpp"
 
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12 on odeint's steppers
+#endif
 #include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint.hpp>
 

@@ -5,7 +5,9 @@
 
 // GCC 12 reports odeint's stepper copies (inside make_controlled) as "maybe uninitialized":
 // a false positive in Boost's headers, silenced for this file only.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12 on odeint's steppers
+#endif
 #include <boost/numeric/odeint.hpp>
 
 #include <array>

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <numbers>
 
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12 on odeint's steppers
+#endif
 #include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint.hpp>
 
