@@ -22,7 +22,8 @@ add_library(kyvadlo_sim STATIC
   sim/stability.cpp
   sim/lyapunov.cpp
   sim/flip_map.cpp
-  sim/poincare.cpp)
+  sim/poincare.cpp
+  sim/work_precision.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(kyvadlo_sim PUBLIC kyvadlo_core Boost::headers Threads::Threads PRIVATE kyvadlo_options)
 
@@ -84,6 +85,7 @@ add_executable(kyvadlo
   cli/cmd_period.cpp
   cli/cmd_simulate.cpp
   cli/cmd_stability.cpp
+  cli/cmd_accuracy.cpp
   cli/cmd_bench.cpp
   cli/cmd_render.cpp
   cli/cmd_compare.cpp

@@ -55,6 +55,20 @@ jacobi_elliptic::jacobi_elliptic(long double k, long double kp) : k_(k), kp_(kp)
     fast_ = kp >= 1e-2L;
 }
 
+jacobi_values jacobi_elliptic::at_precise(long double u) const {
+    const long double m = std::nearbyint(u / (2.0L * quarter_));
+    const long double r = u - m * 2.0L * quarter_;
+    const long double sign = std::fmod(m, 2.0L) == 0.0L ? 1.0L : -1.0L;
+    long double phi = scale_ * r;
+    for (int i = n_; i > 0; --i) phi = 0.5L * (phi + std::asin(ratio_[i] * std::sin(phi)));
+    jacobi_values out;
+    out.am = phi + m * pi_l;
+    out.sn = sign * std::sin(phi);
+    out.cn = sign * std::cos(phi);
+    out.dn = std::sqrt(kp_ * kp_ + k_ * k_ * out.cn * out.cn);
+    return out;
+}
+
 jacobi_values jacobi_elliptic::at(long double u) const {
     // Reduce u by the half period 2K: am(u + 2K) = am(u) + pi. The reduction is done in long
     // double, so many periods cost no accuracy.

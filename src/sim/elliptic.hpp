@@ -33,6 +33,8 @@ class jacobi_elliptic {
 public:
     jacobi_elliptic(long double k, long double kp);
     jacobi_values at(long double u) const;
+    // The same, always descending in long double (for values that many others build on).
+    jacobi_values at_precise(long double u) const;
     long double quarter_period() const { return quarter_; }  // K(k)
 
 private:

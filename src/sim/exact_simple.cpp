@@ -2,6 +2,7 @@
 
 #include "sim/elliptic.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -79,6 +80,65 @@ state2 simple_exact::at(double t_in) const {
         break;
     }
     return {double(phi + offset_), double(v)};
+}
+
+std::vector<state2> simple_exact::at(std::span<const double> times) const {
+    std::vector<state2> out;
+    out.reserve(times.size());
+    const std::size_t n = times.size();
+    const bool stepping = n >= 3 && jac_ && (regime_ == motion_regime::rotation || kp_ > 0.0L);
+    long double h = 0.0L;
+    if (stepping) {
+        h = static_cast<long double>(times[1]) - times[0];
+        for (std::size_t i = 2; i < n && h > 0.0L; ++i)
+            if (std::fabs(static_cast<long double>(times[i]) - times[0] - h * static_cast<long double>(i)) > 1e-12L * (1.0L + std::fabs(times[i])))
+                h = 0.0L;
+    }
+    // Not equally spaced, or steps of a quarter period and more (am would be ambiguous).
+    if (!stepping || !(h > 0.0L) || scale_ * h >= 0.5L * jac_->quarter_period()) {
+        for (double t : times) out.push_back(at(t));
+        return out;
+    }
+    // The step's values in long double: every sample of a block builds on them.
+    const jacobi_values d = jac_->at_precise(scale_ * h);
+    const long double k2 = k_ * k_, kp2 = kp_ * kp_, two_pi = 2.0L * pi_l;
+    constexpr std::size_t block = 32;
+    for (std::size_t i0 = 0; i0 < n; i0 += block) {
+        jacobi_values j = jac_->at(scale_ * static_cast<long double>(times[i0]) + u0_);
+        for (std::size_t i = i0; i < std::min(n, i0 + block); ++i) {
+            if (i > i0) {
+                // sn, cn, dn of u + h from those of u and h; dn then from cn (stable near u = K).
+                const long double den = 1.0L - k2 * j.sn * j.sn * d.sn * d.sn;
+                const long double sn = (j.sn * d.cn * d.dn + d.sn * j.cn * j.dn) / den;
+                const long double cn = (j.cn * d.cn - j.sn * d.sn * j.dn * d.dn) / den;
+                const long double predicted = j.am + scale_ * h * j.dn;  // am grows at the rate dn
+                j.sn = sn;
+                j.cn = cn;
+                j.dn = std::sqrt(kp2 + k2 * cn * cn);
+                if (regime_ == motion_regime::rotation) {  // am, the angle itself, only here
+                    const long double p = std::atan2(double(sn), double(cn));
+                    j.am = p + two_pi * std::nearbyint((predicted - p) / two_pi);
+                }
+            }
+            long double phi, v;
+            if (regime_ == motion_regime::libration) {
+                phi = 2.0L * std::atan2(double(k_ * j.sn), double(j.dn));
+                v = 2.0L * kk_ * w_ * j.cn;
+            } else {
+                phi = sign_ * 2.0L * j.am;
+                v = sign_ * 2.0L * kk_ * w_ * j.dn;
+            }
+            // The stepped time is t0 + m h; the sample's own time differs by its rounding (an
+            // ulp of t, v dt ~ 1e-14 rad): first-order corrections make it the sample's.
+            const long double dt = static_cast<long double>(times[i]) - (static_cast<long double>(times[i0]) + h * static_cast<long double>(i - i0));
+            if (dt != 0.0L) {
+                phi += v * dt;
+                v -= w_ * w_ * std::sin(double(phi)) * dt;
+            }
+            out.push_back({double(phi + offset_), double(v)});
+        }
+    }
+    return out;
 }
 
 double simple_exact::period() const {

@@ -14,6 +14,8 @@
 #include "sim/models.hpp"
 
 #include <optional>
+#include <span>
+#include <vector>
 
 namespace kyvadlo::sim {
 
@@ -27,6 +29,10 @@ public:
     simple_exact(double w2, double phi0, double v0);
 
     state2 at(double t) const;
+    // The states at many times. For equally spaced times the Jacobi functions step from sample
+    // to sample by their addition theorems in long double, anchored afresh by the Landen
+    // descent every 32 samples: the same values to rounding, at a fraction of the cost.
+    std::vector<state2> at(std::span<const double> times) const;
     motion_regime regime() const { return regime_; }
     // Libration: the full period 4K/w. Rotation: the time of one turn 2K(1/k)/(k w).
     // Separatrix: infinity.

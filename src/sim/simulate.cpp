@@ -133,11 +133,8 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
         tr.x.resize(times.size());
         const double w2 = m.g / m.l;
         if (m.kind == model_kind::simple) {
-            const simple_exact sol(w2, s.phi0, s.dphi0);
-            for (std::size_t i = 0; i < times.size(); ++i) {
-                const state2 x = sol.at(times[i]);
-                tr.x[i] = {x[0], x[1], 0.0, 0.0};
-            }
+            const auto xs = simple_exact(w2, s.phi0, s.dphi0).at(times);
+            for (std::size_t i = 0; i < times.size(); ++i) tr.x[i] = {xs[i][0], xs[i][1], 0.0, 0.0};
         } else {
             const double c = m.kind == model_kind::linear ? 0.0 : m.c;
             for (std::size_t i = 0; i < times.size(); ++i) {

@@ -1,0 +1,254 @@
+// kyvadlo bench accuracy: the work-precision report (CSV, Markdown, diagrams drawn by kyvadlo)
+// and the table of the period approximations; scipy's points join from a peer CSV.
+#include "cli/cli_values.hpp"
+#include "cli/commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "render/draw.hpp"
+#include "render/figure.hpp"
+#include "render/surface.hpp"
+#include "scene/scene.hpp"
+#include "sim/integrate.hpp"
+#include "sim/period.hpp"
+#include "sim/work_precision.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct accuracy_args {
+    std::string out = "output/accuracy";
+    std::size_t samples = 1000;
+    int repeat = 5;
+    double long_periods = 1e5;
+    std::vector<std::string> peers;  // CSV files of other tools' points
+    std::string export_dir;          // where to write each case and its reference, for peers
+};
+
+// A case and its reference as JSON, for a peer script to integrate and measure alike.
+void export_case(const sim::accuracy_case& c, std::size_t samples, const fs::path& dir, int index) {
+    const auto times = sim::sample_times(c.t_end, samples);
+    const auto ref = sim::reference_for(c, times);
+    std::string j = fmt::format("{{\n\"name\": \"{}\",\n\"kind\": \"{}\",\n\"w2\": {:.17g}, \"c\": {:.17g}, \"g\": {:.17g}, "
+                                "\"m1\": {:.17g}, \"m2\": {:.17g}, \"l1\": {:.17g}, \"l2\": {:.17g},\n\"x0\": [{:.17g}, {:.17g}, {:.17g}, {:.17g}],\n"
+                                "\"energy\": {},\n\"reference\": \"{}\",\n\"times\": [",
+                                c.name, sim::to_string(c.m.kind), c.m.g / c.m.l, c.m.c, c.m.g, c.m.m1, c.m.m2, c.m.l1, c.m.l2, c.s.phi0,
+                                c.s.dphi0, c.s.gamma0, c.s.dgamma0, c.energy ? "true" : "false", ref.basis);
+    for (std::size_t i = 0; i < times.size(); ++i) j += fmt::format("{}{:.17g}", i ? ", " : "", times[i]);
+    j += "],\n\"ref\": [";
+    for (std::size_t i = 0; i < times.size(); ++i) j += fmt::format("{}[{:.17g}, {:.17g}, {:.17g}, {:.17g}]", i ? ", " : "", ref.x[i][0], ref.x[i][1], ref.x[i][2], ref.x[i][3]);
+    j += "]\n}\n";
+    write_file_atomic((dir / fmt::format("case-{:02d}.json", index)).string(), j);
+}
+
+// One point of the report, kyvadlo's or a peer's.
+struct row {
+    std::string tool, case_name, method, param;
+    double error = 0, ms = 0;
+    std::size_t rhs = 0;
+};
+
+std::string param_of(const sim::accuracy_point& p) {
+    if (p.tol > 0) return fmt::format("tol {:g}", p.tol);
+    if (p.steps_per_period > 0) return fmt::format("{:g}/T", p.steps_per_period);
+    return p.how == sim::method::automatic ? "default" : "-";
+}
+
+std::vector<row> read_peer(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw usage_error(fmt::format("--peer '{}': cannot read it", path));
+    std::vector<row> rows;
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        if (++n == 1 || line.empty()) continue;  // header
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) f.push_back(cell);
+        if (f.size() < 7) throw usage_error(fmt::format("{}:{}: expected tool,case,method,param,error,ms,rhs_evals", path, n));
+        try {
+            rows.push_back({f[0], f[1], f[2], f[3], std::stod(f[4]), std::stod(f[5]), std::size_t(std::stoull(f[6]))});
+        } catch (const std::exception&) {
+            throw usage_error(fmt::format("{}:{}: a number was expected in error, ms, rhs_evals", path, n));
+        }
+    }
+    return rows;
+}
+
+// The fastest point of `tool` on a case with error at most `level`.
+const row* best(const std::vector<row>& rows, const std::string& tool, const std::string& c, double level) {
+    const row* b = nullptr;
+    for (const auto& r : rows)
+        if (r.tool == tool && r.case_name == c && r.method != "auto" && r.error <= level && (!b || r.ms < b->ms)) b = &r;
+    return b;
+}
+
+void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vector<row>& rows, const fs::path& out) {
+    scene::parse_options po;
+    const render::style st = scene::load_style("thesis", {(data_dir() / "styles").string()});
+    render::figure fig;
+    const int cols = 3, rows_n = int((cases.size() + cols - 1) / cols);
+    fig.width_pt = 3 * 200;
+    fig.height_pt = rows_n * 170.0;
+    std::vector<std::string> series;  // tool/method names in order of appearance, for colours
+    for (const auto& r : rows)
+        if (r.method != "auto" && std::find(series.begin(), series.end(), r.tool + " " + r.method) == series.end())
+            series.push_back(r.tool + " " + r.method);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        render::panel p;
+        p.left = double(i % cols) / cols;
+        p.top = double(i / cols) / rows_n;
+        p.width = 1.0 / cols;
+        p.height = 1.0 / rows_n;
+        p.title = cases[i].name;
+        double emin = 1e300, emax = 0, tmin = 1e300, tmax = 0;
+        for (const auto& r : rows)
+            if (r.case_name == cases[i].name && r.error > 0 && r.ms > 0) {
+                emin = std::min(emin, r.error);
+                emax = std::max(emax, r.error);
+                tmin = std::min(tmin, r.ms);
+                tmax = std::max(tmax, r.ms);
+            }
+        if (emax == 0) continue;
+        const double e0 = std::pow(10.0, std::floor(std::log10(std::max(emin, 1e-17)))), e1 = std::pow(10.0, std::ceil(std::log10(std::max(emax, 10 * e0))));
+        const double t0 = std::pow(10.0, std::floor(std::log10(tmin))), t1 = std::pow(10.0, std::ceil(std::log10(std::max(tmax, 10 * t0))));
+        p.x = {e0, e1, render::axis_scale::log, render::tick_kind::automatic, cases[i].energy ? "relative energy error" : "largest angle error [rad]"};
+        p.y = {t0, t1, render::axis_scale::log, render::tick_kind::automatic, "time [ms]"};
+        p.legend = i == 0 ? render::panel::legend_pos::outside_right : render::panel::legend_pos::none;
+        for (std::size_t s = 0; s < series.size(); ++s) {
+            render::line_layer l;
+            render::polyline pts;
+            for (const auto& r : rows)
+                if (r.case_name == cases[i].name && r.tool + " " + r.method == series[s] && r.error > 0 && r.ms > 0)
+                    pts.push_back({std::max(r.error, e0), r.ms});
+            if (pts.empty()) continue;
+            std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a.x < b.x; });
+            l.lines.push_back(std::move(pts));
+            l.s.series = int(s);
+            l.marker = render::marker_kind(1 + s % 4);
+            l.marker_size_pt = 3.5;
+            if (i == 0) l.legend = series[s];
+            p.layers.emplace_back(std::move(l));
+        }
+        fig.panels.push_back(std::move(p));
+    }
+    for (const auto fmt_kind : {render::format::svg, render::format::png}) {
+        const std::string bytes = render::render_to_bytes(fmt_kind, {fig.width_pt, fig.height_pt, 150, "kyvadlo work-precision"},
+                                                          [&](cairo_t* cr) { render::draw_figure(cr, fig, st); });
+        write_file_atomic((out / (fmt_kind == render::format::svg ? "work-precision.svg" : "work-precision.png")).string(), bytes);
+    }
+}
+
+std::string period_table() {
+    std::string md = "| approximation | 0-30° | 0-60° | 0-90° | 0-120° | 0-150° | 0-179° | ns / evaluation |\n|---|---|---|---|---|---|---|---|\n";
+    const double deg = std::numbers::pi / 180;
+    for (const auto& ap : sim::period_approximations()) {
+        md += fmt::format("| {} ({}) |", ap.label, ap.name);
+        for (double top : {30.0, 60.0, 90.0, 120.0, 150.0, 179.0}) {
+            double worst = 0;
+            for (int i = 1; i <= 2000; ++i) {
+                const double a = top * deg * i / 2000;
+                worst = std::max(worst, std::fabs(ap.ratio(a) / sim::period_ratio_exact(a) - 1));
+            }
+            md += fmt::format(" {:.1e} |", worst);
+        }
+        volatile double sink = 0;
+        const int n = 200000;
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int i = 0; i < n; ++i) sink = sink + ap.ratio(0.1 + 2.9 * i / n);
+        md += fmt::format(" {:.0f} |\n", std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n);
+    }
+    return md;
+}
+
+void run_accuracy(const accuracy_args& a) {
+    const fs::path out(a.out);
+    fs::create_directories(out);
+    const auto cases = sim::accuracy_cases(a.long_periods);
+    if (!a.export_dir.empty()) {
+        fs::create_directories(a.export_dir);
+        for (std::size_t i = 0; i < cases.size(); ++i) export_case(cases[i], a.samples, a.export_dir, int(i));
+        fmt::print("Written: {} cases and their references into {}\n", cases.size(), a.export_dir);
+        return;
+    }
+    std::vector<row> rows;
+    std::map<std::string, std::string> basis;
+    for (const auto& c : cases) {
+        const int repeat = c.energy ? 1 : a.repeat;
+        for (const auto& p : sim::work_precision(c, a.samples, repeat))
+            rows.push_back({"kyvadlo", p.case_name, p.how == sim::method::automatic ? std::string("auto") : std::string(sim::to_string(p.how)),
+                            p.how == sim::method::automatic ? fmt::format("default: {}", sim::to_string(p.used)) : param_of(p), p.error,
+                            p.ms, p.rhs_evals});
+        const auto ref = sim::reference_for(c, sim::sample_times(c.t_end, std::min<std::size_t>(a.samples, 200)));
+        basis[c.name] = ref.own_error > 0 ? fmt::format("{} (own error <= {:.1e} rad)", ref.basis, ref.own_error) : ref.basis;
+    }
+    for (const auto& p : a.peers)
+        for (auto& r : read_peer(p)) rows.push_back(std::move(r));
+
+    std::string csv = "tool,case,method,param,error,ms,rhs_evals\n";
+    std::string full = "| tool | case | method | parameter | error | time [ms] | rhs evals |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& r : rows) {
+        csv += fmt::format("{},{},{},{},{:.3e},{:.5g},{}\n", r.tool, r.case_name, r.method, r.param, r.error, r.ms, r.rhs);
+        full += fmt::format("| {} | {} | {} | {} | {:.2e} | {:.4g} | {} |\n", r.tool, r.case_name, r.method, r.param, r.error, r.ms, r.rhs);
+    }
+    const bool peer = !a.peers.empty();
+    std::string summary = fmt::format(
+        "kyvadlo bench accuracy: {} samples a trajectory, median of {} runs (1 for the long run); this machine: {} cores\n\n"
+        "| case | reference | auto: method, error, ms | fastest at error <= 1e-6 | fastest at error <= 1e-10 |{}\n|---|---|---|---|---|{}\n",
+        a.samples, a.repeat, std::thread::hardware_concurrency(), peer ? " scipy's fastest at <= 1e-6 | kyvadlo faster by |" : "",
+        peer ? "---|---|" : "");
+    for (const auto& c : cases) {
+        const row* au = nullptr;
+        for (const auto& r : rows)
+            if (r.tool == "kyvadlo" && r.case_name == c.name && r.method == "auto") au = &r;
+        auto cell = [](const row* r) { return r ? fmt::format("{} {}: {:.1e}, {:.3g} ms", r->method, r->param, r->error, r->ms) : std::string("none"); };
+        const row* b6 = best(rows, "kyvadlo", c.name, 1e-6);
+        summary += fmt::format("| {} | {} | {} | {} | {} |", c.name, basis[c.name], au ? fmt::format("{}, {:.1e}, {:.3g}", au->param.substr(9), au->error, au->ms) : "-",
+                               cell(b6), cell(best(rows, "kyvadlo", c.name, 1e-10)));
+        if (peer) {
+            const row* s6 = best(rows, "scipy", c.name, 1e-6);
+            summary += fmt::format(" {} | {} |", cell(s6), s6 && b6 ? fmt::format("{:.0f}x", s6->ms / b6->ms) : "-");
+        }
+        summary += "\n";
+    }
+    const std::string periods = period_table();
+    write_file_atomic((out / "accuracy.csv").string(), csv);
+    write_file_atomic((out / "accuracy.md").string(), summary + "\n" + full + "\n### Period approximations: largest relative error of T over the amplitude range\n\n" + periods);
+    draw_diagrams(cases, rows, out);
+    fmt::print("{}\nPeriod approximations: largest |T_approx / T - 1| over each amplitude range, and the cost of one evaluation\n\n{}\n", summary, periods);
+    fmt::print("Written: {0}/accuracy.csv, {0}/accuracy.md, {0}/work-precision.svg, {0}/work-precision.png\n", out.string());
+}
+
+}  // namespace
+
+void add_accuracy_bench(CLI::App& bench) {
+    auto a = std::make_shared<accuracy_args>();
+    auto* sub = bench.add_subcommand("accuracy", "Work-precision report: every method over a ladder of tolerances on the hard cases "
+                                                 "(CSV, Markdown, diagrams), and the period approximations' errors");
+    sub->add_option("-o,--output", a->out, "Output folder")->capture_default_str();
+    sub->add_option("--samples", a->samples, "Samples per trajectory")->check(CLI::Range(3, 1'000'000))->capture_default_str();
+    sub->add_option("--repeat", a->repeat, "Timed runs per point (the median is kept)")->check(CLI::Range(1, 100))->capture_default_str();
+    sub->add_option("--long-periods", a->long_periods, "Periods of the long energy run")->check(CLI::Range(10.0, 1e7))->capture_default_str();
+    sub->add_option("--peer", a->peers, "CSV of another tool's points (tool,case,method,param,error,ms,rhs_evals), e.g. from bench/scipy_accuracy.py");
+    sub->add_option("--export", a->export_dir, "Only write each case and its reference (JSON) into this folder, for bench/scipy_accuracy.py");
+    sub->callback([a] { run_accuracy(*a); });
+}
+
+}  // namespace kyvadlo::cli
