@@ -1,11 +1,11 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """scipy's peer points for `kyvadlo bench accuracy`: solve_ivp (RK45, DOP853, LSODA) on the
 same cases, tolerances and sample times, its error measured against kyvadlo's exported
 reference the same way (largest angle error over the samples), its time the median of
 in-process repeats of the solve_ivp call. The long energy run is left out (minutes per point).
 
   build/release/src/kyvadlo bench accuracy --export DIR
-  python3 bench/scipy_accuracy.py DIR scipy.csv [REPEAT]
+  /usr/bin/python3 bench/scipy_accuracy.py DIR scipy.csv [REPEAT]   (Debian python3-scipy)
   build/release/src/kyvadlo bench accuracy --peer scipy.csv
 """
 import glob

@@ -104,7 +104,11 @@ void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vect
     scene::parse_options po;
     const render::style st = scene::load_style("thesis", {(data_dir() / "styles").string()});
     render::figure fig;
-    const int cols = 3, rows_n = int((cases.size() + cols - 1) / cols);
+    // One panel a case, and the legend in a panel of its own after them.
+    const int cols = 3, rows_n = int((cases.size() + cols) / cols);
+    // Diverged points (rk4 past its stability limit) and angle errors beyond a turn say
+    // nothing on a log scale: they stay in the tables, not in the diagrams.
+    auto shown = [](const row& r) { return std::isfinite(r.error) && r.error > 0 && r.error < 10 && r.ms > 0; };
     fig.width_pt = 3 * 200;
     fig.height_pt = rows_n * 170.0;
     std::vector<std::string> series;  // tool/method names in order of appearance, for colours
@@ -120,7 +124,7 @@ void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vect
         p.title = cases[i].name;
         double emin = 1e300, emax = 0, tmin = 1e300, tmax = 0;
         for (const auto& r : rows)
-            if (r.case_name == cases[i].name && r.error > 0 && r.ms > 0) {
+            if (r.case_name == cases[i].name && shown(r)) {
                 emin = std::min(emin, r.error);
                 emax = std::max(emax, r.error);
                 tmin = std::min(tmin, r.ms);
@@ -131,12 +135,11 @@ void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vect
         const double t0 = std::pow(10.0, std::floor(std::log10(tmin))), t1 = std::pow(10.0, std::ceil(std::log10(std::max(tmax, 10 * t0))));
         p.x = {e0, e1, render::axis_scale::log, render::tick_kind::automatic, cases[i].energy ? "relative energy error" : "largest angle error [rad]"};
         p.y = {t0, t1, render::axis_scale::log, render::tick_kind::automatic, "time [ms]"};
-        p.legend = i == 0 ? render::panel::legend_pos::outside_right : render::panel::legend_pos::none;
         for (std::size_t s = 0; s < series.size(); ++s) {
             render::line_layer l;
             render::polyline pts;
             for (const auto& r : rows)
-                if (r.case_name == cases[i].name && r.tool + " " + r.method == series[s] && r.error > 0 && r.ms > 0)
+                if (r.case_name == cases[i].name && r.tool + " " + r.method == series[s] && shown(r))
                     pts.push_back({std::max(r.error, e0), r.ms});
             if (pts.empty()) continue;
             std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a.x < b.x; });
@@ -144,11 +147,26 @@ void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vect
             l.s.series = int(s);
             l.marker = render::marker_kind(1 + s % 4);
             l.marker_size_pt = 3.5;
-            if (i == 0) l.legend = series[s];
             p.layers.emplace_back(std::move(l));
         }
         fig.panels.push_back(std::move(p));
     }
+    render::panel key;
+    key.left = double(cases.size() % cols) / cols;
+    key.top = double(cases.size() / cols) / rows_n;
+    key.width = 1.0 / cols;
+    key.height = 1.0 / rows_n;
+    key.frame = false;
+    key.legend = render::panel::legend_pos::top_left;
+    for (std::size_t s = 0; s < series.size(); ++s) {
+        render::line_layer l;
+        l.s.series = int(s);
+        l.marker = render::marker_kind(1 + s % 4);
+        l.marker_size_pt = 3.5;
+        l.legend = series[s];
+        key.layers.emplace_back(std::move(l));
+    }
+    fig.panels.push_back(std::move(key));
     for (const auto fmt_kind : {render::format::svg, render::format::png}) {
         const std::string bytes = render::render_to_bytes(fmt_kind, {fig.width_pt, fig.height_pt, 150, "kyvadlo work-precision"},
                                                           [&](cairo_t* cr) { render::draw_figure(cr, fig, st); });

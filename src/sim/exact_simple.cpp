@@ -94,8 +94,9 @@ std::vector<state2> simple_exact::at(std::span<const double> times) const {
             if (std::fabs(static_cast<long double>(times[i]) - times[0] - h * static_cast<long double>(i)) > 1e-12L * (1.0L + std::fabs(times[i])))
                 h = 0.0L;
     }
-    // Not equally spaced, or steps of a quarter period and more (am would be ambiguous).
-    if (!stepping || !(h > 0.0L) || scale_ * h >= 0.5L * jac_->quarter_period()) {
+    // Not equally spaced, or steps of half a quarter period or of u = 1 and more (coarse steps
+    // gain nothing, and am's unwrapping by the first-order prediction needs small ones).
+    if (!stepping || !(h > 0.0L) || scale_ * h >= std::min(1.0L, 0.5L * jac_->quarter_period())) {
         for (double t : times) out.push_back(at(t));
         return out;
     }
@@ -112,9 +113,12 @@ std::vector<state2> simple_exact::at(std::span<const double> times) const {
                 const long double sn = (j.sn * d.cn * d.dn + d.sn * j.cn * j.dn) / den;
                 const long double cn = (j.cn * d.cn - j.sn * d.sn * j.dn * d.dn) / den;
                 const long double predicted = j.am + scale_ * h * j.dn;  // am grows at the rate dn
-                j.sn = sn;
-                j.cn = cn;
-                j.dn = std::sqrt(kp2 + k2 * cn * cn);
+                // Back onto sn^2 + cn^2 = 1: off it, errors grow from step to step (by 10x in
+                // three steps of u = 1.3 at 170 deg without this).
+                const long double norm = std::sqrt(sn * sn + cn * cn);
+                j.sn = sn / norm;
+                j.cn = cn / norm;
+                j.dn = std::sqrt(kp2 + k2 * j.cn * j.cn);
                 if (regime_ == motion_regime::rotation) {  // am, the angle itself, only here
                     const long double p = std::atan2(double(sn), double(cn));
                     j.am = p + two_pi * std::nearbyint((predicted - p) / two_pi);

@@ -324,14 +324,14 @@ namespace kyvadlo::sim {
 namespace {
 
 template <std::size_t N, class Sys>
-std::vector<state4> reference_run(Sys sys, const state4& x0, std::span<const double> times) {
+std::vector<state4> reference_run(Sys sys, const state4& x0, std::span<const double> times, long double tol) {
     using lstate = std::array<long double, N>;
     using stepper_t = odeint::runge_kutta_fehlberg78<lstate, long double, lstate, double>;
     lstate y0{};
     for (std::size_t i = 0; i < N; ++i) y0[i] = x0[i];
     std::vector<lstate> out(times.size());
     run_guard guard{method::rkf78, 1'000'000'000};
-    drive_controlled(odeint::make_controlled(1e-17L, 1e-17L, stepper_t()), sys, y0, times, 1e-4,
+    drive_controlled(odeint::make_controlled(tol, tol, stepper_t()), sys, y0, times, 1e-4,
                      guard, out, one_plain_step{});
     std::vector<state4> r(times.size());
     for (std::size_t k = 0; k < times.size(); ++k)
@@ -342,13 +342,13 @@ std::vector<state4> reference_run(Sys sys, const state4& x0, std::span<const dou
 }  // namespace
 
 std::vector<state4> integrate_reference(const model& m, const state4& x0,
-                                        std::span<const double> times) {
+                                        std::span<const double> times, long double tol) {
     switch (m.kind) {
     case model_kind::linear:
-    case model_kind::linear_damped: return reference_run<2>(make_linear_rhs(m), x0, times);
+    case model_kind::linear_damped: return reference_run<2>(make_linear_rhs(m), x0, times, tol);
     case model_kind::simple:
-    case model_kind::damped: return reference_run<2>(make_pendulum_rhs(m), x0, times);
-    case model_kind::double_pendulum: return reference_run<4>(make_double_rhs(m), x0, times);
+    case model_kind::damped: return reference_run<2>(make_pendulum_rhs(m), x0, times, tol);
+    case model_kind::double_pendulum: return reference_run<4>(make_double_rhs(m), x0, times, tol);
     }
     return {};
 }

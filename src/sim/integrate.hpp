@@ -76,9 +76,9 @@ run_result<state4> integrate(const double_rhs& sys, const state4& x0,
 namespace kyvadlo::sim {
 
 // An independent high-precision reference: rkf78 in long double (64-bit mantissa) at
-// tolerance 1e-17, with the same partial-step sampling. Slow; for tests and benchmarks.
+// tolerance 1e-17 (or `tol`), with the same partial-step sampling. Slow; for tests and benchmarks.
 // The state is returned rounded to double; single-pendulum states use elements 0 and 1.
 std::vector<state4> integrate_reference(const model& m, const state4& x0,
-                                        std::span<const double> times);
+                                        std::span<const double> times, long double tol = 1e-17L);
 
 }  // namespace kyvadlo::sim

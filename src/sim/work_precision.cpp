@@ -17,7 +17,7 @@ namespace kyvadlo::sim {
 
 namespace {
 
-double period_of(const model& m) { return 2 * std::numbers::pi * m.time_scale(); }
+double period_of(const model& m) { return m.time_scale(); }  // T0 = 2 pi sqrt(l / g)
 
 double error_of(const accuracy_case& c, const std::vector<state4>& x, const std::vector<state4>& ref) {
     double err = 0;
@@ -42,19 +42,19 @@ std::vector<accuracy_case> accuracy_cases(double long_periods) {
     simple.kind = model_kind::simple;
     const double t0 = period_of(simple);
     for (double a : {10.0, 90.0, 170.0, 179.99})
-        out.push_back({fmt::format("simple, {:g} deg", a), simple, {a * deg, 0, 0, 0}, 10 * t0, false});
-    out.push_back({"simple, rotation (v0 = 2.5 w)", simple, {0, 2.5 * simple.omega(), 0, 0}, 10 * t0, false});
+        out.push_back({fmt::format("simple {:g} deg", a), simple, {a * deg, 0, 0, 0}, 10 * t0, false});
+    out.push_back({"simple rotating (v0 = 2.5 w)", simple, {0, 2.5 * simple.omega(), 0, 0}, 10 * t0, false});
     for (double c : {0.5, 2.0, 20.0}) {
         model d;
         d.kind = model_kind::damped;
         d.c = c * d.omega();
-        out.push_back({fmt::format("damped, c = {:g} w, 90 deg", c), d, {90 * deg, 0, 0, 0}, 10 * t0, false});
+        out.push_back({fmt::format("damped c = {:g} w from 90 deg", c), d, {90 * deg, 0, 0, 0}, 10 * t0, false});
     }
     model dp;
     dp.kind = model_kind::double_pendulum;
-    out.push_back({"double, 5 deg (regular)", dp, {5 * deg, 0, 5 * deg, 0}, 10 * period_of(dp), false});
-    out.push_back({"double, 120/-30 deg (chaotic), 2 s", dp, {120 * deg, 0, -30 * deg, 0}, 2.0, false});
-    out.push_back({fmt::format("simple, 170 deg, energy over {:g} periods", long_periods), simple,
+    out.push_back({"double 5 deg (regular)", dp, {5 * deg, 0, 5 * deg, 0}, 10 * period_of(dp), false});
+    out.push_back({"double 120/-30 deg (chaotic) to 2 s", dp, {120 * deg, 0, -30 * deg, 0}, 2.0, false});
+    out.push_back({fmt::format("simple 170 deg: energy over {:g} periods", long_periods), simple,
                    {170 * deg, 0, 0, 0}, long_periods * t0, true});
     return out;
 }
@@ -75,19 +75,12 @@ accuracy_reference reference_for(const accuracy_case& c, const std::vector<doubl
         return r;
     }
     r.x = integrate_reference(c.m, x0, times);
-    r.basis = "rkf78 in long double";
-    // Its own error: against the same reference computed over twice as many samples (other
-    // step sequence); bounded by the difference.
-    std::vector<double> dense;
-    for (std::size_t i = 0; i + 1 < times.size(); ++i) {
-        dense.push_back(times[i]);
-        dense.push_back(0.5 * (times[i] + times[i + 1]));
-    }
-    dense.push_back(times.back());
-    const auto other = integrate_reference(c.m, x0, dense);
+    r.basis = "rkf78 in long double at 1e-17";
+    // Its own error, bounded by the same integration at 3e-19 (near long double's epsilon).
+    const auto tighter = integrate_reference(c.m, x0, times, 3e-19L);
     for (std::size_t i = 0; i < times.size(); ++i) {
-        r.own_error = std::max(r.own_error, std::fabs(other[2 * i][0] - r.x[i][0]));
-        if (c.m.is_double()) r.own_error = std::max(r.own_error, std::fabs(other[2 * i][2] - r.x[i][2]));
+        r.own_error = std::max(r.own_error, std::fabs(tighter[i][0] - r.x[i][0]));
+        if (c.m.is_double()) r.own_error = std::max(r.own_error, std::fabs(tighter[i][2] - r.x[i][2]));
     }
     return r;
 }

@@ -12,7 +12,7 @@
 namespace kyvadlo::sim {
 
 struct accuracy_case {
-    std::string name;
+    std::string name;          // no commas (it is a CSV field)
     model m;
     initial_state s;
     double t_end = 0;          // s

@@ -11,7 +11,10 @@
 #include <boost/multiprecision/cpp_bin_float.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 using namespace kyvadlo;
 using mp = boost::multiprecision::cpp_bin_float_50;
@@ -38,5 +41,29 @@ TEST_CASE("exact: the closed form is within 4 ulp of the amplitude of a 50-digit
         MESSAGE("amplitude ", a, " deg: largest error ", worst_direct, " ulp one by one, ", worst_stepped, " ulp stepped");
         CHECK(worst_direct <= 4);
         CHECK(worst_stepped <= 4);
+    }
+}
+
+TEST_CASE("exact: stepping between samples agrees with one-by-one evaluation, coarse and fine, libration and rotation") {
+    const double deg = std::numbers::pi / 180;
+    for (const auto& [phi0, v0] : std::vector<std::pair<double, double>>{
+             {10 * deg, 0}, {90 * deg, 0}, {170 * deg, 0}, {179.99 * deg, 0}, {0, 2.5 * std::sqrt(9.8)}, {1, -7.0}, {0, 6.2610}}) {
+        const sim::simple_exact ex(9.8, phi0, v0);
+        for (std::size_t n : {40, 301, 1000, 5000})
+            for (double t_end : {2.0, 20.0, 126.0}) {
+                CAPTURE(phi0);
+                CAPTURE(v0);
+                CAPTURE(n);
+                CAPTURE(t_end);
+                const auto ts = sim::sample_times(t_end, n);
+                const auto stepped = ex.at(std::span<const double>(ts));
+                double worst = 0, scale = 1;
+                for (std::size_t i = 0; i < n; ++i) {
+                    const auto x = ex.at(ts[i]);
+                    worst = std::max(worst, std::fabs(stepped[i][0] - x[0]));
+                    scale = std::max(scale, std::fabs(x[0]));
+                }
+                CHECK(worst <= 16 * std::numeric_limits<double>::epsilon() * scale);
+            }
     }
 }
