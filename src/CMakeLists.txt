@@ -23,6 +23,7 @@ add_library(kyvadlo_sim STATIC
   sim/lyapunov.cpp
   sim/flip_map.cpp
   sim/poincare.cpp
+  sim/sim_log.cpp
   sim/work_precision.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(kyvadlo_sim PUBLIC kyvadlo_core Boost::headers Threads::Threads PRIVATE kyvadlo_options)

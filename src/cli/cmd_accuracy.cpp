@@ -7,7 +7,10 @@
 #include "render/draw.hpp"
 #include "render/figure.hpp"
 #include "render/surface.hpp"
+#include "scene/animate.hpp"
+#include "scene/build_figure.hpp"
 #include "scene/scene.hpp"
+#include "sim/sim_log.hpp"
 #include "sim/integrate.hpp"
 #include "sim/period.hpp"
 #include "sim/work_precision.hpp"
@@ -254,9 +257,80 @@ void run_accuracy(const accuracy_args& a) {
     fmt::print("Written: {0}/accuracy.csv, {0}/accuracy.md, {0}/work-precision.svg, {0}/work-precision.png\n", out.string());
 }
 
+// What each scene computes: the methods and tolerances its trajectories used, their largest
+// estimated error in radians and in pixels at the scene's output size, and the time.
+struct scenes_args {
+    std::vector<std::string> paths;  // scene files or folders; empty: every ready gallery
+};
+
+void run_scenes_report(const scenes_args& a) {
+    std::vector<std::string> files;
+    std::vector<std::string> roots = a.paths;
+    if (roots.empty())
+        for (const char* g : {"thesis", "examples", "chaos", "teaching"}) roots.push_back((data_dir() / "scenes" / g).string());
+    for (const auto& r : roots) {
+        if (fs::is_directory(r)) {
+            std::vector<std::string> in;
+            for (const auto& e : fs::directory_iterator(r))
+                if (e.path().extension() == ".toml") in.push_back(e.path().string());
+            std::sort(in.begin(), in.end());
+            files.insert(files.end(), in.begin(), in.end());
+        } else {
+            files.push_back(r);
+        }
+    }
+    scene::parse_options po;
+    po.style_dirs = {(data_dir() / "styles").string()};
+    fmt::print("kyvadlo bench scenes: what each scene computes (every trajectory with its error estimate on); this machine: {} cores\n\n",
+               std::thread::hardware_concurrency());
+    fmt::print("| scene | output | methods (tolerance or step) | trajectories, samples | largest estimated error [rad] | [px] | computing [ms] |\n");
+    fmt::print("|---|---|---|---|---|---|---|\n");
+    for (const auto& f : files) {
+        const scene::scene sc = scene::parse_scene_file(f, po);
+        std::vector<sim::sim_record> recs;
+        const auto t0 = std::chrono::steady_clock::now();
+        {
+            sim::sim_log log;
+            if (sc.animation) scene::compute_animation_states(sc);
+            else (void)scene::build_figure(sc);
+            recs = log.records();
+        }
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        std::map<std::string, std::size_t> methods;
+        double err = 0;
+        std::size_t samples = 0;
+        for (const auto& r : recs) {
+            const std::string key = r.used == sim::method::exact ? std::string("exact")
+                                    : r.tol > 0                 ? fmt::format("{} {:g}", sim::to_string(r.used), r.tol)
+                                                                : fmt::format("{} h = {:.3g} s", sim::to_string(r.used), r.step);
+            ++methods[key];
+            err = std::max(err, r.error_estimate);
+            samples += r.samples;
+        }
+        std::string how;
+        for (const auto& [k, n] : methods) how += fmt::format("{}{} ({})", how.empty() ? "" : ", ", k, n);
+        for (const auto& p : sc.panels)
+            if (p.kind == scene::panel_kind::flip_map || p.kind == scene::panel_kind::poincare || p.kind == scene::panel_kind::lyapunov_energy ||
+                p.kind == scene::panel_kind::lyapunov_convergence)
+                how += fmt::format("{}chaos panel: its own dopri5 at {:g}", how.empty() ? "" : "; ", p.tol);
+        if (how.empty()) how = "closed forms only (periods, modes, level curves)";
+        const std::string out = sc.animation ? fmt::format("{}x{} px, {} frames", sc.video.width, sc.video.height, sc.video.frames)
+                                             : fmt::format("{:.0f}x{:.0f} px", sc.width_pt * sc.dpi / 72, sc.height_pt * sc.dpi / 72);
+        const double ppr = scene::pixels_per_radian(sc);
+        fmt::print("| {} | {} | {} | {}, {} | {} | {} | {:.1f} |\n", sc.name, out, how, recs.size(), samples,
+                   recs.empty() ? "-" : fmt::format("{:.1e}", err), recs.empty() || ppr == 0 ? "-" : fmt::format("{:.1e}", err * ppr), ms);
+    }
+}
+
 }  // namespace
 
 void add_accuracy_bench(CLI::App& bench) {
+    auto sa = std::make_shared<scenes_args>();
+    auto* sc = bench.add_subcommand("scenes", "What each scene computes: methods, tolerances, the largest estimated error in radians "
+                                              "and in pixels at its output size, and the time (Markdown table)");
+    sc->add_option("paths", sa->paths, "Scene files or folders (default: every ready gallery)");
+    sc->callback([sa] { run_scenes_report(*sa); });
+
     auto a = std::make_shared<accuracy_args>();
     auto* sub = bench.add_subcommand("accuracy", "Work-precision report: every method over a ladder of tolerances on the hard cases "
                                                  "(CSV, Markdown, diagrams), and the period approximations' errors");

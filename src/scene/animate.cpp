@@ -152,9 +152,14 @@ animation::animation(const scene& s, long long lag, int threads) : sc(s), times(
         }
         plans.push_back(std::move(pp));
     }
+    // Only as accurate as a frame can show: a local tolerance of a thousandth of a pixel on the
+    // finest panel (the global error of a regular motion stays well under a hundredth), never
+    // looser than 1e-6 nor tighter than 1e-12. The double pendulum keeps 1e-10: its chaos
+    // amplifies any error, and the tighter the start, the longer the picture stays true.
     sim::integrate_options o;
     o.estimate_error = false;
-    o.tol = 1e-10;
+    const double ppr = pixels_per_radian(sc);
+    o.tol = sc.model.is_double() || ppr <= 0 ? 1e-10 : std::clamp(1e-3 / ppr, 1e-12, 1e-6);
     states = std::make_unique<motion_states>(std::move(motions), times, o, trail_frames + lag, threads);
 }
 
@@ -433,6 +438,11 @@ std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
     }
     cairo_surface_destroy(surface);
     return out;
+}
+
+void compute_animation_states(const scene& sc) {
+    const animation an(sc, 0, int(std::max(1u, std::thread::hardware_concurrency())));
+    for (long long k = 0; k < sc.video.frames; ++k) (void)an.states->get(k, k);
 }
 
 std::vector<std::string> render_animation_frames(const scene& sc, const std::vector<long long>& ks, double scale) {

@@ -33,6 +33,9 @@ animate_report render_animation(const scene& sc, const animate_request& req);
 // The first `count` frames, rendered and converted (for the encoder-only benchmark).
 std::vector<video::yuv_frame> render_frames(const scene& sc, long long count);
 
+// Only the trajectories of every frame, computed as a render computes them (for reports).
+void compute_animation_states(const scene& sc);
+
 // Chosen frames of an animation as PNG bytes, drawn at `scale` pixels per frame pixel (key
 // frames for image-regression tests); the trajectories are computed once for all of them.
 std::vector<std::string> render_animation_frames(const scene& sc, const std::vector<long long>& frames, double scale);

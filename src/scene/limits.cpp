@@ -35,4 +35,24 @@ double estimated_steps(const scene& sc, const panel_spec& p) {
     }
 }
 
+// Pixels a radian of angle moves on the finest panel: an angle axis's pixels per radian, or a
+// pendulum's bob (the panel spans 2.24 reaches across).
+double pixels_per_radian(const scene& sc) {
+    const double px_w = sc.width_pt * sc.dpi / 72, px_h = sc.height_pt * sc.dpi / 72;
+    double best = 0;
+    for (const auto& p : sc.panels) {
+        const double w = px_w * p.position[2], h = px_h * p.position[3];
+        switch (p.kind) {
+        case panel_kind::phase_portrait:
+        case panel_kind::linearized_portrait:
+        case panel_kind::phase_point:
+        case panel_kind::poincare: best = std::max(best, w / (p.x.max - p.x.min)); break;
+        case panel_kind::pendulum_motion:
+        case panel_kind::double_motion: best = std::max(best, std::min(w, h) / 2.24); break;
+        default: break;
+        }
+    }
+    return best;
+}
+
 }  // namespace kyvadlo::scene

@@ -19,4 +19,8 @@ struct limits {
 // on the simple and the chaotic double pendulum). 0 for closed forms.
 double estimated_steps(const scene& sc, const panel_spec& p);
 
+// Pixels a radian of angle moves on the scene's finest panel at its output size: an angle
+// axis's pixels per radian, or a pendulum's bob (its panel spans 2.24 reaches across).
+double pixels_per_radian(const scene& sc);
+
 }  // namespace kyvadlo::scene

@@ -1,10 +1,13 @@
 #include "sim/simulate.hpp"
 
+#include "sim/sim_log.hpp"
+
 #include "core/error.hpp"
 #include "sim/exact_linear.hpp"
 #include "sim/exact_simple.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -117,8 +120,8 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
 
 }  // namespace
 
-trajectory simulate(const model& m, const initial_state& s, std::span<const double> times,
-                    const integrate_options& o) {
+static trajectory simulate_unlogged(const model& m, const initial_state& s, std::span<const double> times,
+                                    const integrate_options& o) {
     validate(m);
     validate(s);
     validate_options(m, o, times);
@@ -166,6 +169,19 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
                         times, o);
         break;
     }
+    return tr;
+}
+
+trajectory simulate(const model& m, const initial_state& s, std::span<const double> times,
+                    const integrate_options& o) {
+    if (!detail::sim_log_open()) return simulate_unlogged(m, s, times, o);
+    // A report is being made: every trajectory estimates its error.
+    integrate_options with_estimate = o;
+    with_estimate.estimate_error = true;
+    const auto t0 = std::chrono::steady_clock::now();
+    trajectory tr = simulate_unlogged(m, s, times, with_estimate);
+    detail::sim_log_add({tr.used, tr.tol, tr.step, tr.error_estimate, times.size(),
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
     return tr;
 }
 

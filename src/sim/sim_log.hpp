@@ -1,0 +1,35 @@
+// A record of the trajectories computed while a sim_log is open: what each scene computed, with
+// which method and tolerance, how accurately (the error estimate is forced on) and how fast.
+// For reports; one log at a time, process-wide (worker threads' trajectories count too).
+#pragma once
+
+#include "sim/integrate.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace kyvadlo::sim {
+
+struct sim_record {
+    method used = method::automatic;
+    double tol = 0, step = 0;
+    double error_estimate = 0;  // rad
+    std::size_t samples = 0;
+    double seconds = 0;         // including the companion run of the estimate
+};
+
+class sim_log {
+public:
+    sim_log();   // opens the log (throws std::logic_error if one is open)
+    ~sim_log();  // closes it
+    sim_log(const sim_log&) = delete;
+    sim_log& operator=(const sim_log&) = delete;
+    std::vector<sim_record> records() const;
+};
+
+namespace detail {
+bool sim_log_open();
+void sim_log_add(const sim_record& r);
+}  // namespace detail
+
+}  // namespace kyvadlo::sim
