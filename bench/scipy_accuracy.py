@@ -7,6 +7,7 @@ in-process repeats of the solve_ivp call. The long energy run is left out (minut
   build/release/src/kyvadlo bench accuracy --export DIR
   /usr/bin/python3 bench/scipy_accuracy.py DIR scipy.csv [REPEAT]   (Debian python3-scipy)
   build/release/src/kyvadlo bench accuracy --peer scipy.csv
+  /usr/bin/python3 bench/scipy_accuracy.py --one DIR/case-NN.json METHOD TOL   (one solve)
 """
 import glob
 import json
@@ -43,7 +44,25 @@ def rhs_for(c):
     return f
 
 
+def one(path, method, tol):
+    """One solve of one case, for whole-process timing; prints its error."""
+    with open(path) as fh:
+        c = json.load(fh)
+    double = c["kind"] == "double"
+    times = np.array(c["times"])
+    ref = np.array(c["ref"])
+    sol = solve_ivp(rhs_for(c), (0.0, times[-1]), c["x0"] if double else c["x0"][:2], method=method, t_eval=times,
+                    rtol=max(tol, 2.3e-14), atol=tol)
+    err = float(np.max(np.abs(sol.y[0] - ref[:, 0])))
+    if double:
+        err = max(err, float(np.max(np.abs(sol.y[2] - ref[:, 2]))))
+    print(f"{c['name']}: {method} at {tol:g}: error {err:.2e} rad")
+
+
 def main():
+    if sys.argv[1] == "--one":
+        one(sys.argv[2], sys.argv[3], float(sys.argv[4]))
+        return
     folder, out = sys.argv[1], sys.argv[2]
     repeat = int(sys.argv[3]) if len(sys.argv) > 3 else 3
     rows = ["tool,case,method,param,error,ms,rhs_evals"]
