@@ -11,7 +11,7 @@ packages=(
   poppler-utils librsvg2-bin librsvg2-dev libpoppler-glib-dev
   libavcodec-dev libavformat-dev libavutil-dev ffmpeg
   python3 bc time
-  clang libclang-rt-14-dev valgrind
+  clang libclang-rt-14-dev valgrind parallel
 )
 
 missing=()

@@ -47,7 +47,7 @@ target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgCon
 
 # video: libavformat/libavcodec encoding of frames given as bytes; never includes Cairo.
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
-add_library(kyvadlo_video STATIC video/encoder.cpp video/yuv.cpp)
+add_library(kyvadlo_video STATIC video/decoder.cpp video/encoder.cpp video/yuv.cpp)
 target_link_libraries(kyvadlo_video PUBLIC kyvadlo_core PRIVATE PkgConfig::LIBAV kyvadlo_options)
 
 # scene: TOML scenes and styles into resolved plain data, and the figures they describe.
@@ -67,6 +67,7 @@ add_library(kyvadlo_scene STATIC
   scene/motion_states.cpp
   scene/render_scene.cpp
   scene/scene_parse.cpp
+  scene/shards.cpp
   scene/style_file.cpp
   scene/toml_reader.cpp)
 target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render kyvadlo_video tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)

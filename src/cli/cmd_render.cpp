@@ -3,6 +3,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "scene/animate.hpp"
+#include "scene/shards.hpp"
 #include "scene/render_scene.hpp"
 #include "scene/scene.hpp"
 
@@ -16,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -49,6 +51,7 @@ struct render_args {
     int threads = 0;  // 0: one per core
     double dpi = 0;   // 0: the scene's
     scene::limits limits;
+    std::string shard;  // I/N: animations by frames, galleries by scenes
 };
 
 void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir) {
@@ -74,6 +77,15 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     if (!scenes.empty() && video_format && a.formats != "png")
         throw value_error("--format", fmt::format("'{}'", a.formats), std::string(render::format_names) + " for a figure");
     if (!video_format) req.formats = parse_formats(a.formats);
+    const auto shard = a.shard.empty() ? std::optional<scene::shard_id>{} : scene::parse_shard(a.shard);
+    if (shard) {
+        // Figures with flip maps: bands of rows (render_figure_shard refuses any other figure).
+        for (const auto& sc : scenes) {
+            const auto path = scene::render_figure_shard(sc, out_dir, *shard, scene::shard_fingerprint(sc, po, "", ""));
+            if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", path, shard->index, shard->count, sc.file, out_dir);
+        }
+        scenes.clear();
+    }
     for (const auto& sc : animations) {
         scene::animate_request ar;
         ar.out_dir = out_dir;
@@ -81,6 +93,11 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         ar.format = video_format ? a.formats : "";
         ar.quality = a.quality;
         ar.progress = !a.quiet && ::isatty(2);
+        if (shard) {
+            const auto path = scene::render_animation_shard(sc, ar, *shard, scene::shard_fingerprint(sc, po, a.quality, ar.format));
+            if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", path, shard->index, shard->count, sc.file, out_dir);
+            continue;
+        }
         const auto rep = scene::render_animation(sc, ar);
         if (!a.quiet)
             fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s, {} drawing thread{})\n", rep.path,
@@ -166,6 +183,8 @@ void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("--max-steps", a.limits.max_steps, "Refuse panels estimated to need more integration steps")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    sub.add_option("--shard", a.shard, "I/N: render only the I-th of N parts (an animation's frames, a gallery's scenes); "
+                                       "kyvadlo merge joins an animation's parts");
     sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")
         ->check(CLI::Range(1, 256));
 }
@@ -188,8 +207,52 @@ void add_render_commands(CLI::App& app) {
         const auto names = gallery_names();
         if (std::find(names.begin(), names.end(), g->gallery) == names.end())
             throw value_error("gallery", fmt::format("'{}'", g->gallery), fmt::format("{}", fmt::join(names, ", ")));
-        const auto files = scenes_of(data_dir() / "scenes" / g->gallery);
-        render_all(files, *g, g->out.empty() ? (fs::path("output") / g->gallery).string() : g->out);
+        auto files = scenes_of(data_dir() / "scenes" / g->gallery);
+        render_args whole = *g;
+        if (!g->shard.empty()) {
+            // A gallery's shard: a contiguous share of its scenes, each rendered whole.
+            const auto s = scene::parse_shard(g->shard);
+            const std::size_t n = files.size(), i0 = n * std::size_t(s.index - 1) / std::size_t(s.count),
+                              i1 = n * std::size_t(s.index) / std::size_t(s.count);
+            files = std::vector<std::string>(files.begin() + long(i0), files.begin() + long(i1));
+            whole.shard.clear();
+            if (files.empty()) return;
+        }
+        render_all(files, whole, g->out.empty() ? (fs::path("output") / g->gallery).string() : g->out);
+    });
+
+    auto m = std::make_shared<render_args>();
+    auto* merge = app.add_subcommand("merge", "Join the shards of an animation or a flip map (render --shard I/N) into what one render gives");
+    merge->add_option("scene", m->gallery, "The scene file")->required();
+    merge->add_option("-o,--output", m->out, "The folder holding the shards; the video is written there")->capture_default_str();
+    merge->add_option("--format", m->formats, "As given to the shards' render (animations: mp4, webm; figures: svg,pdf,png,...)");
+    merge->add_option("--style", m->style, "As given to the shards' render");
+    merge->add_option("--lang", m->lang, "As given to the shards' render")->capture_default_str();
+    merge->add_option("--quality", m->quality, "As given to the shards' render");
+    merge->add_flag("--quiet", m->quiet, "Print nothing but errors");
+    merge->callback([m] {
+        scene::parse_options po;
+        po.lang = m->lang;
+        po.style_override = m->style;
+        po.style_dirs = {(data_dir() / "styles").string()};
+        const scene::scene sc = scene::parse_scene_file(m->gallery, po);
+        const auto t0 = std::chrono::steady_clock::now();
+        if (!sc.animation) {
+            scene::render_request rr;
+            rr.out_dir = m->out;
+            rr.formats = parse_formats(m->formats);
+            const auto rep = scene::merge_figure(sc, rr, scene::shard_fingerprint(sc, po, "", ""));
+            if (!m->quiet)
+                for (const auto& f : rep.files) fmt::print("{}  ({} bytes)\n", f.path, f.bytes);
+            return;
+        }
+        scene::animate_request ar;
+        ar.out_dir = m->out;
+        ar.format = m->formats;
+        ar.quality = m->quality;
+        const auto path = scene::merge_animation(sc, ar, scene::shard_fingerprint(sc, po, m->quality, m->formats));
+        if (!m->quiet)
+            fmt::print("{}  (merged in {:.2f} s)\n", path, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     });
 
     auto* list = app.add_subcommand("list", "List the ready galleries, their scenes, and the styles");

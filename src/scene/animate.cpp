@@ -463,20 +463,9 @@ std::vector<std::string> render_animation_frames(const scene& sc, const std::vec
     return out;
 }
 
-animate_report render_animation(const scene& sc, const animate_request& req) {
-    const auto t0 = clock_type::now();
-    animate_report rep;
+video::encoder_options encoder_settings(const scene& sc, const animate_request& req, std::string& format) {
     const auto& vs = sc.video;
-    const long long n = vs.frames;
-    if (n > 10'000'000) throw usage_error(fmt::format("{}: {} frames: allowed: at most 10^7", sc.file, n));
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const int workers = req.workers > 0 ? req.workers : int(hw);  // at most
-    const long long capacity = workers + 2LL;
-    // Frame times exactly k * den / num; the workers can be capacity + workers frames apart.
-    const animation an(sc, capacity + workers, int(hw));
-    const fixed_background background(an);
-
-    std::string format = req.format.empty() ? vs.format : req.format;
+    format = req.format.empty() ? vs.format : req.format;
     video::encoder_options eo;
     eo.width = vs.width;
     eo.height = vs.height;
@@ -488,16 +477,42 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
         eo.crf = 28;
         eo.preset = "ultrafast";
     }
+    if (req.lossless && format != "png") {  // a shard's intermediate: the merge decodes exactly these frames
+        eo.crf = 0;
+        eo.preset = "ultrafast";
+        format = "mp4";
+    }
     eo.format = format == "webm" ? video::container::webm : video::container::mp4;
+    return eo;
+}
+
+animate_report render_animation(const scene& sc, const animate_request& req) {
+    const auto t0 = clock_type::now();
+    animate_report rep;
+    const auto& vs = sc.video;
+    if (vs.frames > 10'000'000) throw usage_error(fmt::format("{}: {} frames: allowed: at most 10^7", sc.file, vs.frames));
+    const long long first = req.first_frame, end = req.end_frame < 0 ? vs.frames : req.end_frame;
+    if (first < 0 || end > vs.frames || first >= end)
+        throw usage_error(fmt::format("{}: frames {} to {}: the animation has frames 0 to {}", sc.file, first, end - 1, vs.frames - 1));
+    const long long n = end - first;  // frames this render writes
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const int workers = req.workers > 0 ? req.workers : int(hw);  // at most
+    const long long capacity = workers + 2LL;
+    // Frame times exactly k * den / num; the workers can be capacity + workers frames apart.
+    const animation an(sc, capacity + workers, int(hw));
+    const fixed_background background(an);
+
+    std::string format;
+    const video::encoder_options eo = encoder_settings(sc, req, format);
     fs::create_directories(req.out_dir);
     const bool png = format == "png";
-    rep.path = (fs::path(req.out_dir) / (png ? sc.name : fmt::format("{}.{}", sc.name, format))).string();
+    rep.path = (fs::path(req.out_dir) / (!req.file_name.empty() ? req.file_name : png ? sc.name : fmt::format("{}.{}", sc.name, format))).string();
     std::unique_ptr<video::encoder> enc;
     if (png) fs::create_directories(rep.path);
     else enc = std::make_unique<video::encoder>(rep.path, eo);
 
     video::frame_queue queue(capacity);
-    std::atomic<long long> next{0};
+    std::atomic<long long> next{first};
     std::exception_ptr failure;
     std::mutex failure_m;
     auto fail = [&](std::exception_ptr e) {
@@ -508,7 +523,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     auto worker = [&] {
         cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, vs.width, vs.height);
         try {
-            for (long long k = next++; k < n; k = next++) {
+            for (long long k = next++; k < end; k = next++) {
                 throw_if_interrupted();
                 background.draw(surface, an, k);
                 video::yuv_frame f = queue.spare();
@@ -517,7 +532,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
                 } else {
                     video::bgra_to_yuv420(cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface), vs.width, vs.height, f);
                 }
-                if (!queue.push(k, std::move(f))) break;
+                if (!queue.push(k - first, std::move(f))) break;
             }
         } catch (...) {
             fail(std::current_exception());

@@ -17,6 +17,11 @@ struct animate_request {
     std::string format;         // mp4 | webm | png; empty: the scene's
     std::string quality;        // draft | final; empty: the scene's crf and preset
     bool progress = false;      // a progress line on standard error
+    // A shard: only frames [first_frame, end_frame) (end_frame < 0: to the last), encoded
+    // losslessly (x264 at CRF 0) when `lossless`, into `file_name` (empty: NAME.FORMAT).
+    long long first_frame = 0, end_frame = -1;
+    bool lossless = false;
+    std::string file_name;
 };
 
 struct animate_report {
@@ -29,6 +34,9 @@ struct animate_report {
 };
 
 animate_report render_animation(const scene& sc, const animate_request& req);
+
+// The encoder's settings for a request (scene, quality, lossless), and the output format.
+video::encoder_options encoder_settings(const scene& sc, const animate_request& req, std::string& format);
 
 // The first `count` frames, rendered and converted (for the encoder-only benchmark).
 std::vector<video::yuv_frame> render_frames(const scene& sc, long long count);

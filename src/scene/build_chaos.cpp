@@ -56,7 +56,13 @@ namespace detail {
 void build_flip_map(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
     const sim::model& m = sc.model;
     const double t_max = p.t_max > 0 ? p.t_max : 100 * std::sqrt(m.l1 / m.g);
-    const auto fm = sim::compute_flip_map(m, p.size, t_max, p.tol, 0);
+    sim::flip_map fm;
+    if (p.flip_times) {  // joined from shards
+        fm.size = p.size;
+        fm.t_flip = *p.flip_times;
+    } else {
+        fm = sim::compute_flip_map(m, p.size, t_max, p.tol, 0);
+    }
     out.equal_aspect = true;
     out.layers.emplace_back(flip_heatmap(fm, m, sc.lang));
     // Chaotic starts lose their individual flip times past the predictability horizon.

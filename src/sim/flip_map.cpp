@@ -66,7 +66,7 @@ double flip_map_angle(int size, int index) {
     return -pi + (index + 0.5) * 2 * pi / size;
 }
 
-flip_map compute_flip_map(const model& m, int size, double t_max, double tol, int threads) {
+flip_map compute_flip_map(const model& m, int size, double t_max, double tol, int threads, int row0, int row1) {
     validate(m);
     if (!m.is_double()) throw usage_error("the flip map is computed for the double pendulum");
     if (size < 2 || size > 20000) throw value_error("size", fmt::format("{}", size), "an integer from 2 to 20000");
@@ -77,7 +77,8 @@ flip_map compute_flip_map(const model& m, int size, double t_max, double tol, in
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     fm.threads = threads > 0 ? threads : int(hw);
     const auto t0 = std::chrono::steady_clock::now();
-    std::atomic<int> next_row{0};
+    const int end_row = row1 < 0 ? size : std::min(row1, size);
+    std::atomic<int> next_row{std::max(0, row0)};
     std::atomic<std::size_t> integrated{0};
     std::exception_ptr failure;
     std::atomic<bool> failed{false};
@@ -85,7 +86,7 @@ flip_map compute_flip_map(const model& m, int size, double t_max, double tol, in
     // work: computing every start keeps the map an honest test of it.
     auto worker = [&] {
         try {
-            for (int j = next_row++; j < size && !failed; j = next_row++) {
+            for (int j = next_row++; j < end_row && !failed; j = next_row++) {
                 throw_if_interrupted();
                 const double g0 = flip_map_angle(size, j);
                 for (int i = 0; i < size; ++i) {

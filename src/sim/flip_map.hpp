@@ -29,6 +29,8 @@ struct flip_map {
 double flip_map_angle(int size, int index);  // the cell centre -pi + (index + 1/2) 2 pi / size
 
 // Computes the map on `threads` threads (0: one per core); the result does not depend on it.
-flip_map compute_flip_map(const model& m, int size, double t_max, double tol, int threads);
+// Rows [row0, row1) of the map only (row1 < 0: to the last); the other rows stay -1 (for
+// shards: each cell is computed on its own, so a band equals the same rows of the whole map).
+flip_map compute_flip_map(const model& m, int size, double t_max, double tol, int threads, int row0 = 0, int row1 = -1);
 
 }  // namespace kyvadlo::sim

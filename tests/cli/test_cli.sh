@@ -1,13 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end tests of the command line: outputs, formats, exit statuses and messages.
-set -u
-k=${KYVADLO:?set KYVADLO to the kyvadlo executable}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
 # expect_status STATUS PATTERN -- ARGS...: exit status and a pattern in stderr
 expect_status() {
@@ -188,5 +182,4 @@ echo "not an image" >"$tmp/cmp/notes.txt"
 expect_status 2 "unknown format" -- compare "$tmp/cmp/fig-4-3.png" "$tmp/cmp/notes.txt"
 expect_status 0 "" -- compare "$tmp/cmp/fig-4-3.svg" "$tmp/cmp/fig-4-3.png" --dpi 300 --threshold 255
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli

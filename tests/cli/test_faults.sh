@@ -4,14 +4,8 @@
 # 2, that one-line message and nothing written; then an unwritable output folder, the limits
 # raised on the command line, and a full disk (a file-size limit) for a figure and a video,
 # each leaving no partial file and an earlier output intact.
-set -u
-k=${KYVADLO:?set KYVADLO to the kyvadlo executable}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 here=$(cd "$(dirname "$0")/.." && pwd)
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
 # The output folder holds one earlier file; after a failure it must hold exactly that.
 fresh_out() {
@@ -79,5 +73,4 @@ if [ "$rc" -ne 0 ] && grep -q "File too large" "$tmp/err" && [ "$(cat "$tmp/out/
     bad "full disk, video: exit $rc: $(cat "$tmp/err"); left: $(ls -A "$tmp/out")"
 fi
 
-echo "faults: $scenes bad scenes; $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "faults ($scenes bad scenes)"

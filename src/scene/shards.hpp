@@ -1,0 +1,48 @@
+// Rendering an animation in N contiguous parts (on N machines, or N processes) and joining them
+// into exactly the single-machine result. Each shard renders its frames (computing the motion
+// from t = 0 itself, so no shard waits for another) and encodes them losslessly (x264, CRF 0:
+// the decoded frames are the drawn frames, bit for bit); it writes NAME.shard-I-of-N.mp4 and a
+// manifest NAME.shard-I-of-N.toml. The merge checks the manifests (the same scene bytes,
+// options, kyvadlo version and shard count; every shard once; the frames contiguous), decodes
+// the parts in order and encodes them once with the scene's settings: the same bytes as one
+// `kyvadlo render` of the whole scene, at the cost of one encode.
+#pragma once
+
+#include "scene/animate.hpp"
+#include "scene/render_scene.hpp"
+#include "scene/scene.hpp"
+
+#include <string>
+#include <utility>
+
+namespace kyvadlo::scene {
+
+struct shard_id {
+    int index = 1, count = 1;  // 1-based: shard `index` of `count`
+};
+
+// "I/N" with 1 <= I <= N <= 100000; usage_error otherwise.
+shard_id parse_shard(const std::string& text);
+
+// The frames [first, end) of shard `s` of an animation of `frames` frames.
+std::pair<long long, long long> shard_frames(long long frames, shard_id s);
+
+// What must agree between the shards and the merge: the scene file's bytes, the options that
+// change the output (language, style, quality, format) and the kyvadlo version.
+std::string shard_fingerprint(const scene& sc, const parse_options& po, const std::string& quality, const std::string& format);
+
+// Renders shard `s` of the animation into `req.out_dir`; returns the part's path.
+std::string render_animation_shard(const scene& sc, const animate_request& req, shard_id s, const std::string& fingerprint);
+
+// Joins the shards found in `dir` into dir/NAME.FORMAT; refuses (usage_error, nothing written)
+// missing, repeated or mismatched shards. Returns the merged video's path.
+std::string merge_animation(const scene& sc, const animate_request& req, const std::string& fingerprint);
+
+// A figure with flip maps: shard `s` computes the band of rows [size (I-1)/N, size I/N) of
+// each flip-map panel and writes them as raw doubles (NAME.shard-I-of-N.f64) with a manifest;
+// `merge_figure` assembles the maps and renders the figure: the same bytes as one render.
+// A figure without a flip map is one piece (usage_error).
+std::string render_figure_shard(const scene& sc, const std::string& out_dir, shard_id s, const std::string& fingerprint);
+render_report merge_figure(const scene& sc, const render_request& req, const std::string& fingerprint);
+
+}  // namespace kyvadlo::scene
