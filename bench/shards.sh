@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Shards on one machine: the wall time of one `kyvadlo render` against two shards as parallel
-# processes (GNU Parallel recipe, one drawing thread each) and the merge's own cost.
-#   bash bench/shards.sh [SCENE]     (default: teaching scene 6, the phase flow, 1280x720, 8 s)
+# processes (GNU Parallel, one thread each) and the merge's own cost.
+#   bash bench/shards.sh [SCENE]     (default: teaching scene 6, the phase flow, 1280x720, 8 s;
+#                                     scenes/chaos/flip-map.toml for a map)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scene=${1:-scenes/teaching/06-phase-flow.toml}
@@ -14,10 +15,11 @@ mkdir -p "$tmp/parts"
 shards=$(t bash -c "seq 1 2 | parallel --halt now,fail=1 $k render $scene -o $tmp/parts --shard {}/2 --threads 1 --quiet")
 merge=$(t "$k" merge "$scene" -o "$tmp/parts" --quiet)
 name=$(basename "$scene" .toml)
-same=$(cmp -s "$tmp/single/$name.mp4" "$tmp/parts/$name.mp4" && echo "identical bytes" || echo "DIFFERENT")
+same="identical bytes"
+for f in "$tmp/single"/*; do cmp -s "$f" "$tmp/parts/$(basename "$f")" || same="DIFFERENT: $(basename "$f")"; done
 echo "| $name, this 2-core machine | s |"
 echo "|---|---|"
 echo "| one process | $single |"
 echo "| two shards in parallel | $shards |"
-echo "| merge (decode the lossless parts, one encode) | $merge |"
-echo "| merged video against the single render | $same |"
+echo "| merge (video: decode the lossless parts, one encode; map: assemble, draw) | $merge |"
+echo "| merged output against the single render | $same |"
