@@ -80,18 +80,29 @@ add_library(kyvadlo_compare STATIC
   compare/metrics.cpp)
 target_link_libraries(kyvadlo_compare PUBLIC kyvadlo_render PRIVATE PkgConfig::RSVG PkgConfig::POPPLER kyvadlo_options)
 
-# The thin command-line executable.
-add_executable(kyvadlo
-  cli/main.cpp
+# The command line: the simulation commands and the shared running code, used by both
+# executables; `kyvadlo` (those commands only, the simulation stage only: it starts in a few
+# ms) hands every other command to `kyvadlo-full` (all of them) beside it.
+add_library(kyvadlo_cli_sim STATIC
+  cli/run.cpp
   cli/cli_values.cpp
   cli/cmd_period.cpp
   cli/cmd_simulate.cpp
-  cli/cmd_stability.cpp
+  cli/cmd_stability.cpp)
+target_link_libraries(kyvadlo_cli_sim PUBLIC kyvadlo_sim CLI11::CLI11 PRIVATE kyvadlo_options)
+# Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
+target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(kyvadlo-full
+  cli/main.cpp
   cli/cmd_accuracy.cpp
   cli/cmd_bench.cpp
   cli/cmd_render.cpp
   cli/cmd_compare.cpp
   cli/cmd_chaos.cpp)
-target_link_libraries(kyvadlo PRIVATE kyvadlo_scene kyvadlo_compare CLI11::CLI11 Threads::Threads kyvadlo_options)
-# Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
-target_compile_definitions(kyvadlo PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(kyvadlo-full PRIVATE kyvadlo_cli_sim kyvadlo_scene kyvadlo_compare Threads::Threads kyvadlo_options)
+target_compile_definitions(kyvadlo-full PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(kyvadlo cli/main_lean.cpp)
+target_link_libraries(kyvadlo PRIVATE kyvadlo_cli_sim kyvadlo_options)
+add_dependencies(kyvadlo kyvadlo-full)

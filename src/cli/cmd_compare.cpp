@@ -19,7 +19,6 @@
 
 namespace kyvadlo::cli {
 
-int exit_status = 0;
 
 namespace {
 

@@ -1,0 +1,47 @@
+#include "cli/run.hpp"
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/interrupt.hpp"
+
+#include <cstdio>
+#include <exception>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::cli {
+
+int exit_status = 0;
+
+int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_commands) {
+    CLI::App app{"kyvadlo: pendulum dynamics, exact where an exact answer exists"};
+    app.require_subcommand(1);
+    add_commands(app);
+    install_interrupt_handlers();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+        fmt::print(stderr, "kyvadlo: error: {} (see kyvadlo --help)\n", e.what());
+        return 2;
+    } catch (const interrupted& e) {
+        fmt::print(stderr, "kyvadlo: {}\n", e.what());
+        return 130;
+    } catch (const value_error& e) {
+        const std::string& n = e.name();
+        fmt::print(stderr, "kyvadlo: error: {}{} {}: allowed: {}\n", n.starts_with("-") ? "" : "--", n, e.value(), e.allowed());
+        return 2;
+    } catch (const usage_error& e) {
+        fmt::print(stderr, "kyvadlo: error: {}\n", e.what());
+        return 2;
+    } catch (const error& e) {
+        fmt::print(stderr, "kyvadlo: failed: {}\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "kyvadlo: internal error: {}\n", e.what());
+        return 1;
+    }
+    return exit_status;
+}
+
+}  // namespace kyvadlo::cli

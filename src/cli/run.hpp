@@ -1,0 +1,13 @@
+// Running a command line: parse, run the chosen command, and map what went wrong to the exit
+// status (2: what the user asked for is wrong; 1: a computation failed; 130: interrupted).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace kyvadlo::cli {
+
+int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_commands);
+
+}  // namespace kyvadlo::cli
