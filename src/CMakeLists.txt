@@ -71,6 +71,8 @@ add_library(kyvadlo_scene STATIC
   scene/style_file.cpp
   scene/toml_reader.cpp)
 target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render kyvadlo_video tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
+# Shard manifests carry the version: shards of another kyvadlo are refused.
+set_source_files_properties(scene/shards.cpp PROPERTIES COMPILE_DEFINITIONS KYVADLO_VERSION="${PROJECT_VERSION}")
 
 # compare: image comparison for regression tests (PNG; SVG through librsvg, PDF through poppler).
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)

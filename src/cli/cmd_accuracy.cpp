@@ -104,7 +104,6 @@ const row* best(const std::vector<row>& rows, const std::string& tool, const std
 }
 
 void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vector<row>& rows, const fs::path& out) {
-    scene::parse_options po;
     const render::style st = scene::load_style("thesis", {(data_dir() / "styles").string()});
     render::figure fig;
     // One panel a case, and the legend in a panel of its own after them.
@@ -118,12 +117,24 @@ void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vect
     for (const auto& r : rows)
         if (r.method != "auto" && std::find(series.begin(), series.end(), r.tool + " " + r.method) == series.end())
             series.push_back(r.tool + " " + r.method);
-    for (std::size_t i = 0; i < cases.size(); ++i) {
+    // The panel in grid cell `i`, and series `s`'s stroke and marker (the same in the key).
+    auto cell = [&](std::size_t i) {
         render::panel p;
         p.left = double(i % cols) / cols;
         p.top = double(i / cols) / rows_n;
         p.width = 1.0 / cols;
         p.height = 1.0 / rows_n;
+        return p;
+    };
+    auto series_layer = [](std::size_t s) {
+        render::line_layer l;
+        l.s.series = int(s);
+        l.marker = render::marker_kind(1 + s % 4);
+        l.marker_size_pt = 3.5;
+        return l;
+    };
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        render::panel p = cell(i);
         p.title = cases[i].name;
         double emin = 1e300, emax = 0, tmin = 1e300, tmax = 0;
         for (const auto& r : rows)
@@ -139,7 +150,7 @@ void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vect
         p.x = {e0, e1, render::axis_scale::log, render::tick_kind::automatic, cases[i].energy ? "relative energy error" : "largest angle error [rad]"};
         p.y = {t0, t1, render::axis_scale::log, render::tick_kind::automatic, "time [ms]"};
         for (std::size_t s = 0; s < series.size(); ++s) {
-            render::line_layer l;
+            render::line_layer l = series_layer(s);
             render::polyline pts;
             for (const auto& r : rows)
                 if (r.case_name == cases[i].name && r.tool + " " + r.method == series[s] && shown(r))
@@ -147,25 +158,15 @@ void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vect
             if (pts.empty()) continue;
             std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a.x < b.x; });
             l.lines.push_back(std::move(pts));
-            l.s.series = int(s);
-            l.marker = render::marker_kind(1 + s % 4);
-            l.marker_size_pt = 3.5;
             p.layers.emplace_back(std::move(l));
         }
         fig.panels.push_back(std::move(p));
     }
-    render::panel key;
-    key.left = double(cases.size() % cols) / cols;
-    key.top = double(cases.size() / cols) / rows_n;
-    key.width = 1.0 / cols;
-    key.height = 1.0 / rows_n;
+    render::panel key = cell(cases.size());
     key.frame = false;
     key.legend = render::panel::legend_pos::top_left;
     for (std::size_t s = 0; s < series.size(); ++s) {
-        render::line_layer l;
-        l.s.series = int(s);
-        l.marker = render::marker_kind(1 + s % 4);
-        l.marker_size_pt = 3.5;
+        render::line_layer l = series_layer(s);
         l.legend = series[s];
         key.layers.emplace_back(std::move(l));
     }
@@ -213,12 +214,13 @@ void run_accuracy(const accuracy_args& a) {
     std::map<std::string, std::string> basis;
     for (const auto& c : cases) {
         const int repeat = c.energy ? 1 : a.repeat;
-        for (const auto& p : sim::work_precision(c, a.samples, repeat))
+        const auto res = sim::work_precision(c, a.samples, repeat);
+        for (const auto& p : res.points)
             rows.push_back({"kyvadlo", p.case_name, p.how == sim::method::automatic ? std::string("auto") : std::string(sim::to_string(p.how)),
                             p.how == sim::method::automatic ? fmt::format("default: {}", sim::to_string(p.used)) : param_of(p), p.error,
                             p.ms, p.rhs_evals});
-        const auto ref = sim::reference_for(c, sim::sample_times(c.t_end, std::min<std::size_t>(a.samples, 200)));
-        basis[c.name] = ref.own_error > 0 ? fmt::format("{} (own error <= {:.1e} rad)", ref.basis, ref.own_error) : ref.basis;
+        basis[c.name] = res.reference_error > 0 ? fmt::format("{} (own error <= {:.1e} rad)", res.reference_basis, res.reference_error)
+                                                : res.reference_basis;
     }
     for (const auto& p : a.peers)
         for (auto& r : read_peer(p)) rows.push_back(std::move(r));

@@ -12,9 +12,15 @@ namespace kyvadlo::render {
 
 void draw_figure(cairo_t* cr, const figure& fig, const style& st);
 
-// Where each panel's data area lies on the page, pt (from draw_fixed, for draw_moving).
+// A rectangle on the page.
+struct rect {
+    double x = 0, y = 0, w = 0, h = 0;  // pt, top left origin
+};
+
+// Where each panel's data area lies on the page (from draw_fixed, for draw_moving); empty for a
+// panel without axes.
 struct figure_layout {
-    std::vector<double> plots;  // x, y, w, h of each panel in turn
+    std::vector<rect> plots;
 };
 
 // draw_figure in two parts, for animations: draw_fixed paints the background and everything of

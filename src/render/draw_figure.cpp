@@ -490,10 +490,10 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
                          p.width * inner.w - gx - gx2, p.height * inner.h - gy - gy2};
         if (p.axes_shown) {
             const rect plot = draw_axes_panel(cr, p, outer, st);
-            layout.plots.insert(layout.plots.end(), {plot.x, plot.y, plot.w, plot.h});
+            layout.plots.push_back(plot);
             continue;
         }
-        layout.plots.insert(layout.plots.end(), {0, 0, 0, 0});
+        layout.plots.push_back({});
         rect area = outer;
         if (!p.title.empty()) {
             draw_text(cr, p.title, title_font(st), st.foreground, outer.x + 0.5 * outer.w, outer.y, 0.5, 0.0);
@@ -510,13 +510,12 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
 }
 
 void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout) {
-    if (layout.plots.size() != 4 * fig.panels.size()) throw std::logic_error("draw_moving: the layout is of another figure");
+    if (layout.plots.size() != fig.panels.size()) throw std::logic_error("draw_moving: the layout is of another figure");
     for (std::size_t i = 0; i < fig.panels.size(); ++i) {
         const panel& p = fig.panels[i];
         if (!p.axes_shown || !has_moving_layers(p)) continue;
-        const rect plot{layout.plots[4 * i], layout.plots[4 * i + 1], layout.plots[4 * i + 2], layout.plots[4 * i + 3]};
-        draw_layers(cr, p, transform{p.x, p.y, plot}, p.fixed_layers, p.layers.size(), st);
-        draw_legend(cr, p, plot, st);
+        draw_layers(cr, p, transform{p.x, p.y, layout.plots[i]}, p.fixed_layers, p.layers.size(), st);
+        draw_legend(cr, p, layout.plots[i], st);
     }
 }
 

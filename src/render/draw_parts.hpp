@@ -1,6 +1,7 @@
 // Internal pieces of draw_figure, shared between its files.
 #pragma once
 
+#include "render/draw.hpp"
 #include "render/figure.hpp"
 #include "render/style.hpp"
 #include "render/text.hpp"
@@ -8,10 +9,6 @@
 #include <cairo.h>
 
 namespace kyvadlo::render::detail {
-
-struct rect {
-    double x = 0, y = 0, w = 0, h = 0;  // pt, top left origin
-};
 
 // Data to page coordinates of a panel's plot area.
 struct transform {

@@ -35,6 +35,8 @@ namespace {
 namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
+int cores() { return int(std::max(1u, std::thread::hardware_concurrency())); }
+
 // What a panel shows: which motions are its own, and the static curves.
 struct panel_plan {
     const panel_spec* spec = nullptr;
@@ -427,7 +429,7 @@ void progress_line(long long done, long long total, double seconds) {
 }  // namespace
 
 std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
-    const animation an(sc, 0, int(std::max(1u, std::thread::hardware_concurrency())));
+    const animation an(sc, 0, cores());
     const fixed_background background(an);
     std::vector<video::yuv_frame> out(std::size_t(std::min(count, sc.video.frames)));
     cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, sc.video.width, sc.video.height);
@@ -441,14 +443,14 @@ std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
 }
 
 void compute_animation_states(const scene& sc) {
-    const animation an(sc, 0, int(std::max(1u, std::thread::hardware_concurrency())));
+    const animation an(sc, 0, cores());
     for (long long k = 0; k < sc.video.frames; ++k) (void)an.states->get(k, k);
 }
 
 std::vector<std::string> render_animation_frames(const scene& sc, const std::vector<long long>& ks, double scale) {
     for (long long k : ks)
         if (k < 0 || k >= sc.video.frames) throw usage_error(fmt::format("frame {}: the animation has {} frames", k, sc.video.frames));
-    const animation an(sc, 0, int(std::max(1u, std::thread::hardware_concurrency())));
+    const animation an(sc, 0, cores());
     // In order of frame (the states are computed forwards), each drawn in one go: the same
     // pixels as the cached background with the moving parts over it.
     std::vector<std::size_t> order(ks.size());
@@ -495,11 +497,10 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     if (first < 0 || end > vs.frames || first >= end)
         throw usage_error(fmt::format("{}: frames {} to {}: the animation has frames 0 to {}", sc.file, first, end - 1, vs.frames - 1));
     const long long n = end - first;  // frames this render writes
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const int workers = req.workers > 0 ? req.workers : int(hw);  // at most
+    const int workers = req.workers > 0 ? req.workers : cores();  // at most
     const long long capacity = workers + 2LL;
     // Frame times exactly k * den / num; the workers can be capacity + workers frames apart.
-    const animation an(sc, capacity + workers, int(hw));
+    const animation an(sc, capacity + workers, cores());
     const fixed_background background(an);
 
     std::string format;

@@ -55,7 +55,7 @@ namespace detail {
 
 void build_flip_map(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
     const sim::model& m = sc.model;
-    const double t_max = p.t_max > 0 ? p.t_max : 100 * std::sqrt(m.l1 / m.g);
+    const double t_max = p.t_max;
     sim::flip_map fm;
     if (p.flip_times) {  // joined from shards
         fm.size = p.size;

@@ -17,8 +17,7 @@ double estimated_steps(const scene& sc, const panel_spec& p) {
     switch (p.kind) {
     case panel_kind::phase_portrait: return p.trajectories ? work(double(p.starts.size()), p.duration, 1e-10) : 0;
     case panel_kind::flip_map: {
-        const double t = p.t_max > 0 ? p.t_max : 100 * std::sqrt(m.l1 / m.g);
-        return work(double(p.size) * p.size, t, p.tol);
+        return work(double(p.size) * p.size, p.t_max, p.tol);
     }
     case panel_kind::poincare: return work(p.count, p.duration, p.tol);
     // The variational method integrates 20 equations instead of 4.

@@ -86,7 +86,7 @@ struct panel_spec {
     std::string period_label;                 // markup before the periods in mode panels
     // chaos
     int size = 120;                            // flip map: starts per side
-    double t_max = 0;                          // flip map: longest time, s (0: 100 sqrt(l1/g))
+    double t_max = 0;                          // flip map: longest time, s (resolved: 100 sqrt(l1/g) unless given)
     double tol = 1e-8;                         // integration tolerance of chaos panels
     double energy = 0;                         // Poincare: the energy, J
     int count = 12;                            // Poincare: starts; Lyapunov: energies

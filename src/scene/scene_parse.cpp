@@ -242,6 +242,7 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
         p.count = int(r.integer("count", p.kind == panel_kind::poincare ? 12 : 24, 1, 1000));
         p.size = int(r.integer("size", 120, 2, 4000));
         p.t_max = r.quantity("t_max", quantity::time, 0.0, 0.0, 1e6);
+        if (p.t_max == 0) p.t_max = 100 * std::sqrt(m.l1 / m.g);  // not given (or 0): 100 time units
         p.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
         p.energies = r.quantities("energies", quantity::plain);
         if (p.kind == panel_kind::lyapunov_energy && p.energies.size() != 2)

@@ -10,7 +10,6 @@
 #include "scene/toml_reader.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -26,63 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* version = "0.1.0";
+constexpr const char* version = KYVADLO_VERSION;  // the project's version, from CMake
 
 std::string part_name(const scene& sc, shard_id s, const char* ext) { return fmt::format("{}.shard-{}-of-{}.{}", sc.name, s.index, s.count, ext); }
-
-}  // namespace
-
-shard_id parse_shard(const std::string& text) {
-    shard_id s;
-    char slash = 0;
-    std::istringstream in(text);
-    if (!(in >> s.index >> slash >> s.count) || slash != '/' || !in.eof() || s.index < 1 || s.count < 1 || s.index > s.count || s.count > 100000)
-        throw value_error("--shard", fmt::format("'{}'", text), "I/N with 1 <= I <= N <= 100000, e.g. 2/8");
-    return s;
-}
-
-std::pair<long long, long long> shard_frames(long long frames, shard_id s) {
-    return {frames * (s.index - 1) / s.count, frames * s.index / s.count};
-}
-
-std::string shard_fingerprint(const scene& sc, const parse_options& po, const std::string& quality, const std::string& format) {
-    std::ifstream in(sc.file, std::ios::binary | std::ios::ate);
-    std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())), '\0');
-    in.seekg(0);
-    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    bytes += fmt::format("|lang={}|style={}|quality={}|format={}|version={}", po.lang, po.style_override, quality, format, version);
-    std::uint64_t h = 14695981039346656037ULL;  // FNV-1a, 64 bits
-    for (const unsigned char c : bytes) {
-        h ^= c;
-        h *= 1099511628211ULL;
-    }
-    return fmt::format("fnv1a64:{:016x}", h);
-}
-
-namespace {
-std::string manifest_text(const scene& sc, const std::string& fingerprint, shard_id s, const char* kind, const std::string& part,
-                          const std::string& ranges);
-}  // namespace
-
-std::string render_animation_shard(const scene& sc, const animate_request& req, shard_id s, const std::string& fingerprint) {
-    const auto [first, end] = shard_frames(sc.video.frames, s);
-    if (first >= end)
-        throw usage_error(fmt::format("{}: --shard {}/{}: the animation has only {} frames, fewer than the shards", sc.file, s.index, s.count,
-                                      sc.video.frames));
-    animate_request r = req;
-    r.first_frame = first;
-    r.end_frame = end;
-    r.lossless = true;
-    r.file_name = part_name(sc, s, "mp4");
-    const auto rep = render_animation(sc, r);
-    // The manifest last: a part without one is an unfinished shard.
-    write_file_atomic((fs::path(req.out_dir) / part_name(sc, s, "toml")).string(),
-                      manifest_text(sc, fingerprint, s, "animation", r.file_name,
-                                    fmt::format("first_frame = {}\nend_frame = {}\nframes = {}\n", first, end, sc.video.frames)));
-    return rep.path;
-}
-
-namespace {
 
 struct shard_part {
     fs::path manifest, data;
@@ -102,11 +47,7 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
         if (!f.starts_with(prefix) || e.path().extension() != ".toml") continue;
         shard_part p;
         p.manifest = e.path();
-        try {
-            p.t = toml::parse_file(e.path().string());
-        } catch (const toml::parse_error& err) {
-            throw usage_error(fmt::format("{}: not a shard manifest: {}", e.path().string(), err.description()));
-        }
+        p.t = parse_toml_file(e.path().string());
         const auto fp = p.t["fingerprint"].value_or(std::string());
         const auto ver = p.t["kyvadlo"].value_or(std::string());
         const int index = int(p.t["shard"].value_or(0LL)), of = int(p.t["of"].value_or(0LL));
@@ -141,7 +82,54 @@ std::string manifest_text(const scene& sc, const std::string& fingerprint, shard
                        version, kind, sc.name, fingerprint, s.index, s.count, ranges, part);
 }
 
+
 }  // namespace
+
+shard_id parse_shard(const std::string& text) {
+    shard_id s;
+    char slash = 0;
+    std::istringstream in(text);
+    if (!(in >> s.index >> slash >> s.count) || slash != '/' || !in.eof() || s.index < 1 || s.count < 1 || s.index > s.count || s.count > 100000)
+        throw value_error("--shard", fmt::format("'{}'", text), "I/N with 1 <= I <= N <= 100000, e.g. 2/8");
+    return s;
+}
+
+std::pair<long long, long long> shard_frames(long long frames, shard_id s) {
+    return {frames * (s.index - 1) / s.count, frames * s.index / s.count};
+}
+
+std::string shard_fingerprint(const scene& sc, const parse_options& po, const std::string& quality, const std::string& format) {
+    std::ifstream in(sc.file, std::ios::binary | std::ios::ate);
+    std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())), '\0');
+    in.seekg(0);
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    bytes += fmt::format("|lang={}|style={}|quality={}|format={}|version={}", po.lang, po.style_override, quality, format, version);
+    std::uint64_t h = 14695981039346656037ULL;  // FNV-1a, 64 bits
+    for (const unsigned char c : bytes) {
+        h ^= c;
+        h *= 1099511628211ULL;
+    }
+    return fmt::format("fnv1a64:{:016x}", h);
+}
+
+std::string render_animation_shard(const scene& sc, const animate_request& req, shard_id s, const std::string& fingerprint) {
+    const auto [first, end] = shard_frames(sc.video.frames, s);
+    if (first >= end)
+        throw usage_error(fmt::format("{}: --shard {}/{}: the animation has only {} frames, fewer than the shards", sc.file, s.index, s.count,
+                                      sc.video.frames));
+    animate_request r = req;
+    r.first_frame = first;
+    r.end_frame = end;
+    r.lossless = true;
+    r.file_name = part_name(sc, s, "mp4");
+    const auto rep = render_animation(sc, r);
+    // The manifest last: a part without one is an unfinished shard.
+    write_file_atomic((fs::path(req.out_dir) / part_name(sc, s, "toml")).string(),
+                      manifest_text(sc, fingerprint, s, "animation", r.file_name,
+                                    fmt::format("first_frame = {}\nend_frame = {}\nframes = {}\n", first, end, sc.video.frames)));
+    return rep.path;
+}
+
 
 std::string merge_animation(const scene& sc, const animate_request& req, const std::string& fingerprint) {
     const fs::path dir(req.out_dir);
@@ -171,19 +159,13 @@ std::string merge_animation(const scene& sc, const animate_request& req, const s
     return out;
 }
 
-namespace {
-
-double flip_t_max(const scene& sc, const panel_spec& p) { return p.t_max > 0 ? p.t_max : 100 * std::sqrt(sc.model.l1 / sc.model.g); }
-
-}  // namespace
-
 std::string render_figure_shard(const scene& sc, const std::string& out_dir, shard_id s, const std::string& fingerprint) {
     std::string data, ranges = "rows = [";
     int panels = 0;
     for (const auto& p : sc.panels) {
         if (p.kind != panel_kind::flip_map) continue;
         const auto [r0, r1] = shard_frames(p.size, s);
-        const auto fm = sim::compute_flip_map(sc.model, p.size, flip_t_max(sc, p), p.tol, 0, int(r0), int(r1));
+        const auto fm = sim::compute_flip_map(sc.model, p.size, p.t_max, p.tol, 0, int(r0), int(r1));
         const auto* first = fm.t_flip.data() + r0 * p.size;
         data.append(reinterpret_cast<const char*>(first), std::size_t((r1 - r0) * p.size) * sizeof(double));
         ranges += fmt::format("{}[{}, {}, {}]", panels++ ? ", " : "", r0, r1, p.size);

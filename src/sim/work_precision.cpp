@@ -85,10 +85,11 @@ accuracy_reference reference_for(const accuracy_case& c, const std::vector<doubl
     return r;
 }
 
-std::vector<accuracy_point> work_precision(const accuracy_case& c, std::size_t samples, int repeat) {
+accuracy_result work_precision(const accuracy_case& c, std::size_t samples, int repeat) {
     const auto times = sample_times(c.t_end, samples);
     const accuracy_reference ref = reference_for(c, times);
-    std::vector<accuracy_point> out;
+    accuracy_result result{{}, ref.basis, ref.own_error};
+    std::vector<accuracy_point>& out = result.points;
     auto run = [&](method how, double tol, double spp) {
         integrate_options o;
         o.how = how;
@@ -127,7 +128,7 @@ std::vector<accuracy_point> work_precision(const accuracy_case& c, std::size_t s
         if (separable) run(method::symplectic, 0, spp);
     }
     run(method::automatic, 0, 0);
-    return out;
+    return result;
 }
 
 }  // namespace kyvadlo::sim

@@ -47,6 +47,11 @@ accuracy_reference reference_for(const accuracy_case& c, const std::vector<doubl
 // All points of one case: exact where there is a closed form, dopri5, rkf78 and
 // bulirsch-stoer at tol 1e-4 .. 1e-12, rk4 and (undamped simple) symplectic at 25 .. 800 steps
 // a period, and the automatic choice at its default tolerance.
-std::vector<accuracy_point> work_precision(const accuracy_case& c, std::size_t samples, int repeat);
+struct accuracy_result {
+    std::vector<accuracy_point> points;
+    std::string reference_basis;   // what the errors were measured against
+    double reference_error = 0;    // its own error (0 for the closed form)
+};
+accuracy_result work_precision(const accuracy_case& c, std::size_t samples, int repeat);
 
 }  // namespace kyvadlo::sim
