@@ -313,19 +313,25 @@ std::pair<double, double> legend_size(cairo_t* cr, const std::vector<legend_entr
     return {pad + sample_w + gap + text_w + pad, pad + row_h * double(entries.size()) + pad * 0.6};
 }
 
-void draw_legend(cairo_t* cr, const panel& p, const rect& plot, const style& st) {
-    const auto entries = legend_entries(p);
-    if (entries.empty() || p.legend == panel::legend_pos::none) return;
-    const font f = body_font(st);
-    const double sample_w = 2.4 * st.font_size_pt, gap = 0.5 * st.font_size_pt, pad = 0.5 * st.font_size_pt;
+// Where a panel's legend box lies on the page.
+rect legend_box(cairo_t* cr, const panel& p, const std::vector<legend_entry>& entries, const rect& plot, const style& st) {
     const auto [box_w, box_h] = legend_size(cr, entries, st);
-    const double row_h = (box_h - 1.6 * pad) / double(entries.size());
     const bool outside = p.legend == panel::legend_pos::outside_right;
     const bool right = p.legend == panel::legend_pos::top_right || p.legend == panel::legend_pos::bottom_right;
     const bool bottom = p.legend == panel::legend_pos::bottom_left || p.legend == panel::legend_pos::bottom_right;
     const double inset = 0.6 * st.font_size_pt;
     const double bx = outside ? plot.x + plot.w + inset : right ? plot.x + plot.w - inset - box_w : plot.x + inset;
     const double by = outside ? plot.y : bottom ? plot.y + plot.h - inset - box_h : plot.y + inset;
+    return {bx, by, box_w, box_h};
+}
+
+void draw_legend(cairo_t* cr, const panel& p, const rect& plot, const style& st) {
+    const auto entries = legend_entries(p);
+    if (entries.empty() || p.legend == panel::legend_pos::none) return;
+    const font f = body_font(st);
+    const double sample_w = 2.4 * st.font_size_pt, gap = 0.5 * st.font_size_pt, pad = 0.5 * st.font_size_pt;
+    const auto [bx, by, box_w, box_h] = legend_box(cr, p, entries, plot, st);
+    const double row_h = (box_h - 1.6 * pad) / double(entries.size());
     cairo_rectangle(cr, bx, by, box_w, box_h);
     set_color(cr, st.background);
     cairo_fill_preserve(cr);
@@ -517,6 +523,73 @@ void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_l
         draw_layers(cr, p, transform{p.x, p.y, layout.plots[i]}, p.fixed_layers, p.layers.size(), st);
         draw_legend(cr, p, layout.plots[i], st);
     }
+}
+
+namespace {
+
+// The smallest rectangle holding `r` and `s` (an empty `r`, w = 0, holds nothing).
+rect hull(const rect& r, const rect& s) {
+    if (r.w <= 0 || r.h <= 0) return s;
+    const double x0 = std::min(r.x, s.x), y0 = std::min(r.y, s.y);
+    return {x0, y0, std::max(r.x + r.w, s.x + s.w) - x0, std::max(r.y + r.h, s.y + s.h) - y0};
+}
+
+rect intersect(const rect& r, const rect& s) {
+    const double x0 = std::max(r.x, s.x), y0 = std::max(r.y, s.y);
+    const double x1 = std::min(r.x + r.w, s.x + s.w), y1 = std::min(r.y + r.h, s.y + s.h);
+    return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
+}
+
+// A rectangle holding every mark one moving layer makes (before the plot's clip).
+rect layer_bounds(cairo_t* cr, const transform& tr, const layer& item, const style& st) {
+    if (const auto* l = std::get_if<line_layer>(&item)) {
+        // Round joins and caps reach half the width past the points; markers (the diamond the
+        // farthest) 0.6 of their size; arrow heads their size.
+        double reach = l->line ? 0.5 * l->s.width_pt.value_or(st.line_width_pt) : 0;
+        if (l->marker != marker_kind::none) reach = std::max(reach, 0.6 * l->marker_size_pt);
+        if (l->arrows_per_line > 0) reach = std::max(reach, st.arrow_size_pt);
+        rect r;
+        for (const auto& pl : l->lines)
+            for (const auto& p : pl) {
+                const point q = tr(p);
+                if (std::isfinite(q.x) && std::isfinite(q.y)) r = hull(r, {q.x - reach, q.y - reach, 2 * reach, 2 * reach});
+            }
+        return r;
+    }
+    if (const auto* t = std::get_if<text_layer>(&item)) {
+        // The logical box, widened for ink past it (italic overhang, sub- and superscripts)
+        // and for the padded background box.
+        font f = body_font(st);
+        if (t->size_pt > 0) f.size_pt = t->size_pt;
+        const text_box b = measure_text(cr, t->markup, f);
+        const point q = tr(t->at);
+        const double pad = 0.5 * f.size_pt;
+        return {q.x - t->anchor_x * b.width - pad, q.y - t->anchor_y * b.height - pad, b.width + 2 * pad, b.height + 2 * pad};
+    }
+    return tr.plot;  // anything else: the whole plot
+}
+
+}  // namespace
+
+std::vector<rect> moving_bounds(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout) {
+    if (layout.plots.size() != fig.panels.size()) throw std::logic_error("moving_bounds: the layout is of another figure");
+    std::vector<rect> out;
+    for (std::size_t i = 0; i < fig.panels.size(); ++i) {
+        const panel& p = fig.panels[i];
+        if (!p.axes_shown || !has_moving_layers(p)) continue;
+        const transform tr{p.x, p.y, layout.plots[i]};
+        for (std::size_t k = p.fixed_layers; k < p.layers.size(); ++k) {
+            const rect r = intersect(layer_bounds(cr, tr, p.layers[k], st), tr.plot);
+            if (r.w > 0 && r.h > 0) out.push_back(r);
+        }
+        const auto entries = legend_entries(p);
+        if (!entries.empty() && p.legend != panel::legend_pos::none) {
+            const rect b = legend_box(cr, p, entries, layout.plots[i], st);
+            const double w = st.axis_width_pt;  // its frame's stroke
+            out.push_back({b.x - w, b.y - w, b.w + 2 * w, b.h + 2 * w});
+        }
+    }
+    return out;
 }
 
 void draw_figure(cairo_t* cr, const figure& fig, const style& st) { draw_moving(cr, fig, st, draw_fixed(cr, fig, st)); }

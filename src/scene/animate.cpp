@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -378,9 +379,44 @@ render::figure frame(const animation& an, long long k, bool fixed = true) {
     return fig;
 }
 
+// A worker's frame surface and what its last frame drew over the background.
+struct canvas {
+    cairo_surface_t* surface;
+    std::vector<video::pixel_box> drawn;  // where it differs from the background
+    bool fresh = true;                    // never drawn: nothing of the background in it yet
+
+    canvas(int width, int height) : surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)) {}
+    ~canvas() { cairo_surface_destroy(surface); }
+    canvas(const canvas&) = delete;
+    canvas& operator=(const canvas&) = delete;
+};
+
+// Boxes merged while one box holding two costs no more pixels than the two (plus a little:
+// every box has a cost of its own), so that overlapping marks are not restored twice.
+std::vector<video::pixel_box> merged(std::vector<video::pixel_box> boxes) {
+    const long long per_box = 2048;
+    for (bool again = true; again;) {
+        again = false;
+        for (std::size_t i = 0; i < boxes.size() && !again; ++i)
+            for (std::size_t j = i + 1; j < boxes.size() && !again; ++j) {
+                const auto& a = boxes[i];
+                const auto& b = boxes[j];
+                const video::pixel_box h{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+                if (h.area() <= a.area() + b.area() + per_box) {
+                    boxes[i] = h;
+                    boxes.erase(boxes.begin() + long(j));
+                    again = true;
+                }
+            }
+    }
+    return boxes;
+}
+
 // What does not move, drawn once: the background of every frame and the layout that the
-// moving parts are drawn in. Frame k is then a copy of the background with frame k's moving
-// layers drawn over it: the same bytes as drawing the whole frame (tested), for much less work.
+// moving parts are drawn in. Frame k is then the background with frame k's moving layers
+// drawn over it: the same bytes as drawing the whole frame (tested), for much less work. Only
+// what the canvas's previous frame drew is restored, and only where frame k draws (and where
+// the reused yuv buffers' earlier frame drew) is converted.
 class fixed_background {
 public:
     explicit fixed_background(const animation& an)
@@ -399,18 +435,58 @@ public:
     fixed_background(const fixed_background&) = delete;
     fixed_background& operator=(const fixed_background&) = delete;
 
-    // Frame k into `target`, an ARGB32 surface of the video's size.
-    void draw(cairo_surface_t* target, const animation& an, long long k) const {
-        cairo_surface_flush(target);
-        std::memcpy(cairo_image_surface_get_data(target), cairo_image_surface_get_data(surface_),
-                    std::size_t(cairo_image_surface_get_stride(surface_)) * std::size_t(an.sc.video.height));
-        cairo_surface_mark_dirty(target);
-        cairo_t* cr = cairo_create(target);
-        render::draw_moving(cr, frame(an, k, false), an.sc.style, layout_);
+    // Frame k onto the canvas (of the video's size); its `drawn` boxes become frame k's.
+    void draw(canvas& c, const animation& an, long long k) const {
+        const int w = an.sc.video.width, h = an.sc.video.height, stride = cairo_image_surface_get_stride(surface_);
+        cairo_surface_flush(c.surface);
+        const std::uint8_t* from = cairo_image_surface_get_data(surface_);
+        std::uint8_t* to = cairo_image_surface_get_data(c.surface);
+        if (c.fresh) {
+            std::memcpy(to, from, std::size_t(stride) * std::size_t(h));
+            cairo_surface_mark_dirty(c.surface);
+        } else {
+            for (const auto& b : c.drawn) {
+                for (int j = b.y0; j < b.y1; ++j)
+                    std::memcpy(to + std::size_t(j) * std::size_t(stride) + std::size_t(4 * b.x0),
+                                from + std::size_t(j) * std::size_t(stride) + std::size_t(4 * b.x0), std::size_t(4 * (b.x1 - b.x0)));
+                cairo_surface_mark_dirty_rectangle(c.surface, b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
+            }
+        }
+        c.fresh = false;
+        cairo_t* cr = cairo_create(c.surface);
+        const render::figure fig = frame(an, k, false);
+        render::draw_moving(cr, fig, an.sc.style, layout_);
+        // The page boxes in device pixels, a pixel wider for anti-aliasing.
+        std::vector<video::pixel_box> boxes;
+        for (const auto& r : render::moving_bounds(cr, fig, an.sc.style, layout_)) {
+            double x0 = r.x, y0 = r.y, x1 = r.x + r.w, y1 = r.y + r.h;
+            cairo_user_to_device(cr, &x0, &y0);
+            cairo_user_to_device(cr, &x1, &y1);
+            const video::pixel_box b{std::max(0, int(std::floor(std::min(x0, x1))) - 1), std::max(0, int(std::floor(std::min(y0, y1))) - 1),
+                                     std::min(w, int(std::ceil(std::max(x0, x1))) + 1), std::min(h, int(std::ceil(std::max(y0, y1))) + 1)};
+            if (!b.empty()) boxes.push_back(b);
+        }
+        c.drawn = merged(std::move(boxes));
         const cairo_status_t st = cairo_status(cr);
         cairo_destroy(cr);
         if (st != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", k, cairo_status_to_string(st)));
-        cairo_surface_flush(target);
+        cairo_surface_flush(c.surface);
+    }
+
+    // The canvas's frame into `f`: whole when `f` is new, else only where its own earlier
+    // frame or this one differ from the background.
+    static void convert(const canvas& c, video::yuv_frame& f) {
+        const int w = cairo_image_surface_get_width(c.surface), h = cairo_image_surface_get_height(c.surface);
+        const std::uint8_t* data = cairo_image_surface_get_data(c.surface);
+        const int stride = cairo_image_surface_get_stride(c.surface);
+        if (f.width != w || f.height != h || f.y.size() != std::size_t(w) * std::size_t(h)) {
+            video::bgra_to_yuv420(data, stride, w, h, f);
+        } else {
+            std::vector<video::pixel_box> boxes = f.painted;
+            boxes.insert(boxes.end(), c.drawn.begin(), c.drawn.end());
+            video::bgra_to_yuv420_boxes(data, stride, w, h, merged(std::move(boxes)), f);
+        }
+        f.painted = c.drawn;
     }
 
 private:
@@ -432,13 +508,16 @@ std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
     const animation an(sc, 0, cores());
     const fixed_background background(an);
     std::vector<video::yuv_frame> out(std::size_t(std::min(count, sc.video.frames)));
-    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, sc.video.width, sc.video.height);
+    // Drawn as a pipeline's worker draws them: one canvas, and yuv buffers reused in turn (three
+    // of them, so that a buffer comes back holding a frame other than the canvas's last).
+    canvas c(sc.video.width, sc.video.height);
+    std::array<video::yuv_frame, 3> buffers;
     for (std::size_t k = 0; k < out.size(); ++k) {
-        background.draw(surface, an, static_cast<long long>(k));
-        video::bgra_to_yuv420(cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface), sc.video.width,
-                              sc.video.height, out[k]);
+        background.draw(c, an, static_cast<long long>(k));
+        auto& f = buffers[k % buffers.size()];
+        fixed_background::convert(c, f);
+        out[k] = f;
     }
-    cairo_surface_destroy(surface);
     return out;
 }
 
@@ -522,23 +601,21 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
         queue.cancel();
     };
     auto worker = [&] {
-        cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, vs.width, vs.height);
         try {
+            canvas c(vs.width, vs.height);
             for (long long k = next++; k < end; k = next++) {
                 throw_if_interrupted();
-                background.draw(surface, an, k);
+                background.draw(c, an, k);
                 video::yuv_frame f = queue.spare();
-                if (png) {
-                    write_file_atomic((fs::path(rep.path) / fmt::format("frame-{:06d}.png", k)).string(), render::encode_png(surface));
-                } else {
-                    video::bgra_to_yuv420(cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface), vs.width, vs.height, f);
-                }
+                if (png)
+                    write_file_atomic((fs::path(rep.path) / fmt::format("frame-{:06d}.png", k)).string(), render::encode_png(c.surface));
+                else
+                    fixed_background::convert(c, f);
                 if (!queue.push(k - first, std::move(f))) break;
             }
         } catch (...) {
             fail(std::current_exception());
         }
-        cairo_surface_destroy(surface);
     };
     // libx264 uses both cores of a small machine, and a frame often costs less to draw than to
     // encode: start with one worker (all of them when asked for a number, or for PNG frames)

@@ -1,6 +1,8 @@
 #include "video/yuv.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <stdexcept>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -106,27 +108,32 @@ __attribute__((target("avx2"))) int rows_avx2(const std::uint32_t* r0, const std
 }
 #endif
 
+// Rows [j0, j1) and columns [i0, i1) of the frame, all even.
+void convert_box(const std::uint8_t* bgra, int stride, int w, int j0, int j1, int i0, int i1, yuv_frame& out, bool vector_path) {
+    for (int j = j0 / 2; j < j1 / 2; ++j) {
+        // Rows as 32-bit pixels (Cairo's strides are multiples of 4), from column i0.
+        const auto* r0 = reinterpret_cast<const std::uint32_t*>(bgra + std::size_t(2 * j) * std::size_t(stride)) + i0;
+        const auto* r1 = reinterpret_cast<const std::uint32_t*>(bgra + std::size_t(2 * j + 1) * std::size_t(stride)) + i0;
+        std::uint8_t* y0 = out.y.data() + std::size_t(2 * j) * std::size_t(w) + i0;
+        std::uint8_t* u = out.u.data() + std::size_t(j) * std::size_t(w / 2) + i0 / 2;
+        std::uint8_t* v = out.v.data() + std::size_t(j) * std::size_t(w / 2) + i0 / 2;
+        int done = 0;
+#ifdef KYVADLO_HAVE_AVX2_PATH
+        if (vector_path) done = rows_avx2(r0, r1, i1 - i0, y0, y0 + w, u, v);
+#else
+        (void)vector_path;
+#endif
+        rows_portable(r0, r1, done, i1 - i0, y0, y0 + w, u, v);
+    }
+}
+
 void convert(const std::uint8_t* bgra, int stride, int w, int h, yuv_frame& out, bool vector_path) {
     out.width = w;
     out.height = h;
     out.y.resize(std::size_t(w) * std::size_t(h));
     out.u.resize(std::size_t(w / 2) * std::size_t(h / 2));
     out.v.resize(out.u.size());
-    for (int j = 0; j < h / 2; ++j) {
-        // Rows as 32-bit pixels (Cairo's strides are multiples of 4).
-        const auto* r0 = reinterpret_cast<const std::uint32_t*>(bgra + std::size_t(2 * j) * std::size_t(stride));
-        const auto* r1 = reinterpret_cast<const std::uint32_t*>(bgra + std::size_t(2 * j + 1) * std::size_t(stride));
-        std::uint8_t* y0 = out.y.data() + std::size_t(2 * j) * std::size_t(w);
-        std::uint8_t* u = out.u.data() + std::size_t(j) * std::size_t(w / 2);
-        std::uint8_t* v = out.v.data() + std::size_t(j) * std::size_t(w / 2);
-        int done = 0;
-#ifdef KYVADLO_HAVE_AVX2_PATH
-        if (vector_path) done = rows_avx2(r0, r1, w, y0, y0 + w, u, v);
-#else
-        (void)vector_path;
-#endif
-        rows_portable(r0, r1, done, w, y0, y0 + w, u, v);
-    }
+    convert_box(bgra, stride, w, 0, h, 0, w, out, vector_path);
 }
 
 bool cpu_has_avx2() {
@@ -142,6 +149,17 @@ bool cpu_has_avx2() {
 
 void bgra_to_yuv420(const std::uint8_t* bgra, int stride, int w, int h, yuv_frame& out) {
     convert(bgra, stride, w, h, out, cpu_has_avx2());
+}
+
+void bgra_to_yuv420_boxes(const std::uint8_t* bgra, int stride, int w, int h, const std::vector<pixel_box>& boxes, yuv_frame& out) {
+    if (out.width != w || out.height != h || out.y.size() != std::size_t(w) * std::size_t(h))
+        throw std::logic_error("bgra_to_yuv420_boxes: the frame is not of this size");
+    for (const auto& b : boxes) {
+        // Even corners: chroma is the mean of 2x2 blocks.
+        const int x0 = std::max(0, b.x0 & ~1), y0 = std::max(0, b.y0 & ~1);
+        const int x1 = std::min(w & ~1, (b.x1 + 1) & ~1), y1 = std::min(h & ~1, (b.y1 + 1) & ~1);
+        if (x1 > x0 && y1 > y0) convert_box(bgra, stride, w, y0, y1, x0, x1, out, cpu_has_avx2());
+    }
 }
 
 void bgra_to_yuv420_portable(const std::uint8_t* bgra, int stride, int w, int h, yuv_frame& out) {

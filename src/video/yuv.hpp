@@ -6,16 +6,31 @@
 
 namespace kyvadlo::video {
 
+// Pixels [x0, x1) x [y0, y1) of a frame.
+struct pixel_box {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
+};
+
 // One frame in yuv420p, BT.709 limited range.
 struct yuv_frame {
     int width = 0, height = 0;
     std::vector<std::uint8_t> y, u, v;
+    // For whoever reuses the frame's buffers (the encoder ignores it): where this frame may
+    // differ from a background that every frame shares.
+    std::vector<pixel_box> painted;
 };
 
 // BGRA (Cairo's ARGB32 on little-endian, opaque) to yuv420p with the BT.709 matrix, limited
 // range; chroma is the mean of each 2x2 block. Integer arithmetic with 15-bit coefficients:
 // the AVX2 path (taken where the CPU has it) and the portable path give the same bytes.
 void bgra_to_yuv420(const std::uint8_t* bgra, int stride, int width, int height, yuv_frame& out);
+
+// Only the pixels in `boxes` (each grown to even corners and clipped to the frame) of a frame
+// that `out` already holds at this size: the same bytes there as converting the whole frame.
+void bgra_to_yuv420_boxes(const std::uint8_t* bgra, int stride, int width, int height, const std::vector<pixel_box>& boxes,
+                          yuv_frame& out);
 
 // The same with the vector path switched off (for the test that both agree).
 void bgra_to_yuv420_portable(const std::uint8_t* bgra, int stride, int width, int height, yuv_frame& out);

@@ -165,12 +165,15 @@ TEST_CASE("animation: motion states computed a chunk at a time agree with one in
     CHECK_THROWS_AS(st.get(0, 199), std::logic_error);
 }
 
-TEST_CASE("animation: a frame drawn over the cached background has the pixels of the frame drawn whole") {
+TEST_CASE("animation: frames drawn over the cached background, restored and converted where they move, have the pixels of frames drawn whole") {
     scene::parse_options po;
     po.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
     const fs::path dir = fs::temp_directory_path() / "kyvadlo-cached-background";
     fs::create_directories(dir);
-    for (const char* name : {"01-large-amplitude", "06-phase-flow", "07-period-error"}) {
+    // Every teaching scene, every one of 12 frames: restoring only what the last frame drew
+    // and converting only where frames differ from the background must leave nothing behind.
+    for (const char* name : {"01-large-amplitude", "02-linear-vs-nonlinear", "03-damped", "04-double-trails", "05-chaos-fan",
+                             "06-phase-flow", "07-period-error", "08-normal-modes"}) {
         CAPTURE(name);
         scene::scene sc = scene::parse_scene_file(std::string(KYVADLO_SOURCE_DIR) + "/scenes/teaching/" + name + ".toml", po);
         sc.video.width = 320;
@@ -178,9 +181,11 @@ TEST_CASE("animation: a frame drawn over the cached background has the pixels of
         sc.width_pt = 320;
         sc.height_pt = 180;
         sc.video.frames = 12;
-        const auto cached = scene::render_animation_frames(sc, {0, 11}, 1.0);
+        std::vector<long long> ks(12);
+        for (std::size_t i = 0; i < ks.size(); ++i) ks[i] = static_cast<long long>(i);
+        const auto cached = scene::render_animation_frames(sc, ks, 1.0);
         const auto video_frames = scene::render_frames(sc, 12);
-        for (std::size_t i = 0; i < 2; ++i) {
+        for (std::size_t i = 0; i < ks.size(); ++i) {
             const fs::path png = dir / fmt::format("{}-{}.png", name, i);
             std::ofstream(png, std::ios::binary) << cached[i];
             const auto img = compare::load_image(png.string(), 72);
@@ -190,7 +195,7 @@ TEST_CASE("animation: a frame drawn over the cached background has the pixels of
                 for (int c = 0; c < 3; ++c) bgra[4 * p + std::size_t(2 - c)] = img.rgb[3 * p + std::size_t(c)];
             video::yuv_frame whole;
             video::bgra_to_yuv420(bgra.data(), img.width * 4, img.width, img.height, whole);
-            const auto& f = video_frames[i == 0 ? 0 : 11];
+            const auto& f = video_frames[i];
             CHECK(whole.y == f.y);
             CHECK(whole.u == f.u);
             CHECK(whole.v == f.v);
