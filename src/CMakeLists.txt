@@ -38,6 +38,7 @@ add_library(kyvadlo_render STATIC
   render/contour.cpp
   render/draw_fields.cpp
   render/draw_figure.cpp
+  render/raster_squares.cpp
   render/rig.cpp
   render/surface.cpp
   render/surface3d.cpp

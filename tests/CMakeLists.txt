@@ -25,6 +25,7 @@ doctest_discover_tests(kyvadlo_sim_tests)
 add_executable(kyvadlo_render_tests
   main.cpp
   render/test_contour.cpp
+  render/test_raster_squares.cpp
   render/test_surface.cpp
   render/test_ticks.cpp
   scene/test_scene_parse.cpp

@@ -1,6 +1,7 @@
 #include "render/contour.hpp"
 #include "render/draw.hpp"
 #include "render/draw_parts.hpp"
+#include "render/raster_squares.hpp"
 #include "render/ticks.hpp"
 
 #include <fmt/format.h>
@@ -183,6 +184,15 @@ void marker_path(cairo_t* cr, marker_kind m, point c, double size) {
 
 void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const style& st) {
     if (l.marker == marker_kind::none) return;
+    if (l.marker == marker_kind::square) {
+        // On an image surface straight into its pixels (clipped to the plot, as draw_layers
+        // clips); elsewhere, vector output included, as a path.
+        std::vector<point> centres;
+        for (const auto& pl : l.lines)
+            for (std::size_t i = std::size_t(std::max(0, l.marker_first)); i < pl.size(); i += std::size_t(std::max(1, l.marker_every)))
+                centres.push_back(tr(pl[i]));
+        if (raster_squares(cr, centres, l.marker_size_pt, stroke_color(l.s, st), tr.plot)) return;
+    }
     set_color(cr, stroke_color(l.s, st));
     for (const auto& pl : l.lines)
         for (std::size_t i = std::size_t(std::max(0, l.marker_first)); i < pl.size(); i += std::size_t(std::max(1, l.marker_every))) {

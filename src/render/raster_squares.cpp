@@ -1,0 +1,82 @@
+#include "render/raster_squares.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace kyvadlo::render {
+
+namespace {
+
+// x / 255 rounded to nearest, for 0 <= x <= 255 * 255.
+inline std::uint32_t div255(std::uint32_t x) {
+    x += 128;
+    return (x + (x >> 8)) >> 8;
+}
+
+// The length of [a0, a1) within the pixel [i, i + 1).
+inline double overlap(double a0, double a1, int i) { return std::max(0.0, std::min(a1, i + 1.0) - std::max(a0, double(i))); }
+
+}  // namespace
+
+bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip) {
+    cairo_surface_t* s = cairo_get_group_target(cr);
+    if (s != cairo_get_target(cr) || cairo_surface_get_type(s) != CAIRO_SURFACE_TYPE_IMAGE ||
+        cairo_image_surface_get_format(s) != CAIRO_FORMAT_ARGB32)
+        return false;
+    double ox = 0, oy = 0, sx = 1, sy = 1;
+    cairo_surface_get_device_offset(s, &ox, &oy);
+    cairo_surface_get_device_scale(s, &sx, &sy);
+    cairo_matrix_t m;
+    cairo_get_matrix(cr, &m);
+    if (ox != 0 || oy != 0 || sx != 1 || sy != 1 || m.xy != 0 || m.yx != 0 || !(m.xx > 0) || !(m.yy > 0)) return false;
+    if (cairo_get_operator(cr) != CAIRO_OPERATOR_OVER) return false;
+
+    const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    // The clip in device pixels, within the surface.
+    const double cx0 = std::max(0.0, m.xx * clip.x + m.x0), cx1 = std::min(double(w), m.xx * (clip.x + clip.w) + m.x0);
+    const double cy0 = std::max(0.0, m.yy * clip.y + m.y0), cy1 = std::min(double(h), m.yy * (clip.y + clip.h) + m.y0);
+    const double hx = 0.5 * size * m.xx, hy = 0.5 * size * m.yy;
+    const double alpha = 255.0 * std::clamp(c.a, 0.0, 1.0);
+    const std::uint32_t r8 = std::uint32_t(std::lround(255 * std::clamp(c.r, 0.0, 1.0)));
+    const std::uint32_t g8 = std::uint32_t(std::lround(255 * std::clamp(c.g, 0.0, 1.0)));
+    const std::uint32_t b8 = std::uint32_t(std::lround(255 * std::clamp(c.b, 0.0, 1.0)));
+
+    cairo_surface_flush(s);
+    std::uint8_t* data = cairo_image_surface_get_data(s);
+    int dx0 = w, dy0 = h, dx1 = 0, dy1 = 0;  // what was touched
+    std::vector<double> cover_x;
+    for (const point& p : centres) {
+        const double px = m.xx * p.x + m.x0, py = m.yy * p.y + m.y0;
+        if (!(std::isfinite(px) && std::isfinite(py))) continue;
+        const double x0 = std::max(cx0, px - hx), x1 = std::min(cx1, px + hx);
+        const double y0 = std::max(cy0, py - hy), y1 = std::min(cy1, py + hy);
+        if (!(x1 > x0 && y1 > y0)) continue;
+        const int i0 = int(std::floor(x0)), i1 = int(std::ceil(x1)), j0 = int(std::floor(y0)), j1 = int(std::ceil(y1));
+        cover_x.resize(std::size_t(i1 - i0));
+        for (int i = i0; i < i1; ++i) cover_x[std::size_t(i - i0)] = alpha * overlap(x0, x1, i);
+        for (int j = j0; j < j1; ++j) {
+            const double cy = overlap(y0, y1, j);
+            auto* row = reinterpret_cast<std::uint32_t*>(data + std::size_t(j) * std::size_t(stride));
+            for (int i = i0; i < i1; ++i) {
+                const std::uint32_t a = std::uint32_t(cover_x[std::size_t(i - i0)] * cy + 0.5);
+                if (a == 0) continue;
+                const std::uint32_t d = row[i], keep = 255 - a;
+                const std::uint32_t da = div255(255 * a + (d >> 24) * keep);
+                const std::uint32_t dr = div255(r8 * a + ((d >> 16) & 255) * keep);
+                const std::uint32_t dg = div255(g8 * a + ((d >> 8) & 255) * keep);
+                const std::uint32_t db = div255(b8 * a + (d & 255) * keep);
+                row[i] = (da << 24) | (dr << 16) | (dg << 8) | db;
+            }
+        }
+        dx0 = std::min(dx0, i0);
+        dy0 = std::min(dy0, j0);
+        dx1 = std::max(dx1, i1);
+        dy1 = std::max(dy1, j1);
+    }
+    if (dx1 > dx0 && dy1 > dy0) cairo_surface_mark_dirty_rectangle(s, dx0, dy0, dx1 - dx0, dy1 - dy0);
+    return true;
+}
+
+}  // namespace kyvadlo::render

@@ -1,0 +1,24 @@
+// Square markers written straight into an image surface's pixels: a phase flow's cloud of ten
+// thousand squares a frame costs Cairo far more as one path (it first works out the union of
+// every square) than their few pixels each are worth.
+#pragma once
+
+#include "render/color.hpp"
+#include "render/draw.hpp"
+#include "render/figure.hpp"
+
+#include <cairo.h>
+
+#include <vector>
+
+namespace kyvadlo::render {
+
+// Squares of side `size` (user units) centred on `centres` (user space), in colour `c`, clipped
+// to `clip` (user space). Each pixel is covered by the exact area of its overlap with the square
+// and the clip, and the colour is composited over it (OVER, premultiplied 8-bit ARGB, rounded
+// to nearest): the same bytes every time, on every machine. Returns false and draws nothing
+// where this does not apply: a target other than an ARGB32 image surface, a group pushed, a
+// device offset or scale, or a rotated or skewed CTM; the caller fills with Cairo then.
+bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip);
+
+}  // namespace kyvadlo::render

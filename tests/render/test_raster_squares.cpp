@@ -1,0 +1,86 @@
+// Square markers written straight into image pixels: exact areas, the clip, OVER compositing,
+// and the fall-back to Cairo's own path where they do not apply.
+#include "render/raster_squares.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <cmath>
+#include <cstdint>
+
+using namespace kyvadlo;
+
+namespace {
+
+struct image {
+    cairo_surface_t* s;
+    cairo_t* cr;
+    explicit image(int w, int h) : s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h)), cr(cairo_create(s)) {}
+    ~image() {
+        cairo_destroy(cr);
+        cairo_surface_destroy(s);
+    }
+    std::uint32_t at(int x, int y) const {
+        cairo_surface_flush(s);
+        return reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(s) + y * cairo_image_surface_get_stride(s))[x];
+    }
+    // The sum of one channel over the image, in units of full pixels.
+    double sum(int shift) const {
+        double total = 0;
+        for (int y = 0; y < cairo_image_surface_get_height(s); ++y)
+            for (int x = 0; x < cairo_image_surface_get_width(s); ++x) total += double((at(x, y) >> shift) & 255) / 255.0;
+        return total;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("raster squares: each pixel covered by its exact area, clipped, composited over") {
+    image im(20, 20);
+    const render::rect all{0, 0, 20, 20};
+    // A 1.5 x 1.5 square centred at (5.25, 5.5): x over [4.5, 6), y over [4.75, 6.25).
+    REQUIRE(render::raster_squares(im.cr, {{5.25, 5.5}}, 1.5, {0, 0, 1, 1}, all));
+    CHECK((im.at(4, 4) >> 24) == std::lround(255 * 0.5 * 0.25));  // half a column, a quarter row
+    CHECK((im.at(5, 5) >> 24) == 255);
+    CHECK((im.at(5, 6) >> 24) == std::lround(255 * 0.25));
+    CHECK((im.at(4, 5) & 255) == std::lround(255 * 0.5));  // premultiplied blue
+    CHECK(im.at(7, 5) == 0);
+    CHECK(im.sum(24) == doctest::Approx(2.25).epsilon(0.01));  // the whole area, to 8-bit rounding
+    // Clipped to x < 5: only [4.5, 5) of the columns is left.
+    image clipped(20, 20);
+    REQUIRE(render::raster_squares(clipped.cr, {{5.25, 5.5}}, 1.5, {1, 0, 0, 1}, {0, 0, 5, 20}));
+    CHECK(clipped.at(5, 5) == 0);
+    CHECK(clipped.sum(24) == doctest::Approx(0.75).epsilon(0.02));
+    // Over an opaque background: half-transparent red over white at full coverage.
+    image over(4, 4);
+    cairo_set_source_rgb(over.cr, 1, 1, 1);
+    cairo_paint(over.cr);
+    REQUIRE(render::raster_squares(over.cr, {{2, 2}}, 2, {1, 0, 0, 0.5}, {0, 0, 4, 4}));
+    CHECK(over.at(1, 1) == 0xFFFF7F7Fu);  // alpha 0.5 is 128 of 255: green, blue 255 (255 - 128) / 255 = 127
+    CHECK(over.at(0, 0) == 0xFFFFFFFFu);
+    // Scaled: 2 device pixels a unit.
+    image scaled(20, 20);
+    cairo_scale(scaled.cr, 2, 2);
+    REQUIRE(render::raster_squares(scaled.cr, {{3, 3}}, 1, {0, 0, 0, 1}, {0, 0, 10, 10}));
+    CHECK(scaled.sum(24) == doctest::Approx(4.0));
+    CHECK((scaled.at(5, 5) >> 24) == 255);
+    CHECK(scaled.at(4, 4) == 0);
+}
+
+TEST_CASE("raster squares: not applied to vector surfaces, rotated pages or pushed groups") {
+    cairo_surface_t* pdf = cairo_pdf_surface_create_for_stream(nullptr, nullptr, 100, 100);
+    cairo_t* cr = cairo_create(pdf);
+    CHECK_FALSE(render::raster_squares(cr, {{5, 5}}, 1, {0, 0, 0, 1}, {0, 0, 100, 100}));
+    cairo_destroy(cr);
+    cairo_surface_destroy(pdf);
+    image rotated(20, 20);
+    cairo_rotate(rotated.cr, 0.3);
+    CHECK_FALSE(render::raster_squares(rotated.cr, {{5, 5}}, 1, {0, 0, 0, 1}, {0, 0, 20, 20}));
+    image grouped(20, 20);
+    cairo_push_group(grouped.cr);
+    CHECK_FALSE(render::raster_squares(grouped.cr, {{5, 5}}, 1, {0, 0, 0, 1}, {0, 0, 20, 20}));
+    cairo_pattern_destroy(cairo_pop_group(grouped.cr));
+    CHECK(rotated.sum(24) == 0);
+}
