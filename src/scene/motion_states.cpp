@@ -16,7 +16,14 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
       times_(std::move(times)),
       chunk_frames_(std::max<long long>(8, state_budget / std::max<long long>(1, static_cast<long long>(motions_.size())))),
       opt_(opt), keep_back_(keep_back), threads_(std::max(1, threads)) {
-    for (const auto& mo : motions_) last_.push_back(mo.start);
+    for (const auto& mo : motions_) {
+        last_.push_back(mo.start);
+        const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple &&
+                            (opt_.how == sim::method::automatic || opt_.how == sim::method::exact);
+        // The frames' spacing as simple_exact::at(span) takes it over all of them at once.
+        const long double h = times_.size() >= 2 ? static_cast<long double>(times_[1]) - times_[0] : 0.0L;
+        exact_.push_back(closed ? std::make_unique<closed_form>(mo.m, mo.start, h) : nullptr);
+    }
 }
 
 double motion_states::seconds() const {
@@ -39,6 +46,8 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
             const motion& mo = motions_[i];
             if (mo.at_frame) {
                 for (long long k = out->first; k < end; ++k) out->x[i].push_back(mo.at_frame(k));
+            } else if (exact_[i]) {
+                out->x[i] = sim::simulate_exact(mo.m, exact_[i]->samples, std::span(times_).subspan(std::size_t(out->first), std::size_t(end - out->first))).x;
             } else {
                 const sim::state4& s = last_[i];
                 out->x[i] = sim::simulate(mo.m, {s[0], s[1], s[2], s[3]}, local, opt_).x;

@@ -16,8 +16,9 @@
 namespace kyvadlo::scene {
 
 // One motion: integrated from `start` (each chunk continues from the previous chunk's last
-// state, so a motion is the same whatever asks for it and in whatever order), or, where
-// `at_frame` is set, a state given directly for each frame (a closed form).
+// state, so a motion is the same whatever asks for it and in whatever order; an undamped simple
+// pendulum, whose method is the closed form, is evaluated from its start), or, where `at_frame`
+// is set, a state given directly for each frame (a closed form).
 struct motion {
     sim::model m;
     sim::state4 start{};
@@ -74,6 +75,17 @@ private:
     std::map<long long, std::shared_ptr<const chunk>> chunks_;
     long long next_chunk_ = 0;           // the next chunk to compute
     std::vector<sim::state4> last_;      // each motion's state at the last computed frame
+    // The closed form of each undamped simple pendulum, built once from its start, and its
+    // sampler, which carries on from chunk to chunk (null for the others).
+    struct closed_form {
+        sim::simple_exact solution;
+        sim::simple_exact_samples samples;
+        closed_form(const sim::model& m, const sim::state4& x0, long double h)
+            : solution(m.g / m.l, x0[0], x0[1]), samples(solution, h) {}
+        closed_form(const closed_form&) = delete;
+        closed_form& operator=(const closed_form&) = delete;
+    };
+    std::vector<std::unique_ptr<closed_form>> exact_;
     double seconds_ = 0;
 };
 

@@ -86,63 +86,81 @@ std::vector<state2> simple_exact::at(std::span<const double> times) const {
     std::vector<state2> out;
     out.reserve(times.size());
     const std::size_t n = times.size();
-    const bool stepping = n >= 3 && jac_ && (regime_ == motion_regime::rotation || kp_ > 0.0L);
     long double h = 0.0L;
-    if (stepping) {
+    if (n >= 3) {
         h = static_cast<long double>(times[1]) - times[0];
         for (std::size_t i = 2; i < n && h > 0.0L; ++i)
             if (std::fabs(static_cast<long double>(times[i]) - times[0] - h * static_cast<long double>(i)) > 1e-12L * (1.0L + std::fabs(times[i])))
                 h = 0.0L;
     }
-    // Not equally spaced, or steps of half a quarter period or of u = 1 and more (coarse steps
-    // gain nothing, and am's unwrapping by the first-order prediction needs small ones).
-    if (!stepping || !(h > 0.0L) || scale_ * h >= std::min(1.0L, 0.5L * jac_->quarter_period())) {
+    if (!(h > 0.0L)) {
         for (double t : times) out.push_back(at(t));
         return out;
     }
+    simple_exact_samples samples(*this, h);
+    for (double t : times) out.push_back(samples.next(t));
+    return out;
+}
+
+simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h) : e_(&e), h_(h) {
+    // Steps of half a quarter period or of u = 1 and more gain nothing (and am's unwrapping by
+    // the first-order prediction needs small ones): those samples are computed one by one.
+    stepping_ = e.jac_ && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L) && h_ > 0.0L &&
+                e.scale_ * h_ < std::min(1.0L, 0.5L * e.jac_->quarter_period());
     // The step's values in long double: every sample of a block builds on them.
-    const jacobi_values d = jac_->at_precise(scale_ * h);
-    const long double k2 = k_ * k_, kp2 = kp_ * kp_, two_pi = 2.0L * pi_l;
+    if (stepping_) d_ = e.jac_->at_precise(e.scale_ * h_);
+}
+
+state2 simple_exact_samples::next(double t) {
+    const simple_exact& e = *e_;
+    if (!stepping_) return e.at(t);
     constexpr std::size_t block = 32;
-    for (std::size_t i0 = 0; i0 < n; i0 += block) {
-        jacobi_values j = jac_->at(scale_ * static_cast<long double>(times[i0]) + u0_);
-        for (std::size_t i = i0; i < std::min(n, i0 + block); ++i) {
-            if (i > i0) {
-                // sn, cn, dn of u + h from those of u and h; dn then from cn (stable near u = K).
-                const long double den = 1.0L - k2 * j.sn * j.sn * d.sn * d.sn;
-                const long double sn = (j.sn * d.cn * d.dn + d.sn * j.cn * j.dn) / den;
-                const long double cn = (j.cn * d.cn - j.sn * d.sn * j.dn * d.dn) / den;
-                const long double predicted = j.am + scale_ * h * j.dn;  // am grows at the rate dn
-                // Back onto sn^2 + cn^2 = 1: off it, errors grow from step to step (by 10x in
-                // three steps of u = 1.3 at 170 deg without this).
-                const long double norm = std::sqrt(sn * sn + cn * cn);
-                j.sn = sn / norm;
-                j.cn = cn / norm;
-                j.dn = std::sqrt(kp2 + k2 * j.cn * j.cn);
-                if (regime_ == motion_regime::rotation) {  // am, the angle itself, only here
-                    const long double p = std::atan2(double(sn), double(cn));
-                    j.am = p + two_pi * std::nearbyint((predicted - p) / two_pi);
-                }
-            }
-            long double phi, v;
-            if (regime_ == motion_regime::libration) {
-                phi = 2.0L * std::atan2(double(k_ * j.sn), double(j.dn));
-                v = 2.0L * kk_ * w_ * j.cn;
-            } else {
-                phi = sign_ * 2.0L * j.am;
-                v = sign_ * 2.0L * kk_ * w_ * j.dn;
-            }
-            // The stepped time is t0 + m h; the sample's own time differs by its rounding (an
-            // ulp of t, v dt ~ 1e-14 rad): first-order corrections make it the sample's.
-            const long double dt = static_cast<long double>(times[i]) - (static_cast<long double>(times[i0]) + h * static_cast<long double>(i - i0));
-            if (dt != 0.0L) {
-                phi += v * dt;
-                v -= w_ * w_ * std::sin(double(phi)) * dt;
-            }
-            out.push_back({double(phi + offset_), double(v)});
+    if (count_ % block == 0) {
+        // Anchored afresh every 32 samples.
+        anchor_t_ = t;
+        count_ = 0;
+        j_ = e.jac_->at(e.scale_ * anchor_t_ + e.u0_);
+    } else {
+        // sn, cn, dn of u + h from those of u and h; dn then from cn (stable near u = K).
+        const long double k2 = e.k_ * e.k_, kp2 = e.kp_ * e.kp_;
+        jacobi_values& j = j_;
+        const jacobi_values& d = d_;
+        const long double den = 1.0L - k2 * j.sn * j.sn * d.sn * d.sn;
+        const long double sn = (j.sn * d.cn * d.dn + d.sn * j.cn * j.dn) / den;
+        const long double cn = (j.cn * d.cn - j.sn * d.sn * j.dn * d.dn) / den;
+        const long double predicted = j.am + e.scale_ * h_ * j.dn;  // am grows at the rate dn
+        // Back onto sn^2 + cn^2 = 1: off it, errors grow from step to step (by 10x in three
+        // steps of u = 1.3 at 170 deg without this).
+        const long double norm = std::sqrt(sn * sn + cn * cn);
+        j.sn = sn / norm;
+        j.cn = cn / norm;
+        j.dn = std::sqrt(kp2 + k2 * j.cn * j.cn);
+        if (e.regime_ == motion_regime::rotation) {  // am, the angle itself, only here
+            const long double two_pi = 2.0L * pi_l;
+            const long double p = std::atan2(double(sn), double(cn));
+            j.am = p + two_pi * std::nearbyint((predicted - p) / two_pi);
         }
     }
-    return out;
+    const jacobi_values& j = j_;
+    long double phi, v, sin_phi;
+    if (e.regime_ == motion_regime::libration) {
+        phi = 2.0L * std::atan2(double(e.k_ * j.sn), double(j.dn));
+        v = 2.0L * e.kk_ * e.w_ * j.cn;
+        sin_phi = 2.0L * e.k_ * j.sn * j.dn;  // sin(phi/2) = k sn, cos(phi/2) = dn
+    } else {
+        phi = e.sign_ * 2.0L * j.am;
+        v = e.sign_ * 2.0L * e.kk_ * e.w_ * j.dn;
+        sin_phi = e.sign_ * 2.0L * j.sn * j.cn;  // phi/2 = am: sin = sn, cos = cn
+    }
+    // The stepped time is t0 + m h; the sample's own time differs by its rounding (an ulp of
+    // t, v dt ~ 1e-14 rad): first-order corrections make it the sample's.
+    const long double dt = static_cast<long double>(t) - (anchor_t_ + h_ * static_cast<long double>(count_));
+    if (dt != 0.0L) {
+        phi += v * dt;
+        v -= e.w_ * e.w_ * sin_phi * dt;
+    }
+    ++count_;
+    return {double(phi + e.offset_), double(v)};
 }
 
 double simple_exact::period() const {

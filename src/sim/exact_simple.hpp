@@ -39,6 +39,7 @@ public:
     double period() const;
 
 private:
+    friend class simple_exact_samples;
     motion_regime regime_ = motion_regime::libration;
     long double w_ = 1.0L;
     long double k_ = 0.0L, kp_ = 1.0L;  // modulus and complementary modulus used by sn, cn
@@ -49,6 +50,26 @@ private:
     long double phi0r_ = 0.0L;          // phi0 reduced to (-pi, pi]
     long double kk_ = 1.0L;             // k for the velocity amplitude 2 k w
     std::optional<jacobi_elliptic> jac_;  // sn, cn, dn of the modulus k_
+};
+
+// One motion's states at equally spaced times t0, t0 + h, t0 + 2h, ... asked for one after
+// another, across as many calls as the caller likes (an animation's chunks of frames): what
+// simple_exact::at(span) computes for the same times, without starting afresh at every call.
+// The solution must outlive the sampler.
+class simple_exact_samples {
+public:
+    simple_exact_samples(const simple_exact& e, long double h);
+    // The next sample; `t` is its time (t0 + i h to within the times' own rounding).
+    state2 next(double t);
+
+private:
+    const simple_exact* e_;
+    bool stepping_ = false;
+    long double h_ = 0.0L;
+    jacobi_values d_{};        // the step's values
+    jacobi_values j_{};        // the last sample's
+    long double anchor_t_ = 0.0L;
+    std::size_t count_ = 0;    // samples since the last anchor
 };
 
 }  // namespace kyvadlo::sim

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -169,6 +170,26 @@ static trajectory simulate_unlogged(const model& m, const initial_state& s, std:
                         times, o);
         break;
     }
+    return tr;
+}
+
+trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::span<const double> times) {
+    if (m.kind != model_kind::simple) throw std::logic_error("simulate_exact: the closed form is of the simple pendulum");
+    const auto t0 = std::chrono::steady_clock::now();
+    trajectory tr;
+    tr.m = m;
+    tr.t.assign(times.begin(), times.end());
+    tr.used = method::exact;
+    tr.x.reserve(times.size());
+    for (double t : times) {
+        const state2 x = samples.next(t);
+        tr.x.push_back({x[0], x[1], 0.0, 0.0});
+    }
+    tr.error_estimate = closed_form_error(m, times, tr.x);
+    tr.error_basis = "closed form, rounding level";
+    if (detail::sim_log_open())
+        detail::sim_log_add({tr.used, 0, 0, tr.error_estimate, times.size(),
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
     return tr;
 }
 

@@ -2,6 +2,7 @@
 // estimate of its error.
 #pragma once
 
+#include "sim/exact_simple.hpp"
 #include "sim/integrate.hpp"
 #include "sim/params.hpp"
 
@@ -32,6 +33,12 @@ std::vector<double> sample_times(double t_end, std::size_t n);
 // trajectory at `times` (ascending, >= 0). Integration failures throw numeric_error.
 trajectory simulate(const model& m, const initial_state& s, std::span<const double> times,
                     const integrate_options& opt);
+
+// The closed form of an undamped simple pendulum (m.kind == simple) at the next of its equally
+// spaced `times`, from a sampler the caller keeps (exact_simple.hpp): what simulate gives with
+// method::exact over all the times, a few at a time (an animation's chunks of frames). Logged
+// like simulate.
+trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::span<const double> times);
 
 // The fixed step used for rk4/symplectic when none is given: (T / 2 pi) tol^(1/4).
 double default_fixed_step(const model& m, double tol);

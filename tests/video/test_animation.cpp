@@ -165,6 +165,37 @@ TEST_CASE("animation: motion states computed a chunk at a time agree with one in
     CHECK_THROWS_AS(st.get(0, 199), std::logic_error);
 }
 
+TEST_CASE("animation: an undamped pendulum's states, a chunk at a time, are the closed form over all frames, bit for bit") {
+    sim::model m;
+    m.kind = sim::model_kind::simple;
+    std::vector<double> times;
+    for (int k = 0; k < 300; ++k) times.push_back(k / 60.0);  // rounded like a video's frame times
+    sim::integrate_options o;
+    o.estimate_error = false;
+    std::vector<scene::motion> motions;
+    // Libration at 10 and 170 degrees, a rotation, and one pendulum at rest.
+    for (const auto& x0 : {sim::state4{0.17, 0, 0, 0}, sim::state4{2.97, 0, 0, 0}, sim::state4{0.2, 7.0, 0, 0}, sim::state4{0, 0, 0, 0}})
+        motions.push_back({m, x0, {}});
+    // Chunks of 8 frames: the sampler carries on across 38 of them.
+    scene::motion_states st(motions, times, o, 10, 2, 32);
+    REQUIRE(st.chunk_frames() == 8);
+    std::vector<sim::trajectory> whole;
+    for (const auto& mo : motions) {
+        whole.push_back(sim::simulate(m, {mo.start[0], mo.start[1], 0, 0}, times, o));
+        REQUIRE(whole.back().used == sim::method::exact);
+    }
+    std::vector<int> differ(motions.size(), 0);
+    for (long long k = 0; k < 300; ++k) {
+        const auto w = st.get(k, k);
+        for (std::size_t i = 0; i < motions.size(); ++i)
+            if (w(i, k)[0] != whole[i].x[std::size_t(k)][0] || w(i, k)[1] != whole[i].x[std::size_t(k)][1]) ++differ[i];
+    }
+    for (std::size_t i = 0; i < motions.size(); ++i) {
+        CAPTURE(i);
+        CHECK(differ[i] == 0);
+    }
+}
+
 TEST_CASE("animation: frames drawn over the cached background, restored and converted where they move, have the pixels of frames drawn whole") {
     scene::parse_options po;
     po.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
