@@ -24,6 +24,46 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
         const long double h = times_.size() >= 2 ? static_cast<long double>(times_[1]) - times_[0] : 0.0L;
         exact_.push_back(closed ? std::make_unique<closed_form>(mo.m, mo.start, h) : nullptr);
     }
+    producer_ = std::thread([this] { produce(); });
+}
+
+motion_states::~motion_states() {
+    {
+        std::lock_guard lock(m_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    producer_.join();
+}
+
+// Chunks in order, each as soon as it is wanted; `last_` and the samplers are this thread's alone.
+void motion_states::produce() {
+    const long long total = (static_cast<long long>(times_.size()) + chunk_frames_ - 1) / chunk_frames_;
+    for (long long c = 0; c < total; ++c) {
+        {
+            std::unique_lock lock(m_);
+            wake_.wait(lock, [&] { return stop_ || c <= wanted_; });
+            if (stop_) return;
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        std::shared_ptr<const chunk> out;
+        try {
+            out = compute(c);
+        } catch (...) {
+            std::lock_guard lock(m_);
+            failure_ = std::current_exception();
+            wake_.notify_all();
+            return;
+        }
+        if (stop_) return;  // abandoned part way
+        {
+            std::lock_guard lock(m_);
+            chunks_[c] = std::move(out);
+            next_chunk_ = c + 1;
+            seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+        wake_.notify_all();
+    }
 }
 
 double motion_states::seconds() const {
@@ -42,7 +82,7 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
     for (long long k = out->first; k < end; ++k) local.push_back(times_[std::size_t(k)] - t_prev);
     out->x.resize(motions_.size());
     auto run = [&](std::size_t i0, std::size_t i1) {
-        for (std::size_t i = i0; i < i1; ++i) {
+        for (std::size_t i = i0; i < i1 && !stop_.load(std::memory_order_relaxed); ++i) {
             const motion& mo = motions_[i];
             if (mo.at_frame) {
                 for (long long k = out->first; k < end; ++k) out->x[i].push_back(mo.at_frame(k));
@@ -73,6 +113,7 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
         for (const auto& f : failures)
             if (f) std::rethrow_exception(f);
     }
+    if (stop_) return out;  // incomplete: thrown away
     for (std::size_t i = 0; i < count; ++i) last_[i] = out->x[i].back();
     return out;
 }
@@ -80,14 +121,15 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
 motion_states::window motion_states::get(long long first, long long last) {
     const long long n = static_cast<long long>(times_.size());
     if (first < 0 || last < first || last >= n) throw std::logic_error(fmt::format("motion_states: frames {}..{} of {}", first, last, n));
-    std::lock_guard lock(m_);
+    std::unique_lock lock(m_);
     const long long c0 = first / chunk_frames_, c1 = last / chunk_frames_;
-    while (next_chunk_ <= c1) {
-        const auto t0 = std::chrono::steady_clock::now();
-        chunks_[next_chunk_] = compute(next_chunk_);
-        ++next_chunk_;
-        seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    newest_ = std::max(newest_, last);
+    if (wanted_ < c1 + 1) {
+        wanted_ = c1 + 1;  // and one ahead
+        wake_.notify_all();
     }
+    wake_.wait(lock, [&] { return next_chunk_ > c1 || failure_; });
+    if (next_chunk_ <= c1) std::rethrow_exception(failure_);
     window w;
     w.first_chunk_ = c0;
     w.chunk_frames_ = chunk_frames_;
@@ -97,8 +139,8 @@ motion_states::window motion_states::get(long long first, long long last) {
             throw std::logic_error(fmt::format("motion_states: frame {} was forgotten (keep_back {} too short)", c * chunk_frames_, keep_back_));
         w.chunks_.push_back(it->second);
     }
-    // Forget chunks that end before any frame that can still be asked for.
-    const long long oldest = (next_chunk_ * chunk_frames_ - 1) - chunk_frames_ - keep_back_;
+    // Forget chunks that end before any frame that can still be asked for (a chunk to spare).
+    const long long oldest = newest_ - chunk_frames_ - keep_back_;
     while (!chunks_.empty() && (chunks_.begin()->first + 1) * chunk_frames_ - 1 < oldest) chunks_.erase(chunks_.begin());
     return w;
 }

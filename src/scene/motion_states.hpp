@@ -7,10 +7,14 @@
 #include "sim/params.hpp"
 #include "sim/simulate.hpp"
 
+#include <atomic>
+#include <condition_variable>
+#include <exception>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 namespace kyvadlo::scene {
@@ -32,6 +36,9 @@ public:
     // motions in parallel.
     motion_states(std::vector<motion> motions, std::vector<double> times, sim::integrate_options opt, long long keep_back,
                   int threads, long long state_budget = 1LL << 18);
+    ~motion_states();
+    motion_states(const motion_states&) = delete;
+    motion_states& operator=(const motion_states&) = delete;
 
     struct chunk {
         long long first = 0;                     // its first frame
@@ -52,7 +59,9 @@ public:
         std::vector<std::shared_ptr<const chunk>> chunks_;
     };
 
-    // Thread-safe; computes what is missing (in order) and forgets what is too old.
+    // Thread-safe; waits for what is not computed yet and forgets what is too old. The chunks
+    // are computed in order by a thread of their own, one chunk ahead of the newest frame asked
+    // for, so that drawing rarely waits (the states do not depend on that timing).
     window get(long long first, long long last);
 
     std::size_t size() const { return motions_.size(); }
@@ -64,6 +73,7 @@ public:
 
 private:
     std::shared_ptr<const chunk> compute(long long c);
+    void produce();
 
     std::vector<motion> motions_;
     std::vector<double> times_;
@@ -72,8 +82,14 @@ private:
     long long keep_back_;
     int threads_;
     mutable std::mutex m_;
+    std::condition_variable wake_;       // a chunk is wanted, or one is ready, or stop
     std::map<long long, std::shared_ptr<const chunk>> chunks_;
     long long next_chunk_ = 0;           // the next chunk to compute
+    long long wanted_ = -1;              // the last chunk to compute before waiting
+    long long newest_ = 0;               // the newest frame asked for
+    std::atomic<bool> stop_{false};      // the chunk being computed is abandoned
+    std::exception_ptr failure_;         // what computing a chunk threw
+    std::thread producer_;
     std::vector<sim::state4> last_;      // each motion's state at the last computed frame
     // The closed form of each undamped simple pendulum, built once from its start, and its
     // sampler, which carries on from chunk to chunk (null for the others).
