@@ -8,10 +8,12 @@ namespace kyvadlo::render {
 
 namespace {
 
-// x / 255 rounded to nearest, for 0 <= x <= 255 * 255.
-inline std::uint32_t div255(std::uint32_t x) {
-    x += 128;
-    return (x + (x >> 8)) >> 8;
+// Two 8-bit channels in the low bytes of 16-bit lanes (mask 0x00FF00FF) blended: d keep + s a,
+// divided by 255 rounded to nearest, lane by lane. With a + keep = 255 a lane holds at most
+// 255 * 255 + 128 + 254 < 2^16: nothing carries into the next.
+inline std::uint32_t blend2(std::uint32_t d, std::uint32_t s, std::uint32_t a, std::uint32_t keep) {
+    const std::uint32_t t = d * keep + s * a + 0x00800080u;
+    return ((t + ((t >> 8) & 0x00FF00FFu)) >> 8) & 0x00FF00FFu;
 }
 
 // The length of [a0, a1) within the pixel [i, i + 1).
@@ -42,6 +44,7 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
     const std::uint32_t r8 = std::uint32_t(std::lround(255 * std::clamp(c.r, 0.0, 1.0)));
     const std::uint32_t g8 = std::uint32_t(std::lround(255 * std::clamp(c.g, 0.0, 1.0)));
     const std::uint32_t b8 = std::uint32_t(std::lround(255 * std::clamp(c.b, 0.0, 1.0)));
+    const std::uint32_t src_rb = (r8 << 16) | b8, src_ag = (255u << 16) | g8;  // the colour, opaque
 
     cairo_surface_flush(s);
     std::uint8_t* data = cairo_image_surface_get_data(s);
@@ -63,11 +66,7 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
                 const std::uint32_t a = std::uint32_t(cover_x[std::size_t(i - i0)] * cy + 0.5);
                 if (a == 0) continue;
                 const std::uint32_t d = row[i], keep = 255 - a;
-                const std::uint32_t da = div255(255 * a + (d >> 24) * keep);
-                const std::uint32_t dr = div255(r8 * a + ((d >> 16) & 255) * keep);
-                const std::uint32_t dg = div255(g8 * a + ((d >> 8) & 255) * keep);
-                const std::uint32_t db = div255(b8 * a + (d & 255) * keep);
-                row[i] = (da << 24) | (dr << 16) | (dg << 8) | db;
+                row[i] = blend2(d & 0x00FF00FFu, src_rb, a, keep) | (blend2((d >> 8) & 0x00FF00FFu, src_ag, a, keep) << 8);
             }
         }
         dx0 = std::min(dx0, i0);

@@ -277,8 +277,11 @@ render::figure frame(const animation& an, long long k, bool fixed = true) {
                     cloud.marker_size_pt = 1.3;
                     cloud.s.c = render::sample(st.map, (b + 0.5) / bins);
                     render::polyline pts;
-                    for (std::size_t m = n * b / bins; m < n * (b + 1) / bins; ++m)
-                        pts.push_back({xs(pp.first_motion + m, k)[0], xs(pp.first_motion + m, k)[1]});
+                    pts.reserve(n / bins + 1);
+                    for (std::size_t m = n * b / bins; m < n * (b + 1) / bins; ++m) {
+                        const sim::state4& x = xs(pp.first_motion + m, k);
+                        pts.push_back({x[0], x[1]});
+                    }
                     cloud.lines.push_back(std::move(pts));
                     out.layers.emplace_back(std::move(cloud));
                 }
