@@ -59,14 +59,18 @@ struct double_rhs : rhs_counter {
         const V phi = x[0], dphi = x[1], gam = x[2], dgam = x[3];
         const V M1(m1), M2(m2), L1(l1), L2(l2), G(g);
         const V d = gam - phi;
-        const V sd = sin(d), cd = cos(d);
-        const V den = V(2) * M1 + M2 - M2 * cos(V(2) * d);
+        // Two angles' sines and cosines (one sincos each) give the rest:
+        // D = 2 m1 + m2 - m2 cos 2d = 2 (m1 + m2 sin^2 d), and
+        // sin(2 gamma - phi) = sin(2d + phi) = 2 sd cd cos phi + (1 - 2 sd^2) sin phi.
+        const V sd = sin(d), cd = cos(d), sp = sin(phi), cp = cos(phi);
+        const V den = V(2) * (M1 + M2 * sd * sd);
+        const V s2g = V(2) * sd * cd * cp + (V(1) - V(2) * sd * sd) * sp;
         dx[0] = dphi;
-        dx[1] = -(G * (V(2) * M1 + M2) * sin(phi) - G * M2 * sin(V(2) * gam - phi) -
+        dx[1] = -(G * (V(2) * M1 + M2) * sp - G * M2 * s2g -
                   V(2) * M2 * sd * (L1 * dphi * dphi * cd + L2 * dgam * dgam)) /
                 (L1 * den);
         dx[2] = dgam;
-        dx[3] = -(V(2) * sd * ((M1 + M2) * (G * cos(phi) + L1 * dphi * dphi) +
+        dx[3] = -(V(2) * sd * ((M1 + M2) * (G * cp + L1 * dphi * dphi) +
                                L2 * M2 * dgam * dgam * cd)) /
                 (L2 * den);
     }

@@ -36,7 +36,9 @@ TEST_CASE("lyapunov: a chaotic orbit's exponent is reproducible and both methods
     const double b = sim::largest_lyapunov(m, s, o).lambda_max;
     MESSAGE("variational ", a, " 1/s, two trajectories ", b, " 1/s");
     CHECK(a > 1.0);
-    CHECK(b == doctest::Approx(a).epsilon(0.05));
+    // Finite-time estimates of one orbit: they wander by a few per cent with the horizon (and
+    // with the equations' rounding, which chaos amplifies). 8 % apart at most, relative.
+    CHECK(b == doctest::Approx(a).epsilon(0.08).scale(0));
 }
 
 TEST_CASE("lyapunov: the predictability horizon") {
