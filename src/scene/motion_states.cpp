@@ -80,17 +80,21 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
     const double t_prev = c == 0 ? 0.0 : times_[std::size_t(out->first - 1)];
     std::vector<double> local;
     for (long long k = out->first; k < end; ++k) local.push_back(times_[std::size_t(k)] - t_prev);
-    out->x.resize(motions_.size());
+    out->frames = std::size_t(end - out->first);
+    out->x.resize(motions_.size() * out->frames);
     auto run = [&](std::size_t i0, std::size_t i1) {
         for (std::size_t i = i0; i < i1 && !stop_.load(std::memory_order_relaxed); ++i) {
             const motion& mo = motions_[i];
+            auto to = out->x.begin() + long(i * out->frames);
             if (mo.at_frame) {
-                for (long long k = out->first; k < end; ++k) out->x[i].push_back(mo.at_frame(k));
+                for (long long k = out->first; k < end; ++k) *to++ = mo.at_frame(k);
             } else if (exact_[i]) {
-                out->x[i] = sim::simulate_exact(mo.m, exact_[i]->samples, std::span(times_).subspan(std::size_t(out->first), std::size_t(end - out->first))).x;
+                const auto tr = sim::simulate_exact(mo.m, exact_[i]->samples, std::span(times_).subspan(std::size_t(out->first), out->frames));
+                std::copy(tr.x.begin(), tr.x.end(), to);
             } else {
                 const sim::state4& s = last_[i];
-                out->x[i] = sim::simulate(mo.m, {s[0], s[1], s[2], s[3]}, local, opt_).x;
+                const auto tr = sim::simulate(mo.m, {s[0], s[1], s[2], s[3]}, local, opt_);
+                std::copy(tr.x.begin(), tr.x.end(), to);
             }
         }
     };
@@ -114,7 +118,7 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
             if (f) std::rethrow_exception(f);
     }
     if (stop_) return out;  // incomplete: thrown away
-    for (std::size_t i = 0; i < count; ++i) last_[i] = out->x[i].back();
+    for (std::size_t i = 0; i < count; ++i) last_[i] = out->x[(i + 1) * out->frames - 1];
     return out;
 }
 

@@ -41,8 +41,9 @@ public:
     motion_states& operator=(const motion_states&) = delete;
 
     struct chunk {
-        long long first = 0;                     // its first frame
-        std::vector<std::vector<sim::state4>> x;  // [motion][frame - first]
+        long long first = 0;         // its first frame
+        std::size_t frames = 0;      // how many
+        std::vector<sim::state4> x;  // [motion * frames + frame - first]: one block, not one per motion
     };
 
     // Frames [first, last] of every motion; holds what it covers alive.
@@ -50,7 +51,7 @@ public:
     public:
         const sim::state4& operator()(std::size_t motion, long long frame) const {
             const auto& c = *chunks_[std::size_t(frame / chunk_frames_ - first_chunk_)];
-            return c.x[motion][std::size_t(frame - c.first)];
+            return c.x[motion * c.frames + std::size_t(frame - c.first)];
         }
 
     private:
