@@ -32,7 +32,8 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st);
 void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout);
 
 // Rectangles on the page (pt) that hold every mark draw_moving makes for this figure: one per
-// moving layer (clipped to its plot) and per legend drawn with them. Outside them draw_moving
+// moving layer (one per marker for a layer of markers alone), clipped to its plot, and one per
+// legend drawn with them. Outside them draw_moving
 // leaves the page as it was, so an animation's frame differs from its background only there.
 // Anti-aliasing may reach a device pixel further.
 std::vector<rect> moving_bounds(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout);

@@ -589,6 +589,18 @@ std::vector<rect> moving_bounds(cairo_t* cr, const figure& fig, const style& st,
         if (!p.axes_shown || !has_moving_layers(p)) continue;
         const transform tr{p.x, p.y, layout.plots[i]};
         for (std::size_t k = p.fixed_layers; k < p.layers.size(); ++k) {
+            const auto* l = std::get_if<line_layer>(&p.layers[k]);
+            if (l && !l->line && l->marker != marker_kind::none && l->arrows_per_line == 0) {
+                // Markers alone (a cloud of points): a box for each, not one round them all.
+                const double reach = 0.6 * l->marker_size_pt;
+                for (const auto& pl : l->lines)
+                    for (const auto& pt : pl) {
+                        const point q = tr(pt);
+                        const rect r = intersect({q.x - reach, q.y - reach, 2 * reach, 2 * reach}, tr.plot);
+                        if (std::isfinite(q.x) && std::isfinite(q.y) && r.w > 0 && r.h > 0) out.push_back(r);
+                    }
+                continue;
+            }
             const rect r = intersect(layer_bounds(cr, tr, p.layers[k], st), tr.plot);
             if (r.w > 0 && r.h > 0) out.push_back(r);
         }

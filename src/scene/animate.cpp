@@ -394,32 +394,46 @@ struct canvas {
     canvas& operator=(const canvas&) = delete;
 };
 
-// Boxes merged while one box holding two costs no more pixels than the two (plus a little:
-// every box has a cost of its own), so that overlapping marks are not restored twice.
-std::vector<video::pixel_box> merged(std::vector<video::pixel_box> boxes) {
-    const long long per_box = 2048;
-    for (bool again = true; again;) {
-        again = false;
-        for (std::size_t i = 0; i < boxes.size() && !again; ++i)
-            for (std::size_t j = i + 1; j < boxes.size() && !again; ++j) {
-                const auto& a = boxes[i];
-                const auto& b = boxes[j];
-                const video::pixel_box h{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
-                if (h.area() <= a.area() + b.area() + per_box) {
-                    boxes[i] = h;
-                    boxes.erase(boxes.begin() + long(j));
-                    again = true;
-                }
-            }
+// Where frames differ from the background, as tiles of 32 x 32 pixels (even, for chroma's 2 x 2
+// blocks): marks of any shape and number (a cloud's 20 000 squares, a trail's box) are set in
+// it and read back as runs of tiles, row by row, which restoring and converting take at once.
+class tile_map {
+public:
+    static constexpr int tile = 32;
+    tile_map(int width, int height)
+        : w_(width), h_(height), nx_((width + tile - 1) / tile), ny_((height + tile - 1) / tile), set_(std::size_t(nx_) * std::size_t(ny_), 0) {}
+    void mark(const video::pixel_box& b) {
+        if (b.empty()) return;
+        const int i0 = std::max(0, b.x0 / tile), i1 = std::min(nx_ - 1, (b.x1 - 1) / tile);
+        const int j0 = std::max(0, b.y0 / tile), j1 = std::min(ny_ - 1, (b.y1 - 1) / tile);
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)] = 1;
     }
-    return boxes;
-}
+    std::vector<video::pixel_box> boxes() const {
+        std::vector<video::pixel_box> out;
+        for (int j = 0; j < ny_; ++j)
+            for (int i = 0; i < nx_;) {
+                if (!set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)]) {
+                    ++i;
+                    continue;
+                }
+                const int i0 = i;
+                while (i < nx_ && set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)]) ++i;
+                out.push_back({i0 * tile, j * tile, std::min(w_, i * tile), std::min(h_, (j + 1) * tile)});
+            }
+        return out;
+    }
+
+private:
+    int w_, h_, nx_, ny_;
+    std::vector<std::uint8_t> set_;
+};
 
 // What does not move, drawn once: the background of every frame and the layout that the
 // moving parts are drawn in. Frame k is then the background with frame k's moving layers
 // drawn over it: the same bytes as drawing the whole frame (tested), for much less work. Only
-// what the canvas's previous frame drew is restored, and only where frame k draws (and where
-// the reused yuv buffers' earlier frame drew) is converted.
+// the tiles the canvas's previous frame drew on are restored, and only the tiles frame k draws
+// on (and those the reused yuv buffer's earlier frame drew on) are converted.
 class fixed_background {
 public:
     explicit fixed_background(const animation& an)
@@ -459,17 +473,18 @@ public:
         cairo_t* cr = cairo_create(c.surface);
         const render::figure fig = frame(an, k, false);
         render::draw_moving(cr, fig, an.sc.style, layout_);
-        // The page boxes in device pixels, a pixel wider for anti-aliasing.
-        std::vector<video::pixel_box> boxes;
+        // The page boxes in device pixels, a pixel wider for anti-aliasing, as tiles.
+        tile_map tiles(w, h);
+        cairo_matrix_t m;  // user to device (a scale and a shift on the video's surfaces)
+        cairo_get_matrix(cr, &m);
         for (const auto& r : render::moving_bounds(cr, fig, an.sc.style, layout_)) {
             double x0 = r.x, y0 = r.y, x1 = r.x + r.w, y1 = r.y + r.h;
-            cairo_user_to_device(cr, &x0, &y0);
-            cairo_user_to_device(cr, &x1, &y1);
-            const video::pixel_box b{std::max(0, int(std::floor(std::min(x0, x1))) - 1), std::max(0, int(std::floor(std::min(y0, y1))) - 1),
-                                     std::min(w, int(std::ceil(std::max(x0, x1))) + 1), std::min(h, int(std::ceil(std::max(y0, y1))) + 1)};
-            if (!b.empty()) boxes.push_back(b);
+            cairo_matrix_transform_point(&m, &x0, &y0);
+            cairo_matrix_transform_point(&m, &x1, &y1);
+            tiles.mark({std::max(0, int(std::floor(std::min(x0, x1))) - 1), std::max(0, int(std::floor(std::min(y0, y1))) - 1),
+                        std::min(w, int(std::ceil(std::max(x0, x1))) + 1), std::min(h, int(std::ceil(std::max(y0, y1))) + 1)});
         }
-        c.drawn = merged(std::move(boxes));
+        c.drawn = tiles.boxes();
         const cairo_status_t st = cairo_status(cr);
         cairo_destroy(cr);
         if (st != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", k, cairo_status_to_string(st)));
@@ -485,9 +500,10 @@ public:
         if (f.width != w || f.height != h || f.y.size() != std::size_t(w) * std::size_t(h)) {
             video::bgra_to_yuv420(data, stride, w, h, f);
         } else {
-            std::vector<video::pixel_box> boxes = f.painted;
-            boxes.insert(boxes.end(), c.drawn.begin(), c.drawn.end());
-            video::bgra_to_yuv420_boxes(data, stride, w, h, merged(std::move(boxes)), f);
+            tile_map tiles(w, h);
+            for (const auto& b : f.painted) tiles.mark(b);
+            for (const auto& b : c.drawn) tiles.mark(b);
+            video::bgra_to_yuv420_boxes(data, stride, w, h, tiles.boxes(), f);
         }
         f.painted = c.drawn;
     }

@@ -201,16 +201,20 @@ TEST_CASE("animation: frames drawn over the cached background, restored and conv
     po.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
     const fs::path dir = fs::temp_directory_path() / "kyvadlo-cached-background";
     fs::create_directories(dir);
-    // Every teaching scene, every one of 12 frames: restoring only what the last frame drew
-    // and converting only where frames differ from the background must leave nothing behind.
-    for (const char* name : {"01-large-amplitude", "02-linear-vs-nonlinear", "03-damped", "04-double-trails", "05-chaos-fan",
-                             "06-phase-flow", "07-period-error", "08-normal-modes"}) {
+    // Every teaching scene, every one of 12 frames: restoring only the tiles the last frame drew
+    // on and converting only where frames differ from the background must leave nothing behind.
+    // The phase flow also at its own size, where its cloud spans many 32-pixel tiles.
+    const std::pair<const char*, int> cases[] = {{"01-large-amplitude", 320}, {"02-linear-vs-nonlinear", 320}, {"03-damped", 320},
+                                                 {"04-double-trails", 320},   {"05-chaos-fan", 320},           {"06-phase-flow", 320},
+                                                 {"06-phase-flow", 1280},     {"07-period-error", 320},        {"08-normal-modes", 320}};
+    for (const auto& [name, width] : cases) {
         CAPTURE(name);
+        CAPTURE(width);
         scene::scene sc = scene::parse_scene_file(std::string(KYVADLO_SOURCE_DIR) + "/scenes/teaching/" + name + ".toml", po);
-        sc.video.width = 320;
-        sc.video.height = 180;
-        sc.width_pt = 320;
-        sc.height_pt = 180;
+        sc.video.width = width;
+        sc.video.height = width * 9 / 16;
+        sc.width_pt = sc.video.width;
+        sc.height_pt = sc.video.height;
         sc.video.frames = 12;
         std::vector<long long> ks(12);
         for (std::size_t i = 0; i < ks.size(); ++i) ks[i] = static_cast<long long>(i);
@@ -220,7 +224,7 @@ TEST_CASE("animation: frames drawn over the cached background, restored and conv
             const fs::path png = dir / fmt::format("{}-{}.png", name, i);
             std::ofstream(png, std::ios::binary) << cached[i];
             const auto img = compare::load_image(png.string(), 72);
-            REQUIRE(img.width == 320);
+            REQUIRE(img.width == width);
             std::vector<std::uint8_t> bgra(std::size_t(img.width) * img.height * 4, 255);
             for (std::size_t p = 0; p < std::size_t(img.width) * img.height; ++p)
                 for (int c = 0; c < 3; ++c) bgra[4 * p + std::size_t(2 - c)] = img.rgb[3 * p + std::size_t(c)];
