@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The video benchmark: teaching scenes 1 and 6 at 1080p60 through kyvadlo's pipeline (final
-# and draft) against the encoder-only ceiling (medians of 3 interleaved runs), then scene 1 as
-# whole processes against matplotlib's FuncAnimation (bench/matplotlib_anim.py, where Debian's
+# and draft) against the encoder-only ceiling (9 runs; the ratio is the median over the runs of
+# the final pipeline and the ceiling measured back to back), then scene 1 as whole processes
+# against matplotlib's FuncAnimation (bench/matplotlib_anim.py, where Debian's
 # python3-matplotlib and ffmpeg are installed), medians of 3.
 #   bash bench/video.sh [SECONDS]      (default 5)
 set -euo pipefail
@@ -10,7 +11,7 @@ s=${1:-5}
 k=build/release/src/kyvadlo
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$k" bench video --seconds "$s"
+"$k" bench video --seconds "$s" --repeat 9
 echo
 sed -e 's/^size = .*/size = [1920, 1080]/' -e 's/^fps = .*/fps = 60/' -e "s/^duration = .*/duration = \"${s}s\"/" \
     scenes/teaching/01-large-amplitude.toml >"$tmp/scene1.toml"

@@ -167,20 +167,23 @@ void video_bench_scene(const std::string& file, const video_bench_args& a, const
     eo.fps_num = a.fps;
     eo.crf = sc.video.crf;
     eo.preset = sc.video.preset;
-    std::vector<double> final_fps, draft_fps, ceiling_fps, sim_ms;
+    std::vector<double> final_fps, draft_fps, ceiling_fps, ratios, sim_ms;
     int workers = 0;
-    for (int r = 0; r < a.repeat; ++r) {
-        for (const bool draft : {false, true}) {
-            scene::animate_request req;
-            req.out_dir = dir.string();
-            req.quality = draft ? "draft" : "";
-            const auto rep = scene::render_animation(sc, req);
-            (draft ? draft_fps : final_fps).push_back(double(rep.frames) / rep.seconds);
-            if (!draft) {
-                sim_ms.push_back(1e3 * rep.sim_seconds);
-                workers = std::max(workers, rep.workers);
-            }
+    auto pipeline = [&](bool draft) {
+        scene::animate_request req;
+        req.out_dir = dir.string();
+        req.quality = draft ? "draft" : "";
+        const auto rep = scene::render_animation(sc, req);
+        (draft ? draft_fps : final_fps).push_back(double(rep.frames) / rep.seconds);
+        if (!draft) {
+            sim_ms.push_back(1e3 * rep.sim_seconds);
+            workers = std::max(workers, rep.workers);
         }
+    };
+    for (int r = 0; r < a.repeat; ++r) {
+        // The final pipeline and the ceiling back to back, so that each ratio compares runs
+        // made within seconds of each other (the machine's speed drifts over minutes).
+        pipeline(false);
         const auto t0 = std::chrono::steady_clock::now();
         {
             video::encoder enc((dir / "ceiling.mp4").string(), eo);
@@ -188,9 +191,13 @@ void video_bench_scene(const std::string& file, const video_bench_args& a, const
             enc.finish();
         }
         ceiling_fps.push_back(double(frames.size()) / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        ratios.push_back(final_fps.back() / ceiling_fps.back());
+        pipeline(true);
     }
-    const double fin = median(final_fps), dra = median(draft_fps), cei = median(ceiling_fps);
-    fmt::print("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {} | {:.0f} |\n", sc.name, fin, dra, cei, fin / cei, workers, median(sim_ms));
+    std::vector<double> sorted = ratios;
+    std::sort(sorted.begin(), sorted.end());
+    fmt::print("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} ({:.2f}-{:.2f}) | {} | {:.0f} |\n", sc.name, median(final_fps), median(draft_fps),
+               median(ceiling_fps), median(ratios), sorted.front(), sorted.back(), workers, median(sim_ms));
 }
 
 void run_video_bench(const video_bench_args& a) {
@@ -200,7 +207,8 @@ void run_video_bench(const video_bench_args& a) {
     fmt::print("kyvadlo bench video: {}x{}, {} fps, {} s ({} frames) a run, median of {}; this machine: {} cores\n\n", a.width, a.height,
                a.fps, a.seconds, std::llround(a.seconds * a.fps), a.repeat, std::thread::hardware_concurrency());
     fmt::print("| scene | pipeline, final (frames/s) | pipeline, draft: CRF 28, ultrafast | libx264 alone on the same frames "
-               "(the ceiling) | final / ceiling | drawing threads | trajectories (ms) |\n|---|---|---|---|---|---|---|\n");
+               "(the ceiling) | final / ceiling: median of the back-to-back pairs (range) | drawing threads | trajectories (ms) |\n"
+               "|---|---|---|---|---|---|---|\n");
     try {
         for (const auto& file : a.scenes) video_bench_scene(file, a, dir);
     } catch (...) {
