@@ -184,21 +184,16 @@ void marker_path(cairo_t* cr, marker_kind m, point c, double size) {
 
 void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const style& st) {
     if (l.marker == marker_kind::none) return;
-    if (l.marker == marker_kind::square) {
-        // On an image surface straight into its pixels (clipped to the plot, as draw_layers
-        // clips); elsewhere, vector output included, as a path.
-        std::vector<point> centres;
-        for (const auto& pl : l.lines)
-            for (std::size_t i = std::size_t(std::max(0, l.marker_first)); i < pl.size(); i += std::size_t(std::max(1, l.marker_every)))
-                centres.push_back(tr(pl[i]));
-        if (raster_squares(cr, centres, l.marker_size_pt, stroke_color(l.s, st), tr.plot)) return;
-    }
-    set_color(cr, stroke_color(l.s, st));
+    std::vector<point> centres;
     for (const auto& pl : l.lines)
-        for (std::size_t i = std::size_t(std::max(0, l.marker_first)); i < pl.size(); i += std::size_t(std::max(1, l.marker_every))) {
-            const point q = tr(pl[i]);
-            if (std::isfinite(q.x) && std::isfinite(q.y)) marker_path(cr, l.marker, q, l.marker_size_pt);
-        }
+        for (std::size_t i = std::size_t(std::max(0, l.marker_first)); i < pl.size(); i += std::size_t(std::max(1, l.marker_every)))
+            centres.push_back(tr(pl[i]));
+    // Squares on an image surface straight into its pixels (clipped to the plot, as
+    // draw_layers clips); everything else, vector output included, as a path.
+    if (l.marker == marker_kind::square && raster_squares(cr, centres, l.marker_size_pt, stroke_color(l.s, st), tr.plot)) return;
+    set_color(cr, stroke_color(l.s, st));
+    for (const point& q : centres)
+        if (std::isfinite(q.x) && std::isfinite(q.y)) marker_path(cr, l.marker, q, l.marker_size_pt);
     cairo_fill(cr);
 }
 
@@ -550,14 +545,19 @@ rect intersect(const rect& r, const rect& s) {
     return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
 }
 
+// How far a line layer's marks reach past its points: round joins and caps half the width,
+// markers (the diamond the farthest) 0.6 of their size, arrow heads their size.
+double mark_reach(const line_layer& l, const style& st) {
+    double reach = l.line ? 0.5 * l.s.width_pt.value_or(st.line_width_pt) : 0;
+    if (l.marker != marker_kind::none) reach = std::max(reach, 0.6 * l.marker_size_pt);
+    if (l.arrows_per_line > 0) reach = std::max(reach, st.arrow_size_pt);
+    return reach;
+}
+
 // A rectangle holding every mark one moving layer makes (before the plot's clip).
 rect layer_bounds(cairo_t* cr, const transform& tr, const layer& item, const style& st) {
     if (const auto* l = std::get_if<line_layer>(&item)) {
-        // Round joins and caps reach half the width past the points; markers (the diamond the
-        // farthest) 0.6 of their size; arrow heads their size.
-        double reach = l->line ? 0.5 * l->s.width_pt.value_or(st.line_width_pt) : 0;
-        if (l->marker != marker_kind::none) reach = std::max(reach, 0.6 * l->marker_size_pt);
-        if (l->arrows_per_line > 0) reach = std::max(reach, st.arrow_size_pt);
+        const double reach = mark_reach(*l, st);
         rect r;
         for (const auto& pl : l->lines)
             for (const auto& p : pl) {
@@ -592,7 +592,7 @@ std::vector<rect> moving_bounds(cairo_t* cr, const figure& fig, const style& st,
             const auto* l = std::get_if<line_layer>(&p.layers[k]);
             if (l && !l->line && l->marker != marker_kind::none && l->arrows_per_line == 0) {
                 // Markers alone (a cloud of points): a box for each, not one round them all.
-                const double reach = 0.6 * l->marker_size_pt;
+                const double reach = mark_reach(*l, st);
                 for (const auto& pl : l->lines)
                     for (const auto& pt : pl) {
                         const point q = tr(pt);

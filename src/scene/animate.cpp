@@ -407,24 +407,26 @@ public:
         const int i0 = std::max(0, b.x0 / tile), i1 = std::min(nx_ - 1, (b.x1 - 1) / tile);
         const int j0 = std::max(0, b.y0 / tile), j1 = std::min(ny_ - 1, (b.y1 - 1) / tile);
         for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)] = 1;
+            for (int i = i0; i <= i1; ++i) at(i, j) = 1;
     }
     std::vector<video::pixel_box> boxes() const {
         std::vector<video::pixel_box> out;
         for (int j = 0; j < ny_; ++j)
             for (int i = 0; i < nx_;) {
-                if (!set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)]) {
+                if (!at(i, j)) {
                     ++i;
                     continue;
                 }
                 const int i0 = i;
-                while (i < nx_ && set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)]) ++i;
+                while (i < nx_ && at(i, j)) ++i;
                 out.push_back({i0 * tile, j * tile, std::min(w_, i * tile), std::min(h_, (j + 1) * tile)});
             }
         return out;
     }
 
 private:
+    std::uint8_t& at(int i, int j) { return set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)]; }
+    std::uint8_t at(int i, int j) const { return set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)]; }
     int w_, h_, nx_, ny_;
     std::vector<std::uint8_t> set_;
 };

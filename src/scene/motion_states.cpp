@@ -16,12 +16,12 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
       times_(std::move(times)),
       chunk_frames_(std::max<long long>(8, state_budget / std::max<long long>(1, static_cast<long long>(motions_.size())))),
       opt_(opt), keep_back_(keep_back), threads_(std::max(1, threads)) {
+    // The frames' spacing as simple_exact::at(span) takes it over all of them at once.
+    const long double h = times_.size() >= 2 ? static_cast<long double>(times_[1]) - times_[0] : 0.0L;
     for (const auto& mo : motions_) {
         last_.push_back(mo.start);
         const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple &&
                             (opt_.how == sim::method::automatic || opt_.how == sim::method::exact);
-        // The frames' spacing as simple_exact::at(span) takes it over all of them at once.
-        const long double h = times_.size() >= 2 ? static_cast<long double>(times_[1]) - times_[0] : 0.0L;
         exact_.push_back(closed ? std::make_unique<closed_form>(mo.m, mo.start, h) : nullptr);
     }
     producer_ = std::thread([this] { produce(); });

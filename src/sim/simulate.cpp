@@ -71,6 +71,18 @@ double closed_form_error(const model& m, std::span<const double> times,
     return 16.0 * eps * amp * (1.0 + periods);
 }
 
+// A closed form's trajectory: its error is that of rounding.
+void closed_form_estimate(trajectory& tr, std::span<const double> times) {
+    tr.error_estimate = closed_form_error(tr.m, times, tr.x);
+    tr.error_basis = "closed form, rounding level";
+}
+
+// The trajectory into the open sim_log, timed from `t0`.
+void log_trajectory(const trajectory& tr, std::chrono::steady_clock::time_point t0) {
+    detail::sim_log_add({tr.used, tr.tol, tr.step, tr.error_estimate, tr.t.size(),
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+}
+
 double max_angle_diff(const std::vector<state4>& a, const std::vector<state4>& b, bool two) {
     double e = 0.0;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -146,8 +158,7 @@ static trajectory simulate_unlogged(const model& m, const initial_state& s, std:
                 tr.x[i] = {x[0], x[1], 0.0, 0.0};
             }
         }
-        tr.error_estimate = closed_form_error(m, times, tr.x);
-        tr.error_basis = "closed form, rounding level";
+        closed_form_estimate(tr, times);
         return tr;
     }
 
@@ -185,11 +196,8 @@ trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::sp
         const state2 x = samples.next(t);
         tr.x.push_back({x[0], x[1], 0.0, 0.0});
     }
-    tr.error_estimate = closed_form_error(m, times, tr.x);
-    tr.error_basis = "closed form, rounding level";
-    if (detail::sim_log_open())
-        detail::sim_log_add({tr.used, 0, 0, tr.error_estimate, times.size(),
-                             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+    closed_form_estimate(tr, times);
+    if (detail::sim_log_open()) log_trajectory(tr, t0);
     return tr;
 }
 
@@ -201,8 +209,7 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
     with_estimate.estimate_error = true;
     const auto t0 = std::chrono::steady_clock::now();
     trajectory tr = simulate_unlogged(m, s, times, with_estimate);
-    detail::sim_log_add({tr.used, tr.tol, tr.step, tr.error_estimate, times.size(),
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+    log_trajectory(tr, t0);
     return tr;
 }
 

@@ -10,7 +10,6 @@ namespace kyvadlo::video {
 struct pixel_box {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     bool empty() const { return x1 <= x0 || y1 <= y0; }
-    long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
 };
 
 // One frame in yuv420p, BT.709 limited range.
