@@ -55,10 +55,22 @@ jacobi_elliptic::jacobi_elliptic(long double k, long double kp) : k_(k), kp_(kp)
     fast_ = kp >= 1e-2L;
 }
 
+jacobi_elliptic::reduced jacobi_elliptic::reduce(long double u) const {
+    // Reduce u by the half period 2K: am(u + 2K) = am(u) + pi, sn and cn change sign. In long
+    // double, so many periods cost no accuracy. rintl, not nearbyintl: the same in the default
+    // rounding mode, without saving and restoring the floating-point environment (which made
+    // nearbyintl a third of a stepped rotation's time); the parity likewise from an integer.
+    reduced out;
+    out.m = std::rint(u / (2.0L * quarter_));
+    out.r = u - out.m * 2.0L * quarter_;
+    const bool odd = std::fabs(out.m) < 0x1p62L ? (static_cast<long long>(out.m) & 1) != 0
+                                                : std::fmod(out.m, 2.0L) != 0.0L;
+    out.sign = odd ? -1.0L : 1.0L;
+    return out;
+}
+
 jacobi_values jacobi_elliptic::at_precise(long double u) const {
-    const long double m = std::nearbyint(u / (2.0L * quarter_));
-    const long double r = u - m * 2.0L * quarter_;
-    const long double sign = std::fmod(m, 2.0L) == 0.0L ? 1.0L : -1.0L;
+    const auto [m, r, sign] = reduce(u);
     long double phi = scale_ * r;
     for (int i = n_; i > 0; --i) phi = 0.5L * (phi + std::asin(ratio_[i] * std::sin(phi)));
     jacobi_values out;
@@ -70,11 +82,7 @@ jacobi_values jacobi_elliptic::at_precise(long double u) const {
 }
 
 jacobi_values jacobi_elliptic::at(long double u) const {
-    // Reduce u by the half period 2K: am(u + 2K) = am(u) + pi. The reduction is done in long
-    // double, so many periods cost no accuracy.
-    const long double m = std::nearbyint(u / (2.0L * quarter_));
-    const long double r = u - m * 2.0L * quarter_;
-    const long double sign = std::fmod(m, 2.0L) == 0.0L ? 1.0L : -1.0L;
+    const auto [m, r, sign] = reduce(u);
     jacobi_values out;
     if (fast_) {
         double p = double(scale_ * r);

@@ -38,6 +38,10 @@ public:
     long double quarter_period() const { return quarter_; }  // K(k)
 
 private:
+    struct reduced {
+        long double m, r, sign;  // u = r + 2K m, |r| <= K; sign = (-1)^m
+    };
+    reduced reduce(long double u) const;
     static constexpr int max_steps = 64;
     long double k_, kp_;
     long double ratio_[max_steps + 1];  // c_n / a_n

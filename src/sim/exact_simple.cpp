@@ -108,7 +108,13 @@ simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h)
     stepping_ = e.jac_ && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L) && h_ > 0.0L &&
                 e.scale_ * h_ < std::min(1.0L, 0.5L * e.jac_->quarter_period());
     // The step's values in long double: every sample of a block builds on them.
-    if (stepping_) d_ = e.jac_->at_precise(e.scale_ * h_);
+    if (stepping_) {
+        d_ = e.jac_->at_precise(e.scale_ * h_);
+        cd_ = d_.cn * d_.dn;
+        sd_ = d_.sn * d_.dn;
+        k2_ = e.k_ * e.k_;
+        kp2_ = e.kp_ * e.kp_;
+    }
 }
 
 state2 simple_exact_samples::next(double t) {
@@ -121,24 +127,26 @@ state2 simple_exact_samples::next(double t) {
         count_ = 0;
         j_ = e.jac_->at(e.scale_ * anchor_t_ + e.u0_);
     } else {
-        // sn, cn, dn of u + h from those of u and h; dn then from cn (stable near u = K).
-        const long double k2 = e.k_ * e.k_, kp2 = e.kp_ * e.kp_;
+        // sn, cn, dn of u + h from those of u and h (the addition theorems), put back onto
+        // sn^2 + cn^2 = 1: off it, errors grow from step to step (by 10x in three steps of
+        // u = 1.3 at 170 deg without this). The theorems' common denominator
+        // 1 - k^2 sn^2(u) sn^2(h) is the length of the numerators' vector, so that one
+        // normalisation divides by both. dn then from cn (stable near u = K).
         jacobi_values& j = j_;
-        const jacobi_values& d = d_;
-        const long double den = 1.0L - k2 * j.sn * j.sn * d.sn * d.sn;
-        const long double sn = (j.sn * d.cn * d.dn + d.sn * j.cn * j.dn) / den;
-        const long double cn = (j.cn * d.cn - j.sn * d.sn * j.dn * d.dn) / den;
         const long double predicted = j.am + e.scale_ * h_ * j.dn;  // am grows at the rate dn
-        // Back onto sn^2 + cn^2 = 1: off it, errors grow from step to step (by 10x in three
-        // steps of u = 1.3 at 170 deg without this).
-        const long double norm = std::sqrt(sn * sn + cn * cn);
-        j.sn = sn / norm;
-        j.cn = cn / norm;
-        j.dn = std::sqrt(kp2 + k2 * j.cn * j.cn);
+        const long double sn = j.sn * cd_ + d_.sn * j.cn * j.dn;
+        const long double cn = j.cn * d_.cn - j.sn * sd_ * j.dn;
+        const long double inv = 1.0L / std::sqrt(sn * sn + cn * cn);
+        j.sn = sn * inv;
+        j.cn = cn * inv;
+        j.dn = std::sqrt(kp2_ + k2_ * j.cn * j.cn);
         if (e.regime_ == motion_regime::rotation) {  // am, the angle itself, only here
-            const long double two_pi = 2.0L * pi_l;
+            // The turn count from the prediction (a double holds it exactly, and truncating
+            // after adding 1/2 is cheap where nearbyintl saves and restores the FPU state).
             const long double p = std::atan2(double(sn), double(cn));
-            j.am = p + two_pi * std::nearbyint((predicted - p) / two_pi);
+            const double turns = double((predicted - p) / (2.0L * pi_l));
+            const double n = double(static_cast<long long>(turns + (turns >= 0.0 ? 0.5 : -0.5)));
+            j.am = p + 2.0L * pi_l * n;
         }
     }
     const jacobi_values& j = j_;

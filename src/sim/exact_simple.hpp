@@ -67,6 +67,8 @@ private:
     bool stepping_ = false;
     long double h_ = 0.0L;
     jacobi_values d_{};        // the step's values
+    long double cd_ = 0.0L, sd_ = 0.0L;  // cn dn and sn dn of the step
+    long double k2_ = 0.0L, kp2_ = 1.0L;
     jacobi_values j_{};        // the last sample's
     long double anchor_t_ = 0.0L;
     std::size_t count_ = 0;    // samples since the last anchor
