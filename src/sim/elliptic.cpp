@@ -40,13 +40,14 @@ jacobi_elliptic::jacobi_elliptic(long double k, long double kp) : k_(k), kp_(kp)
     // Descending Landen sequence a_n, c_n (Abramowitz & Stegun 16.4), with c_n formed as
     // c_{n-1}^2 / (4 a_n) rather than (a_{n-1} - b_{n-1}) / 2 to avoid cancellation.
     long double a = 1.0L, c = k, b = kp;
-    ratio_[0] = c;
+    ratio_.push_back(c);
     while (n_ < max_steps && c > eps_l * a) {
         const long double an = 0.5L * (a + b);
         c = c * c / (4.0L * an);
         b = std::sqrt(a * b);
         a = an;
-        ratio_[++n_] = c / a;
+        ratio_.push_back(c / a);
+        ++n_;
     }
     scale_ = std::ldexp(a, n_);
     quarter_ = pi_l / (2.0L * a);

@@ -7,6 +7,8 @@
 // Boost 1.74's jacobi_elliptic returns dn 0.2-0.6 % off near u = K (mod 2K). See NOTES.md.
 #pragma once
 
+#include <vector>
+
 namespace kyvadlo::sim {
 
 // Arithmetic-geometric mean of a, b >= 0.
@@ -44,7 +46,9 @@ private:
     reduced reduce(long double u) const;
     static constexpr int max_steps = 64;
     long double k_, kp_;
-    long double ratio_[max_steps + 1];  // c_n / a_n
+    // c_n / a_n, n = 0 .. n_: as long as the descent (a handful of steps away from the
+    // separatrix), not max_steps + 1 of them: an animation may hold 10 000 of these.
+    std::vector<long double> ratio_;
     long double scale_ = 1.0L;          // 2^N a_N
     long double quarter_ = 0.0L;        // K = pi / (2 a_N)
     int n_ = 0;
