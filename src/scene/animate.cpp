@@ -79,7 +79,11 @@ animation::animation(const scene& s, long long lag, int threads) : sc(s), times(
     for (const auto& p : sc.panels) {
         panel_plan pp;
         pp.spec = &p;
-        trail_frames = std::max(trail_frames, std::llround(p.trail * fps));
+        // Only trails that are drawn keep states alive: a cloud (one marker a point) and the
+        // period trace draw none, and a 1 s trail kept for 20 000 cloud points would hold
+        // 60 frames of all of them (66 MB at 60 fps).
+        const bool trail_drawn = p.kind != panel_kind::period_trace && !(p.kind == panel_kind::phase_point && p.cloud_count > 0);
+        if (trail_drawn) trail_frames = std::max(trail_frames, std::llround(p.trail * fps));
         pp.m = sc.model;
         if (p.model_kind) {
             pp.m.kind = *p.model_kind;

@@ -18,6 +18,7 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
       opt_(opt), keep_back_(keep_back), threads_(std::max(1, threads)) {
     // The frames' spacing as simple_exact::at(span) takes it over all of them at once.
     const long double h = times_.size() >= 2 ? static_cast<long double>(times_[1]) - times_[0] : 0.0L;
+    dims_ = std::any_of(motions_.begin(), motions_.end(), [](const motion& mo) { return mo.m.is_double(); }) ? 4 : 2;
     for (const auto& mo : motions_) {
         last_.push_back(mo.start);
         const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple &&
@@ -81,20 +82,17 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
     std::vector<double> local;
     for (long long k = out->first; k < end; ++k) local.push_back(times_[std::size_t(k)] - t_prev);
     out->frames = std::size_t(end - out->first);
-    out->x.resize(motions_.size() * out->frames);
+    out->dims = dims_;
+    out->x.resize(motions_.size() * out->frames * dims_);
     auto run = [&](std::size_t i0, std::size_t i1) {
         for (std::size_t i = i0; i < i1 && !stop_.load(std::memory_order_relaxed); ++i) {
             const motion& mo = motions_[i];
-            auto to = out->x.begin() + long(i * out->frames);
             if (mo.at_frame) {
-                for (long long k = out->first; k < end; ++k) *to++ = mo.at_frame(k);
-            } else if (exact_[i]) {
-                const auto tr = sim::simulate_exact(mo.m, exact_[i]->samples, std::span(times_).subspan(std::size_t(out->first), out->frames));
-                std::copy(tr.x.begin(), tr.x.end(), to);
+                for (long long k = out->first; k < end; ++k) out->put(i, std::size_t(k - out->first), mo.at_frame(k));
             } else {
-                const sim::state4& s = last_[i];
-                const auto tr = sim::simulate(mo.m, {s[0], s[1], s[2], s[3]}, local, opt_);
-                std::copy(tr.x.begin(), tr.x.end(), to);
+                const auto tr = exact_[i] ? sim::simulate_exact(mo.m, exact_[i]->samples, std::span(times_).subspan(std::size_t(out->first), out->frames))
+                                          : sim::simulate(mo.m, {last_[i][0], last_[i][1], last_[i][2], last_[i][3]}, local, opt_);
+                for (std::size_t k = 0; k < out->frames; ++k) out->put(i, k, tr.x[k]);
             }
         }
     };
@@ -118,8 +116,13 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
             if (f) std::rethrow_exception(f);
     }
     if (stop_) return out;  // incomplete: thrown away
-    for (std::size_t i = 0; i < count; ++i) last_[i] = out->x[(i + 1) * out->frames - 1];
+    for (std::size_t i = 0; i < count; ++i) last_[i] = out->at(i, out->frames - 1);
     return out;
+}
+
+void motion_states::window::outside(long long frame) const {
+    throw std::logic_error(fmt::format("motion_states: frame {} is outside the window of chunks {}..{}", frame, first_chunk_,
+                                       first_chunk_ + static_cast<long long>(chunks_.size()) - 1));
 }
 
 motion_states::window motion_states::get(long long first, long long last) {

@@ -43,19 +43,31 @@ public:
     struct chunk {
         long long first = 0;         // its first frame
         std::size_t frames = 0;      // how many
-        std::vector<sim::state4> x;  // [motion * frames + frame - first]: one block, not one per motion
+        std::size_t dims = 4;        // doubles kept a state: 2 when no motion is a double pendulum
+        std::vector<double> x;       // [(motion * frames + frame - first) * dims + j]: one block
+        sim::state4 at(std::size_t motion, std::size_t k) const {
+            const double* p = x.data() + (motion * frames + k) * dims;
+            return dims == 2 ? sim::state4{p[0], p[1], 0.0, 0.0} : sim::state4{p[0], p[1], p[2], p[3]};
+        }
+        void put(std::size_t motion, std::size_t k, const sim::state4& s) {
+            double* p = x.data() + (motion * frames + k) * dims;
+            for (std::size_t j = 0; j < dims; ++j) p[j] = s[j];
+        }
     };
 
     // Frames [first, last] of every motion; holds what it covers alive.
     class window {
     public:
-        const sim::state4& operator()(std::size_t motion, long long frame) const {
-            const auto& c = *chunks_[std::size_t(frame / chunk_frames_ - first_chunk_)];
-            return c.x[motion * c.frames + std::size_t(frame - c.first)];
+        sim::state4 operator()(std::size_t motion, long long frame) const {
+            const auto i = std::size_t(frame / chunk_frames_ - first_chunk_);
+            if (frame < 0 || i >= chunks_.size()) outside(frame);
+            const auto& c = *chunks_[i];
+            return c.at(motion, std::size_t(frame - c.first));
         }
 
     private:
         friend class motion_states;
+        [[noreturn]] void outside(long long frame) const;  // a frame the window was not asked for
         long long first_chunk_ = 0, chunk_frames_ = 1;
         std::vector<std::shared_ptr<const chunk>> chunks_;
     };
@@ -66,7 +78,8 @@ public:
     window get(long long first, long long last);
 
     std::size_t size() const { return motions_.size(); }
-    // Frames computed at a time: about `state_budget` states (2^18: 8 MB), at least 8 frames. It depends only on
+    // Frames computed at a time: about `state_budget` states (2^18: 4 MB of single-pendulum states, 8 MB of
+    // double), at least 8 frames. It depends only on
     // the number of motions, so the states are the same for any number of workers; a chaotic
     // motion is integrated in one piece unless it has thousands of companions.
     long long chunk_frames() const { return chunk_frames_; }
@@ -77,6 +90,7 @@ private:
     void produce();
 
     std::vector<motion> motions_;
+    std::size_t dims_ = 4;
     std::vector<double> times_;
     long long chunk_frames_;
     sim::integrate_options opt_;

@@ -163,6 +163,12 @@ TEST_CASE("animation: motion states computed a chunk at a time agree with one in
     CHECK(worst < 1e-8);
     // Frame 0 is far behind the newest frame asked for: forgotten, and said so.
     CHECK_THROWS_AS(st.get(0, 199), std::logic_error);
+    // A window gives only the frames it was asked for (chunks 24 .. 24 here), else says so.
+    const auto last = st.get(199, 199);
+    CHECK(std::fabs(last(1, 199)[0] - whole[1][199][0]) < 1e-8);
+    CHECK(std::fabs(last(1, 192)[0] - whole[1][192][0]) < 1e-8);
+    CHECK_THROWS_AS(last(1, 191), std::logic_error);
+    CHECK_THROWS_AS(last(1, 150), std::logic_error);
 }
 
 TEST_CASE("animation: an undamped pendulum's states, a chunk at a time, are the closed form over all frames, bit for bit") {
