@@ -10,9 +10,12 @@
 #endif
 #include <boost/numeric/odeint.hpp>
 
+#include "sim/dopri5.hpp"
+
 #include <array>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -88,16 +91,20 @@ struct run_guard {
     }
 };
 
-// Adaptive steppers with dense output: free steps, samples from the interpolant.
-template <class Dense, class Sys, class State>
-void drive_dense(Dense stepper, Sys sys, const State& x0, std::span<const double> times,
+// dopri5 with dense output: free steps, samples from the interpolant.
+template <class Sys, class State>
+void drive_dense(Sys sys, double tol, const State& x0, std::span<const double> times,
                  double dt0, run_guard& guard, std::vector<State>& out) {
     std::size_t i = 0;
     while (i < times.size() && times[i] <= 0.0) out[i++] = x0;
     if (i == times.size()) return;
+    dopri5_dense<std::tuple_size_v<State>, Sys> stepper(sys, tol);
     stepper.initialize(x0, 0.0, dt0);
     while (i < times.size()) {
-        const auto [t_old, t_new] = stepper.do_step(sys);
+        if (!stepper.do_step())
+            throw numeric_error(fmt::format("dopri5 at tolerance {:g}: 500 step-size reductions in a row at t = {} s (dt = {:g} s)",
+                                            tol, stepper.current_time(), stepper.current_time_step()));
+        const double t_old = stepper.previous_time(), t_new = stepper.current_time();
         guard.step_taken(t_new, t_new - t_old);
         guard.check(stepper.current_state(), t_new);
         while (i < times.size() && times[i] <= t_new) {
@@ -247,8 +254,7 @@ run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double
     try {
         switch (how) {
         case method::dopri5:
-            drive_dense(odeint::make_dense_output(tol, 0.0, odeint::runge_kutta_dopri5<State>()),
-                        sys, x0, times, dt0, guard, res.x);
+            drive_dense(sys, tol, x0, times, dt0, guard, res.x);
             break;
         case method::bulirsch_stoer:
             drive_controlled(odeint::bulirsch_stoer<State>(tol, 0.0), sys, x0, times, dt0, guard,

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -54,11 +55,18 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
         throw value_error("step", fmt::format("{}", o.step), "a step > 0 s (or 0 for automatic)");
     if (o.max_steps < 1)
         throw value_error("max-steps", fmt::format("{}", o.max_steps), "an integer >= 1");
-    for (std::size_t i = 0; i < times.size(); ++i) {
-        if (!(std::isfinite(times[i]) && times[i] >= 0.0) || (i > 0 && times[i] < times[i - 1]))
-            throw value_error("times", fmt::format("{}", times[i]),
-                              "finite, ascending times >= 0 s");
-    }
+    // One pass without branches (it vectorises: a thousand times cost ~0.2 us, not 1 us), and
+    // only on failure a second one to say which time is wrong.
+    auto good = [&](std::size_t i) {
+        const double t = times[i], prev = i > 0 ? times[i - 1] : 0.0;
+        return (t >= prev) & (t <= std::numeric_limits<double>::max());
+    };
+    bool all_good = true;
+    for (std::size_t i = 0; i < times.size(); ++i) all_good &= good(i);
+    if (!all_good)
+        for (std::size_t i = 0; i < times.size(); ++i)
+            if (!good(i))
+                throw value_error("times", fmt::format("{}", times[i]), "finite, ascending times >= 0 s");
 }
 
 // Rounding-level error of a closed form: a few ulps of the largest angle, growing with the
@@ -102,10 +110,14 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
     };
     auto run = [&](double tol, double step) {
         auto res = integrate(sys, x0, times, tr.used, tol, step, o.max_steps);
-        std::vector<state4> out(res.x.size());
-        std::transform(res.x.begin(), res.x.end(), out.begin(), to4);
         tr.rhs_evals += res.rhs_evals;
-        return std::pair{std::move(out), res.steps};
+        if constexpr (std::is_same_v<State, state4>) {
+            return std::pair{std::move(res.x), res.steps};
+        } else {
+            std::vector<state4> out(res.x.size());
+            std::transform(res.x.begin(), res.x.end(), out.begin(), to4);
+            return std::pair{std::move(out), res.steps};
+        }
     };
     auto [main_x, main_steps] = run(tr.tol, tr.step);
     tr.x = std::move(main_x);

@@ -145,3 +145,25 @@ TEST_CASE("integrate: failures end in a clear numeric error, never a hang") {
     // A fixed-step run that would need more steps than allowed is refused before it starts.
     CHECK_THROWS_AS(sim::integrate(stiff, {1.0, 0.0}, times, method::rk4, 0.0, 1e-9, 1000), numeric_error);
 }
+
+TEST_CASE("simulate: times must be finite, ascending and >= 0; the first wrong one is named") {
+    const auto m = single(model_kind::damped);
+    sim::integrate_options o;
+    o.how = method::dopri5;
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    auto wrong = [&](std::vector<double> times) -> std::string {
+        try {
+            (void)sim::simulate(m, {0.5, 0, 0, 0}, times, o);
+        } catch (const value_error& e) {
+            CHECK(e.name() == "times");
+            return e.value();
+        }
+        return "accepted";
+    };
+    CHECK(wrong({0, 0.5, 0.5, 1.0}) == "accepted");
+    CHECK(wrong({0, 1.0, 0.5, 2.0}) == "0.5");
+    CHECK(wrong({-1.0, 0.0, 1.0}) == "-1");
+    CHECK(wrong({0, 1.0, nan, 2.0}) == "nan");
+    CHECK(wrong({0, 1.0, inf}) == "inf");
+    CHECK(wrong({0, 2.0, 3.0, 1.0, 0.5}) == "1");
+}
