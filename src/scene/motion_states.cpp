@@ -24,6 +24,10 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
         const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple &&
                             (opt_.how == sim::method::automatic || opt_.how == sim::method::exact);
         exact_.push_back(closed ? std::make_unique<closed_form>(mo.m, mo.start, h) : nullptr);
+        const bool dopri5 = !mo.at_frame && !closed &&
+                            (opt_.how == sim::method::dopri5 || (opt_.how == sim::method::automatic && !mo.m.has_closed_form()));
+        runs_.push_back(dopri5 ? std::make_unique<sim::dopri5_motion>(mo.m, sim::initial_state{mo.start[0], mo.start[1], mo.start[2], mo.start[3]}, opt_)
+                               : nullptr);
     }
     producer_ = std::thread([this] { produce(); });
 }
@@ -84,13 +88,18 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
     out->frames = std::size_t(end - out->first);
     out->dims = dims_;
     out->x.resize(motions_.size() * out->frames * dims_);
+    const auto chunk_times = std::span(times_).subspan(std::size_t(out->first), out->frames);
     auto run = [&](std::size_t i0, std::size_t i1) {
+        std::vector<sim::state4> piece(out->frames);
         for (std::size_t i = i0; i < i1 && !stop_.load(std::memory_order_relaxed); ++i) {
             const motion& mo = motions_[i];
-            if (mo.at_frame) {
+            if (runs_[i]) {
+                runs_[i]->sample(chunk_times, piece);
+                for (std::size_t k = 0; k < out->frames; ++k) out->put(i, k, piece[k]);
+            } else if (mo.at_frame) {
                 for (long long k = out->first; k < end; ++k) out->put(i, std::size_t(k - out->first), mo.at_frame(k));
             } else {
-                const auto tr = exact_[i] ? sim::simulate_exact(mo.m, exact_[i]->samples, std::span(times_).subspan(std::size_t(out->first), out->frames))
+                const auto tr = exact_[i] ? sim::simulate_exact(mo.m, exact_[i]->samples, chunk_times)
                                           : sim::simulate(mo.m, {last_[i][0], last_[i][1], last_[i][2], last_[i][3]}, local, opt_);
                 for (std::size_t k = 0; k < out->frames; ++k) out->put(i, k, tr.x[k]);
             }

@@ -50,29 +50,29 @@ public:
         const state& k1 = dxdt_;
         for (int tries = 0; tries < 500; ++tries) {
             const double dt = dt_, t = t_;
-            state tmp, xn, k7, err;
+            state tmp, xn, k2, k3, k4, k5, k6, k7, err;
             for (std::size_t i = 0; i < N; ++i) tmp[i] = 1.0 * x[i] + dt * b21 * k1[i];
-            sys_(tmp, k2_, t + dt * a2);
-            for (std::size_t i = 0; i < N; ++i) tmp[i] = 1.0 * x[i] + dt * b31 * k1[i] + dt * b32 * k2_[i];
-            sys_(tmp, k3_, t + dt * a3);
+            sys_(tmp, k2, t + dt * a2);
+            for (std::size_t i = 0; i < N; ++i) tmp[i] = 1.0 * x[i] + dt * b31 * k1[i] + dt * b32 * k2[i];
+            sys_(tmp, k3, t + dt * a3);
             for (std::size_t i = 0; i < N; ++i)
-                tmp[i] = 1.0 * x[i] + dt * b41 * k1[i] + dt * b42 * k2_[i] + dt * b43 * k3_[i];
-            sys_(tmp, k4_, t + dt * a4);
+                tmp[i] = 1.0 * x[i] + dt * b41 * k1[i] + dt * b42 * k2[i] + dt * b43 * k3[i];
+            sys_(tmp, k4, t + dt * a4);
             for (std::size_t i = 0; i < N; ++i)
-                tmp[i] = 1.0 * x[i] + dt * b51 * k1[i] + dt * b52 * k2_[i] + dt * b53 * k3_[i] + dt * b54 * k4_[i];
-            sys_(tmp, k5_, t + dt * a5);
+                tmp[i] = 1.0 * x[i] + dt * b51 * k1[i] + dt * b52 * k2[i] + dt * b53 * k3[i] + dt * b54 * k4[i];
+            sys_(tmp, k5, t + dt * a5);
             for (std::size_t i = 0; i < N; ++i)
-                tmp[i] = 1.0 * x[i] + dt * b61 * k1[i] + dt * b62 * k2_[i] + dt * b63 * k3_[i] + dt * b64 * k4_[i] +
-                         dt * b65 * k5_[i];
-            sys_(tmp, k6_, t + dt);
+                tmp[i] = 1.0 * x[i] + dt * b61 * k1[i] + dt * b62 * k2[i] + dt * b63 * k3[i] + dt * b64 * k4[i] +
+                         dt * b65 * k5[i];
+            sys_(tmp, k6, t + dt);
             for (std::size_t i = 0; i < N; ++i)
-                xn[i] = 1.0 * x[i] + dt * c1 * k1[i] + dt * c3 * k3_[i] + dt * c4 * k4_[i] + dt * c5 * k5_[i] +
-                        dt * c6 * k6_[i];
+                xn[i] = 1.0 * x[i] + dt * c1 * k1[i] + dt * c3 * k3[i] + dt * c4 * k4[i] + dt * c5 * k5[i] +
+                        dt * c6 * k6[i];
             sys_(xn, k7, t + dt);
             double max_err = 0.0;
             for (std::size_t i = 0; i < N; ++i) {
-                err[i] = dt * dc1 * k1[i] + dt * dc3 * k3_[i] + dt * dc4 * k4_[i] + dt * dc5 * k5_[i] +
-                         dt * dc6 * k6_[i] + dt * dc7 * k7[i];
+                err[i] = dt * dc1 * k1[i] + dt * dc3 * k3[i] + dt * dc4 * k4[i] + dt * dc5 * k5[i] +
+                         dt * dc6 * k6[i] + dt * dc7 * k7[i];
                 // odeint's rel_error with eps_rel = 0, then its infinity norm.
                 max_err = std::fmax(max_err, std::fabs(std::fabs(err[i]) / (tol_ + 0.0 * (std::fabs(x[i]) + std::fabs(dt) * std::fabs(k1[i])))));
             }
@@ -92,9 +92,9 @@ public:
             constexpr double p7 = 10.0 * 7414447 / 29380423, q7 = 10.0 * 829305 / 29380423;
             for (std::size_t i = 0; i < N; ++i) {
                 auto& r = poly_[i];
-                r[0] = dt * (c1 * k1[i] + c3 * k3_[i] + c4 * k4_[i] + c5 * k5_[i] + c6 * k6_[i]);
-                r[1] = dt * (-p1 * k1[i] + p3 * k3_[i] - p4 * k4_[i] + p5 * k5_[i] - p6 * k6_[i] + p7 * k7[i]);
-                r[2] = dt * (-q1 * k1[i] + q3 * k3_[i] - q4 * k4_[i] + q5 * k5_[i] - q6 * k6_[i] + q7 * k7[i]);
+                r[0] = dt * (c1 * k1[i] + c3 * k3[i] + c4 * k4[i] + c5 * k5[i] + c6 * k6[i]);
+                r[1] = dt * (-p1 * k1[i] + p3 * k3[i] - p4 * k4[i] + p5 * k5[i] - p6 * k6[i] + p7 * k7[i]);
+                r[2] = dt * (-q1 * k1[i] + q3 * k3[i] - q4 * k4[i] + q5 * k5[i] - q6 * k6[i] + q7 * k7[i]);
                 r[3] = dt * k1[i];
                 r[4] = dt * k7[i];
             }
@@ -134,7 +134,6 @@ private:
     Sys sys_;
     double tol_;
     state x_{}, dxdt_{}, x_old_{};
-    state k2_{}, k3_{}, k4_{}, k5_{}, k6_{};
     std::array<std::array<double, 5>, N> poly_{};
     double t_ = 0.0, t_old_ = 0.0, dt_ = 0.0, inv_dt_ = 0.0;
 };

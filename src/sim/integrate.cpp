@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <variant>
 #include <utility>
 
 #include <fmt/format.h>
@@ -91,7 +92,33 @@ struct run_guard {
     }
 };
 
-// dopri5 with dense output: free steps, samples from the interpolant.
+// dopri5 with dense output: free steps, samples from the interpolant. The stepper may already
+// have stepped (a continued run): samples inside its last step come from that step's
+// interpolant. `store(i, state)` keeps sample i.
+template <class Stepper, class Store>
+void sample_dense(Stepper& stepper, double tol, std::span<const double> times, run_guard& guard, Store store) {
+    std::size_t i = 0;
+    while (true) {
+        const double t_new = stepper.current_time();
+        while (i < times.size() && times[i] <= t_new) {
+            if (times[i] == t_new) {
+                store(i, stepper.current_state());
+            } else {
+                typename Stepper::state x;
+                stepper.calc_state(times[i], x);
+                store(i, x);
+            }
+            ++i;
+        }
+        if (i == times.size()) return;
+        if (!stepper.do_step())
+            throw numeric_error(fmt::format("dopri5 at tolerance {:g}: 500 step-size reductions in a row at t = {} s (dt = {:g} s)",
+                                            tol, stepper.current_time(), stepper.current_time_step()));
+        guard.step_taken(stepper.current_time(), stepper.current_time() - stepper.previous_time());
+        guard.check(stepper.current_state(), stepper.current_time());
+    }
+}
+
 template <class Sys, class State>
 void drive_dense(Sys sys, double tol, const State& x0, std::span<const double> times,
                  double dt0, run_guard& guard, std::vector<State>& out) {
@@ -100,21 +127,7 @@ void drive_dense(Sys sys, double tol, const State& x0, std::span<const double> t
     if (i == times.size()) return;
     dopri5_dense<std::tuple_size_v<State>, Sys> stepper(sys, tol);
     stepper.initialize(x0, 0.0, dt0);
-    while (i < times.size()) {
-        if (!stepper.do_step())
-            throw numeric_error(fmt::format("dopri5 at tolerance {:g}: 500 step-size reductions in a row at t = {} s (dt = {:g} s)",
-                                            tol, stepper.current_time(), stepper.current_time_step()));
-        const double t_old = stepper.previous_time(), t_new = stepper.current_time();
-        guard.step_taken(t_new, t_new - t_old);
-        guard.check(stepper.current_state(), t_new);
-        while (i < times.size() && times[i] <= t_new) {
-            if (times[i] == t_new)
-                out[i] = stepper.current_state();
-            else
-                stepper.calc_state(times[i], out[i]);
-            ++i;
-        }
-    }
+    sample_dense(stepper, tol, times.subspan(i), guard, [&](std::size_t j, const State& x) { out[i + j] = x; });
 }
 
 // Adaptive stepper without dense output: free steps; a sample inside a step is computed from
@@ -321,6 +334,68 @@ run_result<state4> integrate(const double_rhs& sys, const state4& x0,
                              std::span<const double> times, method how, double tol, double step,
                              std::size_t max_steps) {
     return integrate_any(sys, x0, times, how, tol, step, max_steps, no_force{});
+}
+
+struct dopri5_run::impl {
+    template <std::size_t N, class Sys> struct run {
+        dopri5_dense<N, Sys> stepper;
+    };
+    std::variant<run<2, linear_rhs>, run<2, pendulum_rhs>, run<4, double_rhs>> r;
+    double tol;
+    run_guard guard;
+    std::size_t evals = 0;
+    state4 x0;
+    bool started = false;
+
+    template <class Sys> static Sys counted(Sys sys, std::size_t* n) {
+        sys.count = n;
+        return sys;
+    }
+    static auto make(const model& m, double tol, std::size_t* n) -> decltype(r) {
+        switch (m.kind) {
+        case model_kind::linear:
+        case model_kind::linear_damped: return run<2, linear_rhs>{{counted(make_linear_rhs(m), n), tol}};
+        case model_kind::simple:
+        case model_kind::damped: return run<2, pendulum_rhs>{{counted(make_pendulum_rhs(m), n), tol}};
+        case model_kind::double_pendulum: break;
+        }
+        return run<4, double_rhs>{{counted(make_double_rhs(m), n), tol}};
+    }
+    impl(const model& m, const state4& x, double t, std::size_t max_steps)
+        : r(make(m, t, &evals)), tol(t), guard{method::dopri5, max_steps}, x0(x) {}
+};
+
+dopri5_run::dopri5_run(const model& m, const state4& x0, double tol, std::size_t max_steps)
+    : p_(std::make_unique<impl>(m, x0, tol, max_steps)) {}
+dopri5_run::~dopri5_run() = default;
+dopri5_run::dopri5_run(dopri5_run&&) noexcept = default;
+dopri5_run& dopri5_run::operator=(dopri5_run&&) noexcept = default;
+std::size_t dopri5_run::rhs_evals() const { return p_->evals; }
+std::size_t dopri5_run::steps() const { return p_->guard.steps; }
+
+void dopri5_run::sample(std::span<const double> times, std::span<state4> out) {
+    impl& p = *p_;
+    std::visit(
+        [&](auto& run) {
+            auto& st = run.stepper;
+            using state = typename std::remove_reference_t<decltype(st)>::state;
+            constexpr std::size_t n = std::tuple_size_v<state>;
+            std::size_t i = 0;
+            if (!p.started) {
+                while (i < times.size() && times[i] <= 0.0) out[i++] = p.x0;
+                if (i == times.size()) return;
+                state x{};
+                std::copy_n(p.x0.begin(), n, x.begin());
+                st.initialize(x, 0.0, 1e-3);  // as integrate starts
+                p.started = true;
+            }
+            sample_dense(st, p.tol, times.subspan(i), p.guard, [&](std::size_t j, const state& x) {
+                state4 y{};
+                std::copy_n(x.begin(), n, y.begin());
+                out[i + j] = y;
+            });
+        },
+        p.r);
 }
 
 }  // namespace kyvadlo::sim

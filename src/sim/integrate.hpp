@@ -2,7 +2,8 @@
 // the requested times.
 //
 // Sampling never steps at the sampling rate and never interpolates linearly:
-// - dopri5 takes free adaptive steps and evaluates its dense output (a 4th-order interpolant);
+// - dopri5 takes free adaptive steps and evaluates its dense output (a 4th-order interpolant;
+//   sim/dopri5.hpp: odeint's steps, a cheaper evaluation);
 // - rkf78 takes free adaptive steps; a sample inside a step is computed by one extra rkf78 step
 //   of the partial length from the step's start (8th order, smaller than the step itself);
 // - bulirsch-stoer takes free adaptive steps; a sample inside a step is a controlled
@@ -14,6 +15,7 @@
 #include "sim/models.hpp"
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -74,6 +76,28 @@ run_result<state4> integrate(const double_rhs& sys, const state4& x0,
 }  // namespace kyvadlo::sim
 
 namespace kyvadlo::sim {
+
+// One motion integrated by dopri5 a piece at a time: each call to `sample` carries on from where
+// the last one stopped (steps, step size, interpolant), so that many calls over consecutive
+// pieces of the times give what one integration over all of them gives (the same steps; tested).
+// For an animation's chunks of frames, where starting afresh at every chunk cost more than the
+// integration itself. Single-pendulum states use elements 0 and 1 (2 and 3 are 0).
+class dopri5_run {
+public:
+    dopri5_run(const model& m, const state4& x0, double tol, std::size_t max_steps);
+    ~dopri5_run();
+    dopri5_run(dopri5_run&&) noexcept;
+    dopri5_run& operator=(dopri5_run&&) noexcept;
+    // The states at `times`: ascending, >= 0, none before the last time of an earlier call.
+    // Throws numeric_error like integrate.
+    void sample(std::span<const double> times, std::span<state4> out);
+    std::size_t rhs_evals() const;
+    std::size_t steps() const;
+
+private:
+    struct impl;
+    std::unique_ptr<impl> p_;
+};
 
 // An independent high-precision reference: rkf78 in long double (64-bit mantissa) at
 // tolerance 1e-17 (or `tol`), with the same partial-step sampling. Slow; for tests and benchmarks.

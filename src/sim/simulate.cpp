@@ -225,4 +225,37 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
     return tr;
 }
 
+namespace {
+state4 start_of(const initial_state& s) { return {s.phi0, s.dphi0, s.gamma0, s.dgamma0}; }
+const model& validated(const model& m, const initial_state& s, const integrate_options& o) {
+    validate(m);
+    validate(s);
+    validate_options(m, o, {});
+    if (o.how != method::dopri5 && !(o.how == method::automatic && !m.has_closed_form()))
+        throw std::logic_error("dopri5_motion: the method must be dopri5");
+    return m;
+}
+}  // namespace
+
+dopri5_motion::dopri5_motion(const model& m, const initial_state& s, const integrate_options& o)
+    : m_(validated(m, s, o)), tol_(o.tol), run_(m, start_of(s), o.tol, o.max_steps) {
+    if (detail::sim_log_open()) companion_ = std::make_unique<dopri5_run>(m, start_of(s), o.tol / 32.0, o.max_steps);
+}
+
+void dopri5_motion::sample(std::span<const double> times, std::span<state4> out) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run_.sample(times, out);
+    if (!companion_) return;
+    trajectory tr;
+    tr.m = m_;
+    tr.t.assign(times.begin(), times.end());
+    tr.used = method::dopri5;
+    tr.tol = tol_;
+    tr.x.assign(out.begin(), out.end());
+    std::vector<state4> tight(times.size());
+    companion_->sample(times, tight);
+    tr.error_estimate = std::fmax(max_angle_diff(tr.x, tight, m_.is_double()), closed_form_error(m_, times, tr.x));
+    log_trajectory(tr, t0);
+}
+
 }  // namespace kyvadlo::sim

@@ -6,6 +6,7 @@
 #include "sim/integrate.hpp"
 #include "sim/params.hpp"
 
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -39,6 +40,23 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
 // method::exact over all the times, a few at a time (an animation's chunks of frames). Logged
 // like simulate.
 trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::span<const double> times);
+
+// One integrated motion (any model, method dopri5) whose states are asked for a piece of the
+// times at a time, continuing from piece to piece (integrate.hpp's dopri5_run): what simulate
+// gives over all the times at once, bit for bit. Validated like simulate; while a sim_log is
+// open, a companion run at tol/32 estimates each piece's error and the piece is logged.
+class dopri5_motion {
+public:
+    dopri5_motion(const model& m, const initial_state& s, const integrate_options& o);
+    // `times`: ascending, >= 0, none before an earlier piece's last.
+    void sample(std::span<const double> times, std::span<state4> out);
+
+private:
+    model m_;
+    double tol_;
+    dopri5_run run_;
+    std::unique_ptr<dopri5_run> companion_;
+};
 
 // The fixed step used for rk4/symplectic when none is given: (T / 2 pi) tol^(1/4).
 double default_fixed_step(const model& m, double tol);

@@ -1,5 +1,7 @@
 #include "sim/dopri5.hpp"
+#include "sim/integrate.hpp"
 #include "sim/models.hpp"
+#include "sim/simulate.hpp"
 
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12 on odeint's steppers
@@ -73,4 +75,36 @@ TEST_CASE("dopri5: the same steps as odeint's dense-output dopri5, bit for bit, 
     stiff.w2 = 9.8;
     stiff.c = 62.6;  // 20 w
     same_as_odeint<2>(stiff, {1.0, 0.0}, 1e-12, 5.0);
+}
+
+TEST_CASE("dopri5_run: piece after piece, the states of one integration over all the times, bit for bit") {
+    sim::model damped;
+    damped.kind = sim::model_kind::damped;
+    damped.c = 0.4;
+    sim::model dbl;
+    dbl.kind = sim::model_kind::double_pendulum;
+    for (const auto& [m, x0] : {std::pair{damped, sim::state4{2.5, 1.0, 0, 0}}, std::pair{dbl, sim::state4{2.0, 0, -0.5, 0}}}) {
+        std::vector<double> times;
+        for (int k = 0; k < 400; ++k) times.push_back(k / 60.0);  // rounded like frame times
+        sim::integrate_options o;
+        o.how = sim::method::dopri5;
+        o.tol = 1e-9;
+        o.estimate_error = false;
+        const auto whole = sim::simulate(m, {x0[0], x0[1], x0[2], x0[3]}, times, o);
+        sim::dopri5_run run(m, x0, o.tol, o.max_steps);
+        std::vector<sim::state4> pieces(times.size());
+        // Pieces of 1, 7 and 13 frames, and one ending exactly where another begins.
+        std::size_t at = 0;
+        for (std::size_t len : {1, 7, 13, 13, 1, 100, 265}) {
+            run.sample(std::span(times).subspan(at, len), std::span(pieces).subspan(at, len));
+            at += len;
+        }
+        REQUIRE(at == times.size());
+        std::size_t differ = 0;
+        for (std::size_t k = 0; k < times.size(); ++k)
+            if (pieces[k] != whole.x[k]) ++differ;
+        CHECK(differ == 0);
+        CHECK(run.rhs_evals() == whole.rhs_evals);
+        CHECK(run.steps() == whole.steps);
+    }
 }

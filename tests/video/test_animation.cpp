@@ -136,7 +136,7 @@ TEST_CASE("animation: frames, workers, and the bob where the exact solution puts
     fs::remove_all(dir);
 }
 
-TEST_CASE("animation: motion states computed a chunk at a time agree with one integration, and old ones are forgotten") {
+TEST_CASE("animation: motion states computed a chunk at a time are one integration's, bit for bit, and old ones are forgotten") {
     sim::model m;
     m.kind = sim::model_kind::damped;
     m.c = 0.3;
@@ -160,13 +160,13 @@ TEST_CASE("animation: motion states computed a chunk at a time agree with one in
             if (k >= 10) worst = std::max(worst, std::fabs(w(i, k - 10)[1] - whole[i][std::size_t(k - 10)][1]));
         }
     }
-    CHECK(worst < 1e-8);
+    CHECK(worst == 0.0);  // dopri5 continued from chunk to chunk: the same steps
     // Frame 0 is far behind the newest frame asked for: forgotten, and said so.
     CHECK_THROWS_AS(st.get(0, 199), std::logic_error);
     // A window gives only the frames it was asked for (chunks 24 .. 24 here), else says so.
     const auto last = st.get(199, 199);
-    CHECK(std::fabs(last(1, 199)[0] - whole[1][199][0]) < 1e-8);
-    CHECK(std::fabs(last(1, 192)[0] - whole[1][192][0]) < 1e-8);
+    CHECK(last(1, 199)[0] == whole[1][199][0]);
+    CHECK(last(1, 192)[0] == whole[1][192][0]);
     CHECK_THROWS_AS(last(1, 191), std::logic_error);
     CHECK_THROWS_AS(last(1, 150), std::logic_error);
 }
