@@ -18,7 +18,7 @@ trap 'rm -rf "$tmp"' EXIT
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 time_cmd() {  # seconds of one run of "$@"
     local s e
-    s=$(date +%s.%N); "$@" >/dev/null 2>&1; e=$(date +%s.%N)
+    s=${EPOCHREALTIME/,/.}; "$@" >/dev/null 2>&1; e=${EPOCHREALTIME/,/.}
     echo "$e - $s" | bc -l
 }
 measure() { for _ in $(seq "$repeat"); do time_cmd "$@"; done | median; }

@@ -9,7 +9,7 @@ scene=${1:-scenes/teaching/06-phase-flow.toml}
 k=build/release/src/kyvadlo
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-t() { local s e; s=$(date +%s.%N); "$@" >/dev/null; e=$(date +%s.%N); echo "$e - $s" | bc -l | xargs printf '%.2f'; }
+t() { local s e; s=${EPOCHREALTIME/,/.}; "$@" >/dev/null; e=${EPOCHREALTIME/,/.}; echo "$e - $s" | bc -l | xargs printf '%.2f'; }
 single=$(t "$k" render "$scene" -o "$tmp/single" --quiet)
 mkdir -p "$tmp/parts"
 shards=$(t bash -c "seq 1 2 | parallel --halt now,fail=1 $k render $scene -o $tmp/parts --shard {}/2 --threads 1 --quiet")

@@ -20,9 +20,9 @@ median_fps() {  # command...: frames/s of the median of 3 whole-process runs
     local runs=()
     for _ in 1 2 3; do
         local start end
-        start=$(date +%s.%N)
+        start=${EPOCHREALTIME/,/.}
         "$@" >/dev/null
-        end=$(date +%s.%N)
+        end=${EPOCHREALTIME/,/.}
         runs+=("$(echo "$frames / ($end - $start)" | bc -l)")
     done
     printf '%s\n' "${runs[@]}" | sort -g | sed -n 2p | xargs printf '%.1f'
