@@ -66,6 +66,9 @@ template <class State> bool finite(const State& x) {
     return true;
 }
 
+// The first step every adaptive driver tries, s (the controllers adjust it from there).
+constexpr double first_step = 1e-3;
+
 // Guards shared by every driver: step count, step-size underflow, non-finite states.
 struct run_guard {
     method how;
@@ -263,7 +266,7 @@ run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double
     res.x.resize(times.size());
     sys.count = &res.rhs_evals;
     run_guard guard{how, max_steps};
-    const double dt0 = 1e-3;
+    const double dt0 = first_step;
     try {
         switch (how) {
         case method::dopri5:
@@ -386,7 +389,7 @@ void dopri5_run::sample(std::span<const double> times, std::span<state4> out) {
                 if (i == times.size()) return;
                 state x{};
                 std::copy_n(p.x0.begin(), n, x.begin());
-                st.initialize(x, 0.0, 1e-3);  // as integrate starts
+                st.initialize(x, 0.0, first_step);
                 p.started = true;
             }
             sample_dense(st, p.tol, times.subspan(i), p.guard, [&](std::size_t j, const state& x) {

@@ -55,8 +55,8 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
         throw value_error("step", fmt::format("{}", o.step), "a step > 0 s (or 0 for automatic)");
     if (o.max_steps < 1)
         throw value_error("max-steps", fmt::format("{}", o.max_steps), "an integer >= 1");
-    // One pass without branches (it vectorises: a thousand times cost ~0.2 us, not 1 us), and
-    // only on failure a second one to say which time is wrong.
+    // One pass without a branch a time (a comparison pair each: NaN and inf fail them), and only
+    // on failure a second one to say which time is wrong.
     auto good = [&](std::size_t i) {
         const double t = times[i], prev = i > 0 ? times[i - 1] : 0.0;
         return (t >= prev) & (t <= std::numeric_limits<double>::max());
