@@ -343,7 +343,8 @@ struct dopri5_run::impl {
     template <std::size_t N, class Sys> struct run {
         dopri5_dense<N, Sys> stepper;
     };
-    std::variant<run<2, linear_rhs>, run<2, pendulum_rhs>, run<4, double_rhs>> r;
+    using runs = std::variant<run<2, linear_rhs>, run<2, pendulum_rhs>, run<4, double_rhs>>;
+    runs r;
     double tol;
     run_guard guard;
     std::size_t evals = 0;
@@ -354,7 +355,7 @@ struct dopri5_run::impl {
         sys.count = n;
         return sys;
     }
-    static auto make(const model& m, double tol, std::size_t* n) -> decltype(r) {
+    static runs make(const model& m, double tol, std::size_t* n) {
         switch (m.kind) {
         case model_kind::linear:
         case model_kind::linear_damped: return run<2, linear_rhs>{{counted(make_linear_rhs(m), n), tol}};
