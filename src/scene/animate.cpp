@@ -273,6 +273,7 @@ render::figure frame(const animation& an, long long k, bool fixed = true) {
             if (p.cloud_count > 0) {
                 // The cloud: one marker per point, coloured by where it started.
                 const std::size_t n = pp.motion_count;
+                const auto now = xs.at(k);
                 const int bins = 8;
                 for (int b = 0; b < bins; ++b) {
                     render::line_layer cloud;
@@ -283,7 +284,7 @@ render::figure frame(const animation& an, long long k, bool fixed = true) {
                     render::polyline pts;
                     pts.reserve(n / bins + 1);
                     for (std::size_t m = n * b / bins; m < n * (b + 1) / bins; ++m) {
-                        const sim::state4& x = xs(pp.first_motion + m, k);
+                        const sim::state4 x = now(pp.first_motion + m);
                         pts.push_back({x[0], x[1]});
                     }
                     cloud.lines.push_back(std::move(pts));

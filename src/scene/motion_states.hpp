@@ -59,11 +59,24 @@ public:
     // Frames [first, last] of every motion; holds what it covers alive.
     class window {
     public:
-        sim::state4 operator()(std::size_t motion, long long frame) const {
+        sim::state4 operator()(std::size_t motion, long long frame) const { return at(frame)(motion); }
+
+        // Every motion's state at one frame, the chunk found once (a cloud reads 10 000).
+        class frame_states {
+        public:
+            sim::state4 operator()(std::size_t motion) const { return c_->at(motion, k_); }
+
+        private:
+            friend class window;
+            frame_states(const chunk* c, std::size_t k) : c_(c), k_(k) {}
+            const chunk* c_;
+            std::size_t k_;
+        };
+        frame_states at(long long frame) const {
             const auto i = std::size_t(frame / chunk_frames_ - first_chunk_);
             if (frame < 0 || i >= chunks_.size()) outside(frame);
-            const auto& c = *chunks_[i];
-            return c.at(motion, std::size_t(frame - c.first));
+            const chunk* c = chunks_[i].get();
+            return {c, std::size_t(frame - c->first)};
         }
 
     private:
