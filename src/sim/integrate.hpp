@@ -1,5 +1,5 @@
-// Integration of a model's equations with a named Boost.Odeint method, sampled at exactly
-// the requested times.
+// Integration of a model's equations with a named method (Boost.Odeint's steppers, and for dopri5
+// kyvadlo's own with odeint's steps, sim/dopri5.hpp), sampled at exactly the requested times.
 //
 // Sampling never steps at the sampling rate and never interpolates linearly:
 // - dopri5 takes free adaptive steps and evaluates its dense output (a 4th-order interpolant;
