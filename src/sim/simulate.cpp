@@ -145,6 +145,11 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
 
 }  // namespace
 
+method resolved_method(const model& m, method how) {
+    if (how != method::automatic) return how;
+    return m.has_closed_form() ? method::exact : method::dopri5;
+}
+
 static trajectory simulate_unlogged(const model& m, const initial_state& s, std::span<const double> times,
                                     const integrate_options& o) {
     validate(m);
@@ -154,8 +159,7 @@ static trajectory simulate_unlogged(const model& m, const initial_state& s, std:
     trajectory tr;
     tr.m = m;
     tr.t.assign(times.begin(), times.end());
-    tr.used = o.how;
-    if (tr.used == method::automatic) tr.used = m.has_closed_form() ? method::exact : method::dopri5;
+    tr.used = resolved_method(m, o.how);
 
     if (tr.used == method::exact) {
         tr.x.resize(times.size());
@@ -231,7 +235,7 @@ const model& validated(const model& m, const initial_state& s, const integrate_o
     validate(m);
     validate(s);
     validate_options(m, o, {});
-    if (o.how != method::dopri5 && !(o.how == method::automatic && !m.has_closed_form()))
+    if (resolved_method(m, o.how) != method::dopri5)
         throw std::logic_error("dopri5_motion: the method must be dopri5");
     return m;
 }

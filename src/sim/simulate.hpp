@@ -30,6 +30,10 @@ struct trajectory {
 // n equally spaced times over [0, t_end], both ends included (n >= 2).
 std::vector<double> sample_times(double t_end, std::size_t n);
 
+// The method `how` means for the model: `automatic` is the closed form where there is one, else
+// dopri5; any other method is itself.
+method resolved_method(const model& m, method how);
+
 // Validates the model, the state and the options (value_error on a bad one) and computes the
 // trajectory at `times` (ascending, >= 0). Integration failures throw numeric_error.
 trajectory simulate(const model& m, const initial_state& s, std::span<const double> times,
