@@ -13,6 +13,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_exact_multiprecision.cpp
   sim/test_period.cpp
   sim/test_integrate.cpp
+  sim/test_dop853.cpp
   sim/test_dopri5.cpp
   sim/test_long_runs.cpp
   sim/test_double.cpp

@@ -68,6 +68,7 @@ std::vector<bench_method> methods() {
     m.push_back({sim::method::exact, 0, 0});
     for (double tol : {1e-6, 1e-9, 1e-12}) {
         m.push_back({sim::method::dopri5, tol, 0});
+        m.push_back({sim::method::dop853, tol, 0});
         m.push_back({sim::method::rkf78, tol, 0});
         m.push_back({sim::method::bulirsch_stoer, tol, 0});
     }

@@ -10,6 +10,7 @@
 #endif
 #include <boost/numeric/odeint.hpp>
 
+#include "sim/dop853.hpp"
 #include "sim/dopri5.hpp"
 
 #include <array>
@@ -30,6 +31,7 @@ std::string_view to_string(method m) {
     case method::automatic: return "auto";
     case method::exact: return "exact";
     case method::dopri5: return "dopri5";
+    case method::dop853: return "dop853";
     case method::rkf78: return "rkf78";
     case method::bulirsch_stoer: return "bulirsch-stoer";
     case method::symplectic: return "symplectic";
@@ -39,7 +41,7 @@ std::string_view to_string(method m) {
 }
 
 std::optional<method> parse_method(std::string_view name) {
-    for (auto m : {method::automatic, method::exact, method::dopri5, method::rkf78,
+    for (auto m : {method::automatic, method::exact, method::dopri5, method::dop853, method::rkf78,
                    method::bulirsch_stoer, method::symplectic, method::rk4})
         if (to_string(m) == name) return m;
     return std::nullopt;
@@ -48,6 +50,7 @@ std::optional<method> parse_method(std::string_view name) {
 int nominal_order(method m) {
     switch (m) {
     case method::dopri5: return 5;
+    case method::dop853: return 8;
     case method::rkf78: return 8;
     case method::symplectic: return 4;
     case method::rk4: return 4;
@@ -95,7 +98,7 @@ struct run_guard {
     }
 };
 
-// dopri5 with dense output: free steps, samples from the interpolant. The stepper may already
+// dopri5 or dop853 with dense output: free steps, samples from the interpolant. The stepper may already
 // have stepped (a continued run): samples inside its last step come from that step's
 // interpolant. `store(i, state)` keeps sample i.
 template <class Stepper, class Store>
@@ -115,20 +118,20 @@ void sample_dense(Stepper& stepper, double tol, std::span<const double> times, r
         }
         if (i == times.size()) return;
         if (!stepper.do_step())
-            throw numeric_error(fmt::format("dopri5 at tolerance {:g}: 500 step-size reductions in a row at t = {} s (dt = {:g} s)",
-                                            tol, stepper.current_time(), stepper.current_time_step()));
+            throw numeric_error(fmt::format("{} at tolerance {:g}: 500 step-size reductions in a row at t = {} s (dt = {:g} s)",
+                                            to_string(guard.how), tol, stepper.current_time(), stepper.current_time_step()));
         guard.step_taken(stepper.current_time(), stepper.current_time() - stepper.previous_time());
         guard.check(stepper.current_state(), stepper.current_time());
     }
 }
 
-template <class Sys, class State>
+template <template <std::size_t, class> class Stepper, class Sys, class State>
 void drive_dense(Sys sys, double tol, const State& x0, std::span<const double> times,
                  double dt0, run_guard& guard, std::vector<State>& out) {
     std::size_t i = 0;
     while (i < times.size() && times[i] <= 0.0) out[i++] = x0;
     if (i == times.size()) return;
-    dopri5_dense<std::tuple_size_v<State>, Sys> stepper(sys, tol);
+    Stepper<std::tuple_size_v<State>, Sys> stepper(sys, tol);
     stepper.initialize(x0, 0.0, dt0);
     sample_dense(stepper, tol, times.subspan(i), guard, [&](std::size_t j, const State& x) { out[i + j] = x; });
 }
@@ -270,7 +273,10 @@ run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double
     try {
         switch (how) {
         case method::dopri5:
-            drive_dense(sys, tol, x0, times, dt0, guard, res.x);
+            drive_dense<dopri5_dense>(sys, tol, x0, times, dt0, guard, res.x);
+            break;
+        case method::dop853:
+            drive_dense<dop853_dense>(sys, tol, x0, times, dt0, guard, res.x);
             break;
         case method::bulirsch_stoer:
             drive_controlled(odeint::bulirsch_stoer<State>(tol, 0.0), sys, x0, times, dt0, guard,

@@ -4,6 +4,8 @@
 // Sampling never steps at the sampling rate and never interpolates linearly:
 // - dopri5 takes free adaptive steps and evaluates its dense output (a 4th-order interpolant;
 //   sim/dopri5.hpp: odeint's steps, a cheaper evaluation);
+// - dop853 takes free adaptive steps and evaluates its 7th-order dense output (sim/dop853.hpp;
+//   three more evaluations in a step that holds samples);
 // - rkf78 takes free adaptive steps; a sample inside a step is computed by one extra rkf78 step
 //   of the partial length from the step's start (8th order, smaller than the step itself);
 // - bulirsch-stoer takes free adaptive steps; a sample inside a step is a controlled
@@ -27,6 +29,7 @@ enum class method {
     automatic,       // the closed form where one exists, else dopri5 at the tolerance
     exact,           // the closed form (linear, linear-damped, simple)
     dopri5,          // Dormand-Prince 5(4), adaptive, dense output
+    dop853,          // Dormand-Prince 8(5,3), adaptive, dense output of order 7
     rkf78,           // Runge-Kutta-Fehlberg 7(8), adaptive
     bulirsch_stoer,  // Bulirsch-Stoer extrapolation, adaptive, any time by sub-integration
     symplectic,      // McLachlan's symmetric 4th-order RKN (odeint symplectic_rkn_sb3a_mclachlan), fixed step
@@ -36,7 +39,7 @@ enum class method {
 std::string_view to_string(method m);
 std::optional<method> parse_method(std::string_view name);
 inline constexpr std::string_view method_names =
-    "auto, exact, dopri5, rkf78, bulirsch-stoer, symplectic, rk4";
+    "auto, exact, dopri5, dop853, rkf78, bulirsch-stoer, symplectic, rk4";
 // Nominal order of convergence of a method's global error (0 for exact/automatic).
 int nominal_order(method m);
 bool is_fixed_step(method m);

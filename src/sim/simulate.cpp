@@ -37,17 +37,17 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
     const std::string how{to_string(o.how)};
     if (o.how == method::exact && !m.has_closed_form())
         throw value_error("method", how,
-                          fmt::format("auto, dopri5, rkf78, bulirsch-stoer, rk4{} (the {} model "
+                          fmt::format("auto, dopri5, dop853, rkf78, bulirsch-stoer, rk4{} (the {} model "
                                       "has no closed form)",
                                       m.is_double() ? "" : ", symplectic (c = 0 only)",
                                       to_string(m.kind)));
     if (o.how == method::symplectic && m.is_double())
         throw value_error("method", how,
-                          "auto, dopri5, rkf78, bulirsch-stoer, rk4 (the double pendulum's "
+                          "auto, dopri5, dop853, rkf78, bulirsch-stoer, rk4 (the double pendulum's "
                           "Hamiltonian is not separable, so the symplectic RKN does not apply)");
     if (o.how == method::symplectic && m.c > 0.0)
         throw value_error("method", how,
-                          "auto, exact, dopri5, rkf78, bulirsch-stoer, rk4 (symplectic needs an "
+                          "auto, exact, dopri5, dop853, rkf78, bulirsch-stoer, rk4 (symplectic needs an "
                           "undamped model; c > 0 here)");
     if (!(std::isfinite(o.tol) && o.tol >= 1e-15 && o.tol <= 1e-1))
         throw value_error("tol", fmt::format("{}", o.tol), "a tolerance in [1e-15, 0.1]");

@@ -44,7 +44,7 @@ struct accuracy_reference {
 
 accuracy_reference reference_for(const accuracy_case& c, const std::vector<double>& times);
 
-// All points of one case: exact where there is a closed form, dopri5, rkf78 and
+// All points of one case: exact where there is a closed form, dopri5, dop853, rkf78 and
 // bulirsch-stoer at tol 1e-4 .. 1e-12, rk4 and (undamped simple) symplectic at 25 .. 800 steps
 // a period, and the automatic choice at its default tolerance.
 struct accuracy_result {

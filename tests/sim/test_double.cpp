@@ -23,7 +23,7 @@ double max_energy_error(const sim::trajectory& tr) {
 TEST_CASE("double: energy stays within 10x the tolerance over a chaotic 30 s run") {
     const auto m = double_pendulum();
     const sim::initial_state s{120 * deg, 0.0, -30 * deg, 0.0};
-    for (method how : {method::dopri5, method::rkf78, method::bulirsch_stoer}) {
+    for (method how : {method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer}) {
         for (double tol : {1e-8, 1e-10, 1e-12}) {
             CAPTURE(sim::to_string(how));
             CAPTURE(tol);
@@ -56,7 +56,7 @@ TEST_CASE("double: within the requested tolerance of the long-double reference")
     for (auto s : {sim::initial_state{5 * deg, 0, 5 * deg, 0}, sim::initial_state{120 * deg, 0, -30 * deg, 0}}) {
         const double t_end = s.phi0 < 10 * deg ? 20.0 : 3.0;  // the chaotic start only over a short span
         const auto ref = reference(m, s, t_end, 301);
-        for (method how : {method::dopri5, method::rkf78, method::bulirsch_stoer}) {
+        for (method how : {method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer}) {
             CAPTURE(sim::to_string(how));
             CAPTURE(s.phi0);
             const auto tr = run(m, s, t_end, 301, how, 1e-10);
@@ -135,7 +135,7 @@ TEST_CASE("damped: stiff damping c = 100 w against the reference") {
     const auto m = single(sim::model_kind::damped, 100 * w);
     const sim::initial_state s{170 * deg, 0};
     const auto ref = reference(m, s, 5.0, 201);
-    for (method how : {method::dopri5, method::rkf78, method::bulirsch_stoer}) {
+    for (method how : {method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer}) {
         CAPTURE(sim::to_string(how));
         const auto tr = run(m, s, 5.0, 201, how, 1e-10);
         CHECK(max_angle_diff(tr.x, ref) < 1e-8);
