@@ -603,7 +603,10 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
         throw usage_error(fmt::format("{}: frames {} to {}: the animation has frames 0 to {}", sc.file, first, end - 1, vs.frames - 1));
     const long long n = end - first;  // frames this render writes
     const int workers = req.workers > 0 ? req.workers : cores();  // at most
-    const long long capacity = workers + 2LL;
+    // Frames the workers may finish ahead of the encoder: one each is enough for the encoder never
+    // to wait on a worker that could have drawn ahead (measured: the same frame rate as with two
+    // more, which cost 6 MB of frames at 1080p).
+    const long long capacity = workers;
     // Frame times exactly k * den / num; the workers can be capacity + workers frames apart.
     const animation an(sc, capacity + workers, cores());
     const fixed_background background(an);

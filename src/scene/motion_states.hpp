@@ -36,7 +36,7 @@ public:
     // (trail length plus how far rendering workers can lag); `threads` integrate a chunk's
     // motions in parallel.
     motion_states(std::vector<motion> motions, std::vector<double> times, sim::integrate_options opt, long long keep_back,
-                  int threads, long long state_budget = 1LL << 18);
+                  int threads, long long state_budget = 1LL << 17);
     ~motion_states();
     motion_states(const motion_states&) = delete;
     motion_states& operator=(const motion_states&) = delete;
@@ -92,8 +92,8 @@ public:
     window get(long long first, long long last);
 
     std::size_t size() const { return motions_.size(); }
-    // Frames computed at a time: about `state_budget` states (2^18: 4 MB of single-pendulum states, 8 MB of
-    // double), at least 8 frames. It depends only on
+    // Frames computed at a time: about `state_budget` states (2^17: 2 MB of single-pendulum
+    // states, 4 MB of double; the phase flow keeps about four such chunks), at least 8 frames. It depends only on
     // the number of motions, so the states are the same for any number of workers; a chaotic
     // motion is integrated in one piece unless it has thousands of companions.
     long long chunk_frames() const { return chunk_frames_; }
