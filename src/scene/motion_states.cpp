@@ -23,8 +23,8 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
         last_.push_back(mo.start);
         const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple && sim::resolved_method(mo.m, opt_.how) == sim::method::exact;
         exact_.push_back(closed ? std::make_unique<closed_form>(mo.m, mo.start, h) : nullptr);
-        const bool dopri5 = !mo.at_frame && sim::resolved_method(mo.m, opt_.how) == sim::method::dopri5;
-        runs_.push_back(dopri5 ? std::make_unique<sim::dopri5_motion>(mo.m, sim::initial_state{mo.start[0], mo.start[1], mo.start[2], mo.start[3]}, opt_)
+        const bool dense = !mo.at_frame && sim::has_dense_output(sim::resolved_method(mo.m, opt_.how));
+        runs_.push_back(dense ? std::make_unique<sim::dense_motion>(mo.m, sim::initial_state{mo.start[0], mo.start[1], mo.start[2], mo.start[3]}, opt_)
                                : nullptr);
     }
     producer_ = std::thread([this] { produce(); });

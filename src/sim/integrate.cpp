@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <tuple>
 #include <variant>
 #include <utility>
@@ -60,6 +61,7 @@ int nominal_order(method m) {
 }
 
 bool is_fixed_step(method m) { return m == method::rk4 || m == method::symplectic; }
+bool has_dense_output(method m) { return m == method::dopri5 || m == method::dop853; }
 
 namespace {
 
@@ -345,68 +347,82 @@ run_result<state4> integrate(const double_rhs& sys, const state4& x0,
     return integrate_any(sys, x0, times, how, tol, step, max_steps, no_force{});
 }
 
-struct dopri5_run::impl {
-    template <std::size_t N, class Sys> struct run {
-        dopri5_dense<N, Sys> stepper;
-    };
-    using runs = std::variant<run<2, linear_rhs>, run<2, pendulum_rhs>, run<4, double_rhs>>;
-    runs r;
+// The state a continued run keeps: its guard, its count and where it starts; the stepper (sized
+// for its method and model: a phase flow keeps 10 000 of them) is the derived class's.
+struct dense_run::impl {
+    impl(method how, const state4& x, double t, std::size_t max_steps) : tol(t), guard{how, max_steps}, x0(x) {}
+    virtual ~impl() = default;
+    virtual void sample(std::span<const double> times, std::span<state4> out) = 0;
     double tol;
     run_guard guard;
     std::size_t evals = 0;
     state4 x0;
     bool started = false;
-
-    template <class Sys> static Sys counted(Sys sys, std::size_t* n) {
-        sys.count = n;
-        return sys;
-    }
-    static runs make(const model& m, double tol, std::size_t* n) {
-        switch (m.kind) {
-        case model_kind::linear:
-        case model_kind::linear_damped: return run<2, linear_rhs>{{counted(make_linear_rhs(m), n), tol}};
-        case model_kind::simple:
-        case model_kind::damped: return run<2, pendulum_rhs>{{counted(make_pendulum_rhs(m), n), tol}};
-        case model_kind::double_pendulum: break;
-        }
-        return run<4, double_rhs>{{counted(make_double_rhs(m), n), tol}};
-    }
-    impl(const model& m, const state4& x, double t, std::size_t max_steps)
-        : r(make(m, t, &evals)), tol(t), guard{method::dopri5, max_steps}, x0(x) {}
 };
 
-dopri5_run::dopri5_run(const model& m, const state4& x0, double tol, std::size_t max_steps)
-    : p_(std::make_unique<impl>(m, x0, tol, max_steps)) {}
-dopri5_run::~dopri5_run() = default;
-dopri5_run::dopri5_run(dopri5_run&&) noexcept = default;
-dopri5_run& dopri5_run::operator=(dopri5_run&&) noexcept = default;
-std::size_t dopri5_run::rhs_evals() const { return p_->evals; }
-std::size_t dopri5_run::steps() const { return p_->guard.steps; }
+namespace {
 
-void dopri5_run::sample(std::span<const double> times, std::span<state4> out) {
-    impl& p = *p_;
-    std::visit(
-        [&](auto& run) {
-            auto& st = run.stepper;
-            using state = typename std::remove_reference_t<decltype(st)>::state;
-            constexpr std::size_t n = std::tuple_size_v<state>;
-            std::size_t i = 0;
-            if (!p.started) {
-                while (i < times.size() && times[i] <= 0.0) out[i++] = p.x0;
-                if (i == times.size()) return;
-                state x{};
-                std::copy_n(p.x0.begin(), n, x.begin());
-                st.initialize(x, 0.0, first_step);
-                p.started = true;
-            }
-            sample_dense(st, p.tol, times.subspan(i), p.guard, [&](std::size_t j, const state& x) {
-                state4 y{};
-                std::copy_n(x.begin(), n, y.begin());
-                out[i + j] = y;
-            });
-        },
-        p.r);
+template <class Sys> Sys counted(Sys sys, std::size_t* n) {
+    sys.count = n;
+    return sys;
 }
+
+template <class Stepper> struct dense_impl final : dense_run::impl {
+    Stepper stepper;
+    template <class Sys>
+    dense_impl(method how, Sys sys, const state4& x, double t, std::size_t max_steps)
+        : impl(how, x, t, max_steps), stepper(counted(std::move(sys), &evals), t) {}
+
+    void sample(std::span<const double> times, std::span<state4> out) override {
+        using state = typename Stepper::state;
+        constexpr std::size_t n = std::tuple_size_v<state>;
+        std::size_t i = 0;
+        if (!started) {
+            while (i < times.size() && times[i] <= 0.0) out[i++] = x0;
+            if (i == times.size()) return;
+            state x{};
+            std::copy_n(x0.begin(), n, x.begin());
+            stepper.initialize(x, 0.0, first_step);
+            started = true;
+        }
+        sample_dense(stepper, tol, times.subspan(i), guard, [&](std::size_t j, const state& x) {
+            state4 y{};
+            std::copy_n(x.begin(), n, y.begin());
+            out[i + j] = y;
+        });
+    }
+};
+
+template <template <std::size_t, class> class Stepper>
+std::unique_ptr<dense_run::impl> make_dense(method how, const model& m, const state4& x0, double tol, std::size_t max_steps) {
+    switch (m.kind) {
+    case model_kind::linear:
+    case model_kind::linear_damped:
+        return std::make_unique<dense_impl<Stepper<2, linear_rhs>>>(how, make_linear_rhs(m), x0, tol, max_steps);
+    case model_kind::simple:
+    case model_kind::damped:
+        return std::make_unique<dense_impl<Stepper<2, pendulum_rhs>>>(how, make_pendulum_rhs(m), x0, tol, max_steps);
+    case model_kind::double_pendulum: break;
+    }
+    return std::make_unique<dense_impl<Stepper<4, double_rhs>>>(how, make_double_rhs(m), x0, tol, max_steps);
+}
+
+}  // namespace
+
+dense_run::dense_run(const model& m, method how, const state4& x0, double tol, std::size_t max_steps) {
+    switch (how) {
+    case method::dopri5: p_ = make_dense<dopri5_dense>(how, m, x0, tol, max_steps); break;
+    case method::dop853: p_ = make_dense<dop853_dense>(how, m, x0, tol, max_steps); break;
+    default:
+        throw std::logic_error(fmt::format("dense_run: {} has no dense output; dopri5 or dop853", to_string(how)));
+    }
+}
+dense_run::~dense_run() = default;
+dense_run::dense_run(dense_run&&) noexcept = default;
+dense_run& dense_run::operator=(dense_run&&) noexcept = default;
+std::size_t dense_run::rhs_evals() const { return p_->evals; }
+std::size_t dense_run::steps() const { return p_->guard.steps; }
+void dense_run::sample(std::span<const double> times, std::span<state4> out) { p_->sample(times, out); }
 
 }  // namespace kyvadlo::sim
 

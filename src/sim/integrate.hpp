@@ -26,7 +26,7 @@
 namespace kyvadlo::sim {
 
 enum class method {
-    automatic,       // the closed form where one exists, else dopri5 at the tolerance
+    automatic,       // the closed form where one exists, else dop853 (double pendulum) or dopri5
     exact,           // the closed form (linear, linear-damped, simple)
     dopri5,          // Dormand-Prince 5(4), adaptive, dense output
     dop853,          // Dormand-Prince 8(5,3), adaptive, dense output of order 7
@@ -43,6 +43,7 @@ inline constexpr std::string_view method_names =
 // Nominal order of convergence of a method's global error (0 for exact/automatic).
 int nominal_order(method m);
 bool is_fixed_step(method m);
+bool has_dense_output(method m);  // dopri5, dop853
 
 struct integrate_options {
     method how = method::automatic;
@@ -80,25 +81,28 @@ run_result<state4> integrate(const double_rhs& sys, const state4& x0,
 
 namespace kyvadlo::sim {
 
-// One motion integrated by dopri5 a piece at a time: each call to `sample` carries on from where
-// the last one stopped (steps, step size, interpolant), so that many calls over consecutive
-// pieces of the times give what one integration over all of them gives (the same steps; tested).
-// For an animation's chunks of frames, where starting afresh at every chunk cost more than the
-// integration itself. Single-pendulum states use elements 0 and 1 (2 and 3 are 0).
-class dopri5_run {
+// One motion integrated by a method with dense output (dopri5 or dop853) a piece at a time:
+// each call to `sample` carries on from where the last one stopped (steps, step size,
+// interpolant), so that many calls over consecutive pieces of the times give what one
+// integration over all of them gives (the same steps; tested). For an animation's chunks of
+// frames, where starting afresh at every chunk cost more than the integration itself.
+// Single-pendulum states use elements 0 and 1 (2 and 3 are 0).
+class dense_run {
 public:
-    dopri5_run(const model& m, const state4& x0, double tol, std::size_t max_steps);
-    ~dopri5_run();
-    dopri5_run(dopri5_run&&) noexcept;
-    dopri5_run& operator=(dopri5_run&&) noexcept;
+    // Throws logic_error for a method without dense output.
+    dense_run(const model& m, method how, const state4& x0, double tol, std::size_t max_steps);
+    ~dense_run();
+    dense_run(dense_run&&) noexcept;
+    dense_run& operator=(dense_run&&) noexcept;
     // The states at `times`: ascending, >= 0, none before the last time of an earlier call.
     // Throws numeric_error like integrate.
     void sample(std::span<const double> times, std::span<state4> out);
     std::size_t rhs_evals() const;
     std::size_t steps() const;
 
-private:
     struct impl;
+
+private:
     std::unique_ptr<impl> p_;
 };
 

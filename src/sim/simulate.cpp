@@ -147,7 +147,12 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
 
 method resolved_method(const model& m, method how) {
     if (how != method::automatic) return how;
-    return m.has_closed_form() ? method::exact : method::dopri5;
+    if (m.has_closed_form()) return method::exact;
+    // bench sim and bench accuracy: on the double pendulum dop853 costs half of dopri5's time
+    // or less at tolerances of 1e-8 and below (the scenes use 1e-10), and about the same at
+    // 1e-6; on the damped pendulum at the animations' tolerances (1e-6 and looser) dopri5 costs
+    // as little or less, and under stiff damping (c = 20 w) less at every tolerance.
+    return m.is_double() ? method::dop853 : method::dopri5;
 }
 
 static trajectory simulate_unlogged(const model& m, const initial_state& s, std::span<const double> times,
@@ -235,25 +240,25 @@ const model& validated(const model& m, const initial_state& s, const integrate_o
     validate(m);
     validate(s);
     validate_options(m, o, {});
-    if (resolved_method(m, o.how) != method::dopri5)
-        throw std::logic_error("dopri5_motion: the method must be dopri5");
+    if (!has_dense_output(resolved_method(m, o.how)))
+        throw std::logic_error("dense_motion: the method must be dopri5 or dop853");
     return m;
 }
 }  // namespace
 
-dopri5_motion::dopri5_motion(const model& m, const initial_state& s, const integrate_options& o)
-    : m_(validated(m, s, o)), tol_(o.tol), run_(m, start_of(s), o.tol, o.max_steps) {
-    if (detail::sim_log_open()) companion_ = std::make_unique<dopri5_run>(m, start_of(s), o.tol / 32.0, o.max_steps);
+dense_motion::dense_motion(const model& m, const initial_state& s, const integrate_options& o)
+    : m_(validated(m, s, o)), how_(resolved_method(m, o.how)), tol_(o.tol), run_(m, how_, start_of(s), o.tol, o.max_steps) {
+    if (detail::sim_log_open()) companion_ = std::make_unique<dense_run>(m, how_, start_of(s), o.tol / 32.0, o.max_steps);
 }
 
-void dopri5_motion::sample(std::span<const double> times, std::span<state4> out) {
+void dense_motion::sample(std::span<const double> times, std::span<state4> out) {
     const auto t0 = std::chrono::steady_clock::now();
     run_.sample(times, out);
     if (!companion_) return;
     trajectory tr;
     tr.m = m_;
     tr.t.assign(times.begin(), times.end());
-    tr.used = method::dopri5;
+    tr.used = how_;
     tr.tol = tol_;
     tr.x.assign(out.begin(), out.end());
     std::vector<state4> tight(times.size());

@@ -31,7 +31,7 @@ struct trajectory {
 std::vector<double> sample_times(double t_end, std::size_t n);
 
 // The method `how` means for the model: `automatic` is the closed form where there is one, else
-// dopri5; any other method is itself.
+// dop853 for the double pendulum and dopri5 for the damped one; any other method is itself.
 method resolved_method(const model& m, method how);
 
 // Validates the model, the state and the options (value_error on a bad one) and computes the
@@ -45,21 +45,23 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
 // like simulate.
 trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::span<const double> times);
 
-// One integrated motion (any model, method dopri5) whose states are asked for a piece of the
-// times at a time, continuing from piece to piece (integrate.hpp's dopri5_run): what simulate
-// gives over all the times at once, bit for bit. Validated like simulate; while a sim_log is
-// open, a companion run at tol/32 estimates each piece's error and the piece is logged.
-class dopri5_motion {
+// One integrated motion (any model; the method, as resolved_method gives it, one with dense
+// output: dopri5 or dop853) whose states are asked for a piece of the times at a time,
+// continuing from piece to piece (integrate.hpp's dense_run): what simulate gives over all the
+// times at once, bit for bit. Validated like simulate; while a sim_log is open, a companion run
+// at tol/32 estimates each piece's error and the piece is logged.
+class dense_motion {
 public:
-    dopri5_motion(const model& m, const initial_state& s, const integrate_options& o);
+    dense_motion(const model& m, const initial_state& s, const integrate_options& o);
     // `times`: ascending, >= 0, none before an earlier piece's last.
     void sample(std::span<const double> times, std::span<state4> out);
 
 private:
     model m_;
+    method how_;
     double tol_;
-    dopri5_run run_;
-    std::unique_ptr<dopri5_run> companion_;
+    dense_run run_;
+    std::unique_ptr<dense_run> companion_;
 };
 
 // The fixed step used for rk4/symplectic when none is given: (T / 2 pi) tol^(1/4).

@@ -77,21 +77,25 @@ TEST_CASE("dopri5: the same steps as odeint's dense-output dopri5, bit for bit, 
     same_as_odeint<2>(stiff, {1.0, 0.0}, 1e-12, 5.0);
 }
 
-TEST_CASE("dopri5_run: piece after piece, the states of one integration over all the times, bit for bit") {
+TEST_CASE("dense_run: piece after piece, the states of one integration over all the times, bit for bit") {
     sim::model damped;
     damped.kind = sim::model_kind::damped;
     damped.c = 0.4;
     sim::model dbl;
     dbl.kind = sim::model_kind::double_pendulum;
-    for (const auto& [m, x0] : {std::pair{damped, sim::state4{2.5, 1.0, 0, 0}}, std::pair{dbl, sim::state4{2.0, 0, -0.5, 0}}}) {
+    for (const auto& [m, x0] : {std::pair{damped, sim::state4{2.5, 1.0, 0, 0}}, std::pair{dbl, sim::state4{2.0, 0, -0.5, 0}}})
+    for (const auto how : {sim::method::dopri5, sim::method::dop853}) {
+        const bool is_double = m.is_double();  // CAPTURE cannot take a structured binding (clang)
+        CAPTURE(sim::to_string(how));
+        CAPTURE(is_double);
         std::vector<double> times;
         for (int k = 0; k < 400; ++k) times.push_back(k / 60.0);  // rounded like frame times
         sim::integrate_options o;
-        o.how = sim::method::dopri5;
+        o.how = how;
         o.tol = 1e-9;
         o.estimate_error = false;
         const auto whole = sim::simulate(m, {x0[0], x0[1], x0[2], x0[3]}, times, o);
-        sim::dopri5_run run(m, x0, o.tol, o.max_steps);
+        sim::dense_run run(m, how, x0, o.tol, o.max_steps);
         std::vector<sim::state4> pieces(times.size());
         // Pieces of 1, 7 and 13 frames, and one ending exactly where another begins.
         std::size_t at = 0;

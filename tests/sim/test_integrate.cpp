@@ -101,12 +101,12 @@ TEST_CASE("integrate: samples are taken at exactly the requested times") {
     }
 }
 
-TEST_CASE("integrate: auto chooses the closed form where there is one, else dopri5") {
+TEST_CASE("integrate: auto chooses the closed form where there is one, else dop853 (double) or dopri5 (damped)") {
     CHECK(run(single(model_kind::simple), {1, 0}, 1, 3, method::automatic).used == method::exact);
     CHECK(run(single(model_kind::linear), {1, 0}, 1, 3, method::automatic).used == method::exact);
     CHECK(run(single(model_kind::linear_damped, 1), {1, 0}, 1, 3, method::automatic).used == method::exact);
     CHECK(run(single(model_kind::damped, 1), {1, 0}, 1, 3, method::automatic).used == method::dopri5);
-    CHECK(run(double_pendulum(), {1, 0, 1, 0}, 1, 3, method::automatic).used == method::dopri5);
+    CHECK(run(double_pendulum(), {1, 0, 1, 0}, 1, 3, method::automatic).used == method::dop853);
 }
 
 TEST_CASE("integrate: impossible requests are refused before any work") {
