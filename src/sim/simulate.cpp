@@ -61,8 +61,10 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
         const double t = times[i], prev = i > 0 ? times[i - 1] : 0.0;
         return (t >= prev) & (t <= std::numeric_limits<double>::max());
     };
-    bool all_good = true;
-    for (std::size_t i = 0; i < times.size(); ++i) all_good &= good(i);
+    // The first time apart, so that the loop has no branch for i > 0 and vectorises.
+    bool all_good = times.empty() || good(0);
+    for (std::size_t i = 1; i < times.size(); ++i)
+        all_good &= (times[i] >= times[i - 1]) & (times[i] <= std::numeric_limits<double>::max());
     if (!all_good)
         for (std::size_t i = 0; i < times.size(); ++i)
             if (!good(i))
@@ -109,6 +111,14 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
         return r;
     };
     auto run = [&](double tol, double step) {
+        if (has_dense_output(tr.used)) {
+            // Sampled straight into 4-element states (the same steps as integrate's; tested).
+            dense_run r(tr.m, tr.used, to4(x0), tol, o.max_steps);
+            std::vector<state4> out(times.size());
+            r.sample(times, out);
+            tr.rhs_evals += r.rhs_evals();
+            return std::pair{std::move(out), r.steps()};
+        }
         auto res = integrate(sys, x0, times, tr.used, tol, step, o.max_steps);
         tr.rhs_evals += res.rhs_evals;
         if constexpr (std::is_same_v<State, state4>) {
