@@ -15,6 +15,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_integrate.cpp
   sim/test_dop853.cpp
   sim/test_dopri5.cpp
+  sim/test_rosenbrock4.cpp
   sim/test_long_runs.cpp
   sim/test_double.cpp
   sim/test_stability.cpp

@@ -69,6 +69,7 @@ std::vector<bench_method> methods() {
     for (double tol : {1e-6, 1e-9, 1e-12}) {
         m.push_back({sim::method::dopri5, tol, 0});
         m.push_back({sim::method::dop853, tol, 0});
+        m.push_back({sim::method::rosenbrock4, tol, 0});
         m.push_back({sim::method::rkf78, tol, 0});
         m.push_back({sim::method::bulirsch_stoer, tol, 0});
     }
@@ -105,6 +106,7 @@ void run_bench(const bench_args& a) {
         for (const auto& bm : methods()) {
             if (bm.how == sim::method::exact && !c.m.has_closed_form()) continue;
             if (bm.how == sim::method::symplectic && (c.m.is_double() || c.m.c > 0)) continue;
+            if (bm.how == sim::method::rosenbrock4 && c.m.is_double()) continue;
             sim::integrate_options o;
             o.how = bm.how;
             if (bm.tol > 0) o.tol = bm.tol;

@@ -115,8 +115,9 @@ void add_simulate_command(CLI::App& app) {
     sub->add_option("--t-end", a->t_end, "End time T, s")->required();
     sub->add_option("--samples", a->samples, "Number of samples N >= 2, both ends included")->required();
     sub->add_option("--method", a->method,
-                    "auto | exact | dopri5 | dop853 | rkf78 | bulirsch-stoer | symplectic | rk4; auto: the "
-                    "closed form where one exists, else dop853 (double pendulum) or dopri5 (damped)")
+                    "auto | exact | dopri5 | dop853 | rosenbrock4 | rkf78 | bulirsch-stoer | symplectic | rk4; auto: the "
+                    "closed form where one exists, else dop853 (double pendulum) or, for the damped pendulum, "
+                    "rosenbrock4 where c >= 10 w and tol >= 1e-8, dopri5 otherwise")
         ->capture_default_str();
     sub->add_option("--tol", a->tol, "Local error tolerance per step of the adaptive methods, absolute (rad, rad/s); the resulting global error is estimated and reported in JSON")
         ->capture_default_str();

@@ -12,6 +12,7 @@
 
 #include "sim/dop853.hpp"
 #include "sim/dopri5.hpp"
+#include "sim/rosenbrock4.hpp"
 
 #include <array>
 #include <cmath>
@@ -33,6 +34,7 @@ std::string_view to_string(method m) {
     case method::exact: return "exact";
     case method::dopri5: return "dopri5";
     case method::dop853: return "dop853";
+    case method::rosenbrock4: return "rosenbrock4";
     case method::rkf78: return "rkf78";
     case method::bulirsch_stoer: return "bulirsch-stoer";
     case method::symplectic: return "symplectic";
@@ -42,7 +44,7 @@ std::string_view to_string(method m) {
 }
 
 std::optional<method> parse_method(std::string_view name) {
-    for (auto m : {method::automatic, method::exact, method::dopri5, method::dop853, method::rkf78,
+    for (auto m : {method::automatic, method::exact, method::dopri5, method::dop853, method::rosenbrock4, method::rkf78,
                    method::bulirsch_stoer, method::symplectic, method::rk4})
         if (to_string(m) == name) return m;
     return std::nullopt;
@@ -52,6 +54,7 @@ int nominal_order(method m) {
     switch (m) {
     case method::dopri5: return 5;
     case method::dop853: return 8;
+    case method::rosenbrock4: return 4;
     case method::rkf78: return 8;
     case method::symplectic: return 4;
     case method::rk4: return 4;
@@ -61,7 +64,7 @@ int nominal_order(method m) {
 }
 
 bool is_fixed_step(method m) { return m == method::rk4 || m == method::symplectic; }
-bool has_dense_output(method m) { return m == method::dopri5 || m == method::dop853; }
+bool has_dense_output(method m) { return m == method::dopri5 || m == method::dop853 || m == method::rosenbrock4; }
 
 namespace {
 
@@ -280,6 +283,13 @@ run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double
         case method::dop853:
             drive_dense<dop853_dense>(sys, tol, x0, times, dt0, guard, res.x);
             break;
+        case method::rosenbrock4:
+            if constexpr (std::is_same_v<State, state2>) {
+                drive_dense<rosenbrock4_dense>(sys, tol, x0, times, dt0, guard, res.x);
+                break;
+            } else {
+                throw usage_error("rosenbrock4: written for the single pendulum (its Jacobian); use dop853 or dopri5");
+            }
         case method::bulirsch_stoer:
             drive_controlled(odeint::bulirsch_stoer<State>(tol, 0.0), sys, x0, times, dt0, guard,
                              res.x, controlled_sub_run{});
@@ -394,16 +404,15 @@ template <class Stepper> struct dense_impl final : dense_run::impl {
 };
 
 template <template <std::size_t, class> class Stepper>
-std::unique_ptr<dense_run::impl> make_dense(method how, const model& m, const state4& x0, double tol, std::size_t max_steps) {
-    switch (m.kind) {
-    case model_kind::linear:
-    case model_kind::linear_damped:
+std::unique_ptr<dense_run::impl> make_dense_single(method how, const model& m, const state4& x0, double tol, std::size_t max_steps) {
+    if (m.kind == model_kind::linear || m.kind == model_kind::linear_damped)
         return std::make_unique<dense_impl<Stepper<2, linear_rhs>>>(how, make_linear_rhs(m), x0, tol, max_steps);
-    case model_kind::simple:
-    case model_kind::damped:
-        return std::make_unique<dense_impl<Stepper<2, pendulum_rhs>>>(how, make_pendulum_rhs(m), x0, tol, max_steps);
-    case model_kind::double_pendulum: break;
-    }
+    return std::make_unique<dense_impl<Stepper<2, pendulum_rhs>>>(how, make_pendulum_rhs(m), x0, tol, max_steps);
+}
+
+template <template <std::size_t, class> class Stepper>
+std::unique_ptr<dense_run::impl> make_dense(method how, const model& m, const state4& x0, double tol, std::size_t max_steps) {
+    if (!m.is_double()) return make_dense_single<Stepper>(how, m, x0, tol, max_steps);
     return std::make_unique<dense_impl<Stepper<4, double_rhs>>>(how, make_double_rhs(m), x0, tol, max_steps);
 }
 
@@ -413,6 +422,10 @@ dense_run::dense_run(const model& m, method how, const state4& x0, double tol, s
     switch (how) {
     case method::dopri5: p_ = make_dense<dopri5_dense>(how, m, x0, tol, max_steps); break;
     case method::dop853: p_ = make_dense<dop853_dense>(how, m, x0, tol, max_steps); break;
+    case method::rosenbrock4:
+        if (m.is_double()) throw std::logic_error("dense_run: rosenbrock4 is for the single pendulum");
+        p_ = make_dense_single<rosenbrock4_dense>(how, m, x0, tol, max_steps);
+        break;
     default:
         throw std::logic_error(fmt::format("dense_run: {} has no dense output; dopri5 or dop853", to_string(how)));
     }

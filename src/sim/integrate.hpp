@@ -6,6 +6,8 @@
 //   sim/dopri5.hpp: odeint's steps, a cheaper evaluation);
 // - dop853 takes free adaptive steps and evaluates its 7th-order dense output (sim/dop853.hpp;
 //   three more evaluations in a step that holds samples);
+// - rosenbrock4 (single pendulum) takes free adaptive steps, linearly implicit with the exact
+//   Jacobian, and evaluates its 3rd-order dense output (sim/rosenbrock4.hpp);
 // - rkf78 takes free adaptive steps; a sample inside a step is computed by one extra rkf78 step
 //   of the partial length from the step's start (8th order, smaller than the step itself);
 // - bulirsch-stoer takes free adaptive steps; a sample inside a step is a controlled
@@ -26,10 +28,11 @@
 namespace kyvadlo::sim {
 
 enum class method {
-    automatic,       // the closed form where one exists, else dop853 (double pendulum) or dopri5
+    automatic,       // the closed form where one exists, else dop853, rosenbrock4 or dopri5 (resolved_method)
     exact,           // the closed form (linear, linear-damped, simple)
     dopri5,          // Dormand-Prince 5(4), adaptive, dense output
     dop853,          // Dormand-Prince 8(5,3), adaptive, dense output of order 7
+    rosenbrock4,     // Rosenbrock 4(3), linearly implicit, for stiff damping; single pendulum
     rkf78,           // Runge-Kutta-Fehlberg 7(8), adaptive
     bulirsch_stoer,  // Bulirsch-Stoer extrapolation, adaptive, any time by sub-integration
     symplectic,      // McLachlan's symmetric 4th-order RKN (odeint symplectic_rkn_sb3a_mclachlan), fixed step
@@ -39,11 +42,11 @@ enum class method {
 std::string_view to_string(method m);
 std::optional<method> parse_method(std::string_view name);
 inline constexpr std::string_view method_names =
-    "auto, exact, dopri5, dop853, rkf78, bulirsch-stoer, symplectic, rk4";
+    "auto, exact, dopri5, dop853, rosenbrock4, rkf78, bulirsch-stoer, symplectic, rk4";
 // Nominal order of convergence of a method's global error (0 for exact/automatic).
 int nominal_order(method m);
 bool is_fixed_step(method m);
-bool has_dense_output(method m);  // dopri5, dop853
+bool has_dense_output(method m);  // dopri5, dop853, rosenbrock4
 
 struct integrate_options {
     method how = method::automatic;

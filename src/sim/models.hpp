@@ -33,6 +33,8 @@ struct linear_rhs : rhs_counter {
         dx[0] = x[1];
         dx[1] = -V(w2) * x[0] - V(c) * x[1];
     }
+    // d(dx)/dx, row-major {d dx0/d x0, d dx0/d x1, d dx1/d x0, d dx1/d x1} (rosenbrock4).
+    std::array<double, 4> jacobian(const state2&) const { return {0.0, 1.0, -w2, -c}; }
 };
 
 // phi'' = -w^2 sin phi - c phi'   (nonlinear; c = 0 gives the simple pendulum)
@@ -45,6 +47,7 @@ struct pendulum_rhs : rhs_counter {
         dx[0] = x[1];
         dx[1] = -V(w2) * sin(x[0]) - V(c) * x[1];
     }
+    std::array<double, 4> jacobian(const state2& x) const { return {0.0, 1.0, -w2 * std::cos(x[0]), -c}; }
 };
 
 // The double pendulum, equations (5.17) of the thesis (y axis down, angles from the

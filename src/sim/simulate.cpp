@@ -39,15 +39,19 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
         throw value_error("method", how,
                           fmt::format("auto, dopri5, dop853, rkf78, bulirsch-stoer, rk4{} (the {} model "
                                       "has no closed form)",
-                                      m.is_double() ? "" : ", symplectic (c = 0 only)",
+                                      m.is_double() ? "" : ", rosenbrock4, symplectic (c = 0 only)",
                                       to_string(m.kind)));
     if (o.how == method::symplectic && m.is_double())
         throw value_error("method", how,
                           "auto, dopri5, dop853, rkf78, bulirsch-stoer, rk4 (the double pendulum's "
                           "Hamiltonian is not separable, so the symplectic RKN does not apply)");
+    if (o.how == method::rosenbrock4 && m.is_double())
+        throw value_error("method", how,
+                          "auto, dopri5, dop853, rkf78, bulirsch-stoer, rk4 (rosenbrock4 is written for "
+                          "the single pendulum, whose Jacobian it uses)");
     if (o.how == method::symplectic && m.c > 0.0)
         throw value_error("method", how,
-                          "auto, exact, dopri5, dop853, rkf78, bulirsch-stoer, rk4 (symplectic needs an "
+                          "auto, exact, dopri5, dop853, rosenbrock4, rkf78, bulirsch-stoer, rk4 (symplectic needs an "
                           "undamped model; c > 0 here)");
     if (!(std::isfinite(o.tol) && o.tol >= 1e-15 && o.tol <= 1e-1))
         throw value_error("tol", fmt::format("{}", o.tol), "a tolerance in [1e-15, 0.1]");
@@ -155,14 +159,18 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
 
 }  // namespace
 
-method resolved_method(const model& m, method how) {
+method resolved_method(const model& m, method how, double tol) {
     if (how != method::automatic) return how;
     if (m.has_closed_form()) return method::exact;
     // bench sim and bench accuracy: on the double pendulum dop853 costs half of dopri5's time
     // or less at tolerances of 1e-8 and below (the scenes use 1e-10), and about the same at
-    // 1e-6; on the damped pendulum at the animations' tolerances (1e-6 and looser) dopri5 costs
-    // as little or less, and under stiff damping (c = 20 w) less at every tolerance.
-    return m.is_double() ? method::dop853 : method::dopri5;
+    // 1e-6. On the damped pendulum dopri5 costs as little as dop853 or less at the animations'
+    // tolerances (1e-6 and looser); where the damping is stiff (c >= 10 w) an explicit step is
+    // bounded by stability, and rosenbrock4 costs a fifth of dopri5's time at tol 1e-6 and
+    // less down to 1e-8 (c = 20 w; dopri5 wins again at 1e-10, and at c = 5 w they are even).
+    if (m.is_double()) return method::dop853;
+    if (m.c >= 10.0 * m.omega() && tol >= 1e-8) return method::rosenbrock4;
+    return method::dopri5;
 }
 
 static trajectory simulate_unlogged(const model& m, const initial_state& s, std::span<const double> times,
@@ -174,7 +182,7 @@ static trajectory simulate_unlogged(const model& m, const initial_state& s, std:
     trajectory tr;
     tr.m = m;
     tr.t.assign(times.begin(), times.end());
-    tr.used = resolved_method(m, o.how);
+    tr.used = resolved_method(m, o.how, o.tol);
 
     if (tr.used == method::exact) {
         tr.x.resize(times.size());
@@ -250,14 +258,14 @@ const model& validated(const model& m, const initial_state& s, const integrate_o
     validate(m);
     validate(s);
     validate_options(m, o, {});
-    if (!has_dense_output(resolved_method(m, o.how)))
+    if (!has_dense_output(resolved_method(m, o.how, o.tol)))
         throw std::logic_error("dense_motion: the method must be dopri5 or dop853");
     return m;
 }
 }  // namespace
 
 dense_motion::dense_motion(const model& m, const initial_state& s, const integrate_options& o)
-    : m_(validated(m, s, o)), how_(resolved_method(m, o.how)), tol_(o.tol), run_(m, how_, start_of(s), o.tol, o.max_steps) {
+    : m_(validated(m, s, o)), how_(resolved_method(m, o.how, o.tol)), tol_(o.tol), run_(m, how_, start_of(s), o.tol, o.max_steps) {
     if (detail::sim_log_open()) companion_ = std::make_unique<dense_run>(m, how_, start_of(s), o.tol / 32.0, o.max_steps);
 }
 

@@ -30,9 +30,11 @@ struct trajectory {
 // n equally spaced times over [0, t_end], both ends included (n >= 2).
 std::vector<double> sample_times(double t_end, std::size_t n);
 
-// The method `how` means for the model: `automatic` is the closed form where there is one, else
-// dop853 for the double pendulum and dopri5 for the damped one; any other method is itself.
-method resolved_method(const model& m, method how);
+// The method `how` means for the model at tolerance `tol`: `automatic` is the closed form where
+// there is one, else dop853 for the double pendulum, and for the damped one rosenbrock4 where the
+// damping is stiff (c >= 10 w) at tolerances of 1e-8 and looser, dopri5 otherwise; any other
+// method is itself.
+method resolved_method(const model& m, method how, double tol);
 
 // Validates the model, the state and the options (value_error on a bad one) and computes the
 // trajectory at `times` (ascending, >= 0). Integration failures throw numeric_error.

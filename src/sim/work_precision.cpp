@@ -123,6 +123,8 @@ accuracy_result work_precision(const accuracy_case& c, std::size_t samples, int 
                                                   : std::vector<method>{method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer};
     for (method how : adaptive)
         for (double tol : {1e-4, 1e-6, 1e-8, 1e-10, 1e-12}) run(how, tol, 0);
+    if (!c.m.is_double() && !c.energy)
+        for (double tol : {1e-4, 1e-6, 1e-8, 1e-10, 1e-12}) run(method::rosenbrock4, tol, 0);
     for (double spp : {25.0, 50.0, 100.0, 200.0, 400.0, 800.0}) {
         run(method::rk4, 0, spp);
         if (separable) run(method::symplectic, 0, spp);

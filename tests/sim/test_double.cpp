@@ -135,7 +135,7 @@ TEST_CASE("damped: stiff damping c = 100 w against the reference") {
     const auto m = single(sim::model_kind::damped, 100 * w);
     const sim::initial_state s{170 * deg, 0};
     const auto ref = reference(m, s, 5.0, 201);
-    for (method how : {method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer}) {
+    for (method how : {method::dopri5, method::dop853, method::rosenbrock4, method::rkf78, method::bulirsch_stoer}) {
         CAPTURE(sim::to_string(how));
         const auto tr = run(m, s, 5.0, 201, how, 1e-10);
         CHECK(max_angle_diff(tr.x, ref) < 1e-8);

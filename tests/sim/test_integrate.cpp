@@ -21,7 +21,7 @@ TEST_CASE("integrate: every method reaches the exact simple pendulum within its 
         const sim::initial_state s{phi0, 0.0};
         const double t_end = 5 * sim::period_exact(phi0, m.l, m.g);
         const auto ex = run(m, s, t_end, 501, method::exact);
-        for (method how : {method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer}) {
+        for (method how : {method::dopri5, method::dop853, method::rosenbrock4, method::rkf78, method::bulirsch_stoer}) {
             for (double tol : {1e-8, 1e-11}) {
                 CAPTURE(phi0);
                 CAPTURE(sim::to_string(how));
@@ -88,7 +88,7 @@ TEST_CASE("integrate: samples are taken at exactly the requested times") {
     const sim::initial_state s{150 * deg, 0.5};
     const std::vector<double> times{0.0, 1e-9, 0.1234567, 0.5, 0.50001, 0.50001, 2.0, 3.3};
     const sim::simple_exact ex(m.g / m.l, s.phi0, s.dphi0);
-    for (method how : {method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer, method::rk4, method::symplectic}) {
+    for (method how : {method::dopri5, method::dop853, method::rosenbrock4, method::rkf78, method::bulirsch_stoer, method::rk4, method::symplectic}) {
         CAPTURE(sim::to_string(how));
         sim::integrate_options o;
         o.how = how;
@@ -129,7 +129,7 @@ TEST_CASE("integrate: failures end in a clear numeric error, never a hang") {
     const std::vector<double> times{0.0, 10.0};
     sim::pendulum_rhs bad;
     bad.w2 = INFINITY;  // the state turns NaN at the first step
-    for (method how : {method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer, method::rk4}) {
+    for (method how : {method::dopri5, method::dop853, method::rosenbrock4, method::rkf78, method::bulirsch_stoer, method::rk4}) {
         CAPTURE(sim::to_string(how));
         CHECK_THROWS_AS(sim::integrate(bad, {1.0, 0.0}, times, how, 1e-8, 1e-2, 1000), numeric_error);
     }
