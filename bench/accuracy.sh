@@ -2,7 +2,7 @@
 # The work-precision report: kyvadlo's methods on the hard cases and, where Debian's
 # python3-scipy is installed, scipy's solve_ivp on the same cases and samples, joined in one
 # CSV, Markdown table and diagram (output/accuracy/); then the double pendulum's chaotic case as
-# whole processes (start-up included), kyvadlo dopri5 against scipy DOP853 at tol 1e-8.
+# whole processes (start-up included), kyvadlo dop853 against scipy DOP853 at tol 1e-8.
 #   bash bench/accuracy.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,12 +30,12 @@ median_s() {  # command...: the median wall time of 5 whole-process runs, s
         echo "$end - $start" | bc -l
     done | sort -g | sed -n 3p
 }
-kt=$(median_s "$k" simulate --model double --phi0 120deg --gamma0 -30deg --t-end 2 --samples 1000 --method dopri5 --tol 1e-8 -o "$tmp/k.json")
+kt=$(median_s "$k" simulate --model double --phi0 120deg --gamma0 -30deg --t-end 2 --samples 1000 --method dop853 --tol 1e-8 -o "$tmp/k.json")
 st=$(median_s /usr/bin/python3 bench/scipy_accuracy.py --one "$chaotic" DOP853 1e-8)
 echo
 echo "| whole process: double 120/-30 deg to 2 s, 1000 samples, tol 1e-8 | s |"
 echo "|---|---|"
-echo "| kyvadlo simulate (dopri5) | $(printf '%.4f' "$kt") |"
+echo "| kyvadlo simulate (dop853) | $(printf '%.4f' "$kt") |"
 echo "| python3 + scipy solve_ivp (DOP853) | $(printf '%.4f' "$st") |"
 echo "| ratio | $(echo "$st / $kt" | bc -l | xargs printf '%.0f')x |"
 /usr/bin/python3 bench/scipy_accuracy.py --one "$chaotic" DOP853 1e-8

@@ -164,13 +164,15 @@ method resolved_method(const model& m, method how, double tol) {
     if (m.has_closed_form()) return method::exact;
     // bench sim and bench accuracy: on the double pendulum dop853 costs half of dopri5's time
     // or less at tolerances of 1e-8 and below (the scenes use 1e-10), and about the same at
-    // 1e-6. On the damped pendulum dopri5 costs as little as dop853 or less at the animations'
-    // tolerances (1e-6 and looser); where the damping is stiff (c >= 10 w) an explicit step is
-    // bounded by stability, and rosenbrock4 costs a fifth of dopri5's time at tol 1e-6 and
-    // less down to 1e-8 (c = 20 w; dopri5 wins again at 1e-10, and at c = 5 w they are even).
+    // 1e-6. Where the damping is stiff (c >= 10 w) an explicit step is bounded by stability:
+    // rosenbrock4 costs a fifth of dopri5's time at tol 1e-6 and less down to 1e-8 (c = 20 w);
+    // tighter, dopri5 costs less than either (at c = 5 w rosenbrock4 and dopri5 are even).
+    // Under lighter damping dop853 costs less than dopri5 from 1e-9 down (0.5 w: 0.049 ms at
+    // 1e-12 with 5.9e-12 of error, dopri5 0.054 ms at 1e-10 with 5.0e-11), while at 1e-8 and
+    // looser dopri5 costs as little or less and keeps closer to its tolerance.
     if (m.is_double()) return method::dop853;
-    if (m.c >= 10.0 * m.omega() && tol >= 1e-8) return method::rosenbrock4;
-    return method::dopri5;
+    if (m.c >= 10.0 * m.omega()) return tol >= 1e-8 ? method::rosenbrock4 : method::dopri5;
+    return tol <= 1e-9 ? method::dop853 : method::dopri5;
 }
 
 static trajectory simulate_unlogged(const model& m, const initial_state& s, std::span<const double> times,

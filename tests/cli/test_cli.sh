@@ -56,7 +56,7 @@ expect_status 0 "" -- simulate --help
 python3 - "$tmp/t.json" <<'PY' && ok || bad "simulate JSON"
 import json, sys
 d = json.load(open(sys.argv[1]))
-assert d["method"] == "dopri5", d["method"]
+assert d["method"] == "dop853", d["method"]  # auto at the default tol 1e-10, light damping
 assert 0 < d["error_estimate"] < 1e-7, d["error_estimate"]
 assert d["columns"] == ["t", "phi", "dphi", "energy"]
 assert len(d["samples"]) == 4 and d["samples"][-1][0] == 3

@@ -101,11 +101,12 @@ TEST_CASE("integrate: samples are taken at exactly the requested times") {
     }
 }
 
-TEST_CASE("integrate: auto chooses the closed form where there is one, else dop853 (double) or dopri5 (damped)") {
+TEST_CASE("integrate: auto chooses the closed form where there is one, else dop853 (double) or by tolerance (damped)") {
     CHECK(run(single(model_kind::simple), {1, 0}, 1, 3, method::automatic).used == method::exact);
     CHECK(run(single(model_kind::linear), {1, 0}, 1, 3, method::automatic).used == method::exact);
     CHECK(run(single(model_kind::linear_damped, 1), {1, 0}, 1, 3, method::automatic).used == method::exact);
-    CHECK(run(single(model_kind::damped, 1), {1, 0}, 1, 3, method::automatic).used == method::dopri5);
+    CHECK(run(single(model_kind::damped, 1), {1, 0}, 1, 3, method::automatic, 1e-8).used == method::dopri5);
+    CHECK(run(single(model_kind::damped, 1), {1, 0}, 1, 3, method::automatic, 1e-10).used == method::dop853);
     CHECK(run(double_pendulum(), {1, 0, 1, 0}, 1, 3, method::automatic).used == method::dop853);
 }
 
