@@ -126,9 +126,16 @@ void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vect
         p.height = 1.0 / rows_n;
         return p;
     };
+    // Twelve colours, so that up to twelve series (eight methods of kyvadlo's, three of scipy's)
+    // differ in colour as well as in dash and marker (the style's palette has six).
+    static const render::color colours[] = {
+        {0.0, 0.0, 0.0, 1},   {0.0, 0.27, 0.68, 1}, {0.75, 0.1, 0.1, 1},  {0.0, 0.5, 0.2, 1},
+        {0.55, 0.3, 0.0, 1},  {0.45, 0.1, 0.55, 1}, {0.0, 0.55, 0.6, 1},  {0.9, 0.5, 0.0, 1},
+        {0.8, 0.2, 0.6, 1},   {0.45, 0.5, 0.0, 1},  {0.45, 0.45, 0.45, 1}, {0.3, 0.65, 0.95, 1}};
     auto series_layer = [](std::size_t s) {
         render::line_layer l;
         l.s.series = int(s);
+        l.s.c = colours[s % std::size(colours)];
         l.marker = render::marker_kind(1 + s % 4);
         l.marker_size_pt = 3.5;
         return l;
