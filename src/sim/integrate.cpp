@@ -19,7 +19,6 @@
 #include <limits>
 #include <stdexcept>
 #include <tuple>
-#include <variant>
 #include <utility>
 
 #include <fmt/format.h>
@@ -103,9 +102,9 @@ struct run_guard {
     }
 };
 
-// dopri5 or dop853 with dense output: free steps, samples from the interpolant. The stepper may already
-// have stepped (a continued run): samples inside its last step come from that step's
-// interpolant. `store(i, state)` keeps sample i.
+// A method with dense output (dopri5, dop853, rosenbrock4): free steps, samples from the
+// interpolant. The stepper may already have stepped (a continued run): samples inside its last
+// step come from that step's interpolant. `store(i, state)` keeps sample i.
 template <class Stepper, class Store>
 void sample_dense(Stepper& stepper, double tol, std::span<const double> times, run_guard& guard, Store store) {
     std::size_t i = 0;
