@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,13 +26,17 @@ public:
     }
     json_writer& value(double v) {
         comma();
-        // JSON has no NaN or infinity: those are written as null.
-        out_ += std::isfinite(v) ? fmt::format("{}", v) : std::string("null");
+        // JSON has no NaN or infinity: those are written as null. Formatted in place (a
+        // temporary string a number was a tenth of `kyvadlo simulate -o x.json`'s CPU).
+        if (std::isfinite(v))
+            fmt::format_to(std::back_inserter(out_), "{}", v);
+        else
+            out_ += "null";
         return *this;
     }
     json_writer& value(std::size_t v) {
         comma();
-        out_ += fmt::format("{}", v);
+        fmt::format_to(std::back_inserter(out_), "{}", v);
         return *this;
     }
     json_writer& value(bool v) {
