@@ -19,11 +19,12 @@
 
 namespace kyvadlo::scene {
 
-// One motion: integrated from `start` (by dopri5 or dop853, the defaults, one integration
-// continued from chunk to chunk; by another method, each chunk from the previous chunk's last state: either
-// way a motion is the same whatever asks for it and in whatever order; an undamped simple
-// pendulum, whose method is the closed form, is evaluated from its start), or, where `at_frame`
-// is set, a state given directly for each frame (a closed form).
+// One motion: integrated from `start` (by a method with dense output - dopri5, dop853 or
+// rosenbrock4, as the automatic choice picks - one integration continued from chunk to chunk;
+// by another method, each chunk from the previous chunk's last state: either way a motion is the
+// same whatever asks for it and in whatever order; an undamped simple pendulum, whose method is
+// the closed form, is evaluated from its start), or, where `at_frame` is set, a state given
+// directly for each frame (a closed form).
 struct motion {
     sim::model m;
     sim::state4 start{};
@@ -131,8 +132,9 @@ private:
         closed_form& operator=(const closed_form&) = delete;
     };
     std::vector<std::unique_ptr<closed_form>> exact_;
-    // The integration of each motion that dopri5 or dop853 integrates, continued from chunk to chunk (a
-    // fresh start at every chunk cost more than the steps: the phase flow's damped cloud).
+    // The integration of each motion that a dense-output method integrates, continued from chunk
+    // to chunk (a fresh start at every chunk cost more than the steps: the phase flow's damped
+    // cloud).
     std::vector<std::unique_ptr<sim::dense_motion>> runs_;
     double seconds_ = 0;
 };

@@ -426,7 +426,7 @@ dense_run::dense_run(const model& m, method how, const state4& x0, double tol, s
         p_ = make_dense_single<rosenbrock4_dense>(how, m, x0, tol, max_steps);
         break;
     default:
-        throw std::logic_error(fmt::format("dense_run: {} has no dense output; dopri5 or dop853", to_string(how)));
+        throw std::logic_error(fmt::format("dense_run: {} has no dense output; dopri5, dop853 or rosenbrock4", to_string(how)));
     }
 }
 dense_run::~dense_run() = default;

@@ -84,8 +84,8 @@ run_result<state4> integrate(const double_rhs& sys, const state4& x0,
 
 namespace kyvadlo::sim {
 
-// One motion integrated by a method with dense output (dopri5 or dop853) a piece at a time:
-// each call to `sample` carries on from where the last one stopped (steps, step size,
+// One motion integrated by a method with dense output (dopri5, dop853, rosenbrock4) a piece at
+// a time: each call to `sample` carries on from where the last one stopped (steps, step size,
 // interpolant), so that many calls over consecutive pieces of the times give what one
 // integration over all of them gives (the same steps; tested). For an animation's chunks of
 // frames, where starting afresh at every chunk cost more than the integration itself.

@@ -261,7 +261,7 @@ const model& validated(const model& m, const initial_state& s, const integrate_o
     validate(s);
     validate_options(m, o, {});
     if (!has_dense_output(resolved_method(m, o.how, o.tol)))
-        throw std::logic_error("dense_motion: the method must be dopri5 or dop853");
+        throw std::logic_error("dense_motion: the method must be dopri5, dop853 or rosenbrock4");
     return m;
 }
 }  // namespace

@@ -48,8 +48,8 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
 trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::span<const double> times);
 
 // One integrated motion (any model; the method, as resolved_method gives it, one with dense
-// output: dopri5 or dop853) whose states are asked for a piece of the times at a time,
-// continuing from piece to piece (integrate.hpp's dense_run): what simulate gives over all the
+// output: dopri5, dop853 or rosenbrock4) whose states are asked for a piece of the times at a
+// time, continuing from piece to piece (integrate.hpp's dense_run): what simulate gives over all the
 // times at once, bit for bit. Validated like simulate; while a sim_log is open, a companion run
 // at tol/32 estimates each piece's error and the piece is logged.
 class dense_motion {

@@ -84,8 +84,9 @@ TEST_CASE("dense_run: piece after piece, the states of one integration over all 
     sim::model dbl;
     dbl.kind = sim::model_kind::double_pendulum;
     for (const auto& [m, x0] : {std::pair{damped, sim::state4{2.5, 1.0, 0, 0}}, std::pair{dbl, sim::state4{2.0, 0, -0.5, 0}}})
-    for (const auto how : {sim::method::dopri5, sim::method::dop853}) {
+    for (const auto how : {sim::method::dopri5, sim::method::dop853, sim::method::rosenbrock4}) {
         const bool is_double = m.is_double();  // CAPTURE cannot take a structured binding (clang)
+        if (is_double && how == sim::method::rosenbrock4) continue;  // single pendulum only
         CAPTURE(sim::to_string(how));
         CAPTURE(is_double);
         std::vector<double> times;
