@@ -117,7 +117,7 @@ void add_simulate_command(CLI::App& app) {
     sub->add_option("--method", a->method,
                     "auto | exact | dopri5 | dop853 | rosenbrock4 | rkf78 | bulirsch-stoer | symplectic | rk4; auto: the "
                     "closed form where one exists, else dop853 (double pendulum); for the damped pendulum "
-                    "rosenbrock4 (c >= 10 w, tol >= 1e-8), dop853 (c < 10 w, tol <= 1e-9) or dopri5")
+                    "rosenbrock4 (c >= 10 w max(1, (1e-8/tol)^(1/4))), dop853 (c < 10 w, tol <= 1e-9) or dopri5")
         ->capture_default_str();
     sub->add_option("--tol", a->tol, "Local error tolerance per step of the adaptive methods, absolute (rad, rad/s); the resulting global error is estimated and reported in JSON")
         ->capture_default_str();

@@ -66,10 +66,11 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
         return (t >= prev) & (t <= std::numeric_limits<double>::max());
     };
     // The first time apart, so that the loop has no branch for i > 0 and vectorises.
-    bool all_good = times.empty() || good(0);
+    unsigned bad = times.empty() || good(0) ? 0u : 1u;
     for (std::size_t i = 1; i < times.size(); ++i)
-        all_good &= (times[i] >= times[i - 1]) & (times[i] <= std::numeric_limits<double>::max());
-    if (!all_good)
+        bad |= static_cast<unsigned>(!(times[i] >= times[i - 1])) |
+               static_cast<unsigned>(!(times[i] <= std::numeric_limits<double>::max()));
+    if (bad != 0)
         for (std::size_t i = 0; i < times.size(); ++i)
             if (!good(i))
                 throw value_error("times", fmt::format("{}", times[i]), "finite, ascending times >= 0 s");
@@ -164,14 +165,19 @@ method resolved_method(const model& m, method how, double tol) {
     if (m.has_closed_form()) return method::exact;
     // bench sim and bench accuracy: on the double pendulum dop853 costs half of dopri5's time
     // or less at tolerances of 1e-8 and below (the scenes use 1e-10), and about the same at
-    // 1e-6. Where the damping is stiff (c >= 10 w) an explicit step is bounded by stability:
-    // rosenbrock4 costs a fifth of dopri5's time at tol 1e-6 and less down to 1e-8 (c = 20 w);
-    // tighter, dopri5 costs less than either (at c = 5 w rosenbrock4 and dopri5 are even).
+    // 1e-6. Where the damping is stiff an explicit step is bounded by stability (its cost grows
+    // with c, whatever the tolerance) while rosenbrock4's grows with tol^(-1/4): rosenbrock4 costs
+    // less from c = 10 w at tol 1e-8 (a fifth of dopri5's time at 1e-6, c = 20 w), from c ~ 30 w
+    // at 1e-10 (39 w: 0.12 against 0.15 ms; 20 w: even) and from c ~ 100 w at 1e-12 (99 w: 0.15
+    // against 0.19 ms; 60 w: 0.24 against 0.20), a thousandth of dopri5's time at c = 3e5 w;
+    // hence the bound 10 w (1e-8 / tol)^(1/4). Between 10 w and that bound dopri5 costs less.
     // Under lighter damping dop853 costs less than dopri5 from 1e-9 down (0.5 w: 0.049 ms at
     // 1e-12 with 5.9e-12 of error, dopri5 0.054 ms at 1e-10 with 5.0e-11), while at 1e-8 and
     // looser dopri5 costs as little or less and keeps closer to its tolerance.
     if (m.is_double()) return method::dop853;
-    if (m.c >= 10.0 * m.omega()) return tol >= 1e-8 ? method::rosenbrock4 : method::dopri5;
+    const double stiff = 10.0 * std::fmax(1.0, std::pow(1e-8 / tol, 0.25));
+    if (m.c >= stiff * m.omega()) return method::rosenbrock4;
+    if (m.c >= 10.0 * m.omega()) return method::dopri5;
     return tol <= 1e-9 ? method::dop853 : method::dopri5;
 }
 

@@ -31,9 +31,10 @@ struct trajectory {
 std::vector<double> sample_times(double t_end, std::size_t n);
 
 // The method `how` means for the model at tolerance `tol`: `automatic` is the closed form where
-// there is one, else dop853 for the double pendulum; for the damped one, where the damping is
-// stiff (c >= 10 w), rosenbrock4 at tolerances of 1e-8 and looser and dopri5 tighter, and under
-// lighter damping dop853 at 1e-9 and tighter and dopri5 looser. Any other method is itself.
+// there is one, else dop853 for the double pendulum; for the damped one rosenbrock4 where the
+// damping is stiff for the tolerance (c >= 10 w max(1, (1e-8 / tol)^(1/4))), dopri5 where
+// c >= 10 w short of that, and under lighter damping dop853 at 1e-9 and tighter and dopri5
+// looser. Any other method is itself.
 method resolved_method(const model& m, method how, double tol);
 
 // Validates the model, the state and the options (value_error on a bad one) and computes the

@@ -79,10 +79,13 @@ TEST_CASE("rosenbrock4: stiff damping within its tolerance of the reference, in 
     }
 }
 
-TEST_CASE("rosenbrock4: auto takes it for stiff damping at tolerances of 1e-8 and looser") {
+TEST_CASE("rosenbrock4: auto takes it where the damping is stiff for the tolerance") {
     const double w = std::sqrt(9.8);
     CHECK(run(single(sim::model_kind::damped, 20 * w), {1, 0}, 1, 3, method::automatic, 1e-6).used == method::rosenbrock4);
     CHECK(run(single(sim::model_kind::damped, 20 * w), {1, 0}, 1, 3, method::automatic, 1e-10).used == method::dopri5);
+    CHECK(run(single(sim::model_kind::damped, 40 * w), {1, 0}, 1, 3, method::automatic, 1e-10).used == method::rosenbrock4);
+    CHECK(run(single(sim::model_kind::damped, 60 * w), {1, 0}, 1, 3, method::automatic, 1e-12).used == method::dopri5);
+    CHECK(run(single(sim::model_kind::damped, 1e5 * w), {1, 0}, 1, 3, method::automatic, 1e-12).used == method::rosenbrock4);
     CHECK(run(single(sim::model_kind::damped, 2 * w), {1, 0}, 1, 3, method::automatic, 1e-6).used == method::dopri5);
     CHECK(run(single(sim::model_kind::damped, 9.9 * w), {1, 0}, 1, 3, method::automatic, 1e-6).used == method::dopri5);
     CHECK_THROWS_AS(run(double_pendulum(), {1, 0, 1, 0}, 1, 3, method::rosenbrock4), value_error);
