@@ -60,20 +60,20 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
     if (o.max_steps < 1)
         throw value_error("max-steps", fmt::format("{}", o.max_steps), "an integer >= 1");
     // One pass without a branch a time (a comparison pair each: NaN and inf fail them), and only
-    // on failure a second one to say which time is wrong.
-    auto good = [&](std::size_t i) {
-        const double t = times[i], prev = i > 0 ? times[i - 1] : 0.0;
-        return (t >= prev) & (t <= std::numeric_limits<double>::max());
-    };
-    // The first time apart, so that the loop has no branch for i > 0 and vectorises.
-    unsigned bad = times.empty() || good(0) ? 0u : 1u;
-    for (std::size_t i = 1; i < times.size(); ++i)
-        bad |= static_cast<unsigned>(!(times[i] >= times[i - 1])) |
-               static_cast<unsigned>(!(times[i] <= std::numeric_limits<double>::max()));
-    if (bad != 0)
-        for (std::size_t i = 0; i < times.size(); ++i)
-            if (!good(i))
-                throw value_error("times", fmt::format("{}", times[i]), "finite, ascending times >= 0 s");
+    // on failure a second one to say which time is wrong. The first time is compared with 0.
+    auto good_after = [](double prev, double t) { return (t >= prev) & (t <= std::numeric_limits<double>::max()); };
+    unsigned bad = 0;
+    double prev = 0.0;
+    for (const double t : times) {
+        bad |= static_cast<unsigned>(!good_after(prev, t));
+        prev = t;
+    }
+    if (bad == 0) return;
+    prev = 0.0;
+    for (const double t : times) {
+        if (!good_after(prev, t)) throw value_error("times", fmt::format("{}", t), "finite, ascending times >= 0 s");
+        prev = t;
+    }
 }
 
 // Rounding-level error of a closed form: a few ulps of the largest angle, growing with the
