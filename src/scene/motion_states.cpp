@@ -21,9 +21,10 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
     dims_ = std::any_of(motions_.begin(), motions_.end(), [](const motion& mo) { return mo.m.is_double(); }) ? 4 : 2;
     for (const auto& mo : motions_) {
         last_.push_back(mo.start);
-        const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple && sim::resolved_method(mo.m, opt_.how, opt_.tol) == sim::method::exact;
+        const sim::method how = sim::resolved_method(mo.m, opt_.how, opt_.tol);
+        const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple && how == sim::method::exact;
         exact_.push_back(closed ? std::make_unique<closed_form>(mo.m, mo.start, h) : nullptr);
-        const bool dense = !mo.at_frame && sim::has_dense_output(sim::resolved_method(mo.m, opt_.how, opt_.tol));
+        const bool dense = !mo.at_frame && sim::has_dense_output(how);
         runs_.push_back(dense ? std::make_unique<sim::dense_motion>(mo.m, sim::initial_state{mo.start[0], mo.start[1], mo.start[2], mo.start[3]}, opt_)
                                : nullptr);
     }

@@ -119,12 +119,11 @@ accuracy_result work_precision(const accuracy_case& c, std::size_t samples, int 
     if (exact) run(method::exact, 0, 0);
     // The long run compares how energy drifts: the higher-order adaptive methods add nothing
     // there but minutes.
-    const std::vector<method> adaptive = c.energy ? std::vector<method>{method::dopri5}
-                                                  : std::vector<method>{method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer};
+    std::vector<method> adaptive = c.energy ? std::vector<method>{method::dopri5}
+                                            : std::vector<method>{method::dopri5, method::dop853, method::rkf78, method::bulirsch_stoer};
+    if (!c.m.is_double() && !c.energy) adaptive.push_back(method::rosenbrock4);  // single pendulum only
     for (method how : adaptive)
         for (double tol : {1e-4, 1e-6, 1e-8, 1e-10, 1e-12}) run(how, tol, 0);
-    if (!c.m.is_double() && !c.energy)
-        for (double tol : {1e-4, 1e-6, 1e-8, 1e-10, 1e-12}) run(method::rosenbrock4, tol, 0);
     for (double spp : {25.0, 50.0, 100.0, 200.0, 400.0, 800.0}) {
         run(method::rk4, 0, spp);
         if (separable) run(method::symplectic, 0, spp);
