@@ -70,16 +70,14 @@ public:
         x_ = x0;
         t_ = t0;
         dt_ = dt0;
-        sys_(x_, k_[0], t_);
+        sys_(x_, k_[12], t_);  // where do_step takes its first stage from
         dense_ready_ = false;
-        stepped_ = false;
     }
 
     // One accepted step (rejected tries are retried with a smaller step); returns false where
     // 500 tries in a row were rejected. flatten: the right-hand sides inlined, as in dopri5.
     [[gnu::flatten]] bool do_step() {
-        if (stepped_) k_[0] = k_[12];  // the last step's final stage is this one's first
-        stepped_ = false;
+        k_[0] = k_[12];  // f at the current state: the last step's final stage, or initialize's
         bool rejected = false;
         for (int tries = 0; tries < 500; ++tries) {
             const double h = dt_, t = t_;
@@ -107,7 +105,6 @@ public:
             t_ = t + h;
             sys_(x_, k_[12], t_);
             dense_ready_ = false;
-            stepped_ = true;
             dt_ = h * std::fmin(rejected ? 1.0 : 6.0, std::fmax(1.0 / 3, grow));
             return true;
         }
@@ -149,24 +146,22 @@ private:
         else return s + w * k_[J][i];
     }
 
-    template <std::size_t S> void stage_at(double h, double t, state& tmp) {
-        for (std::size_t i = 0; i < N; ++i) tmp[i] = x_[i] + h * sum<S>(i, std::make_index_sequence<S>{});
-        sys_(tmp, k_[S], t + dop853_tableau::c[S] * h);
+    // Stage S of a step of length h from x0 at t0, over the stages before it.
+    template <std::size_t S> void stage_at(const state& x0, double h, double t0, state& tmp) {
+        for (std::size_t i = 0; i < N; ++i) tmp[i] = x0[i] + h * sum<S>(i, std::make_index_sequence<S>{});
+        sys_(tmp, k_[S], t0 + dop853_tableau::c[S] * h);
     }
     template <std::size_t... S> void stages(double h, double t, state& tmp, std::index_sequence<S...>) {
-        (stage_at<S + 1>(h, t, tmp), ...);
+        (stage_at<S + 1>(x_, h, t, tmp), ...);
     }
 
     void prepare_dense() {
         // Extra stages 13-15 from the step's start, over the step's 13 stages and each other.
         const double h = t_ - t_old_;
         state tmp;
-        for (std::size_t i = 0; i < N; ++i) tmp[i] = x_old_[i] + h * sum<13>(i, std::make_index_sequence<13>{});
-        sys_(tmp, k_[13], t_old_ + dop853_tableau::c[13] * h);
-        for (std::size_t i = 0; i < N; ++i) tmp[i] = x_old_[i] + h * sum<14>(i, std::make_index_sequence<14>{});
-        sys_(tmp, k_[14], t_old_ + dop853_tableau::c[14] * h);
-        for (std::size_t i = 0; i < N; ++i) tmp[i] = x_old_[i] + h * sum<15>(i, std::make_index_sequence<15>{});
-        sys_(tmp, k_[15], t_old_ + dop853_tableau::c[15] * h);
+        stage_at<13>(x_old_, h, t_old_, tmp);
+        stage_at<14>(x_old_, h, t_old_, tmp);
+        stage_at<15>(x_old_, h, t_old_, tmp);
         for (std::size_t i = 0; i < N; ++i) {
             auto& f = f_[i];
             const double dy = x_[i] - x_old_[i];
@@ -187,10 +182,9 @@ private:
     std::array<state, 16> k_{};
     std::array<std::array<double, 7>, N> f_{};
     double t_ = 0.0, t_old_ = 0.0, dt_ = 0.0;
+    // The last accepted step's stages stay in k_ for the dense output until the next step
+    // starts, which takes their last (f at the new state, k_[12]) as its first.
     bool dense_ready_ = false;
-    // A step was accepted: its stages stay in k_ for the dense output until the next step
-    // starts, which takes the last stage (f at the new state, k_[12]) as its first.
-    bool stepped_ = false;
 };
 
 }  // namespace kyvadlo::sim
