@@ -129,15 +129,28 @@ void sample_dense(Stepper& stepper, double tol, std::span<const double> times, r
     }
 }
 
-template <template <std::size_t, class> class Stepper, class Sys, class State>
-void drive_dense(Sys sys, double tol, const State& x0, std::span<const double> times,
-                 double dt0, run_guard& guard, std::vector<State>& out) {
+// A run of a dense-output stepper over `times`, fresh or continued: a run not yet `started`
+// gives x0 at the times <= 0 and starts at the first later one; the rest come from its steps.
+// `store(i, state)` keeps sample i.
+template <class Stepper, class Store>
+void run_dense(Stepper& stepper, bool& started, const typename Stepper::state& x0, double tol,
+               std::span<const double> times, run_guard& guard, Store store) {
     std::size_t i = 0;
-    while (i < times.size() && times[i] <= 0.0) out[i++] = x0;
-    if (i == times.size()) return;
+    if (!started) {
+        while (i < times.size() && times[i] <= 0.0) store(i++, x0);
+        if (i == times.size()) return;
+        stepper.initialize(x0, 0.0, first_step);
+        started = true;
+    }
+    sample_dense(stepper, tol, times.subspan(i), guard, [&](std::size_t j, const auto& x) { store(i + j, x); });
+}
+
+template <template <std::size_t, class> class Stepper, class Sys, class State>
+void drive_dense(Sys sys, double tol, const State& x0, std::span<const double> times, run_guard& guard,
+                 std::vector<State>& out) {
     Stepper<std::tuple_size_v<State>, Sys> stepper(sys, tol);
-    stepper.initialize(x0, 0.0, dt0);
-    sample_dense(stepper, tol, times.subspan(i), guard, [&](std::size_t j, const State& x) { out[i + j] = x; });
+    bool started = false;
+    run_dense(stepper, started, x0, tol, times, guard, [&](std::size_t i, const State& x) { out[i] = x; });
 }
 
 // Adaptive stepper without dense output: free steps; a sample inside a step is computed from
@@ -277,14 +290,14 @@ run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double
     try {
         switch (how) {
         case method::dopri5:
-            drive_dense<dopri5_dense>(sys, tol, x0, times, dt0, guard, res.x);
+            drive_dense<dopri5_dense>(sys, tol, x0, times, guard, res.x);
             break;
         case method::dop853:
-            drive_dense<dop853_dense>(sys, tol, x0, times, dt0, guard, res.x);
+            drive_dense<dop853_dense>(sys, tol, x0, times, guard, res.x);
             break;
         case method::rosenbrock4:
             if constexpr (std::is_same_v<State, state2>) {
-                drive_dense<rosenbrock4_dense>(sys, tol, x0, times, dt0, guard, res.x);
+                drive_dense<rosenbrock4_dense>(sys, tol, x0, times, guard, res.x);
                 break;
             } else {
                 throw usage_error("rosenbrock4: written for the single pendulum (its Jacobian); use dop853 or dopri5");
@@ -385,19 +398,12 @@ template <class Stepper> struct dense_impl final : dense_run::impl {
     void sample(std::span<const double> times, std::span<state4> out) override {
         using state = typename Stepper::state;
         constexpr std::size_t n = std::tuple_size_v<state>;
-        std::size_t i = 0;
-        if (!started) {
-            while (i < times.size() && times[i] <= 0.0) out[i++] = x0;
-            if (i == times.size()) return;
-            state x{};
-            std::copy_n(x0.begin(), n, x.begin());
-            stepper.initialize(x, 0.0, first_step);
-            started = true;
-        }
-        sample_dense(stepper, tol, times.subspan(i), guard, [&](std::size_t j, const state& x) {
+        state x{};
+        std::copy_n(x0.begin(), n, x.begin());
+        run_dense(stepper, started, x, tol, times, guard, [&](std::size_t i, const state& s) {
             state4 y{};
-            std::copy_n(x.begin(), n, y.begin());
-            out[i + j] = y;
+            std::copy_n(s.begin(), n, y.begin());
+            out[i] = y;
         });
     }
 };
