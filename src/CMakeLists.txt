@@ -13,6 +13,7 @@ add_library(kyvadlo_sim STATIC
   sim/models.cpp
   sim/elliptic.cpp
   sim/exact_linear.cpp
+  sim/exact_series.cpp
   sim/exact_simple.cpp
   sim/period.cpp
   sim/integrate.cpp

@@ -11,6 +11,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_linear.cpp
   sim/test_simple_exact.cpp
   sim/test_exact_multiprecision.cpp
+  sim/test_exact_series.cpp
   sim/test_period.cpp
   sim/test_integrate.cpp
   sim/test_dop853.cpp

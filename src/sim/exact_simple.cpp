@@ -11,6 +11,9 @@ namespace kyvadlo::sim {
 
 namespace {
 constexpr long double pi_l = std::numbers::pi_v<long double>;
+// The most harmonics worth stepping: beyond about 32 (170 deg from rest takes 28) the Jacobi
+// functions' addition theorems cost less.
+constexpr std::size_t max_harmonics = 32;
 }
 
 simple_exact::simple_exact(double w2, double phi0_in, double v0_in)
@@ -83,26 +86,57 @@ state2 simple_exact::at(double t_in) const {
 }
 
 std::vector<state2> simple_exact::at(std::span<const double> times) const {
-    std::vector<state2> out;
-    out.reserve(times.size());
-    const std::size_t n = times.size();
-    long double h = 0.0L;
-    if (n >= 3) {
-        h = static_cast<long double>(times[1]) - times[0];
-        for (std::size_t i = 2; i < n && h > 0.0L; ++i)
-            if (std::fabs(static_cast<long double>(times[i]) - times[0] - h * static_cast<long double>(i)) > 1e-12L * (1.0L + std::fabs(times[i])))
-                h = 0.0L;
-    }
-    if (!(h > 0.0L)) {
-        for (double t : times) out.push_back(at(t));
-        return out;
-    }
-    simple_exact_samples samples(*this, h);
-    for (double t : times) out.push_back(samples.next(t));
+    std::vector<state2> out(times.size());
+    fill(times, std::span<state2>(out));
     return out;
 }
 
+template <class State>
+void simple_exact::fill(std::span<const double> times, std::span<State> out) const {
+    const std::size_t n = times.size();
+    // Equally spaced (to 1e-12 relative: the times' own rounding is far below that)?
+    const double h = n >= 3 ? times[1] - times[0] : 0.0;
+    bool equal = h > 0.0;
+    for (std::size_t i = 2; i < n && equal; ++i)
+        equal = std::fabs(times[i] - times[0] - h * double(i)) <= 1e-12 * (1.0 + std::fabs(times[i]));
+    if (!equal) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const state2 x = at(times[i]);
+            out[i][0] = x[0];
+            out[i][1] = x[1];
+        }
+        return;
+    }
+    simple_exact_samples(*this, static_cast<long double>(times[1]) - times[0]).fill(times, out);
+}
+
+template void simple_exact::fill(std::span<const double>, std::span<state2>) const;
+template void simple_exact::fill(std::span<const double>, std::span<state4>) const;
+
+template <class State>
+void simple_exact_samples::fill(std::span<const double> times, std::span<State> out) {
+    if (series_) {
+        series_->fill(times, out);
+        return;
+    }
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const state2 x = next(times[i]);
+        out[i][0] = x[0];
+        out[i][1] = x[1];
+    }
+}
+
+template void simple_exact_samples::fill(std::span<const double>, std::span<state2>);
+template void simple_exact_samples::fill(std::span<const double>, std::span<state4>);
+
 simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h) : e_(&e), h_(h) {
+    // Away from the separatrix, the nome series (exact_series.hpp).
+    if (e.jac_ && h_ > 0.0L && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L)) {
+        if (auto s = nome_series_of(e.regime_ == motion_regime::rotation, e.k_, e.kp_, e.scale_, e.u0_, max_harmonics)) {
+            series_.emplace(*s, h_, double(e.sign_), e.offset_);
+            return;
+        }
+    }
     // Steps of half a quarter period or of u = 1 and more gain nothing (and am's unwrapping by
     // the first-order prediction needs small ones): those samples are computed one by one.
     stepping_ = e.jac_ && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L) && h_ > 0.0L &&
@@ -119,6 +153,11 @@ simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h)
 
 state2 simple_exact_samples::next(double t) {
     const simple_exact& e = *e_;
+    if (series_) {
+        state2 x;
+        series_->fill(std::span<const double>(&t, 1), std::span<state2>(&x, 1));
+        return x;
+    }
     if (!stepping_) return e.at(t);
     constexpr std::size_t block = 32;
     if (count_ % block == 0) {

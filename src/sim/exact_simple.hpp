@@ -11,6 +11,7 @@
 #pragma once
 
 #include "sim/elliptic.hpp"
+#include "sim/exact_series.hpp"
 #include "sim/models.hpp"
 
 #include <optional>
@@ -29,10 +30,12 @@ public:
     simple_exact(double w2, double phi0, double v0);
 
     state2 at(double t) const;
-    // The states at many times. For equally spaced times the Jacobi functions step from sample
-    // to sample by their addition theorems in long double, anchored afresh by the Landen
-    // descent every 32 samples: the same values to rounding, at a fraction of the cost.
+    // The states at many times. For equally spaced times the samples step from one to the next
+    // (simple_exact_samples): the same values to rounding, at a fraction of the cost.
     std::vector<state2> at(std::span<const double> times) const;
+    // The same into the first two elements of each of `out` (state2 or state4; the rest kept).
+    template <class State>
+    void fill(std::span<const double> times, std::span<State> out) const;
     motion_regime regime() const { return regime_; }
     // Libration: the full period 4K/w. Rotation: the time of one turn 2K(1/k)/(k w).
     // Separatrix: infinity.
@@ -55,15 +58,27 @@ private:
 // One motion's states at equally spaced times t0, t0 + h, t0 + 2h, ... asked for one after
 // another, across as many calls as the caller likes (an animation's chunks of frames): what
 // simple_exact::at(span) computes for the same times, without starting afresh at every call.
+// Away from the separatrix the harmonics of the motion's nome series step by fixed rotations
+// (exact_series.hpp, 18-30 ns a sample from 10 to 90 deg on the 2-core machine); near it, where
+// the series would need more than 32 harmonics, the Jacobi functions step by their addition
+// theorems in long double, anchored afresh by the Landen descent every 32 samples (~60 ns).
 // The solution must outlive the sampler.
 class simple_exact_samples {
 public:
     simple_exact_samples(const simple_exact& e, long double h);
     // The next sample; `t` is its time (t0 + i h to within the times' own rounding).
     state2 next(double t);
+    // The next samples, at `times`, into the first two elements of each of `out`.
+    template <class State>
+    void fill(std::span<const double> times, std::span<State> out);
+    // How the samples are made: the harmonics of the nome series stepped (away from the
+    // separatrix), 0 where the Jacobi functions step by their addition theorems or each sample
+    // is evaluated by itself.
+    std::size_t harmonics() const { return series_ ? series_->harmonics() : 0; }
 
 private:
     const simple_exact* e_;
+    std::optional<series_samples> series_;
     bool stepping_ = false;
     long double h_ = 0.0L;
     jacobi_values d_{};        // the step's values

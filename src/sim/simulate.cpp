@@ -81,7 +81,7 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
 double closed_form_error(const model& m, std::span<const double> times,
                          const std::vector<state4>& x) {
     double amp = 1.0;
-    for (const auto& s : x) amp = std::fmax(amp, std::fabs(s[0]));
+    for (const auto& s : x) amp = std::max(amp, std::fabs(s[0]));  // NaN-blind, as fmax
     const double periods = times.empty() ? 0.0 : times.back() / m.time_scale();
     return 16.0 * eps * amp * (1.0 + periods);
 }
@@ -196,8 +196,7 @@ static trajectory simulate_unlogged(const model& m, const initial_state& s, std:
         tr.x.resize(times.size());
         const double w2 = m.g / m.l;
         if (m.kind == model_kind::simple) {
-            const auto xs = simple_exact(w2, s.phi0, s.dphi0).at(times);
-            for (std::size_t i = 0; i < times.size(); ++i) tr.x[i] = {xs[i][0], xs[i][1], 0.0, 0.0};
+            simple_exact(w2, s.phi0, s.dphi0).fill(times, std::span<state4>(tr.x));
         } else {
             const double c = m.kind == model_kind::linear ? 0.0 : m.c;
             for (std::size_t i = 0; i < times.size(); ++i) {
@@ -238,11 +237,8 @@ trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::sp
     tr.m = m;
     tr.t.assign(times.begin(), times.end());
     tr.used = method::exact;
-    tr.x.reserve(times.size());
-    for (double t : times) {
-        const state2 x = samples.next(t);
-        tr.x.push_back({x[0], x[1], 0.0, 0.0});
-    }
+    tr.x.resize(times.size());
+    samples.fill(times, std::span<state4>(tr.x));
     closed_form_estimate(tr, times);
     if (detail::sim_log_open()) log_trajectory(tr, t0);
     return tr;
