@@ -54,21 +54,18 @@ series_samples::series_samples(const nome_series& s, long double h, double sign,
     d1_ = double(-a1_ * r2);
     cs1_ = std::cos(step_);
     sn1_ = std::sin(step_);
-    // Padded to whole lanes with harmonics that stay zero (a = b = 0, sine and cosine 0).
+    // Padded to whole lanes with harmonics that stay zero (a = 0: sine and cosine terms 0).
     rest_ = s.a.size() - 1;
     width_ = (rest_ + lanes - 1) / lanes * lanes;
-    v_.assign(7 * width_, 0.0);
+    v_.assign(5 * width_, 0.0);
     for (std::size_t j = 0; j < rest_; ++j) {
         const long double m = s.harmonic(j + 1), a = s.a[j + 1];
         v_[j] = double(a);
-        v_[width_ + j] = double(a * m * rate_);
-        const long double d = -a * m * m * r2;
-        v_[2 * width_ + j] = double(d);
-        v_[3 * width_ + j] = double(std::cos(m * step_));
-        v_[4 * width_ + j] = double(std::sin(m * step_));
+        v_[width_ + j] = double(std::cos(m * step_));
+        v_[2 * width_ + j] = double(std::sin(m * step_));
         // The second derivative only corrects the rate for a time's rounding (a few ulp of t):
         // a thousandth of it is plenty.
-        if (std::fabs(d) > 1e-4L * std::fabs(a1_ * r2)) curving_ = j + 1;
+        if (a * m * m > 1e-4L * a1_) curving_ = j + 1;
     }
 }
 
@@ -83,18 +80,20 @@ void series_samples::anchor(double t) {
 
 void series_samples::spread() {
     // The other harmonics' sines and cosines from the first's, turned on by the spacing
-    // between harmonics (theta in rotation, 2 theta in libration), in long double.
+    // between harmonics (theta in rotation, 2 theta in libration), in long double; kept
+    // multiplied by their coefficients.
     const long double sd = secular_ ? s1_ : 2.0L * s1_ * c1_;
     const long double cd = secular_ ? c1_ : (c1_ - s1_) * (c1_ + s1_);
     long double s = s1_, c = c1_;
-    double* sv = v_.data() + 5 * width_;
-    double* cv = v_.data() + 6 * width_;
+    const double* a = v_.data();
+    double* as = v_.data() + 3 * width_;
+    double* ac = v_.data() + 4 * width_;
     for (std::size_t j = 0; j < rest_; ++j) {
         const long double ns = s * cd + c * sd;
         c = c * cd - s * sd;
         s = ns;
-        sv[j] = double(s);
-        cv[j] = double(c);
+        as[j] = a[j] * double(s);
+        ac[j] = a[j] * double(c);
     }
 }
 
@@ -104,13 +103,12 @@ void series_samples::fill(std::span<const double> times, std::span<State> out) {
     long double s1 = s1_, c1 = c1_;
     const long double cs1 = cs1_, sn1 = sn1_;
     const std::size_t n = width_;
-    const double* a = v_.data();
-    const double* b = a + n;
-    const double* d = b + n;
-    const double* cs = d + n;
+    const double* cs = v_.data() + n;
     const double* sn = cs + n;
-    double* s = v_.data() + 5 * n;
-    double* c = s + n;
+    double* as = v_.data() + 3 * n;  // a sin(m theta) and a cos(m theta), harmonic by harmonic
+    double* ac = as + n;
+    // The harmonics m of the second and later terms: 3, 5, 7, ... (libration), 2, 3, 4, ...
+    const double m0 = secular_ ? 2.0 : 3.0, dm = secular_ ? 1.0 : 2.0;
     for (std::size_t i = 0; i < times.size(); ++i) {
         const double t = times[i];
         if (count_ % anchor_every == 0) {
@@ -128,29 +126,34 @@ void series_samples::fill(std::span<const double> times, std::span<State> out) {
             spread();
         } else {
             for (std::size_t j = 0; j < n; ++j) {
-                const double ns = s[j] * cs[j] + c[j] * sn[j];
-                c[j] = c[j] * cs[j] - s[j] * sn[j];
-                s[j] = ns;
+                const double ns = as[j] * cs[j] + ac[j] * sn[j];
+                ac[j] = ac[j] * cs[j] - as[j] * sn[j];
+                as[j] = ns;
             }
         }
-        // Sums in lanes (a fixed order: the same bytes on every machine and thread count).
+        // Sums in lanes (a fixed order: the same bytes on every machine and thread count):
+        // phi = sum a sin(m theta), its rate = rate sum m a cos(m theta).
         double ps[lanes] = {}, vs[lanes] = {};
         for (std::size_t j = 0; j < n; j += lanes)
             for (std::size_t l = 0; l < lanes; ++l) {
-                ps[l] += a[j + l] * s[j + l];
-                vs[l] += b[j + l] * c[j + l];
+                ps[l] += as[j + l];
+                vs[l] += (m0 + dm * double(j + l)) * ac[j + l];
             }
-        double acc = d1_ * double(s1);
-        for (std::size_t j = 0; j < curving_; ++j) acc += d[j] * s[j];
+        double acc = 0;  // the second derivative / -rate^2, beyond the first harmonic
+        for (std::size_t j = 0; j < curving_; ++j) {
+            const double m = m0 + dm * double(j);
+            acc += m * m * as[j];
+        }
         // The rate needs no more than double: its first term rounds c1 and b1 once each.
-        double v = b1_ * double(c1) + ((vs[0] + vs[1]) + (vs[2] + vs[3]));
+        double v = b1_ * double(c1) + rate_d_ * ((vs[0] + vs[1]) + (vs[2] + vs[3]));
         if (secular_) v += rate_d_;
+        const double curve = d1_ * double(s1) - rate_d_ * rate_d_ * acc;
         // The stepped time is t0 + m h; the sample's own time differs by its rounding (a few
         // ulp of t): first-order corrections make it the sample's.
         const double dt = double(static_cast<long double>(t) - (anchor_t_ + h_ * static_cast<long double>(count_)));
         long double phi = a1_ * s1 + (((ps[0] + ps[1]) + (ps[2] + ps[3])) + v * dt);
         if (secular_) phi += theta_ + step_ * static_cast<long double>(count_);
-        v += acc * dt;
+        v += curve * dt;
         ++count_;
         out[i][0] = double(sign_ * phi + offset_);
         out[i][1] = sign_ * v;

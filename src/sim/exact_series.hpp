@@ -64,8 +64,8 @@ private:
     long double a1_;
     double b1_, d1_;
     long double cs1_, sn1_, s1_ = 0.0L, c1_ = 1.0L;
-    // The others, as arrays of width_ each, one after another in v_: a, b, d, cos and sin of the
-    // step, sine and cosine now.
+    // The others, as arrays of width_ each, one after another in v_: the coefficients a, the
+    // cosine and sine of the step times m, and a sin(m theta), a cos(m theta) now.
     std::size_t rest_ = 0, width_ = 0;  // harmonics, and the arrays' length (whole lanes)
     std::size_t curving_ = 0;           // harmonics that the second derivative needs
     std::vector<double> v_;

@@ -115,8 +115,8 @@ template void simple_exact::fill(std::span<const double>, std::span<state4>) con
 
 template <class State>
 void simple_exact_samples::fill(std::span<const double> times, std::span<State> out) {
-    if (series_) {
-        series_->fill(times, out);
+    if (auto* s = std::get_if<series_samples>(&steps_)) {
+        s->fill(times, out);
         return;
     }
     for (std::size_t i = 0; i < times.size(); ++i) {
@@ -133,52 +133,56 @@ simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h)
     // Away from the separatrix, the nome series (exact_series.hpp).
     if (e.jac_ && h_ > 0.0L && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L)) {
         if (auto s = nome_series_of(e.regime_ == motion_regime::rotation, e.k_, e.kp_, e.scale_, e.u0_, max_harmonics)) {
-            series_.emplace(*s, h_, double(e.sign_), e.offset_);
+            steps_.emplace<series_samples>(*s, h_, double(e.sign_), e.offset_);
             return;
         }
     }
     // Steps of half a quarter period or of u = 1 and more gain nothing (and am's unwrapping by
     // the first-order prediction needs small ones): those samples are computed one by one.
-    stepping_ = e.jac_ && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L) && h_ > 0.0L &&
-                e.scale_ * h_ < std::min(1.0L, 0.5L * e.jac_->quarter_period());
-    // The step's values in long double: every sample of a block builds on them.
-    if (stepping_) {
-        d_ = e.jac_->at_precise(e.scale_ * h_);
-        cd_ = d_.cn * d_.dn;
-        sd_ = d_.sn * d_.dn;
-        k2_ = e.k_ * e.k_;
-        kp2_ = e.kp_ * e.kp_;
+    if (e.jac_ && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L) && h_ > 0.0L &&
+        e.scale_ * h_ < std::min(1.0L, 0.5L * e.jac_->quarter_period())) {
+        // The step's values in long double: every sample of a block builds on them.
+        theorem_steps& st = steps_.emplace<theorem_steps>();
+        st.d = e.jac_->at_precise(e.scale_ * h_);
+        st.cd = st.d.cn * st.d.dn;
+        st.sd = st.d.sn * st.d.dn;
+        st.k2 = e.k_ * e.k_;
+        st.kp2 = e.kp_ * e.kp_;
     }
 }
 
 state2 simple_exact_samples::next(double t) {
-    const simple_exact& e = *e_;
-    if (series_) {
+    if (auto* s = std::get_if<series_samples>(&steps_)) {
         state2 x;
-        series_->fill(std::span<const double>(&t, 1), std::span<state2>(&x, 1));
+        s->fill(std::span<const double>(&t, 1), std::span<state2>(&x, 1));
         return x;
     }
-    if (!stepping_) return e.at(t);
+    if (auto* st = std::get_if<theorem_steps>(&steps_)) return next_by_theorems(*st, t);
+    return e_->at(t);
+}
+
+state2 simple_exact_samples::next_by_theorems(theorem_steps& st, double t) const {
+    const simple_exact& e = *e_;
     constexpr std::size_t block = 32;
-    if (count_ % block == 0) {
+    if (st.count % block == 0) {
         // Anchored afresh every 32 samples.
-        anchor_t_ = t;
-        count_ = 0;
-        j_ = e.jac_->at(e.scale_ * anchor_t_ + e.u0_);
+        st.anchor_t = t;
+        st.count = 0;
+        st.j = e.jac_->at(e.scale_ * st.anchor_t + e.u0_);
     } else {
         // sn, cn, dn of u + h from those of u and h (the addition theorems), put back onto
         // sn^2 + cn^2 = 1: off it, errors grow from step to step (by 10x in three steps of
         // u = 1.3 at 170 deg without this). The theorems' common denominator
         // 1 - k^2 sn^2(u) sn^2(h) is the length of the numerators' vector, so that one
         // normalisation divides by both. dn then from cn (stable near u = K).
-        jacobi_values& j = j_;
+        jacobi_values& j = st.j;
         const long double predicted = j.am + e.scale_ * h_ * j.dn;  // am grows at the rate dn
-        const long double sn = j.sn * cd_ + d_.sn * j.cn * j.dn;
-        const long double cn = j.cn * d_.cn - j.sn * sd_ * j.dn;
+        const long double sn = j.sn * st.cd + st.d.sn * j.cn * j.dn;
+        const long double cn = j.cn * st.d.cn - j.sn * st.sd * j.dn;
         const long double inv = 1.0L / std::sqrt(sn * sn + cn * cn);
         j.sn = sn * inv;
         j.cn = cn * inv;
-        j.dn = std::sqrt(kp2_ + k2_ * j.cn * j.cn);
+        j.dn = std::sqrt(st.kp2 + st.k2 * j.cn * j.cn);
         if (e.regime_ == motion_regime::rotation) {  // am, the angle itself, only here
             // The turn count from the prediction (a double holds it exactly, and truncating
             // after adding 1/2 is cheap where nearbyintl saves and restores the FPU state).
@@ -188,7 +192,7 @@ state2 simple_exact_samples::next(double t) {
             j.am = p + 2.0L * pi_l * n;
         }
     }
-    const jacobi_values& j = j_;
+    const jacobi_values& j = st.j;
     long double phi, v, sin_phi;
     if (e.regime_ == motion_regime::libration) {
         phi = 2.0L * std::atan2(double(e.k_ * j.sn), double(j.dn));
@@ -201,12 +205,12 @@ state2 simple_exact_samples::next(double t) {
     }
     // The stepped time is t0 + m h; the sample's own time differs by its rounding (an ulp of
     // t, v dt ~ 1e-14 rad): first-order corrections make it the sample's.
-    const long double dt = static_cast<long double>(t) - (anchor_t_ + h_ * static_cast<long double>(count_));
+    const long double dt = static_cast<long double>(t) - (st.anchor_t + h_ * static_cast<long double>(st.count));
     if (dt != 0.0L) {
         phi += v * dt;
         v -= e.w_ * e.w_ * sin_phi * dt;
     }
-    ++count_;
+    ++st.count;
     return {double(phi + e.offset_), double(v)};
 }
 

@@ -16,6 +16,7 @@
 
 #include <optional>
 #include <span>
+#include <variant>
 #include <vector>
 
 namespace kyvadlo::sim {
@@ -74,19 +75,26 @@ public:
     // How the samples are made: the harmonics of the nome series stepped (away from the
     // separatrix), 0 where the Jacobi functions step by their addition theorems or each sample
     // is evaluated by itself.
-    std::size_t harmonics() const { return series_ ? series_->harmonics() : 0; }
+    std::size_t harmonics() const {
+        const auto* s = std::get_if<series_samples>(&steps_);
+        return s ? s->harmonics() : 0;
+    }
 
 private:
+    // The Jacobi functions stepped by their addition theorems.
+    struct theorem_steps {
+        jacobi_values d{};                 // the step's values
+        long double cd = 0.0L, sd = 0.0L;  // cn dn and sn dn of the step
+        long double k2 = 0.0L, kp2 = 1.0L;
+        jacobi_values j{};                 // the last sample's
+        long double anchor_t = 0.0L;
+        std::size_t count = 0;             // samples since the last anchor
+    };
+    state2 next_by_theorems(theorem_steps& st, double t) const;
     const simple_exact* e_;
-    std::optional<series_samples> series_;
-    bool stepping_ = false;
     long double h_ = 0.0L;
-    jacobi_values d_{};        // the step's values
-    long double cd_ = 0.0L, sd_ = 0.0L;  // cn dn and sn dn of the step
-    long double k2_ = 0.0L, kp2_ = 1.0L;
-    jacobi_values j_{};        // the last sample's
-    long double anchor_t_ = 0.0L;
-    std::size_t count_ = 0;    // samples since the last anchor
+    // Each sample by itself (monostate), or one of the two ways of stepping.
+    std::variant<std::monostate, theorem_steps, series_samples> steps_;
 };
 
 }  // namespace kyvadlo::sim
