@@ -63,9 +63,6 @@ series_samples::series_samples(const nome_series& s, long double h, double sign,
         v_[j] = double(a);
         v_[width_ + j] = double(std::cos(m * step_));
         v_[2 * width_ + j] = double(std::sin(m * step_));
-        // The second derivative only corrects the rate for a time's rounding (a few ulp of t):
-        // a thousandth of it is plenty.
-        if (a * m * m > 1e-4L * a1_) curving_ = j + 1;
     }
 }
 
@@ -132,19 +129,20 @@ void series_samples::fill(std::span<const double> times, std::span<State> out) {
             }
         }
         // Sums in lanes (a fixed order: the same bytes on every machine and thread count):
-        // phi = sum a sin(m theta), its rate = rate sum m a cos(m theta).
-        double ps[lanes] = {}, vs[lanes] = {};
+        // phi = sum a sin(m theta), its rate = rate sum m a cos(m theta)
+        // and -(its rate) / rate^2 = sum m^2 a sin(m theta), for the time's rounding below.
+        double ps[lanes] = {}, vs[lanes] = {}, cv[lanes] = {};
         for (std::size_t j = 0; j < n; j += lanes)
             for (std::size_t l = 0; l < lanes; ++l) {
+                const double m = m0 + dm * double(j + l);
                 ps[l] += as[j + l];
-                vs[l] += (m0 + dm * double(j + l)) * ac[j + l];
+                vs[l] += m * ac[j + l];
+                cv[l] += m * m * as[j + l];
             }
-        double acc = 0;  // the second derivative / -rate^2, beyond the first harmonic
-        for (std::size_t j = 0; j < curving_; ++j) {
-            const double m = m0 + dm * double(j);
-            acc += m * m * as[j];
-        }
-        // The rate needs no more than double: its first term rounds c1 and b1 once each.
+        const double acc = (cv[0] + cv[1]) + (cv[2] + cv[3]);
+        // The rate needs no more than double: its first term rounds c1 and b1 once each (in
+        // long double, the energy's rounding stays as it is: 1.8e-14 at 170 deg, the sums of
+        // the other harmonics' terms set it).
         double v = b1_ * double(c1) + rate_d_ * ((vs[0] + vs[1]) + (vs[2] + vs[3]));
         if (secular_) v += rate_d_;
         const double curve = d1_ * double(s1) - rate_d_ * rate_d_ * acc;

@@ -38,9 +38,10 @@ std::optional<nome_series> nome_series_of(bool rotation, long double k, long dou
                                           long double u0, std::size_t max_terms);
 
 // The series' angle and rate at t0, t0 + h, t0 + 2h, ...: each harmonic turned on by its own
-// fixed rotation from sample to sample, anchored afresh (theta's sine and cosine evaluated) every
-// 32 samples. The first harmonic, which carries almost all of the angle, steps in long double;
-// the others, a fraction q of it and less, in double.
+// fixed rotation from sample to sample. The first harmonic, which carries almost all of the
+// angle, steps in long double and is anchored afresh (theta's sine and cosine evaluated) every
+// 256 samples; the others, a fraction q of it and less, step in double and are made afresh from
+// the first every 32.
 class series_samples {
 public:
     // phi = sign (series) + offset: the direction of a rotation and the turns removed from phi0.
@@ -67,7 +68,6 @@ private:
     // The others, as arrays of width_ each, one after another in v_: the coefficients a, the
     // cosine and sine of the step times m, and a sin(m theta), a cos(m theta) now.
     std::size_t rest_ = 0, width_ = 0;  // harmonics, and the arrays' length (whole lanes)
-    std::size_t curving_ = 0;           // harmonics that the second derivative needs
     std::vector<double> v_;
     long double theta_ = 0.0L;  // theta at the last anchor
     double anchor_t_ = 0.0;

@@ -136,3 +136,21 @@ TEST_CASE("exact series: a million stepped samples stay on the closed form") {
         CHECK(worst <= 8 * eps * scale);
     }
 }
+
+TEST_CASE("exact series: energy to rounding over 10^5 periods, where a time's rounding is 3e-11 s") {
+    // At t ~ 2e5 s a sample's time differs from t0 + i h by up to an ulp of t: the rate's
+    // correction for it needs the second derivative to full precision, not to a thousandth.
+    for (const double phi0 : {90 * deg, 170 * deg}) {
+        CAPTURE(phi0);
+        const sim::simple_exact ex(w2, phi0, 0);
+        const auto ts = sim::sample_times(1e5 * 2.007, 1000);
+        const auto xs = ex.at(std::span<const double>(ts));
+        const double e0 = -w2 * std::cos(phi0);
+        double worst = 0;
+        for (const auto& x : xs) worst = std::max(worst, std::fabs(0.5 * x[1] * x[1] - w2 * std::cos(x[0]) - e0));
+        // In units of w^2, the energy's scale: 2.2e-15 measured at 170 deg (5e-16 with the
+        // Jacobi functions, whose rate is one rounding of 2 k w cn); 8.7e-15 with the second
+        // derivative summed to a thousandth, 1.4e-11 with two of its harmonics.
+        CHECK(worst <= 16 * eps * w2);
+    }
+}
