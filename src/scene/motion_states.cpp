@@ -23,7 +23,10 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
         last_.push_back(mo.start);
         const sim::method how = sim::resolved_method(mo.m, opt_.how, opt_.tol);
         const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple && how == sim::method::exact;
-        exact_.push_back(closed ? std::make_unique<closed_form>(mo.m, mo.start, h) : nullptr);
+        // The closed form's series needs no more harmonics than the integrations' accuracy: those
+        // left out add up to a hundredth of their tolerance at most (half the harmonics of the
+        // phase flow's cloud, 10 000 samplers).
+        exact_.push_back(closed ? std::make_unique<closed_form>(mo.m, mo.start, h, 0.01 * opt_.tol) : nullptr);
         const bool dense = !mo.at_frame && sim::has_dense_output(how);
         runs_.push_back(dense ? std::make_unique<sim::dense_motion>(mo.m, sim::initial_state{mo.start[0], mo.start[1], mo.start[2], mo.start[3]}, opt_)
                                : nullptr);

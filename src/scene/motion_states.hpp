@@ -126,8 +126,8 @@ private:
     struct closed_form {
         sim::simple_exact solution;
         sim::simple_exact_samples samples;
-        closed_form(const sim::model& m, const sim::state4& x0, long double h)
-            : solution(m.g / m.l, x0[0], x0[1]), samples(solution, h) {}
+        closed_form(const sim::model& m, const sim::state4& x0, long double h, double tail)
+            : solution(m.g / m.l, x0[0], x0[1]), samples(solution, h, tail) {}
         closed_form(const closed_form&) = delete;
         closed_form& operator=(const closed_form&) = delete;
     };

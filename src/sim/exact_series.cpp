@@ -2,6 +2,7 @@
 
 #include "sim/elliptic.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -18,7 +19,7 @@ constexpr std::size_t lanes = 4;
 }  // namespace
 
 std::optional<nome_series> nome_series_of(bool rotation, long double k, long double kp, long double scale,
-                                          long double u0, std::size_t max_terms) {
+                                          long double u0, std::size_t max_terms, double tail) {
     // pi / 2K = AGM(1, k') and q = exp(-pi K'/K) = exp(-pi AGM(1, k') / AGM(1, k)).
     const long double ak = agm(1.0L, kp), akp = agm(1.0L, k);
     const long double q = std::exp(-pi_l * ak / akp);
@@ -28,16 +29,22 @@ std::optional<nome_series> nome_series_of(bool rotation, long double k, long dou
     const long double per_u = rotation ? 2.0L * ak : ak;
     s.rate = per_u * scale;
     s.phase = per_u * u0;
-    // Harmonics until the next coefficient is below 2^-57 of the angle's scale (the first
-    // coefficient, about phi0, in libration; pi, phi's scale in each turn, in rotation).
+    // Harmonics until those left out add up to less than 2^-57 of the angle's scale (the first
+    // coefficient, about phi0, in libration; pi, phi's scale in each turn, in rotation) or than
+    // `tail`: each coefficient is less than q times the one before, so those from a_n on add up
+    // to less than a_n / (1 - q).
     long double p = rotation ? q : std::sqrt(q);  // q^n, or q^(n - 1/2)
     const long double scale_of_phi = rotation ? pi_l : 8.0L * p / (1.0L + q);
-    const long double cut = std::ldexp(scale_of_phi, -57);
+    const long double cut = std::max<long double>(std::ldexp(scale_of_phi, -57), tail);
     for (std::size_t n = 1;; ++n) {
         // 1 + q^(2n) and 1 + q^(2n-1): p^2 is q^(2n) in rotation, q^(2n-1) in libration.
         const long double m = rotation ? static_cast<long double>(n) : static_cast<long double>(2 * n - 1);
         const long double a = (rotation ? 4.0L : 8.0L) * p / (m * (1.0L + p * p));
-        if (n > 1 && a < cut) break;
+        const long double rest = a / (1.0L - q);
+        if (n > 1 && rest < cut) {
+            s.tail = double(rest);
+            break;
+        }
         if (s.a.size() == max_terms) return std::nullopt;
         s.a.push_back(a);
         p *= q;  // the next power: q^(n+1), or q^(n+1/2)
@@ -47,7 +54,7 @@ std::optional<nome_series> nome_series_of(bool rotation, long double k, long dou
 
 series_samples::series_samples(const nome_series& s, long double h, double sign, long double offset)
     : rate_(s.rate), phase_(s.phase), step_(s.rate * h), h_(h), secular_(s.secular), rate_d_(double(s.rate)),
-      sign_(sign), offset_(offset) {
+      sign_(sign), offset_(offset), tail_(s.tail) {
     const long double r2 = rate_ * rate_;
     a1_ = s.a.front();
     b1_ = double(a1_ * rate_);

@@ -24,6 +24,7 @@ struct nome_series {
     long double rate = 0.0L, phase = 0.0L;  // theta = rate t + phase
     bool secular = false;                   // rotation: theta itself is part of phi
     std::vector<long double> a;             // a[j]: the coefficient of sin(m_j theta)
+    double tail = 0.0;                      // a bound on the harmonics left out (rad)
     // m_j, the harmonic of a[j]: 2j + 1 in libration, j + 1 in rotation.
     long double harmonic(std::size_t j) const {
         return secular ? static_cast<long double>(j + 1) : static_cast<long double>(2 * j + 1);
@@ -32,10 +33,11 @@ struct nome_series {
 
 // The series for the modulus k (0 < k < 1, k' = sqrt(1 - k^2) given) of sn, cn, dn of
 // u = scale t + u0: libration when `rotation` is false (phi/2 = asin(k sn u)), rotation
-// (phi/2 = am u) otherwise. Empty where it would take more than `max_terms` harmonics to reach
-// rounding (near the separatrix, where q -> 1).
+// (phi/2 = am u) otherwise. The harmonics left out add up to rounding of the angle, or to at
+// most `tail` rad where that is more. Empty where it would take more than `max_terms` harmonics
+// (near the separatrix, where q -> 1).
 std::optional<nome_series> nome_series_of(bool rotation, long double k, long double kp, long double scale,
-                                          long double u0, std::size_t max_terms);
+                                          long double u0, std::size_t max_terms, double tail = 0.0);
 
 // The series' angle and rate at t0, t0 + h, t0 + 2h, ...: each harmonic turned on by its own
 // fixed rotation from sample to sample. The first harmonic, which carries almost all of the
@@ -51,6 +53,7 @@ public:
     template <class State>
     void fill(std::span<const double> times, std::span<State> out);
     std::size_t harmonics() const { return 1 + rest_; }
+    double tail() const { return tail_; }  // the bound on the harmonics left out (rad)
 
 private:
     void anchor(double t);  // theta, and the first harmonic's sine and cosine, at t
@@ -60,6 +63,7 @@ private:
     double rate_d_;
     double sign_;
     long double offset_;
+    double tail_;
     // The first harmonic: coefficients of phi (long double), its rate and its second derivative
     // (double); the step's rotation; the current sine and cosine.
     long double a1_;

@@ -129,10 +129,10 @@ void simple_exact_samples::fill(std::span<const double> times, std::span<State> 
 template void simple_exact_samples::fill(std::span<const double>, std::span<state2>);
 template void simple_exact_samples::fill(std::span<const double>, std::span<state4>);
 
-simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h) : e_(&e), h_(h) {
+simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h, double tail) : e_(&e), h_(h) {
     // Away from the separatrix, the nome series (exact_series.hpp).
     if (e.jac_ && h_ > 0.0L && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L)) {
-        if (auto s = nome_series_of(e.regime_ == motion_regime::rotation, e.k_, e.kp_, e.scale_, e.u0_, max_harmonics)) {
+        if (auto s = nome_series_of(e.regime_ == motion_regime::rotation, e.k_, e.kp_, e.scale_, e.u0_, max_harmonics, tail)) {
             steps_.emplace<series_samples>(*s, h_, double(e.sign_), e.offset_);
             return;
         }

@@ -66,7 +66,9 @@ private:
 // The solution must outlive the sampler.
 class simple_exact_samples {
 public:
-    simple_exact_samples(const simple_exact& e, long double h);
+    // `tail`: where the nome series is stepped, the harmonics it may leave out may add up to this
+    // (rad); 0 keeps the angle to rounding.
+    simple_exact_samples(const simple_exact& e, long double h, double tail = 0.0);
     // The next sample; `t` is its time (t0 + i h to within the times' own rounding).
     state2 next(double t);
     // The next samples, at `times`, into the first two elements of each of `out`.
@@ -78,6 +80,11 @@ public:
     std::size_t harmonics() const {
         const auto* s = std::get_if<series_samples>(&steps_);
         return s ? s->harmonics() : 0;
+    }
+    // A bound on the angle's error from the harmonics left out (0 where none are).
+    double truncation() const {
+        const auto* s = std::get_if<series_samples>(&steps_);
+        return s ? s->tail() : 0.0;
     }
 
 private:

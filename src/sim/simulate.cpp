@@ -240,6 +240,10 @@ trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::sp
     tr.x.resize(times.size());
     samples.fill(times, std::span<state4>(tr.x));
     closed_form_estimate(tr, times);
+    if (samples.truncation() > tr.error_estimate) {
+        tr.error_estimate = samples.truncation();
+        tr.error_basis = "closed form, its series truncated";
+    }
     if (detail::sim_log_open()) log_trajectory(tr, t0);
     return tr;
 }

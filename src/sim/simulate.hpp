@@ -44,7 +44,8 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
 
 // The closed form of an undamped simple pendulum (m.kind == simple) at the next of its equally
 // spaced `times`, from a sampler the caller keeps (exact_simple.hpp): what simulate gives with
-// method::exact over all the times, a few at a time (an animation's chunks of frames). Logged
+// method::exact over all the times, a few at a time (an animation's chunks of frames), to within
+// the harmonics that the sampler may leave out (its error estimate then their bound). Logged
 // like simulate.
 trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::span<const double> times);
 

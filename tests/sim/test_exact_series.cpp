@@ -154,3 +154,26 @@ TEST_CASE("exact series: energy to rounding over 10^5 periods, where a time's ro
         CHECK(worst <= 16 * eps * w2);
     }
 }
+
+TEST_CASE("exact series: truncated to a tolerance, fewer harmonics, the error within the stated bound") {
+    const auto ts = sim::sample_times(50.0, 3001);
+    const long double h = static_cast<long double>(ts[1]) - ts[0];
+    sim::model m;
+    m.kind = sim::model_kind::simple;
+    for (const double phi0 : {30 * deg, 120 * deg, 170 * deg}) {
+        CAPTURE(phi0);
+        const sim::simple_exact ex(m.g / m.l, phi0, 0);
+        const sim::simple_exact_samples full(ex, h);
+        sim::simple_exact_samples cut(ex, h, 1e-8);
+        CHECK(full.truncation() < 1e-16);
+        CHECK(cut.truncation() > 0);
+        CHECK(cut.truncation() <= 1e-8);
+        CHECK(cut.harmonics() < full.harmonics());
+        const auto tr = sim::simulate_exact(m, cut, ts);
+        double worst = 0;
+        for (std::size_t i = 0; i < ts.size(); ++i) worst = std::max(worst, std::fabs(tr.x[i][0] - ex.at(ts[i])[0]));
+        CHECK(worst <= cut.truncation() + 16 * eps);
+        CHECK(worst > 1e-3 * cut.truncation());  // the bound is not loose by orders of magnitude
+        CHECK(tr.error_estimate == cut.truncation());
+    }
+}

@@ -171,7 +171,7 @@ TEST_CASE("animation: motion states computed a chunk at a time are one integrati
     CHECK_THROWS_AS(last(1, 150), std::logic_error);
 }
 
-TEST_CASE("animation: an undamped pendulum's states, a chunk at a time, are the closed form over all frames, bit for bit") {
+TEST_CASE("animation: an undamped pendulum's states, a chunk at a time, are the closed form over all frames, bit for bit, to within its truncation of the exact") {
     sim::model m;
     m.kind = sim::model_kind::simple;
     std::vector<double> times;
@@ -185,20 +185,31 @@ TEST_CASE("animation: an undamped pendulum's states, a chunk at a time, are the 
     // Chunks of 8 frames: the sampler carries on across 38 of them.
     scene::motion_states st(motions, times, o, 10, 2, 32);
     REQUIRE(st.chunk_frames() == 8);
-    std::vector<sim::trajectory> whole;
+    // The same closed form over all the frames at once, its series cut where the animation cuts
+    // it (the harmonics left out add up to a hundredth of the tolerance), and to rounding.
+    std::vector<sim::trajectory> whole, exact;
+    const long double h = static_cast<long double>(times[1]) - times[0];
     for (const auto& mo : motions) {
-        whole.push_back(sim::simulate(m, {mo.start[0], mo.start[1], 0, 0}, times, o));
-        REQUIRE(whole.back().used == sim::method::exact);
+        const sim::simple_exact ex(m.g / m.l, mo.start[0], mo.start[1]);
+        sim::simple_exact_samples samples(ex, h, 0.01 * o.tol);
+        whole.push_back(sim::simulate_exact(m, samples, times));
+        exact.push_back(sim::simulate(m, {mo.start[0], mo.start[1], 0, 0}, times, o));
+        REQUIRE(exact.back().used == sim::method::exact);
     }
     std::vector<int> differ(motions.size(), 0);
+    std::vector<double> off(motions.size(), 0.0);
     for (long long k = 0; k < 300; ++k) {
         const auto w = st.get(k, k);
-        for (std::size_t i = 0; i < motions.size(); ++i)
-            if (w(i, k)[0] != whole[i].x[std::size_t(k)][0] || w(i, k)[1] != whole[i].x[std::size_t(k)][1]) ++differ[i];
+        for (std::size_t i = 0; i < motions.size(); ++i) {
+            const auto& x = whole[i].x[std::size_t(k)];
+            if (w(i, k)[0] != x[0] || w(i, k)[1] != x[1]) ++differ[i];
+            off[i] = std::max(off[i], std::fabs(w(i, k)[0] - exact[i].x[std::size_t(k)][0]));
+        }
     }
     for (std::size_t i = 0; i < motions.size(); ++i) {
         CAPTURE(i);
         CHECK(differ[i] == 0);
+        CHECK(off[i] <= 0.01 * o.tol + 1e-15);
     }
 }
 
