@@ -19,6 +19,17 @@ inline std::uint32_t blend2(std::uint32_t d, std::uint32_t s, std::uint32_t a, s
 // The length of [a0, a1) within the pixel [i, i + 1).
 inline double overlap(double a0, double a1, int i) { return std::max(0.0, std::min(a1, i + 1.0) - std::max(a0, double(i))); }
 
+// floor and ceil of x >= 0 (clipped to the surface) by truncation: floor and ceil are calls into
+// libm on x86-64's baseline, twice a square each.
+inline int floor_pos(double x) { return int(x); }
+inline int ceil_pos(double x) {
+    const int i = int(x);
+    return i + (double(i) < x);
+}
+
+// Squares up to this many pixels wide keep their column coverage on the stack.
+constexpr int small = 16;
+
 }  // namespace
 
 bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip) {
@@ -49,21 +60,26 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
     cairo_surface_flush(s);
     std::uint8_t* data = cairo_image_surface_get_data(s);
     int dx0 = w, dy0 = h, dx1 = 0, dy1 = 0;  // what was touched
-    std::vector<double> cover_x;
+    std::vector<double> wide;
+    double narrow[small];
     for (const point& p : centres) {
         const double px = m.xx * p.x + m.x0, py = m.yy * p.y + m.y0;
         if (!(std::isfinite(px) && std::isfinite(py))) continue;
         const double x0 = std::max(cx0, px - hx), x1 = std::min(cx1, px + hx);
         const double y0 = std::max(cy0, py - hy), y1 = std::min(cy1, py + hy);
         if (!(x1 > x0 && y1 > y0)) continue;
-        const int i0 = int(std::floor(x0)), i1 = int(std::ceil(x1)), j0 = int(std::floor(y0)), j1 = int(std::ceil(y1));
-        cover_x.resize(std::size_t(i1 - i0));
-        for (int i = i0; i < i1; ++i) cover_x[std::size_t(i - i0)] = alpha * overlap(x0, x1, i);
+        const int i0 = floor_pos(x0), i1 = ceil_pos(x1), j0 = floor_pos(y0), j1 = ceil_pos(y1);
+        double* cover_x = narrow;
+        if (i1 - i0 > small) {
+            wide.resize(std::size_t(i1 - i0));
+            cover_x = wide.data();
+        }
+        for (int i = i0; i < i1; ++i) cover_x[i - i0] = alpha * overlap(x0, x1, i);
         for (int j = j0; j < j1; ++j) {
             const double cy = overlap(y0, y1, j);
             auto* row = reinterpret_cast<std::uint32_t*>(data + std::size_t(j) * std::size_t(stride));
             for (int i = i0; i < i1; ++i) {
-                const std::uint32_t a = std::uint32_t(cover_x[std::size_t(i - i0)] * cy + 0.5);
+                const std::uint32_t a = std::uint32_t(cover_x[i - i0] * cy + 0.5);
                 if (a == 0) continue;
                 const std::uint32_t d = row[i], keep = 255 - a;
                 row[i] = blend2(d & 0x00FF00FFu, src_rb, a, keep) | (blend2((d >> 8) & 0x00FF00FFu, src_ag, a, keep) << 8);
