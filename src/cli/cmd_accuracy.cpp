@@ -10,6 +10,7 @@
 #include "scene/animate.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/scene.hpp"
+#include "sim/exact_simple.hpp"
 #include "sim/sim_log.hpp"
 #include "sim/integrate.hpp"
 #include "sim/period.hpp"
@@ -207,6 +208,49 @@ std::string period_table() {
     return md;
 }
 
+// The closed form's equally spaced samples (1000 over 10 periods, as in the cases above) made
+// both ways: through the nome series (its harmonics) and by the Jacobi functions' addition
+// theorems; the time of a sample, the sampler's making included (median of 21 runs), and how far
+// apart the two ways are.
+std::string closed_form_table() {
+    std::string md = "| start | harmonics | nome series [ns a sample] | addition theorems [ns a sample] | largest difference [rad] |\n|---|---|---|---|---|\n";
+    const double deg = std::numbers::pi / 180;
+    sim::model m;
+    m.kind = sim::model_kind::simple;
+    const auto times = sim::sample_times(10 * m.time_scale(), 1000);
+    const long double h = static_cast<long double>(times[1]) - times[0];
+    struct start {
+        std::string name;
+        double phi0, v0;
+    };
+    for (const start& st : {start{"10 deg", 10 * deg, 0}, start{"90 deg", 90 * deg, 0}, start{"170 deg", 170 * deg, 0},
+                            start{"175 deg", 175 * deg, 0}, start{"179.99 deg", 179.99 * deg, 0},
+                            start{"rotating, v0 = 2.5 w", 0, 2.5 * m.omega()}}) {
+        const sim::simple_exact ex(m.g / m.l, st.phi0, st.v0);
+        // The two ways alternate, run by run: this machine's speed drifts from minute to minute.
+        std::vector<sim::state2> x[2] = {std::vector<sim::state2>(times.size()), std::vector<sim::state2>(times.size())};
+        std::vector<double> runs[2];
+        for (int r = 0; r < 21; ++r)
+            for (int way = 0; way < 2; ++way) {
+                const auto t0 = std::chrono::steady_clock::now();
+                sim::simple_exact_samples samples(ex, h, 0.0, way == 0 ? sim::simple_exact_samples::series_harmonics : 0);
+                samples.fill(std::span<const double>(times), std::span<sim::state2>(x[way]));
+                runs[way].push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / double(times.size()));
+            }
+        double ns[2];
+        for (int way = 0; way < 2; ++way) {
+            std::sort(runs[way].begin(), runs[way].end());
+            ns[way] = runs[way][runs[way].size() / 2];
+        }
+        double apart = 0;
+        for (std::size_t i = 0; i < times.size(); ++i) apart = std::max(apart, std::fabs(x[0][i][0] - x[1][i][0]));
+        const std::size_t harmonics = sim::simple_exact_samples(ex, h).harmonics();
+        md += fmt::format("| {} | {} | {} | {:.0f} | {:.1e} |\n", st.name, harmonics == 0 ? std::string("- (too many)") : std::to_string(harmonics),
+                          harmonics == 0 ? std::string("-") : fmt::format("{:.0f}", ns[0]), ns[1], apart);
+    }
+    return md;
+}
+
 void run_accuracy(const accuracy_args& a) {
     const fs::path out(a.out);
     fs::create_directories(out);
@@ -259,10 +303,13 @@ void run_accuracy(const accuracy_args& a) {
         summary += "\n";
     }
     const std::string periods = period_table();
+    const std::string closed = closed_form_table();
     write_file_atomic((out / "accuracy.csv").string(), csv);
-    write_file_atomic((out / "accuracy.md").string(), summary + "\n" + full + "\n### Period approximations: largest relative error of T over the amplitude range\n\n" + periods);
+    write_file_atomic((out / "accuracy.md").string(), summary + "\n" + full + "\n### Period approximations: largest relative error of T over the amplitude range\n\n" + periods +
+                                                          "\n### The closed form's samples, two ways\n\n" + closed);
     draw_diagrams(cases, rows, out);
     fmt::print("{}\nPeriod approximations: largest |T_approx / T - 1| over each amplitude range, and the cost of one evaluation\n\n{}\n", summary, periods);
+    fmt::print("The closed form's samples (1000 over 10 periods), through the nome series and by the addition theorems\n\n{}\n", closed);
     fmt::print("Written: {0}/accuracy.csv, {0}/accuracy.md, {0}/work-precision.svg, {0}/work-precision.png\n", out.string());
 }
 

@@ -11,9 +11,6 @@ namespace kyvadlo::sim {
 
 namespace {
 constexpr long double pi_l = std::numbers::pi_v<long double>;
-// The most harmonics worth stepping: beyond about 32 (170 deg from rest takes 28) the Jacobi
-// functions' addition theorems cost less.
-constexpr std::size_t max_harmonics = 32;
 }
 
 simple_exact::simple_exact(double w2, double phi0_in, double v0_in)
@@ -129,9 +126,10 @@ void simple_exact_samples::fill(std::span<const double> times, std::span<State> 
 template void simple_exact_samples::fill(std::span<const double>, std::span<state2>);
 template void simple_exact_samples::fill(std::span<const double>, std::span<state4>);
 
-simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h, double tail) : e_(&e), h_(h) {
+simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h, double tail, std::size_t max_harmonics)
+    : e_(&e), h_(h) {
     // Away from the separatrix, the nome series (exact_series.hpp).
-    if (e.jac_ && h_ > 0.0L && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L)) {
+    if (max_harmonics > 0 && e.jac_ && h_ > 0.0L && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L)) {
         if (auto s = nome_series_of(e.regime_ == motion_regime::rotation, e.k_, e.kp_, e.scale_, e.u0_, max_harmonics, tail)) {
             steps_.emplace<series_samples>(*s, h_, double(e.sign_), e.offset_);
             return;

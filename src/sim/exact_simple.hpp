@@ -66,9 +66,13 @@ private:
 // The solution must outlive the sampler.
 class simple_exact_samples {
 public:
+    // Beyond this many harmonics the addition theorems cost less (170 deg from rest takes 28).
+    static constexpr std::size_t series_harmonics = 32;
     // `tail`: where the nome series is stepped, the harmonics it may leave out may add up to this
-    // (rad); 0 keeps the angle to rounding.
-    simple_exact_samples(const simple_exact& e, long double h, double tail = 0.0);
+    // (rad); 0 keeps the angle to rounding. `max_harmonics`: the most the series may take (0:
+    // always the addition theorems, for comparisons).
+    simple_exact_samples(const simple_exact& e, long double h, double tail = 0.0,
+                         std::size_t max_harmonics = series_harmonics);
     // The next sample; `t` is its time (t0 + i h to within the times' own rounding).
     state2 next(double t);
     // The next samples, at `times`, into the first two elements of each of `out`.

@@ -177,3 +177,29 @@ TEST_CASE("exact series: truncated to a tolerance, fewer harmonics, the error wi
         CHECK(tr.error_estimate == cut.truncation());
     }
 }
+
+TEST_CASE("exact series: the series and the addition theorems, two independent ways of stepping, agree to rounding") {
+    const double w = std::sqrt(w2);
+    const auto ts = sim::sample_times(40.0, 2000);
+    const long double h = static_cast<long double>(ts[1]) - ts[0];
+    for (const auto& [phi0, v0] : std::vector<std::pair<double, double>>{{10 * deg, 0}, {90 * deg, 0}, {170 * deg, 0}, {0, 2.5 * w}, {-1.0, -7.0}}) {
+        CAPTURE(phi0);
+        CAPTURE(v0);
+        const sim::simple_exact ex(w2, phi0, v0);
+        sim::simple_exact_samples series(ex, h), theorems(ex, h, 0.0, 0);
+        REQUIRE(series.harmonics() > 0);
+        REQUIRE(theorems.harmonics() == 0);
+        std::vector<sim::state2> a(ts.size()), b(ts.size());
+        series.fill(std::span<const double>(ts), std::span<sim::state2>(a));
+        theorems.fill(std::span<const double>(ts), std::span<sim::state2>(b));
+        double apart = 0, rate_apart = 0, scale = 1, rate_scale = 1;
+        for (std::size_t i = 0; i < ts.size(); ++i) {
+            apart = std::max(apart, std::fabs(a[i][0] - b[i][0]));
+            rate_apart = std::max(rate_apart, std::fabs(a[i][1] - b[i][1]));
+            scale = std::max(scale, std::fabs(b[i][0]));
+            rate_scale = std::max(rate_scale, std::fabs(b[i][1]));
+        }
+        CHECK(apart <= 8 * eps * scale);
+        CHECK(rate_apart <= 8 * eps * rate_scale);
+    }
+}
