@@ -31,8 +31,10 @@ std::optional<nome_series> nome_series_of(bool rotation, long double k, long dou
     s.phase = per_u * u0;
     // Harmonics until those left out add up to less than 2^-57 of the angle's scale (the first
     // coefficient, about phi0, in libration; pi, phi's scale in each turn, in rotation) or than
-    // `tail`: each coefficient is less than q times the one before, so those from a_n on add up
-    // to less than a_n / (1 - q).
+    // `tail`. For q up to 0.8 (32 harmonics leave out less than 1e-8 only below q = 0.6) each
+    // coefficient is less than q times the one before (the ratio is q (2n-1)/(2n+1) (1 + q^(2n-1))
+    // / (1 + q^(2n+1)) in libration, q n/(n+1) (1 + q^(2n)) / (1 + q^(2n+2)) in rotation), so
+    // those from a_n on add up to less than a_n / (1 - q).
     long double p = rotation ? q : std::sqrt(q);  // q^n, or q^(n - 1/2)
     const long double scale_of_phi = rotation ? pi_l : 8.0L * p / (1.0L + q);
     const long double cut = std::max<long double>(std::ldexp(scale_of_phi, -57), tail);
