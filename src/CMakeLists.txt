@@ -109,4 +109,11 @@ target_compile_definitions(kyvadlo-full PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SO
 
 add_executable(kyvadlo cli/main_lean.cpp)
 target_link_libraries(kyvadlo PRIVATE kyvadlo_cli_sim kyvadlo_options)
+# Its own copy of the C++ runtime and of libfmt's compiled part (cli/fmt_compiled.cpp, for the
+# fmt 9 that Debian 12 ships; --as-needed then drops the shared libfmt, which nothing calls).
+# Not under the sanitizers, whose runtimes replace the shared runtime's operator new.
+if(fmt_VERSION VERSION_GREATER_EQUAL 9 AND fmt_VERSION VERSION_LESS 10 AND NOT KYVADLO_SANITIZE AND NOT KYVADLO_FUZZ)
+  target_sources(kyvadlo PRIVATE cli/fmt_compiled.cpp)
+  target_link_options(kyvadlo PRIVATE -static-libstdc++ -static-libgcc -Wl,--as-needed)
+endif()
 add_dependencies(kyvadlo kyvadlo-full)
