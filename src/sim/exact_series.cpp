@@ -138,8 +138,8 @@ void series_samples::fill(std::span<const double> times, std::span<State> out) {
             }
         }
         // Sums in lanes (a fixed order: the same bytes on every machine and thread count):
-        // phi = sum a sin(m theta), its rate = rate sum m a cos(m theta)
-        // and -(its rate) / rate^2 = sum m^2 a sin(m theta), for the time's rounding below.
+        // phi = sum a sin(m theta), its rate = rate sum m a cos(m theta), and its second
+        // derivative = -rate^2 sum m^2 a sin(m theta), for the time's rounding below.
         double ps[lanes] = {}, vs[lanes] = {}, cv[lanes] = {};
         for (std::size_t j = 0; j < n; j += lanes)
             for (std::size_t l = 0; l < lanes; ++l) {
