@@ -230,12 +230,14 @@ std::string closed_form_table() {
         // The two ways alternate, run by run: this machine's speed drifts from minute to minute.
         std::vector<sim::state2> x[2] = {std::vector<sim::state2>(times.size()), std::vector<sim::state2>(times.size())};
         std::vector<double> runs[2];
+        std::size_t harmonics = 0;
         for (int r = 0; r < 21; ++r)
             for (int way = 0; way < 2; ++way) {
                 const auto t0 = std::chrono::steady_clock::now();
                 sim::simple_exact_samples samples(ex, h, 0.0, way == 0 ? sim::simple_exact_samples::series_harmonics : 0);
                 samples.fill(std::span<const double>(times), std::span<sim::state2>(x[way]));
                 runs[way].push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / double(times.size()));
+                if (way == 0) harmonics = samples.harmonics();
             }
         double ns[2];
         for (int way = 0; way < 2; ++way) {
@@ -244,7 +246,6 @@ std::string closed_form_table() {
         }
         double apart = 0;
         for (std::size_t i = 0; i < times.size(); ++i) apart = std::max(apart, std::fabs(x[0][i][0] - x[1][i][0]));
-        const std::size_t harmonics = sim::simple_exact_samples(ex, h).harmonics();
         md += fmt::format("| {} | {} | {} | {:.0f} | {:.1e} |\n", st.name, harmonics == 0 ? std::string("- (too many)") : std::to_string(harmonics),
                           harmonics == 0 ? std::string("-") : fmt::format("{:.0f}", ns[0]), ns[1], apart);
     }

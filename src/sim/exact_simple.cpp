@@ -128,17 +128,19 @@ template void simple_exact_samples::fill(std::span<const double>, std::span<stat
 
 simple_exact_samples::simple_exact_samples(const simple_exact& e, long double h, double tail, std::size_t max_harmonics)
     : e_(&e), h_(h) {
+    // A motion that moves (not at rest, not balanced at the top, not on the separatrix) and a
+    // step forward can be stepped; anything else is evaluated sample by sample.
+    if (!(e.jac_ && h_ > 0.0L && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L))) return;
     // Away from the separatrix, the nome series (exact_series.hpp).
-    if (max_harmonics > 0 && e.jac_ && h_ > 0.0L && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L)) {
+    if (max_harmonics > 0) {
         if (auto s = nome_series_of(e.regime_ == motion_regime::rotation, e.k_, e.kp_, e.scale_, e.u0_, max_harmonics, tail)) {
             steps_.emplace<series_samples>(*s, h_, double(e.sign_), e.offset_);
             return;
         }
     }
-    // Steps of half a quarter period or of u = 1 and more gain nothing (and am's unwrapping by
-    // the first-order prediction needs small ones): those samples are computed one by one.
-    if (e.jac_ && (e.regime_ == motion_regime::rotation || e.kp_ > 0.0L) && h_ > 0.0L &&
-        e.scale_ * h_ < std::min(1.0L, 0.5L * e.jac_->quarter_period())) {
+    // By the addition theorems: steps of half a quarter period or of u = 1 and more gain nothing
+    // (and am's unwrapping by the first-order prediction needs small ones).
+    if (e.scale_ * h_ < std::min(1.0L, 0.5L * e.jac_->quarter_period())) {
         // The step's values in long double: every sample of a block builds on them.
         theorem_steps& st = steps_.emplace<theorem_steps>();
         st.d = e.jac_->at_precise(e.scale_ * h_);
