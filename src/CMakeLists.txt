@@ -44,7 +44,8 @@ add_library(kyvadlo_render STATIC
   render/surface.cpp
   render/surface3d.cpp
   render/text.cpp
-  render/ticks.cpp)
+  render/ticks.cpp
+  render/tile_damage.cpp)
 target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgConfig::PANGOCAIRO PRIVATE PkgConfig::LIBPNG kyvadlo_options)
 
 # video: libavformat/libavcodec encoding of frames given as bytes; never includes Cairo.

@@ -3,6 +3,7 @@
 
 #include "render/figure.hpp"
 #include "render/style.hpp"
+#include "render/tile_damage.hpp"
 
 #include <cairo.h>
 
@@ -29,13 +30,12 @@ struct figure_layout {
 // A figure whose fixed parts stay the same can be drawn fixed once and moving per frame over a
 // copy of it, with the same bytes as draw_figure.
 figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st);
-void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout);
-
-// Rectangles on the page (pt) that hold every mark draw_moving makes for this figure: one per
-// moving layer (one per marker for a layer of markers alone), clipped to its plot, and one per
-// legend drawn with them. Outside them draw_moving
-// leaves the page as it was, so an animation's frame differs from its background only there.
-// Anti-aliasing may reach a device pixel further.
-std::vector<rect> moving_bounds(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout);
+// With `damage` (of the target surface's size in device pixels), every pixel draw_moving may
+// change is marked in it as it draws: a box for each moving layer (for each marker of a layer
+// of markers alone, the exact pixels of a square written straight into an image surface),
+// clipped to its plot, and one for each legend drawn with them, a pixel wider for
+// anti-aliasing. Outside the marked tiles the page is left as it was, so an animation's frame
+// differs from its background only there.
+void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout, tile_damage* damage = nullptr);
 
 }  // namespace kyvadlo::render

@@ -182,7 +182,33 @@ void marker_path(cairo_t* cr, marker_kind m, point c, double size) {
     }
 }
 
-void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const style& st) {
+// The device pixels of a page rectangle, a pixel wider each way for anti-aliasing, marked.
+void mark_page(cairo_t* cr, tile_damage& damage, const rect& r) {
+    if (!(r.w > 0 && r.h > 0)) return;
+    double x0 = r.x, y0 = r.y, x1 = r.x + r.w, y1 = r.y + r.h;
+    cairo_user_to_device(cr, &x0, &y0);
+    cairo_user_to_device(cr, &x1, &y1);
+    damage.mark({int(std::floor(std::min(x0, x1))) - 1, int(std::floor(std::min(y0, y1))) - 1, int(std::ceil(std::max(x0, x1))) + 1,
+                 int(std::ceil(std::max(y0, y1))) + 1});
+}
+
+// How far a line layer's marks reach past its points: round joins and caps half the width,
+// markers (the diamond the farthest) 0.6 of their size, arrow heads their size.
+double mark_reach(const line_layer& l, const style& st) {
+    double reach = l.line ? 0.5 * l.s.width_pt.value_or(st.line_width_pt) : 0;
+    if (l.marker != marker_kind::none) reach = std::max(reach, 0.6 * l.marker_size_pt);
+    if (l.arrows_per_line > 0) reach = std::max(reach, st.arrow_size_pt);
+    return reach;
+}
+
+rect intersect(const rect& r, const rect& s) {
+    const double x0 = std::max(r.x, s.x), y0 = std::max(r.y, s.y);
+    const double x1 = std::min(r.x + r.w, s.x + s.w), y1 = std::min(r.y + r.h, s.y + s.h);
+    return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
+}
+
+// With `damage`, each marker's pixels are marked in it (clipped to the plot).
+void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage) {
     if (l.marker == marker_kind::none) return;
     std::vector<point> centres;
     for (const auto& pl : l.lines)
@@ -190,18 +216,22 @@ void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const s
             centres.push_back(tr(pl[i]));
     // Squares on an image surface straight into its pixels (clipped to the plot, as
     // draw_layers clips); everything else, vector output included, as a path.
-    if (l.marker == marker_kind::square && raster_squares(cr, centres, l.marker_size_pt, stroke_color(l.s, st), tr.plot)) return;
+    if (l.marker == marker_kind::square && raster_squares(cr, centres, l.marker_size_pt, stroke_color(l.s, st), tr.plot, damage)) return;
     set_color(cr, stroke_color(l.s, st));
+    const double reach = mark_reach(l, st);
     for (const point& q : centres)
-        if (std::isfinite(q.x) && std::isfinite(q.y)) marker_path(cr, l.marker, q, l.marker_size_pt);
+        if (std::isfinite(q.x) && std::isfinite(q.y)) {
+            marker_path(cr, l.marker, q, l.marker_size_pt);
+            if (damage) mark_page(cr, *damage, intersect({q.x - reach, q.y - reach, 2 * reach, 2 * reach}, tr.plot));
+        }
     cairo_fill(cr);
 }
 
-void draw_layer(cairo_t* cr, const transform& tr, const line_layer& l, const style& st) {
+void draw_layer(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage = nullptr) {
     apply_stroke(cr, l.s, st);
     if (l.line)
         for (const auto& pl : l.lines) stroke_polyline(cr, tr, pl);
-    draw_markers(cr, tr, l, st);
+    draw_markers(cr, tr, l, st, damage);
     if (l.arrows_per_line > 0) {
         set_color(cr, stroke_color(l.s, st));
         for (const auto& pl : l.lines) arrows_along(cr, to_page(tr, pl), l.arrows_per_line, st.arrow_size_pt);
@@ -363,13 +393,58 @@ void draw_legend(cairo_t* cr, const panel& p, const rect& plot, const style& st)
 
 bool has_moving_layers(const panel& p) { return p.fixed_layers < p.layers.size(); }
 
-// A panel's layers in [first, last), clipped to its plot area.
-void draw_layers(cairo_t* cr, const panel& p, const transform& tr, std::size_t first, std::size_t last, const style& st) {
+// A layer of markers alone (a cloud of points): its damage is a box for each marker, not one
+// round them all.
+bool markers_only(const layer& item) {
+    const auto* l = std::get_if<line_layer>(&item);
+    return l && !l->line && l->marker != marker_kind::none && l->arrows_per_line == 0;
+}
+
+// The smallest rectangle holding `r` and `s` (an empty `r`, w = 0, holds nothing).
+rect hull(const rect& r, const rect& s) {
+    if (r.w <= 0 || r.h <= 0) return s;
+    const double x0 = std::min(r.x, s.x), y0 = std::min(r.y, s.y);
+    return {x0, y0, std::max(r.x + r.w, s.x + s.w) - x0, std::max(r.y + r.h, s.y + s.h) - y0};
+}
+
+// A rectangle holding every mark one moving layer makes (before the plot's clip).
+rect layer_bounds(cairo_t* cr, const transform& tr, const layer& item, const style& st) {
+    if (const auto* l = std::get_if<line_layer>(&item)) {
+        const double reach = mark_reach(*l, st);
+        rect r;
+        for (const auto& pl : l->lines)
+            for (const auto& p : pl) {
+                const point q = tr(p);
+                if (std::isfinite(q.x) && std::isfinite(q.y)) r = hull(r, {q.x - reach, q.y - reach, 2 * reach, 2 * reach});
+            }
+        return r;
+    }
+    if (const auto* t = std::get_if<text_layer>(&item)) {
+        // The logical box, widened for ink past it (italic overhang, sub- and superscripts)
+        // and for the padded background box.
+        font f = body_font(st);
+        if (t->size_pt > 0) f.size_pt = t->size_pt;
+        const text_box b = measure_text(cr, t->markup, f);
+        const point q = tr(t->at);
+        const double pad = 0.5 * f.size_pt;
+        return {q.x - t->anchor_x * b.width - pad, q.y - t->anchor_y * b.height - pad, b.width + 2 * pad, b.height + 2 * pad};
+    }
+    return tr.plot;  // anything else: the whole plot
+}
+
+// A panel's layers in [first, last), clipped to its plot area; with `damage`, what each draws
+// is marked in it.
+void draw_layers(cairo_t* cr, const panel& p, const transform& tr, std::size_t first, std::size_t last, const style& st,
+                 tile_damage* damage = nullptr) {
     if (first >= last) return;
     cairo_save(cr);
     cairo_rectangle(cr, tr.plot.x, tr.plot.y, tr.plot.w, tr.plot.h);
     cairo_clip(cr);
-    for (std::size_t i = first; i < last; ++i)
+    for (std::size_t i = first; i < last; ++i) {
+        if (damage && markers_only(p.layers[i])) {
+            draw_layer(cr, tr, std::get<line_layer>(p.layers[i]), st, damage);
+            continue;
+        }
         std::visit([&](const auto& layer) {
             using T = std::decay_t<decltype(layer)>;
             if constexpr (std::is_same_v<T, surface_layer> || std::is_same_v<T, rig_layer>) {
@@ -378,6 +453,8 @@ void draw_layers(cairo_t* cr, const panel& p, const transform& tr, std::size_t f
                 draw_layer(cr, tr, layer, st);
             }
         }, p.layers[i]);
+        if (damage) mark_page(cr, *damage, intersect(layer_bounds(cr, tr, p.layers[i], st), tr.plot));
+    }
     cairo_restore(cr);
 }
 
@@ -520,98 +597,20 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
     return layout;
 }
 
-void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout) {
+void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout, tile_damage* damage) {
     if (layout.plots.size() != fig.panels.size()) throw std::logic_error("draw_moving: the layout is of another figure");
     for (std::size_t i = 0; i < fig.panels.size(); ++i) {
         const panel& p = fig.panels[i];
         if (!p.axes_shown || !has_moving_layers(p)) continue;
-        draw_layers(cr, p, transform{p.x, p.y, layout.plots[i]}, p.fixed_layers, p.layers.size(), st);
+        draw_layers(cr, p, transform{p.x, p.y, layout.plots[i]}, p.fixed_layers, p.layers.size(), st, damage);
         draw_legend(cr, p, layout.plots[i], st);
-    }
-}
-
-namespace {
-
-// The smallest rectangle holding `r` and `s` (an empty `r`, w = 0, holds nothing).
-rect hull(const rect& r, const rect& s) {
-    if (r.w <= 0 || r.h <= 0) return s;
-    const double x0 = std::min(r.x, s.x), y0 = std::min(r.y, s.y);
-    return {x0, y0, std::max(r.x + r.w, s.x + s.w) - x0, std::max(r.y + r.h, s.y + s.h) - y0};
-}
-
-rect intersect(const rect& r, const rect& s) {
-    const double x0 = std::max(r.x, s.x), y0 = std::max(r.y, s.y);
-    const double x1 = std::min(r.x + r.w, s.x + s.w), y1 = std::min(r.y + r.h, s.y + s.h);
-    return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
-}
-
-// How far a line layer's marks reach past its points: round joins and caps half the width,
-// markers (the diamond the farthest) 0.6 of their size, arrow heads their size.
-double mark_reach(const line_layer& l, const style& st) {
-    double reach = l.line ? 0.5 * l.s.width_pt.value_or(st.line_width_pt) : 0;
-    if (l.marker != marker_kind::none) reach = std::max(reach, 0.6 * l.marker_size_pt);
-    if (l.arrows_per_line > 0) reach = std::max(reach, st.arrow_size_pt);
-    return reach;
-}
-
-// A rectangle holding every mark one moving layer makes (before the plot's clip).
-rect layer_bounds(cairo_t* cr, const transform& tr, const layer& item, const style& st) {
-    if (const auto* l = std::get_if<line_layer>(&item)) {
-        const double reach = mark_reach(*l, st);
-        rect r;
-        for (const auto& pl : l->lines)
-            for (const auto& p : pl) {
-                const point q = tr(p);
-                if (std::isfinite(q.x) && std::isfinite(q.y)) r = hull(r, {q.x - reach, q.y - reach, 2 * reach, 2 * reach});
-            }
-        return r;
-    }
-    if (const auto* t = std::get_if<text_layer>(&item)) {
-        // The logical box, widened for ink past it (italic overhang, sub- and superscripts)
-        // and for the padded background box.
-        font f = body_font(st);
-        if (t->size_pt > 0) f.size_pt = t->size_pt;
-        const text_box b = measure_text(cr, t->markup, f);
-        const point q = tr(t->at);
-        const double pad = 0.5 * f.size_pt;
-        return {q.x - t->anchor_x * b.width - pad, q.y - t->anchor_y * b.height - pad, b.width + 2 * pad, b.height + 2 * pad};
-    }
-    return tr.plot;  // anything else: the whole plot
-}
-
-}  // namespace
-
-std::vector<rect> moving_bounds(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout) {
-    if (layout.plots.size() != fig.panels.size()) throw std::logic_error("moving_bounds: the layout is of another figure");
-    std::vector<rect> out;
-    for (std::size_t i = 0; i < fig.panels.size(); ++i) {
-        const panel& p = fig.panels[i];
-        if (!p.axes_shown || !has_moving_layers(p)) continue;
-        const transform tr{p.x, p.y, layout.plots[i]};
-        for (std::size_t k = p.fixed_layers; k < p.layers.size(); ++k) {
-            const auto* l = std::get_if<line_layer>(&p.layers[k]);
-            if (l && !l->line && l->marker != marker_kind::none && l->arrows_per_line == 0) {
-                // Markers alone (a cloud of points): a box for each, not one round them all.
-                const double reach = mark_reach(*l, st);
-                for (const auto& pl : l->lines)
-                    for (const auto& pt : pl) {
-                        const point q = tr(pt);
-                        const rect r = intersect({q.x - reach, q.y - reach, 2 * reach, 2 * reach}, tr.plot);
-                        if (std::isfinite(q.x) && std::isfinite(q.y) && r.w > 0 && r.h > 0) out.push_back(r);
-                    }
-                continue;
-            }
-            const rect r = intersect(layer_bounds(cr, tr, p.layers[k], st), tr.plot);
-            if (r.w > 0 && r.h > 0) out.push_back(r);
-        }
         const auto entries = legend_entries(p);
-        if (!entries.empty() && p.legend != panel::legend_pos::none) {
+        if (damage && !entries.empty() && p.legend != panel::legend_pos::none) {
             const rect b = legend_box(cr, p, entries, layout.plots[i], st);
             const double w = st.axis_width_pt;  // its frame's stroke
-            out.push_back({b.x - w, b.y - w, b.w + 2 * w, b.h + 2 * w});
+            mark_page(cr, *damage, {b.x - w, b.y - w, b.w + 2 * w, b.h + 2 * w});
         }
     }
-    return out;
 }
 
 void draw_figure(cairo_t* cr, const figure& fig, const style& st) { draw_moving(cr, fig, st, draw_fixed(cr, fig, st)); }

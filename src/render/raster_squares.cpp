@@ -32,7 +32,7 @@ constexpr int small = 16;
 
 }  // namespace
 
-bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip) {
+bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip, tile_damage* damage) {
     cairo_surface_t* s = cairo_get_group_target(cr);
     if (s != cairo_get_target(cr) || cairo_surface_get_type(s) != CAIRO_SURFACE_TYPE_IMAGE ||
         cairo_image_surface_get_format(s) != CAIRO_FORMAT_ARGB32)
@@ -85,6 +85,7 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
                 row[i] = blend2(d & 0x00FF00FFu, src_rb, a, keep) | (blend2((d >> 8) & 0x00FF00FFu, src_ag, a, keep) << 8);
             }
         }
+        if (damage) damage->mark({i0, j0, i1, j1});
         dx0 = std::min(dx0, i0);
         dy0 = std::min(dy0, j0);
         dx1 = std::max(dx1, i1);

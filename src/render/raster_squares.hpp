@@ -6,6 +6,7 @@
 #include "render/color.hpp"
 #include "render/draw.hpp"
 #include "render/figure.hpp"
+#include "render/tile_damage.hpp"
 
 #include <cairo.h>
 
@@ -18,7 +19,9 @@ namespace kyvadlo::render {
 // and the clip, and the colour is composited over it (OVER, premultiplied 8-bit ARGB, rounded
 // to nearest): the same bytes every time, on every machine. Returns false and draws nothing
 // where this does not apply: a target other than an ARGB32 image surface, a group pushed, a
-// device offset or scale, or a rotated or skewed CTM; the caller fills with Cairo then.
-bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip);
+// device offset or scale, or a rotated or skewed CTM; the caller fills with Cairo then. With
+// `damage`, each square's pixels are marked in it.
+bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip,
+                    tile_damage* damage = nullptr);
 
 }  // namespace kyvadlo::render

@@ -390,50 +390,13 @@ render::figure frame(const animation& an, long long k, bool fixed = true) {
 // A worker's frame surface and what its last frame drew over the background.
 struct canvas {
     cairo_surface_t* surface;
-    std::vector<video::pixel_box> drawn;  // where it differs from the background
+    std::vector<pixel_box> drawn;  // where it differs from the background
     bool fresh = true;                    // never drawn: nothing of the background in it yet
 
     canvas(int width, int height) : surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)) {}
     ~canvas() { cairo_surface_destroy(surface); }
     canvas(const canvas&) = delete;
     canvas& operator=(const canvas&) = delete;
-};
-
-// Where frames differ from the background, as tiles of 32 x 32 pixels (even, for chroma's 2 x 2
-// blocks): marks of any shape and number (a cloud's 20 000 squares, a trail's box) are set in
-// it and read back as runs of tiles, row by row, which restoring and converting take at once.
-class tile_map {
-public:
-    static constexpr int tile = 32;
-    tile_map(int width, int height)
-        : w_(width), h_(height), nx_((width + tile - 1) / tile), ny_((height + tile - 1) / tile), set_(std::size_t(nx_) * std::size_t(ny_), 0) {}
-    void mark(const video::pixel_box& b) {
-        if (b.empty()) return;
-        const int i0 = std::max(0, b.x0 / tile), i1 = std::min(nx_ - 1, (b.x1 - 1) / tile);
-        const int j0 = std::max(0, b.y0 / tile), j1 = std::min(ny_ - 1, (b.y1 - 1) / tile);
-        for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) at(i, j) = 1;
-    }
-    std::vector<video::pixel_box> boxes() const {
-        std::vector<video::pixel_box> out;
-        for (int j = 0; j < ny_; ++j)
-            for (int i = 0; i < nx_;) {
-                if (!at(i, j)) {
-                    ++i;
-                    continue;
-                }
-                const int i0 = i;
-                while (i < nx_ && at(i, j)) ++i;
-                out.push_back({i0 * tile, j * tile, std::min(w_, i * tile), std::min(h_, (j + 1) * tile)});
-            }
-        return out;
-    }
-
-private:
-    std::uint8_t& at(int i, int j) { return set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)]; }
-    std::uint8_t at(int i, int j) const { return set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)]; }
-    int w_, h_, nx_, ny_;
-    std::vector<std::uint8_t> set_;
 };
 
 // What does not move, drawn once: the background of every frame and the layout that the
@@ -478,20 +441,9 @@ public:
         }
         c.fresh = false;
         cairo_t* cr = cairo_create(c.surface);
-        const render::figure fig = frame(an, k, false);
-        render::draw_moving(cr, fig, an.sc.style, layout_);
-        // The page boxes in device pixels, a pixel wider for anti-aliasing, as tiles.
-        tile_map tiles(w, h);
-        cairo_matrix_t m;  // user to device (a scale and a shift on the video's surfaces)
-        cairo_get_matrix(cr, &m);
-        for (const auto& r : render::moving_bounds(cr, fig, an.sc.style, layout_)) {
-            double x0 = r.x, y0 = r.y, x1 = r.x + r.w, y1 = r.y + r.h;
-            cairo_matrix_transform_point(&m, &x0, &y0);
-            cairo_matrix_transform_point(&m, &x1, &y1);
-            tiles.mark({std::max(0, int(std::floor(std::min(x0, x1))) - 1), std::max(0, int(std::floor(std::min(y0, y1))) - 1),
-                        std::min(w, int(std::ceil(std::max(x0, x1))) + 1), std::min(h, int(std::ceil(std::max(y0, y1))) + 1)});
-        }
-        c.drawn = tiles.boxes();
+        render::tile_damage tiles(w, h);
+        render::draw_moving(cr, frame(an, k, false), an.sc.style, layout_, &tiles);
+        c.drawn = tiles.runs();
         const cairo_status_t st = cairo_status(cr);
         cairo_destroy(cr);
         if (st != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", k, cairo_status_to_string(st)));
@@ -507,10 +459,10 @@ public:
         if (f.width != w || f.height != h || f.y.size() != std::size_t(w) * std::size_t(h)) {
             video::bgra_to_yuv420(data, stride, w, h, f);
         } else {
-            tile_map tiles(w, h);
+            render::tile_damage tiles(w, h);
             for (const auto& b : f.painted) tiles.mark(b);
             for (const auto& b : c.drawn) tiles.mark(b);
-            video::bgra_to_yuv420_boxes(data, stride, w, h, tiles.boxes(), f);
+            video::bgra_to_yuv420_boxes(data, stride, w, h, tiles.runs(), f);
         }
         f.painted = c.drawn;
     }

@@ -1,16 +1,12 @@
 // Colour conversion for the video stage: Cairo's BGRA frames to yuv420p, BT.709 limited range.
 #pragma once
 
+#include "core/pixel_box.hpp"
+
 #include <cstdint>
 #include <vector>
 
 namespace kyvadlo::video {
-
-// Pixels [x0, x1) x [y0, y1) of a frame.
-struct pixel_box {
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    bool empty() const { return x1 <= x0 || y1 <= y0; }
-};
 
 // One frame in yuv420p, BT.709 limited range.
 struct yuv_frame {
