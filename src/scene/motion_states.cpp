@@ -19,19 +19,46 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
     // The frames' spacing as simple_exact::at(span) takes it over all of them at once.
     const long double h = times_.size() >= 2 ? static_cast<long double>(times_[1]) - times_[0] : 0.0L;
     dims_ = std::any_of(motions_.begin(), motions_.end(), [](const motion& mo) { return mo.m.is_double(); }) ? 4 : 2;
-    for (const auto& mo : motions_) {
-        last_.push_back(mo.start);
-        const sim::method how = sim::resolved_method(mo.m, opt_.how, opt_.tol);
-        const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple && how == sim::method::exact;
-        // The closed form's series needs no more harmonics than the integrations' accuracy: those
-        // left out add up to a hundredth of their tolerance at most (half the harmonics of the
-        // phase flow's cloud, 10 000 samplers).
-        exact_.push_back(closed ? std::make_unique<closed_form>(mo.m, mo.start, h, 0.01 * opt_.tol) : nullptr);
-        const bool dense = !mo.at_frame && sim::has_dense_output(how);
-        runs_.push_back(dense ? std::make_unique<sim::dense_motion>(mo.m, sim::initial_state{mo.start[0], mo.start[1], mo.start[2], mo.start[3]}, opt_)
-                               : nullptr);
-    }
+    const std::size_t count = motions_.size();
+    exact_.resize(count);
+    runs_.resize(count);
+    for (const auto& mo : motions_) last_.push_back(mo.start);
+    // Each motion's closed form or continued integration (a cloud's 10 000 are a tenth of a second's
+    // work: shared among the threads).
+    in_parallel(count, [&](std::size_t i0, std::size_t i1) {
+        for (std::size_t i = i0; i < i1; ++i) {
+            const motion& mo = motions_[i];
+            const sim::method how = sim::resolved_method(mo.m, opt_.how, opt_.tol);
+            const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple && how == sim::method::exact;
+            // The closed form's series needs no more harmonics than the integrations' accuracy:
+            // those left out add up to a hundredth of their tolerance at most (half the harmonics
+            // of the phase flow's cloud, 10 000 samplers).
+            if (closed) exact_[i] = std::make_unique<closed_form>(mo.m, mo.start, h, 0.01 * opt_.tol);
+            if (!mo.at_frame && sim::has_dense_output(how))
+                runs_[i] = std::make_unique<sim::dense_motion>(mo.m, sim::initial_state{mo.start[0], mo.start[1], mo.start[2], mo.start[3]}, opt_);
+        }
+    });
     producer_ = std::thread([this] { produce(); });
+}
+
+// f(i0, i1) over [0, count) in one range a thread, where there are enough motions (64) to be
+// worth sharing; the first failure is rethrown once all have finished.
+void motion_states::in_parallel(std::size_t count, const std::function<void(std::size_t, std::size_t)>& range) const {
+    const int threads = count >= 64 ? threads_ : 1;
+    if (threads == 1) return range(0, count);
+    std::vector<std::thread> pool;
+    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
+    for (int w = 0; w < threads; ++w)
+        pool.emplace_back([&, w] {
+            try {
+                range(count * std::size_t(w) / std::size_t(threads), count * std::size_t(w + 1) / std::size_t(threads));
+            } catch (...) {
+                failures[std::size_t(w)] = std::current_exception();
+            }
+        });
+    for (auto& t : pool) t.join();
+    for (const auto& e : failures)
+        if (e) std::rethrow_exception(e);
 }
 
 motion_states::~motion_states() {
@@ -97,35 +124,19 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
             const motion& mo = motions_[i];
             if (runs_[i]) {
                 runs_[i]->sample(chunk_times, piece);
-                for (std::size_t k = 0; k < out->frames; ++k) out->put(i, k, piece[k]);
+            } else if (exact_[i]) {
+                sim::sample_exact(mo.m, exact_[i]->samples, chunk_times, piece);
             } else if (mo.at_frame) {
-                for (long long k = out->first; k < end; ++k) out->put(i, std::size_t(k - out->first), mo.at_frame(k));
+                for (long long k = out->first; k < end; ++k) piece[std::size_t(k - out->first)] = mo.at_frame(k);
             } else {
-                const auto tr = exact_[i] ? sim::simulate_exact(mo.m, exact_[i]->samples, chunk_times)
-                                          : sim::simulate(mo.m, {last_[i][0], last_[i][1], last_[i][2], last_[i][3]}, local, opt_);
-                for (std::size_t k = 0; k < out->frames; ++k) out->put(i, k, tr.x[k]);
+                const auto tr = sim::simulate(mo.m, {last_[i][0], last_[i][1], last_[i][2], last_[i][3]}, local, opt_);
+                std::copy(tr.x.begin(), tr.x.end(), piece.begin());
             }
+            for (std::size_t k = 0; k < out->frames; ++k) out->put(i, k, piece[k]);
         }
     };
     const std::size_t count = motions_.size();
-    const int threads = count >= 64 ? threads_ : 1;
-    if (threads == 1) {
-        run(0, count);
-    } else {
-        std::vector<std::thread> pool;
-        std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
-        for (int w = 0; w < threads; ++w)
-            pool.emplace_back([&, w] {
-                try {
-                    run(count * std::size_t(w) / std::size_t(threads), count * std::size_t(w + 1) / std::size_t(threads));
-                } catch (...) {
-                    failures[std::size_t(w)] = std::current_exception();
-                }
-            });
-        for (auto& t : pool) t.join();
-        for (const auto& f : failures)
-            if (f) std::rethrow_exception(f);
-    }
+    in_parallel(count, run);
     if (stop_) return out;  // incomplete: thrown away
     for (std::size_t i = 0; i < count; ++i) last_[i] = out->at(i, out->frames - 1);
     return out;

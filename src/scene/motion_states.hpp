@@ -103,6 +103,7 @@ public:
 private:
     std::shared_ptr<const chunk> compute(long long c);
     void produce();
+    void in_parallel(std::size_t count, const std::function<void(std::size_t, std::size_t)>& range) const;
 
     std::vector<motion> motions_;
     std::size_t dims_ = 4;

@@ -248,6 +248,13 @@ trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::sp
     return tr;
 }
 
+void sample_exact(const model& m, simple_exact_samples& samples, std::span<const double> times, std::span<state4> out) {
+    if (out.size() != times.size()) throw std::logic_error("sample_exact: as many states as times");
+    if (!detail::sim_log_open()) return samples.fill(times, out);
+    const trajectory tr = simulate_exact(m, samples, times);
+    std::copy(tr.x.begin(), tr.x.end(), out.begin());
+}
+
 trajectory simulate(const model& m, const initial_state& s, std::span<const double> times,
                     const integrate_options& o) {
     if (!detail::sim_log_open()) return simulate_unlogged(m, s, times, o);
@@ -278,9 +285,9 @@ dense_motion::dense_motion(const model& m, const initial_state& s, const integra
 }
 
 void dense_motion::sample(std::span<const double> times, std::span<state4> out) {
+    if (!companion_) return run_.sample(times, out);
     const auto t0 = std::chrono::steady_clock::now();
     run_.sample(times, out);
-    if (!companion_) return;
     trajectory tr;
     tr.m = m_;
     tr.t.assign(times.begin(), times.end());

@@ -48,6 +48,9 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
 // the harmonics that the sampler may leave out (its error estimate then their bound). Logged
 // like simulate.
 trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::span<const double> times);
+// The same states straight into `out` (an animation's chunk, 10 000 motions at a time): no
+// trajectory made, timed or estimated, unless a sim_log is open (then through simulate_exact).
+void sample_exact(const model& m, simple_exact_samples& samples, std::span<const double> times, std::span<state4> out);
 
 // One integrated motion (any model; the method, as resolved_method gives it, one with dense
 // output: dopri5, dop853 or rosenbrock4) whose states are asked for a piece of the times at a
