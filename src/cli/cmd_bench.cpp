@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <thread>
 
+#include <sys/resource.h>
 #include <unistd.h>
 #include <chrono>
 #include <cmath>
@@ -148,6 +149,14 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
+// The process's CPU time so far (all threads, user and system), seconds.
+double cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    auto s = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+    return s(u.ru_utime) + s(u.ru_stime);
+}
+
 // One scene: the pipeline (final and draft) and the encoder-only ceiling, each `repeat` times in
 // turn (the machine drifts; interleaving keeps the ratio honest), medians printed.
 void video_bench_scene(const std::string& file, const video_bench_args& a, const std::filesystem::path& dir) {
@@ -170,15 +179,17 @@ void video_bench_scene(const std::string& file, const video_bench_args& a, const
     eo.fps_num = a.fps;
     eo.crf = sc.video.crf;
     eo.preset = sc.video.preset;
-    std::vector<double> final_fps, draft_fps, ceiling_fps, ratios, sim_ms;
+    std::vector<double> final_fps, draft_fps, ceiling_fps, ratios, sim_ms, final_cpu, ceiling_cpu;
     int workers = 0;
     auto pipeline = [&](bool draft) {
         scene::animate_request req;
         req.out_dir = dir.string();
         req.quality = draft ? "draft" : "";
+        const double cpu0 = cpu_seconds();
         const auto rep = scene::render_animation(sc, req);
         (draft ? draft_fps : final_fps).push_back(double(rep.frames) / rep.seconds);
         if (!draft) {
+            final_cpu.push_back(1e3 * (cpu_seconds() - cpu0) / double(rep.frames));
             sim_ms.push_back(1e3 * rep.sim_seconds);
             workers = std::max(workers, rep.workers);
         }
@@ -188,19 +199,22 @@ void video_bench_scene(const std::string& file, const video_bench_args& a, const
         // made within seconds of each other (the machine's speed drifts over minutes).
         pipeline(false);
         const auto t0 = std::chrono::steady_clock::now();
+        const double cpu0 = cpu_seconds();
         {
             video::encoder enc((dir / "ceiling.mp4").string(), eo);
             for (const auto& f : frames) enc.write(f);
             enc.finish();
         }
+        ceiling_cpu.push_back(1e3 * (cpu_seconds() - cpu0) / double(frames.size()));
         ceiling_fps.push_back(double(frames.size()) / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         ratios.push_back(final_fps.back() / ceiling_fps.back());
         pipeline(true);
     }
     std::vector<double> sorted = ratios;
     std::sort(sorted.begin(), sorted.end());
-    fmt::print("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} ({:.2f}-{:.2f}) | {} | {:.0f} |\n", sc.name, median(final_fps), median(draft_fps),
-               median(ceiling_fps), median(ratios), sorted.front(), sorted.back(), workers, median(sim_ms));
+    fmt::print("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} ({:.2f}-{:.2f}) | {:.2f} / {:.2f} | {} | {:.0f} |\n", sc.name, median(final_fps),
+               median(draft_fps), median(ceiling_fps), median(ratios), sorted.front(), sorted.back(), median(final_cpu),
+               median(ceiling_cpu), workers, median(sim_ms));
 }
 
 void run_video_bench(const video_bench_args& a) {
@@ -210,8 +224,9 @@ void run_video_bench(const video_bench_args& a) {
     fmt::print("kyvadlo bench video: {}x{}, {} fps, {} s ({} frames) a run, median of {}; this machine: {} cores\n\n", a.width, a.height,
                a.fps, a.seconds, std::llround(a.seconds * a.fps), a.repeat, std::thread::hardware_concurrency());
     fmt::print("| scene | pipeline, final (frames/s) | pipeline, draft: CRF 28, ultrafast | libx264 alone on the same frames "
-               "(the ceiling) | final / ceiling: median of the back-to-back pairs (range) | drawing threads | trajectories (ms) |\n"
-               "|---|---|---|---|---|---|---|\n");
+               "(the ceiling) | final / ceiling: median of the back-to-back pairs (range) | CPU time a frame, final / ceiling (ms, all "
+               "threads) | drawing threads | trajectories (ms) |\n"
+               "|---|---|---|---|---|---|---|---|\n");
     try {
         for (const auto& file : a.scenes) video_bench_scene(file, a, dir);
     } catch (...) {
