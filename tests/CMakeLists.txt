@@ -30,6 +30,7 @@ add_executable(kyvadlo_render_tests
   main.cpp
   render/test_contour.cpp
   render/test_raster_squares.cpp
+  render/test_tile_damage.cpp
   render/test_surface.cpp
   render/test_ticks.cpp
   scene/test_scene_parse.cpp

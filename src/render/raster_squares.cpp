@@ -1,5 +1,7 @@
 #include "render/raster_squares.hpp"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -30,6 +32,44 @@ inline int ceil_pos(double x) {
 // Squares up to this many pixels wide keep their column coverage on the stack.
 constexpr int small = 16;
 
+// A square of up to three pixels each way (the cloud's, 1.3 px at 1080p) from its top left pixel
+// (i0, j0) at `px`: three rows of four pixels, those it does not reach at coverage 0, all in
+// SSE2 (x86-64's baseline) with no branch on the square's size. Every step is the general
+// path's (overlap, alpha times it, times the row's, plus a half, truncated; blend2 channel by
+// channel in 16-bit lanes), so the bytes are the same; a pixel at coverage 0 comes out as it went
+// in (d 255 + 128, divided by 255 rounded, is d), so the four are read and written whole.
+inline void small_square(std::uint8_t* px, int stride, int i0, int j0, double x0, double x1, double y0, double y1, double alpha,
+                         __m128i src) {
+    const __m128d zero_d = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
+    auto overlaps = [&](double a0, double a1, __m128d at) {  // overlap() of the two pixels at `at`
+        return _mm_max_pd(zero_d, _mm_sub_pd(_mm_min_pd(_mm_set1_pd(a1), _mm_add_pd(at, one)), _mm_max_pd(_mm_set1_pd(a0), at)));
+    };
+    const double fi = i0, fj = j0;
+    const __m128d cx01 = _mm_mul_pd(_mm_set1_pd(alpha), overlaps(x0, x1, _mm_set_pd(fi + 1, fi)));
+    const __m128d cx23 = _mm_mul_pd(_mm_set1_pd(alpha), overlaps(x0, x1, _mm_set_pd(fi + 3, fi + 2)));
+    alignas(16) double cy[4];
+    _mm_store_pd(cy, overlaps(y0, y1, _mm_set_pd(fj + 1, fj)));
+    _mm_store_pd(cy + 2, overlaps(y0, y1, _mm_set_pd(fj + 3, fj + 2)));
+    const __m128i zero = _mm_setzero_si128(), c255 = _mm_set1_epi16(255), c128 = _mm_set1_epi16(0x80);
+    const __m128d half = _mm_set1_pd(0.5);
+    auto blend = [&](__m128i d, __m128i a) {  // d keep + s a, divided by 255 rounded, lane by lane
+        const __m128i keep = _mm_sub_epi16(c255, a);
+        const __m128i t = _mm_add_epi16(_mm_add_epi16(_mm_mullo_epi16(d, keep), _mm_mullo_epi16(src, a)), c128);
+        return _mm_srli_epi16(_mm_add_epi16(t, _mm_srli_epi16(t, 8)), 8);
+    };
+    for (int r = 0; r < 3; ++r, px += stride) {
+        const __m128d row = _mm_set1_pd(cy[r]);
+        const __m128i a01 = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(cx01, row), half));
+        const __m128i a23 = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(cx23, row), half));
+        const __m128i a16 = _mm_packs_epi32(_mm_unpacklo_epi64(a01, a23), zero);  // a0..a3 in 16-bit lanes
+        const __m128i pairs = _mm_unpacklo_epi16(a16, a16);                       // a0 a0 a1 a1 a2 a2 a3 a3
+        const __m128i d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(px));
+        const __m128i lo = blend(_mm_unpacklo_epi8(d, zero), _mm_unpacklo_epi32(pairs, pairs));
+        const __m128i hi = blend(_mm_unpackhi_epi8(d, zero), _mm_unpackhi_epi32(pairs, pairs));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(px), _mm_packus_epi16(lo, hi));
+    }
+}
+
 }  // namespace
 
 bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip, tile_damage* damage) {
@@ -56,6 +96,9 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
     const std::uint32_t g8 = std::uint32_t(std::lround(255 * std::clamp(c.g, 0.0, 1.0)));
     const std::uint32_t b8 = std::uint32_t(std::lround(255 * std::clamp(c.b, 0.0, 1.0)));
     const std::uint32_t src_rb = (r8 << 16) | b8, src_ag = (255u << 16) | g8;  // the colour, opaque
+    // The same, one 16-bit lane a channel (B, G, R, A in memory order), for two pixels.
+    const auto sb = short(b8), sg = short(g8), sr = short(r8), sa = short(255);
+    const __m128i src4 = _mm_set_epi16(sa, sr, sg, sb, sa, sr, sg, sb);
 
     cairo_surface_flush(s);
     std::uint8_t* data = cairo_image_surface_get_data(s);
@@ -69,6 +112,18 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
         const double y0 = std::max(cy0, py - hy), y1 = std::min(cy1, py + hy);
         if (!(x1 > x0 && y1 > y0)) continue;
         const int i0 = floor_pos(x0), i1 = ceil_pos(x1), j0 = floor_pos(y0), j1 = ceil_pos(y1);
+        dx0 = std::min(dx0, i0);
+        dy0 = std::min(dy0, j0);
+        dx1 = std::max(dx1, i1);
+        dy1 = std::max(dy1, j1);
+        if (i1 - i0 <= 3 && j1 - j0 <= 3 && i0 + 4 <= w && j0 + 3 <= h) {
+            // Squares of up to three pixels each way (the cloud's): always three rows of four,
+            // the pixels they do not reach at coverage 0 - no branch on the square's own size.
+            if (damage) damage->mark_small({i0, j0, i1, j1});
+            small_square(data + std::size_t(j0) * std::size_t(stride) + std::size_t(4 * i0), stride, i0, j0, x0, x1, y0, y1, alpha, src4);
+            continue;
+        }
+        if (damage) damage->mark({i0, j0, i1, j1});
         double* cover_x = narrow;
         if (i1 - i0 > small) {
             wide.resize(std::size_t(i1 - i0));
@@ -85,11 +140,6 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
                 row[i] = blend2(d & 0x00FF00FFu, src_rb, a, keep) | (blend2((d >> 8) & 0x00FF00FFu, src_ag, a, keep) << 8);
             }
         }
-        if (damage) damage->mark({i0, j0, i1, j1});
-        dx0 = std::min(dx0, i0);
-        dy0 = std::min(dy0, j0);
-        dx1 = std::max(dx1, i1);
-        dy1 = std::max(dy1, j1);
     }
     if (dx1 > dx0 && dy1 > dy0) cairo_surface_mark_dirty_rectangle(s, dx0, dy0, dx1 - dx0, dy1 - dy0);
     return true;

@@ -27,6 +27,16 @@ public:
             for (int i = i0; i <= i1; ++i) set_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)] = 1;
     }
 
+    // The same for a box narrower and shorter than a tile (a cloud's square): its corners'
+    // tiles, without a loop.
+    void mark_small(const pixel_box& b) {
+        const int i0 = std::max(0, b.x0 / tile), i1 = std::min(nx_ - 1, (b.x1 - 1) / tile);
+        const int j0 = std::max(0, b.y0 / tile), j1 = std::min(ny_ - 1, (b.y1 - 1) / tile);
+        std::uint8_t* r0 = set_.data() + std::size_t(j0) * std::size_t(nx_);
+        std::uint8_t* r1 = set_.data() + std::size_t(j1) * std::size_t(nx_);
+        r0[i0] = r0[i1] = r1[i0] = r1[i1] = 1;
+    }
+
     // The marked tiles as boxes, one per run of neighbours in a row of tiles, clipped to the
     // surface; top to bottom, left to right.
     std::vector<pixel_box> runs() const;

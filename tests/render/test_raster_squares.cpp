@@ -84,3 +84,31 @@ TEST_CASE("raster squares: not applied to vector surfaces, rotated pages or push
     cairo_pattern_destroy(cairo_pop_group(grouped.cr));
     CHECK(rotated.sum(24) == 0);
 }
+
+TEST_CASE("raster squares: small squares (three pixels each way, done four pixels a row at once) as the general path draws them") {
+    // The same squares, shifted by whole pixels, over the same translucent background: in the
+    // middle of the surface they take the four-pixel path, against its right edge (no room for
+    // four pixels) the general one. Every byte around them must agree. Sizes and positions in
+    // binary fractions, so that both copies' coordinates are exact.
+    const int w = 40, h = 12, shift = 28;
+    for (double size : {0.375, 1.0, 1.3125, 2.0})
+        for (double fx : {-0.5, -0.375, 0.0, 0.25, 0.5})
+            for (double fy : {0.0, 0.3125, 0.5, 0.875}) {
+                CAPTURE(size);
+                CAPTURE(fx);
+                CAPTURE(fy);
+                image im(w, h);
+                cairo_set_source_rgba(im.cr, 0.2, 0.6, 0.9, 0.7);
+                cairo_paint(im.cr);
+                const render::point right{w - 1.5 + fx, 5.5 + fy}, left{right.x - shift, right.y};
+                REQUIRE(render::raster_squares(im.cr, {left, right}, size, {0.9, 0.3, 0.1, 0.6}, {0, 0, w, h}));
+                int differ = 0, touched = 0;
+                for (int y = 0; y < h; ++y)
+                    for (int x = w - 5 - shift; x < w - shift; ++x) {
+                        differ += im.at(x, y) != im.at(x + shift, y);
+                        touched += im.at(x, y) != im.at(0, 0);
+                    }
+                CHECK(differ == 0);
+                CHECK(touched > 0);
+            }
+}
