@@ -132,6 +132,20 @@ animation::animation(const scene& s, long long lag, int threads) : sc(s), times(
         pp.first_motion = plans.empty() ? 0 : plans.back().first_motion + plans.back().motion_count;
         pp.motion_count = motions.size() - pp.first_motion;
         pp.reach = pp.m.is_double() ? pp.m.l1 + pp.m.l2 : pp.m.l;
+        plans.push_back(std::move(pp));
+    }
+    // Only as accurate as a frame can show: a local tolerance of a thousandth of a pixel on the
+    // finest panel (the global error of a regular motion stays well under a hundredth), never
+    // looser than 1e-6 nor tighter than 1e-12. The double pendulum keeps 1e-10: its chaos
+    // amplifies any error, and the tighter the start, the longer the picture stays true.
+    sim::integrate_options o;
+    o.estimate_error = false;
+    const double ppr = pixels_per_radian(sc);
+    o.tol = sc.model.is_double() || ppr <= 0 ? 1e-10 : std::clamp(1e-3 / ppr, 1e-12, 1e-6);
+    states = std::make_unique<motion_states>(std::move(motions), times, o, trail_frames + lag, threads);
+    // What does not move, while the states' thread prepares the motions.
+    for (auto& pp : plans) {
+        const panel_spec& p = *pp.spec;
         if (p.kind == panel_kind::phase_point) {
             // The level curve of each motion's start (its whole orbit when undamped).
             render::grid2d g{p.x.min, p.x.max, p.y.min, p.y.max, 500, 300, {}};
@@ -157,17 +171,7 @@ animation::animation(const scene& s, long long lag, int threads) : sc(s), times(
                 }
             }
         }
-        plans.push_back(std::move(pp));
     }
-    // Only as accurate as a frame can show: a local tolerance of a thousandth of a pixel on the
-    // finest panel (the global error of a regular motion stays well under a hundredth), never
-    // looser than 1e-6 nor tighter than 1e-12. The double pendulum keeps 1e-10: its chaos
-    // amplifies any error, and the tighter the start, the longer the picture stays true.
-    sim::integrate_options o;
-    o.estimate_error = false;
-    const double ppr = pixels_per_radian(sc);
-    o.tol = sc.model.is_double() || ppr <= 0 ? 1e-10 : std::clamp(1e-3 / ppr, 1e-12, 1e-6);
-    states = std::make_unique<motion_states>(std::move(motions), times, o, trail_frames + lag, threads);
 }
 
 // Bob positions in the panel's data coordinates (y up): simple, or upper and lower bob.
@@ -198,13 +202,19 @@ void add_trail(render::panel& out, const std::vector<render::point>& pts, render
     }
 }
 
+// Which of a frame's layers to describe: all of them; the moving ones alone (a worker draws the
+// rest from the cached background); or all for the fixed ones' sake (the background's), the
+// moving ones from the motions' starts instead of their states, which need not be computed yet.
+enum class frame_part { whole, moving, fixed };
+
 // Frame k described. Each panel's layers that stay the same in every frame come first
-// (panel::fixed_layers); with `fixed` false they are left out (the worker draws them from the
-// cached background).
-render::figure frame(const animation& an, long long k, bool fixed = true) {
+// (panel::fixed_layers).
+render::figure frame(const animation& an, long long k, frame_part part = frame_part::whole) {
     const scene& sc = an.sc;
     const auto& times = an.times;
-    const motion_states::window xs = an.states->get(std::max(0LL, k - an.trail_frames), k);
+    const bool fixed = part != frame_part::moving;
+    const motion_states::window xs = part == frame_part::fixed && k == 0 ? an.states->starts()
+                                                                         : an.states->get(std::max(0LL, k - an.trail_frames), k);
     render::figure fig;
     fig.width_pt = sc.width_pt;
     fig.height_pt = sc.height_pt;
@@ -409,7 +419,7 @@ public:
     explicit fixed_background(const animation& an)
         : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, an.sc.video.width, an.sc.video.height)) {
         cairo_t* cr = cairo_create(surface_);
-        layout_ = render::draw_fixed(cr, frame(an, 0), an.sc.style);
+        layout_ = render::draw_fixed(cr, frame(an, 0, frame_part::fixed), an.sc.style);
         const cairo_status_t st = cairo_status(cr);
         cairo_destroy(cr);
         cairo_surface_flush(surface_);
@@ -442,7 +452,7 @@ public:
         c.fresh = false;
         cairo_t* cr = cairo_create(c.surface);
         render::tile_damage tiles(w, h);
-        render::draw_moving(cr, frame(an, k, false), an.sc.style, layout_, &tiles);
+        render::draw_moving(cr, frame(an, k, frame_part::moving), an.sc.style, layout_, &tiles);
         c.drawn = tiles.runs();
         const cairo_status_t st = cairo_status(cr);
         cairo_destroy(cr);
@@ -555,9 +565,9 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
         throw usage_error(fmt::format("{}: frames {} to {}: the animation has frames 0 to {}", sc.file, first, end - 1, vs.frames - 1));
     const long long n = end - first;  // frames this render writes
     const int workers = req.workers > 0 ? req.workers : cores();  // at most
-    // Frames the workers may finish ahead of the encoder: one each is enough for the encoder never
-    // to wait on a worker that could have drawn ahead (measured: the same frame rate as with two
-    // more, which cost 6 MB of frames at 1080p).
+    // Frames the workers may finish ahead of the encoder: one for each worker running is enough
+    // for the encoder never to wait on a worker that could have drawn ahead (measured: the same
+    // frame rate as with two more, which cost 6 MB of frames at 1080p). At most:
     const long long capacity = workers;
     // Frame times exactly k * den / num; the workers can be capacity + workers frames apart.
     const animation an(sc, capacity + workers, cores());
@@ -572,7 +582,8 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     if (png) fs::create_directories(rep.path);
     else enc = std::make_unique<video::encoder>(rep.path, eo);
 
-    video::frame_queue queue(capacity);
+    const int first_workers = req.workers > 0 || png ? workers : 1;
+    video::frame_queue queue(first_workers);
     std::atomic<long long> next{first};
     std::exception_ptr failure;
     std::mutex failure_m;
@@ -603,7 +614,6 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     // and add one whenever the encoder spent more than a fifth of the last 30 frames waiting.
     // The output does not depend on how many there are.
     std::vector<std::thread> pool;
-    const int first_workers = req.workers > 0 || png ? workers : 1;
     for (int w = 0; w < first_workers; ++w) pool.emplace_back(worker);
     try {
         video::yuv_frame f;
@@ -614,9 +624,19 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
             const auto before = clock_type::now();
             if (!queue.pop(f)) break;
             waited += std::chrono::duration<double>(clock_type::now() - before).count();
+            if (k == 0) {
+                // The wait for the first frame is the states' and the worker's start, not a
+                // worker too slow to keep up: counting it would add a worker (and its 8 MB
+                // canvas at 1080p) to a render that one keeps up with.
+                waited = 0;
+                interval = clock_type::now();
+            }
             if (k % 30 == 29) {
                 const double span = std::chrono::duration<double>(clock_type::now() - interval).count();
-                if (waited > 0.2 * span && int(pool.size()) < workers) pool.emplace_back(worker);
+                if (waited > 0.2 * span && int(pool.size()) < workers) {
+                    pool.emplace_back(worker);
+                    queue.set_capacity(static_cast<long long>(pool.size()));
+                }
                 waited = 0;
                 interval = clock_type::now();
             }

@@ -16,17 +16,22 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
       times_(std::move(times)),
       chunk_frames_(std::max<long long>(8, state_budget / std::max<long long>(1, static_cast<long long>(motions_.size())))),
       opt_(opt), keep_back_(keep_back), threads_(std::max(1, threads)) {
+    dims_ = std::any_of(motions_.begin(), motions_.end(), [](const motion& mo) { return mo.m.is_double(); }) ? 4 : 2;
+    for (const auto& mo : motions_) last_.push_back(mo.start);
+    producer_ = std::thread([this] { produce(); });
+}
+
+// Each motion's closed form or continued integration, by the producer before its first chunk
+// (a cloud's 10 000 are a tenth of a second's work: shared among the threads, while the caller
+// goes on with what does not need them).
+void motion_states::prepare() {
     // The frames' spacing as simple_exact::at(span) takes it over all of them at once.
     const long double h = times_.size() >= 2 ? static_cast<long double>(times_[1]) - times_[0] : 0.0L;
-    dims_ = std::any_of(motions_.begin(), motions_.end(), [](const motion& mo) { return mo.m.is_double(); }) ? 4 : 2;
     const std::size_t count = motions_.size();
     exact_.resize(count);
     runs_.resize(count);
-    for (const auto& mo : motions_) last_.push_back(mo.start);
-    // Each motion's closed form or continued integration (a cloud's 10 000 are a tenth of a second's
-    // work: shared among the threads).
     in_parallel(count, [&](std::size_t i0, std::size_t i1) {
-        for (std::size_t i = i0; i < i1; ++i) {
+        for (std::size_t i = i0; i < i1 && !stop_.load(std::memory_order_relaxed); ++i) {
             const motion& mo = motions_[i];
             const sim::method how = sim::resolved_method(mo.m, opt_.how, opt_.tol);
             const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple && how == sim::method::exact;
@@ -38,7 +43,6 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
                 runs_[i] = std::make_unique<sim::dense_motion>(mo.m, sim::initial_state{mo.start[0], mo.start[1], mo.start[2], mo.start[3]}, opt_);
         }
     });
-    producer_ = std::thread([this] { produce(); });
 }
 
 // f(i0, i1) over [0, count) in one range a thread, where there are enough motions (64) to be
@@ -72,6 +76,19 @@ motion_states::~motion_states() {
 
 // Chunks in order, each as soon as it is wanted; `last_` and the samplers are this thread's alone.
 void motion_states::produce() {
+    const auto t_prepare = std::chrono::steady_clock::now();
+    try {
+        prepare();
+    } catch (...) {
+        std::lock_guard lock(m_);
+        failure_ = std::current_exception();
+        wake_.notify_all();
+        return;
+    }
+    {
+        std::lock_guard lock(m_);
+        seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_prepare).count();
+    }
     const long long total = (static_cast<long long>(times_.size()) + chunk_frames_ - 1) / chunk_frames_;
     for (long long c = 0; c < total; ++c) {
         {
@@ -140,6 +157,18 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
     if (stop_) return out;  // incomplete: thrown away
     for (std::size_t i = 0; i < count; ++i) last_[i] = out->at(i, out->frames - 1);
     return out;
+}
+
+motion_states::window motion_states::starts() const {
+    auto c = std::make_shared<chunk>();
+    c->frames = 1;
+    c->dims = dims_;
+    c->x.resize(motions_.size() * dims_);
+    for (std::size_t i = 0; i < motions_.size(); ++i) c->put(i, 0, motions_[i].start);
+    window w;
+    w.chunk_frames_ = chunk_frames_;
+    w.chunks_.push_back(std::move(c));
+    return w;
 }
 
 void motion_states::window::outside(long long frame) const {

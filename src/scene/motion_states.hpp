@@ -91,6 +91,10 @@ public:
     // are computed in order by a thread of their own, one chunk ahead of the newest frame asked
     // for, so that drawing rarely waits (the states do not depend on that timing).
     window get(long long first, long long last);
+    // Every motion's start, as a window of frame 0 alone, at once: for what needs a frame's
+    // layers but none of its states (the background that every frame shares). Not frame 0's
+    // computed states, which may differ from the starts by rounding.
+    window starts() const;
 
     std::size_t size() const { return motions_.size(); }
     // Frames computed at a time: about `state_budget` states (2^17: 2 MB of single-pendulum
@@ -102,6 +106,7 @@ public:
 
 private:
     std::shared_ptr<const chunk> compute(long long c);
+    void prepare();
     void produce();
     void in_parallel(std::size_t count, const std::function<void(std::size_t, std::size_t)>& range) const;
 
@@ -116,7 +121,7 @@ private:
     std::condition_variable wake_;       // a chunk is wanted, or one is ready, or stop
     std::map<long long, std::shared_ptr<const chunk>> chunks_;
     long long next_chunk_ = 0;           // the next chunk to compute
-    long long wanted_ = -1;              // the last chunk to compute before waiting
+    long long wanted_ = 0;               // the last chunk to compute before waiting (the first at once)
     long long newest_ = 0;               // the newest frame asked for
     std::atomic<bool> stop_{false};      // the chunk being computed is abandoned
     std::exception_ptr failure_;         // what computing a chunk threw

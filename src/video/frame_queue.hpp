@@ -40,6 +40,13 @@ public:
         return true;
     }
 
+    // Workers added as the render goes may run as far ahead.
+    void set_capacity(long long capacity) {
+        std::lock_guard lock(m_);
+        capacity_ = capacity;
+        room_.notify_all();
+    }
+
     // A frame whose buffers the encoder is done with (so workers reuse memory that is already
     // mapped instead of faulting in fresh pages every frame), or an empty one.
     yuv_frame spare() {

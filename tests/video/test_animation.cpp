@@ -169,6 +169,25 @@ TEST_CASE("animation: motion states computed a chunk at a time are one integrati
     CHECK(last(1, 192)[0] == whole[1][192][0]);
     CHECK_THROWS_AS(last(1, 191), std::logic_error);
     CHECK_THROWS_AS(last(1, 150), std::logic_error);
+    // The starts, as frame 0, for the background that needs a frame's layers but not its states.
+    const auto starts = st.starts();
+    CHECK(starts(1, 0)[0] == 2.0);
+    CHECK(starts(2, 0)[0] == 3.0);
+}
+
+TEST_CASE("animation: a motion that cannot be integrated says why at the first frame asked for") {
+    // The integrations are prepared by the states' own thread while the caller goes on: what
+    // goes wrong there comes back through get().
+    sim::model m;
+    m.kind = sim::model_kind::damped;
+    m.c = 0.3;
+    m.l = -1;
+    const std::vector<double> times{0.0, 0.1, 0.2};
+    sim::integrate_options o;
+    o.estimate_error = false;
+    scene::motion_states st({{m, {0.5, 0, 0, 0}, {}}}, times, o, 0, 1);
+    CHECK(st.starts()(0, 0)[0] == 0.5);
+    CHECK_THROWS_WITH(st.get(0, 0), doctest::Contains("l"));
 }
 
 TEST_CASE("animation: an undamped pendulum's states, a chunk at a time, are the closed form over all frames, bit for bit, to within its truncation of the exact") {
