@@ -172,7 +172,7 @@ void video_bench_scene(const std::string& file, const video_bench_args& a, const
     sc.video.fps_den = 1;
     sc.video.frames = std::llround(a.seconds * a.fps);
     // The ceiling's frames: the same frames, already drawn and converted.
-    const auto frames = scene::render_frames(sc, sc.video.frames);
+    auto frames = scene::render_frames(sc, sc.video.frames);
     video::encoder_options eo;
     eo.width = a.width;
     eo.height = a.height;
@@ -202,7 +202,7 @@ void video_bench_scene(const std::string& file, const video_bench_args& a, const
         const double cpu0 = cpu_seconds();
         {
             video::encoder enc((dir / "ceiling.mp4").string(), eo);
-            for (const auto& f : frames) enc.write(f);
+            for (auto& f : frames) enc.write(f);
             enc.finish();
         }
         ceiling_cpu.push_back(1e3 * (cpu_seconds() - cpu0) / double(frames.size()));

@@ -1,6 +1,7 @@
 #include "render/surface.hpp"
 
 #include "core/error.hpp"
+#include "core/huge_pages.hpp"
 
 #include <cairo-pdf.h>
 #include <cairo-ps.h>
@@ -9,6 +10,7 @@
 #include <png.h>
 
 #include <cctype>
+#include <cstring>
 #include <vector>
 #include <cmath>
 #include <map>
@@ -203,6 +205,41 @@ std::string render_to_bytes(format f, const page& p, const std::function<void(ca
     if (f == format::svg) return renumber_svg_ids(bytes);
     if (f == format::ps || f == format::eps) return fix_ps_date(std::move(bytes));
     return bytes;
+}
+
+namespace {
+struct pixels {
+    void* data;
+    std::size_t bytes;
+};
+const cairo_user_data_key_t pixels_key{};
+}  // namespace
+
+cairo_surface_t* frame_surface(int width, int height) {
+    const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, width);
+    if (stride < 0 || width <= 0 || height <= 0) throw error(fmt::format("cairo: no {}x{} image surface", width, height));
+    auto* px = new pixels{nullptr, std::size_t(stride) * std::size_t(height)};
+    try {
+        px->data = huge_pages_allocate(px->bytes);
+    } catch (...) {
+        delete px;
+        throw;
+    }
+    if (!huge_pages_worth_it(px->bytes)) std::memset(px->data, 0, px->bytes);  // mapped afresh, it is zero already
+    cairo_surface_t* s = cairo_image_surface_create_for_data(static_cast<unsigned char*>(px->data), CAIRO_FORMAT_ARGB32, width, height, stride);
+    auto release = [](void* p) {
+        auto* q = static_cast<pixels*>(p);
+        huge_pages_free(q->data, q->bytes);
+        delete q;
+    };
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS ||
+        cairo_surface_set_user_data(s, &pixels_key, px, release) != CAIRO_STATUS_SUCCESS) {
+        const std::string why = cairo_status_to_string(cairo_surface_status(s));
+        cairo_surface_destroy(s);
+        release(px);
+        throw error(fmt::format("cairo: a {}x{} image surface: {}", width, height, why));
+    }
+    return s;
 }
 
 }  // namespace kyvadlo::render

@@ -31,6 +31,11 @@ std::string render_to_bytes(format f, const page& p, const std::function<void(ca
 // PNG bytes of an ARGB32 image surface: RGB when it is opaque, else RGBA; deterministic.
 std::string encode_png(cairo_surface_t* image);
 
+// A blank (transparent) ARGB32 image surface for frames drawn over and over, its pixels in huge
+// pages where that pays (core/huge_pages.hpp: a 1080p frame's); cairo_surface_destroy frees it.
+// Throws where Cairo cannot make it.
+cairo_surface_t* frame_surface(int width, int height);
+
 // Renumbers Cairo's process-wide SVG ids (surface12, glyph3-7, clip5, ...) in order of
 // first appearance, so a document's bytes do not depend on what was drawn before it.
 std::string renumber_svg_ids(std::string_view svg);

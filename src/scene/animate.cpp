@@ -403,7 +403,7 @@ struct canvas {
     std::vector<pixel_box> drawn;  // where it differs from the background
     bool fresh = true;                    // never drawn: nothing of the background in it yet
 
-    canvas(int width, int height) : surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)) {}
+    canvas(int width, int height) : surface(render::frame_surface(width, height)) {}
     ~canvas() { cairo_surface_destroy(surface); }
     canvas(const canvas&) = delete;
     canvas& operator=(const canvas&) = delete;
@@ -417,7 +417,7 @@ struct canvas {
 class fixed_background {
 public:
     explicit fixed_background(const animation& an)
-        : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, an.sc.video.width, an.sc.video.height)) {
+        : surface_(render::frame_surface(an.sc.video.width, an.sc.video.height)) {
         cairo_t* cr = cairo_create(surface_);
         layout_ = render::draw_fixed(cr, frame(an, 0, frame_part::fixed), an.sc.style);
         const cairo_status_t st = cairo_status(cr);

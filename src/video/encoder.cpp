@@ -11,6 +11,7 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <unistd.h>
@@ -26,6 +27,20 @@ void check(int ret, const char* what) {
     char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
     av_strerror(ret, buf, sizeof buf);
     throw error(fmt::format("video: {}: {}", what, buf));
+}
+
+// A frame's planes while libav holds references to them: one for each plane's buffer and one for
+// the writer; the last one gone deletes it (with the planes, where libav kept them past the
+// writer's call).
+struct lent_planes {
+    std::atomic<int> refs{4};
+    decltype(yuv_frame::y) y;
+    decltype(yuv_frame::u) u, v;
+};
+
+void give_back(void* opaque, std::uint8_t*) {
+    auto* l = static_cast<lent_planes*>(opaque);
+    if (l->refs.fetch_sub(1) == 1) delete l;
 }
 
 }  // namespace
@@ -129,10 +144,6 @@ encoder::encoder(const std::string& path, const encoder_options& o) : p_(std::ma
         p.frame = av_frame_alloc();
         p.pkt = av_packet_alloc();
         if (!p.frame || !p.pkt) throw error("video: out of memory");
-        p.frame->format = AV_PIX_FMT_YUV420P;
-        p.frame->width = o.width;
-        p.frame->height = o.height;
-        check(av_frame_get_buffer(p.frame, 0), "allocating a frame");
     } catch (...) {
         p.release();
         std::remove(p.tmp.c_str());
@@ -147,19 +158,43 @@ encoder::~encoder() {
     if (!done) std::remove(p_->tmp.c_str());
 }
 
-void encoder::write(const yuv_frame& f) {
+void encoder::write(yuv_frame& f) {
     auto& p = *p_;
-    if (f.width != p.ctx->width || f.height != p.ctx->height)
+    const std::size_t luma = std::size_t(f.width) * std::size_t(f.height), chroma = luma / 4;
+    if (f.width != p.ctx->width || f.height != p.ctx->height || f.y.size() != luma || f.u.size() != chroma || f.v.size() != chroma)
         throw error(fmt::format("video: a {}x{} frame for a {}x{} video", f.width, f.height, p.ctx->width, p.ctx->height));
-    check(av_frame_make_writable(p.frame), "making a frame writable");
-    for (int j = 0; j < f.height; ++j)
-        std::copy_n(f.y.data() + std::size_t(j) * f.width, f.width, p.frame->data[0] + std::size_t(j) * p.frame->linesize[0]);
-    for (int j = 0; j < f.height / 2; ++j) {
-        std::copy_n(f.u.data() + std::size_t(j) * (f.width / 2), f.width / 2, p.frame->data[1] + std::size_t(j) * p.frame->linesize[1]);
-        std::copy_n(f.v.data() + std::size_t(j) * (f.width / 2), f.width / 2, p.frame->data[2] + std::size_t(j) * p.frame->linesize[2]);
+    // The planes lent as reference-counted buffers that free nothing themselves (no copy: 3 MB a
+    // 1080p frame, and the 3 MB frame libav would otherwise hold).
+    auto* l = new lent_planes;
+    std::uint8_t* planes[3] = {f.y.data(), f.u.data(), f.v.data()};
+    const std::size_t sizes[3] = {luma, chroma, chroma};
+    p.frame->format = AV_PIX_FMT_YUV420P;
+    p.frame->width = f.width;
+    p.frame->height = f.height;
+    for (int i = 0; i < 3; ++i) {
+        p.frame->buf[i] = av_buffer_create(planes[i], sizes[i], give_back, l, 0);
+        if (!p.frame->buf[i]) {
+            av_frame_unref(p.frame);                          // the planes lent so far
+            for (int k = i; k < 4; ++k) give_back(l, nullptr);  // the others and the writer's
+            throw error("video: out of memory");
+        }
+        p.frame->data[i] = planes[i];
+        p.frame->linesize[i] = i == 0 ? f.width : f.width / 2;
     }
     p.frame->pts = p.next_pts++;
-    check(avcodec_send_frame(p.ctx, p.frame), "sending a frame to the encoder");
+    const int sent = avcodec_send_frame(p.ctx, p.frame);
+    av_frame_unref(p.frame);
+    if (l->refs.load() > 1) {
+        // libav kept a plane: it keeps all three; the caller's frame starts afresh.
+        l->y = std::move(f.y);
+        l->u = std::move(f.u);
+        l->v = std::move(f.v);
+        f.y = {};
+        f.u = {};
+        f.v = {};
+    }
+    give_back(l, nullptr);
+    check(sent, "sending a frame to the encoder");
     p.drain();
 }
 

@@ -35,7 +35,10 @@ public:
     encoder(const encoder&) = delete;
     encoder& operator=(const encoder&) = delete;
 
-    void write(const yuv_frame& f);
+    // The frame is lent to the encoder, not copied: libx264 and libvpx copy it in as it is sent,
+    // so it comes back at once, as it was. Were libav to keep it, its planes would stay with
+    // libav and `f` come back empty (converted afresh by whoever reuses it).
+    void write(yuv_frame& f);
     void finish();
     long long frames_written() const;
 

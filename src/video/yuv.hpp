@@ -1,6 +1,7 @@
 // Colour conversion for the video stage: Cairo's BGRA frames to yuv420p, BT.709 limited range.
 #pragma once
 
+#include "core/huge_pages.hpp"
 #include "core/pixel_box.hpp"
 
 #include <cstdint>
@@ -11,7 +12,10 @@ namespace kyvadlo::video {
 // One frame in yuv420p, BT.709 limited range.
 struct yuv_frame {
     int width = 0, height = 0;
-    std::vector<std::uint8_t> y, u, v;
+    // The luma plane of a 1080p frame in huge pages (core/huge_pages.hpp); the chroma planes,
+    // a quarter of it each, would waste most of one.
+    std::vector<std::uint8_t, huge_page_allocator<std::uint8_t>> y;
+    std::vector<std::uint8_t> u, v;
     // For whoever reuses the frame's buffers (the encoder ignores it): where this frame may
     // differ from a background that every frame shares.
     std::vector<pixel_box> painted;

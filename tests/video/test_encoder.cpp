@@ -70,7 +70,12 @@ TEST_CASE("video: an MP4 has every frame, the exact duration, and BT.709 yuv420p
         for (int k = 0; k < n; ++k) {
             const auto b = frame_bytes(w, h, k % (3 * w / 4));
             video::bgra_to_yuv420(b.data(), w * 4, w, h, f);
+            // Lent, not copied: it comes back as it went, in the same memory.
+            const video::yuv_frame before = f;
+            const std::uint8_t* at = f.y.data();
             enc.write(f);
+            CHECK(f.y.data() == at);
+            CHECK((f.y == before.y && f.u == before.u && f.v == before.v));
         }
         enc.finish();
     }

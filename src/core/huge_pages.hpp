@@ -1,0 +1,34 @@
+// Large, long-lived buffers (a video frame's image surface, its luma plane) straight from the
+// kernel, in transparent huge pages where it offers them: on the 2-core virtual machine a fresh
+// 4 KB page costs about 13 us to fault in (64 MB: 212 ms), a 2 MB page about 0.5 ms (64 MB:
+// 4 ms), so a 1080p surface is ready in 2 ms instead of 27. Only sizes within a sixteenth of a
+// whole number of 2 MB pages are mapped so (a 1080p frame's 8.3 MB surface and its 2.07 MB luma
+// plane; resident memory grows by what is rounded up, 1 % there); the rest come from malloc.
+#pragma once
+
+#include <cstddef>
+#include <new>
+
+namespace kyvadlo {
+
+// Memory for `bytes`, zeroed where it is mapped afresh; throws std::bad_alloc.
+void* huge_pages_allocate(std::size_t bytes);
+// Gives back what huge_pages_allocate(bytes) gave, for the same `bytes`.
+void huge_pages_free(void* p, std::size_t bytes) noexcept;
+// Whether `bytes` is mapped in huge pages (else it is malloc's).
+bool huge_pages_worth_it(std::size_t bytes);
+
+// For std::vector: the same rules, element by element.
+template <class T>
+struct huge_page_allocator {
+    using value_type = T;
+    huge_page_allocator() = default;
+    template <class U>
+    huge_page_allocator(const huge_page_allocator<U>&) noexcept {}
+    T* allocate(std::size_t n) { return static_cast<T*>(huge_pages_allocate(n * sizeof(T))); }
+    void deallocate(T* p, std::size_t n) noexcept { huge_pages_free(p, n * sizeof(T)); }
+    template <class U>
+    bool operator==(const huge_page_allocator<U>&) const noexcept { return true; }
+};
+
+}  // namespace kyvadlo
