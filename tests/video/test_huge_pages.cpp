@@ -38,7 +38,8 @@ TEST_CASE("huge pages: a 1080p frame's surface and luma plane are mapped so, sma
 }
 
 TEST_CASE("huge pages: frame surfaces are blank ARGB32 image surfaces that Cairo draws on") {
-    for (const auto& [w, h] : {std::pair{1920, 1080}, std::pair{37, 11}}) {
+    for (const auto& size : {std::pair{1920, 1080}, std::pair{37, 11}}) {
+        const int w = size.first, h = size.second;
         CAPTURE(w);
         cairo_surface_t* s = render::frame_surface(w, h);
         REQUIRE(cairo_surface_status(s) == CAIRO_STATUS_SUCCESS);
