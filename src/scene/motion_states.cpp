@@ -46,20 +46,22 @@ void motion_states::prepare() {
 }
 
 // f(i0, i1) over [0, count) in one range a thread, where there are enough motions (64) to be
-// worth sharing; the first failure is rethrown once all have finished.
+// worth sharing: the calling thread takes the first range itself, new threads the others; the
+// first failure is rethrown once all have finished.
 void motion_states::in_parallel(std::size_t count, const std::function<void(std::size_t, std::size_t)>& range) const {
     const int threads = count >= 64 ? threads_ : 1;
     if (threads == 1) return range(0, count);
-    std::vector<std::thread> pool;
     std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
-    for (int w = 0; w < threads; ++w)
-        pool.emplace_back([&, w] {
-            try {
-                range(count * std::size_t(w) / std::size_t(threads), count * std::size_t(w + 1) / std::size_t(threads));
-            } catch (...) {
-                failures[std::size_t(w)] = std::current_exception();
-            }
-        });
+    auto part = [&](int w) {
+        try {
+            range(count * std::size_t(w) / std::size_t(threads), count * std::size_t(w + 1) / std::size_t(threads));
+        } catch (...) {
+            failures[std::size_t(w)] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int w = 1; w < threads; ++w) pool.emplace_back(part, w);
+    part(0);
     for (auto& t : pool) t.join();
     for (const auto& e : failures)
         if (e) std::rethrow_exception(e);
