@@ -401,7 +401,7 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
 struct canvas {
     cairo_surface_t* surface;
     std::vector<pixel_box> drawn;  // where it differs from the background
-    bool fresh = true;                    // never drawn: nothing of the background in it yet
+    bool fresh = true;             // never drawn: nothing of the background in it yet
 
     canvas(int width, int height) : surface(render::frame_surface(width, height)) {}
     ~canvas() { cairo_surface_destroy(surface); }
