@@ -604,8 +604,8 @@ void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_l
         if (!p.axes_shown || !has_moving_layers(p)) continue;
         draw_layers(cr, p, transform{p.x, p.y, layout.plots[i]}, p.fixed_layers, p.layers.size(), st, damage);
         draw_legend(cr, p, layout.plots[i], st);
-        const auto entries = legend_entries(p);
-        if (damage && !entries.empty() && p.legend != panel::legend_pos::none) {
+        if (!damage || p.legend == panel::legend_pos::none) continue;
+        if (const auto entries = legend_entries(p); !entries.empty()) {
             const rect b = legend_box(cr, p, entries, layout.plots[i], st);
             const double w = st.axis_width_pt;  // its frame's stroke
             mark_page(cr, *damage, {b.x - w, b.y - w, b.w + 2 * w, b.h + 2 * w});
