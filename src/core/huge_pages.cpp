@@ -16,7 +16,7 @@ bool huge_pages_worth_it(std::size_t bytes) { return bytes >= huge / 2 && rounde
 
 void* huge_pages_allocate(std::size_t bytes) {
     if (!huge_pages_worth_it(bytes)) {
-        if (void* p = std::malloc(bytes ? bytes : 1)) return p;
+        if (void* p = std::calloc(bytes ? bytes : 1, 1)) return p;
         throw std::bad_alloc();
     }
     // A mapping one huge page longer, cut down to the aligned part.
@@ -34,7 +34,7 @@ void* huge_pages_allocate(std::size_t bytes) {
 
 void huge_pages_free(void* p, std::size_t bytes) noexcept {
     if (!p) return;
-    if (!huge_pages_worth_it(bytes)) return std::free(p);
+    if (!huge_pages_worth_it(bytes)) return std::free(p);  // calloc's
     ::munmap(p, rounded(bytes));
 }
 

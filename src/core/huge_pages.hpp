@@ -3,7 +3,7 @@
 // 4 KB page costs about 13 us to fault in (64 MB: 212 ms), a 2 MB page about 0.5 ms (64 MB:
 // 4 ms), so a 1080p surface is ready in 2 ms instead of 27. Only sizes within a sixteenth of a
 // whole number of 2 MB pages are mapped so (a 1080p frame's 8.3 MB surface and its 2.07 MB luma
-// plane; resident memory grows by what is rounded up, 1 % there); the rest come from malloc.
+// plane; resident memory grows by what is rounded up, 1 % there); the rest come from calloc.
 #pragma once
 
 #include <cstddef>
@@ -11,11 +11,11 @@
 
 namespace kyvadlo {
 
-// Memory for `bytes`, zeroed where it is mapped afresh; throws std::bad_alloc.
+// Memory for `bytes`, zeroed (mapped afresh, or calloc's); throws std::bad_alloc.
 void* huge_pages_allocate(std::size_t bytes);
 // Gives back what huge_pages_allocate(bytes) gave, for the same `bytes`.
 void huge_pages_free(void* p, std::size_t bytes) noexcept;
-// Whether `bytes` is mapped in huge pages (else it is malloc's).
+// Whether `bytes` is mapped in huge pages (else it is calloc's).
 bool huge_pages_worth_it(std::size_t bytes);
 
 // For std::vector: the same rules, element by element.

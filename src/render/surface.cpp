@@ -10,7 +10,6 @@
 #include <png.h>
 
 #include <cctype>
-#include <cstring>
 #include <vector>
 #include <cmath>
 #include <map>
@@ -225,7 +224,6 @@ cairo_surface_t* frame_surface(int width, int height) {
         delete px;
         throw;
     }
-    if (!huge_pages_worth_it(px->bytes)) std::memset(px->data, 0, px->bytes);  // mapped afresh, it is zero already
     cairo_surface_t* s = cairo_image_surface_create_for_data(static_cast<unsigned char*>(px->data), CAIRO_FORMAT_ARGB32, width, height, stride);
     auto release = [](void* p) {
         auto* q = static_cast<pixels*>(p);

@@ -12,7 +12,7 @@
 
 using namespace kyvadlo;
 
-TEST_CASE("huge pages: a 1080p frame's surface and luma plane are mapped so, small or wasteful sizes are malloc's") {
+TEST_CASE("huge pages: a 1080p frame's surface and luma plane are mapped so, small or wasteful sizes are calloc's") {
     CHECK(huge_pages_worth_it(1920 * 1080 * 4));  // 8.3 MB: 4 pages of 2 MB, 1 % rounded up
     CHECK(huge_pages_worth_it(1920 * 1080));      // 2.07 MB: one page
     CHECK_FALSE(huge_pages_worth_it(960 * 540));  // a chroma plane: 3/4 of a page would be waste
@@ -22,12 +22,10 @@ TEST_CASE("huge pages: a 1080p frame's surface and luma plane are mapped so, sma
         CAPTURE(bytes);
         auto* p = static_cast<std::uint8_t*>(huge_pages_allocate(bytes));
         REQUIRE(p != nullptr);
-        if (huge_pages_worth_it(bytes)) {
-            CHECK(reinterpret_cast<std::uintptr_t>(p) % (std::uintptr_t(2) << 20) == 0);
-            bool zero = true;
-            for (std::size_t i = 0; i < bytes; i += 4096) zero = zero && p[i] == 0 && p[bytes - 1 - i] == 0;
-            CHECK(zero);
-        }
+        if (huge_pages_worth_it(bytes)) CHECK(reinterpret_cast<std::uintptr_t>(p) % (std::uintptr_t(2) << 20) == 0);
+        bool zero = true;
+        for (std::size_t i = 0; i < bytes; i += 97) zero = zero && p[i] == 0 && p[bytes - 1 - i] == 0;
+        CHECK(zero);
         p[0] = 1;
         p[bytes - 1] = 2;
         huge_pages_free(p, bytes);
