@@ -21,6 +21,7 @@ add_library(kyvadlo_sim STATIC
   sim/simulate.cpp
   sim/crossings.cpp
   sim/normal_modes.cpp
+  sim/eigen2.cpp
   sim/stability.cpp
   sim/lyapunov.cpp
   sim/flip_map.cpp

@@ -63,6 +63,12 @@ std::string to_json(const sim::trajectory& tr, double seconds) {
     if (tr.tol > 0) j.field("tol", tr.tol);
     if (tr.step > 0) j.field("step", tr.step);
     j.field("error_estimate", tr.error_estimate).field("error_basis", tr.error_basis);
+    // One estimate per column of the samples: the angles' error says nothing of the rates'.
+    if (tr.error_basis != "not estimated") {
+        j.key("error_estimates").begin_object().field("phi", tr.component_error[0]).field("dphi", tr.component_error[1]);
+        if (two) j.field("gamma", tr.component_error[2]).field("dgamma", tr.component_error[3]);
+        j.field("energy", tr.energy_error).end_object();
+    }
     j.field("rhs_evaluations", tr.rhs_evals).field("steps", tr.steps).field("seconds", seconds);
     j.key("columns").begin_array();
     for (const auto c : columns(two)) j.value(c);

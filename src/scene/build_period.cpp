@@ -31,6 +31,7 @@ std::string legend(const std::string& name, const std::string& lang) {
         {"series-10", {"řada, 10 členů", "series, 10 terms"}},
         {"kidd-fogg", {"Kidd–Fogg", "Kidd–Fogg"}},
         {"ganley", {"Ganley", "Ganley"}},
+        {"molina", {"Molina", "Molina"}},
         {"agm-1", {"AGM, 1 krok", "AGM, 1 step"}},
         {"agm-2", {"AGM, 2 kroky", "AGM, 2 steps"}},
         {"log-asymptote", {"ln(4/cos(<i>φ</i><sub>0</sub>/2))", "ln(4/cos(<i>φ</i><sub>0</sub>/2))"}},

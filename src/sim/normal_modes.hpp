@@ -5,6 +5,8 @@
 
 #include "sim/params.hpp"
 
+#include <array>
+
 namespace kyvadlo::sim {
 
 struct normal_mode {
@@ -22,5 +24,11 @@ struct double_modes {
 };
 
 double_modes normal_modes(const model& m);
+
+// The roots W^2 of det(K - W^2 M) = 0 for the double pendulum at rest with cos phi = cos_phi and
+// cos gamma = cos_gamma (each +1 or -1: the four equilibria), where K is the potential's Hessian
+// there; ascending. A negative root is an unstable direction. Each to a few ulp: the
+// discriminant is a sum of squares and the small root is the product over the large one.
+std::array<double, 2> rest_mode_roots(const model& m, double cos_phi, double cos_gamma);
 
 }  // namespace kyvadlo::sim

@@ -37,8 +37,16 @@ double ratio_lima_arun(double phi0) {
 // Kidd & Fogg, Phys. Teach. 40, 81 (2002): T = T0 / sqrt(cos(phi0/2)).
 double ratio_kidd_fogg(double phi0) { return 1.0 / std::sqrt(std::cos(0.5 * phi0)); }
 
-// Ganley, Am. J. Phys. 53, 73 (1985), rederived by Parwani (2004): T = T0 (sin phi0 / phi0)^(-3/8).
+// Ganley, Am. J. Phys. 53, 73 (1985), found again by Parwani, Eur. J. Phys. 25, 37 (2004):
+// T = T0 sqrt(F phi0 / sin(F phi0)), F = sqrt(3)/2 (F^2 = 3/4 makes its phi0^2 term the series').
 double ratio_ganley(double phi0) {
+    const double x = 0.5 * std::numbers::sqrt3 * phi0;
+    if (x == 0.0) return 1.0;
+    return std::sqrt(x / std::sin(x));
+}
+
+// Molina, Phys. Teach. 35, 489 (1997): T = T0 (sin phi0 / phi0)^(-3/8).
+double ratio_molina(double phi0) {
     if (phi0 == 0.0) return 1.0;
     return std::pow(std::sin(phi0) / phi0, -0.375);
 }
@@ -81,7 +89,10 @@ constexpr std::array approximations{
     period_approximation{"kidd-fogg", "T<sub>KF</sub>", "Kidd & Fogg, Phys. Teach. 40, 81 (2002)",
                          ratio_kidd_fogg},
     period_approximation{"ganley", "T<sub>G</sub>",
-                         "Ganley, Am. J. Phys. 53, 73 (1985); Parwani (2004)", ratio_ganley},
+                         "Ganley, Am. J. Phys. 53, 73 (1985); Parwani, Eur. J. Phys. 25, 37 (2004)",
+                         ratio_ganley},
+    period_approximation{"molina", "T<sub>M</sub>", "Molina, Phys. Teach. 35, 489 (1997)",
+                         ratio_molina},
     period_approximation{"agm-1", "AGM, 1 step", "AGM(1, cos(phi0/2)) cut after one step",
                          ratio_agm1},
     period_approximation{"agm-2", "AGM, 2 steps", "AGM(1, cos(phi0/2)) cut after two steps",

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "sim/exact_linear.hpp"
 #include "sim/exact_simple.hpp"
+#include "sim/models.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -76,19 +77,37 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
     }
 }
 
-// Rounding-level error of a closed form: a few ulps of the largest angle, growing with the
-// number of periods spanned (the phase w t is known to a relative eps).
-double closed_form_error(const model& m, std::span<const double> times,
-                         const std::vector<state4>& x) {
-    double amp = 1.0;
-    for (const auto& s : x) amp = std::max(amp, std::fabs(s[0]));  // NaN-blind, as fmax
-    const double periods = times.empty() ? 0.0 : times.back() / m.time_scale();
-    return 16.0 * eps * amp * (1.0 + periods);
+// Rounding-level error of a closed form: a few ulps of the largest angle (or rate, or energy),
+// growing with the number of periods spanned (the phase w t is known to a relative eps).
+struct rounding_scale {
+    double periods = 0, angle = 1, rate = 0, energy = 0;
+};
+rounding_scale closed_form_scale(const model& m, std::span<const double> times, const std::vector<state4>& x) {
+    rounding_scale r;
+    r.rate = 2.0 * std::numbers::pi / m.time_scale();  // w, or the shorter arm's
+    for (const auto& s : x) {  // NaN-blind, as fmax
+        r.angle = std::max(r.angle, std::fabs(s[0]));
+        r.rate = std::max(r.rate, std::fabs(s[1]));
+    }
+    // The energy at the start (the most a damped motion has), and for one pendulum at least w^2,
+    // the energy per m l^2 of the bob's height.
+    r.energy = (x.empty() ? 0.0 : std::fabs(energy(m, x.front()))) + (m.is_double() ? 0.0 : m.g / m.l);
+    r.periods = times.empty() ? 0.0 : times.back() / m.time_scale();
+    return r;
+}
+
+double closed_form_error(const model& m, std::span<const double> times, const std::vector<state4>& x) {
+    const auto r = closed_form_scale(m, times, x);
+    return 16.0 * eps * r.angle * (1.0 + r.periods);
 }
 
 // A closed form's trajectory: its error is that of rounding.
 void closed_form_estimate(trajectory& tr, std::span<const double> times) {
-    tr.error_estimate = closed_form_error(tr.m, times, tr.x);
+    const auto r = closed_form_scale(tr.m, times, tr.x);
+    const double f = 16.0 * eps * (1.0 + r.periods);
+    tr.error_estimate = f * r.angle;
+    tr.component_error = {f * r.angle, f * r.rate, 0.0, 0.0};
+    tr.energy_error = f * r.energy;
     tr.error_basis = "closed form, rounding level";
 }
 
@@ -105,6 +124,24 @@ double max_angle_diff(const std::vector<state4>& a, const std::vector<state4>& b
         if (two) e = std::fmax(e, std::fabs(a[i][2] - b[i][2]));
     }
     return e;
+}
+
+// Each component's and the energy's largest difference between two runs, times `factor`, into
+// the trajectory's estimates (at least rounding level).
+void estimate_from(trajectory& tr, const std::vector<state4>& other, double factor, std::span<const double> times) {
+    state4 d{};
+    double de = 0.0;
+    for (std::size_t i = 0; i < tr.x.size(); ++i) {
+        for (std::size_t k = 0; k < 4; ++k) d[k] = std::fmax(d[k], std::fabs(tr.x[i][k] - other[i][k]));
+        de = std::fmax(de, std::fabs(energy(tr.m, tr.x[i]) - energy(tr.m, other[i])));
+    }
+    const auto r = closed_form_scale(tr.m, times, tr.x);
+    const double f = 16.0 * eps * (1.0 + r.periods);
+    for (std::size_t k = 0; k < 4; ++k) tr.component_error[k] = factor * d[k];
+    tr.component_error[0] = std::fmax(tr.component_error[0], f * r.angle);
+    tr.component_error[1] = std::fmax(tr.component_error[1], f * r.rate);
+    tr.energy_error = std::fmax(factor * de, f * r.energy);
+    tr.error_estimate = tr.m.is_double() ? std::fmax(tr.component_error[0], tr.component_error[2]) : tr.component_error[0];
 }
 
 template <class Sys, class State>
@@ -141,21 +178,18 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
         tr.error_basis = "not estimated";
         return;
     }
-    const bool two = tr.m.is_double();
     if (is_fixed_step(tr.used)) {
         // Richardson: the error of step h is (x_h - x_{h/2}) 2^p / (2^p - 1).
         auto [half_x, half_steps] = run(0.0, 0.5 * tr.step);
         const double p = nominal_order(tr.used);
-        const double f = std::pow(2.0, p) / (std::pow(2.0, p) - 1.0);
-        tr.error_estimate = f * max_angle_diff(tr.x, half_x, two);
+        estimate_from(tr, half_x, std::pow(2.0, p) / (std::pow(2.0, p) - 1.0), times);
         tr.error_basis = fmt::format("step halving (Richardson, order {})", int(p));
     } else {
         // A companion run at tol/32 is ~32x more accurate; their difference estimates the error.
         auto [tight_x, tight_steps] = run(tr.tol / 32.0, 0.0);
-        tr.error_estimate = max_angle_diff(tr.x, tight_x, two);
+        estimate_from(tr, tight_x, 1.0, times);
         tr.error_basis = "difference to a companion run at tol/32";
     }
-    tr.error_estimate = std::fmax(tr.error_estimate, closed_form_error(tr.m, times, tr.x));
 }
 
 }  // namespace
@@ -241,8 +275,10 @@ trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::sp
     samples.fill(times, std::span<state4>(tr.x));
     closed_form_estimate(tr, times);
     if (samples.truncation() > tr.error_estimate) {
-        tr.error_estimate = samples.truncation();
-        tr.error_basis = "closed form, its series truncated";
+        // The bound is the angle's; the rates' and the energy's stay at rounding level here
+        // (only the angle's is logged).
+        tr.error_estimate = tr.component_error[0] = samples.truncation();
+        tr.error_basis = "closed form, its series truncated (the angle's bound)";
     }
     if (detail::sim_log_open()) log_trajectory(tr, t0);
     return tr;

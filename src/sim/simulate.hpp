@@ -20,9 +20,16 @@ struct trajectory {
     method used = method::exact;
     double tol = 0.0;        // tolerance of the adaptive method (0 for exact and fixed step)
     double step = 0.0;       // fixed step, s (0 for exact and adaptive)
-    // Estimated largest absolute error of the angles over all samples, rad.
+    // Estimated largest absolute error of the angles (phi, and gamma for the double pendulum)
+    // over all samples, rad.
     double error_estimate = 0.0;
-    std::string error_basis;  // how error_estimate was obtained
+    // The same for each component of the state on its own: {phi, dphi, gamma, dgamma} in rad and
+    // rad/s (gamma's and dgamma's 0 for one pendulum), and for the energy of the samples
+    // (energy(m, x): J for the double pendulum, J/(m l^2) otherwise). The rates' errors are not
+    // the angles': with m2 >> m1 the lower arm's rate can be off 25 times as much.
+    state4 component_error{};
+    double energy_error = 0.0;
+    std::string error_basis;  // how the estimates were obtained
     std::size_t rhs_evals = 0;  // right-hand-side evaluations, companion run included
     std::size_t steps = 0;      // accepted steps of the main run
 };

@@ -1,7 +1,9 @@
 #include "sim/stability.hpp"
 
 #include "sim/dual.hpp"
+#include "sim/eigen2.hpp"
 #include "sim/models.hpp"
+#include "sim/normal_modes.hpp"
 
 #include <array>
 #include <cmath>
@@ -10,7 +12,6 @@
 namespace kyvadlo::sim {
 
 namespace {
-
 
 template <std::size_t N, class Sys>
 std::vector<std::vector<double>> jacobian_of(const Sys& sys, const std::array<double, N>& x) {
@@ -24,33 +25,26 @@ std::vector<std::vector<double>> jacobian_of(const Sys& sys, const std::array<do
     return J;
 }
 
-// Eigenvalues of a real 2x2 matrix.
-std::array<std::complex<double>, 2> eig2(double a, double b, double c, double d) {
-    const double half_tr = 0.5 * (a + d);
-    const double det = a * d - b * c;
-    const std::complex<double> root = std::sqrt(std::complex<double>(half_tr * half_tr - det));
-    return {half_tr + root, half_tr - root};
-}
-
-// Classification of a planar equilibrium from the trace and determinant of its Jacobian.
+// Classification of a planar equilibrium from the signs of the determinant, the trace and the
+// discriminant of its Jacobian, each taken as zero only within the rounding of the entries it is
+// made of: a damping many orders above or below w still has a non-zero trace and determinant.
 void classify2(equilibrium& e, bool conservative) {
     const auto& J = e.jacobian;
-    const double tr = J[0][0] + J[1][1];
-    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-    const double disc = tr * tr - 4.0 * det;
-    const double scale = std::fmax(tr * tr, std::fabs(det));
-    const double rel = 1e-12;
-    const auto ev = eig2(J[0][0], J[0][1], J[1][0], J[1][1]);
-    e.eigenvalues = {ev[0], ev[1]};
-    if (det < -rel * scale) {
-        e.type = "saddle";
-        e.stable = false;
-        e.note = "real eigenvalues of opposite sign";
-    } else if (std::fabs(det) <= rel * scale) {
+    const eigen2 ev = eigenvalues2(J[0][0], J[0][1], J[1][0], J[1][1]);
+    // The larger first, as tr/2 + root, tr/2 - root (a complex pair: +i first).
+    if (ev.large.imag() == 0.0 && ev.small.real() > ev.large.real())
+        e.eigenvalues = {ev.small, ev.large};
+    else
+        e.eigenvalues = {ev.large, ev.small};
+    if (ev.det_zero()) {
         e.type = "degenerate (zero eigenvalue)";
         e.stable = false;
         e.note = "linearisation does not decide";
-    } else if (std::fabs(tr) <= rel * std::sqrt(std::fabs(det))) {
+    } else if (ev.det < 0.0) {
+        e.type = "saddle";
+        e.stable = false;
+        e.note = "real eigenvalues of opposite sign";
+    } else if (ev.trace_zero()) {
         e.type = "centre";
         e.stable = conservative;
         e.note = conservative
@@ -58,14 +52,15 @@ void classify2(equilibrium& e, bool conservative) {
                        "and has a strict minimum here (linearisation alone does not decide)"
                      : "purely imaginary eigenvalues";
     } else {
-        const std::string dir = tr < 0.0 ? "stable" : "unstable";
-        e.stable = tr < 0.0;
-        if (std::fabs(disc) <= rel * scale) {
+        const bool decays = ev.half_trace < 0.0;
+        const std::string dir = decays ? "stable" : "unstable";
+        e.stable = decays;
+        if (ev.disc_zero()) {
             e.type = dir + " degenerate node";
             e.note = "repeated real eigenvalue (critical damping)";
-        } else if (disc < 0.0) {
+        } else if (ev.disc < 0.0) {
             e.type = dir + " focus";
-            e.note = "complex eigenvalues with real part " + std::string(tr < 0 ? "< 0" : "> 0");
+            e.note = "complex eigenvalues with real part " + std::string(decays ? "< 0" : "> 0");
         } else {
             e.type = dir + " node";
             e.note = "distinct real eigenvalues of one sign";
@@ -83,22 +78,22 @@ equilibrium planar(const Sys& sys, std::string name, double phi, bool conservati
     return e;
 }
 
-// Double pendulum: the Jacobian at rest is [[0, I], [A, 0]] in (phi, gamma) blocks; its
-// eigenvalues are +-sqrt(mu) for the eigenvalues mu of A.
-equilibrium spatial(const double_rhs& sys, std::string name, double phi, double gam) {
+// Double pendulum at rest: the Jacobian is [[0, I], [A, 0]] in (phi, gamma) blocks, A = -M^-1 K,
+// and its eigenvalues are +-sqrt(-W^2) for the roots W^2 of det(K - W^2 M) = 0. Those come from
+// the parameters (rest_mode_roots), not from A: A's determinant cancels by the mass ratio.
+equilibrium spatial(const model& m, const double_rhs& sys, std::string name, double phi, double gam) {
     equilibrium e;
     e.name = std::move(name);
     e.state = {phi, 0.0, gam, 0.0};
     e.jacobian = jacobian_of<4>(sys, std::array<double, 4>{phi, 0.0, gam, 0.0});
-    const auto& J = e.jacobian;
-    // Accelerations depend on the velocities only quadratically, so these vanish at rest.
-    const auto mu = eig2(J[1][0], J[1][2], J[3][0], J[3][2]);
+    const auto roots = rest_mode_roots(m, std::cos(phi), std::cos(gam));
     int unstable = 0;
-    for (const auto& m : mu) {
-        const std::complex<double> r = std::sqrt(m);
+    for (const double w2 : roots) {
+        const std::complex<double> r = w2 > 0.0 ? std::complex<double>(0.0, std::sqrt(w2))
+                                                : std::complex<double>(std::sqrt(-w2), 0.0);
         e.eigenvalues.push_back(r);
         e.eigenvalues.push_back(-r);
-        if (m.real() > 0.0) ++unstable;
+        if (w2 < 0.0) ++unstable;
     }
     if (unstable == 0) {
         e.type = "centre";
@@ -132,8 +127,8 @@ std::vector<equilibrium> equilibria(const model& m) {
     }
     case model_kind::double_pendulum: {
         const auto sys = make_double_rhs(m);
-        return {spatial(sys, "down-down (0, 0)", 0.0, 0.0), spatial(sys, "down-up (0, pi)", 0.0, pi),
-                spatial(sys, "up-down (pi, 0)", pi, 0.0), spatial(sys, "up-up (pi, pi)", pi, pi)};
+        return {spatial(m, sys, "down-down (0, 0)", 0.0, 0.0), spatial(m, sys, "down-up (0, pi)", 0.0, pi),
+                spatial(m, sys, "up-down (pi, 0)", pi, 0.0), spatial(m, sys, "up-up (pi, pi)", pi, pi)};
     }
     }
     return {};

@@ -60,6 +60,18 @@ assert d["method"] == "dop853", d["method"]  # auto at the default tol 1e-10, li
 assert 0 < d["error_estimate"] < 1e-7, d["error_estimate"]
 assert d["columns"] == ["t", "phi", "dphi", "energy"]
 assert len(d["samples"]) == 4 and d["samples"][-1][0] == 3
+assert sorted(d["error_estimates"]) == ["dphi", "energy", "phi"], d["error_estimates"]
+assert d["error_estimates"]["phi"] == d["error_estimate"]
+PY
+# The double pendulum: one estimate per column, the rates' larger than the angles' (m2 = 10 m1)
+"$k" simulate --model double --m1 0.3 --m2 3 --phi0 1 --gamma0 0.5 --t-end 10 --samples 21 --tol 1e-9 -o "$tmp/dd.json"
+python3 - "$tmp/dd.json" <<'PY' && ok || bad "double pendulum JSON error estimates"
+import json, sys
+d = json.load(open(sys.argv[1]))
+e = d["error_estimates"]
+assert sorted(e) == sorted(d["columns"][1:]), e
+assert d["error_estimate"] == max(e["phi"], e["gamma"])
+assert e["dgamma"] > 5 * e["gamma"], e
 PY
 "$k" period --phi0 170deg --json >"$tmp/p.json"
 python3 - "$tmp/p.json" <<'PY' && ok || bad "period JSON"
@@ -72,8 +84,12 @@ for _ in range(30): a, b = (a + b) / 2, math.sqrt(a * b)
 assert abs(d["T"] / d["T0"] - 1 / a) < 1e-14, d["T"] / d["T0"]
 a = d["approximations"]
 assert len(a) >= 8
-for name in ["T0", "bernoulli", "lima-arun", "kidd-fogg", "ganley", "agm-1", "agm-2", "log-asymptote"]:
+for name in ["T0", "bernoulli", "lima-arun", "kidd-fogg", "ganley", "molina", "agm-1", "agm-2", "log-asymptote"]:
     assert abs(a[name]["T"] / d["T"] - 1 - a[name]["relative_error"]) < 1e-12, name
+x = math.sqrt(3) / 2 * math.radians(170)  # Ganley (1985), written out
+assert abs(a["ganley"]["T"] / d["T0"] - math.sqrt(x / math.sin(x))) < 1e-13
+y = math.radians(170)  # Molina (1997)
+assert abs(a["molina"]["T"] / d["T0"] - (y / math.sin(y)) ** 0.375) < 1e-13
 PY
 "$k" stability --model double --json >"$tmp/s.json"
 python3 - "$tmp/s.json" <<'PY' && ok || bad "stability JSON"

@@ -142,3 +142,27 @@ TEST_CASE("damped: stiff damping c = 100 w against the reference") {
         CHECK(max_angle_diff(tr.x, ref) <= 3 * tr.error_estimate + 1e-14);
     }
 }
+
+TEST_CASE("double: an error estimate for every component, the rates' apart from the angles'") {
+    // m2 = 10 m1: the rates' errors are about ten times the angles'; each estimate must cover its
+    // own component (true error within [est/3, 1.5 est], the contract of the estimates).
+    const auto m = double_pendulum(0.3, 3.0);
+    const sim::initial_state s{1.0, 0.0, 0.5, 0.0};
+    const auto ref = reference(m, s, 10.0, 201);
+    for (auto how : {sim::method::dop853, sim::method::dopri5, sim::method::rk4}) {
+        CAPTURE(sim::to_string(how));
+        const auto tr = run(m, s, 10.0, 201, how, 1e-9, how == sim::method::rk4 ? 1e-3 : 0.0);
+        for (std::size_t k = 0; k < 4; ++k) {
+            CAPTURE(k);
+            double err = 0;
+            for (std::size_t i = 0; i < ref.size(); ++i) err = std::fmax(err, std::fabs(tr.x[i][k] - ref[i][k]));
+            CHECK(err <= 1.5 * tr.component_error[k]);
+            CHECK(err >= tr.component_error[k] / 3);
+        }
+        CHECK(tr.component_error[3] > 5 * tr.error_estimate);
+        CHECK(tr.error_estimate == std::fmax(tr.component_error[0], tr.component_error[2]));
+        double de = 0;
+        for (std::size_t i = 0; i < ref.size(); ++i) de = std::fmax(de, std::fabs(sim::energy(m, tr.x[i]) - sim::energy(m, ref[i])));
+        CHECK(de <= 1.5 * tr.energy_error);
+    }
+}

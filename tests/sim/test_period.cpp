@@ -8,6 +8,8 @@
 
 #include <doctest/doctest.h>
 
+#include <functional>
+#include <map>
 #include <string>
 
 using namespace kyvadlo;
@@ -130,4 +132,60 @@ TEST_CASE("period: the slips of the thesis are not reproduced") {
         REQUIRE(a > std::sqrt(2.0) / 2);
         REQUIRE(a <= 1.0);
     }
+}
+
+TEST_CASE("period approximations: each equals its published formula, written out here") {
+    // Each formula as its source prints it, in long double and without the library's rewritings
+    // (log1p, sin^2 of a quarter angle, the shared series code).
+    using ld = long double;
+    const auto series = [](ld phi0, int terms) {
+        ld k2 = std::sin(phi0 / 2) * std::sin(phi0 / 2), sum = 0;
+        for (int n = 0; n < terms; ++n) {
+            // ((2n)! / (2^n n!)^2)^2 = (binomial(2n, n) / 4^n)^2
+            const ld c = std::exp(std::lgamma(ld(2 * n + 1)) - 2 * std::lgamma(ld(n + 1))) / std::pow(4.0L, n);
+            sum += c * c * std::pow(k2, n);
+        }
+        return sum;
+    };
+    const std::map<std::string, std::function<ld(ld)>> published{
+        {"T0", [](ld) { return 1.0L; }},
+        {"bernoulli", [](ld p) { return 1 + p * p / 16; }},  // 1 + phi0^2/16
+        {"lima-arun", [](ld p) { const ld a = std::cos(p / 2); return -std::log(a) / (1 - a); }},
+        {"series-2", [&](ld p) { return series(p, 2); }},
+        {"series-3", [&](ld p) { return series(p, 3); }},
+        {"series-5", [&](ld p) { return series(p, 5); }},
+        {"series-10", [&](ld p) { return series(p, 10); }},
+        {"kidd-fogg", [](ld p) { return 1 / std::sqrt(std::cos(p / 2)); }},
+        // Ganley (1985): T = T0 sqrt(x / sin x), x = (sqrt 3 / 2) phi0.
+        {"ganley", [](ld p) { const ld x = std::sqrt(3.0L) / 2 * p; return std::sqrt(x / std::sin(x)); }},
+        // Molina (1997): T = T0 (phi0 / sin phi0)^(3/8).
+        {"molina", [](ld p) { return std::pow(p / std::sin(p), 0.375L); }},
+        {"agm-1", [](ld p) { return 2 / (1 + std::cos(p / 2)); }},
+        {"agm-2", [](ld p) { const ld a = std::cos(p / 2); return 2 / ((1 + a) / 2 + std::sqrt(a)); }},
+        {"log-asymptote", [](ld p) { return 2 / std::acos(-1.0L) * std::log(4 / std::cos(p / 2)); }},
+    };
+    CHECK(published.size() == sim::period_approximations().size());
+    for (const auto& a : sim::period_approximations()) {
+        CAPTURE(a.name);
+        const auto it = published.find(std::string(a.name));
+        REQUIRE(it != published.end());
+        for (double deg_amp : {1.0, 10.0, 30.0, 60.0, 90.0, 120.0, 150.0, 160.0, 175.0}) {
+            CAPTURE(deg_amp);
+            const double phi0 = deg_amp * deg;
+            const double expected = double(it->second(phi0));
+            CHECK(std::fabs(a.ratio(phi0) - expected) <= 1e-13 * expected);
+        }
+    }
+}
+
+TEST_CASE("period approximations: Ganley within 5 % to 160 deg, Molina's error at 160 deg") {
+    // Ganley's stated accuracy: under 5 % up to 160 deg, -4.8 % there (below T).
+    for (double p = 5; p <= 160; p += 5) {
+        const double e = approx("ganley").ratio(p * deg) / sim::period_ratio_exact(p * deg) - 1;
+        CAPTURE(p);
+        CHECK(std::fabs(e) < 0.05);
+    }
+    const double at160 = sim::period_ratio_exact(160 * deg);
+    CHECK(approx("ganley").ratio(160 * deg) / at160 - 1 == doctest::Approx(-0.0477).epsilon(0.01));
+    CHECK(approx("molina").ratio(160 * deg) / at160 - 1 == doctest::Approx(0.0948).epsilon(0.01));
 }
