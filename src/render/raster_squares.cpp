@@ -1,6 +1,11 @@
 #include "render/raster_squares.hpp"
 
+// SSE2 is x86-64's baseline; elsewhere (aarch64, ...) small squares take the general path, which
+// gives the same bytes.
+#if defined(__SSE2__)
 #include <emmintrin.h>
+#define KYVADLO_SSE2_SQUARES 1
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +37,7 @@ inline int ceil_pos(double x) {
 // Squares up to this many pixels wide keep their column coverage on the stack.
 constexpr int small = 16;
 
+#ifdef KYVADLO_SSE2_SQUARES
 // A square of up to three pixels each way (the cloud's, 1.3 px at 1080p) from its top left pixel
 // (i0, j0) at `px`: three rows of four pixels, those it does not reach at coverage 0, all in
 // SSE2 (x86-64's baseline) with no branch on the square's size. Every step is the general
@@ -69,10 +75,11 @@ inline void small_square(std::uint8_t* px, int stride, int i0, int j0, double x0
         _mm_storeu_si128(reinterpret_cast<__m128i*>(px), _mm_packus_epi16(lo, hi));
     }
 }
+#endif
 
-}  // namespace
-
-bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip, tile_damage* damage) {
+// `simd`: small squares through small_square where the build has it.
+bool draw_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip, tile_damage* damage,
+                  bool simd) {
     cairo_surface_t* s = cairo_get_group_target(cr);
     if (s != cairo_get_target(cr) || cairo_surface_get_type(s) != CAIRO_SURFACE_TYPE_IMAGE ||
         cairo_image_surface_get_format(s) != CAIRO_FORMAT_ARGB32)
@@ -96,9 +103,13 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
     const std::uint32_t g8 = std::uint32_t(std::lround(255 * std::clamp(c.g, 0.0, 1.0)));
     const std::uint32_t b8 = std::uint32_t(std::lround(255 * std::clamp(c.b, 0.0, 1.0)));
     const std::uint32_t src_rb = (r8 << 16) | b8, src_ag = (255u << 16) | g8;  // the colour, opaque
+#ifdef KYVADLO_SSE2_SQUARES
     // The same, one 16-bit lane a channel (B, G, R, A in memory order), for two pixels.
     const auto sb = short(b8), sg = short(g8), sr = short(r8), sa = short(255);
     const __m128i src4 = _mm_set_epi16(sa, sr, sg, sb, sa, sr, sg, sb);
+#else
+    simd = false;
+#endif
 
     cairo_surface_flush(s);
     std::uint8_t* data = cairo_image_surface_get_data(s);
@@ -116,13 +127,15 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
         dy0 = std::min(dy0, j0);
         dx1 = std::max(dx1, i1);
         dy1 = std::max(dy1, j1);
-        if (i1 - i0 <= 3 && j1 - j0 <= 3 && i0 + 4 <= w && j0 + 3 <= h) {
+#ifdef KYVADLO_SSE2_SQUARES
+        if (simd && i1 - i0 <= 3 && j1 - j0 <= 3 && i0 + 4 <= w && j0 + 3 <= h) {
             // Squares of up to three pixels each way (the cloud's): always three rows of four,
             // the pixels they do not reach at coverage 0 - no branch on the square's own size.
             if (damage) damage->mark_small({i0, j0, i1, j1});
             small_square(data + std::size_t(j0) * std::size_t(stride) + std::size_t(4 * i0), stride, i0, j0, x0, x1, y0, y1, alpha, src4);
             continue;
         }
+#endif
         if (damage) damage->mark({i0, j0, i1, j1});
         double* cover_x = narrow;
         if (i1 - i0 > small) {
@@ -143,6 +156,17 @@ bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size,
     }
     if (dx1 > dx0 && dy1 > dy0) cairo_surface_mark_dirty_rectangle(s, dx0, dy0, dx1 - dx0, dy1 - dy0);
     return true;
+}
+
+}  // namespace
+
+bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip, tile_damage* damage) {
+    return draw_squares(cr, centres, size, c, clip, damage, true);
+}
+
+bool raster_squares_portable(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip,
+                             tile_damage* damage) {
+    return draw_squares(cr, centres, size, c, clip, damage, false);
 }
 
 }  // namespace kyvadlo::render

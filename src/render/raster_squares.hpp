@@ -24,4 +24,9 @@ namespace kyvadlo::render {
 bool raster_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip,
                     tile_damage* damage = nullptr);
 
+// The same without the SSE2 path for small squares: what a build without SSE2 draws with, and
+// what the tests compare raster_squares to.
+bool raster_squares_portable(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip,
+                             tile_damage* damage = nullptr);
+
 }  // namespace kyvadlo::render

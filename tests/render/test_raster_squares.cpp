@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 using namespace kyvadlo;
 
@@ -111,4 +112,36 @@ TEST_CASE("raster squares: small squares (three pixels each way, done four pixel
                 CHECK(differ == 0);
                 CHECK(touched > 0);
             }
+}
+
+TEST_CASE("raster squares: the portable path (builds without SSE2) gives the same bytes") {
+    // Random clouds of squares from under a pixel to several, overlapping, over a translucent
+    // background, with a clip and a scaled CTM: every pixel of the two surfaces agrees.
+    std::uint64_t state = 12345;
+    auto uniform = [&] {  // splitmix64: the same numbers on every machine
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return double((z ^ (z >> 31)) >> 11) * 0x1p-53;
+    };
+    for (int round = 0; round < 40; ++round) {
+        CAPTURE(round);
+        const int w = 64, h = 48;
+        const double size = 0.2 + 3.5 * uniform(), scale = 0.5 + 2.0 * uniform(), alpha = uniform();
+        std::vector<render::point> centres;
+        for (int i = 0; i < 300; ++i) centres.push_back({(w + 4) * uniform() / scale - 2, (h + 4) * uniform() / scale - 2});
+        const render::rect clip{1.5 / scale, 0.75 / scale, (w - 4) / scale, (h - 2) / scale};
+        image fast(w, h), portable(w, h);
+        for (auto* im : {&fast, &portable}) {
+            cairo_set_source_rgba(im->cr, 0.2, 0.6, 0.9, 0.7);
+            cairo_paint(im->cr);
+            cairo_scale(im->cr, scale, scale);
+        }
+        REQUIRE(render::raster_squares(fast.cr, centres, size, {0.9, 0.3, 0.1, alpha}, clip));
+        REQUIRE(render::raster_squares_portable(portable.cr, centres, size, {0.9, 0.3, 0.1, alpha}, clip));
+        int differ = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) differ += fast.at(x, y) != portable.at(x, y);
+        CHECK(differ == 0);
+    }
 }
