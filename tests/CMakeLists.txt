@@ -85,7 +85,7 @@ add_test(NAME determinism
 # raster_squares builds without SSE2 (aarch64 and others), its small squares then on the
 # portable path (test_raster_squares compares the two paths' bytes).
 add_test(NAME raster-squares-without-sse2
-         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -mno-sse2
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -O2 -mno-sse2 -c -o /dev/null
                  "-I$<JOIN:$<TARGET_PROPERTY:kyvadlo_render,INCLUDE_DIRECTORIES>,;-I>"
                  ${PROJECT_SOURCE_DIR}/src/render/raster_squares.cpp
          COMMAND_EXPAND_LISTS)
