@@ -16,19 +16,18 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-render::heatmap_layer flip_heatmap(const sim::flip_map& fm, const sim::model& m, const std::string& lang) {
+// The colour bar spans 0 to log10(t_max): every flip time the map can hold, whatever the
+// starts happen to reach.
+render::heatmap_layer flip_heatmap(const sim::flip_map& fm, const sim::model& m, double t_max, const std::string& lang) {
     render::heatmap_layer h;
     h.grid.nx = h.grid.ny = fm.size;
     h.grid.x0 = h.grid.y0 = sim::flip_map_angle(fm.size, 0);
     h.grid.x1 = h.grid.y1 = sim::flip_map_angle(fm.size, fm.size - 1);
     const double unit = std::sqrt(m.l1 / m.g);
-    double hi = 0;
-    for (double t : fm.t_flip) {
+    for (double t : fm.t_flip)
         h.grid.values.push_back(t > 0 ? std::log10(t / unit) : std::numeric_limits<double>::quiet_NaN());
-        if (t > 0) hi = std::max(hi, std::log10(t / unit));
-    }
     h.v_min = 0;
-    h.v_max = std::max(1.0, std::ceil(hi));
+    h.v_max = std::max(1.0, std::log10(t_max / unit));
     h.bar_label = lang == "cs" ? "log<sub>10</sub>(<i>t</i><sub>flip</sub> / √(<i>l</i><sub>1</sub>/<i>g</i>))"
                                : "log<sub>10</sub>(<i>t</i><sub>flip</sub> / √(<i>l</i><sub>1</sub>/<i>g</i>))";
     return h;
@@ -46,7 +45,7 @@ render::figure flip_map_figure(const sim::flip_map& fm, const sim::model& m, dou
     p.y = {-pi, pi, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
     p.equal_aspect = true;
     p.title = fmt::format("{} {}×{}, <i>t</i> ≤ {:.3g} s", lang == "cs" ? "čas do převrácení," : "flip time,", fm.size, fm.size, t_max);
-    p.layers.emplace_back(flip_heatmap(fm, m, lang));
+    p.layers.emplace_back(flip_heatmap(fm, m, t_max, lang));
     fig.panels.push_back(std::move(p));
     return fig;
 }
@@ -64,7 +63,7 @@ void build_flip_map(const scene& sc, const panel_spec& p, render::panel& out, re
         fm = sim::compute_flip_map(m, p.size, t_max, p.tol, 0);
     }
     out.equal_aspect = true;
-    out.layers.emplace_back(flip_heatmap(fm, m, sc.lang));
+    out.layers.emplace_back(flip_heatmap(fm, m, t_max, sc.lang));
     // Chaotic starts lose their individual flip times past the predictability horizon.
     sim::lyapunov_options lo;
     lo.t_end = std::min(100.0, t_max);

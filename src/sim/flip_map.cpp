@@ -4,11 +4,9 @@
 #include "core/interrupt.hpp"
 #include "sim/models.hpp"
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12 on odeint's steppers
-#endif
+#include "sim/free_steps.hpp"
+
 #include <boost/math/tools/roots.hpp>
-#include <boost/numeric/odeint.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -21,8 +19,6 @@
 
 namespace kyvadlo::sim {
 
-namespace odeint = boost::numeric::odeint;
-
 bool flip_impossible(const model& m, double phi0, double gamma0) {
     const double e0 = -(m.m1 + m.m2) * m.g * m.l1 * std::cos(phi0) - m.m2 * m.g * m.l2 * std::cos(gamma0);
     const double lower_over = -(m.m1 + m.m2) * m.g * m.l1 + m.m2 * m.g * m.l2;  // V(0, pi)
@@ -33,32 +29,24 @@ bool flip_impossible(const model& m, double phi0, double gamma0) {
 double flip_time(const model& m, double phi0, double gamma0, double t_max, double tol) {
     constexpr double pi = std::numbers::pi;
     if (flip_impossible(m, phi0, gamma0)) return -1;
-    const double_rhs sys = make_double_rhs(m);
-    auto stepper = odeint::make_dense_output(tol, tol, odeint::runge_kutta_dopri5<state4>());
-    stepper.initialize(state4{phi0, 0, gamma0, 0}, 0.0, 1e-3);
     auto excess = [](const state4& x) { return std::max(std::fabs(x[0]), std::fabs(x[2])) - pi; };
-    std::size_t steps = 0;
-    while (stepper.current_time() < t_max) {
-        const auto [t0, t1] = stepper.do_step(sys);
-        if (++steps > 50'000'000) throw numeric_error("flip map: more than 5e7 steps for one start");
-        const state4& x = stepper.current_state();
-        if (!std::isfinite(x[0]) || !std::isfinite(x[2])) throw numeric_error(fmt::format("flip map: NaN at t = {} s", t1));
-        if (excess(x) >= 0) {
-            state4 probe;
-            auto f = [&](double t) {
-                stepper.calc_state(t, probe);
-                return excess(probe);
-            };
+    return with_free_steps<4>(search_method(m, tol), make_double_rhs(m), tol, integrate_options{}.max_steps, [&](auto& run) {
+        run.start(state4{phi0, 0, gamma0, 0}, 0.0);
+        while (run.time() < t_max) {
+            run.step();
+            if (excess(run.current()) < 0) continue;
+            const double t0 = run.previous_time(), t1 = run.time();
+            auto f = [&](double t) { return excess(run.at(t)); };
             const double f0 = f(t0);
-            if (f0 >= 0) return t0 <= t_max ? t0 : -1;
+            if (f0 >= 0) return t0 <= t_max ? t0 : -1.0;
             std::uintmax_t iters = 60;
-            const auto r = boost::math::tools::toms748_solve(f, t0, t1, f0, excess(x),
+            const auto r = boost::math::tools::toms748_solve(f, t0, t1, f0, excess(run.current()),
                                                              boost::math::tools::eps_tolerance<double>(40), iters);
             const double t = 0.5 * (r.first + r.second);
-            return t <= t_max ? t : -1;
+            return t <= t_max ? t : -1.0;
         }
-    }
-    return -1;
+        return -1.0;
+    });
 }
 
 double flip_map_angle(int size, int index) {

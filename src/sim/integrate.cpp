@@ -12,6 +12,7 @@
 
 #include "sim/dop853.hpp"
 #include "sim/dopri5.hpp"
+#include "sim/free_steps.hpp"
 #include "sim/rosenbrock4.hpp"
 
 #include <array>
@@ -67,41 +68,6 @@ bool has_dense_output(method m) { return m == method::dopri5 || m == method::dop
 
 namespace {
 
-template <class State> bool finite(const State& x) {
-    for (const auto v : x)
-        if (!std::isfinite(v)) return false;
-    return true;
-}
-
-// The first step every adaptive driver tries, s (the controllers adjust it from there).
-constexpr double first_step = 1e-3;
-
-// Guards shared by every driver: step count, step-size underflow, non-finite states.
-struct run_guard {
-    method how;
-    std::size_t max_steps;
-    std::size_t steps = 0;
-
-    void step_taken(double t, double dt) {
-        if ((steps & 0xFFFF) == 0) throw_if_interrupted();
-        if (++steps > max_steps)
-            throw numeric_error(fmt::format(
-                "{}: more than {} steps needed to reach t = {} s; raise the limit (--max-steps) "
-                "or loosen the tolerance",
-                to_string(how), max_steps, t));
-        if (!(std::fabs(dt) > 64.0 * std::numeric_limits<double>::epsilon() * std::fmax(1.0, std::fabs(t))))
-            throw numeric_error(fmt::format(
-                "{}: step size underflow (dt = {:g} s) at t = {} s: the equations are too stiff "
-                "or singular there for this method",
-                to_string(how), dt, t));
-    }
-    template <class State> void check(const State& x, double t) const {
-        if (!finite(x))
-            throw numeric_error(fmt::format(
-                "{}: the state became NaN or infinite at t = {} s", to_string(how), t));
-    }
-};
-
 // A method with dense output (dopri5, dop853, rosenbrock4): free steps, samples from the
 // interpolant. The stepper may already have stepped (a continued run): samples inside its last
 // step come from that step's interpolant. `store(i, state)` keeps sample i.
@@ -121,11 +87,7 @@ void sample_dense(Stepper& stepper, double tol, std::span<const double> times, r
             ++i;
         }
         if (i == times.size()) return;
-        if (!stepper.do_step())
-            throw numeric_error(fmt::format("{} at tolerance {:g}: 500 step-size reductions in a row at t = {} s (dt = {:g} s)",
-                                            to_string(guard.how), tol, stepper.current_time(), stepper.current_time_step()));
-        guard.step_taken(stepper.current_time(), stepper.current_time() - stepper.previous_time());
-        guard.check(stepper.current_state(), stepper.current_time());
+        guarded_step(stepper, tol, guard);
     }
 }
 

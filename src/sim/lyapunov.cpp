@@ -2,12 +2,9 @@
 
 #include "core/error.hpp"
 #include "sim/dual.hpp"
+#include "sim/free_steps.hpp"
 #include "sim/models.hpp"
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12 on odeint's steppers
-#endif
-#include <boost/numeric/odeint.hpp>
 
 #include <array>
 #include <cmath>
@@ -17,10 +14,7 @@
 
 namespace kyvadlo::sim {
 
-namespace odeint = boost::numeric::odeint;
-
 namespace {
-
 
 using state8 = std::array<double, 8>;
 
@@ -38,12 +32,10 @@ struct variational_rhs {
     }
 };
 
-template <class State, class Sys>
-void advance(Sys sys, State& x, double t0, double t1, double tol) {
-    auto stepper = odeint::make_controlled(tol, tol, odeint::runge_kutta_dopri5<State>());
-    odeint::integrate_adaptive(stepper, sys, x, t0, t1, std::min(1e-3, t1 - t0));
-    for (double v : x)
-        if (!std::isfinite(v)) throw numeric_error(fmt::format("lyapunov: the state became NaN before t = {} s", t1));
+// The state at t1 of a run restarted at (x, t0), trying its last step size first.
+template <class Run> typename Run::state restart(Run& run, const typename Run::state& x, double t0, double t1) {
+    run.start(x, t0, std::min(run.steps() ? run.step_size() : first_step, t1 - t0));
+    return run.advance_to(t1);
 }
 
 double norm4(const double* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]); }
@@ -62,34 +54,43 @@ lyapunov_result largest_lyapunov(const model& m, const initial_state& s, const l
     r.tol = o.tol;
     const int n = int(std::ceil(o.t_end / o.renormalise - 1e-9));
     double sum = 0;
+    const method how = search_method(m, o.tol);
+    const std::size_t max_steps = integrate_options{}.max_steps;
     if (o.how == lyapunov_method::variational) {
-        state8 y{s.phi0, s.dphi0, s.gamma0, s.dgamma0, 1, 1, 1, 1};
-        for (int i = 4; i < 8; ++i) y[std::size_t(i)] /= 2.0;  // a unit tangent vector
-        for (int k = 0; k < n; ++k) {
-            const double t0 = k * o.renormalise, t1 = std::min(o.t_end, (k + 1) * o.renormalise);
-            advance(variational_rhs{f}, y, t0, t1, o.tol);
-            const double g = norm4(&y[4]);
-            sum += std::log(g);
-            for (int i = 4; i < 8; ++i) y[std::size_t(i)] /= g;
-            r.t.push_back(t1);
-            r.running.push_back(sum / t1);
-        }
+        with_free_steps<8>(how, variational_rhs{f}, o.tol, max_steps, [&](auto& run) {
+            state8 y{s.phi0, s.dphi0, s.gamma0, s.dgamma0, 1, 1, 1, 1};
+            for (int i = 4; i < 8; ++i) y[std::size_t(i)] /= 2.0;  // a unit tangent vector
+            for (int k = 0; k < n; ++k) {
+                const double t0 = k * o.renormalise, t1 = std::min(o.t_end, (k + 1) * o.renormalise);
+                y = restart(run, y, t0, t1);  // the tangent vector renormalised: a new start
+                const double g = norm4(&y[4]);
+                sum += std::log(g);
+                for (int i = 4; i < 8; ++i) y[std::size_t(i)] /= g;
+                r.t.push_back(t1);
+                r.running.push_back(sum / t1);
+            }
+        });
     } else {
-        state4 x{s.phi0, s.dphi0, s.gamma0, s.dgamma0};
-        state4 y = x;
-        for (int i = 0; i < 4; ++i) y[std::size_t(i)] += 0.5 * o.d0;  // |y - x| = d0
-        for (int k = 0; k < n; ++k) {
-            const double t0 = k * o.renormalise, t1 = std::min(o.t_end, (k + 1) * o.renormalise);
-            advance(f, x, t0, t1, o.tol);
-            advance(f, y, t0, t1, o.tol);
-            double diff[4];
-            for (int i = 0; i < 4; ++i) diff[i] = y[std::size_t(i)] - x[std::size_t(i)];
-            const double d = norm4(diff);
-            sum += std::log(d / o.d0);
-            for (int i = 0; i < 4; ++i) y[std::size_t(i)] = x[std::size_t(i)] + o.d0 * diff[i] / d;
-            r.t.push_back(t1);
-            r.running.push_back(sum / t1);
-        }
+        with_free_steps<4>(how, f, o.tol, max_steps, [&](auto& reference) {
+            with_free_steps<4>(how, f, o.tol, max_steps, [&](auto& nearby) {
+                const state4 x0{s.phi0, s.dphi0, s.gamma0, s.dgamma0};
+                state4 y = x0;
+                for (int i = 0; i < 4; ++i) y[std::size_t(i)] += 0.5 * o.d0;  // |y - x| = d0
+                reference.start(x0, 0.0);  // one run throughout: only the nearby one is moved
+                for (int k = 0; k < n; ++k) {
+                    const double t0 = k * o.renormalise, t1 = std::min(o.t_end, (k + 1) * o.renormalise);
+                    const state4 x = reference.advance_to(t1);
+                    y = restart(nearby, y, t0, t1);
+                    double diff[4];
+                    for (int i = 0; i < 4; ++i) diff[i] = y[std::size_t(i)] - x[std::size_t(i)];
+                    const double d = norm4(diff);
+                    sum += std::log(d / o.d0);
+                    for (int i = 0; i < 4; ++i) y[std::size_t(i)] = x[std::size_t(i)] + o.d0 * diff[i] / d;
+                    r.t.push_back(t1);
+                    r.running.push_back(sum / t1);
+                }
+            });
+        });
     }
     r.lambda_max = r.running.back();
     return r;

@@ -23,7 +23,7 @@ struct lyapunov_options {
     double t_end = 100;        // s
     double renormalise = 0.5;  // s between renormalisations
     double d0 = 1e-8;          // initial separation (two trajectories), in state units
-    double tol = 1e-10;        // dopri5 tolerance
+    double tol = 1e-10;        // local error tolerance per step, absolute (dop853)
 };
 
 lyapunov_result largest_lyapunov(const model& m, const initial_state& s, const lyapunov_options& o);
