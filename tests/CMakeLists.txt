@@ -81,3 +81,13 @@ add_test(NAME determinism
          COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/references/test_determinism.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The documentation: links and images resolve, the README's commands are CI's, and docs/cli.md
+# is what scripts/cli-doc.sh writes from the CLI's own help (regenerate it after changing an option).
+add_test(NAME docs
+         COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME docs-cli
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cli-doc.sh --check $<TARGET_FILE:kyvadlo>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# The documentation tells the truth about the repository: every relative link and image in
+# README.md and docs/*.md names a file that exists (anchors are not checked), the README's
+# quick-start test command is the one .ci/run runs, and the scene file the README shows is
+# docs/examples/first-figure.toml, which renders. Run from the repository root; KYVADLO is the
+# built kyvadlo (optional: without it the example is not rendered).
+#   bash tests/docs/test_docs.sh [ROOT]
+set -u
+root=${1:-.}
+cd "$root" || exit 2
+fail=0 pass=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
+
+# --- relative links and images resolve
+links=$(python3 - README.md docs/*.md <<'PY'
+import re, sys, os
+for path in sys.argv[1:]:
+    text = open(path, encoding="utf-8").read()
+    text = re.sub(r"^```.*?^```", "", text, flags=re.S | re.M)   # fenced code
+    text = re.sub(r"^(    |\t).*$", "", text, flags=re.M)          # indented code
+    text = re.sub(r"`[^`\n]*`", "", text)                           # inline code
+    for m in re.finditer(r"!?\[[^\]]*\]\(([^)\s]+)(?:\s+\"[^\"]*\")?\)", text):
+        target = m.group(1)
+        if re.match(r"^[a-z][a-z0-9+.-]*:", target) or target.startswith("#"):
+            continue  # a URL or an anchor in the same file
+        file = target.split("#", 1)[0]
+        print(f"{path}\t{target}\t{os.path.normpath(os.path.join(os.path.dirname(path), file))}")
+PY
+) || { bad "could not read the Markdown files"; links=""; }
+n=0
+while IFS=$'\t' read -r from target resolved; do
+    [ -n "$from" ] || continue
+    n=$((n + 1))
+    if [ -e "$resolved" ]; then ok; else bad "$from: link '$target' names '$resolved', which does not exist"; fi
+done <<<"$links"
+[ "$n" -gt 0 ] || bad "no relative links found in README.md and docs/*.md"
+
+# --- the README's quick-start test command is what CI runs first
+ci_first=$(grep -Ev '^\s*(#|$|set |cd )' .ci/run | head -1)
+[ -n "$ci_first" ] || bad ".ci/run runs no command"
+quick=$(awk '/^## Quick start/ {on = 1; next} on && /^## / {on = 0} on' README.md)
+if printf '%s\n' "$quick" | grep -qxF "    $ci_first"; then ok; else
+    bad "README.md's quick start does not show .ci/run's command '$ci_first' as a command line"; fi
+
+# --- the README's scene file is the example file
+shown=$(awk '/^```toml$/ {on = 1; next} on && /^```$/ {exit} on' README.md)
+if [ "$shown" = "$(cat docs/examples/first-figure.toml)" ]; then ok; else
+    bad "the scene file in README.md differs from docs/examples/first-figure.toml"; fi
+if [ -n "${KYVADLO:-}" ]; then
+    tmp=$(mktemp -d)
+    if "$KYVADLO" render docs/examples/first-figure.toml --lang en --format png --dpi 30 -o "$tmp" --quiet && [ -s "$tmp/first-figure.png" ]; then
+        ok; else bad "docs/examples/first-figure.toml does not render"; fi
+    rm -rf "$tmp"
+fi
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
