@@ -20,7 +20,7 @@ fi
 [ ${#peer[@]} -gt 0 ] || exit 0
 chaotic=$(grep -l chaotic "$tmp"/cases/case-*.json)
 # Timed by bash's own clock: $(date +%s.%N) after a command added the start of a date process
-# (about 1 ms here) to every run, a quarter of kyvadlo's whole process.
+# (about a millisecond) to every run, a large part of kyvadlo's whole process.
 median_s() {  # command...: the median wall time of 5 whole-process runs, s
     for _ in 1 2 3 4 5; do
         local start end

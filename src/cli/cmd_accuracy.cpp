@@ -227,7 +227,7 @@ std::string closed_form_table() {
                             start{"175 deg", 175 * deg, 0}, start{"179.99 deg", 179.99 * deg, 0},
                             start{"rotating, v0 = 2.5 w", 0, 2.5 * m.omega()}}) {
         const sim::simple_exact ex(m.g / m.l, st.phi0, st.v0);
-        // The two ways alternate, run by run: this machine's speed drifts from minute to minute.
+        // The two ways alternate, run by run: a machine's speed can drift from minute to minute.
         std::vector<sim::state2> x[2] = {std::vector<sim::state2>(times.size()), std::vector<sim::state2>(times.size())};
         std::vector<double> runs[2];
         std::size_t harmonics = 0;

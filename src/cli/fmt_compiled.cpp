@@ -1,7 +1,6 @@
 // libfmt's compiled part, built into `kyvadlo` itself (CMakeLists.txt): Debian ships libfmt
 // shared only, and the shared library would bring the shared C++ runtime with it, whose load
-// and relocation cost a whole `kyvadlo simulate` process 0.3-0.6 ms of 3.1-3.3 on a calm
-// machine and 2-3 ms of 6.4-8.8 on a loaded one (perf stat -r 30, alternating). fmt 9's header
+// and relocation are a sizeable part of a short `kyvadlo simulate` process. fmt 9's header
 // format-inl.h holds the library's functions; the
 // templates that format.h declares extern are instantiated here for char, as the library does.
 #include <fmt/format-inl.h>

@@ -4,7 +4,7 @@
 //
 // This executable links only the simulation stage: `period`, `simulate` and `stability` run
 // here and start in a few milliseconds (the whole renderer links ~150 shared libraries, Cairo,
-// Pango and libav* among them, which cost 30 ms to load before main). Every other command line
+// Pango and libav* among them, which take far longer to load before main). Every other command line
 // is handed, unchanged, to kyvadlo-full beside this executable.
 #include "cli/commands.hpp"
 #include "cli/run.hpp"

@@ -1,9 +1,9 @@
 // Large, long-lived buffers (a video frame's image surface, its luma plane) straight from the
-// kernel, in transparent huge pages where it offers them: on the 2-core virtual machine a fresh
-// 4 KB page costs about 13 us to fault in (64 MB: 212 ms), a 2 MB page about 0.5 ms (64 MB:
-// 4 ms), so a 1080p surface is ready in 2 ms instead of 27. Only sizes within a sixteenth of a
-// whole number of 2 MB pages are mapped so (a 1080p frame's 8.3 MB surface and its 2.07 MB luma
-// plane; resident memory grows by what is rounded up, 1 % there); the rest come from calloc.
+// kernel, in transparent huge pages where it offers them: faulting in a fresh buffer page by
+// 4 KB page costs far more than by 2 MB page, and a 1080p frame's buffers are megabytes. Only
+// sizes within a sixteenth of a whole number of 2 MB pages are mapped so (a 1080p frame's 8.3 MB
+// surface and its 2.07 MB luma plane), so that resident memory grows by little for what is
+// rounded up; the rest come from calloc.
 #pragma once
 
 #include <cstddef>

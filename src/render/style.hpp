@@ -12,7 +12,7 @@ namespace kyvadlo::render {
 struct style {
     std::string name = "default";
     // Text
-    std::string font_family = "CMU Serif";  // Pango family; must have Greek (see NOTES.md)
+    std::string font_family = "CMU Serif";  // Pango family; must have Greek (docs/scenes.md)
     double font_size_pt = 10.0;             // axis labels and legend, pt
     double tick_font_size_pt = 9.0;         // tick labels, pt
     double title_font_size_pt = 11.0;       // panel titles, pt

@@ -184,8 +184,8 @@ render::point bob2(const sim::model& m, const sim::state4& x) {
     return {b.x + m.l2 * std::sin(x[2]), b.y - m.l2 * std::cos(x[2])};
 }
 
-// A fading trail: the last `n` positions split into alpha bins (one path per bin, not per
-// segment: NOTES.md measured 0.7 ms against 2-2.6 ms a frame).
+// A fading trail: the last `n` positions split into alpha bins, one path per bin rather than
+// per segment, since Cairo's cost grows with the number of paths stroked.
 void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width) {
     const int bins = 16;
     const std::size_t n = pts.size();
@@ -566,8 +566,8 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     const long long n = end - first;  // frames this render writes
     const int workers = req.workers > 0 ? req.workers : cores();  // at most
     // Frames the workers may finish ahead of the encoder: one for each worker running is enough
-    // for the encoder never to wait on a worker that could have drawn ahead (measured: the same
-    // frame rate as with two more, which cost 6 MB of frames at 1080p). At most:
+    // for the encoder never to wait on a worker that could have drawn ahead; more would only
+    // hold more frames in memory. At most:
     const long long capacity = workers;
     // Frame times exactly k * den / num; the workers can be capacity + workers frames apart.
     const animation an(sc, capacity + workers, cores());

@@ -36,8 +36,8 @@ public:
 
     // One accepted step (rejected tries are retried with a smaller dt, as odeint does); returns
     // false where 500 tries in a row were rejected.
-    // flatten: the six right-hand sides inlined (GCC declines the double pendulum's by size; inlined,
-    // its integrations take 16-20 % less: 84 -> 67 us for the regular case at 1e-6).
+    // flatten: the six right-hand sides inlined (GCC declines the double pendulum's by size, and
+    // its integrations are markedly faster inlined).
     [[gnu::flatten]] bool do_step() {
         constexpr double b21 = 1.0 / 5, a2 = 1.0 / 5, a3 = 3.0 / 10, a4 = 4.0 / 5, a5 = 8.0 / 9;
         constexpr double b31 = 3.0 / 40, b32 = 9.0 / 40;

@@ -4,7 +4,7 @@
 //
 // Why not Boost.Math: ellint_1(k) takes k, and k = sin(phi0/2) rounds away the digits of
 // k' = cos(phi0/2) that K depends on near the separatrix (9 digits lost at 179.99 deg);
-// Boost 1.74's jacobi_elliptic returns dn 0.2-0.6 % off near u = K (mod 2K). See NOTES.md.
+// Boost 1.74's jacobi_elliptic returns dn 0.2-0.6 % off near u = K (mod 2K) (docs/numerics.md).
 #pragma once
 
 #include <vector>

@@ -60,9 +60,9 @@ private:
 // another, across as many calls as the caller likes (an animation's chunks of frames): what
 // simple_exact::at(span) computes for the same times, without starting afresh at every call.
 // Away from the separatrix the harmonics of the motion's nome series step by fixed rotations
-// (exact_series.hpp, 18-30 ns a sample from 10 to 90 deg on the 2-core machine); near it, where
-// the series would need more than 32 harmonics, the Jacobi functions step by their addition
-// theorems in long double, anchored afresh by the Landen descent every 32 samples (~60 ns).
+// (exact_series.hpp), the cheapest way; near it, where the series would need more than 32
+// harmonics, the Jacobi functions step by their addition theorems in long double, anchored
+// afresh by the Landen descent every 32 samples so that rounding does not accumulate.
 // The solution must outlive the sampler.
 class simple_exact_samples {
 public:

@@ -201,8 +201,8 @@ struct one_plain_step {
 };
 
 // Bulirsch-Stoer's partial step: a controlled sub-integration over [t, t + dt] with a copy of
-// the stepper, so the sample has the tolerance's accuracy. (odeint's bulirsch_stoer_dense_out
-// was measured at 1e-7 errors for tolerance 1e-11 at 170 deg; see the README.)
+// the stepper, so the sample has the tolerance's accuracy (odeint's bulirsch_stoer_dense_out
+// interpolates far less accurately than its tolerance).
 struct controlled_sub_run {
     template <class Controlled, class Sys, class State>
     void operator()(const Controlled& stepper, Sys& sys, State& x, double t, double dt) const {

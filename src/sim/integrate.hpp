@@ -11,8 +11,8 @@
 // - rkf78 takes free adaptive steps; a sample inside a step is computed by one extra rkf78 step
 //   of the partial length from the step's start (8th order, smaller than the step itself);
 // - bulirsch-stoer takes free adaptive steps; a sample inside a step is a controlled
-//   sub-integration from the step's start (odeint's bulirsch_stoer_dense_out interpolant was
-//   measured 1e4x less accurate than its tolerance, so it is not used);
+//   sub-integration from the step's start (odeint's bulirsch_stoer_dense_out interpolant is
+//   far less accurate than its tolerance, so it is not used);
 // - rk4 and symplectic take fixed steps t_n = n h; a sample is one partial step from t_n.
 #pragma once
 

@@ -163,17 +163,11 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
 method resolved_method(const model& m, method how, double tol) {
     if (how != method::automatic) return how;
     if (m.has_closed_form()) return method::exact;
-    // bench sim and bench accuracy: on the double pendulum dop853 costs half of dopri5's time
-    // or less at tolerances of 1e-8 and below (the scenes use 1e-10), and about the same at
-    // 1e-6. Where the damping is stiff an explicit step is bounded by stability (its cost grows
-    // with c, whatever the tolerance) while rosenbrock4's grows with tol^(-1/4): rosenbrock4 costs
-    // less from c = 10 w at tol 1e-8 (a fifth of dopri5's time at 1e-6, c = 20 w), from c ~ 30 w
-    // at 1e-10 (39 w: 0.12 against 0.15 ms; 20 w: even) and from c ~ 100 w at 1e-12 (99 w: 0.15
-    // against 0.19 ms; 60 w: 0.24 against 0.20), a thousandth of dopri5's time at c = 3e5 w;
-    // hence the bound 10 w (1e-8 / tol)^(1/4). Between 10 w and that bound dopri5 costs less.
-    // Under lighter damping dop853 costs less than dopri5 from 1e-9 down (0.5 w: 0.049 ms at
-    // 1e-12 with 5.9e-12 of error, dopri5 0.054 ms at 1e-10 with 5.0e-11), while at 1e-8 and
-    // looser dopri5 costs as little or less and keeps closer to its tolerance.
+    // The cheapest method for the tolerance (kyvadlo bench sim / bench accuracy compare them):
+    // dop853 for the double pendulum. Under stiff damping an explicit step is bounded by
+    // stability, its cost growing with c whatever the tolerance, while rosenbrock4's grows only
+    // as tol^(-1/4): hence rosenbrock4 from c = 10 w (1e-8 / tol)^(1/4), dopri5 between 10 w and
+    // that bound, and under lighter damping dop853 at tight tolerances, dopri5 at looser ones.
     if (m.is_double()) return method::dop853;
     const double stiff = 10.0 * std::fmax(1.0, std::pow(1e-8 / tol, 0.25));
     if (m.c >= stiff * m.omega()) return method::rosenbrock4;

@@ -120,8 +120,8 @@ encoder::encoder(const std::string& path, const encoder_options& o) : p_(std::ma
         if (mp4) {
             av_dict_set(&copts, "preset", o.preset.c_str(), 0);
             // Input frames x264 buffers ahead of its lookahead thread, 7 MB each at 1080p: by
-            // default as many as 4 here; 2 keep that thread as busy (measured: the same frame
-            // rate, where 1 cost 6 % and 0 15-25 %) for 14 MB less, and the same bytes out.
+            // default as many as 4; 2 keep that thread as busy for 14 MB less (fewer slow the
+            // encode), and the bytes out are the same.
             av_dict_set(&copts, "x264-params", "sync-lookahead=2", 0);
         } else {
             av_dict_set(&copts, "b", "0", 0);
