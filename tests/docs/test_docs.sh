@@ -2,8 +2,9 @@
 # The documentation tells the truth about the repository: every relative link and image in
 # README.md and docs/*.md names a file that exists (anchors are not checked), the README's
 # quick-start test command is the one .ci/run runs, and the scene file the README shows is
-# docs/examples/first-figure.toml, which renders. Run from the repository root; KYVADLO is the
-# built kyvadlo (optional: without it the example is not rendered).
+# docs/examples/first-figure.toml, which renders, as does every scene file shown in docs/*.md.
+# Run from the repository root; KYVADLO is the built kyvadlo (optional: without it nothing is
+# rendered).
 #   bash tests/docs/test_docs.sh [ROOT]
 set -u
 root=${1:-.}
@@ -51,6 +52,27 @@ if [ -n "${KYVADLO:-}" ]; then
     tmp=$(mktemp -d)
     if "$KYVADLO" render docs/examples/first-figure.toml --lang en --format png --dpi 30 -o "$tmp" --quiet && [ -s "$tmp/first-figure.png" ]; then
         ok; else bad "docs/examples/first-figure.toml does not render"; fi
+    # Every scene file shown in docs/*.md renders: the batch comparison renders a figure (or an
+    # animation's key frames) as PNG; writing them as new references into an empty folder exits
+    # 1 by design, an error in the scene exits 2.
+    python3 - "$tmp/blocks" docs/*.md <<'PY'
+import os, re, sys
+out = sys.argv[1]
+os.makedirs(out)
+for path in sys.argv[2:]:
+    blocks = re.findall(r"^```toml\n(.*?)^```", open(path, encoding="utf-8").read(), flags=re.S | re.M)
+    for i, b in enumerate(blocks, 1):
+        name = f"{os.path.splitext(os.path.basename(path))[0]}-{i}"
+        open(os.path.join(out, name + ".toml"), "w", encoding="utf-8").write(b)
+PY
+    for f in "$tmp"/blocks/*.toml; do
+        [ -e "$f" ] || break
+        name=$(basename "$f" .toml)
+        rc=0
+        "$KYVADLO" compare --scenes "$f" --references "$tmp/ref" -o "$tmp/work" --dpi 20 --update-references >"$tmp/log" 2>&1 || rc=$?
+        if [ "$rc" -eq 1 ] && ls "$tmp/ref/$name".* >/dev/null 2>&1; then ok; else
+            bad "the scene file shown as docs/${name%-*}.md's block ${name##*-} does not render: $(tail -1 "$tmp/log")"; fi
+    done
     rm -rf "$tmp"
 fi
 
