@@ -9,6 +9,10 @@ k=${1:-build/release/src/kyvadlo}
 [ -x "$k" ] || { echo "readme-images: '$k' is not an executable; build first (cmake --build --preset release)" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# The test suite's pinned fonts where the build has them, so other installed fonts never change
+# the pictures.
+fonts=$(dirname "$k")/../tests/fonts.conf
+[ -f "$fonts" ] && export FONTCONFIG_FILE="$(cd "$(dirname "$fonts")" && pwd)/fonts.conf"
 
 # The strip: three thesis figures, small.
 "$k" render scenes/thesis/fig-4-1.toml scenes/thesis/fig-4-2.toml scenes/thesis/fig-5-1.toml \
