@@ -108,7 +108,7 @@ void add_chaos_commands(CLI::App& app) {
     auto* ly = app.add_subcommand("lyapunov", "The double pendulum's largest Lyapunov exponent (1/s), its convergence, and the predictability horizon");
     add_model_options(*ly, l->model, true);
     ly->add_option("--t-end", l->t_end, "Duration, s")->capture_default_str();
-    ly->add_option("--tol", l->tol, "dopri5 tolerance")->capture_default_str();
+    ly->add_option("--tol", l->tol, "Local error tolerance per step of dop853, absolute (rad, rad/s)")->capture_default_str();
     ly->add_option("--renormalise", l->renorm, "Interval between renormalisations, s")->capture_default_str();
     ly->add_option("--method", l->method, "variational | two-trajectories")->capture_default_str();
     ly->add_option("--display-limit", l->limit, "The angle error a picture can show, for the predictability horizon (rad or deg)")->capture_default_str();
@@ -121,7 +121,7 @@ void add_chaos_commands(CLI::App& app) {
     add_model_options(*fl, f->model, false);
     fl->add_option("--size", f->size, "Starts per side (N x N)")->check(CLI::Range(2, 20000))->capture_default_str();
     fl->add_option("--t-max", f->t_max, "Longest time integrated, s (default 100 sqrt(l1/g))");
-    fl->add_option("--tol", f->tol, "dopri5 tolerance")->capture_default_str();
+    fl->add_option("--tol", f->tol, "Local error tolerance per step of dop853, absolute (rad, rad/s)")->capture_default_str();
     fl->add_option("--threads", f->threads, "Worker threads (default: one per core)")->check(CLI::Range(1, 256));
     fl->add_option("--lang", f->lang, "Label language of the figure: cs or en")->capture_default_str();
     fl->add_option("-o,--output", f->out, "FILE.csv (phi0,gamma0,t_flip; empty t_flip: no flip) or FILE.png/.svg/.pdf")->required();

@@ -1,5 +1,6 @@
 // Periods measured on a trajectory: upward crossings of a level by one state component,
-// located on dopri5's dense output and refined by a bracketing root finder (TOMS 748).
+// located on a dense output (dopri5 or dop853, sim/free_steps.hpp) and refined by a bracketing
+// root finder (TOMS 748).
 #pragma once
 
 #include "sim/params.hpp"
