@@ -68,13 +68,33 @@ add_library(kyvadlo_scene STATIC
   scene/build_figure.cpp
   scene/build_period.cpp
   scene/build_phase.cpp
+  scene/explain.cpp
+  scene/keys.cpp
   scene/limits.cpp
   scene/motion_states.cpp
   scene/render_scene.cpp
   scene/scene_parse.cpp
   scene/shards.cpp
   scene/style_file.cpp
-  scene/toml_reader.cpp)
+  scene/toml_reader.cpp
+  scene/panels/common.cpp
+  scene/panels/registry.cpp
+  scene/panels/double_pendulum.cpp
+  scene/panels/energy_surface.cpp
+  scene/panels/flip_map.cpp
+  scene/panels/linearized_portrait.cpp
+  scene/panels/lyapunov_convergence.cpp
+  scene/panels/lyapunov_energy.cpp
+  scene/panels/mode_shape.cpp
+  scene/panels/pendulum.cpp
+  scene/panels/period_curves.cpp
+  scene/panels/period_errors.cpp
+  scene/panels/period_trace.cpp
+  scene/panels/phase_point.cpp
+  scene/panels/phase_portrait.cpp
+  scene/panels/poincare.cpp
+  scene/panels/rig_double.cpp
+  scene/panels/rig_simple.cpp)
 target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render kyvadlo_video tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
 # Shard manifests carry the version: shards of another kyvadlo are refused.
 set_source_files_properties(scene/shards.cpp PROPERTIES COMPILE_DEFINITIONS KYVADLO_VERSION="${PROJECT_VERSION}")
@@ -106,7 +126,8 @@ add_executable(kyvadlo-full
   cli/cmd_bench.cpp
   cli/cmd_render.cpp
   cli/cmd_compare.cpp
-  cli/cmd_chaos.cpp)
+  cli/cmd_chaos.cpp
+  cli/cmd_explain.cpp)
 target_link_libraries(kyvadlo-full PRIVATE kyvadlo_cli_sim kyvadlo_scene kyvadlo_compare Threads::Threads kyvadlo_options)
 target_compile_definitions(kyvadlo-full PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

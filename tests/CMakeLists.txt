@@ -33,11 +33,19 @@ add_executable(kyvadlo_render_tests
   render/test_tile_damage.cpp
   render/test_surface.cpp
   render/test_ticks.cpp
-  scene/test_scene_parse.cpp
   compare/test_metrics.cpp)
-target_link_libraries(kyvadlo_render_tests PRIVATE kyvadlo_scene kyvadlo_compare doctest::doctest kyvadlo_options)
+target_link_libraries(kyvadlo_render_tests PRIVATE kyvadlo_render kyvadlo_compare doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_render_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_render_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
+
+# The scene stage: the parser and the key declarations it reads.
+add_executable(kyvadlo_scene_tests
+  main.cpp
+  scene/test_scene_parse.cpp
+  scene/test_scene_keys.cpp)
+target_link_libraries(kyvadlo_scene_tests PRIVATE kyvadlo_scene doctest::doctest kyvadlo_options)
+target_compile_definitions(kyvadlo_scene_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(kyvadlo_scene_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
 
 # The command line, end to end: exit codes, formats, messages.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
@@ -98,4 +106,8 @@ add_test(NAME docs
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME docs-cli
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cli-doc.sh --check $<TARGET_FILE:kyvadlo>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# docs/scene-keys.md is what scripts/scene-keys-doc.sh writes from the parser's declarations.
+add_test(NAME docs-scene-keys
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/scene-keys-doc.sh --check $<TARGET_FILE:kyvadlo>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

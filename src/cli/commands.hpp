@@ -13,6 +13,7 @@ void add_accuracy_bench(CLI::App& bench);  // under `bench`
 void add_render_commands(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_chaos_commands(CLI::App& app);
+void add_explain_command(CLI::App& app);
 
 // Set by a command whose outcome is not an error but not success either (compare: 1).
 extern int exit_status;

@@ -1,4 +1,5 @@
 // Style files: styles/NAME.toml, every key a field of render::style.
+#include "scene/keys.hpp"
 #include "scene/scene.hpp"
 #include "scene/style_reader.hpp"
 #include "scene/toml_reader.hpp"
@@ -11,11 +12,7 @@
 namespace kyvadlo::scene {
 
 const std::vector<std::string>& style_keys() {
-    static const std::vector<std::string> keys{
-        "name", "font_family", "font_size", "tick_font_size", "title_font_size", "background",
-        "foreground", "grid_color", "palette", "dashes", "highlight", "colormap", "line_width",
-        "highlight_width", "axis_width", "grid_width", "tick_length", "arrow_size", "grid",
-        "margin", "panel_gap"};
+    static const std::vector<std::string> keys = key_names(style_table().keys);
     return keys;
 }
 

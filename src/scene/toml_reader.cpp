@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -82,8 +83,27 @@ table_reader::table_reader(const toml::table& t, std::string file, std::string c
     }
 }
 
-bool table_reader::has(std::string_view key) const { return t_->contains(key); }
-const toml::node* table_reader::node(std::string_view key) const { return t_->get(key); }
+namespace {
+thread_local key_observer observer_;
+}  // namespace
+
+void set_key_observer(key_observer observer) { observer_ = std::move(observer); }
+
+void table_reader::note(std::string_view key) const {
+    if (std::find(keys_.begin(), keys_.end(), key) == keys_.end())
+        throw std::logic_error(fmt::format("{}: the parse looks up '{}', which the table does not declare", context_, key));
+    if (observer_) observer_(context_, key);
+}
+
+bool table_reader::has(std::string_view key) const {
+    note(key);
+    return t_->contains(key);
+}
+
+const toml::node* table_reader::node(std::string_view key) const {
+    note(key);
+    return t_->get(key);
+}
 
 file_loc table_reader::where(std::string_view key) const {
     if (const auto* n = node(key)) return location_of(file_, *n);

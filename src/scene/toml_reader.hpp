@@ -7,6 +7,7 @@
 
 #include <toml++/toml.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,6 +25,12 @@ file_loc location_of(const std::string& file, const toml::node& n);
 
 // The closest of `candidates` to `word` by edit distance, if it is close enough to suggest.
 std::optional<std::string> did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
+
+// Told of every key a table_reader looks up, with the reader's context ("[[panel]] 2",
+// "[[panel]] 2.x"): the tests check that the parse reads exactly the declared keys. None by
+// default; set per thread.
+using key_observer = std::function<void(const std::string& context, std::string_view key)>;
+void set_key_observer(key_observer observer);
 
 class table_reader {
 public:
@@ -52,6 +59,7 @@ public:
     std::optional<table_reader> table(std::string_view key, std::vector<std::string> keys) const;
 
     const std::string& file() const { return file_; }
+    const std::string& context() const { return context_; }
     const std::string& lang() const { return lang_; }
     file_loc where(std::string_view key) const;
 
@@ -59,6 +67,9 @@ private:
     const toml::table* t_;
     std::string file_, context_, lang_;
     std::vector<std::string> keys_;
+
+    // A lookup of a key the table does not declare is a bug in the parse (std::logic_error).
+    void note(std::string_view key) const;
 };
 
 }  // namespace kyvadlo::scene

@@ -1,0 +1,107 @@
+// The top-level tables' keys; the panel kinds declare theirs in panels/.
+#include "scene/keys.hpp"
+
+namespace kyvadlo::scene {
+
+std::vector<std::string> key_names(const std::vector<key_decl>& keys) {
+    std::vector<std::string> n;
+    for (const auto& k : keys) n.push_back(k.name);
+    return n;
+}
+
+const key_decl* find_key(const std::vector<key_decl>& keys, std::string_view name) {
+    for (const auto& k : keys)
+        if (k.name == name) return &k;
+    return nullptr;
+}
+
+const table_decl& scene_table() {
+    static const table_decl t{
+        "scene", "The figure's title, output name, style, page size, resolution and formats.",
+        {{"name", "string", "", "the file's stem", "a plain file name: no / or \\, not starting with .", "base name of the outputs"},
+         {"title", "text", "", "\"\"", "", "the document's title (PDF metadata)"},
+         {"style", "string", "", "\"thesis\"", "a style in styles/ (kyvadlo list) or a path ending in .toml",
+          "the look; --style replaces it"},
+         {"size", "[width, height] of page lengths", "pt", "[425.2, 255.1] pt (15 × 9 cm)", "each 36 pt to 14400 pt",
+          "the page size of a figure (an animation's page is its video frame)"},
+         {"dpi", "resolution", "dpi", "300", "10 to 2400", "the PNG's resolution; --dpi replaces it"},
+         {"formats", "array of strings", "", "[\"svg\", \"pdf\", \"png\"]", "svg, pdf, png, ps, eps",
+          "what render writes; --format replaces it"}}};
+    return t;
+}
+
+const table_decl& video_table() {
+    static const table_decl t{
+        "video", "Makes the scene an animation: frame size, rate, duration and encoding.",
+        {{"size", "[width, height] of integers", "pixels", "[1280, 720]", "even, 16 to 7680 × 4320", "the frame size"},
+         {"fps", "integer, or [numerator, denominator]", "frames/s", "30", "1 to 240 frames/s; e.g. [30000, 1001] for 29.97",
+          "the frame rate, kept exact"},
+         {"duration", "time", "s", "5 s", "at least one frame; at most --max-frames frames",
+          "the video's length; frames = duration × fps, rounded"},
+         {"crf", "integer", "", "20", "0 to 51", "the encoder's constant rate factor: lower is better and larger"},
+         {"preset", "string", "", "\"veryfast\"", "ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, veryslow",
+          "the encoder's speed against size"},
+         {"format", "string", "", "\"mp4\"", "mp4, webm, png", "H.264 in MP4, VP9 in WebM, or a numbered PNG sequence; --format replaces it"}}};
+    return t;
+}
+
+const table_decl& model_table() {
+    static const table_decl t{
+        "model", "The pendulum: the equations and their parameters (default: the simple pendulum, l = 1 m, g = 9.8 m/s²).",
+        {{"kind", "string", "", "\"simple\"", "linear, linear-damped, simple, damped, double", "the equations"},
+         {"l", "length", "m", "1 m", "1e-6 to 1e6 m", "the single pendulum's length"},
+         {"g", "acceleration", "m/s²", "9.8 m/s²", "1e-6 to 1e6 m/s²", "gravity"},
+         {"c", "rate", "1/s", "0", "0 to 1e6 1/s; only with linear-damped or damped", "damping: φ̈ + cφ̇ + ..."},
+         {"m1", "mass", "kg", "1 kg", "1e-9 to 1e9 kg", "the double pendulum's upper bob"},
+         {"m2", "mass", "kg", "1 kg", "1e-9 to 1e9 kg", "the double pendulum's lower bob"},
+         {"l1", "length", "m", "1 m", "1e-6 to 1e6 m", "the double pendulum's upper arm"},
+         {"l2", "length", "m", "1 m", "1e-6 to 1e6 m", "the double pendulum's lower arm"}}};
+    return t;
+}
+
+const table_decl& style_table() {
+    const auto width = [](std::string name, std::string lo, std::string meaning) {
+        return key_decl{std::move(name), "page length", "pt", "the style's", std::move(lo), std::move(meaning)};
+    };
+    const auto colour = [](std::string name, std::string meaning) {
+        return key_decl{std::move(name), "colour", "", "the style's", "\"#rrggbb\" or \"#rrggbbaa\"", std::move(meaning)};
+    };
+    static const table_decl t{
+        "style", "Fields that override the scene's named style (styles/*.toml hold the same keys).",
+        {{"name", "string", "", "the style's", "", "the style's name"},
+         {"font_family", "string", "", "the style's", "a Pango font family with Greek", "the text's font"},
+         width("font_size", "2 to 200 pt", "axis labels and legends"),
+         width("tick_font_size", "2 to 200 pt", "tick labels"),
+         width("title_font_size", "2 to 200 pt", "panel titles"),
+         colour("background", "the page"),
+         colour("foreground", "axes and text"),
+         colour("grid_color", "grid lines"),
+         {"palette", "array of colours", "", "the style's", "not empty", "the series' colours, in order, cycled"},
+         {"dashes", "array of dash arrays", "pt", "the style's", "dash lengths > 0 pt; [] for solid",
+          "the series' dash patterns, cycled with the palette"},
+         colour("highlight", "highlighted curves (the separatrix)"),
+         {"colormap", "string", "", "the style's", "viridis, cividis, grey", "heat maps, colour bars and surfaces"},
+         width("line_width", "0.05 to 50 pt", "curves"),
+         width("highlight_width", "0.05 to 50 pt", "highlighted curves"),
+         width("axis_width", "0.05 to 50 pt", "axes"),
+         width("grid_width", "0.05 to 50 pt", "grid lines"),
+         width("tick_length", "0 to 50 pt", "major ticks (drawn inward)"),
+         width("arrow_size", "0.5 to 100 pt", "arrow heads along curves"),
+         {"grid", "boolean", "", "the style's", "", "grid lines at the major ticks"},
+         width("margin", "0 to 500 pt", "space around the figure"),
+         width("panel_gap", "0 to 500 pt", "space between panels")}};
+    return t;
+}
+
+const std::vector<key_decl>& top_level_keys() {
+    static const std::vector<key_decl> keys{
+        {"scene", "table", "", "", "", scene_table().summary},
+        {"model", "table", "", "", "", model_table().summary},
+        {"style", "table", "", "", "", style_table().summary},
+        {"panel", "array of tables", "", "required", "one or more [[panel]]", "what is drawn, where"},
+        {"video", "table", "", "", "", video_table().summary},
+    };
+    return keys;
+}
+
+}  // namespace kyvadlo::scene

@@ -1,0 +1,181 @@
+#include "scene/panels/common.hpp"
+
+#include "render/text.hpp"
+#include "sim/period.hpp"
+
+#include <algorithm>
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace kyvadlo::scene::panels {
+
+key_decl axis_key(std::string name, std::string quantity, std::string unit, std::string def) {
+    key_decl k{std::move(name), "table", "", std::move(def), "",
+               "the " + std::string(quantity) + " axis: its range, ticks, scale and label"};
+    k.keys = {
+        {"range", "[min, max], " + quantity, unit, "per kind (above)", "min < max; a log axis needs min > 0", "the axis's range"},
+        {"ticks", "string", "", "\"auto\"", "auto, pi, degrees", "tick labels: plain numbers, multiples of π, or degrees"},
+        {"scale", "string", "", "\"linear\"", "linear, log", "the axis's scale"},
+        {"label", "text", "", "per kind (above)", "Pango markup", "the axis label"},
+    };
+    return k;
+}
+
+key_decl x_phase_key() { return axis_key("x", "angle", "rad", "range [-3.5, 3.5] rad, label φ"); }
+key_decl y_phase_key() {
+    return axis_key("y", "angular velocity", "rad/s", "range [-3ω, 3ω] (ω = √(g/l), or √(g/l1)), label v");
+}
+
+key_decl legend_key() {
+    return {"legend", "string", "", "\"none\"", "none, top-left, top-right, bottom-left, bottom-right, outside-right",
+            "where the legend is drawn"};
+}
+
+axis_spec default_x(const sim::model&) {
+    return {-3.5, 3.5, render::axis_scale::linear, render::tick_kind::automatic, "<i>φ</i>"};
+}
+
+axis_spec default_y(const sim::model& m) {
+    const double w = m.is_double() ? std::sqrt(m.g / m.l1) : m.omega();
+    return {-3 * w, 3 * w, render::axis_scale::linear, render::tick_kind::automatic, "<i>v</i>"};
+}
+
+axis_spec period_x() {
+    return {0.0, 1.5707963267948966, render::axis_scale::linear, render::tick_kind::degrees, "<i>φ</i><sub>0</sub>"};
+}
+axis_spec period_y() { return {0.0, 1.0, render::axis_scale::linear, render::tick_kind::automatic, ""}; }
+
+key_decl period_x_key() {
+    auto k = axis_key("x", "amplitude", "rad", "range [0, 90°], degree ticks, label φ0");
+    k.keys[0].allowed = "0 <= min, max < 180°";
+    return k;
+}
+
+key_decl approximations_key() {
+    return {"approximations", "array of names", "", "[\"T0\", \"lima-arun\", \"bernoulli\"]",
+            "the names in numerics.md (kyvadlo period --help), or \"all\"", "which approximations are drawn"};
+}
+
+void read_approximations(const table_reader& r, panel_spec& p) {
+    std::vector<std::string> names;
+    for (const auto& a : sim::period_approximations()) names.emplace_back(a.name);
+    if (const auto* n = r.node("approximations")) {
+        const auto* arr = n->as_array();
+        if (!arr) r.fail("approximations", "expected an array of names");
+        for (const auto& e : *arr) {
+            if (!e.is_string()) r.fail_at(e, "approximations", "expected a name");
+            const std::string a(e.as_string()->get());
+            if (a == "all") {
+                for (const auto& nm : names) p.approximations.push_back(nm);
+                continue;
+            }
+            if (std::find(names.begin(), names.end(), a) == names.end()) {
+                const auto hint = did_you_mean(a, names);
+                r.fail_at(e, "approximations", fmt::format("unknown approximation '{}'{}; allowed: all, {}", a,
+                                                           hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
+                                                           fmt::join(names, ", ")));
+            }
+            p.approximations.push_back(a);
+        }
+    } else {
+        p.approximations = {"T0", "lima-arun", "bernoulli"};
+    }
+}
+
+key_decl tol_key() {
+    return {"tol", "number", "", "1e-8", "1e-14 to 1e-3", "the integration's absolute tolerance a step (dop853)"};
+}
+
+void read_chaos_common(const table_reader& r, panel_spec& p, const sim::model& m) {
+    if (!m.is_double()) r.fail("kind", "chaos panels need the double model");
+    p.tol = r.quantity("tol", quantity::plain, 1e-8, 1e-14, 1e-3);
+    // Fields another chaos kind reads keep the values they had when one parse served all four.
+    p.duration = 60.0;
+    p.count = 24;
+    p.size = 120;
+    p.t_max = 100 * std::sqrt(m.l1 / m.g);
+    p.energy = 0.0;
+    p.phi = p.gamma = 2.0;
+}
+
+key_decl trail_key() { return {"trail", "time", "s", "1 s", "0 to 60 s", "the length of the fading trail"}; }
+
+key_decl panel_model_key() {
+    return {"model", "string", "", "the scene's", "linear, linear-damped, simple, damped", "this panel's model instead of the scene's"};
+}
+
+key_decl sweep_key(std::string def, std::string allowed, std::string meaning) {
+    return {"sweep", "[from, to] of angles", "rad", std::move(def), std::move(allowed), std::move(meaning)};
+}
+
+void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup) {
+    try {
+        render::check_markup(markup);
+    } catch (const usage_error& e) {
+        r.fail(key, e.what());
+    }
+}
+
+axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q, axis_spec def) {
+    auto t = panel.table(key, {"range", "ticks", "label", "scale"});
+    if (!t) return def;
+    axis_spec a = def;
+    if (t->has("range")) {
+        const auto r = t->quantities("range", q);
+        if (r.size() != 2 || !(r[1] > r[0])) t->fail("range", "expected [min, max] with min < max");
+        a.min = r[0];
+        a.max = r[1];
+    }
+    const std::string ticks = t->choice("ticks", "auto", {"auto", "pi", "degrees"});
+    a.ticks = ticks == "pi" ? render::tick_kind::pi : ticks == "degrees" ? render::tick_kind::degrees : render::tick_kind::automatic;
+    a.scale = t->choice("scale", "linear", {"linear", "log"}) == "log" ? render::axis_scale::log : render::axis_scale::linear;
+    if (a.scale == render::axis_scale::log && !(a.min > 0)) t->fail("range", "a log axis needs min > 0");
+    a.label = t->text("label", a.label);
+    check_markup_at(*t, "label", a.label);
+    return a;
+}
+
+render::panel::legend_pos read_legend(const table_reader& r) {
+    const std::string v = r.choice("legend", "none", {"none", "top-left", "top-right", "bottom-left", "bottom-right", "outside-right"});
+    using lp = render::panel::legend_pos;
+    if (v == "top-left") return lp::top_left;
+    if (v == "top-right") return lp::top_right;
+    if (v == "bottom-left") return lp::bottom_left;
+    if (v == "bottom-right") return lp::bottom_right;
+    if (v == "outside-right") return lp::outside_right;
+    return lp::none;
+}
+
+std::array<double, 2> read_sweep(const table_reader& r) {
+    const auto sw = r.quantities("sweep", quantity::angle);
+    if (sw.size() != 2 || !(sw[0] > 0 && sw[1] > sw[0] && sw[1] < 3.14159265358979))
+        r.fail("sweep", "expected [from, to] amplitudes with 0 < from < to < 180 deg");
+    return {sw[0], sw[1]};
+}
+
+void read_motions(const table_reader& r, panel_spec& p, bool two, bool generated) {
+    const auto* n = r.node("starts");
+    if (!generated && (!n || !n->as_array() || n->as_array()->empty()))
+        r.fail("starts", two ? "expected [[phi0, dphi0, gamma0, dgamma0], ...]" : "expected [[phi0, dphi0], ...]");
+    if (n && n->as_array()) for (const auto& e : *n->as_array()) {
+        const auto* arr = e.as_array();
+        const std::size_t want = two ? 4 : 2;
+        if (!arr || arr->size() != want)
+            r.fail_at(e, "starts", two ? "expected [phi0, dphi0, gamma0, dgamma0]" : "expected [phi0, dphi0]");
+        std::array<double, 4> st{0, 0, 0, 0};
+        for (std::size_t k = 0; k < want; ++k)
+            st[k] = r.quantity_of(*arr->get(k), "starts", k % 2 == 0 ? quantity::angle : quantity::angular_velocity);
+        p.motions.push_back(st);
+    }
+}
+
+void read_panel_model(const table_reader& r, panel_spec& p, const sim::model& m) {
+    if (!r.has("model")) return;
+    p.model_kind = sim::parse_model_kind(r.choice("model", "simple", {"linear", "linear-damped", "simple", "damped"}));
+    if (m.is_double()) r.fail("model", "a single-pendulum model, with a single-pendulum scene model");
+}
+
+}  // namespace kyvadlo::scene::panels

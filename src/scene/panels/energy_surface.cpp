@@ -1,0 +1,41 @@
+#include "scene/panels/energy_surface.hpp"
+
+#include "scene/panels/common.hpp"
+
+namespace kyvadlo::scene::panels {
+
+namespace {
+void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    p.x = read_axis(r, "x", quantity::angle, p.x);
+    p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
+    const auto z = r.quantities("z", quantity::plain);
+    if (!z.empty() && (z.size() != 2 || !(z[1] > z[0]))) r.fail("z", "expected [min, max] with min < max");
+    p.z_min = z.empty() ? -m.omega() * m.omega() : z[0];
+    p.z_max = z.empty() ? 3 * m.omega() * m.omega() : z[1];
+    p.z_label = r.text("z_label", "<i>H</i>(<i>φ</i>, <i>v</i>)");
+    p.plane_label = r.text("plane_label", "<i>h</i> = <i>ω</i><sup>2</sup>");
+    check_markup_at(r, "z_label", p.z_label);
+    check_markup_at(r, "plane_label", p.plane_label);
+    p.azimuth = r.quantity("azimuth", quantity::plain, -37.5, -360, 360);
+    p.elevation = r.quantity("elevation", quantity::plain, 30, 0, 90);
+    if (m.kind != sim::model_kind::simple) r.fail("kind", "the energy surface is drawn for the simple model");
+}
+}  // namespace
+
+const panel_unit& energy_surface_unit() {
+    static const panel_unit u{panel_kind::energy_surface, false,
+        {"energy-surface", "The simple pendulum's energy H(φ, v) as a surface in 3-D, cut by the plane h = ω² (Figure 4.2).",
+         {x_phase_key(), y_phase_key(),
+          {"z", "[min, max] of numbers", "1/s²", "[-ω², 3ω²]", "min < max", "the height range"},
+          {"z_label", "text", "", "H(φ, v)", "Pango markup", "the height axis's label"},
+          {"plane_label", "text", "", "h = ω²", "Pango markup", "the plane's label"},
+          {"azimuth", "number", "degrees", "-37.5", "-360 to 360", "the view's direction"},
+          {"elevation", "number", "degrees", "30", "0 to 90", "the view's height"}},
+         "[[panel]]\nkind = \"energy-surface\"\nx = { range = [\"-pi\", \"pi\"], ticks = \"pi\" }\ny = { range = [-7, 7] }\n"
+         "z = [-10, 30]\nz_label = \"<i>H</i>\"\nplane_label = \"<i>h</i>\"\nazimuth = -37.5\nelevation = 30\n",
+         "img/fig-4-2.png"},
+        parse};
+    return u;
+}
+
+}  // namespace kyvadlo::scene::panels

@@ -1,0 +1,36 @@
+#include "scene/panels/lyapunov_convergence.hpp"
+
+#include "scene/panels/common.hpp"
+
+namespace kyvadlo::scene::panels {
+
+namespace {
+void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    p.x = read_axis(r, "x", quantity::time, p.x);
+    p.y = read_axis(r, "y", quantity::plain, p.y);
+    if (r.has("legend")) p.legend = read_legend(r);
+    read_chaos_common(r, p, m);
+    p.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
+    p.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
+    p.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
+}
+}  // namespace
+
+const panel_unit& lyapunov_convergence_unit() {
+    static const panel_unit u{panel_kind::lyapunov_convergence, false,
+        {"lyapunov-convergence",
+         "The running Lyapunov exponent of both methods (variational equations, two nearby trajectories) against time, for one "
+         "start of the double pendulum from rest.",
+         {axis_key("x", "time", "s", "range [-3.5, 3.5], label φ: give the time range"),
+          axis_key("y", "exponent", "1/s", "range [-3ω, 3ω], label v: give the exponents' range"),
+          {"phi", "angle", "rad", "2 rad", "-10 to 10 rad", "the upper arm's start, from rest"},
+          {"gamma", "angle", "rad", "2 rad", "-10 to 10 rad", "the lower arm's start, from rest"},
+          {"duration", "time", "s", "60 s", "1e-3 to 1e6 s", "the horizon"}, tol_key(), legend_key()},
+         "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"lyapunov-convergence\"\nphi = 2\ngamma = 2\nduration = \"10s\"\ntol = 1e-8\n"
+         "x = { range = [0, 10], label = \"<i>t</i> (s)\" }\ny = { range = [0, 4], label = \"<i>λ</i> (1/s)\" }\nlegend = \"top-right\"\n",
+         "../tests/references/lyapunov-convergence.png"},
+        parse};
+    return u;
+}
+
+}  // namespace kyvadlo::scene::panels

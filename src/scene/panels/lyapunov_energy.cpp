@@ -1,0 +1,35 @@
+#include "scene/panels/lyapunov_energy.hpp"
+
+#include "scene/panels/common.hpp"
+
+namespace kyvadlo::scene::panels {
+
+namespace {
+void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    p.x = read_axis(r, "x", quantity::plain, p.x);
+    p.y = read_axis(r, "y", quantity::plain, p.y);
+    read_chaos_common(r, p, m);
+    p.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
+    p.count = int(r.integer("count", 24, 1, 1000));
+    p.energies = r.quantities("energies", quantity::plain);
+    if (p.energies.size() != 2) r.fail("energies", "expected [min, max] energies in J");
+}
+}  // namespace
+
+const panel_unit& lyapunov_energy_unit() {
+    static const panel_unit u{panel_kind::lyapunov_energy, false,
+        {"lyapunov-energy",
+         "The double pendulum's largest Lyapunov exponent against the energy, the orbits started from φ = γ = 0 with φ̇ = γ̇.",
+         {axis_key("x", "energy", "J", "range [-3.5, 3.5], label φ: give the energy range"),
+          axis_key("y", "exponent", "1/s", "range [-3ω, 3ω], label v: give the exponents' range"),
+          {"energies", "[min, max] of numbers", "J", "required", "", "the energy range"},
+          {"count", "integer", "", "24", "1 to 1000", "energies in that range"},
+          {"duration", "time", "s", "60 s", "1e-3 to 1e6 s", "each exponent's horizon"}, tol_key()},
+         "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"lyapunov-energy\"\nenergies = [-15, 40]\ncount = 6\nduration = \"10s\"\n"
+         "tol = 1e-8\nx = { range = [-20, 45], label = \"<i>E</i> (J)\" }\ny = { range = [0, 3], label = \"<i>λ</i> (1/s)\" }\n",
+         "../tests/references/lyapunov-energy.png"},
+        parse};
+    return u;
+}
+
+}  // namespace kyvadlo::scene::panels

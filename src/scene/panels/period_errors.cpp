@@ -1,0 +1,36 @@
+#include "scene/panels/period_errors.hpp"
+
+#include "scene/panels/common.hpp"
+
+namespace kyvadlo::scene::panels {
+
+namespace {
+void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    p.x = read_axis(r, "x", quantity::angle, period_x());
+    p.y = read_axis(r, "y", quantity::plain, period_y());
+    if (r.has("legend")) p.legend = read_legend(r);
+    read_approximations(r, p);
+    p.exact = false;
+    p.markers = r.boolean("markers", false);
+    if (p.x.max >= 3.14159265358979) r.fail("x", "amplitudes must stay below 180 deg");
+    if (p.x.min < 0) r.fail("x", "amplitudes must be >= 0");
+    if (m.kind != sim::model_kind::simple) r.fail("kind", "period panels need the simple model");
+}
+}  // namespace
+
+const panel_unit& period_errors_unit() {
+    static const panel_unit u{panel_kind::period_errors, false,
+        {"period-errors", "The relative errors |T_approx/T - 1| of period approximations against the amplitude (Figure 4.4).",
+         {period_x_key(), axis_key("y", "relative error", "", "range [0, 1], no label; scale = \"log\" suits errors"),
+          approximations_key(),
+          legend_key(),
+          {"markers", "boolean", "", "false", "", "a different marker shape on each approximation, for black-and-white print"}},
+         "[[panel]]\nkind = \"period-errors\"\napproximations = [\"bernoulli\", \"lima-arun\", \"kidd-fogg\"]\n"
+         "x = { range = [\"1deg\", \"150deg\"], ticks = \"degrees\" }\ny = { range = [1e-7, 1], scale = \"log\", label = \"relative error\" }\n"
+         "legend = \"bottom-right\"\n",
+         "../tests/references/fig-4-4.png"},
+        parse};
+    return u;
+}
+
+}  // namespace kyvadlo::scene::panels

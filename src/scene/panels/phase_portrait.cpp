@@ -1,0 +1,65 @@
+#include "scene/panels/phase_portrait.hpp"
+
+#include "scene/panels/common.hpp"
+
+namespace kyvadlo::scene::panels {
+
+namespace {
+void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    p.x = read_axis(r, "x", quantity::angle, p.x);
+    p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
+    if (r.has("legend")) p.legend = read_legend(r);
+    p.trajectories = r.choice("curves", "levels", {"levels", "trajectories"}) == "trajectories";
+    p.levels = r.quantities("levels", quantity::plain);
+    p.level_count = int(r.integer("level_count", 12, 1, 500));
+    if (const auto* n = r.node("starts")) {
+        const auto* arr = n->as_array();
+        if (!arr) r.fail("starts", "expected an array of [phi0, dphi0] pairs");
+        for (const auto& e : *arr) {
+            const auto* pair = e.as_array();
+            if (!pair || pair->size() != 2) r.fail_at(e, "starts", "expected [phi0, dphi0], e.g. [\"30deg\", 0]");
+            p.starts.push_back({r.quantity_of(*pair->get(0), "starts", quantity::angle),
+                                r.quantity_of(*pair->get(1), "starts", quantity::angular_velocity)});
+        }
+    }
+    if (p.trajectories && p.starts.empty()) r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...]");
+    p.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);
+    p.separatrix = r.boolean("separatrix", false);
+    if (p.separatrix && m.kind != sim::model_kind::simple) r.fail("separatrix", "the separatrix exists for the simple model only");
+    p.arrows = int(r.integer("arrows", 0, 0, 20));
+    p.field = r.choice("field", "none", {"none", "quiver", "streamlines"});
+    p.heatmap = r.boolean("heatmap", false);
+    p.heatmap_label = r.text("heatmap_label", "<i>H</i>");
+    check_markup_at(r, "heatmap_label", p.heatmap_label);
+    p.level_labels = r.boolean("level_labels", false);
+    if (p.level_labels && p.trajectories) r.fail("level_labels", "level labels need curves = \"levels\"");
+    if (m.is_double()) r.fail("kind", "a phase portrait needs a single-pendulum model");
+}
+}  // namespace
+
+const panel_unit& phase_portrait_unit() {
+    static const panel_unit u{panel_kind::phase_portrait, false,
+        {"phase-portrait",
+         "The phase plane (φ, v) of a single-pendulum model (Figures 3.1, 3.2, 4.1): level curves of the energy, or trajectories "
+         "from given starts.",
+         {x_phase_key(), y_phase_key(),
+          {"curves", "string", "", "\"levels\"", "levels, trajectories", "what the curves are"},
+          {"levels", "array of numbers", "1/s²", "evenly spaced levels", "", "the energies H of the level curves"},
+          {"level_count", "integer", "", "12", "1 to 500", "without levels: this many levels evenly spaced over the range of H in the plot"},
+          {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "required with curves = \"trajectories\"", "the trajectories' starts"},
+          {"duration", "time", "s", "10 s", "1e-6 to 1e6 s", "each trajectory's length"},
+          {"separatrix", "boolean", "", "false", "simple model only", "the separatrix H = ω² highlighted"},
+          {"arrows", "integer", "", "0", "0 to 20", "arrows a curve showing the direction of motion"},
+          legend_key(),
+          {"field", "string", "", "\"none\"", "none, quiver, streamlines", "the vector field (φ̇, v̇) drawn under the curves"},
+          {"heatmap", "boolean", "", "false", "", "the energy as a heat map with a colour bar"},
+          {"heatmap_label", "text", "", "H", "Pango markup", "the colour bar's label"},
+          {"level_labels", "boolean", "", "false", "needs curves = \"levels\"", "each level's value written on its curve"}},
+         "[[panel]]\nkind = \"phase-portrait\"\nx = { range = [\"-3pi\", \"3pi\"], ticks = \"pi\", label = \"<i>φ</i>\" }\n"
+         "y = { range = [-8, 8], scale = \"linear\", label = \"<i>v</i>\" }\nlevels = [-9, -4.5, 1, 7.5, 14]\nseparatrix = true\narrows = 1\n",
+         "../tests/references/fig-4-1.png"},
+        parse};
+    return u;
+}
+
+}  // namespace kyvadlo::scene::panels

@@ -1,0 +1,33 @@
+#include "scene/panels/poincare.hpp"
+
+#include "scene/panels/common.hpp"
+
+namespace kyvadlo::scene::panels {
+
+namespace {
+void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    p.x = read_axis(r, "x", quantity::angle, p.x);
+    p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
+    read_chaos_common(r, p, m);
+    p.duration = r.quantity("duration", quantity::time, 300.0, 1e-3, 1e6);
+    p.count = int(r.integer("count", 12, 1, 1000));
+    p.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
+    if (!r.has("energy")) r.fail("energy", "a Poincare section needs the energy (J)");
+}
+}  // namespace
+
+const panel_unit& poincare_unit() {
+    static const panel_unit u{panel_kind::poincare, false,
+        {"poincare", "A Poincaré section of the double pendulum: the crossings of φ = 0 with φ̇ > 0 in (γ, γ̇), for orbits of one energy.",
+         {x_phase_key(), y_phase_key(),
+          {"energy", "number", "J", "required", "-1e12 to 1e12", "the energy of the section's orbits"},
+          {"count", "integer", "", "12", "1 to 1000", "orbits, started at γ evenly spread over (-π, π)"},
+          {"duration", "time", "s", "300 s", "1e-3 to 1e6 s", "each orbit's length"}, tol_key()},
+         "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"poincare\"\nenergy = -15\ncount = 4\nduration = \"30s\"\ntol = 1e-8\n"
+         "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>γ</i>\" }\ny = { range = [-8, 8], label = \"<i>γ̇</i>\" }\n",
+         "../tests/references/poincare.png"},
+        parse};
+    return u;
+}
+
+}  // namespace kyvadlo::scene::panels
