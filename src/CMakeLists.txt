@@ -27,7 +27,8 @@ add_library(kyvadlo_sim STATIC
   sim/flip_map.cpp
   sim/poincare.cpp
   sim/sim_log.cpp
-  sim/work_precision.cpp)
+  sim/work_precision.cpp
+  sim/motion_states.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(kyvadlo_sim PUBLIC kyvadlo_core Boost::headers Threads::Threads PRIVATE kyvadlo_options)
 
@@ -71,12 +72,12 @@ add_library(kyvadlo_scene STATIC
   scene/explain.cpp
   scene/keys.cpp
   scene/limits.cpp
-  scene/motion_states.cpp
   scene/render_scene.cpp
   scene/scene_parse.cpp
   scene/shards.cpp
   scene/style_file.cpp
   scene/toml_reader.cpp
+  scene/panels/animation_panel.cpp
   scene/panels/common.cpp
   scene/panels/registry.cpp
   scene/panels/double_pendulum.cpp

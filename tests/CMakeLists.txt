@@ -20,7 +20,8 @@ add_executable(kyvadlo_sim_tests
   sim/test_long_runs.cpp
   sim/test_double.cpp
   sim/test_stability.cpp
-  sim/test_chaos.cpp)
+  sim/test_chaos.cpp
+  sim/test_motion_states.cpp)
 target_link_libraries(kyvadlo_sim_tests PRIVATE kyvadlo_sim doctest::doctest kyvadlo_options)
 
 include(doctest)
@@ -33,6 +34,7 @@ add_executable(kyvadlo_render_tests
   render/test_tile_damage.cpp
   render/test_surface.cpp
   render/test_ticks.cpp
+  core/test_huge_pages.cpp
   compare/test_metrics.cpp)
 target_link_libraries(kyvadlo_render_tests PRIVATE kyvadlo_render kyvadlo_compare doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_render_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -60,7 +62,7 @@ add_test(NAME shards COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvad
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_shards.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_animation.cpp video/test_huge_pages.cpp)
+add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_animation.cpp)
 target_link_libraries(kyvadlo_video_tests PRIVATE kyvadlo_scene kyvadlo_compare kyvadlo_video PkgConfig::LIBAV doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_video_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_video_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})

@@ -3,10 +3,11 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "scene/panels/panel_unit.hpp"
 #include "render/contour.hpp"
 #include "render/draw.hpp"
 #include "render/surface.hpp"
-#include "scene/motion_states.hpp"
+#include "sim/motion_states.hpp"
 #include "sim/exact_simple.hpp"
 #include "sim/normal_modes.hpp"
 #include "sim/period.hpp"
@@ -34,25 +35,11 @@ namespace kyvadlo::scene {
 namespace {
 
 namespace fs = std::filesystem;
+using sim::motion;
+using sim::motion_states;
 using clock_type = std::chrono::steady_clock;
 
 int cores() { return int(std::max(1u, std::thread::hardware_concurrency())); }
-
-// What a panel shows: which motions are its own, and the static curves.
-struct panel_plan {
-    const panel_spec* spec = nullptr;
-    sim::model m;                                  // the panel's model
-    std::size_t first_motion = 0, motion_count = 0;  // its motions in the animation's motion_states
-    std::vector<render::polyline> static_curves;   // level curves (phase point)
-    std::vector<render::polyline> separatrix;
-    double reach = 1;                              // largest distance of a bob from the pivot, m
-    std::string note;                              // shown under the panel's title (a mode's period)
-};
-
-render::color with_alpha(render::color c, double a) {
-    c.a = a;
-    return c;
-}
 
 std::vector<double> frame_times(const video_spec& vs) {
     std::vector<double> times(static_cast<std::size_t>(vs.frames));
@@ -77,58 +64,17 @@ animation::animation(const scene& s, long long lag, int threads) : sc(s), times(
     std::vector<motion> motions;
     const double fps = double(sc.video.fps_num) / sc.video.fps_den;
     for (const auto& p : sc.panels) {
+        const auto& unit = unit_of(p.kind);
         panel_plan pp;
         pp.spec = &p;
-        // Only trails that are drawn keep states alive: a cloud (one marker a point) and the
-        // period trace draw none, and a 1 s trail kept for 20 000 cloud points would hold
-        // 60 frames of all of them (66 MB at 60 fps).
-        const bool trail_drawn = p.kind != panel_kind::period_trace && !(p.kind == panel_kind::phase_point && p.cloud_count > 0);
-        if (trail_drawn) trail_frames = std::max(trail_frames, std::llround(p.trail * fps));
+        // Only trails that are drawn keep states alive.
+        if (unit.keeps_trail && unit.keeps_trail(p)) trail_frames = std::max(trail_frames, std::llround(p.trail * fps));
         pp.m = sc.model;
         if (p.model_kind) {
             pp.m.kind = *p.model_kind;
             if (!pp.m.is_damped()) pp.m.c = 0;
         }
-        std::vector<std::array<double, 4>> starts = p.motions;
-        if (p.kind == panel_kind::double_motion && starts.empty()) {
-            // A normal mode at small amplitude: the start along its exact shape, from rest.
-            const auto md = sim::normal_modes(pp.m);
-            const auto& mode = p.mode == "anti-phase" ? md.anti_phase : md.in_phase;
-            starts.push_back({p.phi, 0, p.phi * mode.shape, 0});
-            pp.note = fmt::format("{} = {:.4f} s (<i>T</i><sub>{}</sub> Pook = {:.4f} s)", "<i>T</i>", mode.period,
-                                  p.mode == "anti-phase" ? 2 : 1, p.mode == "anti-phase" ? md.t2_pook : md.t1_pook);
-        }
-        if (p.cloud_count > 0) {
-            // A cloud of starts on a grid over the given rectangle, carried by the flow.
-            const int side = int(std::ceil(std::sqrt(double(p.cloud_count))));
-            for (int j = 0; j < side; ++j)
-                for (int i = 0; i < side; ++i)
-                    starts.push_back({p.cloud[0] + (p.cloud[1] - p.cloud[0]) * (i + 0.5) / side,
-                                      p.cloud[2] + (p.cloud[3] - p.cloud[2]) * (j + 0.5) / side, 0, 0});
-        }
-        if (p.fan_count > 0) {
-            starts.clear();
-            for (int i = 0; i < p.fan_count; ++i) {
-                auto s0 = p.motions.front();
-                s0[0] += i * p.fan_spread;
-                starts.push_back(s0);
-            }
-        }
-        if (p.sweep[1] > 0 && p.kind == panel_kind::pendulum_motion) {
-            // The amplitude sweeps over the video: at frame k the exact solution released from
-            // rest at a_k, at time t_k (not one trajectory: a sequence of swings, one a frame).
-            const double n = double(std::max<std::size_t>(1, times.size() - 1));
-            const double w2 = pp.m.g / pp.m.l, a0 = p.sweep[0], a1 = p.sweep[1];
-            const std::vector<double>* ts = &times;
-            motion mo;
-            mo.at_frame = [=](long long k) {
-                const double a = a0 + (a1 - a0) * double(k) / n;
-                const auto x = sim::simple_exact(w2, a, 0.0).at((*ts)[std::size_t(k)]);
-                return sim::state4{x[0], x[1], 0, 0};
-            };
-            motions.push_back(std::move(mo));
-        }
-        for (const auto& m0 : starts) motions.push_back({pp.m, {m0[0], m0[1], m0[2], m0[3]}, {}});
+        if (unit.plan) unit.plan(sc, times, pp, motions);
         pp.first_motion = plans.empty() ? 0 : plans.back().first_motion + plans.back().motion_count;
         pp.motion_count = motions.size() - pp.first_motion;
         pp.reach = pp.m.is_double() ? pp.m.l1 + pp.m.l2 : pp.m.l;
@@ -144,62 +90,8 @@ animation::animation(const scene& s, long long lag, int threads) : sc(s), times(
     o.tol = sc.model.is_double() || ppr <= 0 ? 1e-10 : std::clamp(1e-3 / ppr, 1e-12, 1e-6);
     states = std::make_unique<motion_states>(std::move(motions), times, o, trail_frames + lag, threads);
     // What does not move, while the states' thread prepares the motions.
-    for (auto& pp : plans) {
-        const panel_spec& p = *pp.spec;
-        if (p.kind == panel_kind::phase_point) {
-            // The level curve of each motion's start (its whole orbit when undamped).
-            render::grid2d g{p.x.min, p.x.max, p.y.min, p.y.max, 500, 300, {}};
-            for (int j = 0; j < g.ny; ++j)
-                for (int i = 0; i < g.nx; ++i)
-                    g.values.push_back(sim::energy(pp.m, {g.x0 + (g.x1 - g.x0) * i / (g.nx - 1), g.y0 + (g.y1 - g.y0) * j / (g.ny - 1), 0, 0}));
-            if (p.cloud_count > 0) {
-                const auto [lo, hi] = std::minmax_element(g.values.begin(), g.values.end());
-                for (int k = 1; k <= 12; ++k)
-                    for (auto& c : render::contour_lines(g, *lo + (*hi - *lo) * k / 13.0)) pp.static_curves.push_back(std::move(c));
-            } else if (!pp.m.is_damped() || pp.m.c == 0)
-                for (const auto& m0 : p.motions)
-                    for (auto& c : render::contour_lines(g, sim::energy(pp.m, {m0[0], m0[1], 0, 0}))) pp.static_curves.push_back(std::move(c));
-            if (p.separatrix && pp.m.kind == sim::model_kind::simple) {
-                const double w = pp.m.omega();
-                for (double sign : {1.0, -1.0}) {
-                    render::polyline pl;
-                    for (int i = 0; i <= 800; ++i) {
-                        const double phi = p.x.min + (p.x.max - p.x.min) * i / 800;
-                        pl.push_back({phi, sign * 2 * w * std::fabs(std::cos(0.5 * phi))});
-                    }
-                    pp.separatrix.push_back(std::move(pl));
-                }
-            }
-        }
-    }
-}
-
-// Bob positions in the panel's data coordinates (y up): simple, or upper and lower bob.
-render::point bob1(const sim::model& m, const sim::state4& x) {
-    const double l = m.is_double() ? m.l1 : m.l;
-    return {l * std::sin(x[0]), -l * std::cos(x[0])};
-}
-render::point bob2(const sim::model& m, const sim::state4& x) {
-    const render::point b = bob1(m, x);
-    return {b.x + m.l2 * std::sin(x[2]), b.y - m.l2 * std::cos(x[2])};
-}
-
-// A fading trail: the last `n` positions split into alpha bins, one path per bin rather than
-// per segment, since Cairo's cost grows with the number of paths stroked.
-void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width) {
-    const int bins = 16;
-    const std::size_t n = pts.size();
-    if (n < 2) return;
-    for (int b = 0; b < bins; ++b) {
-        const std::size_t i0 = n * b / bins, i1 = std::min(n - 1, n * (b + 1) / bins);
-        if (i1 <= i0) continue;
-        render::line_layer l;
-        l.lines.push_back(render::polyline(pts.begin() + long(i0), pts.begin() + long(i1) + 1));
-        l.s.c = with_alpha(c, 0.85 * (b + 1) / bins);
-        l.s.width_pt = width;
-        l.s.dash_pt = std::vector<double>{};
-        out.layers.emplace_back(std::move(l));
-    }
+    for (auto& pp : plans)
+        if (const auto& unit = unit_of(pp.spec->kind); unit.prepare) unit.prepare(pp);
 }
 
 // Which of a frame's layers to describe: all of them; the moving ones alone (a worker draws the
@@ -219,7 +111,6 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
     fig.width_pt = sc.width_pt;
     fig.height_pt = sc.height_pt;
     const double fps = double(sc.video.fps_num) / sc.video.fps_den;
-    const render::style& st = sc.style;
     for (const auto& pp : an.plans) {
         const panel_spec& p = *pp.spec;
         render::panel out;
@@ -229,159 +120,8 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
         out.height = p.position[3];
         out.title = pp.note.empty() ? p.title : p.title + "\n" + pp.note;
         const long long trail_frames = std::llround(p.trail * fps);
-        const long long first = std::max(0LL, k - trail_frames);
-        if (p.kind == panel_kind::period_trace) {
-            // T/T0 and the approximations up to the current amplitude, with a marker on each.
-            out.x = {p.x.min, p.x.max, p.x.scale, render::tick_kind::degrees, p.x.label};
-            out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
-            out.legend = p.legend;
-            out.fixed_layers = 0;
-            const double n = double(std::max<std::size_t>(1, times.size() - 1));
-            const double a_now = p.sweep[0] + (p.sweep[1] - p.sweep[0]) * double(k) / n;
-            auto trace = [&](auto ratio, int series, const std::string& legend) {
-                render::line_layer l;
-                l.s.series = series;
-                l.legend = legend;
-                render::polyline pl;
-                for (int i = 0; i <= 400; ++i) {
-                    const double a = p.sweep[0] + (a_now - p.sweep[0]) * i / 400.0;
-                    pl.push_back({a, ratio(a)});
-                }
-                l.lines.push_back(std::move(pl));
-                out.layers.emplace_back(std::move(l));
-                render::line_layer dot;
-                dot.line = false;
-                dot.marker = render::marker_kind::circle;
-                dot.marker_size_pt = 4 * st.line_width_pt;
-                dot.s.series = series;
-                dot.lines.push_back({{a_now, ratio(a_now)}});
-                out.layers.emplace_back(std::move(dot));
-            };
-            trace([](double a) { return sim::period_ratio_exact(a); }, 0, "<i>T</i>/<i>T</i><sub>0</sub>");
-            int series = 1;
-            for (const auto& name : p.approximations)
-                for (const auto& ap : sim::period_approximations())
-                    if (ap.name == name) trace(ap.ratio, series++, std::string(ap.label));
-        } else if (p.kind == panel_kind::phase_point) {
-            out.x = {p.x.min, p.x.max, p.x.scale, p.x.ticks, p.x.label};
-            out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
-            if (fixed) {
-                render::line_layer orbit;
-                orbit.lines = pp.static_curves;
-                orbit.s.c = with_alpha(st.foreground, 0.45);
-                orbit.s.dash_pt = std::vector<double>{};
-                out.layers.emplace_back(std::move(orbit));
-                if (!pp.separatrix.empty()) {
-                    render::line_layer sep;
-                    sep.lines = pp.separatrix;
-                    sep.s.c = with_alpha(st.highlight, 0.8);
-                    sep.s.dash_pt = std::vector<double>{4, 3};
-                    out.layers.emplace_back(std::move(sep));
-                }
-            }
-            out.fixed_layers = out.layers.size();
-            if (p.cloud_count > 0) {
-                // The cloud: one marker per point, coloured by where it started.
-                const std::size_t n = pp.motion_count;
-                const auto now = xs.at(k);
-                const int bins = 8;
-                for (int b = 0; b < bins; ++b) {
-                    render::line_layer cloud;
-                    cloud.line = false;
-                    cloud.marker = render::marker_kind::square;
-                    cloud.marker_size_pt = 1.3;
-                    cloud.s.c = render::sample(st.map, (b + 0.5) / bins);
-                    render::polyline pts;
-                    pts.reserve(n / bins + 1);
-                    for (std::size_t m = n * b / bins; m < n * (b + 1) / bins; ++m) {
-                        const sim::state4 x = now(pp.first_motion + m);
-                        pts.push_back({x[0], x[1]});
-                    }
-                    cloud.lines.push_back(std::move(pts));
-                    out.layers.emplace_back(std::move(cloud));
-                }
-            }
-            for (std::size_t m = 0; m < pp.motion_count && p.cloud_count == 0; ++m) {
-                const std::size_t id = pp.first_motion + m;
-                std::vector<render::point> trail;
-                for (long long i = first; i <= k; ++i) trail.push_back({xs(id, i)[0], xs(id, i)[1]});
-                const render::color c = st.palette[(m + 1) % st.palette.size()];
-                add_trail(out, trail, c, 1.6 * st.line_width_pt);
-                render::line_layer pt;
-                pt.line = false;
-                pt.marker = render::marker_kind::circle;
-                pt.marker_size_pt = 4.5 * st.line_width_pt;
-                pt.s.c = c;
-                pt.lines.push_back({trail.back()});
-                out.layers.emplace_back(std::move(pt));
-            }
-        } else {
-            // The pendulum at a fixed scale, pivot in the middle, y up.
-            const double r = 1.12 * pp.reach;
-            out.x = {-r, r, render::axis_scale::linear, render::tick_kind::automatic, ""};
-            out.y = {-r, r, render::axis_scale::linear, render::tick_kind::automatic, ""};
-            out.equal_aspect = true;
-            out.frame = false;
-            if (fixed) {
-                render::line_layer vertical;
-                vertical.lines.push_back({{0, 0}, {0, -pp.reach}});
-                vertical.s.c = st.grid_color;
-                vertical.s.dash_pt = std::vector<double>{4, 4};
-                vertical.s.width_pt = st.axis_width_pt;
-                out.layers.emplace_back(std::move(vertical));
-            }
-            out.fixed_layers = out.layers.size();
-            const double bob_pt = 0.075 * std::min(sc.width_pt * p.position[2], sc.height_pt * p.position[3]);
-            for (std::size_t m = 0; m < pp.motion_count; ++m) {
-                const std::size_t id = pp.first_motion + m;
-                const bool fan = p.fan_count > 0;
-                const render::color c = fan ? render::sample(st.map, double(m) / double(pp.motion_count - 1))
-                                            : st.palette[(m + 1) % st.palette.size()];
-                const bool two = p.kind == panel_kind::double_motion;
-                std::vector<render::point> t1, t2;
-                for (long long i = first; i <= k; ++i) {
-                    t1.push_back(bob1(pp.m, xs(id, i)));
-                    if (two) t2.push_back(bob2(pp.m, xs(id, i)));
-                }
-                if (two && !fan) add_trail(out, t1, st.palette[(m + 2) % st.palette.size()], 1.2 * st.line_width_pt);
-                add_trail(out, two ? t2 : t1, c, (fan ? 0.5 : 1.2) * st.line_width_pt);
-                const auto& x = xs(id, k);
-                render::line_layer rod;
-                rod.lines.push_back(two ? render::polyline{{0, 0}, bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{{0, 0}, bob1(pp.m, x)});
-                rod.s.c = fan ? render::color{c.r, c.g, c.b, 0.5} : st.foreground;
-                rod.s.width_pt = (fan ? 0.8 : 2.2) * st.line_width_pt;
-                rod.s.dash_pt = std::vector<double>{};
-                out.layers.emplace_back(std::move(rod));
-                render::line_layer bobs;
-                bobs.line = false;
-                bobs.marker = render::marker_kind::circle;
-                bobs.marker_size_pt = fan ? 0.35 * bob_pt : bob_pt;
-                bobs.s.c = c;
-                bobs.lines.push_back(two ? render::polyline{bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{bob1(pp.m, x)});
-                out.layers.emplace_back(std::move(bobs));
-            }
-            // Overlay: the model's parameters and the first motion's energy.
-            if (pp.motion_count > 0 && p.fan_count == 0) {
-                render::text_layer info;
-                info.at = {-r * 0.97, -r * 0.97};
-                info.anchor_x = 0;
-                info.anchor_y = 1;
-                const double e = sim::energy(pp.m, xs(pp.first_motion, k));
-                info.markup = pp.m.is_double()
-                                  ? fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, <i>l</i><sub>2</sub> = {:g} m\n<i>E</i> = {:.4f} J",
-                                                pp.m.m1, pp.m.m2, pp.m.l1, pp.m.l2, e)
-                                  : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s\n<i>H</i> = {:.4f} 1/s²", pp.m.l, pp.m.g, pp.m.c, e);
-                info.size_pt = 0.8 * st.font_size_pt;
-                out.layers.emplace_back(std::move(info));
-            }
-            render::line_layer pivot;
-            pivot.line = false;
-            pivot.marker = render::marker_kind::square;
-            pivot.marker_size_pt = 0.4 * bob_pt;
-            pivot.s.c = st.foreground;
-            pivot.lines.push_back({{0, 0}});
-            out.layers.emplace_back(std::move(pivot));
-        }
+        const frame_view f{sc, times, k, std::max(0LL, k - trail_frames), fixed, xs};
+        unit_of(p.kind).draw_frame(f, pp, out);
         fig.panels.push_back(std::move(out));
     }
     // The time, in the first panel's top left corner.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include <fmt/format.h>
 
@@ -37,25 +38,10 @@ render::figure build_figure(const scene& sc) {
     fig.height_pt = sc.height_pt;
     for (const auto& p : sc.panels) {
         render::panel out = frame_of(p);
-        switch (p.kind) {
-        case panel_kind::phase_portrait: build_phase_portrait(sc, p, out); break;
-        case panel_kind::linearized_portrait: build_linearized_portrait(sc, p, out); break;
-        case panel_kind::period_curves: build_period_curves(sc, p, out); break;
-        case panel_kind::period_errors: build_period_errors(sc, p, out); break;
-        case panel_kind::energy_surface: build_energy_surface(sc, p, out); break;
-        case panel_kind::rig_simple:
-        case panel_kind::rig_double: build_rig(sc, p, out); break;
-        case panel_kind::mode_shape: build_mode_shape(sc, p, out); break;
-        case panel_kind::flip_map: build_flip_map(sc, p, out, fig); break;
-        case panel_kind::poincare: build_poincare(sc, p, out); break;
-        case panel_kind::lyapunov_energy: build_lyapunov_energy(sc, p, out); break;
-        case panel_kind::lyapunov_convergence: build_lyapunov_convergence(sc, p, out, fig); break;
-        case panel_kind::pendulum_motion:
-        case panel_kind::phase_point:
-        case panel_kind::double_motion:
-        case panel_kind::period_trace:
+        const auto& unit = unit_of(p.kind);
+        if (!unit.build)
             throw usage_error(fmt::format("{}: an animation panel is drawn frame by frame (render the scene as a video)", p.loc.str()));
-        }
+        unit.build(sc, p, out, fig);
         fig.panels.push_back(std::move(out));
     }
     return fig;

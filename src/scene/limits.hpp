@@ -18,6 +18,8 @@ struct limits {
 // 4 tol^(-1/5) steps a period of the small swing (dopri5 measured 1.4 to 3.7 times tol^(-1/5)
 // on the simple and the chaotic double pendulum). 0 for closed forms.
 double estimated_steps(const scene& sc, const panel_spec& p);
+// The same for `trajectories` of `seconds` each at tolerance `tol` (the panel kinds' estimates).
+double integration_work(const scene& sc, double trajectories, double seconds, double tol);
 
 // Pixels a radian of angle moves on the scene's finest panel at its output size: an angle
 // axis's pixels per radian, or a pendulum's bob (its panel spans 2.24 reaches across).

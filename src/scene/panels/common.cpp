@@ -1,6 +1,7 @@
 #include "scene/panels/common.hpp"
 
 #include "render/text.hpp"
+#include "scene/limits.hpp"
 #include "sim/period.hpp"
 
 #include <algorithm>
@@ -109,6 +110,15 @@ key_decl panel_model_key() {
 
 key_decl sweep_key(std::string def, std::string allowed, std::string meaning) {
     return {"sweep", "[from, to] of angles", "rad", std::move(def), std::move(allowed), std::move(meaning)};
+}
+
+double x_axis_pixels_per_radian(const panel_spec& p, double w, double) { return w / (p.x.max - p.x.min); }
+double bob_pixels_per_radian(const panel_spec&, double w, double h) { return std::min(w, h) / 2.24; }
+
+double motion_steps(const scene& sc, const panel_spec& p) {
+    const double seconds = double(sc.video.frames) * sc.video.fps_den / sc.video.fps_num;
+    const double motions = double(p.motions.size()) + p.cloud_count + p.fan_count;
+    return integration_work(sc, motions, seconds, 1e-10);
 }
 
 void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup) {

@@ -44,6 +44,13 @@ key_decl trail_key();
 key_decl panel_model_key();
 key_decl sweep_key(std::string def, std::string allowed, std::string meaning);
 
+// The angle scale of a panel whose x axis is an angle, and of a pendulum's bob (the panel spans
+// 2.24 reaches across).
+double x_axis_pixels_per_radian(const panel_spec& p, double w, double h);
+double bob_pixels_per_radian(const panel_spec& p, double w, double h);
+// An animation panel's motions over the whole video, integrated at 1e-10.
+double motion_steps(const scene& sc, const panel_spec& p);
+
 void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup);
 // An amplitude sweep [from, to], 0 < from < to < 180 deg.
 std::array<double, 2> read_sweep(const table_reader& r);

@@ -2,6 +2,10 @@
 
 #include "scene/panels/common.hpp"
 
+#include "sim/normal_modes.hpp"
+
+#include <fmt/format.h>
+
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -22,6 +26,29 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
         p.fan_spread = fan->quantity("spread", quantity::angle, 1e-6, 1e-15, 1.0);
     }
 }
+// Without starts, a normal mode at small amplitude: the start along its exact shape, from rest.
+// A fan: copies of the first start.
+void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {
+    const panel_spec& p = *pp.spec;
+    std::vector<std::array<double, 4>> starts = p.motions;
+    if (starts.empty()) {
+        const auto md = sim::normal_modes(pp.m);
+        const auto& mode = p.mode == "anti-phase" ? md.anti_phase : md.in_phase;
+        starts.push_back({p.phi, 0, p.phi * mode.shape, 0});
+        pp.note = fmt::format("{} = {:.4f} s (<i>T</i><sub>{}</sub> Pook = {:.4f} s)", "<i>T</i>", mode.period,
+                              p.mode == "anti-phase" ? 2 : 1, p.mode == "anti-phase" ? md.t2_pook : md.t1_pook);
+    }
+    if (p.fan_count > 0) {
+        starts.clear();
+        for (int i = 0; i < p.fan_count; ++i) {
+            auto s0 = p.motions.front();
+            s0[0] += i * p.fan_spread;
+            starts.push_back(s0);
+        }
+    }
+    add_motions(pp, starts, motions);
+}
+
 }  // namespace
 
 const panel_unit& double_pendulum_unit() {
@@ -39,7 +66,7 @@ const panel_unit& double_pendulum_unit() {
          "starts = [[\"120deg\", 0, \"120deg\", 0]]\ntrail = \"0.5s\"\nfan = { count = 10, spread = 1e-6 }\n\n"
          "[[panel]]\nkind = \"double-pendulum\"\nposition = [0.5, 0, 0.5, 1]\nmode = { shape = \"anti-phase\", amplitude = \"5deg\" }\n",
          "../tests/references/05-chaos-fan.frame-000240.png"},
-        parse};
+        parse, nullptr, motion_steps, bob_pixels_per_radian, plan, nullptr, draw_pendulums, always};
     return u;
 }
 

@@ -1,5 +1,7 @@
 #include "scene/panels/energy_surface.hpp"
 
+#include "scene/build_figure.hpp"
+
 #include "scene/panels/common.hpp"
 
 namespace kyvadlo::scene::panels {
@@ -20,6 +22,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.elevation = r.quantity("elevation", quantity::plain, 30, 0, 90);
     if (m.kind != sim::model_kind::simple) r.fail("kind", "the energy surface is drawn for the simple model");
 }
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_energy_surface(sc, p, out); }
 }  // namespace
 
 const panel_unit& energy_surface_unit() {
@@ -34,7 +37,7 @@ const panel_unit& energy_surface_unit() {
          "[[panel]]\nkind = \"energy-surface\"\nx = { range = [\"-pi\", \"pi\"], ticks = \"pi\" }\ny = { range = [-7, 7] }\n"
          "z = [-10, 30]\nz_label = \"<i>H</i>\"\nplane_label = \"<i>h</i>\"\nazimuth = -37.5\nelevation = 30\n",
          "img/fig-4-2.png"},
-        parse};
+        parse, build};
     return u;
 }
 

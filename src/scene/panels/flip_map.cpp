@@ -1,5 +1,8 @@
 #include "scene/panels/flip_map.hpp"
 
+#include "scene/build_figure.hpp"
+#include "scene/limits.hpp"
+
 #include "scene/panels/common.hpp"
 
 #include <cmath>
@@ -17,6 +20,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (!r.has("x")) p.x = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>φ</i><sub>0</sub>"};
     if (!r.has("y")) p.y = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
 }
+double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, double(p.size) * p.size, p.t_max, p.tol); }
 }  // namespace
 
 const panel_unit& flip_map_unit() {
@@ -32,7 +36,7 @@ const panel_unit& flip_map_unit() {
          "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>φ</i><sub>0</sub>\" }\n"
          "y = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>γ</i><sub>0</sub>\" }\n",
          "../tests/references/flip-map.png"},
-        parse};
+        parse, detail::build_flip_map, steps};
     return u;
 }
 

@@ -1,5 +1,8 @@
 #include "scene/panels/lyapunov_convergence.hpp"
 
+#include "scene/build_figure.hpp"
+#include "scene/limits.hpp"
+
 #include "scene/panels/common.hpp"
 
 namespace kyvadlo::scene::panels {
@@ -14,6 +17,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
     p.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
 }
+double steps(const scene& sc, const panel_spec& p) { return 6 * integration_work(sc, 1, p.duration, p.tol); }
 }  // namespace
 
 const panel_unit& lyapunov_convergence_unit() {
@@ -29,7 +33,7 @@ const panel_unit& lyapunov_convergence_unit() {
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"lyapunov-convergence\"\nphi = 2\ngamma = 2\nduration = \"10s\"\ntol = 1e-8\n"
          "x = { range = [0, 10], label = \"<i>t</i> (s)\" }\ny = { range = [0, 4], label = \"<i>λ</i> (1/s)\" }\nlegend = \"top-right\"\n",
          "../tests/references/lyapunov-convergence.png"},
-        parse};
+        parse, detail::build_lyapunov_convergence, steps};
     return u;
 }
 

@@ -1,5 +1,8 @@
 #include "scene/panels/lyapunov_energy.hpp"
 
+#include "scene/build_figure.hpp"
+#include "scene/limits.hpp"
+
 #include "scene/panels/common.hpp"
 
 namespace kyvadlo::scene::panels {
@@ -14,6 +17,9 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.energies = r.quantities("energies", quantity::plain);
     if (p.energies.size() != 2) r.fail("energies", "expected [min, max] energies in J");
 }
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_lyapunov_energy(sc, p, out); }
+// The variational method integrates 20 equations instead of 4.
+double steps(const scene& sc, const panel_spec& p) { return 5 * integration_work(sc, p.count, p.duration, p.tol); }
 }  // namespace
 
 const panel_unit& lyapunov_energy_unit() {
@@ -28,7 +34,7 @@ const panel_unit& lyapunov_energy_unit() {
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"lyapunov-energy\"\nenergies = [-15, 40]\ncount = 6\nduration = \"10s\"\n"
          "tol = 1e-8\nx = { range = [-20, 45], label = \"<i>E</i> (J)\" }\ny = { range = [0, 3], label = \"<i>λ</i> (1/s)\" }\n",
          "../tests/references/lyapunov-energy.png"},
-        parse};
+        parse, build, steps};
     return u;
 }
 

@@ -1,5 +1,7 @@
 #include "scene/panels/mode_shape.hpp"
 
+#include "scene/build_figure.hpp"
+
 #include "scene/panels/common.hpp"
 
 namespace kyvadlo::scene::panels {
@@ -12,6 +14,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     check_markup_at(r, "period_label", p.period_label);
     if (!m.is_double()) r.fail("kind", "mode shapes need the double model");
 }
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_mode_shape(sc, p, out); }
 }  // namespace
 
 const panel_unit& mode_shape_unit() {
@@ -23,7 +26,7 @@ const panel_unit& mode_shape_unit() {
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"mode-shape\"\nposition = [0, 0, 0.5, 1]\nmode = \"in-phase\"\n"
          "phi = \"20deg\"\nperiod_label = \"<i>T</i>\"\n\n[[panel]]\nkind = \"mode-shape\"\nposition = [0.5, 0, 0.5, 1]\nmode = \"anti-phase\"\n",
          "../tests/references/fig-normal-modes.png"},
-        parse};
+        parse, build};
     return u;
 }
 

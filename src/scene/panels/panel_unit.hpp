@@ -2,7 +2,9 @@
 // frames of an animation. Every kind is listed once in registry.cpp.
 #pragma once
 
+#include "render/figure.hpp"
 #include "scene/keys.hpp"
+#include "scene/panels/animation_panel.hpp"
 #include "scene/scene.hpp"
 #include "scene/toml_reader.hpp"
 
@@ -17,6 +19,22 @@ struct panel_unit {
     table_decl decl;  // decl.name is the kind as a scene file writes it; keys beyond the common ones
     // Reads the kind's own keys (its axes and legend among them) into p; `m` is the scene's model.
     void (*parse)(const table_reader& r, panel_spec& p, const sim::model& m);
+    // A figure panel's content: asks the simulation stage for what the panel shows and fills
+    // `out` (and the figure's notes). nullptr for animation panels, drawn frame by frame.
+    void (*build)(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) = nullptr;
+    // About how many integration steps the panel needs (limits.hpp); nullptr: closed forms only.
+    double (*steps)(const scene& sc, const panel_spec& p) = nullptr;
+    // Pixels a radian of angle moves on the panel, `w` x `h` pixels large; nullptr: no angle moves.
+    double (*pixels_per_radian)(const panel_spec& p, double w, double h) = nullptr;
+    // Animation panels: the motions the panel shows, appended to `motions` (pp.m is the panel's
+    // model), and its note; nullptr: none.
+    void (*plan)(const scene& sc, const std::vector<double>& times, panel_plan& pp, std::vector<sim::motion>& motions) = nullptr;
+    // What does not move, computed while the motions integrate; nullptr: nothing.
+    void (*prepare)(panel_plan& pp) = nullptr;
+    // The panel in one frame: its axes and layers, the still ones first (panel::fixed_layers).
+    void (*draw_frame)(const frame_view& f, const panel_plan& pp, render::panel& out) = nullptr;
+    // Whether a trail is drawn, which keeps that many frames of states alive; nullptr: none.
+    bool (*keeps_trail)(const panel_spec& p) = nullptr;
 };
 
 // Every panel kind, in the order `kyvadlo explain` lists them.

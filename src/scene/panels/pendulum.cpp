@@ -2,6 +2,10 @@
 
 #include "scene/panels/common.hpp"
 
+#include "sim/exact_simple.hpp"
+
+#include <algorithm>
+
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -16,6 +20,25 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     read_panel_model(r, p, m);
     p.separatrix = p.model_kind.value_or(m.kind) == sim::model_kind::simple;
 }
+// With a sweep, the amplitude sweeps over the video: at frame k the exact solution released from
+// rest at a_k, at time t_k (not one trajectory: a sequence of swings, one a frame).
+void plan(const scene&, const std::vector<double>& times, panel_plan& pp, std::vector<sim::motion>& motions) {
+    const panel_spec& p = *pp.spec;
+    if (p.sweep[1] > 0) {
+        const double n = double(std::max<std::size_t>(1, times.size() - 1));
+        const double w2 = pp.m.g / pp.m.l, a0 = p.sweep[0], a1 = p.sweep[1];
+        const std::vector<double>* ts = &times;
+        sim::motion mo;
+        mo.at_frame = [=](long long k) {
+            const double a = a0 + (a1 - a0) * double(k) / n;
+            const auto x = sim::simple_exact(w2, a, 0.0).at((*ts)[std::size_t(k)]);
+            return sim::state4{x[0], x[1], 0, 0};
+        };
+        motions.push_back(std::move(mo));
+    }
+    add_motions(pp, p.motions, motions);
+}
+
 }  // namespace
 
 const panel_unit& pendulum_unit() {
@@ -28,7 +51,7 @@ const panel_unit& pendulum_unit() {
          "[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"pendulum\"\nstarts = [[\"160deg\", 0], [\"30deg\", 0]]\n"
          "trail = \"0.5s\"\nmodel = \"simple\"\n",
          "img/01-large-amplitude.png"},
-        parse};
+        parse, nullptr, motion_steps, bob_pixels_per_radian, plan, nullptr, draw_pendulums, always};
     return u;
 }
 

@@ -1,5 +1,7 @@
 #include "scene/panels/period_curves.hpp"
 
+#include "scene/build_figure.hpp"
+
 #include "scene/panels/common.hpp"
 
 namespace kyvadlo::scene::panels {
@@ -16,6 +18,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (p.x.min < 0) r.fail("x", "amplitudes must be >= 0");
     if (m.kind != sim::model_kind::simple) r.fail("kind", "period panels need the simple model");
 }
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_period_curves(sc, p, out); }
 }  // namespace
 
 const panel_unit& period_curves_unit() {
@@ -29,7 +32,7 @@ const panel_unit& period_curves_unit() {
          "x = { range = [\"0deg\", \"170deg\"], ticks = \"degrees\" }\ny = { range = [\"1.8s\", \"5s\"], label = \"<i>T</i> (s)\" }\n"
          "legend = \"top-left\"\n",
          "../tests/references/fig-4-3.png"},
-        parse};
+        parse, build};
     return u;
 }
 

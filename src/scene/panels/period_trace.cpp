@@ -30,6 +30,42 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     }
     if (m.kind != sim::model_kind::simple) r.fail("kind", "the period trace needs the simple model");
 }
+// T/T0 and the approximations up to the current amplitude, with a marker on each.
+void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
+    const panel_spec& p = *pp.spec;
+    const render::style& st = f.sc.style;
+    out.x = {p.x.min, p.x.max, p.x.scale, render::tick_kind::degrees, p.x.label};
+    out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
+    out.legend = p.legend;
+    out.fixed_layers = 0;
+    const double n = double(std::max<std::size_t>(1, f.times.size() - 1));
+    const double a_now = p.sweep[0] + (p.sweep[1] - p.sweep[0]) * double(f.k) / n;
+    auto trace = [&](auto ratio, int series, const std::string& legend) {
+        render::line_layer l;
+        l.s.series = series;
+        l.legend = legend;
+        render::polyline pl;
+        for (int i = 0; i <= 400; ++i) {
+            const double a = p.sweep[0] + (a_now - p.sweep[0]) * i / 400.0;
+            pl.push_back({a, ratio(a)});
+        }
+        l.lines.push_back(std::move(pl));
+        out.layers.emplace_back(std::move(l));
+        render::line_layer dot;
+        dot.line = false;
+        dot.marker = render::marker_kind::circle;
+        dot.marker_size_pt = 4 * st.line_width_pt;
+        dot.s.series = series;
+        dot.lines.push_back({{a_now, ratio(a_now)}});
+        out.layers.emplace_back(std::move(dot));
+    };
+    trace([](double a) { return sim::period_ratio_exact(a); }, 0, "<i>T</i>/<i>T</i><sub>0</sub>");
+    int series = 1;
+    for (const auto& name : p.approximations)
+        for (const auto& ap : sim::period_approximations())
+            if (ap.name == name) trace(ap.ratio, series++, std::string(ap.label));
+}
+
 }  // namespace
 
 const panel_unit& period_trace_unit() {
@@ -45,7 +81,7 @@ const panel_unit& period_trace_unit() {
          "approximations = [\"T0\", \"bernoulli\"]\nx = { range = [\"0deg\", \"180deg\"], ticks = \"degrees\" }\ny = { range = [0.9, 3] }\n"
          "legend = \"top-left\"\n",
          "../tests/references/07-period-error.frame-000180.png"},
-        parse};
+        parse, nullptr, nullptr, nullptr, nullptr, nullptr, draw_frame};
     return u;
 }
 

@@ -2,6 +2,12 @@
 
 #include "scene/panels/common.hpp"
 
+#include "render/contour.hpp"
+#include "sim/models.hpp"
+
+#include <algorithm>
+#include <cmath>
+
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -21,6 +27,111 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     read_panel_model(r, p, m);
     p.separatrix = r.boolean("separatrix", p.model_kind.value_or(m.kind) == sim::model_kind::simple);
 }
+// The motions from the starts, and a cloud of starts on a grid over the given rectangle.
+void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {
+    const panel_spec& p = *pp.spec;
+    std::vector<std::array<double, 4>> starts = p.motions;
+    if (p.cloud_count > 0) {
+        const int side = int(std::ceil(std::sqrt(double(p.cloud_count))));
+        for (int j = 0; j < side; ++j)
+            for (int i = 0; i < side; ++i)
+                starts.push_back({p.cloud[0] + (p.cloud[1] - p.cloud[0]) * (i + 0.5) / side,
+                                  p.cloud[2] + (p.cloud[3] - p.cloud[2]) * (j + 0.5) / side, 0, 0});
+    }
+    add_motions(pp, starts, motions);
+}
+
+// The level curve of each motion's start (its whole orbit when undamped), or 12 levels under a
+// cloud, and the separatrix.
+void prepare(panel_plan& pp) {
+    const panel_spec& p = *pp.spec;
+    render::grid2d g{p.x.min, p.x.max, p.y.min, p.y.max, 500, 300, {}};
+    for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i)
+            g.values.push_back(sim::energy(pp.m, {g.x0 + (g.x1 - g.x0) * i / (g.nx - 1), g.y0 + (g.y1 - g.y0) * j / (g.ny - 1), 0, 0}));
+    if (p.cloud_count > 0) {
+        const auto [lo, hi] = std::minmax_element(g.values.begin(), g.values.end());
+        for (int k = 1; k <= 12; ++k)
+            for (auto& c : render::contour_lines(g, *lo + (*hi - *lo) * k / 13.0)) pp.static_curves.push_back(std::move(c));
+    } else if (!pp.m.is_damped() || pp.m.c == 0)
+        for (const auto& m0 : p.motions)
+            for (auto& c : render::contour_lines(g, sim::energy(pp.m, {m0[0], m0[1], 0, 0}))) pp.static_curves.push_back(std::move(c));
+    if (p.separatrix && pp.m.kind == sim::model_kind::simple) {
+        const double w = pp.m.omega();
+        for (double sign : {1.0, -1.0}) {
+            render::polyline pl;
+            for (int i = 0; i <= 800; ++i) {
+                const double phi = p.x.min + (p.x.max - p.x.min) * i / 800;
+                pl.push_back({phi, sign * 2 * w * std::fabs(std::cos(0.5 * phi))});
+            }
+            pp.separatrix.push_back(std::move(pl));
+        }
+    }
+}
+
+void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
+    const panel_spec& p = *pp.spec;
+    const render::style& st = f.sc.style;
+    const auto& xs = f.xs;
+    const long long k = f.k;
+    out.x = {p.x.min, p.x.max, p.x.scale, p.x.ticks, p.x.label};
+    out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
+    if (f.fixed) {
+        render::line_layer orbit;
+        orbit.lines = pp.static_curves;
+        orbit.s.c = with_alpha(st.foreground, 0.45);
+        orbit.s.dash_pt = std::vector<double>{};
+        out.layers.emplace_back(std::move(orbit));
+        if (!pp.separatrix.empty()) {
+            render::line_layer sep;
+            sep.lines = pp.separatrix;
+            sep.s.c = with_alpha(st.highlight, 0.8);
+            sep.s.dash_pt = std::vector<double>{4, 3};
+            out.layers.emplace_back(std::move(sep));
+        }
+    }
+    out.fixed_layers = out.layers.size();
+    if (p.cloud_count > 0) {
+        // The cloud: one marker per point, coloured by where it started.
+        const std::size_t n = pp.motion_count;
+        const auto now = xs.at(k);
+        const int bins = 8;
+        for (int b = 0; b < bins; ++b) {
+            render::line_layer cloud;
+            cloud.line = false;
+            cloud.marker = render::marker_kind::square;
+            cloud.marker_size_pt = 1.3;
+            cloud.s.c = render::sample(st.map, (b + 0.5) / bins);
+            render::polyline pts;
+            pts.reserve(n / bins + 1);
+            for (std::size_t m = n * b / bins; m < n * (b + 1) / bins; ++m) {
+                const sim::state4 x = now(pp.first_motion + m);
+                pts.push_back({x[0], x[1]});
+            }
+            cloud.lines.push_back(std::move(pts));
+            out.layers.emplace_back(std::move(cloud));
+        }
+    }
+    for (std::size_t m = 0; m < pp.motion_count && p.cloud_count == 0; ++m) {
+        const std::size_t id = pp.first_motion + m;
+        std::vector<render::point> trail;
+        for (long long i = f.first; i <= k; ++i) trail.push_back({xs(id, i)[0], xs(id, i)[1]});
+        const render::color c = st.palette[(m + 1) % st.palette.size()];
+        add_trail(out, trail, c, 1.6 * st.line_width_pt);
+        render::line_layer pt;
+        pt.line = false;
+        pt.marker = render::marker_kind::circle;
+        pt.marker_size_pt = 4.5 * st.line_width_pt;
+        pt.s.c = c;
+        pt.lines.push_back({trail.back()});
+        out.layers.emplace_back(std::move(pt));
+    }
+}
+
+// A cloud draws one marker a point and no trail: 1 s kept for 20 000 points would hold 60 frames
+// of all of them (66 MB at 60 fps).
+bool keeps_trail(const panel_spec& p) { return p.cloud_count == 0; }
+
 }  // namespace
 
 const panel_unit& phase_point_unit() {
@@ -38,7 +149,7 @@ const panel_unit& phase_point_unit() {
          "trail = \"0.5s\"\nseparatrix = true\nmodel = \"simple\"\ncloud = { phi = [-1, 1], v = [-1, 1], count = 100 }\n"
          "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\" }\ny = { range = [-7, 7] }\n",
          "img/01-large-amplitude.png"},
-        parse};
+        parse, nullptr, motion_steps, x_axis_pixels_per_radian, plan, prepare, draw_frame, keeps_trail};
     return u;
 }
 

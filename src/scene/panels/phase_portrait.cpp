@@ -1,5 +1,8 @@
 #include "scene/panels/phase_portrait.hpp"
 
+#include "scene/build_figure.hpp"
+#include "scene/limits.hpp"
+
 #include "scene/panels/common.hpp"
 
 namespace kyvadlo::scene::panels {
@@ -35,6 +38,10 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (p.level_labels && p.trajectories) r.fail("level_labels", "level labels need curves = \"levels\"");
     if (m.is_double()) r.fail("kind", "a phase portrait needs a single-pendulum model");
 }
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_phase_portrait(sc, p, out); }
+double steps(const scene& sc, const panel_spec& p) {
+    return p.trajectories ? integration_work(sc, double(p.starts.size()), p.duration, 1e-10) : 0;
+}
 }  // namespace
 
 const panel_unit& phase_portrait_unit() {
@@ -58,7 +65,7 @@ const panel_unit& phase_portrait_unit() {
          "[[panel]]\nkind = \"phase-portrait\"\nx = { range = [\"-3pi\", \"3pi\"], ticks = \"pi\", label = \"<i>φ</i>\" }\n"
          "y = { range = [-8, 8], scale = \"linear\", label = \"<i>v</i>\" }\nlevels = [-9, -4.5, 1, 7.5, 14]\nseparatrix = true\narrows = 1\n",
          "../tests/references/fig-4-1.png"},
-        parse};
+        parse, build, steps, x_axis_pixels_per_radian};
     return u;
 }
 

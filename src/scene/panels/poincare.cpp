@@ -1,5 +1,8 @@
 #include "scene/panels/poincare.hpp"
 
+#include "scene/build_figure.hpp"
+#include "scene/limits.hpp"
+
 #include "scene/panels/common.hpp"
 
 namespace kyvadlo::scene::panels {
@@ -14,6 +17,8 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
     if (!r.has("energy")) r.fail("energy", "a Poincare section needs the energy (J)");
 }
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_poincare(sc, p, out); }
+double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, p.count, p.duration, p.tol); }
 }  // namespace
 
 const panel_unit& poincare_unit() {
@@ -26,7 +31,7 @@ const panel_unit& poincare_unit() {
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"poincare\"\nenergy = -15\ncount = 4\nduration = \"30s\"\ntol = 1e-8\n"
          "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>γ</i>\" }\ny = { range = [-8, 8], label = \"<i>γ̇</i>\" }\n",
          "../tests/references/poincare.png"},
-        parse};
+        parse, build, steps, x_axis_pixels_per_radian};
     return u;
 }
 

@@ -1,5 +1,7 @@
 #include "scene/panels/rig_double.hpp"
 
+#include "scene/build_figure.hpp"
+
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -7,6 +9,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
     p.phi = r.quantity("phi", quantity::angle, 0.5, -3.2, 3.2);
     p.gamma = r.quantity("gamma", quantity::angle, 0.9, -3.2, 3.2);
 }
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_rig(sc, p, out); }
 }  // namespace
 
 const panel_unit& rig_double_unit() {
@@ -15,7 +18,7 @@ const panel_unit& rig_double_unit() {
          {{"phi", "angle", "rad", "0.5 rad", "-3.2 to 3.2 rad", "the upper arm's angle"},
           {"gamma", "angle", "rad", "0.9 rad", "-3.2 to 3.2 rad", "the lower arm's angle"}},
          "[[panel]]\nkind = \"rig-double\"\nphi = \"30deg\"\ngamma = \"50deg\"\n", "../tests/references/fig-5-1.png"},
-        parse};
+        parse, build};
     return u;
 }
 

@@ -1,5 +1,7 @@
 #include "scene/panels/rig_simple.hpp"
 
+#include "scene/build_figure.hpp"
+
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -7,6 +9,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
     p.phi = r.quantity("phi", quantity::angle, 0.55, -3.2, 3.2);
     p.forces = r.boolean("forces", true);
 }
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_rig(sc, p, out); }
 }  // namespace
 
 const panel_unit& rig_simple_unit() {
@@ -15,7 +18,7 @@ const panel_unit& rig_simple_unit() {
          {{"phi", "angle", "rad", "0.55 rad", "-3.2 to 3.2 rad", "the drawn angle"},
           {"forces", "boolean", "", "true", "", "draw the forces on the bob"}},
          "[[panel]]\nkind = \"rig-simple\"\nphi = \"30deg\"\nforces = true\n", "../tests/references/fig-2-1.png"},
-        parse};
+        parse, build};
     return u;
 }
 

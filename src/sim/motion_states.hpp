@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-namespace kyvadlo::scene {
+namespace kyvadlo::sim {
 
 // One motion: integrated from `start` (by a method with dense output - dopri5, dop853 or
 // rosenbrock4, as the automatic choice picks - one integration continued from chunk to chunk;
@@ -145,4 +145,4 @@ private:
     double seconds_ = 0;
 };
 
-}  // namespace kyvadlo::scene
+}  // namespace kyvadlo::sim

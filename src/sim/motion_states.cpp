@@ -1,4 +1,4 @@
-#include "scene/motion_states.hpp"
+#include "sim/motion_states.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-namespace kyvadlo::scene {
+namespace kyvadlo::sim {
 
 motion_states::motion_states(std::vector<motion> motions, std::vector<double> times, sim::integrate_options opt,
                              long long keep_back, int threads, long long state_budget)
@@ -205,4 +205,4 @@ motion_states::window motion_states::get(long long first, long long last) {
     return w;
 }
 
-}  // namespace kyvadlo::scene
+}  // namespace kyvadlo::sim
