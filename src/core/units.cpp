@@ -34,7 +34,7 @@ std::span<const unit_factor> units_of(quantity q) {
     static constexpr std::array mass{unit_factor{"kg", 1.0}, unit_factor{"g", 1e-3}};
     static constexpr std::array acceleration{unit_factor{"m/s^2", 1.0},
                                              unit_factor{"m/s2", 1.0}};
-    static constexpr std::array rate{unit_factor{"1/s", 1.0}};
+    static constexpr std::array rate{unit_factor{"1/s", 1.0}, unit_factor{"/s", 1.0}, unit_factor{"s^-1", 1.0}};
     static constexpr std::array page_length{unit_factor{"pt", 1.0}, unit_factor{"mm", 72.0 / 25.4},
                                             unit_factor{"cm", 72.0 / 2.54}, unit_factor{"in", 72.0}};
     static constexpr std::array resolution{unit_factor{"dpi", 1.0}};

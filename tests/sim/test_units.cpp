@@ -30,6 +30,11 @@ TEST_CASE("units: other quantities") {
     CHECK(parse_quantity("9.81m/s^2", quantity::acceleration) == 9.81);
     CHECK(parse_quantity("250g", quantity::mass) == doctest::Approx(0.25));
     CHECK(parse_quantity("1e-10", quantity::plain) == 1e-10);
+    // A rate (the damping c) as physicists write it.
+    for (const char* c : {"0.4", "0.4 1/s", "0.4/s", "0.4 /s", "0.4 s^-1"}) {
+        CAPTURE(c);
+        CHECK(parse_quantity(c, quantity::rate) == 0.4);
+    }
 }
 
 TEST_CASE("units: bad values are refused with the allowed units") {
