@@ -57,3 +57,55 @@ if(KYVADLO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installing: the executables, the data they find beside themselves (PREFIX/share/kyvadlo:
+# styles, the ready galleries, the pinned fonts' configuration), the man page and the bash
+# completion generated from the CLI's own --help, and the CMake package for figure tests.
+if(NOT KYVADLO_FUZZ)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  set(KYVADLO_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/kyvadlo)
+  install(TARGETS kyvadlo kyvadlo-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY styles DESTINATION ${KYVADLO_DATA_INSTALL_DIR} FILES_MATCHING PATTERN "*.toml")
+  foreach(gallery thesis teaching examples chaos)
+    install(DIRECTORY scenes/${gallery} DESTINATION ${KYVADLO_DATA_INSTALL_DIR}/scenes FILES_MATCHING PATTERN "*.toml")
+  endforeach()
+  # The test fonts' file with a per-user cache (the build tree's keeps its cache in the build).
+  set(KYVADLO_FONT_CACHE "~/.cache/kyvadlo-fontconfig")
+  configure_file(tests/fonts/fonts.conf.in ${CMAKE_BINARY_DIR}/install/fonts.conf @ONLY)
+  install(FILES ${CMAKE_BINARY_DIR}/install/fonts.conf DESTINATION ${KYVADLO_DATA_INSTALL_DIR})
+
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(man_page ${CMAKE_BINARY_DIR}/install/kyvadlo.1)
+  set(completion ${CMAKE_BINARY_DIR}/install/kyvadlo.bash)
+  add_custom_command(OUTPUT ${man_page} ${completion}
+                     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+                             ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cli_docs.py
+                             $<TARGET_FILE:kyvadlo> ${PROJECT_VERSION} ${man_page} ${completion}
+                     DEPENDS kyvadlo kyvadlo-full ${PROJECT_SOURCE_DIR}/scripts/cli_docs.py
+                     COMMENT "kyvadlo(1) and the bash completion from kyvadlo --help")
+  add_custom_target(kyvadlo_cli_docs ALL DEPENDS ${man_page} ${completion})
+  install(FILES ${man_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME kyvadlo)
+
+  configure_package_config_file(cmake/kyvadloConfig.cmake.in ${CMAKE_BINARY_DIR}/install/kyvadloConfig.cmake
+                                INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kyvadlo
+                                PATH_VARS CMAKE_INSTALL_BINDIR KYVADLO_DATA_INSTALL_DIR)
+  write_basic_package_version_file(${CMAKE_BINARY_DIR}/install/kyvadloConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_BINARY_DIR}/install/kyvadloConfig.cmake ${CMAKE_BINARY_DIR}/install/kyvadloConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kyvadlo)
+
+  # cpack -G DEB: the shared libraries' packages found by dpkg-shlibdeps, plus the fonts the
+  # styles name, which no library links to.
+  set(CPACK_PACKAGE_NAME kyvadlo)
+  set(CPACK_PACKAGE_VENDOR kyvadlo)
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Offline renderer of pendulum dynamics: exact periods, trajectories, figures and videos")
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_MAINTAINER "kyvadlo maintainers <kyvadlo@localhost>")
+  set(CPACK_DEBIAN_PACKAGE_SECTION science)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_STRIP_FILES ON)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-cmu, fonts-dejavu-core")
+  include(CPack)
+endif()

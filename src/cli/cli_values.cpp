@@ -74,6 +74,14 @@ sim::initial_state to_state(const model_options& o) {
 
 std::filesystem::path data_dir() {
     if (const char* d = std::getenv("KYVADLO_DATA"); d && *d) return d;
+    // An installed kyvadlo (PREFIX/bin) keeps its data in PREFIX/share/kyvadlo, wherever PREFIX
+    // is; /proc/self/exe names the executable whatever the working folder or PATH.
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const auto installed = self.parent_path().parent_path() / "share" / "kyvadlo";
+        if (std::filesystem::is_directory(installed / "styles", ec)) return installed;
+    }
     return KYVADLO_SOURCE_DIR;
 }
 

@@ -26,7 +26,8 @@ void add_model_options(CLI::App& app, model_options& o, bool with_state);
 sim::model to_model(const model_options& o);
 sim::initial_state to_state(const model_options& o);
 
-// The folder holding scenes/ and styles/: $KYVADLO_DATA, else the source tree it was built from.
+// The folder holding scenes/ and styles/: $KYVADLO_DATA, else PREFIX/share/kyvadlo beside an
+// installed executable (PREFIX/bin), else the source tree it was built from.
 std::filesystem::path data_dir();
 
 // Writes text to the file (atomically) or, for an empty path or "-", to standard output.
