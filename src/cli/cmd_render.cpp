@@ -81,7 +81,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     if (shard) {
         // Figures with flip maps: bands of rows (render_figure_shard refuses any other figure).
         for (const auto& sc : scenes) {
-            const auto path = scene::render_figure_shard(sc, out_dir, *shard, scene::shard_fingerprint(sc, po, "", ""));
+            const auto path = scene::render_figure_shard(sc, out_dir, *shard, {a.quality, a.formats, a.style, a.lang});
             if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", path, shard->index, shard->count, sc.file, out_dir);
         }
         scenes.clear();
@@ -94,7 +94,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         ar.quality = a.quality;
         ar.progress = !a.quiet && ::isatty(2);
         if (shard) {
-            const auto path = scene::render_animation_shard(sc, ar, *shard, scene::shard_fingerprint(sc, po, a.quality, ar.format));
+            const auto path = scene::render_animation_shard(sc, ar, *shard, {a.quality, ar.format, a.style, a.lang});
             if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", path, shard->index, shard->count, sc.file, out_dir);
             continue;
         }
@@ -222,35 +222,46 @@ void add_render_commands(CLI::App& app) {
     });
 
     auto m = std::make_shared<render_args>();
-    auto* merge = app.add_subcommand("merge", "Join the shards of an animation or a flip map (render --shard I/N) into what one render gives");
+    m->lang.clear();  // the shards'
+    auto* merge = app.add_subcommand("merge", "Join the shards of an animation or a flip map (render --shard I/N) into what one render gives; "
+                                              "the options come from the shards' manifests");
     merge->add_option("scene", m->gallery, "The scene file")->required();
     merge->add_option("-o,--output", m->out, "The folder holding the shards; the video is written there")->capture_default_str();
-    merge->add_option("--format", m->formats, "As given to the shards' render (animations: mp4, webm; figures: svg,pdf,png,...)");
-    merge->add_option("--style", m->style, "As given to the shards' render");
-    merge->add_option("--lang", m->lang, "As given to the shards' render")->capture_default_str();
-    merge->add_option("--quality", m->quality, "As given to the shards' render");
+    const char* as_rendered = "Default: the shards' (from their manifests); when given, it must be what they were rendered with";
+    merge->add_option("--format", m->formats, as_rendered);
+    merge->add_option("--style", m->style, as_rendered);
+    merge->add_option("--lang", m->lang, as_rendered);
+    merge->add_option("--quality", m->quality, as_rendered);
     merge->add_flag("--quiet", m->quiet, "Print nothing but errors");
     merge->callback([m] {
+        const scene::shard_options given{m->quality, m->formats, m->style, m->lang};
         scene::parse_options po;
-        po.lang = m->lang;
-        po.style_override = m->style;
+        po.lang = given.lang.empty() ? "cs" : given.lang;
+        po.style_override = given.style;
         po.style_dirs = {(data_dir() / "styles").string()};
-        const scene::scene sc = scene::parse_scene_file(m->gallery, po);
+        scene::scene sc = scene::parse_scene_file(m->gallery, po);
+        // The scene's name finds its manifests; their options decide how the scene is read.
+        const auto o = scene::shard_options_of(m->out, sc.name, given);
+        if ((!o.lang.empty() && o.lang != po.lang) || o.style != po.style_override) {
+            po.lang = o.lang.empty() ? "cs" : o.lang;
+            po.style_override = o.style;
+            sc = scene::parse_scene_file(m->gallery, po);
+        }
         const auto t0 = std::chrono::steady_clock::now();
         if (!sc.animation) {
             scene::render_request rr;
             rr.out_dir = m->out;
-            rr.formats = parse_formats(m->formats);
-            const auto rep = scene::merge_figure(sc, rr, scene::shard_fingerprint(sc, po, "", ""));
+            rr.formats = parse_formats(o.format);
+            const auto rep = scene::merge_figure(sc, rr, o);
             if (!m->quiet)
                 for (const auto& f : rep.files) fmt::print("{}  ({} bytes)\n", f.path, f.bytes);
             return;
         }
         scene::animate_request ar;
         ar.out_dir = m->out;
-        ar.format = m->formats;
-        ar.quality = m->quality;
-        const auto path = scene::merge_animation(sc, ar, scene::shard_fingerprint(sc, po, m->quality, m->formats));
+        ar.format = o.format;
+        ar.quality = o.quality;
+        const auto path = scene::merge_animation(sc, ar, o);
         if (!m->quiet)
             fmt::print("{}  (merged in {:.2f} s)\n", path, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     });

@@ -15,6 +15,9 @@
 #include <functional>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <string_view>
+#include <tuple>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -29,59 +32,161 @@ constexpr const char* version = KYVADLO_VERSION;  // the project's version, from
 
 std::string part_name(const scene& sc, shard_id s, const char* ext) { return fmt::format("{}.shard-{}-of-{}.{}", sc.name, s.index, s.count, ext); }
 
+constexpr long long max_shards = 100000;        // as --shard allows
+constexpr std::uintmax_t max_manifest = 16384;  // bytes; a manifest is a few hundred
+
+struct fnv1a64 {
+    std::uint64_t h = 14695981039346656037ULL;
+    void add(std::string_view bytes) {
+        for (const unsigned char c : bytes) {
+            h ^= c;
+            h *= 1099511628211ULL;
+        }
+    }
+    std::string text() const { return fmt::format("fnv1a64:{:016x}", h); }
+};
+
+std::string read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream out;
+    out << in.rdbuf();
+    if (!in && !in.eof()) throw error(fmt::format("{}: cannot read", path.string()));
+    return std::move(out).str();
+}
+
+// The checksum of a part, read in blocks (a video part can be large).
+std::string hash_of_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw usage_error(fmt::format("{}: cannot read", path.string()));
+    fnv1a64 h;
+    std::string block(1 << 16, '\0');
+    while (in.read(block.data(), std::streamsize(block.size())) || in.gcount() > 0)
+        h.add(std::string_view(block.data(), std::size_t(in.gcount())));
+    return h.text();
+}
+
+std::string scene_hash(const scene& sc) {
+    fnv1a64 h;
+    h.add(read_file(sc.file));
+    return h.text();
+}
+
+// A TOML basic string: the names written come from scene files and may hold any character.
+std::string toml_quote(std::string_view s) {
+    std::string o = "\"";
+    for (const char c : s) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') o += {'\\', c};
+        else if (u < 0x20 || u == 0x7f) o += fmt::format("\\u{:04x}", unsigned(u));
+        else o += c;
+    }
+    return o + '"';
+}
+
+// The manifests of the scene named `name` in `dir`, in name order.
+std::vector<fs::path> manifests_of(const fs::path& dir, const std::string& name) {
+    const std::string prefix = name + ".shard-";
+    std::vector<fs::path> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string f = e.path().filename().string();
+        if (f.starts_with(prefix) && e.path().extension() == ".toml") out.push_back(e.path());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// A manifest, its size checked before the parser sees it.
+toml::table read_manifest(const fs::path& path) {
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    if (ec) throw usage_error(fmt::format("{}: cannot read: {}", path.string(), ec.message()));
+    if (size > max_manifest)
+        throw usage_error(fmt::format("{}: {} bytes, more than a shard manifest's {}: not a manifest kyvadlo wrote", path.string(), size, max_manifest));
+    return parse_toml_text(read_file(path), path.string());
+}
+
+shard_options options_in(const toml::table& t) {
+    shard_options o;
+    o.quality = t["options"]["quality"].value_or(std::string());
+    o.format = t["options"]["format"].value_or(std::string());
+    o.style = t["options"]["style"].value_or(std::string());
+    o.lang = t["options"]["lang"].value_or(std::string());
+    return o;
+}
+
+std::string shown(const std::string& v) { return v.empty() ? "(not given)" : "'" + v + "'"; }
+
 struct shard_part {
     fs::path manifest, data;
     toml::table t;
 };
 
 // The shards of `sc` in `dir`, checked against each other and the scene: the same version,
-// fingerprint and count; every index 1..N once; `check` looks at each manifest's ranges.
-std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, const std::string& fingerprint, const std::string& kind,
+// scene file, options and count; every index 1..N once; each part a file beside its manifest
+// with the bytes its checksum says; `check` looks at each manifest's ranges.
+std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, const shard_options& o, const std::string& kind,
                                          const std::function<void(const shard_part&, shard_id)>& check) {
-    const std::string prefix = sc.name + ".shard-";
+    const std::string fingerprint = shard_fingerprint(sc, o), this_scene = scene_hash(sc);
     std::map<int, shard_part> parts;
-    int count = 0;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-        const std::string f = e.path().filename().string();
-        if (!f.starts_with(prefix) || e.path().extension() != ".toml") continue;
+    long long count = 0;
+    for (const auto& path : manifests_of(dir, sc.name)) {
         shard_part p;
-        p.manifest = e.path();
-        p.t = parse_toml_file(e.path().string());
-        const auto fp = p.t["fingerprint"].value_or(std::string());
+        p.manifest = path;
+        p.t = read_manifest(path);
+        const std::string m = path.string();
         const auto ver = p.t["kyvadlo"].value_or(std::string());
-        const int index = int(p.t["shard"].value_or(0LL)), of = int(p.t["of"].value_or(0LL));
-        if (ver != version)
-            throw usage_error(fmt::format("{}: rendered by kyvadlo {}, this is {}: render the shards again", e.path().string(), ver, version));
-        if (fp != fingerprint)
-            throw usage_error(fmt::format("{}: rendered from another scene file or with other options (fingerprint {}, this scene {})",
-                                          e.path().string(), fp, fingerprint));
+        if (ver != version) throw usage_error(fmt::format("{}: rendered by kyvadlo {}, this is {}: render the shards again", m, ver, version));
+        const auto their_scene = p.t["scene_hash"].value_or(std::string());
+        if (their_scene != this_scene)
+            throw usage_error(fmt::format("{}: a shard of another scene file ({}, {}; {} is {}): render the shards of this scene again", m,
+                                          p.t["scene_file"].value_or(std::string("?")), their_scene, sc.file, this_scene));
+        if (p.t["fingerprint"].value_or(std::string()) != fingerprint)
+            throw usage_error(fmt::format("{}: rendered with other options than the other shards (fingerprint {}, expected {})", m,
+                                          p.t["fingerprint"].value_or(std::string()), fingerprint));
         if (p.t["kind"].value_or(std::string()) != kind)
-            throw usage_error(fmt::format("{}: a shard of a {}, not of a {}", e.path().string(), p.t["kind"].value_or(std::string("?")), kind));
+            throw usage_error(fmt::format("{}: a shard of a {}, not of a {}", m, p.t["kind"].value_or(std::string("?")), kind));
+        // Bounded before anything is sized by them: a count of 2^31 must not reach the loops below.
+        const long long index = p.t["shard"].value_or(0LL), of = p.t["of"].value_or(0LL);
+        if (of < 1 || of > max_shards) throw usage_error(fmt::format("{}: shard count {} outside 1..{}", m, of, max_shards));
         if (count == 0) count = of;
-        if (of != count || of < 1)
-            throw usage_error(fmt::format("{}: shard {} of {}, but other shards are of {}: shards of different counts", e.path().string(), index, of, count));
-        if (index < 1 || index > of) throw usage_error(fmt::format("{}: shard index {} outside 1..{}", e.path().string(), index, of));
-        if (parts.count(index)) throw usage_error(fmt::format("{}: shard {} is there twice", e.path().string(), index));
-        p.data = dir / p.t["part"].value_or(std::string());
-        if (!fs::exists(p.data)) throw usage_error(fmt::format("{}: its part {} is missing", e.path().string(), p.data.string()));
-        check(p, {index, of});
-        parts[index] = std::move(p);
+        if (of != count)
+            throw usage_error(fmt::format("{}: shard {} of {}, but other shards are of {}: shards of different counts", m, index, of, count));
+        if (index < 1 || index > of) throw usage_error(fmt::format("{}: shard index {} outside 1..{}", m, index, of));
+        if (parts.count(int(index))) throw usage_error(fmt::format("{}: shard {} is there twice", m, index));
+        const std::string part = p.t["part"].value_or(std::string());
+        const fs::path part_path(part);
+        if (part.empty() || part_path.is_absolute() || part_path.has_parent_path() || part == "." || part == "..")
+            throw usage_error(fmt::format("{}: part {} is not a file name beside the manifest (absolute paths, folders and '..' are refused)", m,
+                                          toml_quote(part)));
+        p.data = dir / part_path;
+        if (!fs::is_regular_file(p.data)) throw usage_error(fmt::format("{}: its part {} is missing", m, p.data.string()));
+        const auto want = p.t["part_hash"].value_or(std::string()), got = hash_of_file(p.data);
+        if (got != want)
+            throw usage_error(fmt::format("{}: its bytes ({}) are not those its manifest {} records ({}): a damaged part or one of another render",
+                                          p.data.string(), got, m, want));
+        check(p, {int(index), int(of)});
+        parts[int(index)] = std::move(p);
     }
     if (count == 0) throw usage_error(fmt::format("{}: no shards of '{}' (NAME.shard-I-of-N.toml)", dir.string(), sc.name));
     std::string missing;
-    for (int i = 1; i <= count; ++i)
-        if (!parts.count(i)) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", i);
+    for (long long i = 1; i <= count; ++i)
+        if (!parts.count(int(i))) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", i);
     if (!missing.empty()) throw usage_error(fmt::format("{}: shard(s) {} of {} of '{}' missing; nothing merged", dir.string(), missing, count, sc.name));
     return parts;
 }
 
-std::string manifest_text(const scene& sc, const std::string& fingerprint, shard_id s, const char* kind, const std::string& part,
-                          const std::string& ranges) {
-    return fmt::format("# kyvadlo shard manifest\nkyvadlo = \"{}\"\nkind = \"{}\"\nscene = \"{}\"\nfingerprint = \"{}\"\nshard = {}\nof = {}\n{}part = \"{}\"\n",
-                       version, kind, sc.name, fingerprint, s.index, s.count, ranges, part);
+// Written after its part: the part's checksum and the options come from what was rendered.
+std::string manifest_text(const scene& sc, const shard_options& o, shard_id s, const char* kind, const fs::path& part, const std::string& ranges) {
+    return fmt::format("# kyvadlo shard manifest\nkyvadlo = {}\nkind = {}\nscene = {}\nscene_file = {}\nscene_hash = {}\nfingerprint = {}\n"
+                       "shard = {}\nof = {}\n{}part = {}\npart_hash = {}\n\n"
+                       "[options]\nquality = {}\nformat = {}\nstyle = {}\nlang = {}\n",
+                       toml_quote(version), toml_quote(kind), toml_quote(sc.name), toml_quote(fs::path(sc.file).filename().string()),
+                       toml_quote(scene_hash(sc)), toml_quote(shard_fingerprint(sc, o)), s.index, s.count, ranges,
+                       toml_quote(part.filename().string()),
+                       toml_quote(fs::is_regular_file(part) ? hash_of_file(part) : std::string()), toml_quote(o.quality), toml_quote(o.format),
+                       toml_quote(o.style), toml_quote(o.lang));
 }
-
 
 }  // namespace
 
@@ -98,21 +203,40 @@ std::pair<long long, long long> shard_frames(long long frames, shard_id s) {
     return {frames * (s.index - 1) / s.count, frames * s.index / s.count};
 }
 
-std::string shard_fingerprint(const scene& sc, const parse_options& po, const std::string& quality, const std::string& format) {
-    std::ifstream in(sc.file, std::ios::binary | std::ios::ate);
-    std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())), '\0');
-    in.seekg(0);
-    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    bytes += fmt::format("|lang={}|style={}|quality={}|format={}|version={}", po.lang, po.style_override, quality, format, version);
-    std::uint64_t h = 14695981039346656037ULL;  // FNV-1a, 64 bits
-    for (const unsigned char c : bytes) {
-        h ^= c;
-        h *= 1099511628211ULL;
-    }
-    return fmt::format("fnv1a64:{:016x}", h);
+std::string shard_fingerprint(const scene& sc, const shard_options& o) {
+    fnv1a64 h;
+    h.add(read_file(sc.file));
+    h.add(fmt::format("|lang={}|style={}|quality={}|format={}|version={}", o.lang, o.style, o.quality, o.format, version));
+    return h.text();
 }
 
-std::string render_animation_shard(const scene& sc, const animate_request& req, shard_id s, const std::string& fingerprint) {
+shard_options shard_options_of(const std::string& dir, const std::string& scene_name, const shard_options& given) {
+    std::optional<shard_options> found;
+    fs::path first;
+    for (const auto& path : manifests_of(dir, scene_name)) {
+        const auto t = read_manifest(path);
+        const auto o = options_in(t);
+        if (!found) {
+            found = o;
+            first = path;
+            continue;
+        }
+        for (const auto& [name, a, b] : {std::tuple{"--quality", found->quality, o.quality}, std::tuple{"--format", found->format, o.format},
+                                         std::tuple{"--style", found->style, o.style}, std::tuple{"--lang", found->lang, o.lang}})
+            if (a != b)
+                throw usage_error(fmt::format("{}: rendered with {} {}, {} with {}: shards of different renders", path.string(), name, shown(b),
+                                              first.string(), shown(a)));
+    }
+    if (!found) return given;  // collect_shards says that there are none
+    for (const auto& [name, want, have] : {std::tuple{"--quality", given.quality, found->quality}, std::tuple{"--format", given.format, found->format},
+                                           std::tuple{"--style", given.style, found->style}, std::tuple{"--lang", given.lang, found->lang}})
+        if (!want.empty() && want != have)
+            throw usage_error(fmt::format("merge {} '{}' contradicts the shards, rendered with {} {} ({}); leave {} out: merge takes it from the shards",
+                                          name, want, name, shown(have), first.string(), name));
+    return *found;
+}
+
+std::string render_animation_shard(const scene& sc, const animate_request& req, shard_id s, const shard_options& o) {
     const auto [first, end] = shard_frames(sc.video.frames, s);
     if (first >= end)
         throw usage_error(fmt::format("{}: --shard {}/{}: the animation has only {} frames, fewer than the shards", sc.file, s.index, s.count,
@@ -125,15 +249,16 @@ std::string render_animation_shard(const scene& sc, const animate_request& req, 
     const auto rep = render_animation(sc, r);
     // The manifest last: a part without one is an unfinished shard.
     write_file_atomic((fs::path(req.out_dir) / part_name(sc, s, "toml")).string(),
-                      manifest_text(sc, fingerprint, s, "animation", r.file_name,
+                      manifest_text(sc, o, s, "animation", rep.path,
                                     fmt::format("first_frame = {}\nend_frame = {}\nframes = {}\n", first, end, sc.video.frames)));
     return rep.path;
 }
 
 
-std::string merge_animation(const scene& sc, const animate_request& req, const std::string& fingerprint) {
+std::string merge_animation(const scene& sc, const animate_request& req, const shard_options& o) {
     const fs::path dir(req.out_dir);
-    const auto parts = collect_shards(sc, dir, fingerprint, "animation", [&](const shard_part& p, shard_id s) {
+    if (o.format == "png") throw usage_error(fmt::format("{}: PNG frames need no merge: each shard wrote its own", sc.file));
+    const auto parts = collect_shards(sc, dir, o, "animation", [&](const shard_part& p, shard_id s) {
         const auto want = shard_frames(sc.video.frames, s);
         const long long first = p.t["first_frame"].value_or(-1LL), end = p.t["end_frame"].value_or(-1LL);
         if (p.t["frames"].value_or(-1LL) != sc.video.frames || first != want.first || end != want.second)
@@ -144,7 +269,8 @@ std::string merge_animation(const scene& sc, const animate_request& req, const s
     animate_request final_req = req;
     final_req.lossless = false;
     const video::encoder_options eo = encoder_settings(sc, final_req, format);
-    if (format == "png") throw usage_error(fmt::format("{}: PNG frames need no merge: each shard wrote its own", sc.file));
+    if (format == "png")  // the scene's own format
+        throw usage_error(fmt::format("{}: PNG frames need no merge: each shard wrote its own", sc.file));
     const std::string out = (dir / fmt::format("{}.{}", sc.name, format)).string();
     video::encoder enc(out, eo);
     for (const auto& [index, p] : parts) {
@@ -159,7 +285,7 @@ std::string merge_animation(const scene& sc, const animate_request& req, const s
     return out;
 }
 
-std::string render_figure_shard(const scene& sc, const std::string& out_dir, shard_id s, const std::string& fingerprint) {
+std::string render_figure_shard(const scene& sc, const std::string& out_dir, shard_id s, const shard_options& o) {
     std::string data, ranges = "rows = [";
     int panels = 0;
     for (const auto& p : sc.panels) {
@@ -176,17 +302,17 @@ std::string render_figure_shard(const scene& sc, const std::string& out_dir, sha
     fs::create_directories(out_dir);
     const std::string part = part_name(sc, s, "f64");
     write_file_atomic((fs::path(out_dir) / part).string(), data);
-    write_file_atomic((fs::path(out_dir) / part_name(sc, s, "toml")).string(), manifest_text(sc, fingerprint, s, "flip-map", part, ranges));
+    write_file_atomic((fs::path(out_dir) / part_name(sc, s, "toml")).string(), manifest_text(sc, o, s, "flip-map", fs::path(out_dir) / part, ranges));
     return (fs::path(out_dir) / part).string();
 }
 
-render_report merge_figure(const scene& sc_in, const render_request& req, const std::string& fingerprint) {
+render_report merge_figure(const scene& sc_in, const render_request& req, const shard_options& o) {
     scene sc = sc_in;
     std::vector<std::size_t> flip_panels;
     for (std::size_t i = 0; i < sc.panels.size(); ++i)
         if (sc.panels[i].kind == panel_kind::flip_map) flip_panels.push_back(i);
     if (flip_panels.empty()) throw usage_error(fmt::format("{}: no flip map: nothing to merge", sc.file));
-    const auto parts = collect_shards(sc, req.out_dir, fingerprint, "flip-map", [&](const shard_part& p, shard_id s) {
+    const auto parts = collect_shards(sc, req.out_dir, o, "flip-map", [&](const shard_part& p, shard_id s) {
         const auto* rows = p.t["rows"].as_array();
         if (!rows || rows->size() != flip_panels.size())
             throw usage_error(fmt::format("{}: row bands of {} flip maps, the scene has {}", p.manifest.string(), rows ? rows->size() : 0, flip_panels.size()));

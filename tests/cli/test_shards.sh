@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Shards: the GNU Parallel recipe (local processes) on a small animation and a small flip map
 # gives the same bytes as one render; missing, repeated and mismatched shards are refused with
-# nothing merged; a gallery's shards together render the whole gallery.
+# nothing merged, as are parts that are not what their manifests record and manifests that are
+# not what kyvadlo wrote; merge takes the options from the manifests; a gallery's shards
+# together render the whole gallery.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 printf '[scene]\nstyle = "test"\n[video]\nsize = [160, 96]\nfps = 30\nduration = "2s"\n[model]\nkind = "double"\n[[panel]]\nkind = "double-pendulum"\nstarts = [["120deg", 0, "-30deg", 0]]\ntrail = "0.5s"\n' >"$tmp/small.toml"
 
@@ -17,6 +19,17 @@ printf '[scene]\nstyle = "test"\nsize = ["6cm", "5cm"]\ndpi = 60\n[model]\nkind 
 "$k" render "$tmp/map.toml" -o "$tmp/map-single" --quiet 2>/dev/null || bad "single flip-map render"
 KYVADLO=$k bash recipes/parallel.sh "$tmp/map.toml" 2 "$tmp/map-parts" --quiet >/dev/null 2>&1 || bad "flip map through the recipe"
 for f in map.svg map.pdf map.png; do cmp -s "$tmp/map-single/$f" "$tmp/map-parts/$f" && ok || bad "merged flip map $f differs"; done
+# Flip-map shards in English and PNG only merge so with no option repeated; a garbage part is refused.
+"$k" render "$tmp/map.toml" -o "$tmp/map-en-single" --lang en --format png --quiet 2>/dev/null || bad "single English flip map"
+for i in 1 2; do "$k" render "$tmp/map.toml" -o "$tmp/map-en" --shard $i/2 --lang en --format png --quiet || bad "English map shard $i"; done
+"$k" merge "$tmp/map.toml" -o "$tmp/map-en" --quiet 2>"$tmp/err" && cmp -s "$tmp/map-en/map.png" "$tmp/map-en-single/map.png" && [ ! -e "$tmp/map-en/map.svg" ] \
+    && ok || bad "English PNG flip-map shards merged without options: $(cat "$tmp/err"; ls "$tmp/map-en")"
+"$k" merge "$tmp/map.toml" -o "$tmp/map-en" --lang cs 2>"$tmp/err" >/dev/null
+[ $? -eq 2 ] && grep -q "merge --lang 'cs' contradicts the shards, rendered with --lang 'en'" "$tmp/err" && ok || bad "merge --lang cs of English shards: $(cat "$tmp/err")"
+rm -f "$tmp/map-en/map.png" && head -c "$(stat -c %s "$tmp/map-en/map.shard-1-of-2.f64")" /dev/urandom >"$tmp/map-en/map.shard-1-of-2.f64"
+"$k" merge "$tmp/map.toml" -o "$tmp/map-en" 2>"$tmp/err" >/dev/null
+[ $? -eq 2 ] && grep -q "map.shard-1-of-2.f64: its bytes .* are not those its manifest" "$tmp/err" && [ ! -e "$tmp/map-en/map.png" ] \
+    && ok || bad "a garbage .f64 part was merged: $(cat "$tmp/err")"
 # Refusals: each leaves no merged video.
 refused() {  # PATTERN DIR
     rm -f "$2/small.mp4"
@@ -32,8 +45,38 @@ mkdir -p "$tmp/other" && cp "$tmp/parts"/small.shard-* "$tmp/other/"
 sed 's/120deg/121deg/' "$tmp/small.toml" >"$tmp/other.toml" && cp "$tmp/other.toml" "$tmp/small2.toml"
 "$k" render "$tmp/small2.toml" -o "$tmp/o2" --shard 2/3 --quiet
 cp "$tmp/o2/small2.shard-2-of-3.mp4" "$tmp/other/small.shard-2-of-3.mp4"
-sed 's/^fingerprint = .*/fingerprint = "fnv1a64:0000000000000000"/' "$tmp/parts/small.shard-2-of-3.toml" >"$tmp/other/small.shard-2-of-3.toml"
-refused "another scene file or with other options" "$tmp/other"
+refused "small.shard-2-of-3.mp4: its bytes (.*) are not those its manifest" "$tmp/other"
+# A whole shard (manifest and part) of another scene file, renamed: the manifest says so.
+mkdir -p "$tmp/foreign" && cp "$tmp/parts"/small.shard-* "$tmp/foreign/"
+cp "$tmp/o2/small2.shard-2-of-3.mp4" "$tmp/foreign/small.shard-2-of-3.mp4"
+sed 's/small2\.shard/small.shard/; s/^scene = .*/scene = "small"/' "$tmp/o2/small2.shard-2-of-3.toml" >"$tmp/foreign/small.shard-2-of-3.toml"
+refused "a shard of another scene file (small2.toml" "$tmp/foreign"
+# Manifests that are not what kyvadlo wrote: another version, a path for the part, an absurd
+# count (refused at once, not after minutes of work), an oversized file.
+tampered() {  # SED-EXPRESSION PATTERN
+    rm -rf "$tmp/t" && mkdir -p "$tmp/t" && cp "$tmp/parts"/small.shard-* "$tmp/t/"
+    sed -i "$1" "$tmp/t/small.shard-2-of-3.toml"
+    refused "$2" "$tmp/t"
+}
+tampered 's/^kyvadlo = .*/kyvadlo = "0.0.1"/' "rendered by kyvadlo 0.0.1, this is"
+tampered 's|^part = .*|part = "/etc/passwd"|' 'part "/etc/passwd" is not a file name beside the manifest'
+tampered 's|^part = .*|part = "../parts/small.shard-2-of-3.mp4"|' 'is not a file name beside the manifest'
+tampered 's/^of = .*/of = 2147483647/' "shard count 2147483647 outside 1..100000"
+tampered '$a # '"$(head -c 20000 /dev/zero | tr '\0' x)" "bytes, more than a shard manifest's"
+# The options come from the manifests: draft shards merge to the draft single render with no
+# option repeated; a contradicting option is refused naming both values.
+"$k" render "$tmp/small.toml" -o "$tmp/draft-single" --quality draft --quiet || bad "draft single render"
+for i in 1 2; do "$k" render "$tmp/small.toml" -o "$tmp/draft" --shard $i/2 --quality draft --quiet || bad "draft shard $i"; done
+"$k" merge "$tmp/small.toml" -o "$tmp/draft" --quiet 2>"$tmp/err" && cmp -s "$tmp/draft/small.mp4" "$tmp/draft-single/small.mp4" \
+    && ok || bad "draft shards merged without --quality differ from the draft render: $(cat "$tmp/err")"
+rm -f "$tmp/draft/small.mp4"
+"$k" merge "$tmp/small.toml" -o "$tmp/draft" --quality final 2>"$tmp/err" >/dev/null
+[ $? -eq 2 ] && grep -q "merge --quality 'final' contradicts the shards, rendered with --quality 'draft'" "$tmp/err" && [ ! -e "$tmp/draft/small.mp4" ] \
+    && ok || bad "merge --quality final of draft shards: $(cat "$tmp/err")"
+# A scene whose name holds a quote: its manifests stay valid TOML and merge.
+printf '[scene]\nname = "q\\"uote"\nstyle = "test"\n[video]\nsize = [64, 48]\nfps = 10\nduration = "1s"\n[model]\nkind = "simple"\n[[panel]]\nkind = "pendulum"\nstarts = [["60deg", 0]]\n' >"$tmp/quote.toml"
+for i in 1 2; do "$k" render "$tmp/quote.toml" -o "$tmp/q" --shard $i/2 --quiet 2>"$tmp/err" || bad "quoted-name shard $i: $(cat "$tmp/err")"; done
+"$k" merge "$tmp/quote.toml" -o "$tmp/q" --quiet 2>"$tmp/err" && [ -s "$tmp/q/q\"uote.mp4" ] && ok || bad "quoted-name merge: $(cat "$tmp/err")"
 mkdir -p "$tmp/none"
 refused "no shards of 'small'" "$tmp/none"
 "$k" render "$tmp/small.toml" -o "$tmp/x" --shard 3/2 2>"$tmp/err" >/dev/null
