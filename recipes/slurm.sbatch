@@ -1,11 +1,31 @@
 #!/usr/bin/env bash
-# Slurm job-array recipe: one array task a shard, then a dependent merge job.
-#   sbatch --array=1-8 recipes/slurm.sbatch scenes/teaching/06-phase-flow.toml 8 /shared/out
-#   sbatch --dependency=afterok:<array job id> --wrap "kyvadlo merge scenes/teaching/06-phase-flow.toml -o /shared/out"
-# The output folder must be on storage every node sees. SLURM_ARRAY_TASK_ID (1..N) is the shard.
-#SBATCH --job-name=kyvadlo-shard
+# Slurm recipe: an animation (or a figure with flip maps) rendered as a job array of N shards,
+# then joined by a merge job that starts when every shard has succeeded.
+#
+#   1. Put the scene and the output folder on storage every node sees (the shards write into
+#      the folder, the merge reads them there), and kyvadlo on every node's PATH (or set
+#      KYVADLO to its path; sbatch passes the environment on).
+#   2. Submit the shards as an array, one task a shard (SLURM_ARRAY_TASK_ID is the shard):
+#        jid=$(sbatch --parsable --array=1-8 recipes/slurm.sbatch /shared/scene.toml 8 /shared/out)
+#   3. Submit the merge, the same script without --array, depending on the whole array:
+#        sbatch --dependency=afterok:$jid recipes/slurm.sbatch /shared/scene.toml 8 /shared/out
+#   The result is /shared/out/NAME.mp4 (a figure: its formats), the same bytes as one
+#   `kyvadlo render`. Render options (--quality draft, --lang en, --style S, --format F) go after
+#   the folder in step 2 only: the merge takes them from the shards' manifests.
+#   A failed shard leaves the merge job pending forever (DependencyNeverSatisfied): scancel it,
+#   resubmit the failed task (sbatch --array=I ...), then the merge again.
+#
+# Each shard renders with the CPUs Slurm gives it (--cpus-per-task); the bytes do not depend on it.
+#SBATCH --job-name=kyvadlo
 #SBATCH --cpus-per-task=2
 #SBATCH --mem=1G
 set -euo pipefail
 scene=$1 n=$2 out=$3
-kyvadlo render "$scene" -o "$out" --shard "${SLURM_ARRAY_TASK_ID:?run as a job array}/$n" --quiet
+shift 3
+k=${KYVADLO:-kyvadlo}
+if [ -n "${SLURM_ARRAY_TASK_ID:-}" ]; then
+    mkdir -p "$out"
+    "$k" render "$scene" -o "$out" --shard "$SLURM_ARRAY_TASK_ID/$n" --threads "${SLURM_CPUS_PER_TASK:-1}" --quiet "$@"
+else
+    "$k" merge "$scene" -o "$out" --quiet
+fi

@@ -12,6 +12,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev ffmpeg
   python3 bc time
   clang libclang-rt-14-dev valgrind parallel
+  munge slurmctld slurmd slurm-client
 )
 
 missing=()
