@@ -9,4 +9,5 @@ k=${KYVADLO:-build/release/src/kyvadlo}
 mkdir -p "$out"
 # Each job is one shard; --halt now,fail=1 stops the others when one fails.
 seq 1 "$n" | parallel --halt now,fail=1 "$k" render "$scene" -o "$out" --shard {}/"$n" --threads 1 --quiet "$@"
-"$k" merge "$scene" -o "$out" "$@"
+# The merge takes the render options from the shards' manifests.
+"$k" merge "$scene" -o "$out" --quiet
