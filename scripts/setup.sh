@@ -10,7 +10,7 @@ packages=(
   fonts-cmu fonts-dejavu-core
   poppler-utils librsvg2-bin librsvg2-dev libpoppler-glib-dev
   libavcodec-dev libavformat-dev libavutil-dev ffmpeg
-  python3 bc time
+  python3 python3-numpy bc time
   clang libclang-rt-14-dev valgrind parallel
   munge slurmctld slurmd slurm-client
 )

@@ -20,7 +20,8 @@ add_executable(kyvadlo_sim_tests
   sim/test_long_runs.cpp
   sim/test_double.cpp
   sim/test_stability.cpp
-  sim/test_chaos.cpp)
+  sim/test_chaos.cpp
+  sim/test_npy.cpp)
 target_link_libraries(kyvadlo_sim_tests PRIVATE kyvadlo_sim doctest::doctest kyvadlo_options)
 
 include(doctest)
@@ -46,6 +47,10 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
 
 add_test(NAME faults COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_test(NAME simulate-output COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_simulate_output.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_test(NAME shards COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}

@@ -3,14 +3,18 @@
 #include "cli/commands.hpp"
 #include "cli/json_writer.hpp"
 #include "core/error.hpp"
+#include "core/npy.hpp"
 #include "sim/simulate.hpp"
 
 #include <array>
 #include <chrono>
+#include <iterator>
 #include <span>
 #include <string_view>
 #include <memory>
+#include <vector>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -34,24 +38,48 @@ std::span<const std::string_view> columns(bool two) {
     return single_columns;
 }
 
+// Rows are formatted with compiled format strings (parsed once, at compile time). The longest
+// shortest-round-trip double ("-2.2250738585072014e-308") and its separator: a
+// buffer reserved for that many never grows while the rows are formatted into it.
+constexpr std::size_t max_number_chars = 25;
+
 std::string to_csv(const sim::trajectory& tr) {
     const bool two = tr.m.is_double();
-    std::string s = fmt::format("{}\n", fmt::join(columns(two), ","));
+    const auto cols = columns(two);
+    std::string s;
+    s.reserve((tr.t.size() + 1) * cols.size() * max_number_chars);
+    auto out = std::back_inserter(s);
+    fmt::format_to(out, "{}\n", fmt::join(cols, ","));
     for (std::size_t i = 0; i < tr.t.size(); ++i) {
         const auto& x = tr.x[i];
         const double e = sim::energy(tr.m, x);
         if (two)
-            s += fmt::format("{},{},{},{},{},{}\n", tr.t[i], x[0],
-                             x[1], x[2], x[3], e);
+            fmt::format_to(out, FMT_COMPILE("{},{},{},{},{},{}\n"), tr.t[i], x[0], x[1], x[2], x[3], e);
         else
-            s += fmt::format("{},{},{},{}\n", tr.t[i], x[0], x[1], e);
+            fmt::format_to(out, FMT_COMPILE("{},{},{},{}\n"), tr.t[i], x[0], x[1], e);
     }
     return s;
+}
+
+// The CSV's columns as a NumPy structured array (numpy.load(FILE)["phi"]).
+std::string to_npy(const sim::trajectory& tr) {
+    const bool two = tr.m.is_double();
+    const auto cols = columns(two);
+    std::vector<double> v;
+    v.reserve(tr.t.size() * cols.size());
+    for (std::size_t i = 0; i < tr.t.size(); ++i) {
+        const auto& x = tr.x[i];
+        v.push_back(tr.t[i]);
+        v.insert(v.end(), x.begin(), x.begin() + (two ? 4 : 2));
+        v.push_back(sim::energy(tr.m, x));
+    }
+    return encode_npy(cols, v);
 }
 
 std::string to_json(const sim::trajectory& tr, double seconds) {
     const bool two = tr.m.is_double();
     json_writer j;
+    j.reserve((tr.t.size() + 1) * (columns(two).size() * max_number_chars + 4) + 1024);
     j.begin_object().field("model", sim::to_string(tr.m.kind));
     j.key("parameters").begin_object();
     if (two)
@@ -99,8 +127,9 @@ void run_simulate(const simulate_args& a) {
     const auto t0 = std::chrono::steady_clock::now();
     const sim::trajectory tr = sim::simulate(m, s, times, opt);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const bool json = a.out.size() >= 5 && a.out.ends_with(".json");
-    emit(a.out, json ? to_json(tr, seconds) : to_csv(tr));
+    if (a.out.ends_with(".json")) emit(a.out, to_json(tr, seconds));
+    else if (a.out.ends_with(".npy")) emit(a.out, to_npy(tr));
+    else emit(a.out, to_csv(tr));
 }
 
 }  // namespace
@@ -109,8 +138,9 @@ void add_simulate_command(CLI::App& app) {
     auto a = std::make_shared<simulate_args>();
     auto* sub = app.add_subcommand(
         "simulate", "Trajectory at N equally spaced times over [0, T] (both ends), as CSV "
-                    "(t,phi,dphi,energy; double: t,phi,dphi,gamma,dgamma,energy) or JSON (-o "
-                    "FILE.json, with the method and the error estimate). Output is SI.");
+                    "(t,phi,dphi,energy; double: t,phi,dphi,gamma,dgamma,energy), JSON (-o "
+                    "FILE.json, with the method and the error estimate) or NumPy (-o FILE.npy: a structured "
+                    "array with the CSV's columns as float64). Output is SI.");
     add_model_options(*sub, a->model, true);
     sub->add_option("--t-end", a->t_end, "End time T, s")->required();
     sub->add_option("--samples", a->samples, "Number of samples N >= 2, both ends included")->required();
@@ -127,7 +157,7 @@ void add_simulate_command(CLI::App& app) {
         ->capture_default_str();
     sub->add_flag("--no-error-estimate", a->no_error_estimate,
                   "Skip the companion run that estimates the global error (about half the time)");
-    sub->add_option("-o,--output", a->out, "Output file (.json for JSON); standard output if absent");
+    sub->add_option("-o,--output", a->out, "Output file (.json for JSON, .npy for NumPy, else CSV); standard output (CSV) if absent");
     sub->callback([a] { run_simulate(*a); });
 }
 

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace kyvadlo::cli {
@@ -29,7 +30,7 @@ public:
         // JSON has no NaN or infinity: those are written as null. Formatted in place (a
         // temporary string a number was a tenth of `kyvadlo simulate -o x.json`'s CPU).
         if (std::isfinite(v))
-            fmt::format_to(std::back_inserter(out_), "{}", v);
+            fmt::format_to(std::back_inserter(out_), FMT_COMPILE("{}"), v);
         else
             out_ += "null";
         return *this;
@@ -52,6 +53,11 @@ public:
     json_writer& value(const char* s) { return value(std::string_view(s)); }
     template <class T> json_writer& field(std::string_view k, const T& v) { return key(k).value(v); }
     const std::string& str() const { return out_; }
+    // Room for `bytes` of output, so that a large document is written without regrowing.
+    json_writer& reserve(std::size_t bytes) {
+        out_.reserve(bytes);
+        return *this;
+    }
 
 private:
     json_writer& open(char c) {
