@@ -42,15 +42,15 @@ munged --force --socket="$tmp/munge/munge.socket" --key-file="$tmp/munge/munge.k
        --log-file="$tmp/munge/munged.log" --seed-file="$tmp/munge/munged.seed" 2>"$tmp/munged.err" \
     || { echo "FAIL: munged did not start: $(cat "$tmp/munged.err" "$tmp/munge/munged.log" 2>/dev/null)"; exit 1; }
 
-# Slurm: this machine alone, no cgroups, no accounting; ports picked at random so that a second
-# run on the same machine does not collide.
+# Slurm: this machine alone (reached at 127.0.0.1, so its name need not resolve), no cgroups, no
+# accounting; ports picked at random so that a second run on the same machine does not collide.
 host=$(hostname -s)
 user=$(id -un)
 port=$((20000 + RANDOM % 20000))
 mkdir -p "$tmp/state" "$tmp/spool" "$tmp/logs"
 cat >"$tmp/slurm.conf" <<EOF
 ClusterName=kyvadlo-test
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 SlurmUser=$user
@@ -75,7 +75,7 @@ SchedulerType=sched/backfill
 MpiDefault=none
 ReturnToService=2
 MinJobAge=600
-$(slurmd -C | head -1) State=UNKNOWN
+$(slurmd -C | head -1) NodeAddr=127.0.0.1 State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF=$tmp/slurm.conf
