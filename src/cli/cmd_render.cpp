@@ -183,8 +183,8 @@ void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("--max-steps", a.limits.max_steps, "Refuse panels estimated to need more integration steps")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
-    sub.add_option("--shard", a.shard, "I/N: render only the I-th of N parts (an animation's frames, a gallery's scenes); "
-                                       "kyvadlo merge joins an animation's parts");
+    sub.add_option("--shard", a.shard, "I/N: render only the I-th of N parts (an animation's frames, a flip map's rows, a gallery's scenes); "
+                                       "kyvadlo merge joins an animation's or a flip map's parts");
     sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")
         ->check(CLI::Range(1, 256));
 }

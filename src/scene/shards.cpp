@@ -136,6 +136,7 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
         p.t = read_manifest(path);
         const std::string m = path.string();
         const auto ver = p.t["kyvadlo"].value_or(std::string());
+        if (ver.empty()) throw usage_error(fmt::format("{}: no kyvadlo version: not a shard manifest kyvadlo wrote", m));
         if (ver != version) throw usage_error(fmt::format("{}: rendered by kyvadlo {}, this is {}: render the shards again", m, ver, version));
         const auto their_scene = p.t["scene_hash"].value_or(std::string());
         if (their_scene != this_scene)
