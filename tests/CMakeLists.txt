@@ -1,4 +1,5 @@
 find_package(doctest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # Pinned fonts: every test renders through the project's own fontconfig file.
 set(KYVADLO_FONT_CACHE ${CMAKE_CURRENT_BINARY_DIR}/fontconfig-cache)
@@ -96,11 +97,11 @@ add_test(NAME raster-squares-without-sse2
          COMMAND_EXPAND_LISTS)
 
 # The documentation: links and images resolve, the README's commands are CI's, and docs/cli.md
-# is what scripts/cli-doc.sh writes from the CLI's own help (regenerate it after changing an option).
+# is what scripts/cli_docs.py writes from the CLI's own help (regenerate it after changing an option).
 add_test(NAME docs
          COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME docs-cli
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cli-doc.sh --check $<TARGET_FILE:kyvadlo>
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cli_docs.py $<TARGET_FILE:kyvadlo> --markdown docs/cli.md --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
