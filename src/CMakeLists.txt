@@ -3,6 +3,7 @@ add_library(kyvadlo_core STATIC
   core/error.cpp
   core/units.cpp
   core/atomic_file.cpp
+  core/staged_folder.cpp
   core/interrupt.cpp
   core/huge_pages.cpp
   core/npy.cpp)

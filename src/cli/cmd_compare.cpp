@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -110,7 +112,12 @@ void compare_batch(const compare_args& a) {
             const std::string ref = (fs::path(a.references) / (name + ".png")).string();
             std::string status, detail, diff_file;
             if (update) {
-                fs::copy_file(actual, ref, fs::copy_options::overwrite_existing);
+                // Like every output: atomic, and a link planted among the references is
+                // replaced, never followed.
+                std::ifstream in(actual, std::ios::binary);
+                std::ostringstream bytes;
+                if (!(bytes << in.rdbuf())) throw error(fmt::format("cannot read '{}'", actual));
+                write_file_atomic(ref, bytes.str());
                 status = "reference rewritten";
                 ++failures;  // a run that rewrites references still fails
             } else if (!fs::exists(ref)) {

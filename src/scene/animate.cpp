@@ -1,6 +1,6 @@
 #include "scene/animate.hpp"
 
-#include "core/atomic_file.hpp"
+#include "core/staged_folder.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "render/contour.hpp"
@@ -579,7 +579,8 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     const bool png = format == "png";
     rep.path = (fs::path(req.out_dir) / (!req.file_name.empty() ? req.file_name : png ? sc.name : fmt::format("{}.{}", sc.name, format))).string();
     std::unique_ptr<video::encoder> enc;
-    if (png) fs::create_directories(rep.path);
+    std::unique_ptr<staged_folder> frames;  // a PNG sequence appears whole or not at all
+    if (png) frames = std::make_unique<staged_folder>(rep.path);
     else enc = std::make_unique<video::encoder>(rep.path, eo);
 
     const int first_workers = req.workers > 0 || png ? workers : 1;
@@ -600,7 +601,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
                 background.draw(c, an, k);
                 video::yuv_frame f = queue.spare();
                 if (png)
-                    write_file_atomic((fs::path(rep.path) / fmt::format("frame-{:06d}.png", k)).string(), render::encode_png(c.surface));
+                    frames->write(fmt::format("frame-{:06d}.png", k), render::encode_png(c.surface));
                 else
                     fixed_background::convert(c, f);
                 if (!queue.push(k - first, std::move(f))) break;
@@ -650,11 +651,13 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     }
     for (auto& t : pool) t.join();
     if (req.progress) std::fprintf(stderr, "\n");
-    if (failure) std::rethrow_exception(failure);  // the encoder's destructor removes its temporary file
+    if (failure) std::rethrow_exception(failure);  // the encoder's (or folder's) destructor removes the temporary output
+    throw_if_interrupted();                         // a signal after the last frame still discards the output
     if (enc) {
         enc->finish();
-        rep.bytes = fs::file_size(rep.path);
+        rep.bytes = enc->bytes_written();
     }
+    if (frames) frames->commit();
     rep.frames = n;
     rep.workers = int(pool.size());
     rep.sim_seconds = an.states->seconds();

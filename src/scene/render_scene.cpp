@@ -47,11 +47,13 @@ render_report render_scene(const scene& sc, const render_request& req) {
     for (const auto& f : failures)
         if (f) std::rethrow_exception(f);
     throw_if_interrupted();  // before anything of this scene is written
+    // Every format of the scene is replaced, or none is (a full disk leaves the old set whole).
+    std::vector<file_bytes> out;
     for (std::size_t k = 0; k < formats.size(); ++k) {
-        const std::string path = (std::filesystem::path(req.out_dir) / fmt::format("{}.{}", sc.name, render::extension(formats[k]))).string();
-        write_file_atomic(path, bytes[k]);
-        rep.files.push_back({path, bytes[k].size()});
+        out.push_back({(std::filesystem::path(req.out_dir) / fmt::format("{}.{}", sc.name, render::extension(formats[k]))).string(), bytes[k]});
+        rep.files.push_back({out.back().path, bytes[k].size()});
     }
+    write_files_atomic(out);
     rep.notes = fig.notes;
     rep.build_seconds = std::chrono::duration<double>(t1 - t0).count();
     rep.draw_seconds = std::chrono::duration<double>(clock::now() - t1).count();

@@ -1,5 +1,6 @@
 #include "video/encoder.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 extern "C" {
@@ -12,8 +13,10 @@ extern "C" {
 
 #include <algorithm>
 #include <atomic>
-#include <cstdio>
-#include <filesystem>
+#include <cerrno>
+#include <memory>
+
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -43,10 +46,91 @@ void give_back(void* opaque, std::uint8_t*) {
     if (l->refs.fetch_sub(1) == 1) delete l;
 }
 
+// libav writes through the staged file's descriptor, never by name: it cannot be sent
+// elsewhere by a link planted under the temporary name. MP4's +faststart reads the file back
+// (through io_open, below) over the same descriptor.
+struct fd_stream {
+    int fd;
+    std::int64_t pos = 0;
+};
+
+int fd_read(void* o, std::uint8_t* buf, int n) {
+    auto* s = static_cast<fd_stream*>(o);
+    for (;;) {
+        const ssize_t r = ::pread(s->fd, buf, std::size_t(n), s->pos);
+        if (r < 0 && errno == EINTR) continue;
+        if (r < 0) return AVERROR(errno);
+        if (r == 0) return AVERROR_EOF;
+        s->pos += r;
+        return int(r);
+    }
+}
+
+int fd_write(void* o, std::uint8_t* buf, int n) {
+    auto* s = static_cast<fd_stream*>(o);
+    int done = 0;
+    while (done < n) {
+        const ssize_t w = ::pwrite(s->fd, buf + done, std::size_t(n - done), s->pos);
+        if (w < 0 && errno == EINTR) continue;
+        if (w < 0) return AVERROR(errno);
+        done += int(w);
+        s->pos += w;
+    }
+    return n;
+}
+
+std::int64_t fd_seek(void* o, std::int64_t off, int whence) {
+    auto* s = static_cast<fd_stream*>(o);
+    whence &= ~AVSEEK_FORCE;
+    struct stat st{};
+    if (whence == AVSEEK_SIZE || whence == SEEK_END) {
+        if (::fstat(s->fd, &st) != 0) return AVERROR(errno);
+        if (whence == AVSEEK_SIZE) return st.st_size;
+    }
+    const std::int64_t at = whence == SEEK_SET ? off : whence == SEEK_CUR ? s->pos + off : whence == SEEK_END ? st.st_size + off : -1;
+    if (at < 0) return AVERROR(EINVAL);
+    s->pos = at;
+    return at;
+}
+
+AVIOContext* open_fd_io(int fd, bool write) {
+    constexpr int size = 1 << 16;
+    auto* buf = static_cast<std::uint8_t*>(av_malloc(size));
+    if (!buf) return nullptr;
+    auto* s = new fd_stream{fd};
+    AVIOContext* pb = avio_alloc_context(buf, size, write ? 1 : 0, s, fd_read, write ? fd_write : nullptr, fd_seek);
+    if (!pb) {
+        av_free(buf);
+        delete s;
+    }
+    return pb;
+}
+
+void close_fd_io(AVIOContext** pb) {
+    if (!*pb) return;
+    if ((*pb)->write_flag) avio_flush(*pb);
+    delete static_cast<fd_stream*>((*pb)->opaque);
+    av_freep(&(*pb)->buffer);
+    avio_context_free(pb);
+}
+
+int reopen_for_reading(AVFormatContext* s, AVIOContext** pb, const char*, int flags, AVDictionary**) {
+    if (flags & AVIO_FLAG_WRITE) return AVERROR(EPERM);  // only the one output file is written
+    *pb = open_fd_io(static_cast<staged_file*>(s->opaque)->fd(), false);
+    return *pb ? 0 : AVERROR(ENOMEM);
+}
+
+int close_reopened(AVFormatContext*, AVIOContext* pb) {
+    close_fd_io(&pb);
+    return 0;
+}
+
 }  // namespace
 
 struct encoder::impl {
-    std::string path, tmp;
+    std::string path;
+    std::unique_ptr<staged_file> out;
+    long long size = 0;
     AVFormatContext* fmt = nullptr;
     AVCodecContext* ctx = nullptr;
     AVStream* stream = nullptr;
@@ -77,7 +161,7 @@ struct encoder::impl {
         if (frame) av_frame_free(&frame);
         if (ctx) avcodec_free_context(&ctx);
         if (fmt) {
-            if (fmt->pb) avio_closep(&fmt->pb);
+            close_fd_io(&fmt->pb);
             avformat_free_context(fmt);
             fmt = nullptr;
         }
@@ -91,11 +175,13 @@ encoder::encoder(const std::string& path, const encoder_options& o) : p_(std::ma
     if (o.fps_num <= 0 || o.fps_den <= 0) throw usage_error("video: the frame rate must be positive");
     auto& p = *p_;
     p.path = path;
-    const std::filesystem::path target(path);
-    p.tmp = (target.parent_path() / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid())).string();
     const bool mp4 = o.format == container::mp4;
     try {
-        check(avformat_alloc_output_context2(&p.fmt, nullptr, mp4 ? "mp4" : "webm", p.tmp.c_str()), "creating the container");
+        p.out = std::make_unique<staged_file>(path);
+        check(avformat_alloc_output_context2(&p.fmt, nullptr, mp4 ? "mp4" : "webm", path.c_str()), "creating the container");
+        p.fmt->opaque = p.out.get();
+        p.fmt->io_open = reopen_for_reading;
+        p.fmt->io_close2 = close_reopened;
         p.fmt->flags |= AVFMT_FLAG_BITEXACT;  // no version strings or times: the same frames give the same bytes
         const AVCodec* codec = avcodec_find_encoder_by_name(mp4 ? "libx264" : "libvpx-vp9");
         if (!codec) throw error(fmt::format("video: the encoder {} is not available in this libavcodec", mp4 ? "libx264" : "libvpx-vp9"));
@@ -135,7 +221,9 @@ encoder::encoder(const std::string& path, const encoder_options& o) : p_(std::ma
         check(avcodec_parameters_from_context(p.stream->codecpar, p.ctx), "copying the codec parameters");
         p.stream->time_base = p.ctx->time_base;
         p.stream->avg_frame_rate = p.ctx->framerate;
-        check(avio_open(&p.fmt->pb, p.tmp.c_str(), AVIO_FLAG_WRITE), fmt::format("opening '{}'", p.tmp).c_str());
+        p.fmt->pb = open_fd_io(p.out->fd(), true);
+        if (!p.fmt->pb) throw error("video: out of memory");
+        p.fmt->flags |= AVFMT_FLAG_CUSTOM_IO;
         AVDictionary* mux = nullptr;
         if (mp4) av_dict_set(&mux, "movflags", "+faststart", 0);
         const int hdr = avformat_write_header(p.fmt, &mux);
@@ -146,16 +234,13 @@ encoder::encoder(const std::string& path, const encoder_options& o) : p_(std::ma
         if (!p.frame || !p.pkt) throw error("video: out of memory");
     } catch (...) {
         p.release();
-        std::remove(p.tmp.c_str());
+        p.out.reset();  // removes the temporary file
         throw;
     }
 }
 
 encoder::~encoder() {
-    if (!p_) return;
-    const bool done = p_->finished;
-    p_->release();
-    if (!done) std::remove(p_->tmp.c_str());
+    if (p_) p_->release();  // then the staged file, uncommitted unless finished, is removed
 }
 
 void encoder::write(yuv_frame& f) {
@@ -203,12 +288,17 @@ void encoder::finish() {
     check(avcodec_send_frame(p.ctx, nullptr), "flushing the encoder");
     p.drain();
     check(av_write_trailer(p.fmt), fmt::format("writing the end of '{}'", p.path).c_str());
-    check(avio_closep(&p.fmt->pb), fmt::format("closing '{}'", p.path).c_str());
-    if (std::rename(p.tmp.c_str(), p.path.c_str()) != 0)
-        throw error(fmt::format("video: cannot rename the finished video to '{}'", p.path));
+    avio_flush(p.fmt->pb);
+    check(p.fmt->pb->error, fmt::format("writing '{}'", p.path).c_str());
+    close_fd_io(&p.fmt->pb);
+    struct stat st{};
+    if (::fstat(p.out->fd(), &st) == 0) p.size = st.st_size;
+    p.out->commit();
     p.finished = true;
 }
 
 long long encoder::frames_written() const { return p_->next_pts; }
+
+long long encoder::bytes_written() const { return p_->size; }
 
 }  // namespace kyvadlo::video

@@ -24,8 +24,9 @@ struct encoder_options {
     int threads = 2;
 };
 
-// Writes frames in order to a temporary file beside `path`; finish() flushes the encoder,
-// writes the trailer (moov first for MP4: +faststart) and renames the file into place. An
+// Writes frames in order to a temporary file beside `path` (core/atomic_file's staged_file:
+// an unpredictable name, never a planted link); finish() flushes the encoder, writes the
+// trailer (moov first for MP4: +faststart) and renames the file into place. An
 // encoder destroyed before finish() removes its temporary file, so no half-written video that
 // looks valid is ever left behind. libav failures throw kyvadlo::error with av_strerror's text.
 class encoder {
@@ -41,6 +42,7 @@ public:
     void write(yuv_frame& f);
     void finish();
     long long frames_written() const;
+    long long bytes_written() const;  // the finished file's size
 
 private:
     struct impl;
