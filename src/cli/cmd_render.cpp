@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -71,6 +72,15 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         auto sc = scene::parse_scene_file(f, po);
         (sc.animation ? animations : scenes).push_back(std::move(sc));
     }
+    // Outputs are named by the scene's name: two scenes of one name would write the same files,
+    // one of them lost, which one depending on timing.
+    std::map<std::string, std::string> owner;
+    for (const auto* list : {&scenes, &animations})
+        for (const auto& sc : *list)
+            if (const auto [it, fresh] = owner.emplace(sc.name, sc.file); !fresh)
+                throw usage_error(fmt::format("{} and {} both name their output '{}' in {}: allowed: one scene of a name in one render "
+                                              "(rename one with [scene] name, or render them into different folders)",
+                                              it->second, sc.file, sc.name, out_dir));
     const bool video_format = a.formats == "mp4" || a.formats == "webm" || (a.formats == "png" && !animations.empty() && scenes.empty());
     if (!animations.empty() && !a.formats.empty() && !video_format)
         throw value_error("--format", fmt::format("'{}'", a.formats), "mp4, webm or png for an animation");
