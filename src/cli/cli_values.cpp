@@ -3,7 +3,9 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 
 #include <fmt/format.h>
@@ -87,8 +89,9 @@ std::filesystem::path data_dir() {
 
 void emit(const std::string& path, const std::string& text) {
     if (path.empty() || path == "-") {
-        std::fwrite(text.data(), 1, text.size(), stdout);
-        std::fflush(stdout);
+        // A full disk or /dev/full behind standard output is a failure, not a cut file.
+        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+            throw error(fmt::format("cannot write to standard output: {}", std::strerror(errno)));
         return;
     }
     write_file_atomic(path, text);

@@ -4,7 +4,9 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 
 #include <fmt/format.h>
@@ -39,6 +41,11 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
         return 1;
     } catch (const std::exception& e) {
         fmt::print(stderr, "kyvadlo: internal error: {}\n", e.what());
+        return 1;
+    }
+    // What the commands printed sits in stdout's buffer: a write error shows only now.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        fmt::print(stderr, "kyvadlo: failed: cannot write to standard output: {}\n", std::strerror(errno));
         return 1;
     }
     return exit_status;
