@@ -1,6 +1,7 @@
 // SIGINT and SIGTERM end a render cleanly: the handler only raises a flag; long loops check it
 // and throw `interrupted`, so every temporary file is removed by its owner on the way out and
-// an earlier output stays intact. A second signal ends the process at once.
+// an earlier output stays intact. A second signal, half a second or more after the first, ends
+// the process at once.
 #pragma once
 
 #include "core/error.hpp"
