@@ -2,6 +2,7 @@
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "scene/animate.hpp"
 #include "scene/shards.hpp"
 #include "scene/render_scene.hpp"
@@ -130,6 +131,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
         for (std::size_t k = next++; k < scenes.size(); k = next++) {
+            if (interrupt_requested()) break;  // the scenes not started yet are not started
             try {
                 jobs[k].report = scene::render_scene(scenes[k], req);
             } catch (...) {
@@ -143,6 +145,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     for (auto& t : pool) t.join();
     for (const auto& j : jobs)
         if (j.failure) std::rethrow_exception(j.failure);
+    throw_if_interrupted();
     for (const auto& j : jobs)
         for (const auto& n : j.report.notes) fmt::print(stderr, "note: {}\n", n);
     if (a.quiet) return;

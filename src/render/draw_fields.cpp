@@ -1,4 +1,5 @@
 // Heat maps with a colour bar, and streamlines of a vector field.
+#include "core/interrupt.hpp"
 #include "render/draw_parts.hpp"
 #include "render/ticks.hpp"
 
@@ -14,6 +15,7 @@ void draw_heatmap(cairo_t* cr, const transform& tr, const heatmap_layer& h, cons
     const auto& g = h.grid;
     const double dx = (g.x1 - g.x0) / (g.nx - 1), dy = (g.y1 - g.y0) / (g.ny - 1);
     for (int j = 0; j < g.ny; ++j) {
+        throw_if_interrupted();  // a fine map is many rectangles
         int i = 0;
         while (i < g.nx) {
             auto level = [&](int ii) {
@@ -93,6 +95,7 @@ void draw_streamlines(cairo_t* cr, const transform& tr, const streamline_layer& 
     const double max_len = 0.4 * std::hypot(tr.plot.w, tr.plot.h), h = 1.0;
     for (int j = 0; j < s.seeds_y; ++j)
         for (int i = 0; i < s.seeds_x; ++i) {
+            throw_if_interrupted();
             const point seed{tr.plot.x + tr.plot.w * (i + 0.5) / s.seeds_x, tr.plot.y + tr.plot.h * (j + 0.5) / s.seeds_y};
             std::vector<point> back, fwd;
             for (double sign : {-1.0, 1.0}) {

@@ -1,3 +1,4 @@
+#include "core/interrupt.hpp"
 #include "render/contour.hpp"
 #include "render/draw.hpp"
 #include "render/draw_parts.hpp"
@@ -114,6 +115,7 @@ void stroke_page_polyline(cairo_t* cr, const std::vector<point>& pts) {
 }
 
 void stroke_polyline(cairo_t* cr, const transform& tr, const polyline& pl) {
+    throw_if_interrupted();  // a figure of many curves takes seconds to draw
     std::vector<point> run;
     for (const auto& p : pl) {
         const point q = tr(p);
@@ -441,6 +443,7 @@ void draw_layers(cairo_t* cr, const panel& p, const transform& tr, std::size_t f
     cairo_rectangle(cr, tr.plot.x, tr.plot.y, tr.plot.w, tr.plot.h);
     cairo_clip(cr);
     for (std::size_t i = first; i < last; ++i) {
+        throw_if_interrupted();
         if (damage && markers_only(p.layers[i])) {
             draw_layer(cr, tr, std::get<line_layer>(p.layers[i]), st, damage);
             continue;
@@ -613,6 +616,9 @@ void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_l
     }
 }
 
-void draw_figure(cairo_t* cr, const figure& fig, const style& st) { draw_moving(cr, fig, st, draw_fixed(cr, fig, st)); }
+void draw_figure(cairo_t* cr, const figure& fig, const style& st) {
+    throw_if_interrupted();
+    draw_moving(cr, fig, st, draw_fixed(cr, fig, st));
+}
 
 }  // namespace kyvadlo::render

@@ -27,12 +27,16 @@ render_report render_scene(const scene& sc, const render_request& req) {
     if (ec) throw error(fmt::format("cannot create the output folder '{}': {}", req.out_dir, ec.message()));
     render::page pg{sc.width_pt, sc.height_pt, sc.dpi, sc.title};
     // The figure is described (and its physics computed) once; each format draws it.
-    const auto formats = req.formats.empty() ? sc.formats : req.formats;
+    auto formats = req.formats.empty() ? sc.formats : req.formats;
+    // A format named twice is one file: drawn and written once.
+    for (std::size_t k = 1; k < formats.size(); ++k)
+        if (std::find(formats.begin(), formats.begin() + long(k), formats[k]) != formats.begin() + long(k)) formats.erase(formats.begin() + long(k--));
     std::vector<std::string> bytes(formats.size());
     std::vector<std::exception_ptr> failures(formats.size());
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
         for (std::size_t k = next++; k < formats.size(); k = next++) {
+            if (interrupt_requested()) break;  // a big page's background alone takes a second
             try {
                 bytes[k] = render::render_to_bytes(formats[k], pg, [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
             } catch (...) {
