@@ -57,6 +57,15 @@ add_test(NAME shards COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvad
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_shards.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# Where outputs land (links, devices, FIFOs, PID namespaces, full disks) and how signals end a run.
+add_test(NAME files COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_files.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_test(NAME signals COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_signals.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_animation.cpp video/test_huge_pages.cpp)
 target_link_libraries(kyvadlo_video_tests PRIVATE kyvadlo_scene kyvadlo_compare kyvadlo_video PkgConfig::LIBAV doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_video_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
