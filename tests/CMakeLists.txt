@@ -21,7 +21,8 @@ add_executable(kyvadlo_sim_tests
   sim/test_double.cpp
   sim/test_stability.cpp
   sim/test_chaos.cpp
-  sim/test_npy.cpp)
+  sim/test_npy.cpp
+  sim/test_atomic_file.cpp)
 target_link_libraries(kyvadlo_sim_tests PRIVATE kyvadlo_sim doctest::doctest kyvadlo_options)
 
 include(doctest)
