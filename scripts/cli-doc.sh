@@ -36,7 +36,8 @@ trap 'rm -f "$tmp"' EXIT
     printf 'with status 2 and one line naming the option, the value and what is allowed; a numerical failure\n'
     printf 'exits with status 1; an interrupted render (SIGINT, SIGTERM) with 130. Output files are written\n'
     printf 'to a temporary file beside them and renamed, so a failed run never leaves a partial file or\n'
-    printf 'harms an earlier one.\n\n'
+    printf 'harms an earlier one; a link at an output is replaced, a device or FIFO written to\n'
+    printf '([threat-model.md](threat-model.md#files-and-signals)).\n\n'
     section
 } >"$tmp"
 
