@@ -38,7 +38,9 @@ staged_folder::staged_folder(std::string path) : path_(std::move(path)) {
     while (path_.size() > 1 && path_.back() == '/') path_.pop_back();
     for (int attempt = 0;; ++attempt) {
         std::string name = beside(path_, "tmp");
-        if (::mkdir(name.c_str(), 0700) == 0) {
+        // Mode 0777 less the umask, as mkdir makes any folder: a file planted in it while it
+        // fills makes that frame's creation fail (O_EXCL), it cannot redirect it.
+        if (::mkdir(name.c_str(), 0777) == 0) {
             tmp_ = std::move(name);
             break;
         }
@@ -87,10 +89,6 @@ void staged_folder::write(const std::string& name, std::string_view bytes) const
 void staged_folder::commit() {
     throw_if_interrupted();
     if (::fsync(dir_fd_) != 0 && errno != EINVAL) fail("flush", path_, errno);
-    // The folder was private while being filled; it becomes a folder like mkdir makes.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    if (::fchmod(dir_fd_, 0777 & ~mask) != 0) fail("set the permissions of", path_, errno);
     struct stat st{};
     if (::lstat(path_.c_str(), &st) != 0) {
         if (errno != ENOENT) fail("replace", path_, errno);

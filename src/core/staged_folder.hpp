@@ -1,6 +1,6 @@
 // A folder of outputs (a PNG frame sequence) that appears whole or not at all: the files are
-// written into a fresh folder beside the destination (an unpredictable name, mode 0700 until
-// committed), and commit() swaps it in for the destination in one rename. No stale file of a
+// written into a fresh folder beside the destination (an unpredictable name), and commit()
+// swaps it in for the destination in one rename. No stale file of a
 // longer earlier sequence survives, an interrupted render leaves nothing, and a destination
 // that is a link is replaced by the folder, never followed.
 #pragma once
