@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <mutex>
 #include <thread>
 
 #include <fmt/format.h>
@@ -69,6 +70,7 @@ flip_map compute_flip_map(const model& m, int size, double t_max, double tol, in
     std::atomic<int> next_row{std::max(0, row0)};
     std::atomic<std::size_t> integrated{0};
     std::exception_ptr failure;
+    std::mutex failure_m;
     std::atomic<bool> failed{false};
     // The symmetry (phi0, gamma0) -> (-phi0, -gamma0) of the equations is not used to halve the
     // work: computing every start keeps the map an honest test of it.
@@ -85,8 +87,10 @@ flip_map compute_flip_map(const model& m, int size, double t_max, double tol, in
                 }
             }
         } catch (...) {
+            // Several workers fail at once on a signal: the first failure is kept, under a lock.
+            std::lock_guard lock(failure_m);
+            if (!failure) failure = std::current_exception();
             failed = true;
-            failure = std::current_exception();
         }
     };
     std::vector<std::thread> pool;
