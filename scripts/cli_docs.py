@@ -77,7 +77,8 @@ angles `170deg`, `2.9rad`, `pi/2`, `-3pi`; angular velocities `deg/s`, `rad/s`; 
 with status 2 and one line naming the option, the value and what is allowed; a numerical failure
 exits with status 1; an interrupted render (SIGINT, SIGTERM) with 130. Output files are written
 to a temporary file beside them and renamed, so a failed run never leaves a partial file or
-harms an earlier one.
+harms an earlier one; a link at an output is replaced, a device or FIFO written to
+([threat-model.md](threat-model.md#files-and-signals)).
 
 """
 

@@ -2,6 +2,7 @@
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "scene/animate.hpp"
 #include "scene/shards.hpp"
 #include "scene/render_scene.hpp"
@@ -16,6 +17,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -71,6 +73,15 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         auto sc = scene::parse_scene_file(f, po);
         (sc.animation ? animations : scenes).push_back(std::move(sc));
     }
+    // Outputs are named by the scene's name: two scenes of one name would write the same files,
+    // one of them lost, which one depending on timing.
+    std::map<std::string, std::string> owner;
+    for (const auto* list : {&scenes, &animations})
+        for (const auto& sc : *list)
+            if (const auto [it, fresh] = owner.emplace(sc.name, sc.file); !fresh)
+                throw usage_error(fmt::format("{} and {} both name their output '{}' in {}: allowed: one scene of a name in one render "
+                                              "(rename one with [scene] name, or render them into different folders)",
+                                              it->second, sc.file, sc.name, out_dir));
     const bool video_format = a.formats == "mp4" || a.formats == "webm" || (a.formats == "png" && !animations.empty() && scenes.empty());
     if (!animations.empty() && !a.formats.empty() && !video_format)
         throw value_error("--format", fmt::format("'{}'", a.formats), "mp4, webm or png for an animation");
@@ -120,6 +131,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
         for (std::size_t k = next++; k < scenes.size(); k = next++) {
+            if (interrupt_requested()) break;  // the scenes not started yet are not started
             try {
                 jobs[k].report = scene::render_scene(scenes[k], req);
             } catch (...) {
@@ -133,6 +145,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     for (auto& t : pool) t.join();
     for (const auto& j : jobs)
         if (j.failure) std::rethrow_exception(j.failure);
+    throw_if_interrupted();
     for (const auto& j : jobs)
         for (const auto& n : j.report.notes) fmt::print(stderr, "note: {}\n", n);
     if (a.quiet) return;
