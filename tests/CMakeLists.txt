@@ -1,4 +1,5 @@
 find_package(doctest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # Pinned fonts: every test renders through the project's own fontconfig file.
 set(KYVADLO_FONT_CACHE ${CMAKE_CURRENT_BINARY_DIR}/fontconfig-cache)
@@ -21,6 +22,8 @@ add_executable(kyvadlo_sim_tests
   sim/test_double.cpp
   sim/test_stability.cpp
   sim/test_chaos.cpp
+  sim/test_npy.cpp
+  sim/test_atomic_file.cpp
   sim/test_motion_states.cpp)
 target_link_libraries(kyvadlo_sim_tests PRIVATE kyvadlo_sim doctest::doctest kyvadlo_options)
 
@@ -58,8 +61,21 @@ add_test(NAME faults COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvad
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_test(NAME simulate-output COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_simulate_output.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME shards COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_shards.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Where outputs land (links, devices, FIFOs, PID namespaces, full disks) and how signals end a run.
+add_test(NAME files COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_files.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_test(NAME signals COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_signals.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_animation.cpp)
@@ -101,13 +117,13 @@ add_test(NAME raster-squares-without-sse2
          COMMAND_EXPAND_LISTS)
 
 # The documentation: links and images resolve, the README's commands are CI's, and docs/cli.md
-# is what scripts/cli-doc.sh writes from the CLI's own help (regenerate it after changing an option).
+# is what scripts/cli_docs.py writes from the CLI's own help (regenerate it after changing an option).
 add_test(NAME docs
          COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME docs-cli
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cli-doc.sh --check $<TARGET_FILE:kyvadlo>
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cli_docs.py $<TARGET_FILE:kyvadlo> --markdown docs/cli.md --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # docs/scene-keys.md is what scripts/scene-keys-doc.sh writes from the parser's declarations.
 add_test(NAME docs-scene-keys

@@ -3,7 +3,9 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 
 #include <fmt/format.h>
@@ -74,13 +76,22 @@ sim::initial_state to_state(const model_options& o) {
 
 std::filesystem::path data_dir() {
     if (const char* d = std::getenv("KYVADLO_DATA"); d && *d) return d;
+    // An installed kyvadlo (PREFIX/bin) keeps its data in PREFIX/share/kyvadlo, wherever PREFIX
+    // is; /proc/self/exe names the executable whatever the working folder or PATH.
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const auto installed = self.parent_path().parent_path() / "share" / "kyvadlo";
+        if (std::filesystem::is_directory(installed / "styles", ec)) return installed;
+    }
     return KYVADLO_SOURCE_DIR;
 }
 
 void emit(const std::string& path, const std::string& text) {
     if (path.empty() || path == "-") {
-        std::fwrite(text.data(), 1, text.size(), stdout);
-        std::fflush(stdout);
+        // A full disk or /dev/full behind standard output is a failure, not a cut file.
+        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+            throw error(fmt::format("cannot write to standard output: {}", std::strerror(errno)));
         return;
     }
     write_file_atomic(path, text);
