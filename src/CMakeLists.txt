@@ -40,6 +40,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_library(kyvadlo_render STATIC
+  render/background.cpp
   render/color.cpp
   render/contour.cpp
   render/draw_fields.cpp
@@ -55,7 +56,7 @@ target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgCon
 
 # video: libavformat/libavcodec encoding of frames given as bytes; never includes Cairo.
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
-add_library(kyvadlo_video STATIC video/decoder.cpp video/encoder.cpp video/yuv.cpp)
+add_library(kyvadlo_video STATIC video/decoder.cpp video/encoder.cpp video/pipeline.cpp video/yuv.cpp)
 target_link_libraries(kyvadlo_video PUBLIC kyvadlo_core PRIVATE PkgConfig::LIBAV kyvadlo_options)
 
 # scene: TOML scenes and styles into resolved plain data, and the figures they describe.

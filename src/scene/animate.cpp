@@ -1,19 +1,17 @@
 #include "scene/animate.hpp"
 
-#include "core/staged_folder.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
-#include "scene/panels/panel_unit.hpp"
-#include "render/contour.hpp"
+#include "core/staged_folder.hpp"
+#include "render/background.hpp"
 #include "render/draw.hpp"
 #include "render/surface.hpp"
+#include "render/tile_damage.hpp"
+#include "scene/panels/panel_unit.hpp"
 #include "sim/motion_states.hpp"
-#include "sim/exact_simple.hpp"
-#include "sim/normal_modes.hpp"
-#include "sim/period.hpp"
 #include "sim/simulate.hpp"
 #include "video/encoder.hpp"
-#include "video/frame_queue.hpp"
+#include "video/pipeline.hpp"
 
 #include <cairo.h>
 #include <unistd.h>
@@ -137,72 +135,23 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
     return fig;
 }
 
-// A worker's frame surface and what its last frame drew over the background.
-struct canvas {
-    cairo_surface_t* surface;
-    std::vector<pixel_box> drawn;  // where it differs from the background
-    bool fresh = true;             // never drawn: nothing of the background in it yet
+using render::frame_canvas;
 
-    canvas(int width, int height) : surface(render::frame_surface(width, height)) {}
-    ~canvas() { cairo_surface_destroy(surface); }
-    canvas(const canvas&) = delete;
-    canvas& operator=(const canvas&) = delete;
-};
-
-// What does not move, drawn once: the background of every frame and the layout that the
-// moving parts are drawn in. Frame k is then the background with frame k's moving layers
-// drawn over it: the same bytes as drawing the whole frame (tested), for much less work. Only
-// the tiles the canvas's previous frame drew on are restored, and only the tiles frame k draws
-// on (and those the reused yuv buffer's earlier frame drew on) are converted.
+// What does not move, drawn once (render::cached_background): frame k is then the background
+// with frame k's moving layers drawn over it. Only the tiles the canvas's previous frame drew on
+// are restored, and only the tiles frame k draws on (and those the reused yuv buffer's earlier
+// frame drew on) are converted.
 class fixed_background {
 public:
     explicit fixed_background(const animation& an)
-        : surface_(render::frame_surface(an.sc.video.width, an.sc.video.height)) {
-        cairo_t* cr = cairo_create(surface_);
-        layout_ = render::draw_fixed(cr, frame(an, 0, frame_part::fixed), an.sc.style);
-        const cairo_status_t st = cairo_status(cr);
-        cairo_destroy(cr);
-        cairo_surface_flush(surface_);
-        if (st != CAIRO_STATUS_SUCCESS) {
-            cairo_surface_destroy(surface_);
-            throw error(fmt::format("cairo: drawing the fixed background: {}", cairo_status_to_string(st)));
-        }
-    }
-    ~fixed_background() { cairo_surface_destroy(surface_); }
-    fixed_background(const fixed_background&) = delete;
-    fixed_background& operator=(const fixed_background&) = delete;
+        : cached_(an.sc.video.width, an.sc.video.height, frame(an, 0, frame_part::fixed), an.sc.style) {}
 
     // Frame k onto the canvas (of the video's size); its `drawn` boxes become frame k's.
-    void draw(canvas& c, const animation& an, long long k) const {
-        const int w = an.sc.video.width, h = an.sc.video.height, stride = cairo_image_surface_get_stride(surface_);
-        cairo_surface_flush(c.surface);
-        const std::uint8_t* from = cairo_image_surface_get_data(surface_);
-        std::uint8_t* to = cairo_image_surface_get_data(c.surface);
-        if (c.fresh) {
-            std::memcpy(to, from, std::size_t(stride) * std::size_t(h));
-            cairo_surface_mark_dirty(c.surface);
-        } else {
-            for (const auto& b : c.drawn) {
-                for (int j = b.y0; j < b.y1; ++j)
-                    std::memcpy(to + std::size_t(j) * std::size_t(stride) + std::size_t(4 * b.x0),
-                                from + std::size_t(j) * std::size_t(stride) + std::size_t(4 * b.x0), std::size_t(4 * (b.x1 - b.x0)));
-                cairo_surface_mark_dirty_rectangle(c.surface, b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
-            }
-        }
-        c.fresh = false;
-        cairo_t* cr = cairo_create(c.surface);
-        render::tile_damage tiles(w, h);
-        render::draw_moving(cr, frame(an, k, frame_part::moving), an.sc.style, layout_, &tiles);
-        c.drawn = tiles.runs();
-        const cairo_status_t st = cairo_status(cr);
-        cairo_destroy(cr);
-        if (st != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", k, cairo_status_to_string(st)));
-        cairo_surface_flush(c.surface);
-    }
+    void draw(frame_canvas& c, const animation& an, long long k) const { cached_.draw(c, frame(an, k, frame_part::moving), an.sc.style, k); }
 
     // The canvas's frame into `f`: whole when `f` is new, else only where its own earlier
     // frame or this one differ from the background.
-    static void convert(const canvas& c, video::yuv_frame& f) {
+    static void convert(const frame_canvas& c, video::yuv_frame& f) {
         const int w = cairo_image_surface_get_width(c.surface), h = cairo_image_surface_get_height(c.surface);
         const std::uint8_t* data = cairo_image_surface_get_data(c.surface);
         const int stride = cairo_image_surface_get_stride(c.surface);
@@ -218,8 +167,7 @@ public:
     }
 
 private:
-    cairo_surface_t* surface_;
-    render::figure_layout layout_;
+    render::cached_background cached_;
 };
 
 void progress_line(long long done, long long total, double seconds) {
@@ -238,7 +186,7 @@ std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
     std::vector<video::yuv_frame> out(std::size_t(std::min(count, sc.video.frames)));
     // Drawn as a pipeline's worker draws them: one canvas, and yuv buffers reused in turn (three
     // of them, so that a buffer comes back holding a frame other than the canvas's last).
-    canvas c(sc.video.width, sc.video.height);
+    frame_canvas c(sc.video.width, sc.video.height);
     std::array<video::yuv_frame, 3> buffers;
     for (std::size_t k = 0; k < out.size(); ++k) {
         background.draw(c, an, static_cast<long long>(k));
@@ -323,75 +271,39 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     if (png) frames = std::make_unique<staged_folder>(rep.path);
     else enc = std::make_unique<video::encoder>(rep.path, eo);
 
-    const int first_workers = req.workers > 0 || png ? workers : 1;
-    video::frame_queue queue(first_workers);
-    std::atomic<long long> next{first};
-    std::exception_ptr failure;
-    std::mutex failure_m;
-    auto fail = [&](std::exception_ptr e) {
-        std::lock_guard lock(failure_m);
-        if (!failure) failure = e;
-        queue.cancel();
-    };
-    auto worker = [&] {
-        try {
-            canvas c(vs.width, vs.height);
-            for (long long k = next++; k < end; k = next++) {
-                throw_if_interrupted();
-                background.draw(c, an, k);
-                video::yuv_frame f = queue.spare();
-                if (png)
-                    frames->write(fmt::format("frame-{:06d}.png", k), render::encode_png(c.surface));
-                else
-                    fixed_background::convert(c, f);
-                if (!queue.push(k - first, std::move(f))) break;
-            }
-        } catch (...) {
-            fail(std::current_exception());
-        }
-    };
     // libx264 uses both cores of a small machine, and a frame often costs less to draw than to
-    // encode: start with one worker (all of them when asked for a number, or for PNG frames)
-    // and add one whenever the encoder spent more than a fifth of the last 30 frames waiting.
-    // The output does not depend on how many there are.
-    std::vector<std::thread> pool;
-    for (int w = 0; w < first_workers; ++w) pool.emplace_back(worker);
+    // encode: start with one worker (all of them when asked for a number, or for PNG frames);
+    // the pipeline adds workers while the encoder waits.
+    video::pipeline_options po;
+    po.first = first;
+    po.end = end;
+    po.max_workers = workers;
+    po.first_workers = req.workers > 0 || png ? workers : 1;
+    if (req.progress)
+        po.progress = [&](long long done, long long total) {
+            if (done % 10 == 0 || done == total) progress_line(done, total, std::chrono::duration<double>(clock_type::now() - t0).count());
+        };
+    // A worker's own canvas, drawn over the background; a PNG frame is written by the worker.
+    const auto make_worker = [&]() -> video::draw_frame {
+        auto c = std::make_shared<frame_canvas>(vs.width, vs.height);
+        return [&, c](long long k, video::yuv_frame& f) {
+            background.draw(*c, an, k);
+            if (png)
+                frames->write(fmt::format("frame-{:06d}.png", k), render::encode_png(c->surface));
+            else
+                fixed_background::convert(*c, f);
+        };
+    };
+    int used = 0;
     try {
-        video::yuv_frame f;
-        double waited = 0;
-        auto interval = clock_type::now();
-        for (long long k = 0; k < n; ++k) {
-            throw_if_interrupted();
-            const auto before = clock_type::now();
-            if (!queue.pop(f)) break;
-            waited += std::chrono::duration<double>(clock_type::now() - before).count();
-            if (k == 0) {
-                // The wait for the first frame is the states' and the worker's start, not a
-                // worker too slow to keep up: counting it would add a worker (and its 8 MB
-                // canvas at 1080p) to a render that one keeps up with.
-                waited = 0;
-                interval = clock_type::now();
-            }
-            if (k % 30 == 29) {
-                const double span = std::chrono::duration<double>(clock_type::now() - interval).count();
-                if (waited > 0.2 * span && int(pool.size()) < workers) {
-                    pool.emplace_back(worker);
-                    queue.set_capacity(static_cast<long long>(pool.size()));
-                }
-                waited = 0;
-                interval = clock_type::now();
-            }
+        used = video::run_pipeline(po, make_worker, [&](video::yuv_frame& f) {
             if (enc) enc->write(f);
-            queue.recycle(std::move(f));
-            if (req.progress && (k % 10 == 9 || k + 1 == n))
-                progress_line(k + 1, n, std::chrono::duration<double>(clock_type::now() - t0).count());
-        }
+        });
     } catch (...) {
-        fail(std::current_exception());
+        if (req.progress) std::fprintf(stderr, "\n");
+        throw;  // the encoder's (or folder's) destructor removes the temporary output
     }
-    for (auto& t : pool) t.join();
     if (req.progress) std::fprintf(stderr, "\n");
-    if (failure) std::rethrow_exception(failure);  // the encoder's (or folder's) destructor removes the temporary output
     throw_if_interrupted();                         // a signal after the last frame still discards the output
     if (enc) {
         enc->finish();
@@ -399,7 +311,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     }
     if (frames) frames->commit();
     rep.frames = n;
-    rep.workers = int(pool.size());
+    rep.workers = used;
     rep.sim_seconds = an.states->seconds();
     rep.seconds = std::chrono::duration<double>(clock_type::now() - t0).count();
     return rep;

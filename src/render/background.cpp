@@ -1,0 +1,60 @@
+#include "render/background.hpp"
+
+#include "core/error.hpp"
+#include "render/surface.hpp"
+#include "render/tile_damage.hpp"
+
+#include <cstdint>
+#include <cstring>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::render {
+
+frame_canvas::frame_canvas(int width, int height) : surface(frame_surface(width, height)) {}
+frame_canvas::~frame_canvas() { cairo_surface_destroy(surface); }
+
+cached_background::cached_background(int width, int height, const figure& fixed, const style& st)
+    : surface_(frame_surface(width, height)) {
+    cairo_t* cr = cairo_create(surface_);
+    layout_ = draw_fixed(cr, fixed, st);
+    const cairo_status_t status = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(surface_);
+    if (status != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(surface_);
+        throw error(fmt::format("cairo: drawing the fixed background: {}", cairo_status_to_string(status)));
+    }
+}
+
+cached_background::~cached_background() { cairo_surface_destroy(surface_); }
+
+void cached_background::draw(frame_canvas& c, const figure& moving, const style& st, long long frame) const {
+    const int w = cairo_image_surface_get_width(surface_), h = cairo_image_surface_get_height(surface_);
+    const int stride = cairo_image_surface_get_stride(surface_);
+    cairo_surface_flush(c.surface);
+    const std::uint8_t* from = cairo_image_surface_get_data(surface_);
+    std::uint8_t* to = cairo_image_surface_get_data(c.surface);
+    if (c.fresh) {
+        std::memcpy(to, from, std::size_t(stride) * std::size_t(h));
+        cairo_surface_mark_dirty(c.surface);
+    } else {
+        for (const auto& b : c.drawn) {
+            for (int j = b.y0; j < b.y1; ++j)
+                std::memcpy(to + std::size_t(j) * std::size_t(stride) + std::size_t(4 * b.x0),
+                            from + std::size_t(j) * std::size_t(stride) + std::size_t(4 * b.x0), std::size_t(4 * (b.x1 - b.x0)));
+            cairo_surface_mark_dirty_rectangle(c.surface, b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
+        }
+    }
+    c.fresh = false;
+    cairo_t* cr = cairo_create(c.surface);
+    tile_damage tiles(w, h);
+    draw_moving(cr, moving, st, layout_, &tiles);
+    c.drawn = tiles.runs();
+    const cairo_status_t status = cairo_status(cr);
+    cairo_destroy(cr);
+    if (status != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", frame, cairo_status_to_string(status)));
+    cairo_surface_flush(c.surface);
+}
+
+}  // namespace kyvadlo::render
