@@ -198,4 +198,13 @@ echo "not an image" >"$tmp/cmp/notes.txt"
 expect_status 2 "unknown format" -- compare "$tmp/cmp/fig-4-3.png" "$tmp/cmp/notes.txt"
 expect_status 0 "" -- compare "$tmp/cmp/fig-4-3.svg" "$tmp/cmp/fig-4-3.png" --dpi 300 --threshold 255
 
+# --- explain: the tables and kinds, every key of one, a clear error for an unknown name
+"$k" explain | grep -q "^  phase-portrait " && ok || bad "explain does not list the panel kinds"
+"$k" explain | grep -q "^  \[video\] " && ok || bad "explain does not list the tables"
+"$k" explain flip-map | grep -q "^  t_max .*time (s); default: 100" && ok || bad "explain flip-map does not give t_max's type, unit and default"
+"$k" explain model | grep -q "^  l1 " && ok || bad "explain model does not list l1"
+expect_status 2 "'phase-portrat'.*did you mean 'phase-portrait'.*allowed: scene, video" -- explain phase-portrat
+expect_status 2 "give no NAME" -- explain video --markdown
+"$k" explain --markdown | grep -q '^### `flip-map`' && ok || bad "explain --markdown has no section for flip-map"
+
 finish cli

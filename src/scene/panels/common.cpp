@@ -15,12 +15,12 @@ namespace kyvadlo::scene::panels {
 
 key_decl axis_key(std::string name, std::string quantity, std::string unit, std::string def) {
     key_decl k{std::move(name), "table", "", std::move(def), "",
-               "the " + std::string(quantity) + " axis: its range, ticks, scale and label"};
+               "the " + std::string(quantity) + " axis: its range, ticks, label and scale"};
     k.keys = {
         {"range", "[min, max], " + quantity, unit, "per kind (above)", "min < max; a log axis needs min > 0", "the axis's range"},
         {"ticks", "string", "", "\"auto\"", "auto, pi, degrees", "tick labels: plain numbers, multiples of π, or degrees"},
-        {"scale", "string", "", "\"linear\"", "linear, log", "the axis's scale"},
         {"label", "text", "", "per kind (above)", "Pango markup", "the axis label"},
+        {"scale", "string", "", "\"linear\"", "linear, log", "the axis's scale"},
     };
     return k;
 }
@@ -130,7 +130,8 @@ void check_markup_at(const table_reader& r, std::string_view key, const std::str
 }
 
 axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q, axis_spec def) {
-    auto t = panel.table(key, {"range", "ticks", "label", "scale"});
+    static const auto keys = key_names(axis_key("x", "", "", "").keys);
+    auto t = panel.table(key, keys);
     if (!t) return def;
     axis_spec a = def;
     if (t->has("range")) {

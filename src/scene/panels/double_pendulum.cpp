@@ -9,9 +9,24 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+
+const key_decl& fan_key() {
+    static const key_decl fan{"fan", "table", "", "none", "", "copies of the first start whose φ0 differ by spread each, coloured by index",
+        {{"count", "integer", "", "100", "2 to 5000", "the copies"},
+                {"spread", "angle", "rad", "1e-6 rad", "1e-15 to 1 rad", "the difference of neighbouring copies' φ0"}}};
+    return fan;
+}
+
+const key_decl& mode_key() {
+    static const key_decl mode{"mode", "table", "", "none", "", "start along a normal mode instead of from starts",
+        {{"shape", "string", "", "\"in-phase\"", "in-phase, anti-phase", "which normal mode"},
+                 {"amplitude", "angle", "rad", "0.1 rad", "1e-6 to 0.5 rad", "the upper arm's amplitude"}}};
+    return mode;
+}
+
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (!m.is_double()) r.fail("kind", "double-pendulum panels need the double model");
-    if (auto md = r.table("mode", {"shape", "amplitude"})) {
+    if (auto md = r.table("mode", key_names(mode_key().keys))) {
         const std::string shape = md->choice("shape", "in-phase", {"in-phase", "anti-phase"});
         const double a = md->quantity("amplitude", quantity::angle, 0.1, 1e-6, 0.5);
         p.mode = shape;
@@ -20,7 +35,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     read_motions(r, p, true, r.has("mode"));
     p.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
     p.separatrix = false;
-    if (auto fan = r.table("fan", {"count", "spread"})) {
+    if (auto fan = r.table("fan", key_names(fan_key().keys))) {
         if (p.motions.empty()) r.fail("fan", "a fan needs a first start in starts");
         p.fan_count = int(fan->integer("count", 100, 2, 5000));
         p.fan_spread = fan->quantity("spread", quantity::angle, 1e-6, 1e-15, 1.0);
@@ -52,16 +67,10 @@ void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<
 }  // namespace
 
 const panel_unit& double_pendulum_unit() {
-    static const key_decl fan{"fan", "table", "", "none", "", "copies of the first start whose φ0 differ by spread each, coloured by index",
-        {{"count", "integer", "", "100", "2 to 5000", "the copies"},
-                {"spread", "angle", "rad", "1e-6 rad", "1e-15 to 1 rad", "the difference of neighbouring copies' φ0"}}};
-    static const key_decl mode{"mode", "table", "", "none", "", "start along a normal mode instead of from starts",
-        {{"shape", "string", "", "\"in-phase\"", "in-phase, anti-phase", "which normal mode"},
-                 {"amplitude", "angle", "rad", "0.1 rad", "1e-6 to 0.5 rad", "the upper arm's amplitude"}}};
     static const panel_unit u{panel_kind::double_motion, true,
         {"double-pendulum", "Animation: double pendulums swinging, with fading trails of both bobs.",
          {{"starts", "array of [φ0, φ̇0, γ0, γ̇0]", "rad, rad/s", "required unless mode", "", "one double pendulum per start"},
-          trail_key(), fan, mode},
+          trail_key(), fan_key(), mode_key()},
          "[model]\nkind = \"double\"\n\n[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"double-pendulum\"\n"
          "starts = [[\"120deg\", 0, \"120deg\", 0]]\ntrail = \"0.5s\"\nfan = { count = 10, spread = 1e-6 }\n\n"
          "[[panel]]\nkind = \"double-pendulum\"\nposition = [0.5, 0, 0.5, 1]\nmode = { shape = \"anti-phase\", amplitude = \"5deg\" }\n",
