@@ -45,6 +45,8 @@ add_library(kyvadlo_render STATIC
   render/contour.cpp
   render/draw_fields.cpp
   render/draw_figure.cpp
+  render/draw_legend.cpp
+  render/draw_strokes.cpp
   render/raster_squares.cpp
   render/rig.cpp
   render/surface.cpp
@@ -68,9 +70,7 @@ endif()
 add_library(kyvadlo_scene STATIC
   scene/animate.cpp
   scene/build_chaos.cpp
-  scene/build_diagrams.cpp
   scene/build_figure.cpp
-  scene/build_period.cpp
   scene/build_phase.cpp
   scene/explain.cpp
   scene/keys.cpp

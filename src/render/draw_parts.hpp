@@ -8,6 +8,10 @@
 
 #include <cairo.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace kyvadlo::render::detail {
 
 // Data to page coordinates of a panel's plot area.
@@ -36,6 +40,24 @@ void stroke_polyline(cairo_t* cr, const transform& tr, const polyline& pl);
 void stroke_page_polyline(cairo_t* cr, const std::vector<point>& pts);
 // Arrow heads at n evenly spaced arc-length positions of a page-space polyline.
 void arrows_along(cairo_t* cr, const std::vector<point>& page_pts, int n, double size);
+
+// A marker's path (filled by the caller) centred on c, `size` pt across.
+void marker_path(cairo_t* cr, marker_kind m, point c, double size);
+
+// Legends: an entry for each line or contour layer with a legend text.
+struct legend_entry {
+    stroke s;
+    std::string label;
+    marker_kind marker = marker_kind::none;
+    double marker_size_pt = 0;
+    bool line = true;
+};
+std::vector<legend_entry> legend_entries(const panel& p);
+// Width and height of the legend box, pt.
+std::pair<double, double> legend_size(cairo_t* cr, const std::vector<legend_entry>& entries, const style& st);
+// Where a panel's legend box lies on the page.
+rect legend_box(cairo_t* cr, const panel& p, const std::vector<legend_entry>& entries, const rect& plot, const style& st);
+void draw_legend(cairo_t* cr, const panel& p, const rect& plot, const style& st);
 
 void draw_heatmap(cairo_t* cr, const transform& tr, const heatmap_layer& h, const style& st);
 // The colour bar of a heat map in the strip right of the plot; returns nothing.

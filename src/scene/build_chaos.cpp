@@ -1,8 +1,7 @@
-// The double pendulum's chaos: flip-time maps, Poincare sections, Lyapunov exponents.
+// The double pendulum's flip-time map: the flip-map panel's build and the figure of `kyvadlo flipmap`.
 #include "scene/build_figure.hpp"
 #include "sim/flip_map.hpp"
 #include "sim/lyapunov.hpp"
-#include "sim/poincare.hpp"
 
 #include <cmath>
 #include <limits>
@@ -74,74 +73,6 @@ void build_flip_map(const scene& sc, const panel_spec& p, render::panel& out, re
         "{}: flip times past the predictability horizon {:.3g} s (lambda = {:.3g} 1/s at phi0 = gamma0 = 120 deg, tolerance "
         "{:g}, display limit 0.1 rad) are not individually trustworthy; {} shows times up to {:g} s",
         sc.name, horizon, lambda, p.tol, horizon < t_max ? "the map" : "the map stays within it:", t_max));
-}
-
-void build_poincare(const scene& sc, const panel_spec& p, render::panel& out) {
-    const sim::model& m = sc.model;
-    int series = 0;
-    for (int k = 0; k < p.count; ++k) {
-        const double g0 = -pi + 2 * pi * (k + 0.5) / p.count;
-        sim::initial_state s;
-        if (!sim::section_start(m, p.energy, g0, s)) continue;
-        const auto pts = sim::poincare_section(m, s, p.duration, p.tol);
-        render::line_layer l;
-        l.line = false;
-        l.marker = render::marker_kind::circle;
-        l.marker_size_pt = 1.1;
-        l.s.series = series++;
-        render::polyline pl;
-        for (const auto& q : pts) pl.push_back({q[0], q[1]});
-        l.lines.push_back(std::move(pl));
-        out.layers.emplace_back(std::move(l));
-    }
-}
-
-void build_lyapunov_energy(const scene& sc, const panel_spec& p, render::panel& out) {
-    // Starts from phi = gamma = 0 with phi' = gamma' = w: E = V(0, 0) + w^2 C.
-    const sim::model& m = sc.model;
-    const double v00 = -(m.m1 + m.m2) * m.g * m.l1 - m.m2 * m.g * m.l2;
-    const double c = 0.5 * (m.m1 + m.m2) * m.l1 * m.l1 + 0.5 * m.m2 * m.l2 * m.l2 + m.m2 * m.l1 * m.l2;
-    render::line_layer l;
-    l.marker = render::marker_kind::circle;
-    l.marker_size_pt = 3;
-    l.s.series = 0;
-    render::polyline pl;
-    for (int k = 0; k < p.count; ++k) {
-        const double e = p.energies[0] + (p.energies[1] - p.energies[0]) * k / std::max(1, p.count - 1);
-        if (e <= v00) continue;
-        const double w = std::sqrt((e - v00) / c);
-        sim::lyapunov_options lo;
-        lo.t_end = p.duration;
-        lo.tol = p.tol;
-        pl.push_back({e, sim::largest_lyapunov(m, {0, w, 0, w}, lo).lambda_max});
-    }
-    l.lines.push_back(std::move(pl));
-    out.layers.emplace_back(std::move(l));
-}
-
-void build_lyapunov_convergence(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
-    const sim::model& m = sc.model;
-    const sim::initial_state s{p.phi, 0, p.gamma, 0};
-    int series = 0;
-    double lambda = 0;
-    for (auto how : {sim::lyapunov_method::variational, sim::lyapunov_method::two_trajectories}) {
-        sim::lyapunov_options lo;
-        lo.how = how;
-        lo.t_end = p.duration;
-        lo.tol = p.tol;
-        const auto r = sim::largest_lyapunov(m, s, lo);
-        render::line_layer l;
-        l.s.series = series++;
-        l.legend = how == sim::lyapunov_method::variational ? (sc.lang == "cs" ? "variační rovnice" : "variational equations")
-                                                            : (sc.lang == "cs" ? "dvě blízké trajektorie" : "two nearby trajectories");
-        render::polyline pl;
-        for (std::size_t i = 0; i < r.t.size(); ++i) pl.push_back({r.t[i], r.running[i]});
-        l.lines.push_back(std::move(pl));
-        out.layers.emplace_back(std::move(l));
-        if (how == sim::lyapunov_method::variational) lambda = r.lambda_max;
-    }
-    fig.notes.push_back(fmt::format("{}: lambda_max = {:.4g} 1/s; predictability horizon {:.3g} s at tolerance {:g} for a 0.01 rad display limit",
-                                    sc.name, lambda, sim::predictability_horizon(lambda, p.tol, 0.01), p.tol));
 }
 
 }  // namespace detail

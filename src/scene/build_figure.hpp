@@ -19,15 +19,7 @@ namespace detail {
 render::panel frame_of(const panel_spec& p);  // position, axes, title, legend
 void build_phase_portrait(const scene& sc, const panel_spec& p, render::panel& out);
 void build_linearized_portrait(const scene& sc, const panel_spec& p, render::panel& out);
-void build_period_curves(const scene& sc, const panel_spec& p, render::panel& out);
-void build_period_errors(const scene& sc, const panel_spec& p, render::panel& out);
-void build_energy_surface(const scene& sc, const panel_spec& p, render::panel& out);
-void build_rig(const scene& sc, const panel_spec& p, render::panel& out);
-void build_mode_shape(const scene& sc, const panel_spec& p, render::panel& out);
 void build_flip_map(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig);
-void build_poincare(const scene& sc, const panel_spec& p, render::panel& out);
-void build_lyapunov_energy(const scene& sc, const panel_spec& p, render::panel& out);
-void build_lyapunov_convergence(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig);
 // Samples along the x axis for curves of this panel: about one per 0.75 pt of its width.
 int samples_for(const scene& sc, const panel_spec& p);
 }  // namespace detail

@@ -1,6 +1,7 @@
 // Phase portraits (Figures 3.1, 3.2, 4.1) and portraits of the model linearised about each
 // equilibrium (Figures 4.5, 4.6).
 #include "scene/build_figure.hpp"
+#include "scene/panels/common.hpp"
 #include "sim/exact_linear.hpp"
 #include "sim/simulate.hpp"
 #include "sim/stability.hpp"
@@ -15,10 +16,6 @@ namespace kyvadlo::scene::detail {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-
-// The model's energy per m l^2 (1/s^2): H for the nonlinear models, its quadratic form for
-// the linear ones (sim::energy).
-double energy_at(const sim::model& m, double phi, double v) { return sim::energy(m, {phi, v, 0, 0}); }
 
 render::stroke highlight(const scene& sc) {
     render::stroke s;
@@ -55,20 +52,6 @@ std::function<render::point(render::point)> vector_field(const sim::model& m) {
     };
 }
 
-render::grid2d energy_grid(const sim::model& m, const panel_spec& p, int nx, int ny) {
-    render::grid2d g;
-    g.nx = nx;
-    g.ny = ny;
-    g.x0 = p.x.min;
-    g.x1 = p.x.max;
-    g.y0 = p.y.min;
-    g.y1 = p.y.max;
-    g.values.reserve(std::size_t(nx) * std::size_t(ny));
-    for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-            g.values.push_back(energy_at(m, g.x0 + (g.x1 - g.x0) * i / (nx - 1), g.y0 + (g.y1 - g.y0) * j / (ny - 1)));
-    return g;
-}
 
 }  // namespace
 
@@ -78,7 +61,7 @@ void build_phase_portrait(const scene& sc, const panel_spec& p, render::panel& o
     if (p.heatmap) {
         // One cell per ~3 pt: smooth to the eye, compact in vector files.
         render::heatmap_layer h;
-        h.grid = energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2] / 3), 20, 600),
+        h.grid = panels::energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2] / 3), 20, 600),
                              std::clamp(int(sc.height_pt * p.position[3] / 3), 20, 600));
         const auto [lo, hi] = std::minmax_element(h.grid.values.begin(), h.grid.values.end());
         h.v_min = *lo;
@@ -129,7 +112,7 @@ void build_phase_portrait(const scene& sc, const panel_spec& p, render::panel& o
     } else {
         // Level curves of the energy on a grid fine enough for the page (~1 pt per cell).
         render::contour_layer c;
-        c.grid = energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2]), 60, 1200),
+        c.grid = panels::energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2]), 60, 1200),
                              std::clamp(int(sc.height_pt * p.position[3]), 60, 1200));
         const auto [lo, hi] = std::minmax_element(c.grid.values.begin(), c.grid.values.end());
         c.levels = p.levels;
@@ -144,17 +127,9 @@ void build_phase_portrait(const scene& sc, const panel_spec& p, render::panel& o
     if (p.separatrix) {
         // H = w^2 exactly: v = +-2 w cos(phi/2), drawn from its closed form.
         const double w = std::sqrt(w2);
-        const int n = 4 * samples_for(sc, p);
         render::line_layer sep;
         sep.s = highlight(sc);
-        for (double sign : {1.0, -1.0}) {
-            render::polyline pl;
-            for (int i = 0; i <= n; ++i) {
-                const double phi = p.x.min + (p.x.max - p.x.min) * i / n;
-                pl.push_back({phi, sign * 2 * w * std::fabs(std::cos(0.5 * phi))});
-            }
-            sep.lines.push_back(std::move(pl));
-        }
+        sep.lines = panels::separatrix_curves(w, p.x.min, p.x.max, 4 * samples_for(sc, p));
         out.layers.emplace_back(std::move(sep));
     }
 }

@@ -20,7 +20,7 @@ struct key_decl {
 };
 
 struct table_decl {
-    std::string name;      // "scene", "video", ...; a panel kind ("phase-portrait")
+    std::string name;      // "scene", "video", ...; or a panel kind as scene files write it
     std::string summary;   // one sentence
     std::vector<key_decl> keys;
     std::string example{};  // panels: a small scene file that uses the kind

@@ -1,12 +1,14 @@
 #include "scene/panels/common.hpp"
 
 #include "render/text.hpp"
+#include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
+#include "sim/models.hpp"
 #include "sim/period.hpp"
 
 #include <algorithm>
-
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -119,6 +121,85 @@ double motion_steps(const scene& sc, const panel_spec& p) {
     const double seconds = double(sc.video.frames) * sc.video.fps_den / sc.video.fps_num;
     const double motions = double(p.motions.size()) + p.cloud_count + p.fan_count;
     return integration_work(sc, motions, seconds, 1e-10);
+}
+
+// The parser checked the names.
+const sim::period_approximation& find_approximation(const std::string& name) {
+    for (const auto& a : sim::period_approximations())
+        if (a.name == name) return a;
+    return sim::period_approximations().front();  // names were validated by the parser
+}
+
+// Legend text of an approximation in the scene's language.
+std::string approximation_legend(const std::string& name, const std::string& lang) {
+    const bool cs = lang == "cs";
+    static const std::map<std::string, std::pair<std::string, std::string>> text{
+        {"T0", {"<i>T</i><sub>0</sub>", "<i>T</i><sub>0</sub>"}},
+        {"bernoulli", {"<i>T</i><sub>BR</sub>", "<i>T</i><sub>BR</sub>"}},
+        {"lima-arun", {"<i>T</i><sub>log</sub>", "<i>T</i><sub>log</sub>"}},
+        {"series-2", {"řada, 2 členy", "series, 2 terms"}},
+        {"series-3", {"řada, 3 členy", "series, 3 terms"}},
+        {"series-5", {"řada, 5 členů", "series, 5 terms"}},
+        {"series-10", {"řada, 10 členů", "series, 10 terms"}},
+        {"kidd-fogg", {"Kidd–Fogg", "Kidd–Fogg"}},
+        {"ganley", {"Ganley", "Ganley"}},
+        {"molina", {"Molina", "Molina"}},
+        {"agm-1", {"AGM, 1 krok", "AGM, 1 step"}},
+        {"agm-2", {"AGM, 2 kroky", "AGM, 2 steps"}},
+        {"log-asymptote", {"ln(4/cos(<i>φ</i><sub>0</sub>/2))", "ln(4/cos(<i>φ</i><sub>0</sub>/2))"}},
+    };
+    const auto it = text.find(name);
+    if (it == text.end()) return name;
+    return cs ? it->second.first : it->second.second;
+}
+
+// Markers for the k-th approximation: a different shape each, about 12 along the curve,
+// staggered so that curves that meet do not stack their markers.
+void set_period_markers(render::line_layer& l, const panel_spec& p, int k, std::size_t n_points) {
+    if (!p.markers) return;
+    static constexpr render::marker_kind kinds[] = {render::marker_kind::circle, render::marker_kind::square,
+                                                    render::marker_kind::triangle, render::marker_kind::diamond};
+    l.marker = kinds[std::size_t(k) % 4];
+    l.marker_every = std::max(1, int(n_points / 12));
+    l.marker_size_pt = 3.6;
+    l.marker_first = (k % 4) * l.marker_every / 4;
+}
+
+// Amplitudes across the x axis; the first sample is moved off 0 where the curve needs it.
+std::vector<double> amplitudes(const scene& sc, const panel_spec& p) {
+    const int n = detail::samples_for(sc, p);
+    std::vector<double> a;
+    a.reserve(std::size_t(n) + 1);
+    for (int i = 0; i <= n; ++i) a.push_back(std::max(p.x.min + (p.x.max - p.x.min) * i / n, 1e-6 * (p.x.max - p.x.min)));
+    return a;
+}
+
+render::grid2d energy_grid(const sim::model& m, const panel_spec& p, int nx, int ny) {
+    render::grid2d g;
+    g.nx = nx;
+    g.ny = ny;
+    g.x0 = p.x.min;
+    g.x1 = p.x.max;
+    g.y0 = p.y.min;
+    g.y1 = p.y.max;
+    g.values.reserve(std::size_t(nx) * std::size_t(ny));
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+            g.values.push_back(sim::energy(m, {g.x0 + (g.x1 - g.x0) * i / (nx - 1), g.y0 + (g.y1 - g.y0) * j / (ny - 1), 0, 0}));
+    return g;
+}
+
+std::vector<render::polyline> separatrix_curves(double w, double x_min, double x_max, int n) {
+    std::vector<render::polyline> lines;
+    for (double sign : {1.0, -1.0}) {
+        render::polyline pl;
+        for (int i = 0; i <= n; ++i) {
+            const double phi = x_min + (x_max - x_min) * i / n;
+            pl.push_back({phi, sign * 2 * w * std::fabs(std::cos(0.5 * phi))});
+        }
+        lines.push_back(std::move(pl));
+    }
+    return lines;
 }
 
 void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup) {

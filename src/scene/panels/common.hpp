@@ -2,9 +2,11 @@
 // declared and read in one place.
 #pragma once
 
+#include "render/contour.hpp"
 #include "scene/keys.hpp"
 #include "scene/scene.hpp"
 #include "scene/toml_reader.hpp"
+#include "sim/period.hpp"
 
 #include <array>
 #include <string>
@@ -50,6 +52,21 @@ double x_axis_pixels_per_radian(const panel_spec& p, double w, double h);
 double bob_pixels_per_radian(const panel_spec& p, double w, double h);
 // An animation panel's motions over the whole video, integrated at 1e-10.
 double motion_steps(const scene& sc, const panel_spec& p);
+
+const sim::period_approximation& find_approximation(const std::string& name);
+// An approximation's legend text in the scene's language.
+std::string approximation_legend(const std::string& name, const std::string& lang);
+// Markers for the k-th approximation: a different shape each, about 12 along the curve,
+// staggered so that curves that meet do not stack their markers (with `markers`).
+void set_period_markers(render::line_layer& l, const panel_spec& p, int k, std::size_t n_points);
+// Amplitudes across the x axis, about one per 0.75 pt; the first moved off 0.
+std::vector<double> amplitudes(const scene& sc, const panel_spec& p);
+
+// Phase planes: the model's energy (sim::energy) on an nx x ny grid over the panel's axes, and
+// the separatrix H = w^2 from its closed form v = +-2 w cos(phi/2), n + 1 points a branch over
+// [x_min, x_max]; figures and animations draw the same ones.
+render::grid2d energy_grid(const sim::model& m, const panel_spec& p, int nx, int ny);
+std::vector<render::polyline> separatrix_curves(double w, double x_min, double x_max, int n);
 
 void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup);
 // An amplitude sweep [from, to], 0 < from < to < 180 deg.

@@ -1,7 +1,6 @@
 #include "scene/panels/double_pendulum.hpp"
 
 #include "scene/panels/common.hpp"
-
 #include "sim/normal_modes.hpp"
 
 #include <fmt/format.h>
@@ -41,6 +40,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
         p.fan_spread = fan->quantity("spread", quantity::angle, 1e-6, 1e-15, 1.0);
     }
 }
+
 // Without starts, a normal mode at small amplitude: the start along its exact shape, from rest.
 // A fan: copies of the first start.
 void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {

@@ -1,8 +1,7 @@
 #include "scene/panels/energy_surface.hpp"
 
-#include "scene/build_figure.hpp"
-
 #include "scene/panels/common.hpp"
+#include "sim/models.hpp"
 
 namespace kyvadlo::scene::panels {
 
@@ -22,7 +21,37 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.elevation = r.quantity("elevation", quantity::plain, 30, 0, 90);
     if (m.kind != sim::model_kind::simple) r.fail("kind", "the energy surface is drawn for the simple model");
 }
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_energy_surface(sc, p, out); }
+
+// H(phi, v) on a 61 x 41 grid, meshed every third line, and the plane h = w^2.
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    out.axes_shown = false;
+    render::surface_layer s;
+    s.grid.nx = 61;
+    s.grid.ny = 41;
+    s.grid.x0 = p.x.min;
+    s.grid.x1 = p.x.max;
+    s.grid.y0 = p.y.min;
+    s.grid.y1 = p.y.max;
+    for (int j = 0; j < s.grid.ny; ++j)
+        for (int i = 0; i < s.grid.nx; ++i) {
+            const double phi = s.grid.x0 + (s.grid.x1 - s.grid.x0) * i / (s.grid.nx - 1);
+            const double v = s.grid.y0 + (s.grid.y1 - s.grid.y0) * j / (s.grid.ny - 1);
+            s.grid.values.push_back(sim::energy(sc.model, {phi, v, 0, 0}));
+        }
+    s.z_min = p.z_min;
+    s.z_max = p.z_max;
+    s.plane_z = sc.model.g / sc.model.l;  // h = w^2, the separatrix's level
+    s.plane_label = p.plane_label;
+    s.azimuth_deg = p.azimuth;
+    s.elevation_deg = p.elevation;
+    s.x_label = p.x.label;
+    s.y_label = p.y.label;
+    s.z_label = p.z_label;
+    s.x_ticks = p.x.ticks;
+    s.y_ticks = p.y.ticks;
+    s.mesh_every = 3;
+    out.layers.emplace_back(std::move(s));
+}
 }  // namespace
 
 const panel_unit& energy_surface_unit() {

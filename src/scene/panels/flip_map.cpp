@@ -2,7 +2,6 @@
 
 #include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
-
 #include "scene/panels/common.hpp"
 
 #include <cmath>
@@ -20,6 +19,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (!r.has("x")) p.x = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>φ</i><sub>0</sub>"};
     if (!r.has("y")) p.y = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
 }
+
 double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, double(p.size) * p.size, p.t_max, p.tol); }
 }  // namespace
 

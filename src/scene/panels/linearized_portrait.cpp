@@ -1,7 +1,6 @@
 #include "scene/panels/linearized_portrait.hpp"
 
 #include "scene/build_figure.hpp"
-
 #include "scene/panels/common.hpp"
 
 namespace kyvadlo::scene::panels {
@@ -14,6 +13,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (m.kind != sim::model_kind::simple && m.kind != sim::model_kind::damped)
         r.fail("kind", "the linearised portrait is drawn for the simple or damped model");
 }
+
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_linearized_portrait(sc, p, out); }
 }  // namespace
 

@@ -1,9 +1,10 @@
 #include "scene/panels/lyapunov_convergence.hpp"
 
-#include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
-
 #include "scene/panels/common.hpp"
+#include "sim/lyapunov.hpp"
+
+#include <fmt/format.h>
 
 namespace kyvadlo::scene::panels {
 
@@ -17,7 +18,34 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
     p.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
 }
+
 double steps(const scene& sc, const panel_spec& p) { return 6 * integration_work(sc, 1, p.duration, p.tol); }
+// Both methods' running exponents, and a note with the exponent and the predictability horizon.
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
+    const sim::model& m = sc.model;
+    const sim::initial_state s{p.phi, 0, p.gamma, 0};
+    int series = 0;
+    double lambda = 0;
+    for (auto how : {sim::lyapunov_method::variational, sim::lyapunov_method::two_trajectories}) {
+        sim::lyapunov_options lo;
+        lo.how = how;
+        lo.t_end = p.duration;
+        lo.tol = p.tol;
+        const auto r = sim::largest_lyapunov(m, s, lo);
+        render::line_layer l;
+        l.s.series = series++;
+        l.legend = how == sim::lyapunov_method::variational ? (sc.lang == "cs" ? "variační rovnice" : "variational equations")
+                                                            : (sc.lang == "cs" ? "dvě blízké trajektorie" : "two nearby trajectories");
+        render::polyline pl;
+        for (std::size_t i = 0; i < r.t.size(); ++i) pl.push_back({r.t[i], r.running[i]});
+        l.lines.push_back(std::move(pl));
+        out.layers.emplace_back(std::move(l));
+        if (how == sim::lyapunov_method::variational) lambda = r.lambda_max;
+    }
+    fig.notes.push_back(fmt::format("{}: lambda_max = {:.4g} 1/s; predictability horizon {:.3g} s at tolerance {:g} for a 0.01 rad display limit",
+                                    sc.name, lambda, sim::predictability_horizon(lambda, p.tol, 0.01), p.tol));
+}
+
 }  // namespace
 
 const panel_unit& lyapunov_convergence_unit() {
@@ -33,7 +61,7 @@ const panel_unit& lyapunov_convergence_unit() {
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"lyapunov-convergence\"\nphi = 2\ngamma = 2\nduration = \"10s\"\ntol = 1e-8\n"
          "x = { range = [0, 10], label = \"<i>t</i> (s)\" }\ny = { range = [0, 4], label = \"<i>λ</i> (1/s)\" }\nlegend = \"top-right\"\n",
          "../tests/references/lyapunov-convergence.png"},
-        parse, detail::build_lyapunov_convergence, steps};
+        parse, build, steps};
     return u;
 }
 

@@ -1,9 +1,11 @@
 #include "scene/panels/lyapunov_energy.hpp"
 
-#include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
-
 #include "scene/panels/common.hpp"
+#include "sim/lyapunov.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace kyvadlo::scene::panels {
 
@@ -17,7 +19,29 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.energies = r.quantities("energies", quantity::plain);
     if (p.energies.size() != 2) r.fail("energies", "expected [min, max] energies in J");
 }
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_lyapunov_energy(sc, p, out); }
+
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    // Starts from phi = gamma = 0 with phi' = gamma' = w: E = V(0, 0) + w^2 C.
+    const sim::model& m = sc.model;
+    const double v00 = -(m.m1 + m.m2) * m.g * m.l1 - m.m2 * m.g * m.l2;
+    const double c = 0.5 * (m.m1 + m.m2) * m.l1 * m.l1 + 0.5 * m.m2 * m.l2 * m.l2 + m.m2 * m.l1 * m.l2;
+    render::line_layer l;
+    l.marker = render::marker_kind::circle;
+    l.marker_size_pt = 3;
+    l.s.series = 0;
+    render::polyline pl;
+    for (int k = 0; k < p.count; ++k) {
+        const double e = p.energies[0] + (p.energies[1] - p.energies[0]) * k / std::max(1, p.count - 1);
+        if (e <= v00) continue;
+        const double w = std::sqrt((e - v00) / c);
+        sim::lyapunov_options lo;
+        lo.t_end = p.duration;
+        lo.tol = p.tol;
+        pl.push_back({e, sim::largest_lyapunov(m, {0, w, 0, w}, lo).lambda_max});
+    }
+    l.lines.push_back(std::move(pl));
+    out.layers.emplace_back(std::move(l));
+}
 // The variational method integrates 20 equations instead of 4.
 double steps(const scene& sc, const panel_spec& p) { return 5 * integration_work(sc, p.count, p.duration, p.tol); }
 }  // namespace

@@ -1,8 +1,11 @@
 #include "scene/panels/mode_shape.hpp"
 
-#include "scene/build_figure.hpp"
-
 #include "scene/panels/common.hpp"
+#include "sim/normal_modes.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
 
 namespace kyvadlo::scene::panels {
 
@@ -14,7 +17,27 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     check_markup_at(r, "period_label", p.period_label);
     if (!m.is_double()) r.fail("kind", "mode shapes need the double model");
 }
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_mode_shape(sc, p, out); }
+
+// The arms along the mode's exact shape, its period beside Pook's T1 or T2 and the ratio γ/φ.
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    out.axes_shown = false;
+    const auto md = sim::normal_modes(sc.model);
+    const bool in_phase = p.mode == "in-phase";
+    const sim::normal_mode& mode = in_phase ? md.in_phase : md.anti_phase;
+    render::rig_layer r;
+    r.which = render::rig_layer::kind::double_pendulum;
+    r.l1 = sc.model.l1;
+    r.l2 = sc.model.l2;
+    r.phi = p.phi;
+    r.gamma = p.phi * mode.shape;
+    r.axes = false;
+    out.layers.emplace_back(std::move(r));
+    const double pook = in_phase ? md.t1_pook : md.t2_pook;
+    auto num = [](double v) { return fmt::format("{}{:.4f}", v < 0 ? "\u2212" : "", std::fabs(v)); };
+    out.title = fmt::format("{}\n{} = {} s   ({}<sub>{}</sub> = {} s)\n<i>γ</i>/<i>φ</i> = {}", p.title,
+                            p.period_label, num(mode.period), "<i>T</i>", in_phase ? "1" : "2", num(pook),
+                            num(mode.shape));
+}
 }  // namespace
 
 const panel_unit& mode_shape_unit() {

@@ -1,7 +1,6 @@
 #include "scene/panels/pendulum.hpp"
 
 #include "scene/panels/common.hpp"
-
 #include "sim/exact_simple.hpp"
 
 #include <algorithm>
@@ -20,6 +19,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     read_panel_model(r, p, m);
     p.separatrix = p.model_kind.value_or(m.kind) == sim::model_kind::simple;
 }
+
 // With a sweep, the amplitude sweeps over the video: at frame k the exact solution released from
 // rest at a_k, at time t_k (not one trajectory: a sequence of swings, one a frame).
 void plan(const scene&, const std::vector<double>& times, panel_plan& pp, std::vector<sim::motion>& motions) {

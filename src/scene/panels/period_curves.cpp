@@ -1,8 +1,8 @@
 #include "scene/panels/period_curves.hpp"
 
-#include "scene/build_figure.hpp"
-
 #include "scene/panels/common.hpp"
+
+#include <algorithm>
 
 namespace kyvadlo::scene::panels {
 
@@ -18,7 +18,33 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (p.x.min < 0) r.fail("x", "amplitudes must be >= 0");
     if (m.kind != sim::model_kind::simple) r.fail("kind", "period panels need the simple model");
 }
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_period_curves(sc, p, out); }
+
+// The exact T and T0 times each approximation's ratio, one series each.
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const double T0 = sim::period_small_angle(sc.model.l, sc.model.g);
+    const auto amp = amplitudes(sc, p);
+    int series = 0;
+    if (p.exact) {
+        render::line_layer l;
+        l.s.series = series++;
+        l.legend = "<i>T</i>";
+        render::polyline pl;
+        for (double a : amp) pl.push_back({a, sim::period_exact(a, sc.model.l, sc.model.g)});
+        l.lines.push_back(std::move(pl));
+        out.layers.emplace_back(std::move(l));
+    }
+    for (const auto& name : p.approximations) {
+        const auto& ap = find_approximation(name);
+        render::line_layer l;
+        l.s.series = series++;
+        l.legend = approximation_legend(name, sc.lang);
+        render::polyline pl;
+        for (double a : amp) pl.push_back({a, T0 * ap.ratio(a)});
+        l.lines.push_back(std::move(pl));
+        set_period_markers(l, p, std::max(0, l.s.series - 1), amp.size());
+        out.layers.emplace_back(std::move(l));
+    }
+}
 }  // namespace
 
 const panel_unit& period_curves_unit() {

@@ -1,8 +1,9 @@
 #include "scene/panels/period_errors.hpp"
 
-#include "scene/build_figure.hpp"
-
 #include "scene/panels/common.hpp"
+
+#include <cmath>
+#include <limits>
 
 namespace kyvadlo::scene::panels {
 
@@ -18,7 +19,29 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (p.x.min < 0) r.fail("x", "amplitudes must be >= 0");
     if (m.kind != sim::model_kind::simple) r.fail("kind", "period panels need the simple model");
 }
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_period_errors(sc, p, out); }
+
+// Each approximation's relative error against the exact period; its magnitude on a log axis.
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const auto amp = amplitudes(sc, p);
+    const bool log = p.y.scale == render::axis_scale::log;
+    int series = 1;  // series 0 is the exact T in the period figure: keep the same styles
+    for (const auto& name : p.approximations) {
+        const auto& ap = find_approximation(name);
+        render::line_layer l;
+        l.s.series = series++;
+        l.legend = approximation_legend(name, sc.lang);
+        render::polyline pl;
+        for (double a : amp) {
+            const double exact = sim::period_ratio_exact(a);
+            const double e = (ap.ratio(a) - exact) / exact;
+            // On a log axis the magnitude; zero crossings become gaps, not -infinity.
+            pl.push_back({a, log ? (std::fabs(e) > 0 ? std::fabs(e) : std::numeric_limits<double>::quiet_NaN()) : e});
+        }
+        l.lines.push_back(std::move(pl));
+        set_period_markers(l, p, std::max(0, l.s.series - 1), amp.size());
+        out.layers.emplace_back(std::move(l));
+    }
+}
 }  // namespace
 
 const panel_unit& period_errors_unit() {

@@ -30,6 +30,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     }
     if (m.kind != sim::model_kind::simple) r.fail("kind", "the period trace needs the simple model");
 }
+
 // T/T0 and the approximations up to the current amplitude, with a marker on each.
 void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
     const panel_spec& p = *pp.spec;

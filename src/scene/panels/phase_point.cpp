@@ -1,8 +1,7 @@
 #include "scene/panels/phase_point.hpp"
 
-#include "scene/panels/common.hpp"
-
 #include "render/contour.hpp"
+#include "scene/panels/common.hpp"
 #include "sim/models.hpp"
 
 #include <algorithm>
@@ -36,6 +35,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     read_panel_model(r, p, m);
     p.separatrix = r.boolean("separatrix", p.model_kind.value_or(m.kind) == sim::model_kind::simple);
 }
+
 // The motions from the starts, and a cloud of starts on a grid over the given rectangle.
 void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {
     const panel_spec& p = *pp.spec;
@@ -54,10 +54,7 @@ void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<
 // cloud, and the separatrix.
 void prepare(panel_plan& pp) {
     const panel_spec& p = *pp.spec;
-    render::grid2d g{p.x.min, p.x.max, p.y.min, p.y.max, 500, 300, {}};
-    for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i)
-            g.values.push_back(sim::energy(pp.m, {g.x0 + (g.x1 - g.x0) * i / (g.nx - 1), g.y0 + (g.y1 - g.y0) * j / (g.ny - 1), 0, 0}));
+    const render::grid2d g = energy_grid(pp.m, p, 500, 300);
     if (p.cloud_count > 0) {
         const auto [lo, hi] = std::minmax_element(g.values.begin(), g.values.end());
         for (int k = 1; k <= 12; ++k)
@@ -65,17 +62,7 @@ void prepare(panel_plan& pp) {
     } else if (!pp.m.is_damped() || pp.m.c == 0)
         for (const auto& m0 : p.motions)
             for (auto& c : render::contour_lines(g, sim::energy(pp.m, {m0[0], m0[1], 0, 0}))) pp.static_curves.push_back(std::move(c));
-    if (p.separatrix && pp.m.kind == sim::model_kind::simple) {
-        const double w = pp.m.omega();
-        for (double sign : {1.0, -1.0}) {
-            render::polyline pl;
-            for (int i = 0; i <= 800; ++i) {
-                const double phi = p.x.min + (p.x.max - p.x.min) * i / 800;
-                pl.push_back({phi, sign * 2 * w * std::fabs(std::cos(0.5 * phi))});
-            }
-            pp.separatrix.push_back(std::move(pl));
-        }
-    }
+    if (p.separatrix && pp.m.kind == sim::model_kind::simple) pp.separatrix = separatrix_curves(pp.m.omega(), p.x.min, p.x.max, 800);
 }
 
 void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {

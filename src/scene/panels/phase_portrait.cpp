@@ -2,7 +2,6 @@
 
 #include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
-
 #include "scene/panels/common.hpp"
 
 namespace kyvadlo::scene::panels {
@@ -38,6 +37,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (p.level_labels && p.trajectories) r.fail("level_labels", "level labels need curves = \"levels\"");
     if (m.is_double()) r.fail("kind", "a phase portrait needs a single-pendulum model");
 }
+
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_phase_portrait(sc, p, out); }
 double steps(const scene& sc, const panel_spec& p) {
     return p.trajectories ? integration_work(sc, double(p.starts.size()), p.duration, 1e-10) : 0;

@@ -1,9 +1,10 @@
 #include "scene/panels/poincare.hpp"
 
-#include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
-
 #include "scene/panels/common.hpp"
+#include "sim/poincare.hpp"
+
+#include <numbers>
 
 namespace kyvadlo::scene::panels {
 
@@ -17,7 +18,27 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
     if (!r.has("energy")) r.fail("energy", "a Poincare section needs the energy (J)");
 }
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_poincare(sc, p, out); }
+
+// One series a start, evenly spread in gamma over (-pi, pi) at the given energy.
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const sim::model& m = sc.model;
+    int series = 0;
+    for (int k = 0; k < p.count; ++k) {
+        const double g0 = -std::numbers::pi + 2 * std::numbers::pi * (k + 0.5) / p.count;
+        sim::initial_state s;
+        if (!sim::section_start(m, p.energy, g0, s)) continue;
+        const auto pts = sim::poincare_section(m, s, p.duration, p.tol);
+        render::line_layer l;
+        l.line = false;
+        l.marker = render::marker_kind::circle;
+        l.marker_size_pt = 1.1;
+        l.s.series = series++;
+        render::polyline pl;
+        for (const auto& q : pts) pl.push_back({q[0], q[1]});
+        l.lines.push_back(std::move(pl));
+        out.layers.emplace_back(std::move(l));
+    }
+}
 double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, p.count, p.duration, p.tol); }
 }  // namespace
 

@@ -1,7 +1,5 @@
 #include "scene/panels/rig_double.hpp"
 
-#include "scene/build_figure.hpp"
-
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -9,7 +7,18 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
     p.phi = r.quantity("phi", quantity::angle, 0.5, -3.2, 3.2);
     p.gamma = r.quantity("gamma", quantity::angle, 0.9, -3.2, 3.2);
 }
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_rig(sc, p, out); }
+
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    out.axes_shown = false;
+    render::rig_layer r;
+    r.which = render::rig_layer::kind::double_pendulum;
+    r.l1 = sc.model.is_double() ? sc.model.l1 : sc.model.l;
+    r.l2 = sc.model.l2;
+    r.phi = p.phi;
+    r.gamma = p.gamma;
+    r.forces = p.forces;
+    out.layers.emplace_back(std::move(r));
+}
 }  // namespace
 
 const panel_unit& rig_double_unit() {

@@ -1,7 +1,5 @@
 #include "scene/panels/rig_simple.hpp"
 
-#include "scene/build_figure.hpp"
-
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -9,7 +7,18 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
     p.phi = r.quantity("phi", quantity::angle, 0.55, -3.2, 3.2);
     p.forces = r.boolean("forces", true);
 }
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_rig(sc, p, out); }
+
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    out.axes_shown = false;
+    render::rig_layer r;
+    r.which = render::rig_layer::kind::simple;
+    r.l1 = sc.model.is_double() ? sc.model.l1 : sc.model.l;
+    r.l2 = sc.model.l2;
+    r.phi = p.phi;
+    r.gamma = p.gamma;
+    r.forces = p.forces;
+    out.layers.emplace_back(std::move(r));
+}
 }  // namespace
 
 const panel_unit& rig_simple_unit() {
