@@ -34,6 +34,7 @@ add_executable(kyvadlo_render_tests
   render/test_surface.cpp
   render/test_ticks.cpp
   scene/test_scene_parse.cpp
+  scene/test_bounded_input.cpp
   compare/test_metrics.cpp)
 target_link_libraries(kyvadlo_render_tests PRIVATE kyvadlo_scene kyvadlo_compare doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_render_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -80,4 +81,8 @@ add_test(NAME reference-catches-a-change
 add_test(NAME determinism
          COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/references/test_determinism.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_test(NAME hostile COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -3,7 +3,10 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <cstdlib>
 
 #include <fmt/format.h>
@@ -11,14 +14,31 @@
 namespace kyvadlo::cli {
 
 double parse_option(const std::string& option, const std::string& text, quantity q) {
+    double v = 0;
     try {
-        return parse_quantity(text, q);
+        v = parse_quantity(text, q);
     } catch (const usage_error&) {
+        v = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (!std::isfinite(v))
         throw value_error(option, fmt::format("'{}'", text),
                           q == quantity::plain
-                              ? std::string("a plain number")
-                              : fmt::format("a number with an optional unit: {}", allowed_units(q)));
-    }
+                              ? std::string("a finite plain number")
+                              : fmt::format("a finite number with an optional unit: {}", allowed_units(q)));
+    return v;
+}
+
+CLI::Validator in_range(double lo, double hi) {
+    return CLI::Validator(
+        [lo, hi](std::string& text) -> std::string {
+            double v = 0;
+            const char* b = text.data();
+            const auto [end, ec] = std::from_chars(b, b + text.size(), v);
+            if (ec != std::errc{} || end != b + text.size() || !(v >= lo && v <= hi))
+                return fmt::format("'{}' is not a number from {:g} to {:g}", text, lo, hi);
+            return {};
+        },
+        fmt::format("NUMBER in [{:g} - {:g}]", lo, hi));
 }
 
 void add_model_options(CLI::App& app, model_options& o, bool with_state) {

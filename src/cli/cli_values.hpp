@@ -11,8 +11,13 @@
 
 namespace kyvadlo::cli {
 
-// Parses an option's text as a quantity; on failure throws value_error naming the option.
+// Parses an option's text as a quantity; on failure (a NaN or an infinity included) throws
+// value_error naming the option.
 double parse_option(const std::string& option, const std::string& text, quantity q);
+
+// A CLI11 check that a number lies in [lo, hi]; unlike CLI::Range it refuses NaN, which
+// compares false with everything and would pass as no limit at all.
+CLI::Validator in_range(double lo, double hi);
 
 // The model parameters and initial state as typed on the command line.
 struct model_options {

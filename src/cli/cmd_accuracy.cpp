@@ -394,7 +394,7 @@ void add_accuracy_bench(CLI::App& bench) {
     sub->add_option("-o,--output", a->out, "Output folder")->capture_default_str();
     sub->add_option("--samples", a->samples, "Samples per trajectory")->check(CLI::Range(3, 1'000'000))->capture_default_str();
     sub->add_option("--repeat", a->repeat, "Timed runs per point (the median is kept)")->check(CLI::Range(1, 100))->capture_default_str();
-    sub->add_option("--long-periods", a->long_periods, "Periods of the long energy run")->check(CLI::Range(10.0, 1e7))->capture_default_str();
+    sub->add_option("--long-periods", a->long_periods, "Periods of the long energy run")->check(in_range(10, 1e7))->capture_default_str();
     sub->add_option("--peer", a->peers, "CSV of another tool's points (tool,case,method,param,error,ms,rhs_evals), e.g. from bench/scipy_accuracy.py");
     sub->add_option("--export", a->export_dir, "Only write each case and its reference (JSON) into this folder, for bench/scipy_accuracy.py");
     sub->callback([a] { run_accuracy(*a); });

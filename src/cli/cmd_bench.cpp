@@ -262,7 +262,7 @@ void add_bench_command(CLI::App& app) {
     video_cmd->add_option("--width", v->width, "Frame width, px (even)")->capture_default_str();
     video_cmd->add_option("--height", v->height, "Frame height, px (even)")->capture_default_str();
     video_cmd->add_option("--fps", v->fps, "Frames per second")->check(CLI::Range(1, 240))->capture_default_str();
-    video_cmd->add_option("--seconds", v->seconds, "Length rendered")->check(CLI::Range(0.1, 600.0))->capture_default_str();
+    video_cmd->add_option("--seconds", v->seconds, "Length rendered")->check(in_range(0.1, 600))->capture_default_str();
     video_cmd->callback([v] { run_video_bench(*v); });
     add_accuracy_bench(*bench);
 }

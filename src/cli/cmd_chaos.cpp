@@ -7,9 +7,11 @@
 #include "render/draw.hpp"
 #include "render/surface.hpp"
 #include "scene/build_figure.hpp"
+#include "scene/limits.hpp"
 #include "sim/flip_map.hpp"
 #include "sim/lyapunov.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -23,6 +25,7 @@ namespace {
 struct lyapunov_args {
     model_options model;
     std::string t_end = "100", tol = "1e-10", renorm = "0.5", method = "variational", limit = "0.01";
+    double max_steps = scene::limits{}.max_steps;
     bool json = false;
 };
 
@@ -39,6 +42,15 @@ void run_lyapunov(const lyapunov_args& a) {
     else if (a.method == "two-trajectories") o.how = sim::lyapunov_method::two_trajectories;
     else throw value_error("--method", fmt::format("'{}'", a.method), "variational, two-trajectories");
     const double limit = parse_option("--display-limit", a.limit, quantity::angle);
+    if (!(o.t_end > 0 && o.t_end <= 1e7)) throw value_error("--t-end", a.t_end, "a duration from 0 to 1e7 s");
+    if (!(o.renormalise > 0 && o.renormalise <= o.t_end && o.t_end / o.renormalise <= sim::max_renormalisations))
+        throw value_error("--renormalise", a.renorm, fmt::format("an interval in (0, t-end] s, at most {:g} of them in t-end", sim::max_renormalisations));
+    if (!(limit > 0 && limit <= 10)) throw value_error("--display-limit", a.limit, "an angle from 0 to 10 rad");
+    // The variational method integrates 20 equations, the two trajectories 8, instead of 4.
+    const double speed = std::max(std::fabs(s.dphi0), std::fabs(s.dgamma0));
+    scene::check_steps((o.how == sim::lyapunov_method::variational ? 5 : 2) *
+                           scene::trajectory_steps(std::sqrt(m.g / m.l1), speed, 1, o.t_end, o.tol),
+                       a.max_steps, "lyapunov", "--max-steps");
     const auto r = sim::largest_lyapunov(m, s, o);
     const double horizon = sim::predictability_horizon(r.lambda_max, o.tol, limit);
     if (a.json) {
@@ -64,6 +76,7 @@ void run_lyapunov(const lyapunov_args& a) {
 struct flipmap_args {
     model_options model;
     int size = 200, threads = 0;
+    double max_steps = scene::limits{}.max_steps;
     std::string t_max = "", tol = "1e-8", out, lang = "cs";
 };
 
@@ -73,6 +86,13 @@ void run_flipmap(const flipmap_args& a) {
     const double scale = std::sqrt(m.l1 / m.g);  // time unit sqrt(l/g)
     const double t_max = a.t_max.empty() ? 100 * scale : parse_option("--t-max", a.t_max, quantity::time);
     const double tol = parse_option("--tol", a.tol, quantity::plain);
+    if (!(t_max > 0 && t_max <= 1e6)) throw value_error("--t-max", a.t_max, "a duration from 0 to 1e6 s");
+    if (!(tol >= 1e-14 && tol <= 1e-3)) throw value_error("--tol", a.tol, "a tolerance in [1e-14, 1e-3]");
+    const double cells = double(a.size) * a.size;
+    if (cells > scene::max_grid_cells)
+        throw value_error("--size", fmt::format("{}", a.size), fmt::format("at most {:g} starts in all ({} per side)", scene::max_grid_cells,
+                                                                           int(std::sqrt(scene::max_grid_cells))));
+    scene::check_steps(scene::trajectory_steps(1 / scale, 0, cells, t_max, tol), a.max_steps, "flipmap", "--max-steps");
     if (a.out.empty()) throw value_error("-o", "''", "a file name ending in .csv, .png, .svg or .pdf");
     const std::string ext = std::filesystem::path(a.out).extension().string();
     if (ext != ".csv" && !render::parse_format(ext.empty() ? "" : ext.substr(1)))
@@ -112,6 +132,9 @@ void add_chaos_commands(CLI::App& app) {
     ly->add_option("--renormalise", l->renorm, "Interval between renormalisations, s")->capture_default_str();
     ly->add_option("--method", l->method, "variational | two-trajectories")->capture_default_str();
     ly->add_option("--display-limit", l->limit, "The angle error a picture can show, for the predictability horizon (rad or deg)")->capture_default_str();
+    ly->add_option("--max-steps", l->max_steps, "Refuse a run estimated to need more integration steps")
+        ->check(in_range(1, scene::max_steps_ceiling))
+        ->capture_default_str();
     ly->add_flag("--json", l->json, "JSON output: lambda_max in 1/s, predictability_horizon in s, convergence [[t, lambda]]");
     ly->callback([l] { run_lyapunov(*l); });
 
@@ -123,6 +146,9 @@ void add_chaos_commands(CLI::App& app) {
     fl->add_option("--t-max", f->t_max, "Longest time integrated, s (default 100 sqrt(l1/g))");
     fl->add_option("--tol", f->tol, "dopri5 tolerance")->capture_default_str();
     fl->add_option("--threads", f->threads, "Worker threads (default: one per core)")->check(CLI::Range(1, 256));
+    fl->add_option("--max-steps", f->max_steps, "Refuse a map estimated to need more integration steps")
+        ->check(in_range(1, scene::max_steps_ceiling))
+        ->capture_default_str();
     fl->add_option("--lang", f->lang, "Label language of the figure: cs or en")->capture_default_str();
     fl->add_option("-o,--output", f->out, "FILE.csv (phi0,gamma0,t_flip; empty t_flip: no flip) or FILE.png/.svg/.pdf")->required();
     fl->callback([f] { run_flipmap(*f); });

@@ -167,9 +167,9 @@ void add_compare_command(CLI::App& app) {
     sub->add_option("--threshold", a->tol.threshold, "A pixel differs when a channel differs by more than this (0-255)")
         ->check(CLI::Range(0, 255))->capture_default_str();
     sub->add_option("--max-pixels", a->tol.max_pixels, "Differing pixels allowed")->check(CLI::NonNegativeNumber)->capture_default_str();
-    sub->add_option("--max-rms", a->max_rms, "Largest RMS difference allowed (0-255 scale; default: not checked)");
+    sub->add_option("--max-rms", a->max_rms, "Largest RMS difference allowed (0-255 scale; default: not checked)")->check(in_range(0, 255));
     sub->add_option("--diff", a->diff, "Write expected | difference | actual side by side here when they differ");
-    sub->add_option("--dpi", a->dpi, "Resolution for rasterising SVG and PDF, and for rendering scenes")->check(CLI::Range(10.0, 2400.0))->capture_default_str();
+    sub->add_option("--dpi", a->dpi, "Resolution for rasterising SVG and PDF, and for rendering scenes")->check(in_range(10, 2400))->capture_default_str();
     sub->add_option("--scenes", a->scenes, "Batch: scene files or folders of them, rendered as PNG and compared")->expected(1, 1000);
     sub->add_option("--references", a->references, "Batch: folder of reference PNGs (NAME.png)");
     sub->add_option("-o,--output", a->work, "Batch: folder for rendered images and side-by-side differences")->capture_default_str();

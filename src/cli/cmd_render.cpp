@@ -173,15 +173,15 @@ void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("--lang", a.lang, "Language of the labels: cs or en")->capture_default_str();
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
     sub.add_option("--quality", a.quality, "Animations: draft (fast, crf 28, ultrafast) or final (the scene's crf and preset)");
-    sub.add_option("--dpi", a.dpi, "PNG resolution instead of the scene's")->check(CLI::Range(10.0, 2400.0));
+    sub.add_option("--dpi", a.dpi, "PNG resolution instead of the scene's")->check(in_range(10, 2400));
     sub.add_option("--max-pixels", a.limits.max_pixels, "Refuse figures whose PNG would have more pixels")
-        ->check(CLI::PositiveNumber)
+        ->check(in_range(1, scene::max_pixels_ceiling))
         ->capture_default_str();
     sub.add_option("--max-frames", a.limits.max_frames, "Refuse animations with more frames")
-        ->check(CLI::PositiveNumber)
+        ->check(in_range(1, scene::max_frames_ceiling))
         ->capture_default_str();
-    sub.add_option("--max-steps", a.limits.max_steps, "Refuse panels estimated to need more integration steps")
-        ->check(CLI::PositiveNumber)
+    sub.add_option("--max-steps", a.limits.max_steps, "Refuse scenes estimated to need more integration steps (all panels together)")
+        ->check(in_range(1, scene::max_steps_ceiling))
         ->capture_default_str();
     sub.add_option("--shard", a.shard, "I/N: render only the I-th of N parts (an animation's frames, a gallery's scenes); "
                                        "kyvadlo merge joins an animation's parts");

@@ -59,7 +59,7 @@ std::string encode_png(cairo_surface_t* img) {
     bool opaque = true;
     for (int y = 0; y < h && opaque; ++y)
         for (int x = 0; x < w; ++x)
-            if (data[y * stride + 4 * x + 3] != 255) {
+            if (data[std::size_t(y) * std::size_t(stride) + 4 * std::size_t(x) + 3] != 255) {  // past 2^31 bytes in 64 bits
                 opaque = false;
                 break;
             }
@@ -174,6 +174,11 @@ std::string render_to_bytes(format f, const page& p, const std::function<void(ca
         break;
     case format::png: {
         scale = p.dpi / 72.0;
+        // Cairo's image surfaces hold at most 32767 pixels a side; say so rather than Cairo's
+        // "invalid size".
+        if (!(p.width_pt * scale >= 0.5 && p.height_pt * scale >= 0.5 && p.width_pt * scale < 32767.5 && p.height_pt * scale < 32767.5))
+            throw usage_error(fmt::format("a PNG of {:.0f} x {:.0f} pixels; each side may have 1 to 32767 (lower the dpi or the size)",
+                                          p.width_pt * scale, p.height_pt * scale));
         const int w = int(std::lround(p.width_pt * scale));
         const int h = int(std::lround(p.height_pt * scale));
         surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);

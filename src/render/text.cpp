@@ -62,13 +62,60 @@ layout_ptr make_layout(cairo_t* cr, std::string_view markup, const font& f) {
 
 }  // namespace
 
+namespace {
+
+// Pango turns a huge size into a Cairo error while drawing; sizes, scales, rises and spacings
+// are bounded here, where the scene's location is still known.
+std::string markup_limit_problem(PangoAttrList* attrs) {
+    constexpr double max_pt = 1000;
+    std::string why;
+    GSList* list = pango_attr_list_get_attributes(attrs);
+    for (GSList* l = list; l && why.empty(); l = l->next) {
+        const auto* a = static_cast<const PangoAttribute*>(l->data);
+        switch (a->klass->type) {
+        case PANGO_ATTR_SIZE:
+        case PANGO_ATTR_ABSOLUTE_SIZE: {
+            const double pt = double(reinterpret_cast<const PangoAttrSize*>(a)->size) / PANGO_SCALE;
+            if (!(pt <= max_pt)) why = fmt::format("a font size of {:g} pt; at most {:g}", pt, max_pt);
+            break;
+        }
+        case PANGO_ATTR_FONT_DESC: {
+            const double pt = double(pango_font_description_get_size(reinterpret_cast<const PangoAttrFontDesc*>(a)->desc)) / PANGO_SCALE;
+            if (!(pt <= max_pt)) why = fmt::format("a font size of {:g} pt; at most {:g}", pt, max_pt);
+            break;
+        }
+        case PANGO_ATTR_SCALE: {
+            const double k = reinterpret_cast<const PangoAttrFloat*>(a)->value;
+            if (!(k >= 0.01 && k <= 20)) why = fmt::format("a font scale of {:g}; allowed: 0.01 to 20", k);
+            break;
+        }
+        case PANGO_ATTR_RISE:
+        case PANGO_ATTR_LETTER_SPACING: {
+            const double pt = double(reinterpret_cast<const PangoAttrInt*>(a)->value) / PANGO_SCALE;
+            if (!(std::fabs(pt) <= max_pt)) why = fmt::format("a rise or letter spacing of {:g} pt; at most {:g}", pt, max_pt);
+            break;
+        }
+        default: break;
+        }
+    }
+    g_slist_free_full(list, reinterpret_cast<GDestroyNotify>(pango_attribute_destroy));
+    return why;
+}
+
+}  // namespace
+
 void check_markup(std::string_view markup) {
     GError* err = nullptr;
-    if (!pango_parse_markup(markup.data(), int(markup.size()), 0, nullptr, nullptr, nullptr, &err)) {
+    PangoAttrList* attrs = nullptr;
+    if (!pango_parse_markup(markup.data(), int(markup.size()), 0, &attrs, nullptr, nullptr, &err)) {
         const std::string why = err ? err->message : "unknown error";
         if (err) g_error_free(err);
         throw usage_error(fmt::format("bad text markup '{}': {}", markup, why));
     }
+    const std::string why = attrs ? markup_limit_problem(attrs) : "";
+    if (attrs) pango_attr_list_unref(attrs);
+    if (!why.empty())
+        throw usage_error(fmt::format("bad text markup '{:.80}{}': {}", markup, markup.size() > 80 ? "..." : "", why));
 }
 
 text_box measure_text(cairo_t* cr, std::string_view markup, const font& f) {

@@ -5,6 +5,7 @@
 #include "scene/toml_reader.hpp"
 #include "sim/period.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -77,7 +78,10 @@ axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q,
     axis_spec a = def;
     if (t->has("range")) {
         const auto r = t->quantities("range", q);
-        if (r.size() != 2 || !(r[1] > r[0])) t->fail("range", "expected [min, max] with min < max");
+        // Ticks and mapping need a finite span that a double resolves.
+        if (r.size() != 2 || !(r[1] > r[0]) || !(std::fabs(r[0]) <= 1e12 && std::fabs(r[1]) <= 1e12) ||
+            !(r[1] - r[0] >= 1e-9 * std::max({1e-300, std::fabs(r[0]), std::fabs(r[1])})))
+            t->fail("range", "expected [min, max] with min < max, each within ±1e12 and max - min at least 1e-9 of their size");
         a.min = r[0];
         a.max = r[1];
     }
@@ -157,6 +161,7 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
         p.trajectories = r.choice("curves", "levels", {"levels", "trajectories"}) == "trajectories";
         p.levels = r.quantities("levels", quantity::plain);
         p.level_count = int(r.integer("level_count", 12, 1, 500));
+        if (p.levels.size() > 500) r.fail("levels", fmt::format("{} levels; at most 500", p.levels.size()));
         if (const auto* n = r.node("starts")) {
             const auto* arr = n->as_array();
             if (!arr) r.fail("starts", "expected an array of [phi0, dphi0] pairs");
@@ -167,6 +172,7 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
                                     r.quantity_of(*pair->get(1), "starts", quantity::angular_velocity)});
             }
         }
+        if (p.starts.size() > 1000) r.fail("starts", fmt::format("{} trajectories; at most 1000", p.starts.size()));
         if (p.trajectories && p.starts.empty()) r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...]");
         p.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);
         p.separatrix = r.boolean("separatrix", false);
@@ -345,7 +351,8 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
 scene parse_scene_file(const std::string& path, const parse_options& opt) {
     if (opt.lang != "cs" && opt.lang != "en")
         throw value_error("--lang", opt.lang, "cs, en");
-    if (!std::filesystem::exists(path)) throw usage_error(fmt::format("{}: no such scene file", path));
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw usage_error(fmt::format("{}: no such scene file{}", path, ec ? ": " + ec.message() : ""));
     return parse_scene_root(parse_toml_file(path), path, opt);
 }
 
@@ -365,12 +372,16 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
     sc.name = std::filesystem::path(path).stem().string();
 
     std::string style_name = "thesis";
+    file_loc style_loc = top.where("scene");
     if (auto s = top.table("scene", {"name", "title", "style", "size", "dpi", "formats"})) {
         sc.name = s->string("name", sc.name);
-        if (sc.name.empty() || sc.name.find_first_of("/\\") != std::string::npos || sc.name.starts_with("."))
-            s->fail("name", "a plain file name (no '/', no leading '.')");
+        // The name becomes file names (NAME.png, NAME.frame-000000.diff.png): it must fit the file system.
+        if (sc.name.empty() || sc.name.size() > 200 || sc.name.find_first_of("/\\") != std::string::npos || sc.name.starts_with(".") ||
+            std::any_of(sc.name.begin(), sc.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+            s->fail("name", "a plain file name of 1 to 200 bytes (no '/', no leading '.', no control characters)");
         sc.title = s->text("title", "");
         style_name = s->string("style", style_name);
+        if (s->has("style")) style_loc = s->where("style");
         if (s->has("size")) {
             const auto size = s->quantities("size", quantity::page_length);
             if (size.size() != 2 || !(size[0] >= 36 && size[1] >= 36 && size[0] <= 14400 && size[1] <= 14400))
@@ -405,10 +416,12 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
             if (f->is_integer()) {
                 vs.fps_num = int(v->integer("fps", 30, 1, 240));
             } else if (const auto* arr = f->as_array(); arr && arr->size() == 2 && (*arr)[0].is_integer() && (*arr)[1].is_integer()) {
-                vs.fps_num = int((*arr)[0].value_or(std::int64_t{0}));
-                vs.fps_den = int((*arr)[1].value_or(std::int64_t{0}));
-                if (vs.fps_num < 1 || vs.fps_den < 1 || double(vs.fps_num) / vs.fps_den > 240)
-                    v->fail("fps", "a rate from 1 to 240 frames per second");
+                // Checked as 64-bit values: a cast first would wrap 4294967326 to 30.
+                const std::int64_t num = (*arr)[0].value_or(std::int64_t{0}), den = (*arr)[1].value_or(std::int64_t{0});
+                if (num < 1 || den < 1 || num > 1000000 || den > 1000000 || double(num) / double(den) > 240 || double(num) / double(den) < 1)
+                    v->fail("fps", "a rate from 1 to 240 frames per second, numerator and denominator from 1 to 1000000");
+                vs.fps_num = int(num);
+                vs.fps_den = int(den);
             } else {
                 v->fail("fps", "an integer, or [numerator, denominator] such as [30000, 1001]");
             }
@@ -432,11 +445,14 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
     if (sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72 > opt.limits.max_pixels)
         top.fail("scene", fmt::format("the PNG would have {:.3g} pixels; at most {:.3g} (lower dpi or size, or raise --max-pixels)",
                                       sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72, opt.limits.max_pixels));
-    if (!opt.style_override.empty()) style_name = opt.style_override;
+    if (!opt.style_override.empty()) {
+        style_name = opt.style_override;
+        style_loc = file_loc{};  // "<command line>"
+    }
     try {
         sc.style = load_style(style_name, opt.style_dirs);
     } catch (const usage_error& e) {
-        throw usage_error(fmt::format("{}: {}", top.where("scene").str(), e.what()));
+        throw usage_error(fmt::format("{}: {}", style_loc.str(), e.what()));
     }
     if (auto s = top.table("style", style_keys())) apply_style(*s, sc.style);
 
@@ -466,12 +482,8 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
             throw usage_error(fmt::format("{}: [[panel]] {}: kind: {}", sc.panels.back().loc.str(), index,
                                           animated ? "an animation panel needs a [video] table in the scene"
                                                    : "a figure panel cannot be part of an animation (a scene with [video])"));
-        const double steps = estimated_steps(sc, sc.panels.back());
-        if (steps > opt.limits.max_steps)
-            throw usage_error(fmt::format("{}: [[panel]] {}: needs about {:.2g} integration steps; at most {:.2g} (fewer or shorter "
-                                          "trajectories, a looser tol, or raise --max-steps)",
-                                          sc.panels.back().loc.str(), index, steps, opt.limits.max_steps));
     }
+    check_scene_limits(sc, opt.limits);
     return sc;
 }
 

@@ -58,6 +58,7 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
                                           e.path().string(), fp, fingerprint));
         if (p.t["kind"].value_or(std::string()) != kind)
             throw usage_error(fmt::format("{}: a shard of a {}, not of a {}", e.path().string(), p.t["kind"].value_or(std::string("?")), kind));
+        check_shard_count(of, e.path().string());
         if (count == 0) count = of;
         if (of != count || of < 1)
             throw usage_error(fmt::format("{}: shard {} of {}, but other shards are of {}: shards of different counts", e.path().string(), index, of, count));

@@ -82,12 +82,20 @@ render::style load_style(const std::string& name_or_path, const std::vector<std:
     if (name_or_path.ends_with(".toml")) {
         path = name_or_path;
     } else {
+        // A name is looked up inside the style folders only; the file system's own errors (a
+        // name too long, a folder that cannot be listed) become the caller's located error.
+        if (name_or_path.empty() || name_or_path.size() > 200 || name_or_path.find_first_of("/\\") != std::string::npos ||
+            name_or_path.starts_with(".") || name_or_path.find('\0') != std::string::npos)
+            throw usage_error(fmt::format("style '{:.60}{}' is not a style name: a plain name of 1 to 200 bytes (no '/', no leading '.'), "
+                                          "or a path ending in .toml",
+                                          name_or_path, name_or_path.size() > 60 ? "..." : ""));
         std::vector<std::string> known;
         for (const auto& d : dirs) {
+            std::error_code ec;
             const auto p = std::filesystem::path(d) / (name_or_path + ".toml");
-            if (path.empty() && std::filesystem::exists(p)) path = p.string();
-            if (std::filesystem::is_directory(d))
-                for (const auto& e : std::filesystem::directory_iterator(d))
+            if (path.empty() && std::filesystem::exists(p, ec)) path = p.string();
+            if (std::filesystem::is_directory(d, ec))
+                for (const auto& e : std::filesystem::directory_iterator(d, ec))
                     if (e.path().extension() == ".toml") known.push_back(e.path().stem().string());
         }
         if (path.empty()) {

@@ -1,29 +1,138 @@
 #include "scene/toml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 namespace kyvadlo::scene {
 
-toml::table parse_toml_file(const std::string& path) {
-    try {
-        return toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        throw usage_error(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
-                                      e.source().begin.column, e.description()));
+namespace {
+
+// What reaches toml++ is bounded first: its parser recurses once per dotted-key part and per
+// nested array or inline table, so a long key or deep nesting would overflow the stack.
+constexpr std::size_t max_toml_bytes = 1 << 20;
+constexpr int max_key_parts = 64;
+constexpr int max_nesting = 64;
+
+[[noreturn]] void too_complex(const std::string& path, int line, int column, const std::string& what) {
+    throw usage_error(fmt::format("{}:{}:{}: {}", path, line, column, what));
+}
+
+// A lexical pass over the text: strings and comments are skipped, dots are counted in runs of
+// key characters (a float or a date holds at most one dot, a dotted key one per part), and
+// brackets and braces are counted for nesting. Syntax errors are left to toml++.
+void check_toml_shape(std::string_view s, const std::string& path) {
+    int line = 1, column = 1, depth = 0, dots = 0;
+    int run_line = 1, run_column = 1;
+    std::size_t i = 0;
+    auto advance = [&](std::size_t n) {
+        for (std::size_t e = std::min(s.size(), i + n); i < e; ++i) {
+            if (s[i] == '\n') {
+                ++line;
+                column = 1;
+            } else {
+                ++column;
+            }
+        }
+    };
+    auto end_run = [&] { dots = 0; };
+    while (i < s.size()) {
+        const char c = s[i];
+        if (c == '#') {
+            while (i < s.size() && s[i] != '\n') advance(1);
+            end_run();
+        } else if (c == '"' || c == '\'') {
+            const bool multi = s.substr(i, 3) == std::string_view(c == '"' ? "\"\"\"" : "'''");
+            advance(multi ? 3 : 1);
+            while (i < s.size()) {
+                if (c == '"' && s[i] == '\\') {
+                    advance(2);
+                } else if (multi ? s.substr(i, 3) == std::string_view(c == '"' ? "\"\"\"" : "'''") : s[i] == c) {
+                    advance(multi ? 3 : 1);
+                    break;
+                } else if (!multi && s[i] == '\n') {
+                    break;  // an unclosed string: toml++ says so
+                } else {
+                    advance(1);
+                }
+            }
+        } else if (c == '.') {
+            if (dots == 0) {
+                run_line = line;
+                run_column = column;
+            }
+            if (++dots >= max_key_parts)
+                too_complex(path, run_line, run_column, fmt::format("a dotted key of more than {} parts; at most {}", max_key_parts, max_key_parts));
+            advance(1);
+        } else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+' || c == ':' || c == ' ' || c == '\t') {
+            advance(1);
+        } else {
+            if (c == '[' || c == '{') {
+                if (++depth > max_nesting)
+                    too_complex(path, line, column, fmt::format("arrays or tables nested more than {} deep; at most {}", max_nesting, max_nesting));
+            } else if (c == ']' || c == '}') {
+                depth = std::max(0, depth - 1);
+            }
+            end_run();
+            advance(1);
+        }
     }
 }
 
+}  // namespace
+
 toml::table parse_toml_text(std::string_view text, const std::string& path) {
+    if (text.size() > max_toml_bytes)
+        throw usage_error(fmt::format("{}: {} bytes; a TOML file here is at most {} bytes (1 MiB)", path, text.size(), max_toml_bytes));
+    check_toml_shape(text, path);
     try {
         return toml::parse(text, path);
     } catch (const toml::parse_error& e) {
         throw usage_error(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
                                       e.source().begin.column, e.description()));
     }
+}
+
+std::string read_input_file(const std::string& path, std::size_t max_bytes, const std::string& what) {
+    // A FIFO or a device would block or never end: only regular files are read.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) throw usage_error(fmt::format("{}: cannot open the {}: {}", path, what, std::strerror(errno)));
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        throw usage_error(fmt::format("{}: the {} is not a regular file", path, what));
+    }
+    if (std::uintmax_t(st.st_size) > max_bytes) {
+        ::close(fd);
+        throw usage_error(fmt::format("{}: {} bytes; the {} may have at most {} bytes", path, st.st_size, what, max_bytes));
+    }
+    std::string out(std::size_t(st.st_size), '\0');
+    std::size_t got = 0;
+    while (got < out.size()) {
+        const ssize_t n = ::read(fd, out.data() + got, out.size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            const int e = errno;
+            ::close(fd);
+            throw usage_error(fmt::format("{}: cannot read the {}: {}", path, what, n < 0 ? std::strerror(e) : "the file shrank while read"));
+        }
+        got += std::size_t(n);
+    }
+    ::close(fd);
+    return out;
+}
+
+toml::table parse_toml_file(const std::string& path) {
+    return parse_toml_text(read_input_file(path, max_toml_bytes, "TOML file"), path);
 }
 
 file_loc location_of(const std::string& file, const toml::node& n) {

@@ -14,10 +14,16 @@
 
 namespace kyvadlo::scene {
 
-// Parses a TOML file; a syntax error becomes a usage_error naming file:line:column.
+// Parses a TOML file (a regular file of at most 1 MiB); a syntax error becomes a usage_error
+// naming file:line:column. Keys of more than 64 dotted parts and arrays or tables nested more
+// than 64 deep are refused before toml++ sees them (its parser recurses on both).
 toml::table parse_toml_file(const std::string& path);
 // The same for text in memory; `path` names it in messages.
 toml::table parse_toml_text(std::string_view text, const std::string& path);
+
+// The bytes of a regular file of at most max_bytes; anything else (missing, a FIFO, a device,
+// too large, a name the file system refuses) is a usage_error naming the file and `what` it is.
+std::string read_input_file(const std::string& path, std::size_t max_bytes, const std::string& what);
 
 // "file:line:column" of a TOML node.
 file_loc location_of(const std::string& file, const toml::node& n);

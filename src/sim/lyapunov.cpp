@@ -60,7 +60,12 @@ lyapunov_result largest_lyapunov(const model& m, const initial_state& s, const l
     const double_rhs f = make_double_rhs(m);
     lyapunov_result r;
     r.tol = o.tol;
-    const int n = int(std::ceil(o.t_end / o.renormalise - 1e-9));
+    // Counted in double first: t-end / renormalise can be past any int.
+    const double intervals = std::ceil(o.t_end / o.renormalise - 1e-9);
+    if (!(intervals >= 1 && intervals <= max_renormalisations))
+        throw value_error("renormalise", fmt::format("{}", o.renormalise),
+                          fmt::format("an interval with at most {:g} of them in t-end", max_renormalisations));
+    const int n = int(intervals);
     double sum = 0;
     if (o.how == lyapunov_method::variational) {
         state8 y{s.phi0, s.dphi0, s.gamma0, s.dgamma0, 1, 1, 1, 1};

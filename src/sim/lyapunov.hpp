@@ -26,6 +26,9 @@ struct lyapunov_options {
     double tol = 1e-10;        // dopri5 tolerance
 };
 
+// The most renormalisation intervals a run may have (each keeps two doubles of convergence).
+inline constexpr double max_renormalisations = 1e7;
+
 lyapunov_result largest_lyapunov(const model& m, const initial_state& s, const lyapunov_options& o);
 
 // The time over which an integration error `tol` grows to `display_limit` at the rate

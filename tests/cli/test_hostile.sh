@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Hostile input from the command line: every case ends with exit status 2 and a message that
+# says what is wrong, never a crash, a hang or "internal error". Inputs that are too large to
+# keep in tests/bad-scenes/ are generated here.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here/.." || exit 1
+
+# expect2 NAME TEXT COMMAND...: exit status 2 within 60 s, TEXT in stderr.
+expect2() {
+    local name=$1 want=$2
+    shift 2
+    timeout 60 "$@" >"$tmp/stdout" 2>"$tmp/err"
+    local rc=$?
+    if [ "$rc" -eq 2 ] && grep -qF -- "$want" "$tmp/err" && ! grep -q "internal error" "$tmp/err"; then ok; else
+        bad "$name: exit $rc, wanted 2 and '$want': $(head -c 400 "$tmp/err")"
+    fi
+}
+
+# A dotted key of 50 000 parts (100 KB) overflowed toml++'s stack, as a scene and as a shard
+# manifest in the output folder.
+python3 -c "print('a' + '.a' * 50000 + ' = 1')" >"$tmp/dotted.toml"
+expect2 "50 000-part dotted key" "dotted.toml:1:2: a dotted key of more than 64 parts" "$k" render "$tmp/dotted.toml" -o "$tmp/out"
+mkdir -p "$tmp/shards"
+printf '[video]\nsize = [64, 36]\nduration = "0.2s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/small.toml"
+cp "$tmp/dotted.toml" "$tmp/shards/small.shard-1-of-1.toml"
+expect2 "dotted key in a shard manifest" "a dotted key of more than 64 parts" "$k" merge "$tmp/small.toml" -o "$tmp/shards"
+# A manifest saying of = 2147483647 ran into bad_alloc listing the missing shards.
+rm -f "$tmp/shards"/*
+"$k" render "$tmp/small.toml" --shard 1/2 -o "$tmp/shards" --quiet 2>"$tmp/err" || bad "shard render: $(cat "$tmp/err")"
+sed -i 's/^of = 2$/of = 2147483647/' "$tmp/shards/small.shard-1-of-2.toml"
+expect2 "manifest of = 2147483647" "of = 2147483647: a shard count from 1 to 100000" "$k" merge "$tmp/small.toml" -o "$tmp/shards"
+python3 -c "print('x = ' + '[' * 100000)" >"$tmp/deep.toml"
+expect2 "deep nesting" "nested more than 64 deep" "$k" render "$tmp/deep.toml" -o "$tmp/out"
+head -c 2000000 /dev/zero | tr '\0' '\n' >"$tmp/huge.toml"
+expect2 "a 2 MB scene" "at most 1048576 bytes" "$k" render "$tmp/huge.toml" -o "$tmp/out"
+
+# A FIFO as a scene must not hang.
+mkfifo "$tmp/fifo.toml"
+expect2 "FIFO scene" "not a regular file" "$k" render "$tmp/fifo.toml" -o "$tmp/out"
+
+# File-system errors caused by a name are located usage errors.
+long=$(printf 's%.0s' $(seq 300))
+expect2 "--style with a name too long" "File name too long" "$k" render scenes/thesis/fig-4-1.toml -o "$tmp/out" --style "$long.toml"
+expect2 "--style, a name too long" "is not a style name" "$k" render scenes/thesis/fig-4-1.toml -o "$tmp/out" --style "$long"
+expect2 "a scene path too long" "$long" "$k" render "$tmp/$long.toml" -o "$tmp/out"
+
+# Numeric options are range-checked, NaN included.
+for opt in "--max-pixels nan" "--max-pixels inf" "--max-pixels 1e300" "--max-steps nan" "--max-frames 0" "--dpi nan"; do
+    # shellcheck disable=SC2086
+    expect2 "render $opt" "${opt%% *}" "$k" render scenes/thesis/fig-4-1.toml -o "$tmp/out" $opt
+done
+expect2 "compare --max-rms nan" "--max-rms" "$k" compare a.png b.png --max-rms nan
+expect2 "compare --dpi nan" "--dpi" "$k" compare a.png b.png --dpi nan
+expect2 "simulate --t-end inf" "--t-end" "$k" simulate --t-end inf --samples 10
+expect2 "simulate --tol nan" "--tol" "$k" simulate --t-end 1 --samples 10 --tol nan --method dopri5
+
+# lyapunov: an int overflow and .back() on an empty vector before the range checks.
+expect2 "lyapunov --t-end 1e300" "--t-end" "$k" lyapunov --t-end 1e300
+expect2 "lyapunov --renormalise 1e-300" "--renormalise" "$k" lyapunov --renormalise 1e-300
+expect2 "lyapunov --t-end nan" "--t-end" "$k" lyapunov --t-end nan
+expect2 "lyapunov at 1e9 rad/s" "integration steps" "$k" lyapunov --dphi0 1e9 --t-end 100
+# flipmap: memory and steps bounded before work starts.
+expect2 "flipmap --size 20000" "--size 20000" "$k" flipmap --size 20000 --t-max 1e5 -o "$tmp/f.csv"
+expect2 "flipmap --t-max 1e5" "integration steps" "$k" flipmap --size 2000 --t-max 1e5 -o "$tmp/f.csv"
+expect2 "flipmap --tol nan" "--tol" "$k" flipmap --size 20 --tol nan -o "$tmp/f.csv"
+[ ! -e "$tmp/f.csv" ] && ok || bad "a refused flipmap wrote its output"
+
+# A phase portrait of 100 000 starts, refused before work (clouds: tests/bad-scenes/absurd-clouds.toml).
+python3 -c "print('[[panel]]\nkind = \"phase-portrait\"\ncurves = \"trajectories\"\nstarts = [' + ', '.join(['[0.1, 1]'] * 100000) + ']')" >"$tmp/starts.toml"
+expect2 "100 000 starts" "at most 1000" "$k" render "$tmp/starts.toml" -o "$tmp/out"
+
+finish hostile
