@@ -4,7 +4,8 @@ add_library(kyvadlo_core STATIC
   core/units.cpp
   core/atomic_file.cpp
   core/interrupt.cpp
-  core/huge_pages.cpp)
+  core/huge_pages.cpp
+  core/input_file.cpp)
 target_include_directories(kyvadlo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kyvadlo_core PUBLIC fmt::fmt PRIVATE kyvadlo_options)
 

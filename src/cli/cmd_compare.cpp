@@ -6,6 +6,7 @@
 #include "compare/metrics.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "scene/animate.hpp"
 #include "scene/render_scene.hpp"
 #include "scene/scene.hpp"
@@ -14,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <new>
 
 #include <fmt/format.h>
 
@@ -29,6 +31,7 @@ struct compare_args {
     std::vector<std::string> scenes;
     std::string references, work = "output/compare", report, style = "test", lang = "cs";
     double dpi = 50;
+    double max_image_pixels = compare::default_max_image_pixels;
     compare::tolerance tol;
     double max_rms = -1;
     bool update = false;
@@ -37,8 +40,8 @@ struct compare_args {
 void compare_pair(const compare_args& a) {
     if (a.expected.empty() || a.actual.empty())
         throw usage_error("compare: give EXPECTED and ACTUAL images, or --scenes and --references for a batch");
-    const auto e = compare::load_image(a.expected, a.dpi);
-    const auto x = compare::load_image(a.actual, a.dpi);
+    const auto e = compare::load_image(a.expected, a.dpi, a.max_image_pixels);
+    const auto x = compare::load_image(a.actual, a.dpi, a.max_image_pixels);
     const auto r = compare::compare_images(e, x, a.tol);
     if (!r.same_size)
         fmt::print("different: sizes differ: expected {}x{}, actual {}x{}\n", e.width, e.height, x.width, x.height);
@@ -51,12 +54,15 @@ void compare_pair(const compare_args& a) {
     exit_status = r.within ? 0 : 1;
 }
 
+// Text and attribute values alike: a scene name is the user's, and quotes would end an attribute.
 std::string html_escape(const std::string& s) {
     std::string o;
     for (char c : s) {
         if (c == '<') o += "&lt;";
         else if (c == '>') o += "&gt;";
         else if (c == '&') o += "&amp;";
+        else if (c == '"') o += "&quot;";
+        else if (c == '\'') o += "&#39;";
         else o += c;
     }
     return o;
@@ -66,7 +72,8 @@ void compare_batch(const compare_args& a) {
     if (a.references.empty()) throw usage_error("compare --scenes needs --references DIR");
     std::vector<std::string> files;
     for (const auto& s : a.scenes) {
-        if (fs::is_directory(s)) {
+        std::error_code ec;
+        if (fs::is_directory(s, ec)) {
             for (const auto& e : fs::directory_iterator(s))
                 if (e.path().extension() == ".toml") files.push_back(e.path().string());
         } else {
@@ -92,6 +99,13 @@ void compare_batch(const compare_args& a) {
         std::vector<std::pair<std::string, std::string>> cases;  // name, rendered file
         if (sc.animation) {
             const long long n = sc.video.frames;
+            // Key frames are drawn at --dpi / 144 of the video's size: the scene's pixel limit
+            // applies to them as to a figure's PNG.
+            const double k = a.dpi / 144.0, px = sc.video.width * k * sc.video.height * k;
+            if (!(px <= po.limits.max_pixels && sc.video.width * k < 32767.5 && sc.video.height * k < 32767.5))
+                throw usage_error(fmt::format("{}: key frames of {:.0f} x {:.0f} pixels at {:g} dpi; at most {:.3g} pixels and 32767 a side "
+                                              "(a lower --dpi)",
+                                              sc.file, sc.video.width * k, sc.video.height * k, a.dpi, po.limits.max_pixels));
             const std::vector<long long> keys{0, n / 2, n - 1};
             const auto pngs = scene::render_animation_frames(sc, keys, a.dpi / 144.0);
             for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -115,11 +129,11 @@ void compare_batch(const compare_args& a) {
                 ++failures;  // a run that rewrites references still fails
             } else if (!fs::exists(ref)) {
                 status = "no reference";
-                detail = ref;
+                detail = ref + " (create the references with --update-references, then check them)";
                 ++failures;
             } else {
-                const auto e = compare::load_image(ref, a.dpi);
-                const auto x = compare::load_image(actual, a.dpi);
+                const auto e = compare::load_image(ref, a.dpi, a.max_image_pixels);
+                const auto x = compare::load_image(actual, a.dpi, a.max_image_pixels);
                 const auto r = compare::compare_images(e, x, a.tol);
                 detail = r.same_size ? r.summary() : fmt::format("sizes differ: reference {}x{}, rendered {}x{}", e.width, e.height, x.width, x.height);
                 if (r.within) {
@@ -148,6 +162,7 @@ void compare_batch(const compare_args& a) {
             "<table>\n<tr><th>scene</th><th>status</th><th>measure</th></tr>\n{}</table>\n</body></html>\n",
             total, failures, a.tol.threshold, a.tol.max_pixels,
             a.tol.max_rms >= 0 ? fmt::format(", RMS at most {}", a.tol.max_rms) : "", rows);
+        if (const auto dir = fs::path(a.report).parent_path(); !dir.empty()) fs::create_directories(dir);
         write_file_atomic(a.report, html);
         fmt::print("report: {}\n", a.report);
     }
@@ -178,10 +193,26 @@ void add_compare_command(CLI::App& app) {
     sub->add_option("--lang", a->lang, "Batch: language of the labels")->capture_default_str();
     sub->add_flag("--update-references", a->update,
                   "Batch: rewrite the references from this rendering (the run still fails; also KYVADLO_UPDATE_REFERENCES=1)");
+    sub->add_option("--max-image-pixels", a->max_image_pixels,
+                    "Refuse to decode an image (PNG, or SVG and PDF at --dpi) of more pixels; checked before decoding")
+        ->check(in_range(1, 1.1e9))
+        ->capture_default_str();
     sub->callback([a] {
         a->tol.max_rms = a->max_rms;
-        if (!a->scenes.empty()) compare_batch(*a);
-        else compare_pair(*a);
+        // Exit status 1 means "different" and nothing else: every failure to compare, a file
+        // that cannot be written or memory that runs out included, is an error (2).
+        try {
+            if (!a->scenes.empty()) compare_batch(*a);
+            else compare_pair(*a);
+        } catch (const usage_error&) {
+            throw;
+        } catch (const interrupted&) {
+            throw;
+        } catch (const std::bad_alloc&) {
+            throw usage_error("compare: out of memory (a smaller image, or a lower --dpi or --max-image-pixels)");
+        } catch (const std::exception& e) {
+            throw usage_error(fmt::format("compare: {}", e.what()));
+        }
     });
 }
 

@@ -21,9 +21,6 @@ toml::table parse_toml_file(const std::string& path);
 // The same for text in memory; `path` names it in messages.
 toml::table parse_toml_text(std::string_view text, const std::string& path);
 
-// The bytes of a regular file of at most max_bytes; anything else (missing, a FIFO, a device,
-// too large, a name the file system refuses) is a usage_error naming the file and `what` it is.
-std::string read_input_file(const std::string& path, std::size_t max_bytes, const std::string& what);
 
 // "file:line:column" of a TOML node.
 file_loc location_of(const std::string& file, const toml::node& n);

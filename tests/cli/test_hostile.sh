@@ -70,4 +70,56 @@ expect2 "flipmap --tol nan" "--tol" "$k" flipmap --size 20 --tol nan -o "$tmp/f.
 python3 -c "print('[[panel]]\nkind = \"phase-portrait\"\ncurves = \"trajectories\"\nstarts = [' + ', '.join(['[0.1, 1]'] * 100000) + ']')" >"$tmp/starts.toml"
 expect2 "100 000 starts" "at most 1000" "$k" render "$tmp/starts.toml" -o "$tmp/out"
 
+# compare: images checked against --max-image-pixels before they are decoded; a rasteriser
+# error is an error, never a 0 x 0 image that matches another.
+py=$(dirname "${BASH_SOURCE[0]}")/hostile_images.py
+python3 "$py" png-big "$tmp/big.png"
+expect2 "a 12 000² PNG of 100 KB" "12000 x 12000 pixels; at most 1e+08" "$k" compare "$tmp/big.png" "$tmp/big.png"
+(ulimit -v 400000; expect2 "out of memory is an error" "out of memory" "$k" compare "$tmp/big.png" "$tmp/big.png" --max-image-pixels 1e9)
+printf '<svg xmlns="http://www.w3.org/2000/svg" width="30000" height="30000"/>' >"$tmp/big.svg"
+expect2 "a 30 000² SVG" "30000 x 30000 pixels" "$k" compare "$tmp/big.svg" "$tmp/big.svg"
+cat >"$tmp/lol.svg" <<'SVG'
+<?xml version="1.0"?>
+<!DOCTYPE svg [
+<!ENTITY a "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa">
+<!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;">
+<!ENTITY c "&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;">
+<!ENTITY d "&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;">
+]>
+<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><text>&d;&d;&d;&d;&d;&d;&d;&d;</text></svg>
+SVG
+expect2 "an entity blow-up" "declares XML entities" "$k" compare "$tmp/lol.svg" "$tmp/lol.svg"
+python3 "$py" pdf-20000-0 "$tmp/black.pdf"
+python3 "$py" pdf-20000-1 "$tmp/white.pdf"
+expect2 "two different posters wider than 32767 px" "32767 a side" "$k" compare "$tmp/black.pdf" "$tmp/white.pdf" --dpi 150
+python3 "$py" pdf-300-0 "$tmp/small-black.pdf"
+python3 "$py" pdf-300-1 "$tmp/small-white.pdf"
+"$k" compare "$tmp/small-black.pdf" "$tmp/small-white.pdf" --dpi 150 >/dev/null 2>&1
+[ $? -eq 1 ] && ok || bad "two different small PDFs are not 'different'"
+mkfifo "$tmp/fifo.png"
+expect2 "a FIFO as an image" "not a regular file" "$k" compare "$tmp/fifo.png" "$tmp/fifo.png"
+expect2 "a missing image" "missing.png" "$k" compare "$tmp/missing.png" "$tmp/big.png"
+
+# compare --scenes: key frames at --dpi 2400 are under the pixel limit like a figure.
+expect2 "key frames at 2400 dpi" "key frames of 21333 x 12000 pixels" "$k" compare --scenes scenes/teaching/01-large-amplitude.toml \
+    --references "$tmp/refs" -o "$tmp/cmp" --dpi 2400
+
+# The report: created with its folder, every name escaped; an unwritable one is an error (2).
+mkdir -p "$tmp/evil"
+printf '[scene]\nname = "x\\" onerror=\\"alert(1)\\" <b>"\nsize = ["3cm", "2cm"]\n[[panel]]\nkind = "rig-simple"\n' >"$tmp/evil/a.toml"
+"$k" compare --scenes "$tmp/evil/a.toml" --references "$tmp/refs" -o "$tmp/cmp" --report "$tmp/rep/sub/report.html" >"$tmp/stdout" 2>&1
+rc=$?
+[ "$rc" -eq 1 ] && grep -q "no reference.*--update-references" "$tmp/stdout" && ok || bad "no reference: exit $rc: $(cat "$tmp/stdout")"
+"$k" compare --scenes "$tmp/evil/a.toml" --references "$tmp/refs" -o "$tmp/cmp" --update-references >/dev/null 2>&1
+sed -i 's/kind = "rig-simple"/kind = "rig-simple"\nphi = 0.1/' "$tmp/evil/a.toml"
+"$k" compare --scenes "$tmp/evil/a.toml" --references "$tmp/refs" -o "$tmp/cmp" --report "$tmp/rep/sub/report.html" >/dev/null 2>&1
+rc=$?
+if [ "$rc" -eq 1 ] && grep -q "&quot; onerror=&quot;" "$tmp/rep/sub/report.html" && grep -q "<img src=" "$tmp/rep/sub/report.html" &&
+    ! grep -q '" onerror="' "$tmp/rep/sub/report.html" && ! grep -q "<b>" "$tmp/rep/sub/report.html"; then ok; else
+    bad "report: exit $rc: $(cat "$tmp/rep/sub/report.html" 2>&1)"
+fi
+echo x >"$tmp/a-file"
+expect2 "an unwritable report" "a-file" "$k" compare --scenes "$tmp/evil/a.toml" --references "$tmp/refs" -o "$tmp/cmp" \
+    --report "$tmp/a-file/report.html"
+
 finish hostile

@@ -1,6 +1,7 @@
 // Hostile input stopped before the libraries see it: TOML text bounded in size, dotted-key parts
 // and nesting (toml++ recurses on both); only regular files read; PNG encoding past 2^31 bytes.
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "render/surface.hpp"
 #include "scene/toml_reader.hpp"
 
@@ -54,15 +55,15 @@ TEST_CASE("read_input_file: a FIFO, a folder and a name too long are usage error
     std::filesystem::create_directories(dir);
     const std::string fifo = dir + "/in.toml";
     REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-    CHECK_THROWS_AS(scene::read_input_file(fifo, 1000, "scene file"), usage_error);
-    CHECK_THROWS_AS(scene::read_input_file(dir, 1000, "scene file"), usage_error);
-    CHECK_THROWS_AS(scene::read_input_file(dir + "/" + std::string(5000, 'n') + ".toml", 1000, "scene file"), usage_error);
+    CHECK_THROWS_AS(read_input_file(fifo, 1000, "scene file"), usage_error);
+    CHECK_THROWS_AS(read_input_file(dir, 1000, "scene file"), usage_error);
+    CHECK_THROWS_AS(read_input_file(dir + "/" + std::string(5000, 'n') + ".toml", 1000, "scene file"), usage_error);
     std::FILE* f = std::fopen((dir + "/big").c_str(), "w");
     REQUIRE(f);
     std::fputs("0123456789", f);
     std::fclose(f);
-    CHECK_THROWS_AS(scene::read_input_file(dir + "/big", 9, "scene file"), usage_error);
-    CHECK(scene::read_input_file(dir + "/big", 10, "scene file") == "0123456789");
+    CHECK_THROWS_AS(read_input_file(dir + "/big", 9, "scene file"), usage_error);
+    CHECK(read_input_file(dir + "/big", 10, "scene file") == "0123456789");
     std::filesystem::remove_all(dir);
 }
 
