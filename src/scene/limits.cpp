@@ -17,6 +17,16 @@ double trajectory_steps(double omega, double fastest_speed, double trajectories,
     return trajectories * periods * 4 * std::pow(std::max(tol, 1e-16), -0.2);
 }
 
+namespace {
+
+// The fastest a double pendulum of energy e can spin: all of |e| as the kinetic energy of the
+// lighter bob on the shorter arm.
+double speed_of_energy(const sim::model& m, double e) {
+    return std::sqrt(2 * std::fabs(e) / (std::min(m.m1, m.m2) * std::pow(std::min(m.l1, m.l2), 2)));
+}
+
+}  // namespace
+
 double estimated_steps(const scene& sc, const panel_spec& p) {
     const sim::model& m = sc.model;
     const double l = m.is_double() ? m.l1 : m.l;
@@ -29,9 +39,12 @@ double estimated_steps(const scene& sc, const panel_spec& p) {
         return trajectory_steps(omega, fastest, double(p.starts.size()), p.duration, 1e-10);
     }
     case panel_kind::flip_map: return trajectory_steps(omega, 0, double(p.size) * p.size, p.t_max, p.tol);
-    case panel_kind::poincare: return trajectory_steps(omega, 0, p.count, p.duration, p.tol);
+    case panel_kind::poincare: return trajectory_steps(omega, speed_of_energy(m, p.energy), p.count, p.duration, p.tol);
     // The variational method integrates 20 equations instead of 4.
-    case panel_kind::lyapunov_energy: return 5 * trajectory_steps(omega, 0, p.count, p.duration, p.tol);
+    case panel_kind::lyapunov_energy: {
+        const double e = p.energies.size() == 2 ? std::max(std::fabs(p.energies[0]), std::fabs(p.energies[1])) : 0;
+        return 5 * trajectory_steps(omega, speed_of_energy(m, e), p.count, p.duration, p.tol);
+    }
     case panel_kind::lyapunov_convergence: return 6 * trajectory_steps(omega, 0, 1, p.duration, p.tol);
     case panel_kind::pendulum_motion:
     case panel_kind::phase_point:

@@ -226,7 +226,8 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
     }
     case panel_kind::energy_surface: {
         const auto z = r.quantities("z", quantity::plain);
-        if (!z.empty() && (z.size() != 2 || !(z[1] > z[0]))) r.fail("z", "expected [min, max] with min < max");
+        if (!z.empty() && (z.size() != 2 || !(z[1] > z[0]) || !(std::fabs(z[0]) <= 1e12 && std::fabs(z[1]) <= 1e12)))
+            r.fail("z", "expected [min, max] with min < max, each within ±1e12");
         p.z_min = z.empty() ? -m.omega() * m.omega() : z[0];
         p.z_max = z.empty() ? 3 * m.omega() * m.omega() : z[1];
         p.z_label = r.text("z_label", "<i>H</i>(<i>φ</i>, <i>v</i>)");
@@ -251,8 +252,9 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
         if (p.t_max == 0) p.t_max = 100 * std::sqrt(m.l1 / m.g);  // not given (or 0): 100 time units
         p.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
         p.energies = r.quantities("energies", quantity::plain);
-        if (p.kind == panel_kind::lyapunov_energy && p.energies.size() != 2)
-            r.fail("energies", "expected [min, max] energies in J");
+        if (p.kind == panel_kind::lyapunov_energy &&
+            (p.energies.size() != 2 || !(p.energies[1] > p.energies[0]) || !(std::fabs(p.energies[0]) <= 1e12 && std::fabs(p.energies[1]) <= 1e12)))
+            r.fail("energies", "expected [min, max] energies in J, min < max, each within ±1e12");
         if (p.kind == panel_kind::poincare && !r.has("energy")) r.fail("energy", "a Poincare section needs the energy (J)");
         p.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
         p.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
