@@ -9,6 +9,7 @@
 #include "video/encoder.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <thread>
@@ -259,8 +260,16 @@ void add_bench_command(CLI::App& app) {
     video_cmd->add_option("--repeat", v->repeat, "Runs of each measurement (the median is shown)")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
-    video_cmd->add_option("--width", v->width, "Frame width, px (even)")->capture_default_str();
-    video_cmd->add_option("--height", v->height, "Frame height, px (even)")->capture_default_str();
+    // The bounds of a scene's [video] size.
+    const auto even = CLI::Validator(
+        [](std::string& t) {
+            long long n = 1;
+            const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), n);
+            return ec != std::errc{} || end != t.data() + t.size() || n % 2 ? std::string("an even number of pixels") : std::string();
+        },
+        "EVEN");
+    video_cmd->add_option("--width", v->width, "Frame width, px (even)")->check(CLI::Range(16, 7680) & even)->capture_default_str();
+    video_cmd->add_option("--height", v->height, "Frame height, px (even)")->check(CLI::Range(16, 4320) & even)->capture_default_str();
     video_cmd->add_option("--fps", v->fps, "Frames per second")->check(CLI::Range(1, 240))->capture_default_str();
     video_cmd->add_option("--seconds", v->seconds, "Length rendered")->check(in_range(0.1, 600))->capture_default_str();
     video_cmd->callback([v] { run_video_bench(*v); });

@@ -52,6 +52,8 @@ for opt in "--max-pixels nan" "--max-pixels inf" "--max-pixels 1e300" "--max-ste
 done
 expect2 "compare --max-rms nan" "--max-rms" "$k" compare a.png b.png --max-rms nan
 expect2 "compare --dpi nan" "--dpi" "$k" compare a.png b.png --dpi nan
+expect2 "bench video --width 100000" "--width" "$k" bench video --width 100000
+expect2 "bench video --height 101" "--height" "$k" bench video --height 101
 expect2 "simulate --t-end inf" "--t-end" "$k" simulate --t-end inf --samples 10
 expect2 "simulate --tol nan" "--tol" "$k" simulate --t-end 1 --samples 10 --tol nan --method dopri5
 
