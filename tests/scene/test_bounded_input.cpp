@@ -3,10 +3,12 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "render/surface.hpp"
+#include "scene/limits.hpp"
 #include "scene/toml_reader.hpp"
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -86,4 +88,18 @@ TEST_CASE("encode_png: rows past 2^31 bytes are addressed in 64 bits") {
     ::munmap(p, bytes);
     CHECK(png.size() > 8);
     CHECK(png.substr(1, 3) == "PNG");
+}
+
+TEST_CASE("limits: a start's speed counts in the step estimate, and shard counts are bounded") {
+    // omega = pi: a period of 2 s; 10 s at rest are 5 periods, at 10^9 rad/s 1.6e9 turns.
+    const double rest = scene::trajectory_steps(3.14159265358979, 0, 1, 10, 1e-10);
+    const double spinning = scene::trajectory_steps(3.14159265358979, 1e9, 1, 10, 1e-10);
+    CHECK(rest == doctest::Approx(5 * 4 * 100).epsilon(1e-9));
+    CHECK(spinning / rest == doctest::Approx(1e9 / 3.14159265358979).epsilon(1e-9));
+    CHECK_THROWS_AS(scene::check_steps(spinning, 1e11, "x", "--max-steps"), usage_error);
+    CHECK_NOTHROW(scene::check_steps(rest, 1e11, "x", "--max-steps"));
+    CHECK_THROWS_AS(scene::check_steps(std::nan(""), 1e11, "x", ""), usage_error);
+    CHECK_THROWS_AS(scene::check_shard_count(2147483647, "m.toml"), usage_error);
+    CHECK_THROWS_AS(scene::check_shard_count(0, "m.toml"), usage_error);
+    CHECK_NOTHROW(scene::check_shard_count(100000, "m.toml"));
 }
