@@ -31,7 +31,7 @@ for target in fuzz_scene fuzz_render fuzz_images; do
     ASAN_OPTIONS=detect_leaks=0 "build/fuzz/tests/fuzz/$target" -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
         -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -artifact_prefix="$dir/findings/$target-" "${opts[@]}" \
         "$dir/corpus-$target" "$seeds" 2>"$dir/$target.log" || true
-    grep -E "^#[0-9]+.*DONE|stat::number_of_executed_units" "$dir/$target.log" | tail -1 || true
+    grep -E "^#[0-9]+: cov" "$dir/$target.log" | tail -1 || true
 done
 found=$(find "$dir/findings" -type f | wc -l)
 echo "fuzz-nightly: $found finding(s) in $dir/findings"
