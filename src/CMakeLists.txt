@@ -74,7 +74,8 @@ add_library(kyvadlo_scene STATIC
   scene/scene_parse.cpp
   scene/shards.cpp
   scene/style_file.cpp
-  scene/toml_reader.cpp)
+  scene/toml_reader.cpp
+  scene/panel_values.cpp)
 target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render kyvadlo_video tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
 # Shard manifests carry the version: shards of another kyvadlo are refused.
 set_source_files_properties(scene/shards.cpp PROPERTIES COMPILE_DEFINITIONS KYVADLO_VERSION="${PROJECT_VERSION}")
