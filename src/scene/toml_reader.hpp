@@ -14,10 +14,13 @@
 
 namespace kyvadlo::scene {
 
-// Parses a TOML file; a syntax error becomes a usage_error naming file:line:column.
+// Parses a TOML file (a regular file of at most 1 MiB); a syntax error becomes a usage_error
+// naming file:line:column. Keys of more than 64 dotted parts and arrays or tables nested more
+// than 64 deep are refused before toml++ sees them (its parser recurses on both).
 toml::table parse_toml_file(const std::string& path);
 // The same for text in memory; `path` names it in messages.
 toml::table parse_toml_text(std::string_view text, const std::string& path);
+
 
 // "file:line:column" of a TOML node.
 file_loc location_of(const std::string& file, const toml::node& n);
