@@ -160,7 +160,9 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
             throw usage_error(fmt::format("{}: part {} is not a file name beside the manifest (absolute paths, folders and '..' are refused)", m,
                                           toml_quote(part)));
         p.data = dir / part_path;
-        if (!fs::is_regular_file(p.data)) throw usage_error(fmt::format("{}: its part {} is missing", m, p.data.string()));
+        std::error_code ec;  // a name too long for the file system is a bad manifest, not a crash
+        if (!fs::is_regular_file(p.data, ec))
+            throw usage_error(fmt::format("{}: its part {} is missing{}", m, toml_quote(part), ec ? " (" + ec.message() + ")" : ""));
         const auto want = p.t["part_hash"].value_or(std::string()), got = hash_of_file(p.data);
         if (got != want)
             throw usage_error(fmt::format("{}: its bytes ({}) are not those its manifest {} records ({}): a damaged part or one of another render",

@@ -62,6 +62,8 @@ tampered 's/^kyvadlo = .*/kyvadlo = "0.0.1"/' "rendered by kyvadlo 0.0.1, this i
 tampered 's|^part = .*|part = "/etc/passwd"|' 'part "/etc/passwd" is not a file name beside the manifest'
 tampered 's|^part = .*|part = "../parts/small.shard-2-of-3.mp4"|' 'is not a file name beside the manifest'
 tampered 's/^of = .*/of = 2147483647/' "of = 2147483647: a shard count from 1 to 100000"
+tampered 's/^of = .*/of = 4294967297/' "of = 4294967297: a shard count from 1 to 100000"  # not read as 1
+tampered "s|^part = .*|part = \"$(head -c 300 /dev/zero | tr '\0' p)\"|" "is missing (File name too long)"
 tampered 's/^kyvadlo = .*//' "no kyvadlo version: not a shard manifest kyvadlo wrote"
 tampered '$a # '"$(head -c 20000 /dev/zero | tr '\0' x)" "bytes, more than a shard manifest's"
 # The options come from the manifests: draft shards merge to the draft single render with no
