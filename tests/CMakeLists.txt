@@ -47,7 +47,8 @@ doctest_discover_tests(kyvadlo_render_tests PROPERTIES ENVIRONMENT ${KYVADLO_TES
 add_executable(kyvadlo_scene_tests
   main.cpp
   scene/test_scene_parse.cpp
-  scene/test_scene_keys.cpp)
+  scene/test_scene_keys.cpp
+  scene/test_bounded_input.cpp)
 target_link_libraries(kyvadlo_scene_tests PRIVATE kyvadlo_scene doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_scene_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_scene_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
@@ -128,4 +129,8 @@ add_test(NAME docs-cli
 # docs/scene-keys.md is what scripts/scene-keys-doc.sh writes from the parser's declarations.
 add_test(NAME docs-scene-keys
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/scene-keys-doc.sh --check $<TARGET_FILE:kyvadlo>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_test(NAME hostile COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

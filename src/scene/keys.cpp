@@ -18,7 +18,7 @@ const key_decl* find_key(const std::vector<key_decl>& keys, std::string_view nam
 const table_decl& scene_table() {
     static const table_decl t{
         "scene", "The figure's title, output name, style, page size, resolution and formats.",
-        {{"name", "string", "", "the file's stem", "a plain file name: no / or \\, not starting with .", "base name of the outputs"},
+        {{"name", "string", "", "the file's stem", "a plain file name of 1 to 200 bytes: no / or \\, not starting with ., no control characters", "base name of the outputs"},
          {"title", "text", "", "\"\"", "", "the document's title (PDF metadata)"},
          {"style", "string", "", "\"thesis\"", "a style in styles/ (kyvadlo list) or a path ending in .toml",
           "the look; --style replaces it"},
@@ -34,7 +34,7 @@ const table_decl& video_table() {
     static const table_decl t{
         "video", "Makes the scene an animation: frame size, rate, duration and encoding.",
         {{"size", "[width, height] of integers", "pixels", "[1280, 720]", "even, 16 to 7680 × 4320", "the frame size"},
-         {"fps", "integer, or [numerator, denominator]", "frames/s", "30", "1 to 240 frames/s; e.g. [30000, 1001] for 29.97",
+         {"fps", "integer, or [numerator, denominator]", "frames/s", "30", "1 to 240 frames/s; numerator and denominator 1 to 1000000, e.g. [30000, 1001] for 29.97",
           "the frame rate, kept exact"},
          {"duration", "time", "s", "5 s", "at least one frame; at most --max-frames frames",
           "the video's length; frames = duration × fps, rounded"},

@@ -32,7 +32,6 @@ constexpr const char* version = KYVADLO_VERSION;  // the project's version, from
 
 std::string part_name(const scene& sc, shard_id s, const char* ext) { return fmt::format("{}.shard-{}-of-{}.{}", sc.name, s.index, s.count, ext); }
 
-constexpr long long max_shards = 100000;        // as --shard allows
 constexpr std::uintmax_t max_manifest = 16384;  // bytes; a manifest is a few hundred
 
 struct fnv1a64 {
@@ -149,7 +148,7 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
             throw usage_error(fmt::format("{}: a shard of a {}, not of a {}", m, p.t["kind"].value_or(std::string("?")), kind));
         // Bounded before anything is sized by them: a count of 2^31 must not reach the loops below.
         const long long index = p.t["shard"].value_or(0LL), of = p.t["of"].value_or(0LL);
-        if (of < 1 || of > max_shards) throw usage_error(fmt::format("{}: shard count {} outside 1..{}", m, of, max_shards));
+        check_shard_count(of, m);
         if (count == 0) count = of;
         if (of != count)
             throw usage_error(fmt::format("{}: shard {} of {}, but other shards are of {}: shards of different counts", m, index, of, count));
@@ -161,7 +160,9 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
             throw usage_error(fmt::format("{}: part {} is not a file name beside the manifest (absolute paths, folders and '..' are refused)", m,
                                           toml_quote(part)));
         p.data = dir / part_path;
-        if (!fs::is_regular_file(p.data)) throw usage_error(fmt::format("{}: its part {} is missing", m, p.data.string()));
+        std::error_code ec;  // a name too long for the file system is a bad manifest, not a crash
+        if (!fs::is_regular_file(p.data, ec))
+            throw usage_error(fmt::format("{}: its part {} is missing{}", m, toml_quote(part), ec ? " (" + ec.message() + ")" : ""));
         const auto want = p.t["part_hash"].value_or(std::string()), got = hash_of_file(p.data);
         if (got != want)
             throw usage_error(fmt::format("{}: its bytes ({}) are not those its manifest {} records ({}): a damaged part or one of another render",
@@ -195,8 +196,8 @@ shard_id parse_shard(const std::string& text) {
     shard_id s;
     char slash = 0;
     std::istringstream in(text);
-    if (!(in >> s.index >> slash >> s.count) || slash != '/' || !in.eof() || s.index < 1 || s.count < 1 || s.index > s.count || s.count > 100000)
-        throw value_error("--shard", fmt::format("'{}'", text), "I/N with 1 <= I <= N <= 100000, e.g. 2/8");
+    if (!(in >> s.index >> slash >> s.count) || slash != '/' || !in.eof() || s.index < 1 || s.count < 1 || s.index > s.count || s.count > max_shards)
+        throw value_error("--shard", fmt::format("'{}'", text), fmt::format("I/N with 1 <= I <= N <= {}, e.g. 2/8", max_shards));
     return s;
 }
 

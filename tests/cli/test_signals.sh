@@ -41,7 +41,7 @@ sed 's/duration = "300s"/duration = "20000s"/; s/count = 10/count = 20/' scenes/
 stopped "render, Poincare sections" INT "$k" render "$tmp/poincare.toml" -o "$tmp/out" --quiet --threads 2 &&
     { empty "$tmp/out" && ok || bad "poincare left $(ls -A "$tmp/out")"; }
 rm -rf "$tmp/out" && mkdir -p "$tmp/out"
-stopped "render, big pages" INT "$k" render scenes/thesis/*.toml -o "$tmp/out" --quiet --threads 1 --dpi 1200 --format png --max-pixels 1e10 &&
+stopped "render, big pages" INT "$k" render scenes/thesis/*.toml -o "$tmp/out" --quiet --threads 1 --dpi 1200 --format png --max-pixels 1e9 &&
     { [ -z "$(ls -A "$tmp/out" | grep '^\.')" ] && ok || bad "big pages left $(ls -A "$tmp/out")"; }
 
 # Animations: a PNG sequence over an earlier one (which stays as it was), and a video under

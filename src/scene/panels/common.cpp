@@ -19,7 +19,7 @@ key_decl axis_key(std::string name, std::string quantity, std::string unit, std:
     key_decl k{std::move(name), "table", "", std::move(def), "",
                "the " + std::string(quantity) + " axis: its range, ticks, label and scale"};
     k.keys = {
-        {"range", "[min, max], " + quantity, unit, "per kind (above)", "min < max; a log axis needs min > 0", "the axis's range"},
+        {"range", "[min, max], " + quantity, unit, "per kind (above)", "min < max, each within ±1e12, max - min at least 1e-9 of their size; a log axis needs min > 0", "the axis's range"},
         {"ticks", "string", "", "\"auto\"", "auto, pi, degrees", "tick labels: plain numbers, multiples of π, or degrees"},
         {"label", "text", "", "per kind (above)", "Pango markup", "the axis label"},
         {"scale", "string", "", "\"linear\"", "linear, log", "the axis's scale"},
@@ -53,7 +53,7 @@ axis_spec period_y() { return {0.0, 1.0, render::axis_scale::linear, render::tic
 
 key_decl period_x_key() {
     auto k = axis_key("x", "amplitude", "rad", "range [0, 90°], degree ticks, label φ0");
-    k.keys[0].allowed = "0 <= min, max < 180°";
+    k.keys[0].allowed = "0 <= min < max < 180°";
     return k;
 }
 
@@ -120,7 +120,9 @@ double bob_pixels_per_radian(const panel_spec&, double w, double h) { return std
 double motion_steps(const scene& sc, const panel_spec& p) {
     const double seconds = double(sc.video.frames) * sc.video.fps_den / sc.video.fps_num;
     const double motions = double(p.motions.size()) + p.cloud_count + p.fan_count;
-    return integration_work(sc, motions, seconds, 1e-10);
+    double fastest = std::max(std::fabs(p.cloud[2]), std::fabs(p.cloud[3]));
+    for (const auto& s : p.motions) fastest = std::max({fastest, std::fabs(s[1]), std::fabs(s[3])});
+    return integration_work(sc, fastest, motions, seconds, 1e-10);
 }
 
 // The parser checked the names.
@@ -217,7 +219,10 @@ axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q,
     axis_spec a = def;
     if (t->has("range")) {
         const auto r = t->quantities("range", q);
-        if (r.size() != 2 || !(r[1] > r[0])) t->fail("range", "expected [min, max] with min < max");
+        // Ticks and mapping need a finite span that a double resolves.
+        if (r.size() != 2 || !(r[1] > r[0]) || !(std::fabs(r[0]) <= 1e12 && std::fabs(r[1]) <= 1e12) ||
+            !(r[1] - r[0] >= 1e-9 * std::max({1e-300, std::fabs(r[0]), std::fabs(r[1])})))
+            t->fail("range", "expected [min, max] with min < max, each within ±1e12 and max - min at least 1e-9 of their size");
         a.min = r[0];
         a.max = r[1];
     }

@@ -3,6 +3,8 @@
 #include "scene/panels/common.hpp"
 #include "sim/models.hpp"
 
+#include <cmath>
+
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -10,7 +12,8 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
     const auto z = r.quantities("z", quantity::plain);
-    if (!z.empty() && (z.size() != 2 || !(z[1] > z[0]))) r.fail("z", "expected [min, max] with min < max");
+    if (!z.empty() && (z.size() != 2 || !(z[1] > z[0]) || !(std::fabs(z[0]) <= 1e12 && std::fabs(z[1]) <= 1e12)))
+        r.fail("z", "expected [min, max] with min < max, each within ±1e12");
     p.z_min = z.empty() ? -m.omega() * m.omega() : z[0];
     p.z_max = z.empty() ? 3 * m.omega() * m.omega() : z[1];
     p.z_label = r.text("z_label", "<i>H</i>(<i>φ</i>, <i>v</i>)");
@@ -58,7 +61,7 @@ const panel_unit& energy_surface_unit() {
     static const panel_unit u{panel_kind::energy_surface, false,
         {"energy-surface", "The simple pendulum's energy H(φ, v) as a surface in 3-D, cut by the plane h = ω² (Figure 4.2).",
          {x_phase_key(), y_phase_key(),
-          {"z", "[min, max] of numbers", "1/s²", "[-ω², 3ω²]", "min < max", "the height range"},
+          {"z", "[min, max] of numbers", "1/s²", "[-ω², 3ω²]", "min < max, each within ±1e12", "the height range"},
           {"z_label", "text", "", "H(φ, v)", "Pango markup", "the height axis's label"},
           {"plane_label", "text", "", "h = ω²", "Pango markup", "the plane's label"},
           {"azimuth", "number", "degrees", "-37.5", "-360 to 360", "the view's direction"},

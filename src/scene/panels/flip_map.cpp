@@ -20,7 +20,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (!r.has("y")) p.y = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
 }
 
-double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, double(p.size) * p.size, p.t_max, p.tol); }
+double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, 0, double(p.size) * p.size, p.t_max, p.tol); }
 }  // namespace
 
 const panel_unit& flip_map_unit() {

@@ -19,7 +19,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
 }
 
-double steps(const scene& sc, const panel_spec& p) { return 6 * integration_work(sc, 1, p.duration, p.tol); }
+double steps(const scene& sc, const panel_spec& p) { return 6 * integration_work(sc, 0, 1, p.duration, p.tol); }
 // Both methods' running exponents, and a note with the exponent and the predictability horizon.
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
     const sim::model& m = sc.model;

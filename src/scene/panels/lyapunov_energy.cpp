@@ -17,7 +17,8 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
     p.count = int(r.integer("count", 24, 1, 1000));
     p.energies = r.quantities("energies", quantity::plain);
-    if (p.energies.size() != 2) r.fail("energies", "expected [min, max] energies in J");
+    if (p.energies.size() != 2 || !(p.energies[1] > p.energies[0]) || !(std::fabs(p.energies[0]) <= 1e12 && std::fabs(p.energies[1]) <= 1e12))
+        r.fail("energies", "expected [min, max] energies in J, min < max, each within ±1e12");
 }
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
@@ -43,7 +44,10 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     out.layers.emplace_back(std::move(l));
 }
 // The variational method integrates 20 equations instead of 4.
-double steps(const scene& sc, const panel_spec& p) { return 5 * integration_work(sc, p.count, p.duration, p.tol); }
+double steps(const scene& sc, const panel_spec& p) {
+    const double e = p.energies.size() == 2 ? std::max(std::fabs(p.energies[0]), std::fabs(p.energies[1])) : 0;
+    return 5 * integration_work(sc, speed_of_energy(sc.model, e), p.count, p.duration, p.tol);
+}
 }  // namespace
 
 const panel_unit& lyapunov_energy_unit() {
@@ -52,7 +56,7 @@ const panel_unit& lyapunov_energy_unit() {
          "The double pendulum's largest Lyapunov exponent against the energy, the orbits started from φ = γ = 0 with φ̇ = γ̇.",
          {axis_key("x", "energy", "J", "range [-3.5, 3.5], label φ: give the energy range"),
           axis_key("y", "exponent", "1/s", "range [-3ω, 3ω], label v: give the exponents' range"),
-          {"energies", "[min, max] of numbers", "J", "required", "", "the energy range"},
+          {"energies", "[min, max] of numbers", "J", "required", "min < max, each within ±1e12", "the energy range"},
           {"count", "integer", "", "24", "1 to 1000", "energies in that range"},
           {"duration", "time", "s", "60 s", "1e-3 to 1e6 s", "each exponent's horizon"}, tol_key()},
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"lyapunov-energy\"\nenergies = [-15, 40]\ncount = 6\nduration = \"10s\"\n"

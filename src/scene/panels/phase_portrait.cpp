@@ -4,6 +4,11 @@
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -14,6 +19,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.trajectories = r.choice("curves", "levels", {"levels", "trajectories"}) == "trajectories";
     p.levels = r.quantities("levels", quantity::plain);
     p.level_count = int(r.integer("level_count", 12, 1, 500));
+    if (p.levels.size() > 500) r.fail("levels", fmt::format("{} levels; at most 500", p.levels.size()));
     if (const auto* n = r.node("starts")) {
         const auto* arr = n->as_array();
         if (!arr) r.fail("starts", "expected an array of [phi0, dphi0] pairs");
@@ -24,6 +30,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
                                 r.quantity_of(*pair->get(1), "starts", quantity::angular_velocity)});
         }
     }
+    if (p.starts.size() > 1000) r.fail("starts", fmt::format("{} trajectories; at most 1000", p.starts.size()));
     if (p.trajectories && p.starts.empty()) r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...]");
     p.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);
     p.separatrix = r.boolean("separatrix", false);
@@ -40,7 +47,10 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_phase_portrait(sc, p, out); }
 double steps(const scene& sc, const panel_spec& p) {
-    return p.trajectories ? integration_work(sc, double(p.starts.size()), p.duration, 1e-10) : 0;
+    if (!p.trajectories) return 0;
+    double fastest = 0;
+    for (const auto& s : p.starts) fastest = std::max(fastest, std::fabs(s[1]));
+    return integration_work(sc, fastest, double(p.starts.size()), p.duration, 1e-10);
 }
 }  // namespace
 
@@ -51,9 +61,9 @@ const panel_unit& phase_portrait_unit() {
          "from given starts.",
          {x_phase_key(), y_phase_key(),
           {"curves", "string", "", "\"levels\"", "levels, trajectories", "what the curves are"},
-          {"levels", "array of numbers", "1/s²", "evenly spaced levels", "", "the energies H of the level curves"},
+          {"levels", "array of numbers", "1/s²", "evenly spaced levels", "at most 500", "the energies H of the level curves"},
           {"level_count", "integer", "", "12", "1 to 500", "without levels: this many levels evenly spaced over the range of H in the plot"},
-          {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "required with curves = \"trajectories\"", "the trajectories' starts"},
+          {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "at most 1000; required with curves = \"trajectories\"", "the trajectories' starts"},
           {"duration", "time", "s", "10 s", "1e-6 to 1e6 s", "each trajectory's length"},
           {"separatrix", "boolean", "", "false", "simple model only", "the separatrix H = ω² highlighted"},
           {"arrows", "integer", "", "0", "0 to 20", "arrows a curve showing the direction of motion"},

@@ -39,7 +39,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         out.layers.emplace_back(std::move(l));
     }
 }
-double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, p.count, p.duration, p.tol); }
+double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, speed_of_energy(sc.model, p.energy), p.count, p.duration, p.tol); }
 }  // namespace
 
 const panel_unit& poincare_unit() {
