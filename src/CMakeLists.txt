@@ -72,7 +72,6 @@ add_library(kyvadlo_scene STATIC
   scene/animate.cpp
   scene/build_chaos.cpp
   scene/build_figure.cpp
-  scene/build_phase.cpp
   scene/explain.cpp
   scene/keys.cpp
   scene/limits.cpp

@@ -17,8 +17,6 @@ render::figure flip_map_figure(const sim::flip_map& fm, const sim::model& m, dou
 
 namespace detail {
 render::panel frame_of(const panel_spec& p);  // position, axes, title, legend
-void build_phase_portrait(const scene& sc, const panel_spec& p, render::panel& out);
-void build_linearized_portrait(const scene& sc, const panel_spec& p, render::panel& out);
 void build_flip_map(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig);
 // Samples along the x axis for curves of this panel: about one per 0.75 pt of its width.
 int samples_for(const scene& sc, const panel_spec& p);

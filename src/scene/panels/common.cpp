@@ -3,6 +3,7 @@
 #include "render/text.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
+#include "sim/exact_linear.hpp"
 #include "sim/models.hpp"
 #include "sim/period.hpp"
 
@@ -174,6 +175,42 @@ std::vector<double> amplitudes(const scene& sc, const panel_spec& p) {
     a.reserve(std::size_t(n) + 1);
     for (int i = 0; i <= n; ++i) a.push_back(std::max(p.x.min + (p.x.max - p.x.min) * i / n, 1e-6 * (p.x.max - p.x.min)));
     return a;
+}
+
+// The style's highlight, solid.
+render::stroke highlight(const scene& sc) {
+    render::stroke s;
+    s.c = sc.style.highlight;
+    s.width_pt = sc.style.highlight_width_pt;
+    s.dash_pt = std::vector<double>{};
+    return s;
+}
+
+render::stroke solid(int series) {
+    render::stroke s;
+    s.series = series;
+    s.dash_pt = std::vector<double>{};
+    return s;
+}
+
+// The model's vector field (phi', v') at a point of the phase plane, from the same equations
+// that are integrated.
+std::function<render::point(render::point)> vector_field(const sim::model& m) {
+    const bool linear = m.kind == sim::model_kind::linear || m.kind == sim::model_kind::linear_damped;
+    if (linear) {
+        const auto rhs = sim::make_linear_rhs(m);
+        return [rhs](render::point q) {
+            sim::state2 x{q.x, q.y}, dx{};
+            rhs(x, dx, 0.0);
+            return render::point{dx[0], dx[1]};
+        };
+    }
+    const auto rhs = sim::make_pendulum_rhs(m);
+    return [rhs](render::point q) {
+        sim::state2 x{q.x, q.y}, dx{};
+        rhs(x, dx, 0.0);
+        return render::point{dx[0], dx[1]};
+    };
 }
 
 render::grid2d energy_grid(const sim::model& m, const panel_spec& p, int nx, int ny) {

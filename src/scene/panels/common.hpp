@@ -9,6 +9,7 @@
 #include "sim/period.hpp"
 
 #include <array>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -66,6 +67,12 @@ std::vector<double> amplitudes(const scene& sc, const panel_spec& p);
 // the separatrix H = w^2 from its closed form v = +-2 w cos(phi/2), n + 1 points a branch over
 // [x_min, x_max]; figures and animations draw the same ones.
 render::grid2d energy_grid(const sim::model& m, const panel_spec& p, int nx, int ny);
+// The highlight stroke of the scene's style (the separatrix), and a solid stroke of a series.
+render::stroke highlight(const scene& sc);
+render::stroke solid(int series = 0);
+// The model's vector field (phi', v') at a point of the phase plane, from the same equations
+// that are integrated.
+std::function<render::point(render::point)> vector_field(const sim::model& m);
 std::vector<render::polyline> separatrix_curves(double w, double x_min, double x_max, int n);
 
 void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup);

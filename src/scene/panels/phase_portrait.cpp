@@ -3,6 +3,7 @@
 #include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
+#include "sim/simulate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,7 +46,84 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (m.is_double()) r.fail("kind", "a phase portrait needs a single-pendulum model");
 }
 
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) { detail::build_phase_portrait(sc, p, out); }
+void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const sim::model& m = sc.model;
+    const double w2 = m.g / m.l;
+    if (p.heatmap) {
+        // One cell per ~3 pt: smooth to the eye, compact in vector files.
+        render::heatmap_layer h;
+        h.grid = energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2] / 3), 20, 600),
+                             std::clamp(int(sc.height_pt * p.position[3] / 3), 20, 600));
+        const auto [lo, hi] = std::minmax_element(h.grid.values.begin(), h.grid.values.end());
+        h.v_min = *lo;
+        h.v_max = *hi;
+        h.bar_label = p.heatmap_label;
+        out.layers.emplace_back(std::move(h));
+    }
+    if (p.field == "quiver") {
+        render::quiver_layer q;
+        q.s = solid();
+        q.s.c = sc.style.palette.size() > 1 ? sc.style.palette[1] : sc.style.foreground;
+        q.s.width_pt = 0.6 * sc.style.line_width_pt;
+        const auto f = vector_field(m);
+        const int nx = 24, ny = 14;
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) {
+                const render::point at{p.x.min + (p.x.max - p.x.min) * (i + 0.5) / nx, p.y.min + (p.y.max - p.y.min) * (j + 0.5) / ny};
+                q.at.push_back(at);
+                q.vec.push_back(f(at));
+            }
+        out.layers.emplace_back(std::move(q));
+    } else if (p.field == "streamlines") {
+        render::streamline_layer sl;
+        sl.field = vector_field(m);
+        sl.seeds_x = 12;
+        sl.seeds_y = 7;
+        sl.s = solid();
+        sl.s.c = sc.style.palette.size() > 1 ? sc.style.palette[1] : sc.style.foreground;
+        sl.s.width_pt = 0.6 * sc.style.line_width_pt;
+        out.layers.emplace_back(std::move(sl));
+    }
+    if (p.trajectories) {
+        const int n = std::max(400, 4 * detail::samples_for(sc, p));
+        sim::integrate_options o;
+        o.estimate_error = false;
+        o.tol = 1e-9;
+        const auto times = sim::sample_times(p.duration, std::size_t(n));
+        render::line_layer l;
+        l.s = solid();
+        l.arrows_per_line = p.arrows;
+        for (const auto& st : p.starts) {
+            const auto tr = sim::simulate(m, {st[0], st[1]}, times, o);
+            render::polyline pl;
+            for (const auto& x : tr.x) pl.push_back({x[0], x[1]});
+            l.lines.push_back(std::move(pl));
+        }
+        out.layers.emplace_back(std::move(l));
+    } else {
+        // Level curves of the energy on a grid fine enough for the page (~1 pt per cell).
+        render::contour_layer c;
+        c.grid = energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2]), 60, 1200),
+                             std::clamp(int(sc.height_pt * p.position[3]), 60, 1200));
+        const auto [lo, hi] = std::minmax_element(c.grid.values.begin(), c.grid.values.end());
+        c.levels = p.levels;
+        if (c.levels.empty())
+            for (int k = 0; k < p.level_count; ++k) c.levels.push_back(*lo + (*hi - *lo) * (k + 0.5) / p.level_count);
+        c.s = solid();
+        c.arrows_per_curve = p.arrows;
+        c.direction = vector_field(m);
+        c.inline_labels = p.level_labels;
+        out.layers.emplace_back(std::move(c));
+    }
+    if (p.separatrix) {
+        // H = w^2 exactly: v = +-2 w cos(phi/2), drawn from its closed form.
+        const double w = std::sqrt(w2);
+        render::line_layer sep;
+        sep.s = highlight(sc);
+        sep.lines = separatrix_curves(w, p.x.min, p.x.max, 4 * detail::samples_for(sc, p));
+        out.layers.emplace_back(std::move(sep));
+    }
+}
 double steps(const scene& sc, const panel_spec& p) {
     if (!p.trajectories) return 0;
     double fastest = 0;
