@@ -9,7 +9,7 @@ namespace kyvadlo {
 
 namespace {
 std::atomic<bool> flag{false};
-std::atomic<long long> first_ns{0};
+std::atomic<long long> first_ns{0};  // when the first signal came; 0: none yet
 
 long long now_ns() {
     timespec ts{};
@@ -18,14 +18,19 @@ long long now_ns() {
 }
 
 extern "C" void on_signal(int sig) {
-    if (!flag.exchange(true)) {
-        first_ns.store(now_ns());
+    // The first signal claims first_ns in one step: two signals handled at once on two threads
+    // (`timeout` sends one to the command and one to its process group) must not both take
+    // themselves for the second.
+    const long long now = now_ns();
+    long long first = 0;
+    if (first_ns.compare_exchange_strong(first, now)) {
+        flag.store(true);
         return;
     }
     // A second signal: the default action, now. Not within half a second of the first: that
-    // is one request sent twice (`timeout` signals the command and then its process group),
-    // which would otherwise kill the process before it removed its temporary files.
-    if (now_ns() - first_ns.load() < 500'000'000LL) return;
+    // is one request sent twice, which would otherwise kill the process before it removed its
+    // temporary files.
+    if (now - first < 500'000'000LL) return;
     std::signal(sig, SIG_DFL);
     std::raise(sig);
 }

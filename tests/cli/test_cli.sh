@@ -178,7 +178,7 @@ mkdir -p "$tmp/int"
 echo "earlier good video" >"$tmp/int/05-chaos-fan.mp4"
 "$k" render scenes/teaching/05-chaos-fan.toml -o "$tmp/int" --quiet &
 pid=$!
-sleep 1.5
+sleep 2.5
 kill -INT "$pid"
 wait "$pid"
 st=$?

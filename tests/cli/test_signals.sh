@@ -6,18 +6,20 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 here=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$here" || exit 1
 
-# stopped NAME SIGNAL CMD...: CMD gets SIGNAL 0.8 s after its start and must be gone 2 s after
-# that, with status 130 and nothing on standard output. (timeout --foreground: the signal goes
-# to CMD alone, once; -k 20: what ignores it is killed, status 137.)
+# stopped NAME SIGNAL CMD...: CMD gets SIGNAL 2.5 s after its start (well into its work even
+# under AddressSanitizer on a loaded machine, where loading kyvadlo-full's libraries alone can
+# take a second) and must be gone 2 s after that, with status 130 and nothing on standard
+# output. (timeout --foreground: the signal goes to CMD alone, once; -k 20: what ignores it is
+# killed, status 137.)
 stopped() {
     local name=$1 sig=$2
     shift 2
     local t0 t1
     t0=$(date +%s%N)
-    timeout --foreground --preserve-status -s "$sig" -k 20 0.8 "$@" >"$tmp/sig.out" 2>"$tmp/sig.err"
+    timeout --foreground --preserve-status -s "$sig" -k 20 2.5 "$@" >"$tmp/sig.out" 2>"$tmp/sig.err"
     rc=$?
     t1=$(date +%s%N)
-    late=$(((t1 - t0) / 1000000 - 800))
+    late=$(((t1 - t0) / 1000000 - 2500))
     if [ "$rc" -eq 130 ] && [ "$late" -le 2000 ] && [ ! -s "$tmp/sig.out" ] && grep -q "interrupted" "$tmp/sig.err"; then
         return 0
     fi
@@ -47,7 +49,7 @@ stopped "render, big pages" INT "$k" render scenes/thesis/*.toml -o "$tmp/out" -
 # Animations: a PNG sequence over an earlier one (which stays as it was), and a video under
 # plain `timeout`, which signals the command and then its whole process group: the signal
 # arrives twice and must still end the render cleanly.
-printf '[video]\nsize = [640, 480]\nfps = 30\nduration = "60s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/long.toml"
+printf '[video]\nsize = [640, 480]\nfps = 30\nduration = "600s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/long.toml"
 printf '[scene]\nname = "long"\n[video]\nsize = [64, 48]\nfps = 30\nduration = "1s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/earlier.toml"
 rm -rf "$tmp/out" && mkdir -p "$tmp/out"
 "$k" render "$tmp/earlier.toml" -o "$tmp/out" --format png --quiet
@@ -57,9 +59,9 @@ stopped "render, PNG sequence" INT "$k" render "$tmp/long.toml" -o "$tmp/out" --
         bad "PNG sequence: left $(ls -A "$tmp/out"), $(ls "$tmp/out/long" | wc -l) frames"; }
 rm -rf "$tmp/out" && mkdir -p "$tmp/out"
 t0=$(date +%s%N)
-timeout --preserve-status -s INT -k 20 0.8 "$k" render "$tmp/long.toml" -o "$tmp/out" --quiet 2>"$tmp/sig.err"
+timeout --preserve-status -s INT -k 20 2.5 "$k" render "$tmp/long.toml" -o "$tmp/out" --quiet 2>"$tmp/sig.err"
 rc=$?
-late=$((($(date +%s%N) - t0) / 1000000 - 800))
+late=$((($(date +%s%N) - t0) / 1000000 - 2500))
 [ "$rc" -eq 130 ] && [ "$late" -le 2000 ] && empty "$tmp/out" && ok ||
     bad "video under timeout: exit $rc, $late ms after the signal, left: $(ls -A "$tmp/out"): $(cat "$tmp/sig.err")"
 
