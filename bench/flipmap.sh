@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Times the double pendulum's flip-time map (equal masses and lengths, from rest, dopri5 at
+# Times the double pendulum's flip-time map (equal masses and lengths, from rest, dop853 at
 # 1e-8, t_max = 100 sqrt(l/g)) at N x N starts on all cores and on one.
 #   bash bench/flipmap.sh [N]     (default 1000)
 set -euo pipefail
