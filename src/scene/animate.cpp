@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <thread>
 
 #include <fmt/format.h>
@@ -418,15 +419,14 @@ class fixed_background {
 public:
     explicit fixed_background(const animation& an)
         : surface_(render::frame_surface(an.sc.video.width, an.sc.video.height)) {
-        cairo_t* cr = cairo_create(surface_);
-        layout_ = render::draw_fixed(cr, frame(an, 0, frame_part::fixed), an.sc.style);
-        const cairo_status_t st = cairo_status(cr);
-        cairo_destroy(cr);
+        // Drawing throws when interrupted: the context and the surface are released on every path.
+        std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> owned(surface_, cairo_surface_destroy);
+        const std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface_), cairo_destroy);
+        layout_ = render::draw_fixed(cr.get(), frame(an, 0, frame_part::fixed), an.sc.style);
+        const cairo_status_t st = cairo_status(cr.get());
         cairo_surface_flush(surface_);
-        if (st != CAIRO_STATUS_SUCCESS) {
-            cairo_surface_destroy(surface_);
-            throw error(fmt::format("cairo: drawing the fixed background: {}", cairo_status_to_string(st)));
-        }
+        if (st != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing the fixed background: {}", cairo_status_to_string(st)));
+        owned.release();
     }
     ~fixed_background() { cairo_surface_destroy(surface_); }
     fixed_background(const fixed_background&) = delete;
@@ -450,12 +450,11 @@ public:
             }
         }
         c.fresh = false;
-        cairo_t* cr = cairo_create(c.surface);
+        const std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(c.surface), cairo_destroy);  // drawing may throw
         render::tile_damage tiles(w, h);
-        render::draw_moving(cr, frame(an, k, frame_part::moving), an.sc.style, layout_, &tiles);
+        render::draw_moving(cr.get(), frame(an, k, frame_part::moving), an.sc.style, layout_, &tiles);
         c.drawn = tiles.runs();
-        const cairo_status_t st = cairo_status(cr);
-        cairo_destroy(cr);
+        const cairo_status_t st = cairo_status(cr.get());
         if (st != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", k, cairo_status_to_string(st)));
         cairo_surface_flush(c.surface);
     }
