@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -16,15 +17,14 @@ frame_canvas::~frame_canvas() { cairo_surface_destroy(surface); }
 
 cached_background::cached_background(int width, int height, const figure& fixed, const style& st)
     : surface_(frame_surface(width, height)) {
-    cairo_t* cr = cairo_create(surface_);
-    layout_ = draw_fixed(cr, fixed, st);
-    const cairo_status_t status = cairo_status(cr);
-    cairo_destroy(cr);
+    // Drawing throws when interrupted: the context and the surface are released on every path.
+    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> owned(surface_, cairo_surface_destroy);
+    const std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface_), cairo_destroy);
+    layout_ = draw_fixed(cr.get(), fixed, st);
+    const cairo_status_t status = cairo_status(cr.get());
     cairo_surface_flush(surface_);
-    if (status != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(surface_);
-        throw error(fmt::format("cairo: drawing the fixed background: {}", cairo_status_to_string(status)));
-    }
+    if (status != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing the fixed background: {}", cairo_status_to_string(status)));
+    owned.release();
 }
 
 cached_background::~cached_background() { cairo_surface_destroy(surface_); }
@@ -47,12 +47,11 @@ void cached_background::draw(frame_canvas& c, const figure& moving, const style&
         }
     }
     c.fresh = false;
-    cairo_t* cr = cairo_create(c.surface);
+    const std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(c.surface), cairo_destroy);  // drawing may throw
     tile_damage tiles(w, h);
-    draw_moving(cr, moving, st, layout_, &tiles);
+    draw_moving(cr.get(), moving, st, layout_, &tiles);
     c.drawn = tiles.runs();
-    const cairo_status_t status = cairo_status(cr);
-    cairo_destroy(cr);
+    const cairo_status_t status = cairo_status(cr.get());
     if (status != CAIRO_STATUS_SUCCESS) throw error(fmt::format("cairo: drawing frame {}: {}", frame, cairo_status_to_string(status)));
     cairo_surface_flush(c.surface);
 }
