@@ -63,6 +63,22 @@ key_decl approximations_key() {
             "the names in numerics.md (kyvadlo period --help), or \"all\"", "which approximations are drawn"};
 }
 
+void build_rig(const scene& sc, const panel_spec& p, render::panel& out, render::rig_layer::kind which) {
+    out.axes_shown = false;
+    render::rig_layer r;
+    r.which = which;
+    r.l1 = sc.model.is_double() ? sc.model.l1 : sc.model.l;
+    r.l2 = sc.model.l2;
+    r.phi = p.phi;
+    r.gamma = p.gamma;
+    r.forces = p.forces;
+    out.layers.emplace_back(std::move(r));
+}
+
+key_decl markers_key() {
+    return {"markers", "boolean", "", "false", "", "a different marker shape on each approximation, for black-and-white print"};
+}
+
 void read_approximations(const table_reader& r, panel_spec& p) {
     std::vector<std::string> names;
     for (const auto& a : sim::period_approximations()) names.emplace_back(a.name);

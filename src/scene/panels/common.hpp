@@ -35,6 +35,10 @@ axis_spec period_x();
 axis_spec period_y();
 key_decl period_x_key();
 key_decl approximations_key();
+key_decl markers_key();
+
+// Rig panels: the arms of the scene's model at the panel's angles, as a diagram without axes.
+void build_rig(const scene& sc, const panel_spec& p, render::panel& out, render::rig_layer::kind which);
 // `approximations`: names of sim::period_approximations() or "all"; T0, lima-arun, bernoulli
 // when absent.
 void read_approximations(const table_reader& r, panel_spec& p);

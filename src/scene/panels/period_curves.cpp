@@ -53,7 +53,7 @@ const panel_unit& period_curves_unit() {
          {period_x_key(), axis_key("y", "period", "s", "range [0, 1], no label"), approximations_key(),
           {"exact", "boolean", "", "true", "", "draw the exact period"},
           legend_key(),
-          {"markers", "boolean", "", "false", "", "a different marker shape on each approximation, for black-and-white print"}},
+          markers_key()},
          "[[panel]]\nkind = \"period-curves\"\napproximations = [\"T0\", \"bernoulli\"]\nexact = true\nmarkers = true\n"
          "x = { range = [\"0deg\", \"170deg\"], ticks = \"degrees\" }\ny = { range = [\"1.8s\", \"5s\"], label = \"<i>T</i> (s)\" }\n"
          "legend = \"top-left\"\n",

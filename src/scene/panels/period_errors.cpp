@@ -50,7 +50,7 @@ const panel_unit& period_errors_unit() {
          {period_x_key(), axis_key("y", "relative error", "", "range [0, 1], no label; scale = \"log\" suits errors"),
           approximations_key(),
           legend_key(),
-          {"markers", "boolean", "", "false", "", "a different marker shape on each approximation, for black-and-white print"}},
+          markers_key()},
          "[[panel]]\nkind = \"period-errors\"\napproximations = [\"bernoulli\", \"lima-arun\", \"kidd-fogg\"]\n"
          "x = { range = [\"1deg\", \"150deg\"], ticks = \"degrees\" }\ny = { range = [1e-7, 1], scale = \"log\", label = \"relative error\" }\n"
          "legend = \"bottom-right\"\n",

@@ -1,5 +1,7 @@
 #include "scene/panels/rig_simple.hpp"
 
+#include "scene/panels/common.hpp"
+
 namespace kyvadlo::scene::panels {
 
 namespace {
@@ -9,15 +11,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
 }
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    out.axes_shown = false;
-    render::rig_layer r;
-    r.which = render::rig_layer::kind::simple;
-    r.l1 = sc.model.is_double() ? sc.model.l1 : sc.model.l;
-    r.l2 = sc.model.l2;
-    r.phi = p.phi;
-    r.gamma = p.gamma;
-    r.forces = p.forces;
-    out.layers.emplace_back(std::move(r));
+    build_rig(sc, p, out, render::rig_layer::kind::simple);
 }
 }  // namespace
 
