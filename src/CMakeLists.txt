@@ -21,6 +21,7 @@ add_library(kyvadlo_sim STATIC
   sim/exact_simple.cpp
   sim/period.cpp
   sim/integrate.cpp
+  sim/methods.cpp
   sim/simulate.cpp
   sim/crossings.cpp
   sim/normal_modes.cpp

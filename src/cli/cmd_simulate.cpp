@@ -120,7 +120,7 @@ void run_simulate(const simulate_args& a) {
     if (a.samples < 2 || a.samples > 100'000'000)
         throw value_error("--samples", fmt::format("{}", a.samples), "an integer from 2 to 100000000");
     const auto how = sim::parse_method(a.method);
-    if (!how) throw value_error("--method", fmt::format("'{}'", a.method), std::string(sim::method_names));
+    if (!how) throw value_error("--method", fmt::format("'{}'", a.method), sim::method_names());
     sim::integrate_options opt;
     opt.how = *how;
     opt.tol = parse_option("--tol", a.tol, quantity::plain);

@@ -28,44 +28,6 @@ namespace kyvadlo::sim {
 
 namespace odeint = boost::numeric::odeint;
 
-std::string_view to_string(method m) {
-    switch (m) {
-    case method::automatic: return "auto";
-    case method::exact: return "exact";
-    case method::dopri5: return "dopri5";
-    case method::dop853: return "dop853";
-    case method::rosenbrock4: return "rosenbrock4";
-    case method::rkf78: return "rkf78";
-    case method::bulirsch_stoer: return "bulirsch-stoer";
-    case method::symplectic: return "symplectic";
-    case method::rk4: return "rk4";
-    }
-    return "?";
-}
-
-std::optional<method> parse_method(std::string_view name) {
-    for (auto m : {method::automatic, method::exact, method::dopri5, method::dop853, method::rosenbrock4, method::rkf78,
-                   method::bulirsch_stoer, method::symplectic, method::rk4})
-        if (to_string(m) == name) return m;
-    return std::nullopt;
-}
-
-int nominal_order(method m) {
-    switch (m) {
-    case method::dopri5: return 5;
-    case method::dop853: return 8;
-    case method::rosenbrock4: return 4;
-    case method::rkf78: return 8;
-    case method::symplectic: return 4;
-    case method::rk4: return 4;
-    case method::bulirsch_stoer: return 0;  // variable order
-    default: return 0;
-    }
-}
-
-bool is_fixed_step(method m) { return m == method::rk4 || m == method::symplectic; }
-bool has_dense_output(method m) { return m == method::dopri5 || m == method::dop853 || m == method::rosenbrock4; }
-
 namespace {
 
 // A method with dense output (dopri5, dop853, rosenbrock4): free steps, samples from the
@@ -262,7 +224,7 @@ run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double
                 drive_dense<rosenbrock4_dense>(sys, tol, x0, times, guard, res.x);
                 break;
             } else {
-                throw usage_error("rosenbrock4: written for the single pendulum (its Jacobian); use dop853 or dopri5");
+                throw std::logic_error("integrate: rosenbrock4 for the double pendulum (require_applicable refuses it)");
             }
         case method::bulirsch_stoer:
             drive_controlled(odeint::bulirsch_stoer<State>(tol, 0.0), sys, x0, times, dt0, guard,
@@ -282,8 +244,7 @@ run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double
                 drive_fixed(adapter, sys, x0, times, step, guard, res.x);
                 break;
             } else {
-                throw usage_error("symplectic: the double pendulum's Hamiltonian is not "
-                                  "separable; use dopri5, rkf78, bulirsch-stoer or rk4");
+                throw std::logic_error("integrate: symplectic for the double pendulum (require_applicable refuses it)");
             }
         case method::automatic:
         case method::exact:
@@ -306,8 +267,7 @@ struct no_force {
 run_result<state2> integrate(const linear_rhs& sys, const state2& x0,
                              std::span<const double> times, method how, double tol, double step,
                              std::size_t max_steps) {
-    if (how == method::symplectic && sys.c != 0.0)
-        throw usage_error("symplectic: the model is damped (c > 0) and has no symplectic structure");
+    require_applicable(how, {false, sys.c != 0.0, true});
     auto make_force = [&](std::size_t* count) {
         return symplectic_adapter<linear_force>{{}, linear_force{sys.w2, rhs_counter{count}}};
     };
@@ -317,8 +277,7 @@ run_result<state2> integrate(const linear_rhs& sys, const state2& x0,
 run_result<state2> integrate(const pendulum_rhs& sys, const state2& x0,
                              std::span<const double> times, method how, double tol, double step,
                              std::size_t max_steps) {
-    if (how == method::symplectic && sys.c != 0.0)
-        throw usage_error("symplectic: the model is damped (c > 0) and has no symplectic structure");
+    require_applicable(how, {false, sys.c != 0.0, sys.c == 0.0});
     auto make_force = [&](std::size_t* count) {
         return symplectic_adapter<pendulum_force>{{}, pendulum_force{sys.w2, rhs_counter{count}}};
     };
@@ -328,6 +287,7 @@ run_result<state2> integrate(const pendulum_rhs& sys, const state2& x0,
 run_result<state4> integrate(const double_rhs& sys, const state4& x0,
                              std::span<const double> times, method how, double tol, double step,
                              std::size_t max_steps) {
+    require_applicable(how, {true, false, false});
     return integrate_any(sys, x0, times, how, tol, step, max_steps, no_force{});
 }
 

@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -41,12 +42,20 @@ enum class method {
 
 std::string_view to_string(method m);
 std::optional<method> parse_method(std::string_view name);
-inline constexpr std::string_view method_names =
-    "auto, exact, dopri5, dop853, rosenbrock4, rkf78, bulirsch-stoer, symplectic, rk4";
+std::string method_names();  // "auto, exact, dopri5, ...": every name parse_method takes
 // Nominal order of convergence of a method's global error (0 for exact/automatic).
 int nominal_order(method m);
 bool is_fixed_step(method m);
 bool has_dense_output(method m);  // dopri5, dop853, rosenbrock4
+
+// What a method is asked to integrate, for require_applicable.
+struct method_target {
+    bool double_pendulum = false;
+    bool damped = false;       // c > 0
+    bool closed_form = false;  // the model has one (method::exact)
+};
+// Throws value_error("method", ...) listing the methods that apply when `how` does not.
+void require_applicable(method how, const method_target& t);
 
 struct integrate_options {
     method how = method::automatic;

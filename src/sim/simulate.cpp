@@ -35,25 +35,7 @@ namespace {
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 void validate_options(const model& m, const integrate_options& o, std::span<const double> times) {
-    const std::string how{to_string(o.how)};
-    if (o.how == method::exact && !m.has_closed_form())
-        throw value_error("method", how,
-                          fmt::format("auto, dopri5, dop853, rkf78, bulirsch-stoer, rk4{} (the {} model "
-                                      "has no closed form)",
-                                      m.is_double() ? "" : ", rosenbrock4, symplectic (c = 0 only)",
-                                      to_string(m.kind)));
-    if (o.how == method::symplectic && m.is_double())
-        throw value_error("method", how,
-                          "auto, dopri5, dop853, rkf78, bulirsch-stoer, rk4 (the double pendulum's "
-                          "Hamiltonian is not separable, so the symplectic RKN does not apply)");
-    if (o.how == method::rosenbrock4 && m.is_double())
-        throw value_error("method", how,
-                          "auto, dopri5, dop853, rkf78, bulirsch-stoer, rk4 (rosenbrock4 is written for "
-                          "the single pendulum, whose Jacobian it uses)");
-    if (o.how == method::symplectic && m.c > 0.0)
-        throw value_error("method", how,
-                          "auto, exact, dopri5, dop853, rosenbrock4, rkf78, bulirsch-stoer, rk4 (symplectic needs an "
-                          "undamped model; c > 0 here)");
+    require_applicable(o.how, {m.is_double(), m.c > 0.0, m.has_closed_form()});
     if (!(std::isfinite(o.tol) && o.tol >= 1e-15 && o.tol <= 1e-1))
         throw value_error("tol", fmt::format("{}", o.tol), "a tolerance in [1e-15, 0.1]");
     if (!(std::isfinite(o.step) && o.step >= 0.0))

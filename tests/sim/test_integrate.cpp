@@ -168,3 +168,34 @@ TEST_CASE("simulate: times must be finite, ascending and >= 0; the first wrong o
     CHECK(wrong({0, 1.0, inf}) == "inf");
     CHECK(wrong({0, 2.0, 3.0, 1.0, 0.5}) == "1");
 }
+
+TEST_CASE("methods: one table for names, orders and where each applies") {
+    using sim::method;
+    for (auto m : {method::automatic, method::exact, method::dopri5, method::dop853, method::rosenbrock4, method::rkf78,
+                   method::bulirsch_stoer, method::symplectic, method::rk4}) {
+        CAPTURE(sim::to_string(m));
+        CHECK(sim::parse_method(sim::to_string(m)) == m);
+        CHECK(sim::method_names().find(std::string(sim::to_string(m))) != std::string::npos);
+    }
+    CHECK_FALSE(sim::parse_method("euler"));
+    CHECK(sim::nominal_order(method::dop853) == 8);
+    CHECK(sim::is_fixed_step(method::symplectic));
+    CHECK(sim::has_dense_output(method::rosenbrock4));
+    const sim::method_target dbl{true, false, false}, damped{false, true, false}, simple{false, false, true};
+    CHECK_THROWS_AS(sim::require_applicable(method::symplectic, dbl), value_error);
+    CHECK_THROWS_AS(sim::require_applicable(method::symplectic, damped), value_error);
+    CHECK_THROWS_AS(sim::require_applicable(method::rosenbrock4, dbl), value_error);
+    CHECK_THROWS_AS(sim::require_applicable(method::exact, damped), value_error);
+    CHECK_NOTHROW(sim::require_applicable(method::symplectic, simple));
+    CHECK_NOTHROW(sim::require_applicable(method::rosenbrock4, damped));
+    try {
+        sim::require_applicable(method::rosenbrock4, dbl);
+    } catch (const value_error& e) {
+        CHECK(e.allowed().find("dop853") != std::string::npos);  // the message lists what applies ...
+        CHECK(e.allowed().find("symplectic,") == std::string::npos);  // ... and not what does not
+    }
+    // The integrators refuse the same, whoever calls them.
+    const std::vector<double> t{0.0, 1.0};
+    CHECK_THROWS_AS(sim::integrate(sim::make_double_rhs(double_pendulum()), {1, 0, 0, 0}, t, method::symplectic, 1e-8, 0.01, 1000),
+                    value_error);
+}
