@@ -83,6 +83,7 @@ add_library(kyvadlo_scene STATIC
   scene/toml_reader.cpp
   scene/panels/animation_panel.cpp
   scene/panels/common.cpp
+  scene/panels/curve_style.cpp
   scene/panels/registry.cpp
   scene/panels/double_pendulum.cpp
   scene/panels/energy_surface.cpp

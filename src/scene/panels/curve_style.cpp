@@ -1,0 +1,98 @@
+#include "scene/panels/curve_style.hpp"
+
+#include "scene/panels/common.hpp"
+
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::scene::panels {
+
+namespace {
+// A few names a user writes without looking up a hex code; everything else is #rrggbb[aa].
+const std::vector<std::pair<std::string, render::color>>& named_colors() {
+    static const std::vector<std::pair<std::string, render::color>> names{
+        {"black", {0, 0, 0, 1}},          {"grey", {0.5, 0.5, 0.5, 1}},       {"red", {0.75, 0.1, 0.1, 1}},
+        {"blue", {0.0, 0.27, 0.68, 1}},   {"green", {0.0, 0.5, 0.2, 1}},      {"orange", {0.9, 0.45, 0.0, 1}},
+        {"purple", {0.45, 0.1, 0.55, 1}}, {"brown", {0.55, 0.3, 0.0, 1}},
+    };
+    return names;
+}
+
+// Named dash patterns in pt, matching the style's default dash cycle.
+const std::vector<std::pair<std::string, std::vector<double>>>& named_dashes() {
+    static const std::vector<std::pair<std::string, std::vector<double>>> names{
+        {"solid", {}}, {"dashed", {5, 2.5}}, {"dotted", {1.2, 1.8}}, {"dash-dot", {6, 2, 1.2, 2}},
+    };
+    return names;
+}
+
+std::string names_of(const auto& list) {
+    std::string s;
+    for (const auto& [n, v] : list) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+}  // namespace
+
+std::vector<key_decl> curve_style_keys() {
+    return {
+        {"label", "text", "", "\"\"", "Pango markup", "the curve's entry in the legend; none without it"},
+        {"color", "string", "", "the style's next palette colour", "#rrggbb, #rrggbbaa, " + names_of(named_colors()),
+         "the curve's colour"},
+        {"dash", "string or array of numbers", "pt", "the style's next dash pattern",
+         names_of(named_dashes()) + ", or [on, off, ...] lengths > 0", "the curve's dash pattern"},
+        {"width", "number", "pt", "the style's line width", "0.05 to 20 pt", "the curve's line width"},
+    };
+}
+
+curve_style read_curve_style(const table_reader& r) {
+    curve_style cs;
+    cs.label = r.text("label", "");
+    check_markup_at(r, "label", cs.label);
+    if (const auto* n = r.node("color")) {
+        const auto* s = n->as_string();
+        if (!s) r.fail("color", "expected a colour as a string: #rrggbb, #rrggbbaa or one of " + names_of(named_colors()));
+        render::color c;
+        bool found = render::parse_color(s->get(), c);
+        for (const auto& [name, v] : named_colors())
+            if (!found && s->get() == name) c = v, found = true;
+        if (!found)
+            r.fail("color", fmt::format("\"{}\" is not a colour; expected #rrggbb, #rrggbbaa or one of {}", s->get(),
+                                        names_of(named_colors())));
+        cs.color = c;
+    }
+    if (const auto* n = r.node("dash")) {
+        if (const auto* s = n->as_string()) {
+            for (const auto& [name, v] : named_dashes())
+                if (s->get() == name) cs.dash = v;
+            if (!cs.dash)
+                r.fail("dash", fmt::format("\"{}\" is not a dash pattern; expected one of {}, or an array of lengths in pt",
+                                           s->get(), names_of(named_dashes())));
+        } else if (const auto* a = n->as_array()) {
+            if (a->size() % 2 != 0 || a->size() > 16)
+                r.fail("dash", "expected an even number (at most 16) of on/off lengths in pt, e.g. [4, 2]");
+            std::vector<double> d;
+            for (const auto& e : *a) {
+                const double v = r.quantity_of(e, "dash", quantity::page_length);
+                if (!(v > 0 && v <= 100)) r.fail_at(e, "dash", "dash lengths must be > 0 and at most 100 pt");
+                d.push_back(v);
+            }
+            cs.dash = d;
+        } else {
+            r.fail("dash", "expected a name (" + names_of(named_dashes()) + ") or an array of lengths in pt");
+        }
+    }
+    if (r.has("width")) cs.width_pt = r.quantity("width", quantity::page_length, 1, 0.05, 20);
+    return cs;
+}
+
+render::stroke stroke_of(const curve_style& cs, int series) {
+    render::stroke s;
+    s.series = series;
+    s.c = cs.color;
+    s.dash_pt = cs.dash;
+    s.width_pt = cs.width_pt;
+    return s;
+}
+
+}  // namespace kyvadlo::scene::panels

@@ -1,0 +1,33 @@
+// How one curve of a panel looks, as a scene writes it: `label`, `color`, `dash`, `width`.
+// Every panel kind with curves declares these keys once through curve_style_keys() and reads
+// them with read_curve_style(), so that a curve is styled alike in every kind.
+#pragma once
+
+#include "render/color.hpp"
+#include "render/figure.hpp"
+#include "render/style.hpp"
+#include "scene/keys.hpp"
+#include "scene/toml_reader.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kyvadlo::scene::panels {
+
+struct curve_style {
+    std::string label;                         // markup; empty: not in the legend
+    std::optional<render::color> color;        // unset: the style's palette by series
+    std::optional<std::vector<double>> dash;   // pt; {} solid; unset: the style's dash cycle
+    std::optional<double> width_pt;            // unset: the style's line width
+};
+
+// label, color, dash, width.
+std::vector<key_decl> curve_style_keys();
+// Reads those four keys of `r`; `label` checked as markup.
+curve_style read_curve_style(const table_reader& r);
+// The stroke of a curve of series index `series`: what `cs` sets, the rest from the style's
+// palette and dash cycle at draw time.
+render::stroke stroke_of(const curve_style& cs, int series);
+
+}  // namespace kyvadlo::scene::panels
