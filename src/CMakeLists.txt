@@ -71,7 +71,6 @@ if(NOT TARGET tomlplusplus::tomlplusplus)
 endif()
 add_library(kyvadlo_scene STATIC
   scene/animate.cpp
-  scene/build_chaos.cpp
   scene/build_figure.cpp
   scene/explain.cpp
   scene/keys.cpp

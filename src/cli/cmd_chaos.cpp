@@ -7,6 +7,7 @@
 #include "render/draw.hpp"
 #include "render/surface.hpp"
 #include "scene/build_figure.hpp"
+#include "scene/scene.hpp"
 #include "scene/limits.hpp"
 #include "sim/flip_map.hpp"
 #include "sim/lyapunov.hpp"
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -77,8 +79,24 @@ struct flipmap_args {
     model_options model;
     int size = 200, threads = 0;
     double max_steps = scene::limits{}.max_steps;
-    std::string t_max = "", tol = "1e-8", out, lang = "cs";
+    std::string t_max = "", tol = "1e-8", out, lang = "cs", style;
 };
+
+scene::scene flipmap_scene(const flipmap_args& a, const sim::model& m, double t_max, double tol) {
+    const std::string text = fmt::format(
+        "[scene]\nname = \"flipmap\"\nsize = [\"15cm\", \"12cm\"]\ndpi = 200\n\n[model]\nkind = \"double\"\n\n"
+        "[[panel]]\nkind = \"flip-map\"\nsize = {}\nt_max = {}\ntol = {}\n"
+        "title = {{ cs = \"čas do převrácení, {}×{}, <i>t</i> ≤ {:.3g} s\", en = \"flip time, {}×{}, <i>t</i> ≤ {:.3g} s\" }}\n",
+        a.size, t_max, tol, a.size, a.size, t_max, a.size, a.size, t_max);
+    scene::parse_options po;
+    po.lang = a.lang;
+    po.style_override = a.style;
+    po.style_dirs = {(data_dir() / "styles").string()};
+    po.limits.max_steps = a.max_steps;
+    scene::scene sc = scene::parse_scene_text(text, "kyvadlo flipmap", po);
+    sc.model = m;  // the command line's lengths, masses and g
+    return sc;
+}
 
 void run_flipmap(const flipmap_args& a) {
     sim::model m = to_model(a.model);
@@ -97,6 +115,12 @@ void run_flipmap(const flipmap_args& a) {
     const std::string ext = std::filesystem::path(a.out).extension().string();
     if (ext != ".csv" && !render::parse_format(ext.empty() ? "" : ext.substr(1)))
         throw value_error("-o", a.out, "a file name ending in .csv, .png, .svg, .pdf, .ps or .eps");
+    if (ext != ".csv" && a.size > 4000)
+        throw value_error("--size", fmt::format("{}", a.size), "at most 4000 for a picture (CSV output takes up to 20000)");
+    // A picture is a one-panel scene, drawn like every other figure (styles, languages, notes);
+    // made before the map is computed, so that a bad style fails at once.
+    std::optional<scene::scene> picture;
+    if (ext != ".csv") picture = flipmap_scene(a, m, t_max, tol);
     const auto fm = sim::compute_flip_map(m, a.size, t_max, tol, a.threads);
     fmt::print("flip map {}x{}: {} of {} starts integrated (the rest cannot flip by energy), {:.2f} s on {} thread(s)\n", a.size,
                a.size, fm.integrated, std::size_t(a.size) * a.size, fm.seconds, fm.threads);
@@ -110,11 +134,12 @@ void run_flipmap(const flipmap_args& a) {
             }
         write_file_atomic(a.out, csv);
     } else {
-        const render::format f = *render::parse_format(ext.substr(1));
-        const render::figure fig = scene::flip_map_figure(fm, m, t_max, a.lang, 15 * 72 / 2.54, 12 * 72 / 2.54);
-        render::style st;  // the built-in defaults: CMU Serif, viridis
-        const std::string bytes = render::render_to_bytes(f, {fig.width_pt, fig.height_pt, 200, "flip map"},
-                                                          [&](cairo_t* cr) { render::draw_figure(cr, fig, st); });
+        scene::scene& sc = *picture;
+        sc.panels.front().flip_times = std::make_shared<const std::vector<double>>(fm.t_flip);
+        const render::figure fig = scene::build_figure(sc);
+        for (const auto& note : fig.notes) fmt::print("note: {}\n", note);
+        const std::string bytes = render::render_to_bytes(*render::parse_format(ext.substr(1)), {sc.width_pt, sc.height_pt, sc.dpi, "flip map"},
+                                                          [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
         write_file_atomic(a.out, bytes);
     }
     fmt::print("{}\n", a.out);
@@ -150,6 +175,7 @@ void add_chaos_commands(CLI::App& app) {
         ->check(in_range(1, scene::max_steps_ceiling))
         ->capture_default_str();
     fl->add_option("--lang", f->lang, "Label language of the figure: cs or en")->capture_default_str();
+    fl->add_option("--style", f->style, "The figure's style: a name from the styles folder or a .toml file (default: default)");
     fl->add_option("-o,--output", f->out, "FILE.csv (phi0,gamma0,t_flip; empty t_flip: no flip) or FILE.png/.svg/.pdf")->required();
     fl->callback([f] { run_flipmap(*f); });
 }

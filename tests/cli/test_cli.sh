@@ -160,6 +160,11 @@ assert len(rows) == 144
 assert any(r["t_flip"] == "" for r in rows) and any(r["t_flip"] != "" for r in rows)
 PY
 "$k" flipmap --size 12 --t-max 20 -o "$tmp/fm.svg" >/dev/null && [ -s "$tmp/fm.svg" ] && ok || bad "flipmap figure"
+# The picture is a scene: a style and a language apply, and the predictability note is printed.
+"$k" flipmap --size 12 --t-max 20 --style thesis --lang en -o "$tmp/fm.pdf" >"$tmp/fm.out" &&
+  pdftotext "$tmp/fm.pdf" - | grep -q "flip time, 12×12" && grep -q "^note: .*predictability horizon" "$tmp/fm.out" && ok || bad "flipmap picture through a scene"
+expect_status 2 "style 'nosuchstyle' not found" -- flipmap --size 12 --t-max 20 --style nosuchstyle -o "$tmp/x.png"
+expect_status 2 "at most 4000" -- flipmap --size 5000 -o "$tmp/x.png"
 expect_status 2 "--size" -- flipmap --size 1 -o "$tmp/x.csv"
 expect_status 2 "-o" -- flipmap --size 10 -o "$tmp/x.gif"
 expect_status 2 "--method" -- lyapunov --method guess --t-end 1
