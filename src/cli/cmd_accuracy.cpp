@@ -355,27 +355,25 @@ void run_scenes_report(const scenes_args& a) {
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         std::map<std::string, std::size_t> methods;
         double err = 0;
+        bool estimated = false;
         std::size_t samples = 0;
         for (const auto& r : recs) {
             const std::string key = r.used == sim::method::exact ? std::string("exact")
+                                    : r.chaotic                 ? fmt::format("{} {:g} (chaotic: no error estimate)", sim::to_string(r.used), r.tol)
                                     : r.tol > 0                 ? fmt::format("{} {:g}", sim::to_string(r.used), r.tol)
                                                                 : fmt::format("{} h = {:.3g} s", sim::to_string(r.used), r.step);
             ++methods[key];
-            err = std::max(err, r.error_estimate);
+            if (!r.chaotic) err = std::max(err, r.error_estimate), estimated = true;
             samples += r.samples;
         }
         std::string how;
         for (const auto& [k, n] : methods) how += fmt::format("{}{} ({})", how.empty() ? "" : ", ", k, n);
-        for (const auto& p : sc.panels)
-            if (p.kind == scene::panel_kind::flip_map || p.kind == scene::panel_kind::poincare || p.kind == scene::panel_kind::lyapunov_energy ||
-                p.kind == scene::panel_kind::lyapunov_convergence)
-                how += fmt::format("{}chaos panel: its own dopri5 at {:g}", how.empty() ? "" : "; ", p.tol);
         if (how.empty()) how = "closed forms only (periods, modes, level curves)";
         const std::string out = sc.animation ? fmt::format("{}x{} px, {} frames", sc.video.width, sc.video.height, sc.video.frames)
                                              : fmt::format("{:.0f}x{:.0f} px", sc.width_pt * sc.dpi / 72, sc.height_pt * sc.dpi / 72);
         const double ppr = scene::pixels_per_radian(sc);
         fmt::print("| {} | {} | {} | {}, {} | {} | {} | {:.1f} |\n", sc.name, out, how, recs.size(), samples,
-                   recs.empty() ? "-" : fmt::format("{:.1e}", err), recs.empty() || ppr == 0 ? "-" : fmt::format("{:.1e}", err * ppr), ms);
+                   !estimated ? "-" : fmt::format("{:.1e}", err), !estimated || ppr == 0 ? "-" : fmt::format("{:.1e}", err * ppr), ms);
     }
 }
 

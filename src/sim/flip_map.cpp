@@ -5,6 +5,7 @@
 #include "sim/models.hpp"
 
 #include "sim/free_steps.hpp"
+#include "sim/sim_log.hpp"
 
 #include <boost/math/tools/roots.hpp>
 
@@ -60,6 +61,7 @@ flip_map compute_flip_map(const model& m, int size, double t_max, double tol, in
     if (!m.is_double()) throw usage_error("the flip map is computed for the double pendulum");
     if (size < 2 || size > 20000) throw value_error("size", fmt::format("{}", size), "an integer from 2 to 20000");
     if (!(t_max > 0 && std::isfinite(t_max))) throw value_error("t-max", fmt::format("{}", t_max), "a time > 0 s");
+    chaotic_run_log log(search_method(m, tol), tol, 0);
     flip_map fm;
     fm.size = size;
     fm.t_flip.assign(std::size_t(size) * std::size_t(size), -1.0);
@@ -99,6 +101,7 @@ flip_map compute_flip_map(const model& m, int size, double t_max, double tol, in
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
     fm.integrated = integrated;
+    log.set_trajectories(fm.integrated);
     fm.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return fm;
 }

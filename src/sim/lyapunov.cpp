@@ -4,6 +4,7 @@
 #include "sim/dual.hpp"
 #include "sim/free_steps.hpp"
 #include "sim/models.hpp"
+#include "sim/sim_log.hpp"
 
 
 #include <array>
@@ -60,6 +61,7 @@ lyapunov_result largest_lyapunov(const model& m, const initial_state& s, const l
     const int n = int(intervals);
     double sum = 0;
     const method how = search_method(m, o.tol);
+    chaotic_run_log log(how, o.tol, o.how == lyapunov_method::variational ? 1 : 2);
     const std::size_t max_steps = integrate_options{}.max_steps;
     if (o.how == lyapunov_method::variational) {
         with_free_steps<8>(how, variational_rhs{f}, o.tol, max_steps, [&](auto& run) {

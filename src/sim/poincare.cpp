@@ -4,6 +4,7 @@
 #include "sim/crossings.hpp"
 #include "sim/free_steps.hpp"
 #include "sim/models.hpp"
+#include "sim/sim_log.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -26,6 +27,7 @@ std::vector<std::array<double, 2>> poincare_section(const model& m, const initia
     constexpr double pi = std::numbers::pi;
     // phi is compared modulo 2 pi: a crossing of any 2 k pi from below counts.
     auto wrapped = [&](double phi) { return phi - 2 * pi * std::nearbyint(phi / (2 * pi)); };
+    chaotic_run_log log(search_method(m, tol), tol, 1);
     return with_free_steps<4>(search_method(m, tol), make_double_rhs(m), tol, integrate_options{}.max_steps, [&](auto& run) {
         run.start(state4{s.phi0, s.dphi0, s.gamma0, s.dgamma0}, 0.0);
         std::vector<std::array<double, 2>> out;

@@ -1,6 +1,8 @@
 #include "sim/sim_log.hpp"
 
 #include <atomic>
+#include <chrono>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 
@@ -23,6 +25,24 @@ sim_log::~sim_log() { open_flag = false; }
 std::vector<sim_record> sim_log::records() const {
     std::lock_guard lock(m);
     return log_records;
+}
+
+namespace {
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+chaotic_run_log::chaotic_run_log(method used, double tol, std::size_t trajectories)
+    : t0_(now_s()), exceptions_(std::uncaught_exceptions()) {
+    r_.used = used;
+    r_.tol = tol;
+    r_.samples = trajectories;
+    r_.chaotic = true;
+}
+
+chaotic_run_log::~chaotic_run_log() {
+    if (std::uncaught_exceptions() > exceptions_ || !detail::sim_log_open()) return;
+    r_.seconds = now_s() - t0_;
+    detail::sim_log_add(r_);
 }
 
 namespace detail {

@@ -16,6 +16,10 @@ struct sim_record {
     double error_estimate = 0;  // rad
     std::size_t samples = 0;
     double seconds = 0;         // including the companion run of the estimate
+    // A chaotic computation (a flip map, a Lyapunov exponent, a Poincare section): past its
+    // predictability horizon no error estimate means anything, so none is made; `samples`
+    // counts its trajectories.
+    bool chaotic = false;
 };
 
 class sim_log {
@@ -25,6 +29,22 @@ public:
     sim_log(const sim_log&) = delete;
     sim_log& operator=(const sim_log&) = delete;
     std::vector<sim_record> records() const;
+};
+
+// Logs one chaotic computation when it ends without an exception, if a log is open: put one at
+// the top of the computing function.
+class chaotic_run_log {
+public:
+    chaotic_run_log(method used, double tol, std::size_t trajectories);
+    ~chaotic_run_log();
+    chaotic_run_log(const chaotic_run_log&) = delete;
+    chaotic_run_log& operator=(const chaotic_run_log&) = delete;
+    void set_trajectories(std::size_t n) { r_.samples = n; }
+
+private:
+    sim_record r_;
+    double t0_;
+    int exceptions_;
 };
 
 namespace detail {
