@@ -135,7 +135,7 @@ void run_flipmap(const flipmap_args& a) {
         write_file_atomic(a.out, csv);
     } else {
         scene::scene& sc = *picture;
-        sc.panels.front().flip_times = std::make_shared<const std::vector<double>>(fm.t_flip);
+        sc.panels.front().joined_rows = std::make_shared<const std::vector<double>>(fm.t_flip);
         const render::figure fig = scene::build_figure(sc);
         for (const auto& note : fig.notes) fmt::print("note: {}\n", note);
         const std::string bytes = render::render_to_bytes(*render::parse_format(ext.substr(1)), {sc.width_pt, sc.height_pt, sc.dpi, "flip map"},

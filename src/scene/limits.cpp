@@ -59,18 +59,18 @@ void check_scene_limits(const scene& sc, const limits& lim) {
             throw usage_error(fmt::format("{}: with the panels before it, the scene needs about {:.2g} integration steps; at most {:.2g} "
                                           "(fewer or smaller panels, or raise --max-steps)",
                                           where, total, lim.max_steps));
-        if (p.kind == panel_kind::phase_portrait)
-            curves += double(p.trajectories ? p.starts.size() : p.levels.empty() ? std::size_t(p.level_count) : p.levels.size());
+        const panel_unit& u = unit_of(p.kind);
+        if (u.curves) curves += u.curves(p);
         if (!(curves <= max_curves))
-            throw usage_error(fmt::format("{}: the scene's phase portraits would draw {:.0f} curves (levels and trajectories); at most {:.0f}",
+            throw usage_error(fmt::format("{}: the scene's panels would draw {:.0f} curves (levels and trajectories); at most {:.0f}",
                                           where, curves, max_curves));
         points += double(p.motions.size()) + p.cloud_count + p.fan_count;
         if (!(points <= max_moving_points))
             throw usage_error(fmt::format("{}: the animation would move {:.0f} points (starts, clouds, fans); at most {:.0f}",
                                           where, points, max_moving_points));
-        if (p.kind == panel_kind::flip_map) cells += double(p.size) * p.size;
+        if (u.grid_cells) cells += u.grid_cells(p);
         if (!(cells <= max_grid_cells))
-            throw usage_error(fmt::format("{}: the scene's flip maps would have {:.3g} cells; at most {:.3g}", where, cells, max_grid_cells));
+            throw usage_error(fmt::format("{}: the scene's grids of starts (flip maps) would have {:.3g} cells; at most {:.3g}", where, cells, max_grid_cells));
     }
 }
 

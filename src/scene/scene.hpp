@@ -100,8 +100,9 @@ struct panel_spec {
     int cloud_count = 0;                       // ... of this many points (0: no cloud)
     int fan_count = 0;                         // animation: copies of the first start ...
     double fan_spread = 0;                     // ... whose phi0 differ by this, rad, coloured by index
-    // flip map: the map assembled from shards by `kyvadlo merge` (empty: computed)
-    std::shared_ptr<const std::vector<double>> flip_times;
+    // a sharded panel's grid (panel_unit::shards) assembled by `kyvadlo merge` or computed by the
+    // command line (empty: the build computes it)
+    std::shared_ptr<const std::vector<double>> joined_rows;
     // surface
     double azimuth = -37.5, elevation = 30, z_min = 0, z_max = 1;
     std::string z_label, plane_label;

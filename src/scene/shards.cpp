@@ -3,11 +3,11 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
-#include "video/decoder.hpp"
-#include "video/encoder.hpp"
-#include "sim/flip_map.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/toml_reader.hpp"
+#include "video/decoder.hpp"
+#include "video/encoder.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -287,61 +287,72 @@ std::string merge_animation(const scene& sc, const animate_request& req, const s
     return out;
 }
 
+namespace {
+// The figure's panels whose work is sharded by rows, in order.
+std::vector<std::size_t> sharded_panels(const scene& sc) {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < sc.panels.size(); ++i)
+        if (unit_of(sc.panels[i].kind).shards) out.push_back(i);
+    return out;
+}
+}  // namespace
+
 std::string render_figure_shard(const scene& sc, const std::string& out_dir, shard_id s, const shard_options& o) {
+    const auto panels = sharded_panels(sc);
+    if (panels.empty())
+        throw usage_error(fmt::format("{}: --shard: this figure is one piece: only grids of starts (flip maps) split by rows "
+                                      "(shard animations by frames, galleries by scenes)", sc.file));
     std::string data, ranges = "rows = [";
-    int panels = 0;
-    for (const auto& p : sc.panels) {
-        if (p.kind != panel_kind::flip_map) continue;
-        const auto [r0, r1] = shard_frames(p.size, s);
-        const auto fm = sim::compute_flip_map(sc.model, p.size, p.t_max, p.tol, 0, int(r0), int(r1));
-        const auto* first = fm.t_flip.data() + r0 * p.size;
-        data.append(reinterpret_cast<const char*>(first), std::size_t((r1 - r0) * p.size) * sizeof(double));
-        ranges += fmt::format("{}[{}, {}, {}]", panels++ ? ", " : "", r0, r1, p.size);
+    for (std::size_t k = 0; k < panels.size(); ++k) {
+        const panel_spec& p = sc.panels[panels[k]];
+        const row_shards& sh = *unit_of(p.kind).shards;
+        const auto [r0, r1] = shard_frames(sh.rows(p), s);
+        const auto values = sh.compute(sc, p, r0, r1);
+        data.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(double));
+        ranges += fmt::format("{}[{}, {}, {}]", k ? ", " : "", r0, r1, sh.rows(p));
     }
-    if (panels == 0)
-        throw usage_error(fmt::format("{}: --shard: a figure without a flip map is one piece (shard animations by frames, galleries by scenes)", sc.file));
     ranges += "]\n";
     fs::create_directories(out_dir);
     const std::string part = part_name(sc, s, "f64");
     write_file_atomic((fs::path(out_dir) / part).string(), data);
-    write_file_atomic((fs::path(out_dir) / part_name(sc, s, "toml")).string(), manifest_text(sc, o, s, "flip-map", fs::path(out_dir) / part, ranges));
+    write_file_atomic((fs::path(out_dir) / part_name(sc, s, "toml")).string(), manifest_text(sc, o, s, "panel-rows", fs::path(out_dir) / part, ranges));
     return (fs::path(out_dir) / part).string();
 }
 
 render_report merge_figure(const scene& sc_in, const render_request& req, const shard_options& o) {
     scene sc = sc_in;
-    std::vector<std::size_t> flip_panels;
-    for (std::size_t i = 0; i < sc.panels.size(); ++i)
-        if (sc.panels[i].kind == panel_kind::flip_map) flip_panels.push_back(i);
-    if (flip_panels.empty()) throw usage_error(fmt::format("{}: no flip map: nothing to merge", sc.file));
-    const auto parts = collect_shards(sc, req.out_dir, o, "flip-map", [&](const shard_part& p, shard_id s) {
+    const auto panels = sharded_panels(sc);
+    if (panels.empty()) throw usage_error(fmt::format("{}: no panel of this figure is sharded (a flip map is): nothing to merge", sc.file));
+    auto rows_of = [&](std::size_t k) { return unit_of(sc.panels[panels[k]].kind).shards->rows(sc.panels[panels[k]]); };
+    auto columns_of = [&](std::size_t k) { return unit_of(sc.panels[panels[k]].kind).shards->columns(sc.panels[panels[k]]); };
+    const auto parts = collect_shards(sc, req.out_dir, o, "panel-rows", [&](const shard_part& p, shard_id s) {
         const auto* rows = p.t["rows"].as_array();
-        if (!rows || rows->size() != flip_panels.size())
-            throw usage_error(fmt::format("{}: row bands of {} flip maps, the scene has {}", p.manifest.string(), rows ? rows->size() : 0, flip_panels.size()));
-        for (std::size_t k = 0; k < flip_panels.size(); ++k) {
+        if (!rows || rows->size() != panels.size())
+            throw usage_error(fmt::format("{}: row bands of {} panels, the scene shards {}", p.manifest.string(), rows ? rows->size() : 0, panels.size()));
+        for (std::size_t k = 0; k < panels.size(); ++k) {
             const auto* r = (*rows)[k].as_array();
-            const int size = sc.panels[flip_panels[k]].size;
-            const auto want = shard_frames(size, s);
-            if (!r || r->size() != 3 || (*r)[0].value_or(-1LL) != want.first || (*r)[1].value_or(-1LL) != want.second || (*r)[2].value_or(-1LL) != size)
-                throw usage_error(fmt::format("{}: map {}: rows other than {}..{} of {}", p.manifest.string(), k + 1, want.first, want.second, size));
+            const long n = rows_of(k);
+            const auto want = shard_frames(n, s);
+            if (!r || r->size() != 3 || (*r)[0].value_or(-1LL) != want.first || (*r)[1].value_or(-1LL) != want.second || (*r)[2].value_or(-1LL) != n)
+                throw usage_error(fmt::format("{}: panel {}: rows other than {}..{} of {}", p.manifest.string(), k + 1, want.first, want.second, n));
         }
     });
-    std::vector<std::vector<double>> maps;
-    for (std::size_t k : flip_panels) maps.emplace_back(std::size_t(sc.panels[k].size) * std::size_t(sc.panels[k].size), -1.0);
+    std::vector<std::vector<double>> grids;
+    for (std::size_t k = 0; k < panels.size(); ++k) grids.emplace_back(std::size_t(rows_of(k)) * std::size_t(columns_of(k)), -1.0);
     for (const auto& [index, p] : parts) {
         std::ifstream in(p.data, std::ios::binary);
-        for (std::size_t k = 0; k < flip_panels.size(); ++k) {
-            const int size = sc.panels[flip_panels[k]].size;
-            const auto [r0, r1] = shard_frames(size, {index, int(parts.size())});
-            const std::size_t n = std::size_t((r1 - r0) * size);
-            in.read(reinterpret_cast<char*>(maps[k].data() + r0 * size), std::streamsize(n * sizeof(double)));
+        for (std::size_t k = 0; k < panels.size(); ++k) {
+            const long cols = columns_of(k);
+            const auto [r0, r1] = shard_frames(rows_of(k), {index, int(parts.size())});
+            const std::size_t n = std::size_t((r1 - r0) * cols);
+            in.read(reinterpret_cast<char*>(grids[k].data() + r0 * cols), std::streamsize(n * sizeof(double)));
             if (in.gcount() != std::streamsize(n * sizeof(double)))
                 throw usage_error(fmt::format("{}: shorter than its manifest says", p.data.string()));
         }
         if (in.peek() != std::char_traits<char>::eof()) throw usage_error(fmt::format("{}: longer than its manifest says", p.data.string()));
     }
-    for (std::size_t k = 0; k < flip_panels.size(); ++k)
-        sc.panels[flip_panels[k]].flip_times = std::make_shared<const std::vector<double>>(std::move(maps[k]));
+    for (std::size_t k = 0; k < panels.size(); ++k)
+        sc.panels[panels[k]].joined_rows = std::make_shared<const std::vector<double>>(std::move(grids[k]));
     return render_scene(sc, req);
 }
 

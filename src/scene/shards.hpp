@@ -52,10 +52,10 @@ std::string render_animation_shard(const scene& sc, const animate_request& req, 
 // or with a folder) instead of a file name beside the manifest. Returns the merged video's path.
 std::string merge_animation(const scene& sc, const animate_request& req, const shard_options& o);
 
-// A figure with flip maps: shard `s` computes the band of rows [size (I-1)/N, size I/N) of
-// each flip-map panel and writes them as raw doubles (NAME.shard-I-of-N.f64) with a manifest;
-// `merge_figure` assembles the maps and renders the figure: the same bytes as one render.
-// A figure without a flip map is one piece (usage_error).
+// A figure with panels sharded by rows (panel_unit::shards: flip maps): shard `s` computes the
+// band of rows [rows (I-1)/N, rows I/N) of each and writes them as raw doubles
+// (NAME.shard-I-of-N.f64) with a manifest; `merge_figure` assembles the grids and renders the
+// figure: the same bytes as one render. A figure without such a panel is one piece (usage_error).
 std::string render_figure_shard(const scene& sc, const std::string& out_dir, shard_id s, const shard_options& o);
 render_report merge_figure(const scene& sc, const render_request& req, const shard_options& o);
 

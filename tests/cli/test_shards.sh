@@ -85,7 +85,7 @@ refused "no shards of 'small'" "$tmp/none"
 "$k" render "$tmp/small.toml" -o "$tmp/x" --shard 3/2 2>"$tmp/err" >/dev/null
 [ $? -eq 2 ] && grep -q "I/N with 1 <= I <= N" "$tmp/err" && ok || bad "--shard 3/2 accepted: $(cat "$tmp/err")"
 "$k" render scenes/thesis/fig-4-1.toml -o "$tmp/x" --shard 1/2 2>"$tmp/err" >/dev/null
-[ $? -eq 2 ] && grep -q "a figure without a flip map is one piece" "$tmp/err" && ok || bad "--shard on a figure: $(cat "$tmp/err")"
+[ $? -eq 2 ] && grep -q "this figure is one piece" "$tmp/err" && ok || bad "--shard on a figure: $(cat "$tmp/err")"
 # A gallery's shards together are the whole gallery.
 for i in 1 2 3; do "$k" gallery examples --shard $i/3 -o "$tmp/g" --format png --dpi 20 --quiet || bad "gallery shard $i"; done
 [ "$(ls "$tmp/g" | wc -l)" -eq "$(ls scenes/examples/*.toml | wc -l)" ] && ok || bad "gallery shards: $(ls "$tmp/g")"

@@ -37,9 +37,9 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     const sim::model& m = sc.model;
     const double t_max = p.t_max;
     sim::flip_map fm;
-    if (p.flip_times) {  // joined from shards
+    if (p.joined_rows) {  // joined from shards
         fm.size = p.size;
-        fm.t_flip = *p.flip_times;
+        fm.t_flip = *p.joined_rows;
     } else {
         fm = sim::compute_flip_map(m, p.size, t_max, p.tol, 0);
     }
@@ -70,23 +70,36 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
 }
 
 double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, 0, double(p.size) * p.size, p.t_max, p.tol); }
+double cells(const panel_spec& p) { return double(p.size) * p.size; }
+
+long side(const panel_spec& p) { return p.size; }
+std::vector<double> rows(const scene& sc, const panel_spec& p, long r0, long r1) {
+    const auto fm = sim::compute_flip_map(sc.model, p.size, p.t_max, p.tol, 0, int(r0), int(r1));
+    return {fm.t_flip.begin() + r0 * p.size, fm.t_flip.begin() + r1 * p.size};
+}
+const row_shards flip_map_shards{side, side, rows};
 }  // namespace
 
 const panel_unit& flip_map_unit() {
-    static const panel_unit u{panel_kind::flip_map, false,
-        {"flip-map",
-         "The double pendulum's flip-time map: from rest at (φ0, γ0), the time until either arm first passes over the top, as a "
-         "heat map with a colour bar.",
-         {axis_key("x", "angle", "rad", "range [-π, π], π ticks, label φ0 (without x: all of these)"),
-          axis_key("y", "angle", "rad", "range [-π, π], π ticks, label γ0 (without y: all of these)"),
-          {"size", "integer", "", "120", "2 to 4000", "starts a side: the map has size × size starts"},
-          {"t_max", "time", "s", "100 √(l1/g)", "0 to 1e6 s (0: the default)", "how long each start is followed"}, tol_key()},
-         "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"flip-map\"\nsize = 24\nt_max = \"10s\"\ntol = 1e-6\n"
-         "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>φ</i><sub>0</sub>\" }\n"
-         "y = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>γ</i><sub>0</sub>\" }\n",
-         "../tests/references/flip-map.png"},
-        parse, build, steps};
-    return u;
+    static const panel_unit unit = [] {
+        panel_unit u{panel_kind::flip_map, false,
+            {"flip-map",
+             "The double pendulum's flip-time map: from rest at (φ0, γ0), the time until either arm first passes over the top, as a "
+             "heat map with a colour bar.",
+             {axis_key("x", "angle", "rad", "range [-π, π], π ticks, label φ0 (without x: all of these)"),
+              axis_key("y", "angle", "rad", "range [-π, π], π ticks, label γ0 (without y: all of these)"),
+              {"size", "integer", "", "120", "2 to 4000", "starts a side: the map has size × size starts"},
+              {"t_max", "time", "s", "100 √(l1/g)", "0 to 1e6 s (0: the default)", "how long each start is followed"}, tol_key()},
+             "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"flip-map\"\nsize = 24\nt_max = \"10s\"\ntol = 1e-6\n"
+             "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>φ</i><sub>0</sub>\" }\n"
+             "y = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>γ</i><sub>0</sub>\" }\n",
+             "../tests/references/flip-map.png"},
+            parse, build, steps};
+        u.grid_cells = cells;
+        u.shards = &flip_map_shards;
+        return u;
+    }();
+    return unit;
 }
 
 }  // namespace kyvadlo::scene::panels

@@ -13,6 +13,15 @@
 
 namespace kyvadlo::scene {
 
+// A figure panel whose work splits by rows of a grid of starts (`kyvadlo render --shard`):
+// shard I of N computes a band of rows, `kyvadlo merge` joins them into panel_spec::joined_rows.
+struct row_shards {
+    long (*rows)(const panel_spec& p);
+    long (*columns)(const panel_spec& p);
+    // The values of rows [r0, r1), row-major.
+    std::vector<double> (*compute)(const scene& sc, const panel_spec& p, long r0, long r1);
+};
+
 struct panel_unit {
     panel_kind kind;
     bool animated;   // draws the frames of an animation (a scene with [video]), not a figure
@@ -35,6 +44,12 @@ struct panel_unit {
     void (*draw_frame)(const frame_view& f, const panel_plan& pp, render::panel& out) = nullptr;
     // Whether a trail is drawn, which keeps that many frames of states alive; nullptr: none.
     bool (*keeps_trail)(const panel_spec& p) = nullptr;
+    // Curves the panel strokes (level curves, trajectories), for the scene's limit; nullptr: few.
+    double (*curves)(const panel_spec& p) = nullptr;
+    // Cells of a grid of integrated starts, for the scene's limit; nullptr: none.
+    double (*grid_cells)(const panel_spec& p) = nullptr;
+    // How the panel's work is sharded; nullptr: the panel is one piece.
+    const row_shards* shards = nullptr;
 };
 
 // Every panel kind, in the order `kyvadlo explain` lists them.

@@ -130,31 +130,38 @@ double steps(const scene& sc, const panel_spec& p) {
     for (const auto& s : p.starts) fastest = std::max(fastest, std::fabs(s[1]));
     return integration_work(sc, fastest, double(p.starts.size()), p.duration, 1e-10);
 }
+double curves(const panel_spec& p) {
+    return double(p.trajectories ? p.starts.size() : p.levels.empty() ? std::size_t(p.level_count) : p.levels.size());
+}
 }  // namespace
 
 const panel_unit& phase_portrait_unit() {
-    static const panel_unit u{panel_kind::phase_portrait, false,
-        {"phase-portrait",
-         "The phase plane (φ, v) of a single-pendulum model (Figures 3.1, 3.2, 4.1): level curves of the energy, or trajectories "
-         "from given starts.",
-         {x_phase_key(), y_phase_key(),
-          {"curves", "string", "", "\"levels\"", "levels, trajectories", "what the curves are"},
-          {"levels", "array of numbers", "1/s²", "evenly spaced levels", "at most 500", "the energies H of the level curves"},
-          {"level_count", "integer", "", "12", "1 to 500", "without levels: this many levels evenly spaced over the range of H in the plot"},
-          {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "at most 1000; required with curves = \"trajectories\"", "the trajectories' starts"},
-          {"duration", "time", "s", "10 s", "1e-6 to 1e6 s", "each trajectory's length"},
-          {"separatrix", "boolean", "", "false", "simple model only", "the separatrix H = ω² highlighted"},
-          {"arrows", "integer", "", "0", "0 to 20", "arrows a curve showing the direction of motion"},
-          legend_key(),
-          {"field", "string", "", "\"none\"", "none, quiver, streamlines", "the vector field (φ̇, v̇) drawn under the curves"},
-          {"heatmap", "boolean", "", "false", "", "the energy as a heat map with a colour bar"},
-          {"heatmap_label", "text", "", "H", "Pango markup", "the colour bar's label"},
-          {"level_labels", "boolean", "", "false", "needs curves = \"levels\"", "each level's value written on its curve"}},
-         "[[panel]]\nkind = \"phase-portrait\"\nx = { range = [\"-3pi\", \"3pi\"], ticks = \"pi\", label = \"<i>φ</i>\" }\n"
-         "y = { range = [-8, 8], scale = \"linear\", label = \"<i>v</i>\" }\nlevels = [-9, -4.5, 1, 7.5, 14]\nseparatrix = true\narrows = 1\n",
-         "../tests/references/fig-4-1.png"},
-        parse, build, steps, x_axis_pixels_per_radian};
-    return u;
+    static const panel_unit unit = [] {
+        panel_unit u{panel_kind::phase_portrait, false,
+            {"phase-portrait",
+             "The phase plane (φ, v) of a single-pendulum model (Figures 3.1, 3.2, 4.1): level curves of the energy, or trajectories "
+             "from given starts.",
+             {x_phase_key(), y_phase_key(),
+              {"curves", "string", "", "\"levels\"", "levels, trajectories", "what the curves are"},
+              {"levels", "array of numbers", "1/s²", "evenly spaced levels", "at most 500", "the energies H of the level curves"},
+              {"level_count", "integer", "", "12", "1 to 500", "without levels: this many levels evenly spaced over the range of H in the plot"},
+              {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "at most 1000; required with curves = \"trajectories\"", "the trajectories' starts"},
+              {"duration", "time", "s", "10 s", "1e-6 to 1e6 s", "each trajectory's length"},
+              {"separatrix", "boolean", "", "false", "simple model only", "the separatrix H = ω² highlighted"},
+              {"arrows", "integer", "", "0", "0 to 20", "arrows a curve showing the direction of motion"},
+              legend_key(),
+              {"field", "string", "", "\"none\"", "none, quiver, streamlines", "the vector field (φ̇, v̇) drawn under the curves"},
+              {"heatmap", "boolean", "", "false", "", "the energy as a heat map with a colour bar"},
+              {"heatmap_label", "text", "", "H", "Pango markup", "the colour bar's label"},
+              {"level_labels", "boolean", "", "false", "needs curves = \"levels\"", "each level's value written on its curve"}},
+             "[[panel]]\nkind = \"phase-portrait\"\nx = { range = [\"-3pi\", \"3pi\"], ticks = \"pi\", label = \"<i>φ</i>\" }\n"
+             "y = { range = [-8, 8], scale = \"linear\", label = \"<i>v</i>\" }\nlevels = [-9, -4.5, 1, 7.5, 14]\nseparatrix = true\narrows = 1\n",
+             "../tests/references/fig-4-1.png"},
+            parse, build, steps, x_axis_pixels_per_radian};
+        u.curves = curves;
+        return u;
+    }();
+    return unit;
 }
 
 }  // namespace kyvadlo::scene::panels
