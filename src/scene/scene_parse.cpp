@@ -45,6 +45,18 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
     }
     std::vector<std::string> keys = key_names(common_panel_keys());
     for (auto& k : key_names(unit->decl.keys)) keys.push_back(std::move(k));
+    // A key of other kinds only ('trail' in a figure panel): say which kinds take it.
+    for (auto&& [k, v] : t) {
+        const std::string key(k.str());
+        if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+        std::vector<std::string> takers;
+        for (const auto* u : panel_units())
+            if (find_key(u->decl.keys, key)) takers.push_back(u->decl.name);
+        if (takers.empty()) break;  // the reader says it is unknown, with a suggestion
+        const file_loc loc{file, int(k.source().begin.line), int(k.source().begin.column)};
+        throw usage_error(fmt::format("{}: {}: '{}' is not a key of a {} panel; {} panels take it ('kyvadlo explain {}' lists its keys)",
+                                      loc.str(), context, key, kind, fmt::join(takers, ", "), kind));
+    }
     const table_reader r(t, file, context, keys, lang);
 
     panel_spec p;
@@ -88,7 +100,7 @@ scene parse_scene_text(std::string_view text, const std::string& path, const par
 namespace {
 
 scene parse_scene_root(const toml::table& root, const std::string& path, const parse_options& opt) {
-    const table_reader top(root, path, "scene file", key_names(top_level_keys()), opt.lang);
+    const table_reader top(root, path, std::string(top_level_context), key_names(top_level_keys()), opt.lang);
     scene sc;
     sc.file = path;
     sc.lang = opt.lang;

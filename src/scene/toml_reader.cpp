@@ -151,7 +151,12 @@ table_reader::table_reader(const toml::table& t, std::string file, std::string c
     for (auto&& [k, v] : t) {
         const std::string key(k.str());
         if (std::find(keys_.begin(), keys_.end(), key) != keys_.end()) continue;
-        const auto hint = did_you_mean(key, keys_);
+        auto hint = did_you_mean(key, keys_);
+        for (const auto& known : keys_)  // 'C' for 'c': the case alone differs
+            if (known.size() == key.size() && std::equal(known.begin(), known.end(), key.begin(), [](char a, char b) {
+                    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+                }))
+                hint = known;
         const file_loc loc{file_, int(k.source().begin.line), int(k.source().begin.column)};
         throw usage_error(fmt::format("{}: {}: unknown key '{}'{}; allowed: {}", loc.str(), context_, key,
                                       hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
@@ -281,7 +286,9 @@ std::optional<table_reader> table_reader::table(std::string_view key, std::vecto
     if (!n) return std::nullopt;
     const auto* t = n->as_table();
     if (!t) fail(key, fmt::format("expected a table, found {}", type_name(*n)));
-    return table_reader(*t, file_, fmt::format("{}.{}", context_, key), std::move(keys), lang_);
+    // A top-level table is named as the file writes it: "[model]", not "top level.model".
+    return table_reader(*t, file_, context_ == top_level_context ? fmt::format("[{}]", key) : fmt::format("{}.{}", context_, key),
+                        std::move(keys), lang_);
 }
 
 }  // namespace kyvadlo::scene

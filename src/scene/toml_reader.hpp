@@ -35,6 +35,9 @@ std::optional<std::string> did_you_mean(std::string_view word, const std::vector
 using key_observer = std::function<void(const std::string& context, std::string_view key)>;
 void set_key_observer(key_observer observer);
 
+// The context of the reader of a scene file's top level; its tables are then "[scene]", ...
+inline constexpr std::string_view top_level_context = "top level";
+
 class table_reader {
 public:
     // Checks that every key of t is in `keys`; `context` names the table ("[scene]", "[[panel]] 2").

@@ -69,8 +69,8 @@ key_sets looked_up(const std::string& text, const std::string& name) {
     key_sets seen;
     for (const auto& [context, key] : raw) {
         std::string table;
-        if (context == "scene file") table = "top";
-        else if (context.starts_with("scene file.")) table = context.substr(11);
+        if (context == scene::top_level_context) table = "top";
+        else if (context.starts_with("[") && !context.starts_with("[[")) table = context.substr(1, context.find(']') - 1) + context.substr(context.find(']') + 1);
         else if (context == "style") table = "style";  // a style file: the same keys as [style]
         else if (context.starts_with("[[panel]] ")) {
             const std::string rest = context.substr(10);
