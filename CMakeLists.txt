@@ -68,7 +68,7 @@ if(NOT KYVADLO_FUZZ)
   install(TARGETS kyvadlo kyvadlo-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(DIRECTORY styles DESTINATION ${KYVADLO_DATA_INSTALL_DIR} FILES_MATCHING PATTERN "*.toml")
   foreach(gallery thesis teaching examples chaos)
-    install(DIRECTORY scenes/${gallery} DESTINATION ${KYVADLO_DATA_INSTALL_DIR}/scenes FILES_MATCHING PATTERN "*.toml")
+    install(DIRECTORY scenes/${gallery} DESTINATION ${KYVADLO_DATA_INSTALL_DIR}/scenes FILES_MATCHING PATTERN "*.toml" PATTERN "*.csv")
   endforeach()
   # The test fonts' file with a per-user cache (the build tree's keeps its cache in the build).
   set(KYVADLO_FONT_CACHE "~/.cache/kyvadlo-fontconfig")

@@ -78,12 +78,17 @@ add_library(kyvadlo_scene STATIC
   scene/limits.cpp
   scene/render_scene.cpp
   scene/scene_parse.cpp
+  scene/model_reader.cpp
   scene/shards.cpp
   scene/style_file.cpp
   scene/toml_reader.cpp
   scene/panels/animation_panel.cpp
   scene/panels/common.cpp
   scene/panels/curve_style.cpp
+  scene/panels/curve_panel.cpp
+  scene/panels/data.cpp
+  scene/panels/time_series.cpp
+  scene/data_file.cpp
   scene/panels/registry.cpp
   scene/panels/double_pendulum.cpp
   scene/panels/energy_surface.cpp

@@ -48,7 +48,8 @@ add_executable(kyvadlo_scene_tests
   main.cpp
   scene/test_scene_parse.cpp
   scene/test_scene_keys.cpp
-  scene/test_bounded_input.cpp)
+  scene/test_bounded_input.cpp
+  scene/test_series_panels.cpp)
 target_link_libraries(kyvadlo_scene_tests PRIVATE kyvadlo_scene doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_scene_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_scene_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
@@ -64,6 +65,10 @@ add_test(NAME faults COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvad
 
 add_test(NAME simulate-output COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_simulate_output.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_test(NAME data-panel COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_data_panel.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_test(NAME shards COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}

@@ -9,6 +9,7 @@
 #include "render/surface.hpp"
 #include "scene/animate.hpp"
 #include "scene/build_figure.hpp"
+#include "scene/panels/time_series.hpp"
 #include "scene/scene.hpp"
 #include "sim/exact_simple.hpp"
 #include "sim/sim_log.hpp"
@@ -314,6 +315,14 @@ void run_accuracy(const accuracy_args& a) {
     fmt::print("Written: {0}/accuracy.csv, {0}/accuracy.md, {0}/work-precision.svg, {0}/work-precision.png\n", out.string());
 }
 
+// The unit of a time series' quantity, for its error.
+std::string unit_of_quantity(const std::string& q, bool double_model) {
+    if (q == "phi" || q == "gamma") return "rad";
+    if (q == "dphi" || q == "dgamma") return "rad/s";
+    if (q == "energy") return double_model ? "J" : "1/s²";
+    return "relative";
+}
+
 // What each scene computes: the methods and tolerances its trajectories used, their largest
 // estimated error in radians and in pixels at the scene's output size, and the time.
 struct scenes_args {
@@ -376,6 +385,20 @@ void run_scenes_report(const scenes_args& a) {
         const double ppr = scene::pixels_per_radian(sc);
         fmt::print("| {} | {} | {} | {}, {} | {} | {} | {:.1f} |\n", sc.name, out, how, recs.size(), samples,
                    recs.empty() ? "-" : fmt::format("{:.1e}", err), recs.empty() || ppr == 0 ? "-" : fmt::format("{:.1e}", err * ppr), ms);
+        // A time series draws more than angles (rates, the energy, its relative error): each
+        // curve's own row gives the estimated error of what it draws, in the quantity's units.
+        for (std::size_t i = 0; i < sc.panels.size(); ++i) {
+            if (sc.panels[i].kind != scene::panel_kind::time_series) continue;
+            const auto curves = scene::panels::time_series_report(sc, sc.panels[i]);
+            for (std::size_t k = 0; k < curves.size(); ++k) {
+                const auto& c = curves[k];
+                const std::string m = c.used == sim::method::exact ? std::string("exact")
+                                      : c.tol > 0                 ? fmt::format("{} {:g}", sim::to_string(c.used), c.tol)
+                                                                  : fmt::format("{} h = {:.3g} s", sim::to_string(c.used), c.step);
+                fmt::print("| {} panel {} curve {}: {} | | {} | 1, {} | {:.1e} ({}) | | |\n", sc.name, i + 1, k + 1, c.quantity, m, c.samples,
+                           c.error, unit_of_quantity(c.quantity, sc.panels[i].curves[k].model.is_double()));
+            }
+        }
     }
 }
 

@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 struct compare_args {
     std::string expected, actual, diff;
     std::vector<std::string> scenes;
-    std::string references, work = "output/compare", report, style = "test", lang = "cs";
+    std::string references, work = "output/compare", report, style = "test", lang = "cs", data_root;
     double dpi = 50;
     double max_image_pixels = compare::default_max_image_pixels;
     compare::tolerance tol;
@@ -90,6 +90,7 @@ void compare_batch(const compare_args& a) {
     po.style_override = a.style;
     po.style_dirs = {(data_dir() / "styles").string()};
     po.dpi = a.dpi;
+    po.data_root = a.data_root;
     std::vector<scene::scene> scenes;
     for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, po));
     fs::create_directories(a.work);
@@ -198,6 +199,8 @@ void add_compare_command(CLI::App& app) {
     sub->add_option("--report", a->report, "Batch: write an HTML report with the side-by-side images of every failure");
     sub->add_option("--style", a->style, "Batch: style to render in (the frozen test style by default)")->capture_default_str();
     sub->add_option("--lang", a->lang, "Batch: language of the labels")->capture_default_str();
+    sub->add_option("--data-root", a->data_root, "Batch: data panels may read CSV files anywhere below this folder (default: only in "
+                                                  "the scene file's folder or below)");
     sub->add_flag("--update-references", a->update,
                   "Batch: rewrite the references from this rendering (the run still fails; also KYVADLO_UPDATE_REFERENCES=1)");
     sub->add_option("--max-image-pixels", a->max_image_pixels,

@@ -54,6 +54,7 @@ struct render_args {
     double dpi = 0;   // 0: the scene's
     scene::limits limits;
     std::string shard;  // I/N: animations by frames, galleries by scenes
+    std::string data_root;  // data panels' files may lie below this folder
 };
 
 void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir) {
@@ -63,6 +64,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     po.style_dirs = {(data_dir() / "styles").string()};
     po.dpi = a.dpi;
     po.limits = a.limits;
+    po.data_root = a.data_root;
     scene::render_request req;
     req.out_dir = out_dir;
     if (!a.quality.empty() && a.quality != "draft" && a.quality != "final")
@@ -198,6 +200,8 @@ void add_render_options(CLI::App& sub, render_args& a) {
         ->capture_default_str();
     sub.add_option("--shard", a.shard, "I/N: render only the I-th of N parts (an animation's frames, a flip map's rows, a gallery's scenes); "
                                        "kyvadlo merge joins an animation's or a flip map's parts");
+    sub.add_option("--data-root", a.data_root, "Data panels may read CSV files anywhere below this folder (default: only in the "
+                                               "scene file's folder or below)");
     sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")
         ->check(CLI::Range(1, 256));
 }

@@ -18,6 +18,10 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes, cons
     // A FIFO or a device would block or never end: only regular files are read.
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0) throw usage_error(fmt::format("{}: cannot open the {}: {}", path, what, std::strerror(errno)));
+    return read_input_fd(fd, path, max_bytes, what);
+}
+
+std::string read_input_fd(int fd, const std::string& path, std::size_t max_bytes, const std::string& what) {
     struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         ::close(fd);

@@ -10,5 +10,7 @@ namespace kyvadlo {
 // The bytes of a regular file of at most max_bytes; anything else (missing, a FIFO, a device,
 // too large, a name the file system refuses) is a usage_error naming the file and `what` it is.
 std::string read_input_file(const std::string& path, std::size_t max_bytes, const std::string& what);
+// The same for a file already opened (read-only, O_NONBLOCK); closes fd. `path` names it.
+std::string read_input_fd(int fd, const std::string& path, std::size_t max_bytes, const std::string& what);
 
 }  // namespace kyvadlo

@@ -8,6 +8,7 @@
 #include "render/figure.hpp"
 #include "render/style.hpp"
 #include "render/surface.hpp"
+#include "sim/integrate.hpp"
 #include "sim/params.hpp"
 
 #include <array>
@@ -36,7 +37,10 @@ enum class panel_kind {
     pendulum_motion,      // the pendulum swinging, at a fixed scale, with a fading trail of the bob
     phase_point,          // the state moving along its level curve of H in the phase plane
     double_motion,        // the double pendulum with fading trails of both bobs
-    period_trace          // T/T0 and approximations traced as the amplitude sweeps
+    period_trace,         // T/T0 and approximations traced as the amplitude sweeps
+    // figure panels of curves, each a [[panel.curve]]
+    time_series,          // a quantity of a motion against time
+    data                  // columns of a CSV file against each other
 };
 
 // An animation's frames and encoding.
@@ -54,6 +58,22 @@ struct axis_spec {
     render::axis_scale scale = render::axis_scale::linear;
     render::tick_kind ticks = render::tick_kind::automatic;
     std::string label;
+};
+
+// One [[panel.curve]] of a time-series or data panel.
+struct curve_spec {
+    file_loc loc;                       // the curve's table
+    std::string label;                  // markup; empty: not in the legend
+    render::stroke stroke;              // colour, dash and width as given, else the style's by series
+    // time-series
+    std::string quantity;               // phi | dphi | gamma | dgamma | energy | energy-error
+    std::array<double, 4> start{0, 0, 0, 0};  // phi0, dphi0, gamma0, dgamma0 (rad, rad/s)
+    sim::model model;                   // the curve's own model, else the scene's
+    sim::method how = sim::method::automatic;
+    double tol = 1e-10;                 // adaptive methods' tolerance (and the default fixed step's)
+    double step = 0;                    // fixed step of rk4 and symplectic, s; 0: from tol
+    // data: the (x, y) rows of the file, in its order
+    std::vector<render::point> points;
 };
 
 struct panel_spec {
@@ -105,6 +125,10 @@ struct panel_spec {
     // surface
     double azimuth = -37.5, elevation = 30, z_min = 0, z_max = 1;
     std::string z_label, plane_label;
+    // time-series and data
+    std::vector<curve_spec> curves;
+    bool x_auto = false, y_auto = false;       // the axis's range from the curves (none given)
+    std::string data_root;                     // data: the folder its files must lie in (--data-root; "": the scene's)
 };
 
 struct scene {
@@ -128,6 +152,7 @@ struct parse_options {
     std::vector<std::string> style_dirs;     // where "NAME" is looked up as NAME.toml
     double dpi = 0;                          // > 0: replaces the scene's PNG resolution
     kyvadlo::scene::limits limits;           // what a scene may ask for
+    std::string data_root;                   // data panels may read files below this folder; "": the scene's folder
 };
 
 // Parses and validates a scene file; throws usage_error naming file:line:column.

@@ -1,6 +1,7 @@
 // Scene files: [scene], [model], [style], [[panel]]; see scenes/thesis/*.toml.
 #include "render/text.hpp"
 #include "scene/keys.hpp"
+#include "scene/model_reader.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/panel_unit.hpp"
 #include "scene/scene.hpp"
@@ -27,7 +28,8 @@ std::vector<std::string> kind_names() {
     return n;
 }
 
-panel_spec read_panel(const toml::table& t, const std::string& file, int index, const std::string& lang, const sim::model& m) {
+panel_spec read_panel(const toml::table& t, const std::string& file, int index, const parse_options& opt, const sim::model& m) {
+    const std::string& lang = opt.lang;
     const std::string context = fmt::format("[[panel]] {}", index);
     // The kind decides the other keys, so read it before checking them.
     const auto* kn = t.get("kind");
@@ -50,6 +52,7 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
     panel_spec p;
     p.kind = unit->kind;
     p.loc = location_of(file, t);
+    p.data_root = opt.data_root;
     if (r.has("position")) {
         const auto pos = r.quantities("position", quantity::plain);
         if (pos.size() != 4 || pos[0] < 0 || pos[1] < 0 || pos[2] <= 0 || pos[3] <= 0 || pos[0] + pos[2] > 1.0001 || pos[1] + pos[3] > 1.0001)
@@ -179,25 +182,14 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
     }
     if (auto s = top.table("style", style_keys())) apply_style(*s, sc.style);
 
-    if (auto m = top.table("model", key_names(model_table().keys))) {
-        std::vector<std::string> names{"linear", "linear-damped", "simple", "damped", "double"};
-        sc.model.kind = *sim::parse_model_kind(m->choice("kind", "simple", names));
-        sc.model.l = m->quantity("l", quantity::length, 1.0, 1e-6, 1e6);
-        sc.model.g = m->quantity("g", quantity::acceleration, 9.8, 1e-6, 1e6);
-        sc.model.c = m->quantity("c", quantity::rate, 0.0, 0.0, 1e6);
-        sc.model.m1 = m->quantity("m1", quantity::mass, 1.0, 1e-9, 1e9);
-        sc.model.m2 = m->quantity("m2", quantity::mass, 1.0, 1e-9, 1e9);
-        sc.model.l1 = m->quantity("l1", quantity::length, 1.0, 1e-6, 1e6);
-        sc.model.l2 = m->quantity("l2", quantity::length, 1.0, 1e-6, 1e6);
-        if (sc.model.c > 0 && !sc.model.is_damped()) m->fail("c", "damping needs kind = \"linear-damped\" or \"damped\"");
-    }
+    if (auto m = top.table("model", key_names(model_table().keys))) sc.model = read_model(*m, sim::model{});
     const auto* panels = top.node("panel");
     if (!panels) top.fail("panel", "a scene needs at least one [[panel]]");
     const auto* arr = panels->as_array();
     if (!arr || !arr->is_array_of_tables()) top.fail("panel", "expected [[panel]] tables");
     int index = 0;
     for (const auto& e : *arr) {
-        sc.panels.push_back(read_panel(*e.as_table(), path, ++index, opt.lang, sc.model));
+        sc.panels.push_back(read_panel(*e.as_table(), path, ++index, opt, sc.model));
         const bool animated = unit_of(sc.panels.back().kind).animated;
         if (animated != sc.animation)
             throw usage_error(fmt::format("{}: [[panel]] {}: kind: {}", sc.panels.back().loc.str(), index,

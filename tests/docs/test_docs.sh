@@ -65,6 +65,8 @@ for path in sys.argv[2:]:
         name = f"{os.path.splitext(os.path.basename(path))[0]}-{i}"
         open(os.path.join(out, name + ".toml"), "w", encoding="utf-8").write(b)
 PY
+    # Blocks that show a data panel read their CSV files beside them, as scenes/examples/ does.
+    cp -r scenes/examples/data "$tmp/blocks/data"
     for f in "$tmp"/blocks/*.toml; do
         [ -e "$f" ] || break
         name=$(basename "$f" .toml)

@@ -31,6 +31,12 @@ scene::parse_options opts() {
     return o;
 }
 
+// Where a kind's example is parsed as if it lay: in scenes/examples/, beside the data files the
+// data panel's example reads.
+std::string example_path(const scene::panel_unit& u) {
+    return std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/" + u.decl.name + "-example.toml";
+}
+
 // Declared keys by table: "top", "scene", ..., a panel kind, and "KIND.x" for a sub-table.
 using key_sets = std::map<std::string, std::set<std::string>>;
 
@@ -106,7 +112,7 @@ TEST_CASE("scene keys: the parse reads exactly the declared keys") {
     CHECK(parsed >= 20);
     for (const auto* u : scene::panel_units()) {
         INFO(u->decl.name);
-        add(looked_up(u->decl.example, u->decl.name + " example"));
+        add(looked_up(u->decl.example, example_path(*u)));
     }
     // Read before the kind is known (it decides the keys), so not through a table_reader.
     for (const auto* u : scene::panel_units()) seen[u->decl.name].insert("kind");
@@ -141,7 +147,7 @@ TEST_CASE("scene keys: every kind has a summary, an example of its own kind and 
         CHECK(!u->decl.summary.empty());
         CHECK(&scene::unit_of(u->kind) == u);
         CHECK(fs::exists(fs::path(KYVADLO_SOURCE_DIR) / "docs" / u->decl.picture));
-        const auto sc = scene::parse_scene_text(u->decl.example, u->decl.name + " example", opts());
+        const auto sc = scene::parse_scene_text(u->decl.example, example_path(*u), opts());
         REQUIRE(!sc.panels.empty());
         for (const auto& p : sc.panels) CHECK(p.kind == u->kind);
         CHECK(sc.animation == u->animated);

@@ -154,6 +154,7 @@ TEST_CASE("scene: every ready scene parses in both languages") {
     int n = 0;
     for (const auto& gallery : std::filesystem::directory_iterator(std::string(KYVADLO_SOURCE_DIR) + "/scenes"))
         for (const auto& e : std::filesystem::directory_iterator(gallery.path())) {
+            if (e.path().extension() != ".toml") continue;  // a scene's data files (scenes/examples/data/)
             CAPTURE(e.path().string());
             CHECK_NOTHROW(scene::parse_scene_file(e.path().string(), opts("cs")));
             CHECK_NOTHROW(scene::parse_scene_file(e.path().string(), opts("en")));

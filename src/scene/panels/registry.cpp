@@ -1,6 +1,7 @@
 // The panel kinds. A new kind is one unit in this folder, its tests and one line here.
 #include "scene/panels/panel_unit.hpp"
 
+#include "scene/panels/data.hpp"
 #include "scene/panels/double_pendulum.hpp"
 #include "scene/panels/energy_surface.hpp"
 #include "scene/panels/flip_map.hpp"
@@ -17,6 +18,7 @@
 #include "scene/panels/poincare.hpp"
 #include "scene/panels/rig_double.hpp"
 #include "scene/panels/rig_simple.hpp"
+#include "scene/panels/time_series.hpp"
 
 #include <stdexcept>
 
@@ -37,6 +39,8 @@ const std::vector<const panel_unit*>& panel_units() {
         &poincare_unit(),
         &lyapunov_energy_unit(),
         &lyapunov_convergence_unit(),
+        &time_series_unit(),
+        &data_unit(),
         &pendulum_unit(),
         &phase_point_unit(),
         &double_pendulum_unit(),

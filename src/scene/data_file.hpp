@@ -1,0 +1,49 @@
+// Data files that a scene names (the data panel's CSV): found only inside an allowed folder,
+// read only as a regular file of bounded size, parsed strictly. Scenes run in other people's
+// CI, so a scene must not read what lies outside its folder.
+#pragma once
+
+#include "core/error.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace kyvadlo::scene {
+
+// What a data file may hold.
+inline constexpr std::size_t max_data_bytes = 64u << 20;  // 64 MiB
+inline constexpr std::size_t max_data_rows = 2'000'000;   // rows after the header
+inline constexpr std::size_t max_data_columns = 1000;
+
+// Columns of a CSV file: the header's names, and the wanted columns, every cell a finite number.
+struct csv_columns {
+    std::string path;                          // as the scene names it, sanitised, for messages
+    std::vector<std::string> names;            // the header's
+    std::vector<std::vector<double>> columns;  // one for each wanted name, all as long as the rows
+};
+
+// A wanted column the header does not have; the message lists those it has.
+class missing_column : public usage_error {
+public:
+    missing_column(std::size_t which, const std::string& what) : usage_error(what), which_(which) {}
+    std::size_t which() const { return which_; }
+
+private:
+    std::size_t which_;
+};
+
+// Opens `name` as a scene writes it (relative to the scene file's folder) and reads the columns
+// `wanted` of it as CSV: a header row of names, then rows of as many comma-separated cells.
+// Without `data_root` the file must lie in the scene's folder or below: no absolute path, no
+// `..`, no symbolic link leading out. With `data_root` any path is allowed that resolves into
+// that folder. Every component is opened without following links (openat, O_NOFOLLOW), so a
+// link planted after the check is refused too. Errors are usage_errors without a scene place.
+csv_columns read_data_csv(const std::string& scene_file, const std::string& name, const std::string& data_root,
+                          const std::vector<std::string>& wanted);
+
+// At most `max` characters of `s` as printable ASCII: other bytes become '?', a longer text
+// ends in "...". For quoting a hostile file's text in a message.
+std::string sanitized(const std::string& s, std::size_t max = 24);
+
+}  // namespace kyvadlo::scene

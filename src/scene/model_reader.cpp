@@ -1,0 +1,20 @@
+#include "scene/model_reader.hpp"
+
+namespace kyvadlo::scene {
+
+sim::model read_model(const table_reader& m, const sim::model& base) {
+    sim::model out;
+    const std::vector<std::string> names{"linear", "linear-damped", "simple", "damped", "double"};
+    out.kind = *sim::parse_model_kind(m.choice("kind", std::string(sim::to_string(base.kind)), names));
+    out.l = m.quantity("l", quantity::length, base.l, 1e-6, 1e6);
+    out.g = m.quantity("g", quantity::acceleration, base.g, 1e-6, 1e6);
+    out.c = m.quantity("c", quantity::rate, out.is_damped() ? base.c : 0.0, 0.0, 1e6);
+    out.m1 = m.quantity("m1", quantity::mass, base.m1, 1e-9, 1e9);
+    out.m2 = m.quantity("m2", quantity::mass, base.m2, 1e-9, 1e9);
+    out.l1 = m.quantity("l1", quantity::length, base.l1, 1e-6, 1e6);
+    out.l2 = m.quantity("l2", quantity::length, base.l2, 1e-6, 1e6);
+    if (out.c > 0 && !out.is_damped()) m.fail("c", "damping needs kind = \"linear-damped\" or \"damped\"");
+    return out;
+}
+
+}  // namespace kyvadlo::scene

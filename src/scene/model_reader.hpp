@@ -1,0 +1,14 @@
+// The [model] table's keys read into a sim::model: the scene's [model], and a panel's own
+// inline model table, read by the same code.
+#pragma once
+
+#include "scene/toml_reader.hpp"
+#include "sim/params.hpp"
+
+namespace kyvadlo::scene {
+
+// Reads kind, l, g, c, m1, m2, l1, l2 of `m` (the keys of model_table()); an absent key keeps
+// `base`'s value, except c, which is 0 unless the kind is damped.
+sim::model read_model(const table_reader& m, const sim::model& base);
+
+}  // namespace kyvadlo::scene

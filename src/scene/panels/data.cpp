@@ -1,0 +1,125 @@
+#include "scene/panels/data.hpp"
+
+#include "scene/data_file.hpp"
+#include "scene/panels/common.hpp"
+#include "scene/panels/curve_panel.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace kyvadlo::scene::panels {
+
+namespace {
+
+key_decl data_curve_key() {
+    return curve_key(
+        {{"file", "string", "", "required",
+          fmt::format("a CSV file in the scene file's folder or below (or below --data-root); at most {} MiB and {} rows",
+                      max_data_bytes >> 20, max_data_rows),
+          "the data: a header row of column names, then rows of numbers, comma-separated"},
+         {"x", "string", "", "required", "a column name of the file's header", "the column drawn along x"},
+         {"y", "string", "", "required", "a column name of the file's header", "the column drawn along y"}},
+        "the curves, each two columns of a file");
+}
+
+// A column name as markup (names come from the file).
+std::string escaped(const std::string& s) {
+    std::string out;
+    for (char c : s) out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : std::string(1, c);
+    return out;
+}
+
+// kyvadlo simulate's columns are SI, so an axis of one takes its units ("120deg", "2s").
+quantity quantity_of_column(const std::string& name) {
+    if (name == "t") return quantity::time;
+    if (name == "phi" || name == "gamma") return quantity::angle;
+    if (name == "dphi" || name == "dgamma") return quantity::angular_velocity;
+    return quantity::plain;
+}
+
+std::string required_string(const table_reader& t, const char* key) {
+    if (!t.has(key)) t.fail(key, "required");
+    const std::string v = t.string(key, "");
+    if (v.empty()) t.fail(key, "must not be empty");
+    return v;
+}
+
+void parse(const table_reader& r, panel_spec& p, const sim::model&) {
+    std::vector<file_loc> locs;
+    const auto tables = curve_tables(r, data_curve_key(), locs);
+    std::vector<std::string> xs, ys;
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+        const auto& t = tables[i];
+        curve_spec c;
+        c.loc = locs[i];
+        const std::string file = required_string(t, "file");
+        const std::vector<std::string> cols{required_string(t, "x"), required_string(t, "y")};
+        csv_columns data;
+        try {
+            data = read_data_csv(r.file(), file, p.data_root, cols);
+        } catch (const missing_column& e) {
+            t.fail(e.which() == 0 ? "x" : "y", e.what());
+        } catch (const usage_error& e) {
+            t.fail("file", e.what());
+        }
+        c.points.reserve(data.columns[0].size());
+        for (std::size_t k = 0; k < data.columns[0].size(); ++k) c.points.push_back({data.columns[0][k], data.columns[1][k]});
+        read_curve_look(t, c, int(i));
+        xs.push_back(cols[0]);
+        ys.push_back(cols[1]);
+        p.curves.push_back(std::move(c));
+    }
+    const auto same = [](const std::vector<std::string>& v) {
+        return std::all_of(v.begin(), v.end(), [&](const std::string& s) { return s == v.front(); });
+    };
+    const auto axis = [&](const char* key, const std::vector<std::string>& cols) {
+        const bool one = same(cols);
+        return read_axis(r, key, one ? quantity_of_column(cols.front()) : quantity::plain,
+                         {0.0, 1.0, render::axis_scale::linear, render::tick_kind::automatic, one ? escaped(cols.front()) : ""});
+    };
+    p.x_auto = !axis_has_range(r, "x");
+    p.y_auto = !axis_has_range(r, "y");
+    p.x = axis("x", xs);
+    p.y = axis("y", ys);
+    if (r.has("legend")) p.legend = read_legend(r);
+}
+
+void build(const scene&, const panel_spec& p, render::panel& out, render::figure&) {
+    const bool log_x = p.x.scale == render::axis_scale::log, log_y = p.y.scale == render::axis_scale::log;
+    for (const auto& c : p.curves) {
+        render::line_layer l;
+        l.s = c.stroke;
+        l.legend = c.label;
+        render::polyline pl;
+        pl.reserve(c.points.size());
+        // A log axis cannot show 0 or below: a gap there.
+        for (auto pt : c.points) {
+            if ((log_x && !(pt.x > 0)) || (log_y && !(pt.y > 0))) pt.y = std::numeric_limits<double>::quiet_NaN();
+            pl.push_back(pt);
+        }
+        l.lines.push_back(std::move(pl));
+        out.layers.emplace_back(std::move(l));
+    }
+    fit_ranges(p, out);
+}
+
+}  // namespace
+
+const panel_unit& data_unit() {
+    static const panel_unit u{panel_kind::data, false,
+        {"data", "Columns of CSV files drawn against each other, such as a trajectory written by kyvadlo simulate.",
+         {axis_key("x", "x column", "SI; t, phi, dphi, gamma, dgamma take their units",
+                   "range fitted to the data, label the column's name"),
+          axis_key("y", "y column", "SI; t, phi, dphi, gamma, dgamma take their units",
+                   "range fitted to the data, label the column's name"),
+          legend_key(),
+          data_curve_key()},
+         "[[panel]]\nkind = \"data\"\nx = { range = [0, 2.8], label = \"<i>t</i> [s]\" }\ny = { label = \"<i>φ</i> [rad]\" }\n"
+         "legend = \"top-right\"\n\n[[panel.curve]]\nfile = \"data/simple-120deg.csv\"\nx = \"t\"\ny = \"phi\"\nlabel = \"simulate\"\n",
+         "../tests/references/data-phase-plane.png"},
+        parse, build};
+    return u;
+}
+
+}  // namespace kyvadlo::scene::panels

@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# The data panel end to end: a CSV written by `kyvadlo simulate` gives the picture the
+# time-series panel draws of the same motion; every bad data file and every path out of the
+# scene's folder is refused with exit status 2, the scene's file:line:column and nothing
+# written; --data-root allows another folder.
+#   KYVADLO=build/ci/src/kyvadlo bash tests/cli/test_data_panel.sh
+. "$(dirname "$0")/lib.sh"
+
+s=$tmp/scenes
+mkdir -p "$s" "$tmp/outside"
+
+# --- the same motion two ways: simulate's CSV in a data panel, and a time-series curve
+"$k" simulate --phi0 120deg --t-end 6 --samples 6001 -o "$s/sim.csv" || bad "simulate did not write its CSV"
+common='[scene]
+size = ["12cm", "6cm"]
+[[panel]]
+x = { range = [0, 6], label = "t" }
+y = { range = [-2.2, 2.2], label = "phi" }'
+printf '%s\nkind = "time-series"\n[[panel.curve]]\nquantity = "phi"\nstart = ["120deg", 0]\n' "$common" >"$s/ts.toml"
+printf '%s\nkind = "data"\n[[panel.curve]]\nfile = "sim.csv"\nx = "t"\ny = "phi"\n' "$common" >"$s/from-csv.toml"
+if "$k" render "$s/ts.toml" "$s/from-csv.toml" --style test --format png --dpi 150 -o "$tmp/same" --quiet; then
+    # Both are the closed form, sampled differently (6001 samples against four a pixel): the
+    # antialiased edges may differ a little, nothing more.
+    if "$k" compare "$tmp/same/ts.png" "$tmp/same/from-csv.png" --threshold 16 --max-pixels 0 --max-rms 0.5 >"$tmp/log"; then ok
+    else bad "the data panel's picture of simulate's CSV differs from the time series: $(cat "$tmp/log")"; fi
+else
+    bad "the two scenes of one motion do not render"
+fi
+
+# --- bad data files: exit 2, the message, the place of the key in the scene, nothing written
+# refused NAME KEY EXPECTED [render options...]: renders $s/NAME.toml (a data panel whose curve
+# reads `file`) and checks the error names the line of KEY.
+refused() {
+    local name=$1 key=$2 expected=$3
+    shift 3
+    local rc=0 out=$tmp/out-$name line
+    "$k" render "$s/$name.toml" -o "$out" --format png "$@" >"$tmp/log" 2>&1 || rc=$?
+    line=$(grep -n "^$key = " "$s/$name.toml" | head -1 | cut -d: -f1)
+    if [ "$rc" -ne 2 ]; then bad "$name: exit status $rc, expected 2: $(cat "$tmp/log")"
+    elif ! grep -qF -- "$s/$name.toml:$line:" "$tmp/log"; then bad "$name: the message does not name $name.toml:$line: $(cat "$tmp/log")"
+    elif ! grep -qF -- "$expected" "$tmp/log"; then bad "$name: expected '$expected' in: $(cat "$tmp/log")"
+    elif [ -e "$out/$name.png" ]; then bad "$name: wrote a picture"
+    else ok; fi
+}
+scene() {  # scene NAME FILE [X] [Y]
+    printf '[[panel]]\nkind = "data"\n[[panel.curve]]\nfile = "%s"\nx = "%s"\ny = "%s"\n' "$2" "${3:-t}" "${4:-phi}" >"$s/$1.toml"
+}
+
+scene missing nope.csv
+refused missing file "nope.csv: cannot find the data file"
+
+scene column sim.csv t psi
+refused column y "no column 'psi'; the header has: t, phi, dphi, energy"
+
+# A hostile cell: an escape sequence and far more than a message should quote.
+printf 't,phi\n0,1\n1,\033[31m%s\n' "$(head -c 300 /dev/zero | tr '\0' 'x')" >"$s/cell.csv"
+scene cell cell.csv
+refused cell file "cell.csv:3: column 'phi': '?[31mxxxxxxxxxxxxxxxxxxx...' is not a finite number"
+if grep -q $'\033' "$tmp/log"; then bad "cell: the message quotes the escape character"; else ok; fi
+
+truncate -s $((64 * 1024 * 1024 + 1)) "$s/huge.csv"
+scene huge huge.csv
+refused huge file "67108865 bytes; the data file may have at most 67108864 bytes"
+
+awk 'BEGIN { print "t,phi"; for (i = 0; i <= 2000000; ++i) print i ",0" }' >"$s/rows.csv"
+scene rows rows.csv
+refused rows file "more than 2000000 rows"
+
+: >"$s/empty.csv"
+scene empty empty.csv
+refused empty file "empty.csv: the file is empty"
+
+printf 't,phi,dphi\n' >"$s/header.csv"
+scene header header.csv
+refused header file "header.csv: only a header row"
+
+printf 't,phi\n0,1\n1,2,3\n' >"$s/ragged.csv"
+scene ragged ragged.csv
+refused ragged file "ragged.csv:3: 3 cells where the header has 2 columns"
+
+# --- paths out of the scene's folder
+printf 't,phi\n0,0\n1,1\n' >"$tmp/outside/out.csv"
+scene absolute "$tmp/outside/out.csv"
+refused absolute file "is an absolute path"
+scene parent ../outside/out.csv
+refused parent file "has a '..' component"
+ln -s "$tmp/outside/out.csv" "$s/link.csv"
+scene link link.csv
+refused link file "outside the scene file's folder"
+ln -s "$tmp/outside" "$s/linkdir"
+scene linkdir linkdir/out.csv
+refused linkdir file "outside the scene file's folder"
+# A FIFO would block a reader forever: only regular files are read.
+mkfifo "$s/fifo.csv"
+scene fifo fifo.csv
+refused fifo file "the data file is not a regular file"
+
+# --data-root allows another folder, and only that one.
+for name in parent absolute link linkdir; do
+    if "$k" render "$s/$name.toml" -o "$tmp/allowed" --format png --quiet --data-root "$tmp"; then
+        [ -s "$tmp/allowed/$name.png" ] && ok || bad "$name with --data-root: no picture"
+    else bad "$name with --data-root $tmp: refused"; fi
+done
+refused parent file "outside the --data-root folder" --data-root "$s"
+# A link that stays inside the folder is followed.
+ln -s sim.csv "$s/inside.csv"
+scene inside inside.csv
+if "$k" render "$s/inside.toml" -o "$tmp/inside" --format png --quiet && [ -s "$tmp/inside/inside.png" ]; then ok
+else bad "a link to a file inside the scene's folder is refused"; fi
+
+finish data-panel
