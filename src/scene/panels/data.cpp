@@ -12,6 +12,9 @@ namespace kyvadlo::scene::panels {
 
 namespace {
 
+// Points a data panel keeps, all its curves together (16 bytes each).
+constexpr std::size_t max_panel_points = 8'000'000;
+
 key_decl data_curve_key() {
     return curve_key(
         {{"file", "string", "", "required",
@@ -49,6 +52,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
     std::vector<file_loc> locs;
     const auto tables = curve_tables(r, data_curve_key(), locs);
     std::vector<std::string> xs, ys;
+    std::size_t points = 0;
     for (std::size_t i = 0; i < tables.size(); ++i) {
         const auto& t = tables[i];
         curve_spec c;
@@ -63,6 +67,9 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
         } catch (const usage_error& e) {
             t.fail("file", e.what());
         }
+        points += data.columns[0].size();
+        if (points > max_panel_points)
+            t.fail("file", fmt::format("the panel's curves would hold {} points; at most {} a panel", points, max_panel_points));
         c.points.reserve(data.columns[0].size());
         for (std::size_t k = 0; k < data.columns[0].size(); ++k) c.points.push_back({data.columns[0][k], data.columns[1][k]});
         read_curve_look(t, c, int(i));

@@ -151,7 +151,8 @@ std::size_t sample_count(const scene& sc, const panel_spec& p, const curve_spec&
     const double fastest = std::max({w, std::fabs(c.start[1]), std::fabs(c.start[3])}) * (m.is_double() ? 2 : 1);
     const double periods = (p.x.max - p.x.min) * fastest / (2 * std::numbers::pi);
     const double n = std::max(4 * px, std::min(256 * periods, 16 * px));
-    return std::size_t(std::clamp(n, 200.0, 400000.0));
+    // At most 4e6 samples a panel: its states and points stay within about 200 MB.
+    return std::size_t(std::clamp(n, 200.0, std::max(200.0, std::min(400000.0, 4e6 / double(p.curves.size())))));
 }
 
 struct computed_curve {
