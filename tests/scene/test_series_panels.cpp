@@ -75,9 +75,10 @@ start = ["0.3rad", 0]
     // The closed form in double precision: a few ulps of 0.3, growing with w t up to 44 rad.
     CHECK(worst < 1e-12);
     CHECK(worst_rate < 1e-11);
-    // The y range is fitted to the curves, in whole steps.
-    CHECK(fig.panels[0].y.min == doctest::Approx(-2.0));
-    CHECK(fig.panels[0].y.max == doctest::Approx(2.0));
+    // The y range is fitted to the curves: the rate's amplitude 0.3 w = 1.329 rad/s, widened to
+    // whole steps of 0.5 (about six across).
+    CHECK(fig.panels[0].y.min == doctest::Approx(-1.5));
+    CHECK(fig.panels[0].y.max == doctest::Approx(1.5));
 }
 
 TEST_CASE("time-series: the symplectic method's energy error stays bounded, rk4's grows") {

@@ -43,7 +43,7 @@ bool axis_has_range(const table_reader& r, const char* key) {
 }
 
 namespace {
-// [lo, hi] widened to whole steps of 1, 2 or 5 x 10^k, about five of them across.
+// [lo, hi] widened to whole steps of 1, 2 or 5 x 10^k, about six of them across.
 void round_out(double& lo, double& hi, bool log) {
     if (log) {
         lo = std::pow(10.0, std::floor(std::log10(lo) + 1e-9));
@@ -56,7 +56,7 @@ void round_out(double& lo, double& hi, bool log) {
         lo -= d;
         hi += d;
     }
-    const double raw = (hi - lo) / 5;
+    const double raw = (hi - lo) / 6;
     const double p = std::pow(10.0, std::floor(std::log10(raw)));
     double step = 10 * p;
     for (double m : {1.0, 2.0, 5.0})
