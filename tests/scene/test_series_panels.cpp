@@ -119,6 +119,9 @@ TEST_CASE("time-series: curves that do not fit their model are errors at the key
     CHECK(error_of(head + "quantity = \"energy-error\"\nstart = [1, 0]\nmodel = { kind = \"damped\", c = \"0.3/s\" }\n")
               .find("loses energy by its damping") != std::string::npos);
     CHECK(error_of(head + "start = [1, 0]\nmodel = \"damped\"\n").empty());
+    // Without a y range, a log axis (energy-error's default, or asked for) is fitted, not refused.
+    CHECK(error_of(head + "quantity = \"energy-error\"\nstart = [1, 0]\n").empty());
+    CHECK(error_of("[[panel]]\nkind = \"time-series\"\ny = { scale = \"log\" }\n[[panel.curve]]\nstart = [1, 0]\n").empty());
     CHECK(error_of(head + "start = [1, 0]\nmodel = { kind = \"damped\", c = 0.1 }\nmethod = \"symplectic\"\n")
               .find("series.toml:6:10: [[panel]] 1.curve: method: 'symplectic' does not apply to the curve's damped model") == 0);
     CHECK(error_of(head + "start = [1, 0]\nmethod = \"dopri5\"\nstep = 0.01\n").find("step: a fixed step needs") != std::string::npos);
@@ -147,4 +150,33 @@ start = ["90deg", 0, "90deg", 0]
     // From rest at 90 deg both: E = V = -(m1 + m2) g l1 cos(phi) - m2 g l2 cos(gamma) = 0 J.
     for (const auto& p : e) CHECK(std::fabs(p.y) < 1e-7);
     CHECK(curve(fig, 1).front().y == doctest::Approx(1.5707963267948966));
+}
+
+TEST_CASE("data: a CSV of kyvadlo simulate read into points, a log axis fitted to whole decades") {
+    scene::parse_options o;
+    o.lang = "en";
+    o.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
+    // Parsed as if it lay in scenes/examples/, beside data/simple-120deg.csv (561 rows, t in [0, 2.8] s).
+    const auto sc = scene::parse_scene_text(R"([[panel]]
+kind = "data"
+y = { scale = "log" }
+[[panel.curve]]
+file = "data/simple-120deg.csv"
+x = "t"
+y = "energy"
+)", std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/data-test.toml", o);
+    REQUIRE(sc.panels.at(0).curves.size() == 1);
+    const auto& pts = sc.panels[0].curves[0].points;
+    REQUIRE(pts.size() == 561);
+    CHECK(pts.front().x == 0.0);
+    CHECK(pts.back().x == doctest::Approx(2.8).epsilon(1e-15));
+    // H = v^2/2 - w^2 cos(phi) = -9.8 cos(120 deg) = 4.9 1/s^2 all along the closed form.
+    for (const auto& p : pts) CHECK(p.y == doctest::Approx(4.9).epsilon(1e-12));
+    const auto fig = scene::build_figure(sc);
+    CHECK(fig.panels[0].x.min == 0.0);
+    CHECK(fig.panels[0].x.max == doctest::Approx(3.0));  // steps of 0.5
+    CHECK(fig.panels[0].y.min == doctest::Approx(1.0));  // the decade holding 4.9
+    CHECK(fig.panels[0].y.max == doctest::Approx(10.0));
+    CHECK(fig.panels[0].x.label == "t");
+    CHECK(fig.panels[0].y.label == "energy");
 }

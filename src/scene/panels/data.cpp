@@ -82,8 +82,9 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
     };
     const auto axis = [&](const char* key, const std::vector<std::string>& cols) {
         const bool one = same(cols);
+        // A fitted range replaces [1, 10], which a log axis allows too.
         return read_axis(r, key, one ? quantity_of_column(cols.front()) : quantity::plain,
-                         {0.0, 1.0, render::axis_scale::linear, render::tick_kind::automatic, one ? escaped(cols.front()) : ""});
+                         {1.0, 10.0, render::axis_scale::linear, render::tick_kind::automatic, one ? escaped(cols.front()) : ""});
     };
     p.x_auto = !axis_has_range(r, "x");
     p.y_auto = !axis_has_range(r, "y");

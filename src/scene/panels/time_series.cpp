@@ -135,8 +135,9 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (p.x.max > 1e7) r.fail("x", "at most 1e7 s");
     const bool angles = same && (q == "phi" || q == "gamma"), rates = same && (q == "dphi" || q == "dgamma");
     p.y_auto = !axis_has_range(r, "y");
+    // A fitted range replaces [1, 10], which a log axis allows too.
     p.y = read_axis(r, "y", angles ? quantity::angle : rates ? quantity::angular_velocity : quantity::plain,
-                    {-1.0, 1.0, q == "energy-error" ? render::axis_scale::log : render::axis_scale::linear, render::tick_kind::automatic,
+                    {1.0, 10.0, q == "energy-error" ? render::axis_scale::log : render::axis_scale::linear, render::tick_kind::automatic,
                      same ? y_label(q, p.curves.front().model.is_double(), r.lang()) : ""});
     if (r.has("legend")) p.legend = read_legend(r);
 }
