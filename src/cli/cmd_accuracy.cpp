@@ -9,7 +9,7 @@
 #include "render/surface.hpp"
 #include "scene/animate.hpp"
 #include "scene/build_figure.hpp"
-#include "scene/panels/time_series.hpp"
+#include "scene/panels/panel_unit.hpp"
 #include "scene/scene.hpp"
 #include "sim/exact_simple.hpp"
 #include "sim/sim_log.hpp"
@@ -315,14 +315,6 @@ void run_accuracy(const accuracy_args& a) {
     fmt::print("Written: {0}/accuracy.csv, {0}/accuracy.md, {0}/work-precision.svg, {0}/work-precision.png\n", out.string());
 }
 
-// The unit of a time series' quantity, for its error.
-std::string unit_of_quantity(const std::string& q, bool double_model) {
-    if (q == "phi" || q == "gamma") return "rad";
-    if (q == "dphi" || q == "dgamma") return "rad/s";
-    if (q == "energy") return double_model ? "J" : "1/s²";
-    return "relative";
-}
-
 // What each scene computes: the methods and tolerances its trajectories used, their largest
 // estimated error in radians and in pixels at the scene's output size, and the time.
 struct scenes_args {
@@ -386,15 +378,16 @@ void run_scenes_report(const scenes_args& a) {
         // A time series draws more than angles (rates, the energy, its relative error): each
         // curve's own row gives the estimated error of what it draws, in the quantity's units.
         for (std::size_t i = 0; i < sc.panels.size(); ++i) {
-            if (sc.panels[i].kind != scene::panel_kind::time_series) continue;
-            const auto curves = scene::panels::time_series_report(sc, sc.panels[i]);
+            const auto& unit = scene::unit_of(sc.panels[i].kind);
+            if (!unit.curve_reports) continue;
+            const auto curves = unit.curve_reports(sc, sc.panels[i]);
             for (std::size_t k = 0; k < curves.size(); ++k) {
                 const auto& c = curves[k];
                 const std::string m = c.used == sim::method::exact ? std::string("exact")
                                       : c.tol > 0                 ? fmt::format("{} {:g}", sim::to_string(c.used), c.tol)
                                                                   : fmt::format("{} h = {:.3g} s", sim::to_string(c.used), c.step);
                 fmt::print("| {} panel {} curve {}: {} | | {} | 1, {} | {:.1e} ({}) | | |\n", sc.name, i + 1, k + 1, c.quantity, m, c.samples,
-                           c.error, unit_of_quantity(c.quantity, sc.panels[i].curves[k].model.is_double()));
+                           c.error, c.unit);
             }
         }
     }

@@ -7,7 +7,10 @@
 #include "scene/panels/animation_panel.hpp"
 #include "scene/scene.hpp"
 #include "scene/toml_reader.hpp"
+#include "sim/integrate.hpp"
 
+#include <cstddef>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -20,6 +23,17 @@ struct row_shards {
     long (*columns)(const panel_spec& p);
     // The values of rows [r0, r1), row-major.
     std::vector<double> (*compute)(const scene& sc, const panel_spec& p, long r0, long r1);
+};
+
+// What one curve of a panel was computed with and how far its drawn quantity may be off
+// (kyvadlo bench scenes).
+struct curve_report {
+    std::string quantity;  // what the curve draws ("phi", "energy-error", ...)
+    std::string unit;      // of the error: "rad", "rad/s", "J", "relative", ...
+    sim::method used = sim::method::automatic;
+    double tol = 0, step = 0;
+    std::size_t samples = 0;
+    double error = 0;      // estimated largest error of the quantity, in `unit`
 };
 
 struct panel_unit {
@@ -48,6 +62,9 @@ struct panel_unit {
     double (*curves)(const panel_spec& p) = nullptr;
     // Cells of a grid of integrated starts, for the scene's limit; nullptr: none.
     double (*grid_cells)(const panel_spec& p) = nullptr;
+    // Each curve computed again with its error estimate on, where curves draw more than
+    // angles (sim_log's records cover angles); nullptr: none.
+    std::vector<curve_report> (*curve_reports)(const scene& sc, const panel_spec& p) = nullptr;
     // How the panel's work is sharded; nullptr: the panel is one piece.
     const row_shards* shards = nullptr;
 };

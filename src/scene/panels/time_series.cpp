@@ -227,19 +227,28 @@ double steps(const scene&, const panel_spec& p) {
     return total;
 }
 
-}  // namespace
+// The unit of a quantity's error.
+std::string unit_of_quantity(const std::string& q, bool double_model) {
+    if (q == "phi" || q == "gamma") return "rad";
+    if (q == "dphi" || q == "dgamma") return "rad/s";
+    if (q == "energy") return double_model ? "J" : "1/s²";
+    return "relative";
+}
 
-std::vector<series_curve_report> time_series_report(const scene& sc, const panel_spec& p) {
-    std::vector<series_curve_report> out;
+std::vector<curve_report> reports(const scene& sc, const panel_spec& p) {
+    std::vector<curve_report> out;
     for (const auto& c : p.curves) {
         const auto cc = compute(sc, p, c, true);
-        out.push_back({c.quantity, c.label, cc.tr.used, cc.tr.tol, cc.tr.step, cc.tr.t.size(), cc.error});
+        out.push_back({c.quantity, unit_of_quantity(c.quantity, c.model.is_double()), cc.tr.used, cc.tr.tol, cc.tr.step, cc.tr.t.size(), cc.error});
     }
     return out;
 }
 
+}  // namespace
+
 const panel_unit& time_series_unit() {
-    static const panel_unit u{panel_kind::time_series, false,
+    static const panel_unit unit = [] {
+        panel_unit u{panel_kind::time_series, false,
         {"time-series", "Quantities of motions against time: φ, φ̇, γ, γ̇, the energy or its relative error, each curve its own start, "
                         "model and method.",
          {series_x_key(), series_y_key(), legend_key(), series_curve_key()},
@@ -249,7 +258,10 @@ const panel_unit& time_series_unit() {
          "step = \"5ms\"\ntol = 1e-9\nlabel = \"damped\"\ncolor = \"red\"\ndash = \"dashed\"\nwidth = 1\n",
          "../tests/references/phi-linear-vs-nonlinear.png"},
         parse, build, steps};
-    return u;
+        u.curve_reports = reports;
+        return u;
+    }();
+    return unit;
 }
 
 }  // namespace kyvadlo::scene::panels
