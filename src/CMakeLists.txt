@@ -47,6 +47,7 @@ add_library(kyvadlo_render STATIC
   render/contour.cpp
   render/draw_fields.cpp
   render/draw_figure.cpp
+  render/draw_annotations.cpp
   render/draw_legend.cpp
   render/draw_strokes.cpp
   render/raster_squares.cpp
@@ -76,12 +77,15 @@ add_library(kyvadlo_scene STATIC
   scene/explain.cpp
   scene/keys.cpp
   scene/limits.cpp
+  scene/panel_letters.cpp
   scene/render_scene.cpp
   scene/scene_parse.cpp
   scene/shards.cpp
   scene/style_file.cpp
   scene/toml_reader.cpp
   scene/panels/animation_panel.cpp
+  scene/panels/approximation_curves.cpp
+  scene/panels/annotations.cpp
   scene/panels/common.cpp
   scene/panels/curve_style.cpp
   scene/panels/registry.cpp

@@ -146,8 +146,10 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     for (const auto& j : jobs)
         if (j.failure) std::rethrow_exception(j.failure);
     throw_if_interrupted();
-    for (const auto& j : jobs)
+    for (const auto& j : jobs) {
+        for (const auto& w : j.report.warnings) fmt::print(stderr, "warning: {}\n", w);
         for (const auto& n : j.report.notes) fmt::print(stderr, "note: {}\n", n);
+    }
     if (a.quiet) return;
     std::size_t n_files = 0;
     for (const auto& j : jobs)

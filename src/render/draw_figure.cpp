@@ -153,11 +153,14 @@ void draw_layer(cairo_t* cr, const transform& tr, const fill_layer& f, const sty
     cairo_fill(cr);
 }
 
+void draw_layer(cairo_t* cr, const transform& tr, const arrow_layer& a, const style& st) { draw_arrow(cr, tr, a, st); }
+void draw_layer(cairo_t* cr, const transform& tr, const span_layer& s, const style& st) { draw_span(cr, tr, s, st); }
+
 void draw_layer(cairo_t* cr, const transform& tr, const text_layer& t, const style& st) {
     font f = body_font(st);
     if (t.size_pt > 0) f.size_pt = t.size_pt;
     const point q = tr(t.at);
-    draw_text(cr, t.markup, f, st.foreground, q.x, q.y, t.anchor_x, t.anchor_y, 0.0,
+    draw_text(cr, t.markup, f, t.c.value_or(st.foreground), q.x, q.y, t.anchor_x, t.anchor_y, 0.0,
               t.boxed ? st.background : color{0, 0, 0, 0});
 }
 
@@ -246,7 +249,10 @@ rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     const double gap = 0.35 * st.tick_font_size_pt;
     const double xlabel_h = p.x.label.empty() || !p.frame ? 0 : measure_text(cr, p.x.label, bf).height + gap;
     const double ylabel_h = p.y.label.empty() || !p.frame ? 0 : measure_text(cr, p.y.label, bf).height + gap;
-    const double title_h = p.title.empty() ? 0 : measure_text(cr, p.title, title_font(st)).height + gap;
+    // A panel letter shares the title's line, at the left.
+    const double title_h = p.title.empty() && p.letter.empty()
+                               ? 0
+                               : measure_text(cr, p.title.empty() ? p.letter : p.title, title_font(st)).height + gap;
     // Half a tick label's width of room on the right, so the last x label is not clipped.
     const double right_pad = xt.empty() ? 2 : 0.5 * measure_text(cr, xt.back().label, tf).width + 2;
     rect plot{outer.x + ylabel_h + ytick_w + gap, outer.y + title_h + 0.5 * st.tick_font_size_pt,
@@ -328,6 +334,7 @@ rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
                   1.5707963267948966);
     if (!p.title.empty())
         draw_text(cr, p.title, title_font(st), st.foreground, plot.x + 0.5 * plot.w, outer.y, 0.5, 0.0);
+    if (!p.letter.empty()) draw_text(cr, p.letter, title_font(st), st.foreground, outer.x, outer.y, 0.0, 0.0);
     if (heat) draw_colorbar(cr, plot, *heat, st);
     if (!has_moving_layers(p)) draw_legend(cr, p, plot, st);
     return plot;
@@ -354,9 +361,10 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
         }
         layout.plots.push_back({});
         rect area = outer;
-        if (!p.title.empty()) {
-            draw_text(cr, p.title, title_font(st), st.foreground, outer.x + 0.5 * outer.w, outer.y, 0.5, 0.0);
-            const double th = measure_text(cr, p.title, title_font(st)).height + 0.5 * st.font_size_pt;
+        if (!p.letter.empty()) draw_text(cr, p.letter, title_font(st), st.foreground, outer.x, outer.y, 0.0, 0.0);
+        if (!p.title.empty() || !p.letter.empty()) {
+            if (!p.title.empty()) draw_text(cr, p.title, title_font(st), st.foreground, outer.x + 0.5 * outer.w, outer.y, 0.5, 0.0);
+            const double th = measure_text(cr, p.title.empty() ? p.letter : p.title, title_font(st)).height + 0.5 * st.font_size_pt;
             area.y += th;
             area.h -= th;
         }

@@ -66,6 +66,10 @@ void draw_colorbar(cairo_t* cr, const rect& plot, const heatmap_layer& h, const 
 double colorbar_width(cairo_t* cr, const heatmap_layer& h, const style& st);
 void draw_streamlines(cairo_t* cr, const transform& tr, const streamline_layer& s, const style& st);
 
+// Annotations: an arrow between two data points; a reference line or band across the plot.
+void draw_arrow(cairo_t* cr, const transform& tr, const arrow_layer& a, const style& st);
+void draw_span(cairo_t* cr, const transform& tr, const span_layer& s, const style& st);
+
 void draw_surface3d(cairo_t* cr, const surface_layer& s, const rect& area, const style& st);
 void draw_rig(cairo_t* cr, const rig_layer& r, const rect& area, const style& st);
 

@@ -4,6 +4,7 @@
 
 #include "render/color.hpp"
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -105,6 +106,28 @@ struct text_layer {
     double anchor_x = 0.5, anchor_y = 0.5;
     double size_pt = 0;  // 0: the style's font size
     bool boxed = false;  // white box behind (inline contour labels)
+    std::optional<color> c;  // unset: the style's foreground
+};
+
+// An arrow in data coordinates, its head at `to`; the text (if any) at its tail, anchored at
+// (anchor_x, anchor_y) of its box, or, unset, on the side away from the arrow.
+struct arrow_layer {
+    point from, to;
+    stroke s;
+    std::string markup;
+    std::optional<std::array<double, 2>> anchor;
+};
+
+// A reference line at x = lo (vertical) or y = lo across the whole plot, or with lo < hi a
+// band between the two values filled with `fill`. The label (if any) sits inside the plot at
+// the line's top (vertical) or right end, or at the band's top left.
+struct span_layer {
+    bool vertical = false;
+    double lo = 0, hi = 0;
+    stroke s;          // the line
+    color fill{0.5, 0.5, 0.5, 0.2};  // the band
+    std::string markup;
+    std::string legend;  // a line's entry in the legend; empty: none
 };
 
 // A 3-D surface z(x, y) with shading, a mesh, an axes box and an optional cutting plane.
@@ -132,7 +155,7 @@ struct rig_layer {
 };
 
 using layer = std::variant<line_layer, contour_layer, quiver_layer, fill_layer, text_layer,
-                           heatmap_layer, streamline_layer, surface_layer, rig_layer>;
+                           heatmap_layer, streamline_layer, surface_layer, rig_layer, arrow_layer, span_layer>;
 
 struct panel {
     // Position within the figure as fractions of its inner area: x, y from the top left.
@@ -142,6 +165,7 @@ struct panel {
     bool equal_aspect = false;  // one data unit the same length in x and y
     bool frame = true;          // false: data coordinates without frame, ticks, grid or labels
     std::string title;          // markup
+    std::string letter;         // "(a)", ... at the panel's top left; empty: none
     enum class legend_pos { none, top_left, top_right, bottom_left, bottom_right, outside_right } legend = legend_pos::none;
     std::vector<layer> layers;
     // Animations: the layers from this index on move from frame to frame. They are drawn after
@@ -156,6 +180,9 @@ struct figure {
     // Not drawn: what the builder has to say about the figure (a chaotic motion's
     // predictability horizon, ...), printed by the command line.
     std::vector<std::string> notes;
+    // Not drawn: what in the scene did not come out as asked ("FILE:LINE:COLUMN: ..."), printed
+    // by the command line as warnings.
+    std::vector<std::string> warnings;
 };
 
 }  // namespace kyvadlo::render

@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "scene/panels/annotations.hpp"
 #include "scene/panels/panel_unit.hpp"
+#include "scene/panel_letters.hpp"
 
 #include <fmt/format.h>
 
@@ -29,6 +31,15 @@ int samples_for(const scene& sc, const panel_spec& p) {
     return std::clamp(int(sc.width_pt * p.position[2] / 0.75), 100, 4000);
 }
 
+bool has_legend_entry(const render::panel& out) {
+    for (const auto& l : out.layers) {
+        if (const auto* ll = std::get_if<render::line_layer>(&l); ll && !ll->legend.empty()) return true;
+        if (const auto* cl = std::get_if<render::contour_layer>(&l); cl && !cl->legend.empty()) return true;
+        if (const auto* sl = std::get_if<render::span_layer>(&l); sl && !sl->legend.empty()) return true;
+    }
+    return false;
+}
+
 }  // namespace detail
 
 render::figure build_figure(const scene& sc) {
@@ -42,7 +53,17 @@ render::figure build_figure(const scene& sc) {
         if (!unit.build)
             throw usage_error(fmt::format("{}: an animation panel is drawn frame by frame (render the scene as a video)", p.loc.str()));
         unit.build(sc, p, out, fig);
+        panels::add_annotations(p, out, fig);
+        if (p.legend != render::panel::legend_pos::none && !has_legend_entry(out))
+            fig.warnings.push_back(fmt::format("{}: legend: the panel has no labelled curve, so no legend is drawn (give its curves a label)",
+                                               p.legend_loc.str()));
         fig.panels.push_back(std::move(out));
+    }
+    if (sc.panel_letters) {
+        std::vector<std::array<double, 4>> boxes;
+        for (const auto& p : sc.panels) boxes.push_back(p.position);
+        const auto letters = panel_letters(boxes);
+        for (std::size_t i = 0; i < fig.panels.size(); ++i) fig.panels[i].letter = letters[i];
     }
     return fig;
 }

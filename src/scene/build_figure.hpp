@@ -20,6 +20,8 @@ render::panel frame_of(const panel_spec& p);  // position, axes, title, legend
 void build_flip_map(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig);
 // Samples along the x axis for curves of this panel: about one per 0.75 pt of its width.
 int samples_for(const scene& sc, const panel_spec& p);
+// Whether a legend of the panel would have an entry.
+bool has_legend_entry(const render::panel& out);
 }  // namespace detail
 
 }  // namespace kyvadlo::scene

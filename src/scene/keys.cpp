@@ -26,7 +26,9 @@ const table_decl& scene_table() {
           "the page size of a figure (an animation's page is its video frame)"},
          {"dpi", "resolution", "dpi", "300", "10 to 2400", "the PNG's resolution; --dpi replaces it"},
          {"formats", "array of strings", "", "[\"svg\", \"pdf\", \"png\"]", "svg, pdf, png, ps, eps",
-          "what render writes; --format replaces it"}}};
+          "what render writes; --format replaces it"},
+         {"panel_letters", "boolean", "", "false", "figures only",
+          "(a), (b), ... at each panel's top left, in reading order (by top, then left)"}}};
     return t;
 }
 

@@ -59,6 +59,7 @@ render_report render_scene(const scene& sc, const render_request& req) {
     }
     write_files_atomic(out);
     rep.notes = fig.notes;
+    rep.warnings = fig.warnings;
     rep.build_seconds = std::chrono::duration<double>(t1 - t0).count();
     rep.draw_seconds = std::chrono::duration<double>(clock::now() - t1).count();
     return rep;

@@ -25,6 +25,7 @@ struct render_report {
     double build_seconds = 0;   // simulation and figure description
     double draw_seconds = 0;    // drawing and encoding all formats
     std::vector<std::string> notes;  // what the figure's builder reports (render::figure::notes)
+    std::vector<std::string> warnings;  // what did not come out as the scene asked (render::figure::warnings)
 };
 
 render_report render_scene(const scene& sc, const render_request& req);

@@ -5,9 +5,12 @@
 #include "scene/limits.hpp"
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "render/figure.hpp"
 #include "render/style.hpp"
 #include "render/surface.hpp"
+#include "scene/panels/annotations.hpp"
+#include "scene/panels/curve_style.hpp"
 #include "sim/params.hpp"
 
 #include <array>
@@ -54,6 +57,7 @@ struct axis_spec {
     render::axis_scale scale = render::axis_scale::linear;
     render::tick_kind ticks = render::tick_kind::automatic;
     std::string label;
+    kyvadlo::quantity q = kyvadlo::quantity::plain;  // the units its values are written in
 };
 
 struct panel_spec {
@@ -63,12 +67,18 @@ struct panel_spec {
     std::string title;
     axis_spec x, y;
     render::panel::legend_pos legend = render::panel::legend_pos::none;
+    file_loc legend_loc;                    // where `legend` is set, for the warning when nothing is labelled
+    std::vector<panels::annotation> annotations;
+    // The panel's curves' styles by series index (phase portraits: one a trajectory, the starts'
+    // first); a curve beyond them takes the style's defaults.
+    std::vector<panels::curve_style> curves;
     // phase portraits
     bool trajectories = false;              // false: level curves of the energy
     std::vector<double> levels;             // energy levels (1/s^2); empty: level_count even levels
     int level_count = 12;
     std::vector<std::array<double, 2>> starts;  // (phi0, dphi0) of trajectories
-    double duration = 10;                   // s, of each trajectory
+    double duration = 10;                   // s, of each trajectory without its own
+    std::vector<double> durations;          // s, of each trajectory (as starts)
     bool separatrix = false;                // highlight H = w^2
     int arrows = 0;                         // arrows per curve
     std::string field = "none";             // none | quiver | streamlines: the vector field
@@ -118,6 +128,7 @@ struct scene {
     std::vector<render::format> formats{render::format::svg, render::format::pdf, render::format::png};
     sim::model model;
     std::vector<panel_spec> panels;
+    bool panel_letters = false;  // (a), (b), ... at each panel's top left, in reading order
     bool animation = false;  // a [video] table makes the scene an animation
     video_spec video;
 };

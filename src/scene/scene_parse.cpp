@@ -62,6 +62,9 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
     p.x = panels::default_x(m);
     p.y = panels::default_y(m);
     unit->parse(r, p, m);
+    // Annotations are read here for every kind that declares them, in its axes' units.
+    if (find_key(unit->decl.keys, "annotation")) p.annotations = panels::read_annotations(r, p);
+    if (const auto* n = t.get("legend")) p.legend_loc = location_of(file, *n);
     return p;
 }
 
@@ -96,6 +99,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
 
     std::string style_name = "thesis";
     file_loc style_loc = top.where("scene");
+    file_loc letters_loc;
     if (auto s = top.table("scene", key_names(scene_table().keys))) {
         sc.name = s->string("name", sc.name);
         // The name becomes file names (NAME.png, NAME.frame-000000.diff.png): it must fit the file system.
@@ -103,6 +107,8 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
             std::any_of(sc.name.begin(), sc.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
             s->fail("name", "a plain file name of 1 to 200 bytes (no '/', no leading '.', no control characters)");
         sc.title = s->text("title", "");
+        sc.panel_letters = s->boolean("panel_letters", false);
+        if (sc.panel_letters) letters_loc = s->where("panel_letters");
         style_name = s->string("style", style_name);
         if (s->has("style")) style_loc = s->where("style");
         if (s->has("size")) {
@@ -204,6 +210,9 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
                                           animated ? "an animation panel needs a [video] table in the scene"
                                                    : "a figure panel cannot be part of an animation (a scene with [video])"));
     }
+    if (sc.panel_letters && sc.animation)
+        throw usage_error(fmt::format("{}: [scene]: panel_letters: label a figure's panels; an animation (a scene with [video]) has none",
+                                      letters_loc.str()));
     check_scene_limits(sc, opt.limits);
     return sc;
 }

@@ -32,11 +32,17 @@ scene::parse_options opts() {
 }
 
 // Declared keys by table: "top", "scene", ..., a panel kind, and "KIND.x" for a sub-table.
+// The annotation tables are one declaration shared by every kind with axes (its parse is one
+// for all of them): their keys count as one table, "annotation".
 using key_sets = std::map<std::string, std::set<std::string>>;
+
+std::string pooled(const std::string& table) {
+    return table.ends_with(".annotation") ? std::string("annotation") : table;
+}
 
 void declare(key_sets& d, const std::string& table, const std::vector<scene::key_decl>& keys) {
     for (const auto& k : keys) {
-        d[table].insert(k.name);
+        d[pooled(table)].insert(k.name);
         if (!k.keys.empty()) declare(d, table + "." + k.name, k.keys);
     }
 }
@@ -83,7 +89,7 @@ key_sets looked_up(const std::string& text, const std::string& name) {
         } else {
             FAIL("a reader with an unexpected context: " << context);
         }
-        seen[table].insert(key);
+        seen[pooled(table)].insert(key);
     }
     return seen;
 }

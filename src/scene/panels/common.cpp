@@ -172,18 +172,6 @@ std::string approximation_legend(const std::string& name, const std::string& lan
     return cs ? it->second.first : it->second.second;
 }
 
-// Markers for the k-th approximation: a different shape each, about 12 along the curve,
-// staggered so that curves that meet do not stack their markers.
-void set_period_markers(render::line_layer& l, const panel_spec& p, int k, std::size_t n_points) {
-    if (!p.markers) return;
-    static constexpr render::marker_kind kinds[] = {render::marker_kind::circle, render::marker_kind::square,
-                                                    render::marker_kind::triangle, render::marker_kind::diamond};
-    l.marker = kinds[std::size_t(k) % 4];
-    l.marker_every = std::max(1, int(n_points / 12));
-    l.marker_size_pt = 3.6;
-    l.marker_first = (k % 4) * l.marker_every / 4;
-}
-
 // Amplitudes across the x axis; the first sample is moved off 0 where the curve needs it.
 std::vector<double> amplitudes(const scene& sc, const panel_spec& p) {
     const int n = detail::samples_for(sc, p);
@@ -268,6 +256,7 @@ void check_markup_at(const table_reader& r, std::string_view key, const std::str
 axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q, axis_spec def) {
     static const auto keys = key_names(axis_key("x", "", "", "").keys);
     auto t = panel.table(key, keys);
+    def.q = q;
     if (!t) return def;
     axis_spec a = def;
     if (t->has("range")) {

@@ -61,9 +61,6 @@ double motion_steps(const scene& sc, const panel_spec& p);
 const sim::period_approximation& find_approximation(const std::string& name);
 // An approximation's legend text in the scene's language.
 std::string approximation_legend(const std::string& name, const std::string& lang);
-// Markers for the k-th approximation: a different shape each, about 12 along the curve,
-// staggered so that curves that meet do not stack their markers (with `markers`).
-void set_period_markers(render::line_layer& l, const panel_spec& p, int k, std::size_t n_points);
 // Amplitudes across the x axis, about one per 0.75 pt; the first moved off 0.
 std::vector<double> amplitudes(const scene& sc, const panel_spec& p);
 

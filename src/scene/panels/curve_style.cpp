@@ -1,6 +1,7 @@
 #include "scene/panels/curve_style.hpp"
 
 #include "scene/panels/common.hpp"
+#include "scene/toml_reader.hpp"
 
 #include <utility>
 

@@ -7,11 +7,14 @@
 #include "render/figure.hpp"
 #include "render/style.hpp"
 #include "scene/keys.hpp"
-#include "scene/toml_reader.hpp"
 
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace kyvadlo::scene {
+class table_reader;
+}
 
 namespace kyvadlo::scene::panels {
 

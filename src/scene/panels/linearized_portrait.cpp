@@ -114,7 +114,7 @@ const panel_unit& linearized_portrait_unit() {
     static const panel_unit u{panel_kind::linearized_portrait, false,
         {"linearized-portrait",
          "The simple or damped model linearised about each equilibrium φ = kπ, each in its own band of the φ axis (Figures 4.5, 4.6).",
-         {x_phase_key(), y_phase_key(), {"arrows", "integer", "", "1", "0 to 20", "arrows a curve"}},
+         {x_phase_key(), y_phase_key(), annotation_key(), {"arrows", "integer", "", "1", "0 to 20", "arrows a curve"}},
          "[[panel]]\nkind = \"linearized-portrait\"\nx = { range = [\"-3pi\", \"3pi\"], ticks = \"pi\" }\ny = { range = [-8, 8] }\n",
          "../tests/references/fig-4-5.png"},
         parse, build, nullptr, x_axis_pixels_per_radian};

@@ -53,7 +53,7 @@ const panel_unit& lyapunov_convergence_unit() {
         {"lyapunov-convergence",
          "The running Lyapunov exponent of both methods (variational equations, two nearby trajectories) against time, for one "
          "start of the double pendulum from rest.",
-         {axis_key("x", "time", "s", "range [-3.5, 3.5], label φ: give the time range"),
+         {annotation_key(), axis_key("x", "time", "s", "range [-3.5, 3.5], label φ: give the time range"),
           axis_key("y", "exponent", "1/s", "range [-3ω, 3ω], label v: give the exponents' range"),
           {"phi", "angle", "rad", "2 rad", "-10 to 10 rad", "the upper arm's start, from rest"},
           {"gamma", "angle", "rad", "2 rad", "-10 to 10 rad", "the lower arm's start, from rest"},

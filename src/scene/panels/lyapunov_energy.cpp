@@ -54,7 +54,7 @@ const panel_unit& lyapunov_energy_unit() {
     static const panel_unit u{panel_kind::lyapunov_energy, false,
         {"lyapunov-energy",
          "The double pendulum's largest Lyapunov exponent against the energy, the orbits started from φ = γ = 0 with φ̇ = γ̇.",
-         {axis_key("x", "energy", "J", "range [-3.5, 3.5], label φ: give the energy range"),
+         {annotation_key(), axis_key("x", "energy", "J", "range [-3.5, 3.5], label φ: give the energy range"),
           axis_key("y", "exponent", "1/s", "range [-3ω, 3ω], label v: give the exponents' range"),
           {"energies", "[min, max] of numbers", "J", "required", "min < max, each within ±1e12", "the energy range"},
           {"count", "integer", "", "24", "1 to 1000", "energies in that range"},

@@ -1,5 +1,6 @@
 #include "scene/panels/period_errors.hpp"
 
+#include "scene/panels/approximation_curves.hpp"
 #include "scene/panels/common.hpp"
 
 #include <cmath>
@@ -9,38 +10,19 @@ namespace kyvadlo::scene::panels {
 
 namespace {
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    p.x = read_axis(r, "x", quantity::angle, period_x());
-    p.y = read_axis(r, "y", quantity::plain, period_y());
-    if (r.has("legend")) p.legend = read_legend(r);
-    read_approximations(r, p);
+    read_period_panel(r, p, m, quantity::plain);
     p.exact = false;
-    p.markers = r.boolean("markers", false);
-    if (p.x.max >= 3.14159265358979) r.fail("x", "amplitudes must stay below 180 deg");
-    if (p.x.min < 0) r.fail("x", "amplitudes must be >= 0");
-    if (m.kind != sim::model_kind::simple) r.fail("kind", "period panels need the simple model");
 }
 
 // Each approximation's relative error against the exact period; its magnitude on a log axis.
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    const auto amp = amplitudes(sc, p);
     const bool log = p.y.scale == render::axis_scale::log;
-    int series = 1;  // series 0 is the exact T in the period figure: keep the same styles
-    for (const auto& name : p.approximations) {
-        const auto& ap = find_approximation(name);
-        render::line_layer l;
-        l.s.series = series++;
-        l.legend = approximation_legend(name, sc.lang);
-        render::polyline pl;
-        for (double a : amp) {
-            const double exact = sim::period_ratio_exact(a);
-            const double e = (ap.ratio(a) - exact) / exact;
-            // On a log axis the magnitude; zero crossings become gaps, not -infinity.
-            pl.push_back({a, log ? (std::fabs(e) > 0 ? std::fabs(e) : std::numeric_limits<double>::quiet_NaN()) : e});
-        }
-        l.lines.push_back(std::move(pl));
-        set_period_markers(l, p, std::max(0, l.s.series - 1), amp.size());
-        out.layers.emplace_back(std::move(l));
-    }
+    add_approximation_curves(sc, p, amplitudes(sc, p), [log](double (*ratio)(double), double a) {
+        const double exact = sim::period_ratio_exact(a);
+        const double e = (ratio(a) - exact) / exact;
+        // On a log axis the magnitude; zero crossings become gaps, not -infinity.
+        return log ? (std::fabs(e) > 0 ? std::fabs(e) : std::numeric_limits<double>::quiet_NaN()) : e;
+    }, out);
 }
 }  // namespace
 
@@ -50,7 +32,8 @@ const panel_unit& period_errors_unit() {
          {period_x_key(), axis_key("y", "relative error", "", "range [0, 1], no label; scale = \"log\" suits errors"),
           approximations_key(),
           legend_key(),
-          markers_key()},
+          markers_key(),
+          annotation_key()},
          "[[panel]]\nkind = \"period-errors\"\napproximations = [\"bernoulli\", \"lima-arun\", \"kidd-fogg\"]\n"
          "x = { range = [\"1deg\", \"150deg\"], ticks = \"degrees\" }\ny = { range = [1e-7, 1], scale = \"log\", label = \"relative error\" }\n"
          "legend = \"bottom-right\"\n",

@@ -1,5 +1,6 @@
 #include "scene/panels/period_trace.hpp"
 
+#include "scene/panels/approximation_curves.hpp"
 #include "scene/panels/common.hpp"
 #include "sim/period.hpp"
 
@@ -16,18 +17,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.y = read_axis(r, "y", quantity::plain, p.y);
     if (r.has("legend")) p.legend = read_legend(r);
     p.sweep = read_sweep(r);
-    std::vector<std::string> names;
-    for (const auto& a : sim::period_approximations()) names.emplace_back(a.name);
-    if (const auto* n = r.node("approximations"); n && n->as_array()) {
-        for (const auto& e : *n->as_array()) {
-            const std::string a(e.value_or(std::string_view{}));
-            if (std::find(names.begin(), names.end(), a) == names.end())
-                r.fail_at(e, "approximations", fmt::format("unknown approximation '{}'; allowed: {}", a, fmt::join(names, ", ")));
-            p.approximations.push_back(a);
-        }
-    } else {
-        p.approximations = {"T0", "lima-arun", "bernoulli"};
-    }
+    read_approximations(r, p);
     if (m.kind != sim::model_kind::simple) r.fail("kind", "the period trace needs the simple model");
 }
 
@@ -41,9 +31,9 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
     out.fixed_layers = 0;
     const double n = double(std::max<std::size_t>(1, f.times.size() - 1));
     const double a_now = p.sweep[0] + (p.sweep[1] - p.sweep[0]) * double(f.k) / n;
-    auto trace = [&](auto ratio, int series, const std::string& legend) {
+    auto trace = [&](auto ratio, const render::stroke& s, const std::string& legend) {
         render::line_layer l;
-        l.s.series = series;
+        l.s = s;
         l.legend = legend;
         render::polyline pl;
         for (int i = 0; i <= 400; ++i) {
@@ -56,15 +46,14 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
         dot.line = false;
         dot.marker = render::marker_kind::circle;
         dot.marker_size_pt = 4 * st.line_width_pt;
-        dot.s.series = series;
+        dot.s = s;
         dot.lines.push_back({{a_now, ratio(a_now)}});
         out.layers.emplace_back(std::move(dot));
     };
-    trace([](double a) { return sim::period_ratio_exact(a); }, 0, "<i>T</i>/<i>T</i><sub>0</sub>");
-    int series = 1;
+    trace([](double a) { return sim::period_ratio_exact(a); }, solid(0), "<i>T</i>/<i>T</i><sub>0</sub>");
+    // Each approximation with the look it has in the period figures.
     for (const auto& name : p.approximations)
-        for (const auto& ap : sim::period_approximations())
-            if (ap.name == name) trace(ap.ratio, series++, std::string(ap.label));
+        trace(find_approximation(name).ratio, look_of(name, st).s, approximation_legend(name, f.sc.lang));
 }
 
 }  // namespace
@@ -74,8 +63,7 @@ const panel_unit& period_trace_unit() {
         {"period-trace", "Animation: T/T0 and its approximations traced as the amplitude sweeps, with the pendulum at the current amplitude.",
          {axis_key("x", "amplitude", "rad", "range [-3.5, 3.5], label φ: give an amplitude range such as [\"0deg\", \"180deg\"]"),
           axis_key("y", "period ratio", "", "range [-3ω, 3ω], label v: give the ratios' range"),
-          {"approximations", "array of names", "", "[\"T0\", \"lima-arun\", \"bernoulli\"]", "the names in numerics.md",
-           "which approximations are traced"},
+          approximations_key(),
           sweep_key("required", "0 < from < to < 180°", "the amplitudes swept over the video"),
           legend_key()},
          "[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"period-trace\"\nsweep = [\"1deg\", \"170deg\"]\n"

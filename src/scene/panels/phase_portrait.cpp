@@ -2,7 +2,9 @@
 
 #include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
+#include "scene/panels/annotations.hpp"
 #include "scene/panels/common.hpp"
+#include "scene/panels/curve_style.hpp"
 #include "sim/simulate.hpp"
 
 #include <algorithm>
@@ -13,6 +15,48 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+key_decl trajectory_key() {
+    key_decl k{"trajectory", "array of tables", "", "none", "[[panel.trajectory]] tables; with curves = \"trajectories\"",
+               "a trajectory each, after those of starts, with its own look and legend entry"};
+    k.keys = {{"start", "[φ0, v0]", "rad, rad/s", "required", "", "where the trajectory starts"},
+              {"duration", "time", "s", "the panel's duration", "1e-6 to 1e6 s", "the trajectory's length"}};
+    for (auto& c : curve_style_keys()) k.keys.push_back(std::move(c));
+    return k;
+}
+
+std::array<double, 2> read_start(const table_reader& r, const toml::node& e, std::string_view key) {
+    const auto* pair = e.as_array();
+    if (!pair || pair->size() != 2) r.fail_at(e, key, "expected [phi0, dphi0], e.g. [\"30deg\", 0]");
+    return {r.quantity_of(*pair->get(0), key, quantity::angle), r.quantity_of(*pair->get(1), key, quantity::angular_velocity)};
+}
+
+// `starts` (the style's look by index) and then each [[panel.trajectory]] with its own.
+void read_trajectories(const table_reader& r, panel_spec& p) {
+    if (const auto* n = r.node("starts")) {
+        const auto* arr = n->as_array();
+        if (!arr) r.fail("starts", "expected an array of [phi0, dphi0] pairs");
+        for (const auto& e : *arr) {
+            p.starts.push_back(read_start(r, e, "starts"));
+            p.durations.push_back(p.duration);
+            p.curves.emplace_back();
+        }
+    }
+    if (const auto* n = r.node("trajectory")) {
+        const auto* arr = n->as_array();
+        if (!arr || !arr->is_array_of_tables()) r.fail("trajectory", "expected [[panel.trajectory]] tables");
+        if (!p.trajectories) r.fail("trajectory", "[[panel.trajectory]] needs curves = \"trajectories\"");
+        static const auto keys = key_names(trajectory_key().keys);
+        for (const auto& e : *arr) {
+            const table_reader t(*e.as_table(), r.file(), r.context() + ".trajectory", keys, r.lang());
+            const auto* s = t.node("start");
+            if (!s) t.fail("start", "a trajectory needs start = [phi0, dphi0]");
+            p.starts.push_back(read_start(t, *s, "start"));
+            p.durations.push_back(t.quantity("duration", quantity::time, p.duration, 1e-6, 1e6));
+            p.curves.push_back(read_curve_style(t));
+        }
+    }
+}
+
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
@@ -21,19 +65,11 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.levels = r.quantities("levels", quantity::plain);
     p.level_count = int(r.integer("level_count", 12, 1, 500));
     if (p.levels.size() > 500) r.fail("levels", fmt::format("{} levels; at most 500", p.levels.size()));
-    if (const auto* n = r.node("starts")) {
-        const auto* arr = n->as_array();
-        if (!arr) r.fail("starts", "expected an array of [phi0, dphi0] pairs");
-        for (const auto& e : *arr) {
-            const auto* pair = e.as_array();
-            if (!pair || pair->size() != 2) r.fail_at(e, "starts", "expected [phi0, dphi0], e.g. [\"30deg\", 0]");
-            p.starts.push_back({r.quantity_of(*pair->get(0), "starts", quantity::angle),
-                                r.quantity_of(*pair->get(1), "starts", quantity::angular_velocity)});
-        }
-    }
-    if (p.starts.size() > 1000) r.fail("starts", fmt::format("{} trajectories; at most 1000", p.starts.size()));
-    if (p.trajectories && p.starts.empty()) r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...]");
     p.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);
+    read_trajectories(r, p);
+    if (p.starts.size() > 1000) r.fail("starts", fmt::format("{} trajectories; at most 1000", p.starts.size()));
+    if (p.trajectories && p.starts.empty())
+        r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...] or [[panel.trajectory]] tables");
     p.separatrix = r.boolean("separatrix", false);
     if (p.separatrix && m.kind != sim::model_kind::simple) r.fail("separatrix", "the separatrix exists for the simple model only");
     p.arrows = int(r.integer("arrows", 0, 0, 20));
@@ -90,16 +126,19 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         o.estimate_error = false;
         o.tol = 1e-9;
         const auto times = sim::sample_times(p.duration, std::size_t(n));
-        render::line_layer l;
-        l.s = solid();
-        l.arrows_per_line = p.arrows;
-        for (const auto& st : p.starts) {
-            const auto tr = sim::simulate(m, {st[0], st[1]}, times, o);
+        // One layer a trajectory, so that each has its own look (series k) and legend entry.
+        for (std::size_t k = 0; k < p.starts.size(); ++k) {
+            render::line_layer l;
+            l.s = stroke_of(p.curves[k], int(k));
+            l.legend = p.curves[k].label;
+            l.arrows_per_line = p.arrows;
+            const auto tr = sim::simulate(m, {p.starts[k][0], p.starts[k][1]},
+                                          p.durations[k] == p.duration ? times : sim::sample_times(p.durations[k], std::size_t(n)), o);
             render::polyline pl;
             for (const auto& x : tr.x) pl.push_back({x[0], x[1]});
             l.lines.push_back(std::move(pl));
+            out.layers.emplace_back(std::move(l));
         }
-        out.layers.emplace_back(std::move(l));
     } else {
         // Level curves of the energy on a grid fine enough for the page (~1 pt per cell).
         render::contour_layer c;
@@ -126,9 +165,10 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }
 double steps(const scene& sc, const panel_spec& p) {
     if (!p.trajectories) return 0;
-    double fastest = 0;
+    double fastest = 0, longest = 0;
     for (const auto& s : p.starts) fastest = std::max(fastest, std::fabs(s[1]));
-    return integration_work(sc, fastest, double(p.starts.size()), p.duration, 1e-10);
+    for (double d : p.durations) longest = std::max(longest, d);
+    return integration_work(sc, fastest, double(p.starts.size()), longest, 1e-10);
 }
 }  // namespace
 
@@ -141,15 +181,18 @@ const panel_unit& phase_portrait_unit() {
           {"curves", "string", "", "\"levels\"", "levels, trajectories", "what the curves are"},
           {"levels", "array of numbers", "1/s²", "evenly spaced levels", "at most 500", "the energies H of the level curves"},
           {"level_count", "integer", "", "12", "1 to 500", "without levels: this many levels evenly spaced over the range of H in the plot"},
-          {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "at most 1000; required with curves = \"trajectories\"", "the trajectories' starts"},
+          {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "at most 1000 with the trajectory tables; these or [[panel.trajectory]] with curves = \"trajectories\"",
+           "the trajectories' starts, each in the style's next colour and dash"},
           {"duration", "time", "s", "10 s", "1e-6 to 1e6 s", "each trajectory's length"},
+          trajectory_key(),
           {"separatrix", "boolean", "", "false", "simple model only", "the separatrix H = ω² highlighted"},
           {"arrows", "integer", "", "0", "0 to 20", "arrows a curve showing the direction of motion"},
           legend_key(),
           {"field", "string", "", "\"none\"", "none, quiver, streamlines", "the vector field (φ̇, v̇) drawn under the curves"},
           {"heatmap", "boolean", "", "false", "", "the energy as a heat map with a colour bar"},
           {"heatmap_label", "text", "", "H", "Pango markup", "the colour bar's label"},
-          {"level_labels", "boolean", "", "false", "needs curves = \"levels\"", "each level's value written on its curve"}},
+          {"level_labels", "boolean", "", "false", "needs curves = \"levels\"", "each level's value written on its curve"},
+          annotation_key()},
          "[[panel]]\nkind = \"phase-portrait\"\nx = { range = [\"-3pi\", \"3pi\"], ticks = \"pi\", label = \"<i>φ</i>\" }\n"
          "y = { range = [-8, 8], scale = \"linear\", label = \"<i>v</i>\" }\nlevels = [-9, -4.5, 1, 7.5, 14]\nseparatrix = true\narrows = 1\n",
          "../tests/references/fig-4-1.png"},

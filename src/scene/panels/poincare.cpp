@@ -45,7 +45,7 @@ double steps(const scene& sc, const panel_spec& p) { return integration_work(sc,
 const panel_unit& poincare_unit() {
     static const panel_unit u{panel_kind::poincare, false,
         {"poincare", "A Poincaré section of the double pendulum: the crossings of φ = 0 with φ̇ > 0 in (γ, γ̇), for orbits of one energy.",
-         {x_phase_key(), y_phase_key(),
+         {x_phase_key(), y_phase_key(), annotation_key(),
           {"energy", "number", "J", "required", "-1e12 to 1e12", "the energy of the section's orbits"},
           {"count", "integer", "", "12", "1 to 1000", "orbits, started at γ evenly spread over (-π, π)"},
           {"duration", "time", "s", "300 s", "1e-3 to 1e6 s", "each orbit's length"}, tol_key()},
