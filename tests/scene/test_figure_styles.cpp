@@ -212,3 +212,21 @@ TEST_CASE("styles: panel letters run in reading order, by top and then left") {
     CHECK(fig.panels[1].letter == "(a)");
     CHECK(scene::build_figure(parse("[model]\nkind = \"simple\"\n[[panel]]\nkind = \"rig-simple\"\n")).panels[0].letter.empty());
 }
+
+TEST_CASE("styles: a closed orbit is drawn once around, a rotation for its whole duration") {
+    const auto sc = parse("[model]\nkind = \"simple\"\n[[panel]]\nkind = \"phase-portrait\"\ncurves = \"trajectories\"\nduration = 10\n"
+                          "starts = [[\"90deg\", 0], [0, 7]]\n");
+    const auto fig = scene::build_figure(sc);
+    const auto lines = layers_of<render::line_layer>(fig.panels[0]);
+    REQUIRE(lines.size() == 2);
+    // One period (2.369 s at 90 deg, l = 1 m, g = 9.8) ends where it began: back at rest at 90 deg,
+    // having passed the other turning point once.
+    const auto& lib = lines[0]->lines[0];
+    CHECK(lib.back().x == doctest::Approx(std::numbers::pi / 2).epsilon(1e-6));
+    CHECK(lib.back().y == doctest::Approx(0).scale(1).epsilon(1e-5));
+    int turns = 0;
+    for (std::size_t i = 1; i + 1 < lib.size(); ++i) turns += (lib[i].y > 0) != (lib[i + 1].y > 0);
+    CHECK(turns == 1);
+    // v0 = 7 > 2 w: over the top, still going after 10 s (phi well past a few turns).
+    CHECK(lines[1]->lines[0].back().x > 6 * std::numbers::pi);
+}

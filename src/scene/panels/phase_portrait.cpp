@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -19,7 +20,7 @@ key_decl trajectory_key() {
     key_decl k{"trajectory", "array of tables", "", "none", "[[panel.trajectory]] tables; with curves = \"trajectories\"",
                "a trajectory each, after those of starts, with its own look and legend entry"};
     k.keys = {{"start", "[φ0, v0]", "rad, rad/s", "required", "", "where the trajectory starts"},
-              {"duration", "time", "s", "the panel's duration", "1e-6 to 1e6 s", "the trajectory's length"}};
+              {"duration", "time", "s", "the panel's duration", "1e-6 to 1e6 s", "the trajectory's length; a closed orbit at most one period"}};
     for (auto& c : curve_style_keys()) k.keys.push_back(std::move(c));
     return k;
 }
@@ -55,6 +56,20 @@ void read_trajectories(const table_reader& r, panel_spec& p) {
             p.curves.push_back(read_curve_style(t));
         }
     }
+}
+
+// A closed orbit (an undamped libration) is drawn once around: more laps add nothing but
+// dashes drawn over dashes. Its period comes from its energy; other motions keep `duration`.
+double drawn_duration(const sim::model& m, const std::array<double, 2>& st, double duration) {
+    const double w2 = m.g / m.l;
+    if (m.c > 0 || m.kind == sim::model_kind::double_pendulum) return duration;
+    if (m.kind == sim::model_kind::linear || m.kind == sim::model_kind::linear_damped) {
+        if (st[0] == 0 && st[1] == 0) return duration;
+        return std::min(duration, 2 * std::numbers::pi / std::sqrt(w2));
+    }
+    const double h = 0.5 * st[1] * st[1] - w2 * std::cos(st[0]);
+    if (!(h < w2) || !(h > -w2)) return duration;  // a rotation, the separatrix, or at rest at the bottom
+    return std::min(duration, sim::period_exact(std::acos(-h / w2), m.l, m.g));
 }
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
@@ -132,8 +147,8 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
             l.s = stroke_of(p.curves[k], int(k));
             l.legend = p.curves[k].label;
             l.arrows_per_line = p.arrows;
-            const auto tr = sim::simulate(m, {p.starts[k][0], p.starts[k][1]},
-                                          p.durations[k] == p.duration ? times : sim::sample_times(p.durations[k], std::size_t(n)), o);
+            const double d = drawn_duration(m, p.starts[k], p.durations[k]);
+            const auto tr = sim::simulate(m, {p.starts[k][0], p.starts[k][1]}, d == p.duration ? times : sim::sample_times(d, std::size_t(n)), o);
             render::polyline pl;
             for (const auto& x : tr.x) pl.push_back({x[0], x[1]});
             l.lines.push_back(std::move(pl));
@@ -183,7 +198,7 @@ const panel_unit& phase_portrait_unit() {
           {"level_count", "integer", "", "12", "1 to 500", "without levels: this many levels evenly spaced over the range of H in the plot"},
           {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "at most 1000 with the trajectory tables; these or [[panel.trajectory]] with curves = \"trajectories\"",
            "the trajectories' starts, each in the style's next colour and dash"},
-          {"duration", "time", "s", "10 s", "1e-6 to 1e6 s", "each trajectory's length"},
+          {"duration", "time", "s", "10 s", "1e-6 to 1e6 s", "each trajectory's length; a closed orbit (undamped libration) at most one period"},
           trajectory_key(),
           {"separatrix", "boolean", "", "false", "simple model only", "the separatrix H = ω² highlighted"},
           {"arrows", "integer", "", "0", "0 to 20", "arrows a curve showing the direction of motion"},
