@@ -38,8 +38,10 @@ void draw_span(cairo_t* cr, const transform& tr, const span_layer& s, const styl
         else cairo_rectangle(cr, pl.x, lo, pl.w, hi - lo);
         set_color(cr, s.fill);
         cairo_fill(cr);
+        // The label at the band's top left, inside the plot where the band runs past it.
         if (!s.markup.empty())
-            draw_text(cr, s.markup, f, st.foreground, s.vertical ? lo + pad : pl.x + pad, s.vertical ? pl.y + pad : lo + pad, 0, 0);
+            draw_text(cr, s.markup, f, st.foreground, s.vertical ? std::max(lo, pl.x) + pad : pl.x + pad,
+                      s.vertical ? pl.y + pad : std::max(lo, pl.y) + pad, 0, 0);
         return;
     }
     apply_stroke(cr, s.s, st);
