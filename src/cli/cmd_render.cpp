@@ -110,6 +110,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
             continue;
         }
         const auto rep = scene::render_animation(sc, ar);
+        for (const auto& w : rep.warnings) fmt::print(stderr, "warning: {}\n", w);
         if (!a.quiet)
             fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s, {} drawing thread{})\n", rep.path,
                        rep.frames, rep.bytes, 1e3 * rep.sim_seconds, rep.seconds, double(rep.frames) / rep.seconds, rep.workers,

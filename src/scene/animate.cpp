@@ -120,6 +120,7 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
         const long long trail_frames = std::llround(p.trail * fps);
         const frame_view f{sc, times, k, std::max(0LL, k - trail_frames), fixed, xs};
         unit_of(p.kind).draw_frame(f, pp, out);
+        if (fixed) panels::add_annotations(p, out, fig);  // still: drawn with the background
         fig.panels.push_back(std::move(out));
     }
     // The time, in the first panel's top left corner.
@@ -260,6 +261,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     // Frame times exactly k * den / num; the workers can be capacity + workers frames apart.
     const animation an(sc, capacity + workers, cores());
     const fixed_background background(an);
+    rep.warnings = frame(an, 0, frame_part::fixed).warnings;
 
     std::string format;
     const video::encoder_options eo = encoder_settings(sc, req, format);

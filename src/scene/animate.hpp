@@ -31,6 +31,7 @@ struct animate_report {
     double sim_seconds = 0;     // computing the trajectories (once, at the frame times)
     double seconds = 0;         // the whole render
     std::size_t bytes = 0;
+    std::vector<std::string> warnings;  // what did not come out as the scene asked (FILE:LINE:COLUMN: ...)
 };
 
 animate_report render_animation(const scene& sc, const animate_request& req);

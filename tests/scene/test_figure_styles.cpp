@@ -230,3 +230,28 @@ TEST_CASE("styles: a closed orbit is drawn once around, a rotation for its whole
     // v0 = 7 > 2 w: over the top, still going after 10 s (phi well past a few turns).
     CHECK(lines[1]->lines[0].back().x > 6 * std::numbers::pi);
 }
+
+TEST_CASE("styles: in an animation frame the annotations join the still layers, bands first") {
+    // A frame as an animation panel describes it: one still layer, then one that moves.
+    const auto sc = parse("[video]\nsize = [320, 240]\nduration = \"1s\"\n[model]\nkind = \"simple\"\n[[panel]]\nkind = \"phase-point\"\n"
+                          "starts = [[1, 0]]\n[[panel.annotation]]\nkind = \"line\"\nx = 0\n[[panel.annotation]]\nkind = \"band\"\ny = [-1, 1]\n");
+    REQUIRE(sc.panels[0].annotations.size() == 2);
+    render::panel out;
+    render::line_layer still, moving;
+    still.legend = "still";
+    moving.legend = "moving";
+    out.layers = {still, moving};
+    out.fixed_layers = 1;
+    render::figure fig;
+    scene::panels::add_annotations(sc.panels[0], out, fig);
+    REQUIRE(out.layers.size() == 4);
+    CHECK(out.fixed_layers == 3);
+    const auto* band = std::get_if<render::span_layer>(&out.layers[0]);
+    REQUIRE(band);
+    CHECK(band->hi > band->lo);
+    CHECK(std::get<render::line_layer>(out.layers[1]).legend == "still");
+    const auto* line = std::get_if<render::span_layer>(&out.layers[2]);
+    REQUIRE(line);
+    CHECK(line->vertical);
+    CHECK(std::get<render::line_layer>(out.layers[3]).legend == "moving");
+}

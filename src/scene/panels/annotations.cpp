@@ -165,9 +165,19 @@ std::vector<annotation> read_annotations(const table_reader& panel, const panel_
 }
 
 void add_annotations(const panel_spec& p, render::panel& out, render::figure& fig) {
-    // Bands go under the curves (after a heat map, which would hide them), the rest on top.
+    // Bands go under the curves (after a heat map, which would hide them), the rest over the
+    // still layers: in an animation they stay with the cached background, under what moves.
     std::size_t under = 0;
     while (under < out.layers.size() && std::holds_alternative<render::heatmap_layer>(out.layers[under])) ++under;
+    const bool animated = out.fixed_layers <= out.layers.size();  // a figure's are all still (npos)
+    std::size_t over = std::min(out.fixed_layers, out.layers.size());
+    under = std::min(under, over);
+    const auto put = [&](std::size_t& at, render::layer l) {
+        out.layers.insert(out.layers.begin() + long(at), std::move(l));
+        if (&at == &under) ++over;
+        ++at;
+        if (animated) ++out.fixed_layers;
+    };
     for (const auto& a : p.annotations) {
         render::stroke s = stroke_of(a.style, 0);
         if (!s.dash_pt) s.dash_pt = std::vector<double>{};  // solid unless a dash is asked for
@@ -180,14 +190,13 @@ void add_annotations(const panel_spec& p, render::panel& out, render::figure& fi
             t.anchor_x = (*a.anchor)[0];
             t.anchor_y = (*a.anchor)[1];
             t.c = a.style.color;
-            out.layers.emplace_back(std::move(t));
+            put(over, std::move(t));
             break;
         }
         case annotation::shape::arrow: {
             warn_outside(p, a, "from", a.from, fig);
             warn_outside(p, a, "to", a.to, fig);
-            render::arrow_layer l{a.from, a.to, s, a.text, a.anchor};
-            out.layers.emplace_back(std::move(l));
+            put(over, render::arrow_layer{a.from, a.to, s, a.text, a.anchor});
             break;
         }
         case annotation::shape::line:
@@ -206,8 +215,7 @@ void add_annotations(const panel_spec& p, render::panel& out, render::figure& fi
             if (a.kind == annotation::shape::band) l.fill = a.style.color.value_or(render::color{0.5, 0.5, 0.5, 0.2});
             l.markup = a.text;
             l.legend = a.style.label;
-            if (a.kind == annotation::shape::band) out.layers.insert(out.layers.begin() + long(under++), std::move(l));
-            else out.layers.emplace_back(std::move(l));
+            put(a.kind == annotation::shape::band ? under : over, std::move(l));
             break;
         }
         }

@@ -65,7 +65,8 @@ const panel_unit& period_trace_unit() {
           axis_key("y", "period ratio", "", "range [-3ω, 3ω], label v: give the ratios' range"),
           approximations_key(),
           sweep_key("required", "0 < from < to < 180°", "the amplitudes swept over the video"),
-          legend_key()},
+          legend_key(),
+          annotation_key()},
          "[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"period-trace\"\nsweep = [\"1deg\", \"170deg\"]\n"
          "approximations = [\"T0\", \"bernoulli\"]\nx = { range = [\"0deg\", \"180deg\"], ticks = \"degrees\" }\ny = { range = [0.9, 3] }\n"
          "legend = \"top-left\"\n",

@@ -133,7 +133,7 @@ bool keeps_trail(const panel_spec& p) { return p.cloud_count == 0; }
 const panel_unit& phase_point_unit() {
     static const panel_unit u{panel_kind::phase_point, true,
         {"phase-point", "Animation: states moving along their level curves of H in the phase plane, with trails.",
-         {x_phase_key(), y_phase_key(),
+         {x_phase_key(), y_phase_key(), annotation_key(),
           {"starts", "array of [φ0, v0]", "rad, rad/s", "required unless cloud", "", "one moving point per start"}, trail_key(),
           {"separatrix", "boolean", "", "true when the shown model is simple", "", "the separatrix, dashed"}, panel_model_key(),
           cloud_key()},
