@@ -255,3 +255,18 @@ TEST_CASE("styles: in an animation frame the annotations join the still layers, 
     CHECK(line->vertical);
     CHECK(std::get<render::line_layer>(out.layers[3]).legend == "moving");
 }
+
+TEST_CASE("styles: lyapunov-convergence styles each method's curve by its own table") {
+    const auto fig = scene::build_figure(parse("[model]\nkind = \"double\"\n[[panel]]\nkind = \"lyapunov-convergence\"\nduration = \"1s\"\n"
+                                               "x = { range = [0, 1] }\ny = { range = [0, 4] }\nlegend = \"top-right\"\n"
+                                               "two_trajectories = { label = \"pair\", color = \"red\", dash = \"dotted\" }\n"));
+    const auto lines = layers_of<render::line_layer>(fig.panels[0]);
+    REQUIRE(lines.size() == 2);
+    CHECK(lines[0]->legend == "variational equations");
+    CHECK(lines[0]->s.series == 0);
+    CHECK(!lines[0]->s.c);
+    CHECK(lines[1]->legend == "pair");
+    REQUIRE(lines[1]->s.c);
+    CHECK(lines[1]->s.c->r == doctest::Approx(0.75));
+    CHECK(*lines[1]->s.dash_pt == std::vector<double>{1.2, 1.8});
+}

@@ -46,6 +46,18 @@ std::vector<key_decl> curve_style_keys() {
     };
 }
 
+key_decl curve_table_key(std::string name, std::string meaning) {
+    key_decl k{std::move(name), "table", "", "the style's look by index, the kind's label", "label, color, dash, width", std::move(meaning)};
+    k.keys = curve_style_keys();
+    return k;
+}
+
+curve_style read_curve_table(const table_reader& r, std::string_view name) {
+    static const auto keys = key_names(curve_style_keys());
+    if (auto t = r.table(name, keys)) return read_curve_style(*t);
+    return {};
+}
+
 curve_style read_curve_style(const table_reader& r) {
     curve_style cs;
     cs.label = r.text("label", "");

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kyvadlo::scene {
@@ -27,6 +28,10 @@ struct curve_style {
 
 // label, color, dash, width.
 std::vector<key_decl> curve_style_keys();
+// A table of those keys for one named curve of a kind (`variational = { color = "red" }`).
+key_decl curve_table_key(std::string name, std::string meaning);
+// That table's style, or the style's defaults when the table is absent.
+curve_style read_curve_table(const table_reader& r, std::string_view name);
 // Reads those four keys of `r`; `label` checked as markup.
 curve_style read_curve_style(const table_reader& r);
 // The stroke of a curve of series index `series`: what `cs` sets, the rest from the style's

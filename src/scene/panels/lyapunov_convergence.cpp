@@ -2,6 +2,7 @@
 
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
+#include "scene/panels/curve_style.hpp"
 #include "sim/lyapunov.hpp"
 
 #include <fmt/format.h>
@@ -17,6 +18,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
     p.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
     p.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
+    p.curves = {read_curve_table(r, "variational"), read_curve_table(r, "two_trajectories")};
 }
 
 double steps(const scene& sc, const panel_spec& p) { return 6 * integration_work(sc, 0, 1, p.duration, p.tol); }
@@ -32,9 +34,11 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         lo.t_end = p.duration;
         lo.tol = p.tol;
         const auto r = sim::largest_lyapunov(m, s, lo);
+        const curve_style& cs = p.curves[std::size_t(series)];
         render::line_layer l;
-        l.s.series = series++;
-        l.legend = how == sim::lyapunov_method::variational ? (sc.lang == "cs" ? "variační rovnice" : "variational equations")
+        l.s = stroke_of(cs, series++);
+        l.legend = !cs.label.empty() ? cs.label
+                 : how == sim::lyapunov_method::variational ? (sc.lang == "cs" ? "variační rovnice" : "variational equations")
                                                             : (sc.lang == "cs" ? "dvě blízké trajektorie" : "two nearby trajectories");
         render::polyline pl;
         for (std::size_t i = 0; i < r.t.size(); ++i) pl.push_back({r.t[i], r.running[i]});
@@ -57,9 +61,12 @@ const panel_unit& lyapunov_convergence_unit() {
           axis_key("y", "exponent", "1/s", "range [-3ω, 3ω], label v: give the exponents' range"),
           {"phi", "angle", "rad", "2 rad", "-10 to 10 rad", "the upper arm's start, from rest"},
           {"gamma", "angle", "rad", "2 rad", "-10 to 10 rad", "the lower arm's start, from rest"},
-          {"duration", "time", "s", "60 s", "1e-3 to 1e6 s", "the horizon"}, tol_key(), legend_key()},
+          {"duration", "time", "s", "60 s", "1e-3 to 1e6 s", "the horizon"}, tol_key(), legend_key(),
+          curve_table_key("variational", "the variational equations' curve: its label (default \"variational equations\"), colour, dash, width"),
+          curve_table_key("two_trajectories", "the two nearby trajectories' curve: its label, colour, dash, width")},
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"lyapunov-convergence\"\nphi = 2\ngamma = 2\nduration = \"10s\"\ntol = 1e-8\n"
-         "x = { range = [0, 10], label = \"<i>t</i> (s)\" }\ny = { range = [0, 4], label = \"<i>λ</i> (1/s)\" }\nlegend = \"top-right\"\n",
+         "x = { range = [0, 10], label = \"<i>t</i> (s)\" }\ny = { range = [0, 4], label = \"<i>λ</i> (1/s)\" }\nlegend = \"top-right\"\n"
+         "variational = { label = \"variational\", color = \"blue\", width = \"1.2pt\" }\ntwo_trajectories = { color = \"#cc0000\", dash = \"dashed\" }\n",
          "../tests/references/lyapunov-convergence.png"},
         parse, build, steps};
     return u;
