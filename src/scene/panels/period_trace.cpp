@@ -6,9 +6,6 @@
 
 #include <algorithm>
 
-#include <fmt/format.h>
-#include <fmt/ranges.h>
-
 namespace kyvadlo::scene::panels {
 
 namespace {
