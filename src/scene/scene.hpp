@@ -71,7 +71,7 @@ struct panel_spec {
     std::vector<panels::annotation> annotations;
     // The panel's curves' styles by series index (phase portraits: one a trajectory, the starts'
     // first); a curve beyond them takes the style's defaults.
-    std::vector<panels::curve_style> curves;
+    std::vector<panels::curve_style> curve_styles;
     // phase portraits
     bool trajectories = false;              // false: level curves of the energy
     std::vector<double> levels;             // energy levels (1/s^2); empty: level_count even levels

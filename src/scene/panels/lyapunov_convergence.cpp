@@ -18,7 +18,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
     p.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
     p.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
-    p.curves = {read_curve_table(r, "variational"), read_curve_table(r, "two_trajectories")};
+    p.curve_styles = {read_curve_table(r, "variational"), read_curve_table(r, "two_trajectories")};
 }
 
 double steps(const scene& sc, const panel_spec& p) { return 6 * integration_work(sc, 0, 1, p.duration, p.tol); }
@@ -34,7 +34,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         lo.t_end = p.duration;
         lo.tol = p.tol;
         const auto r = sim::largest_lyapunov(m, s, lo);
-        const curve_style& cs = p.curves[std::size_t(series)];
+        const curve_style& cs = p.curve_styles[std::size_t(series)];
         render::line_layer l;
         l.s = stroke_of(cs, series++);
         l.legend = !cs.label.empty() ? cs.label

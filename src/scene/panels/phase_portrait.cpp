@@ -39,7 +39,7 @@ void read_trajectories(const table_reader& r, panel_spec& p) {
         for (const auto& e : *arr) {
             p.starts.push_back(read_start(r, e, "starts"));
             p.durations.push_back(p.duration);
-            p.curves.emplace_back();
+            p.curve_styles.emplace_back();
         }
     }
     if (const auto* n = r.node("trajectory")) {
@@ -53,7 +53,7 @@ void read_trajectories(const table_reader& r, panel_spec& p) {
             if (!s) t.fail("start", "a trajectory needs start = [phi0, dphi0]");
             p.starts.push_back(read_start(t, *s, "start"));
             p.durations.push_back(t.quantity("duration", quantity::time, p.duration, 1e-6, 1e6));
-            p.curves.push_back(read_curve_style(t));
+            p.curve_styles.push_back(read_curve_style(t));
         }
     }
 }
@@ -144,8 +144,8 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         // One layer a trajectory, so that each has its own look (series k) and legend entry.
         for (std::size_t k = 0; k < p.starts.size(); ++k) {
             render::line_layer l;
-            l.s = stroke_of(p.curves[k], int(k));
-            l.legend = p.curves[k].label;
+            l.s = stroke_of(p.curve_styles[k], int(k));
+            l.legend = p.curve_styles[k].label;
             l.arrows_per_line = p.arrows;
             const double d = drawn_duration(m, p.starts[k], p.durations[k]);
             const auto tr = sim::simulate(m, {p.starts[k][0], p.starts[k][1]}, d == p.duration ? times : sim::sample_times(d, std::size_t(n)), o);
