@@ -19,6 +19,7 @@ add_library(kyvadlo_sim STATIC
   sim/exact_linear.cpp
   sim/exact_series.cpp
   sim/exact_simple.cpp
+  sim/spectrum.cpp
   sim/period.cpp
   sim/integrate.cpp
   sim/methods.cpp
@@ -100,7 +101,8 @@ add_library(kyvadlo_scene STATIC
   scene/panels/phase_portrait.cpp
   scene/panels/poincare.cpp
   scene/panels/rig_double.cpp
-  scene/panels/rig_simple.cpp)
+  scene/panels/rig_simple.cpp
+  scene/panels/spectrum.cpp)
 target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render kyvadlo_video tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
 # Shard manifests carry the version: shards of another kyvadlo are refused.
 set_source_files_properties(scene/shards.cpp PROPERTIES COMPILE_DEFINITIONS KYVADLO_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_simple_exact.cpp
   sim/test_exact_multiprecision.cpp
   sim/test_exact_series.cpp
+  sim/test_spectrum.cpp
   sim/test_period.cpp
   sim/test_integrate.cpp
   sim/test_dop853.cpp
@@ -48,6 +49,7 @@ add_executable(kyvadlo_scene_tests
   main.cpp
   scene/test_scene_parse.cpp
   scene/test_scene_keys.cpp
+  scene/test_spectrum_panel.cpp
   scene/test_bounded_input.cpp)
 target_link_libraries(kyvadlo_scene_tests PRIVATE kyvadlo_scene doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_scene_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

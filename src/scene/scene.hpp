@@ -32,6 +32,7 @@ enum class panel_kind {
     poincare,             // a Poincare section (gamma, gamma') at phi = 0, phi' > 0
     lyapunov_energy,      // the largest Lyapunov exponent against the energy
     lyapunov_convergence, // the running exponent of both methods against time
+    spectrum,             // the amplitudes of the harmonics of phi(t) for given starts
     // animation panels (a scene with [video])
     pendulum_motion,      // the pendulum swinging, at a fixed scale, with a fading trail of the bob
     phase_point,          // the state moving along its level curve of H in the phase plane
@@ -105,6 +106,10 @@ struct panel_spec {
     // surface
     double azimuth = -37.5, elevation = 30, z_min = 0, z_max = 1;
     std::string z_label, plane_label;
+    // spectrum (starts and duration above): the linear model's line at w / 2 pi, and its look
+    bool linear_line = true;
+    render::stroke linear_stroke;              // unset colour: the style's grey
+    std::string linear_label;                  // markup; empty: the default legend text
 };
 
 struct scene {

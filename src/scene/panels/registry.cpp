@@ -17,6 +17,7 @@
 #include "scene/panels/poincare.hpp"
 #include "scene/panels/rig_double.hpp"
 #include "scene/panels/rig_simple.hpp"
+#include "scene/panels/spectrum.hpp"
 
 #include <stdexcept>
 
@@ -37,6 +38,7 @@ const std::vector<const panel_unit*>& panel_units() {
         &poincare_unit(),
         &lyapunov_energy_unit(),
         &lyapunov_convergence_unit(),
+        &spectrum_unit(),
         &pendulum_unit(),
         &phase_point_unit(),
         &double_pendulum_unit(),
