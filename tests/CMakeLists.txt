@@ -60,6 +60,10 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_test(NAME decimal COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_decimal.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME faults COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -113,6 +113,7 @@ void run_flipmap(const flipmap_args& a) {
         const render::format f = *render::parse_format(ext.substr(1));
         const render::figure fig = scene::flip_map_figure(fm, m, t_max, a.lang, 15 * 72 / 2.54, 12 * 72 / 2.54);
         render::style st;  // the built-in defaults: CMU Serif, viridis
+        st.decimal = a.lang == "cs" ? ',' : '.';
         const std::string bytes = render::render_to_bytes(f, {fig.width_pt, fig.height_pt, 200, "flip map"},
                                                           [&](cairo_t* cr) { render::draw_figure(cr, fig, st); });
         write_file_atomic(a.out, bytes);

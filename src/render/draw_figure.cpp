@@ -98,8 +98,7 @@ void draw_layer(cairo_t* cr, const transform& tr, const contour_layer& c, const 
                 for (std::size_t i = 1; i < page.size(); ++i) len += std::hypot(page[i].x - page[i - 1].x, page[i].y - page[i - 1].y);
                 if (len < 6 * st.tick_font_size_pt) continue;
                 const point m = page[page.size() / 3];
-                std::string label = fmt::format("{:g}", std::fabs(lv));
-                if (lv < 0) label = "\u2212" + label;
+                const std::string label = figure_number(fmt::format("{:g}", lv), decimal_of(st));
                 draw_text(cr, label, tick_font(st), st.foreground, m.x, m.y, 0.5, 0.5, 0.0, st.background);
             }
         apply_stroke(cr, c.s, st);
@@ -235,8 +234,8 @@ rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     // fewer ticks instead of overlapping labels.
     const int x_target = std::clamp(int(outer.w / (5.0 * st.tick_font_size_pt)), 2, 8);
     const int y_target = std::clamp(int(outer.h / (4.0 * st.tick_font_size_pt)), 2, 8);
-    const auto xt = p.frame ? make_ticks(p.x, x_target) : std::vector<tick>{};
-    const auto yt = p.frame ? make_ticks(p.y, y_target) : std::vector<tick>{};
+    const auto xt = p.frame ? make_ticks(p.x, x_target, decimal_of(st)) : std::vector<tick>{};
+    const auto yt = p.frame ? make_ticks(p.y, y_target, decimal_of(st)) : std::vector<tick>{};
     const font tf = tick_font(st), bf = body_font(st);
     double ytick_w = 0, xtick_h = 0;
     for (const auto& t : yt)

@@ -16,6 +16,9 @@ struct style {
     double font_size_pt = 10.0;             // axis labels and legend, pt
     double tick_font_size_pt = 9.0;         // tick labels, pt
     double title_font_size_pt = 11.0;       // panel titles, pt
+    // The decimal separator of the numbers a figure writes, '.' or ','; 0 in a style that leaves
+    // it to the scene's language (a scene always resolves it: Czech writes 1,5).
+    char decimal = 0;
     // Colours
     color background{1, 1, 1, 1};           // page background
     color foreground{0, 0, 0, 1};           // axes, ticks, text
@@ -39,5 +42,8 @@ struct style {
     double margin_pt = 4.0;                 // space around the whole figure, pt
     double panel_gap_pt = 14.0;             // space between panels, pt
 };
+
+// The decimal separator that style `st` writes: its own, '.' where none is resolved.
+inline char decimal_of(const style& st) { return st.decimal ? st.decimal : '.'; }
 
 }  // namespace kyvadlo::render

@@ -200,14 +200,14 @@ void draw_surface3d(cairo_t* cr, const surface_layer& s, const rect& area, const
         return point{dx / n, dy / n};
     };
     const point dx_out = out_dir({0, 0, z0}, {0, fy, z0});
-    for (const auto& t : make_ticks(ax, 5)) {
+    for (const auto& t : make_ticks(ax, 5, decimal_of(st))) {
         const vec3 p{(t.value - g.x0) / (g.x1 - g.x0) - 0.5, fy, z0};
         const point q = page(p);
         draw_text(cr, t.label, tf, st.foreground, q.x + 0.8 * st.tick_font_size_pt * dx_out.x,
                   q.y + 0.8 * st.tick_font_size_pt * dx_out.y, 0.5, 0.5);
     }
     const point dy_out = out_dir({0, 0, z0}, {fx, 0, z0});
-    for (const auto& t : make_ticks(ay, 5)) {
+    for (const auto& t : make_ticks(ay, 5, decimal_of(st))) {
         const vec3 p{fx, (t.value - g.y0) / (g.y1 - g.y0) - 0.5, z0};
         const point q = page(p);
         draw_text(cr, t.label, tf, st.foreground, q.x + 0.9 * st.tick_font_size_pt * dy_out.x,
@@ -218,7 +218,7 @@ void draw_surface3d(cairo_t* cr, const surface_layer& s, const rect& area, const
     for (double ex : {-0.5, 0.5})
         for (double ey : {-0.5, 0.5})
             if (page({ex, ey, 0}).x < page(zedge).x) zedge = {ex, ey, 0};
-    for (const auto& t : make_ticks(az, 5)) {
+    for (const auto& t : make_ticks(az, 5, decimal_of(st))) {
         const vec3 p{zedge.x, zedge.y, zh * ((t.value - s.z_min) / (s.z_max - s.z_min) - 0.5)};
         const point q = page(p);
         draw_text(cr, t.label, tf, st.foreground, q.x - 0.5 * st.tick_font_size_pt, q.y, 1.0, 0.5);

@@ -21,7 +21,7 @@ double nice_step(double range, int target) {
     return 10 * mag;
 }
 
-std::vector<tick> linear_ticks(double lo, double hi, int target) {
+std::vector<tick> linear_ticks(double lo, double hi, int target, char decimal) {
     std::vector<tick> t;
     const double step = nice_step(hi - lo, target);
     const double e = std::floor(std::log10(step) + 1e-9);
@@ -30,7 +30,7 @@ std::vector<tick> linear_ticks(double lo, double hi, int target) {
     const long first = long(std::ceil(lo / step - 1e-9)), last = long(std::floor(hi / step + 1e-9));
     for (long k = first; k <= last; ++k) {
         const double v = double(k) * step;
-        t.push_back({v, format_tick_number(v, decimals), true});
+        t.push_back({v, format_tick_number(v, decimals, decimal), true});
     }
     return t;
 }
@@ -88,9 +88,24 @@ std::vector<tick> log_ticks(double lo, double hi) {
 
 }  // namespace
 
-std::string format_tick_number(double v, int decimals) {
+std::string format_tick_number(double v, int decimals, char decimal) {
     if (std::fabs(v) < 0.5 * std::pow(10.0, -decimals)) return "0";
-    return fmt::format("{}{:.{}f}", v < 0 ? minus : "", std::fabs(v), decimals);
+    std::string s = fmt::format("{}{:.{}f}", v < 0 ? minus : "", std::fabs(v), decimals);
+    if (decimal != '.')
+        for (char& c : s)
+            if (c == '.') c = decimal;
+    return s;
+}
+
+std::string figure_number(std::string_view f, char decimal) {
+    const auto digit = [&](std::size_t i) { return i < f.size() && f[i] >= '0' && f[i] <= '9'; };
+    std::string out;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        if (f[i] == '.' && i > 0 && digit(i - 1) && digit(i + 1)) out += decimal;
+        else if (f[i] == '-' && (digit(i + 1) || (i + 1 < f.size() && f[i + 1] == '.'))) out += minus;
+        else out += f[i];
+    }
+    return out;
 }
 
 std::string pi_label(long num, long den) {
@@ -103,7 +118,7 @@ std::string pi_label(long num, long den) {
     return fmt::format("{}{}π{}", num < 0 ? minus : "", factor, below);
 }
 
-std::vector<tick> make_ticks(const axis& a, int target) {
+std::vector<tick> make_ticks(const axis& a, int target, char decimal) {
     const double lo = std::fmin(a.min, a.max), hi = std::fmax(a.min, a.max);
     if (a.scale == axis_scale::log) return log_ticks(lo, hi);
     switch (a.ticks) {
@@ -111,7 +126,7 @@ std::vector<tick> make_ticks(const axis& a, int target) {
     case tick_kind::degrees: return degree_ticks(lo, hi, target);
     case tick_kind::automatic: break;
     }
-    return linear_ticks(lo, hi, target);
+    return linear_ticks(lo, hi, target, decimal);
 }
 
 }  // namespace kyvadlo::render

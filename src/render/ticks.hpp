@@ -4,6 +4,7 @@
 #include "render/figure.hpp"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kyvadlo::render {
@@ -14,12 +15,17 @@ struct tick {
     bool major = true;
 };
 
-// Ticks for [lo, hi] of the axis kind; about `target` major ticks.
-std::vector<tick> make_ticks(const axis& a, int target = 6);
+// Ticks for [lo, hi] of the axis kind; about `target` major ticks; `decimal` separates the
+// labels' fractions ('.' or ',').
+std::vector<tick> make_ticks(const axis& a, int target = 6, char decimal = '.');
 
-// A number as a tick label with `decimals` digits after the point and a true minus sign
-// (U+2212); -0 is written 0.
-std::string format_tick_number(double v, int decimals);
+// A number as a tick label with `decimals` digits after the separator `decimal` and a true
+// minus sign (U+2212); -0 is written 0.
+std::string format_tick_number(double v, int decimals, char decimal = '.');
+
+// A number that fmt wrote ("-1.25", "2.5e-03") as a figure writes it: the point between digits
+// replaced by `decimal`, a minus sign before a digit by U+2212.
+std::string figure_number(std::string_view formatted, char decimal);
 
 // k pi / d in lowest terms as a label: "0", "π", "−π/2", "3π/2", "2π".
 std::string pi_label(long numerator, long denominator);

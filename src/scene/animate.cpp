@@ -1,5 +1,6 @@
 #include "scene/animate.hpp"
 
+#include "render/ticks.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/staged_folder.hpp"
@@ -129,7 +130,7 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
         t.at = {p0.x.min + 0.03 * (p0.x.max - p0.x.min), p0.y.max - 0.03 * (p0.y.max - p0.y.min)};
         t.anchor_x = 0;
         t.anchor_y = 0;
-        t.markup = fmt::format("<i>t</i> = {:.2f} s", times[std::size_t(k)]);
+        t.markup = render::figure_number(fmt::format("<i>t</i> = {:.2f} s", times[std::size_t(k)]), render::decimal_of(sc.style));
         p0.layers.emplace_back(std::move(t));
     }
     return fig;

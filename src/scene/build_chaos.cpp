@@ -1,5 +1,6 @@
 // The double pendulum's flip-time map: the flip-map panel's build and the figure of `kyvadlo flipmap`.
 #include "scene/build_figure.hpp"
+#include "render/ticks.hpp"
 #include "sim/flip_map.hpp"
 #include "sim/lyapunov.hpp"
 
@@ -43,7 +44,8 @@ render::figure flip_map_figure(const sim::flip_map& fm, const sim::model& m, dou
     p.x = {-pi, pi, render::axis_scale::linear, render::tick_kind::pi, "<i>φ</i><sub>0</sub>"};
     p.y = {-pi, pi, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
     p.equal_aspect = true;
-    p.title = fmt::format("{} {}×{}, <i>t</i> ≤ {:.3g} s", lang == "cs" ? "čas do převrácení," : "flip time,", fm.size, fm.size, t_max);
+    p.title = fmt::format("{} {}×{}, <i>t</i> ≤ {} s", lang == "cs" ? "čas do převrácení," : "flip time,", fm.size, fm.size,
+                          render::figure_number(fmt::format("{:.3g}", t_max), lang == "cs" ? ',' : '.'));
     p.layers.emplace_back(flip_heatmap(fm, m, t_max, lang));
     fig.panels.push_back(std::move(p));
     return fig;

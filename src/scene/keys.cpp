@@ -26,7 +26,9 @@ const table_decl& scene_table() {
           "the page size of a figure (an animation's page is its video frame)"},
          {"dpi", "resolution", "dpi", "300", "10 to 2400", "the PNG's resolution; --dpi replaces it"},
          {"formats", "array of strings", "", "[\"svg\", \"pdf\", \"png\"]", "svg, pdf, png, ps, eps",
-          "what render writes; --format replaces it"}}};
+          "what render writes; --format replaces it"},
+         {"decimal", "string", "", "the style's, else the language's (cs: comma, en: point)", "comma, point",
+          "the decimal separator of the numbers the figure writes (ticks, labels, legends); files of data keep the point"}}};
     return t;
 }
 
@@ -88,6 +90,8 @@ const table_decl& style_table() {
          width("tick_length", "0 to 50 pt", "major ticks (drawn inward)"),
          width("arrow_size", "0.5 to 100 pt", "arrow heads along curves"),
          {"grid", "boolean", "", "the style's", "", "grid lines at the major ticks"},
+         {"decimal", "string", "", "the scene's language (cs: comma, en: point)", "comma, point",
+          "the decimal separator of the numbers a figure writes; [scene] decimal overrides it"},
          width("margin", "0 to 500 pt", "space around the figure"),
          width("panel_gap", "0 to 500 pt", "space between panels")}};
     return t;

@@ -178,6 +178,11 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         throw usage_error(fmt::format("{}: {}", style_loc.str(), e.what()));
     }
     if (auto s = top.table("style", style_keys())) apply_style(*s, sc.style);
+    // The decimal separator: [scene] decimal, else the style's, else the language's (Czech: 1,5).
+    if (auto s = top.table("scene", key_names(scene_table().keys)); s && s->has("decimal"))
+        sc.style.decimal = s->choice("decimal", "point", {"comma", "point"}) == "comma" ? ',' : '.';
+    else if (sc.style.decimal == 0)
+        sc.style.decimal = sc.lang == "cs" ? ',' : '.';
 
     if (auto m = top.table("model", key_names(model_table().keys))) {
         std::vector<std::string> names{"linear", "linear-damped", "simple", "damped", "double"};

@@ -70,6 +70,7 @@ void apply_style(const table_reader& r, render::style& st) {
     st.tick_length_pt = r.quantity("tick_length", pt, st.tick_length_pt, 0, 50);
     st.arrow_size_pt = r.quantity("arrow_size", pt, st.arrow_size_pt, 0.5, 100);
     st.grid = r.boolean("grid", st.grid);
+    if (r.has("decimal")) st.decimal = r.choice("decimal", "point", {"comma", "point"}) == "comma" ? ',' : '.';
     st.margin_pt = r.quantity("margin", pt, st.margin_pt, 0, 500);
     st.panel_gap_pt = r.quantity("panel_gap", pt, st.panel_gap_pt, 0, 500);
 }

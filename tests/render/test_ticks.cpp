@@ -43,3 +43,16 @@ TEST_CASE("ticks: nice numbers, degrees and decades") {
     CHECK(labelled <= 9);
     CHECK(l.front().label == "10<sup>\u221212</sup>");
 }
+
+TEST_CASE("ticks: the decimal comma, and numbers written into figures") {
+    const auto t = make_ticks(axis{-1.5, 1.5, axis_scale::linear, tick_kind::automatic, ""}, 6, ',');
+    REQUIRE(!t.empty());
+    CHECK(t.front().label == "\u22121,5");
+    CHECK(format_tick_number(2.25, 2, ',') == "2,25");
+    CHECK(format_tick_number(-0.001, 2, ',') == "0");
+    CHECK(figure_number("-1.25", ',') == "\u22121,25");
+    CHECK(figure_number("2.5e-03", ',') == "2,5e\u221203");
+    CHECK(figure_number("<i>t</i> = 3.50 s", '.') == "<i>t</i> = 3.50 s");
+    CHECK(figure_number("<i>t</i> = 3.50 s", ',') == "<i>t</i> = 3,50 s");
+    CHECK(figure_number("x-y. 7", ',') == "x-y. 7");  // only a point between digits, a minus before one
+}

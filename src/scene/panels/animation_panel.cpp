@@ -1,5 +1,6 @@
 #include "scene/panels/animation_panel.hpp"
 
+#include "render/ticks.hpp"
 #include "sim/models.hpp"
 
 #include <algorithm>
@@ -107,10 +108,11 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& ou
         info.anchor_x = 0;
         info.anchor_y = 1;
         const double e = sim::energy(pp.m, xs(pp.first_motion, k));
-        info.markup = pp.m.is_double()
+        info.markup = render::figure_number(pp.m.is_double()
                           ? fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, <i>l</i><sub>2</sub> = {:g} m\n<i>E</i> = {:.4f} J",
                                         pp.m.m1, pp.m.m2, pp.m.l1, pp.m.l2, e)
-                          : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s\n<i>H</i> = {:.4f} 1/s²", pp.m.l, pp.m.g, pp.m.c, e);
+                          : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s\n<i>H</i> = {:.4f} 1/s²", pp.m.l, pp.m.g, pp.m.c, e),
+                                           render::decimal_of(st));
         info.size_pt = 0.8 * st.font_size_pt;
         out.layers.emplace_back(std::move(info));
     }

@@ -1,5 +1,6 @@
 #include "scene/panels/double_pendulum.hpp"
 
+#include "render/ticks.hpp"
 #include "scene/panels/common.hpp"
 #include "sim/normal_modes.hpp"
 
@@ -43,15 +44,16 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
 
 // Without starts, a normal mode at small amplitude: the start along its exact shape, from rest.
 // A fan: copies of the first start.
-void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {
+void plan(const scene& sc, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {
     const panel_spec& p = *pp.spec;
     std::vector<std::array<double, 4>> starts = p.motions;
     if (starts.empty()) {
         const auto md = sim::normal_modes(pp.m);
         const auto& mode = p.mode == "anti-phase" ? md.anti_phase : md.in_phase;
         starts.push_back({p.phi, 0, p.phi * mode.shape, 0});
-        pp.note = fmt::format("{} = {:.4f} s (<i>T</i><sub>{}</sub> Pook = {:.4f} s)", "<i>T</i>", mode.period,
-                              p.mode == "anti-phase" ? 2 : 1, p.mode == "anti-phase" ? md.t2_pook : md.t1_pook);
+        pp.note = render::figure_number(fmt::format("{} = {:.4f} s (<i>T</i><sub>{}</sub> Pook = {:.4f} s)", "<i>T</i>", mode.period,
+                                                    p.mode == "anti-phase" ? 2 : 1, p.mode == "anti-phase" ? md.t2_pook : md.t1_pook),
+                                        render::decimal_of(sc.style));
     }
     if (p.fan_count > 0) {
         starts.clear();

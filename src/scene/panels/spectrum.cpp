@@ -1,5 +1,6 @@
 #include "scene/panels/spectrum.hpp"
 
+#include "render/ticks.hpp"
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/curve_style.hpp"
@@ -68,10 +69,10 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) 
 }
 
 // A start's legend: its angle in degrees, and its speed where it has one.
-std::string start_legend(const std::array<double, 4>& s) {
+std::string start_legend(const std::array<double, 4>& s, char decimal) {
     const double deg = std::round(s[0] * 180 / std::numbers::pi * 10) / 10;
-    std::string t = fmt::format("<i>φ</i><sub>0</sub> = {:g}°", deg);
-    if (s[1] != 0) t += fmt::format(", <i>v</i><sub>0</sub> = {:g} rad/s", s[1]);
+    std::string t = fmt::format("<i>φ</i><sub>0</sub> = {}°", render::figure_number(fmt::format("{:g}", deg), decimal));
+    if (s[1] != 0) t += fmt::format(", <i>v</i><sub>0</sub> = {} rad/s", render::figure_number(fmt::format("{:g}", s[1]), decimal));
     return t;
 }
 
@@ -118,7 +119,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
             stems.s.dash_pt = std::vector<double>{};
             tops.line = false;
             tops.marker = marker_of(i);
-            tops.legend = start_legend(s);
+            tops.legend = start_legend(s, render::decimal_of(sc.style));
             render::polyline top_points;
             for (const auto& l : lines) {
                 if (l.hz < p.x.min || l.hz > p.x.max || (log && l.amplitude < p.y.min)) continue;
@@ -147,7 +148,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         render::line_layer l;
         l.s.series = int(i);
         l.s.dash_pt = std::vector<double>{};
-        l.legend = start_legend(s);
+        l.legend = start_legend(s, render::decimal_of(sc.style));
         render::polyline pl;
         for (std::size_t k = 0; k < amp.size(); ++k) {
             const double f = double(k) / p.duration;
