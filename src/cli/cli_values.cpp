@@ -26,7 +26,7 @@ double parse_option(const std::string& option, const std::string& text, quantity
         throw value_error(option, fmt::format("'{}'", text),
                           q == quantity::plain
                               ? std::string("a finite plain number")
-                              : fmt::format("a finite number with an optional unit: {}", allowed_units(q)));
+                              : fmt::format("a finite number with an optional unit: {} ({})", allowed_units(q), bare_number_meaning(q)));
     return v;
 }
 

@@ -71,7 +71,7 @@ std::size_t read_number(std::string_view s, double& value) {
     throw usage_error(fmt::format("'{}' {}; expected a number{}", text, why,
                                   q == quantity::plain
                                       ? std::string{}
-                                      : fmt::format(" with an optional unit ({})", allowed_units(q))));
+                                      : fmt::format(" with an optional unit ({}; {})", allowed_units(q), bare_number_meaning(q))));
 }
 
 }  // namespace
@@ -85,6 +85,15 @@ std::string allowed_units(quantity q) {
     if (q == quantity::angle) out += ", pi (as in pi/2, 3pi)";
     if (out.empty()) out = "no unit";
     return out;
+}
+
+std::string_view bare_unit(quantity q) {
+    const auto u = units_of(q);
+    return u.empty() ? std::string_view{} : u.front().name;
+}
+
+std::string bare_number_meaning(quantity q) {
+    return q == quantity::plain ? std::string{} : fmt::format("a bare number is {}", bare_unit(q));
 }
 
 double parse_quantity(std::string_view text, quantity q) {

@@ -22,6 +22,10 @@ enum class quantity {
 
 // The units accepted for a quantity, for error messages: "rad, deg, °, pi".
 std::string allowed_units(quantity q);
+// What a bare number means, for error messages: "a bare number is pt" ("" for plain numbers).
+std::string bare_number_meaning(quantity q);
+// The unit a bare number is in: "rad", "pt"; "" for plain numbers.
+std::string_view bare_unit(quantity q);
 
 // Parses text as a quantity of kind q and returns its SI value. A bare number is SI.
 // Throws usage_error("...") naming the text and the allowed units; the caller adds where.

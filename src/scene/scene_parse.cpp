@@ -108,7 +108,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         if (s->has("size")) {
             const auto size = s->quantities("size", quantity::page_length);
             if (size.size() != 2 || !(size[0] >= 36 && size[1] >= 36 && size[0] <= 14400 && size[1] <= 14400))
-                s->fail("size", "expected [width, height], each from 36pt (1.27cm) to 14400pt (5.08m), e.g. [\"15cm\", \"9cm\"]");
+                s->fail("size", "expected [width, height], each from 36pt (1.27cm) to 14400pt (5.08m), e.g. [\"15cm\", \"9cm\"]; a bare number is pt");
             sc.width_pt = size[0];
             sc.height_pt = size[1];
         }

@@ -236,7 +236,10 @@ double table_reader::quantity_of(const toml::node& n, std::string_view key, kyva
             fail_at(n, key, e.what());
         }
     } else {
-        fail_at(n, key, fmt::format("expected a number or a string with a unit ({}), found {}", allowed_units(q), type_name(n)));
+        fail_at(n, key, q == kyvadlo::quantity::plain
+                            ? fmt::format("expected a number, found {}", type_name(n))
+                            : fmt::format("expected a number or a string with a unit ({}; {}), found {}", allowed_units(q),
+                                          bare_number_meaning(q), type_name(n)));
     }
     if (!std::isfinite(v)) fail_at(n, key, "expected a finite number");
     return v;
@@ -246,7 +249,11 @@ double table_reader::quantity(std::string_view key, kyvadlo::quantity q, double 
     const auto* n = node(key);
     if (!n) return def;
     const double v = quantity_of(*n, key, q);
-    if (v < lo || v > hi) fail(key, fmt::format("{:g} is out of range; allowed: {:g} to {:g} (SI units)", v, lo, hi));
+    if (v < lo || v > hi)
+        fail(key, q == kyvadlo::quantity::plain
+                      ? fmt::format("{:g} is out of range; allowed: {:g} to {:g}", v, lo, hi)
+                      : fmt::format("{:g} {} is out of range; allowed: {:g} to {:g} {} ({})", v, bare_unit(q), lo, hi, bare_unit(q),
+                                    bare_number_meaning(q)));
     return v;
 }
 
