@@ -64,6 +64,10 @@ add_test(NAME decimal COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyva
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_decimal.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_test(NAME warnings COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_warnings.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME faults COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -71,6 +71,8 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     std::vector<scene::scene> scenes, animations;
     for (const auto& f : files) {
         auto sc = scene::parse_scene_file(f, po);
+        for (const auto& p : sc.panels)
+            for (const auto& w : p.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", w);
         (sc.animation ? animations : scenes).push_back(std::move(sc));
     }
     // Outputs are named by the scene's name: two scenes of one name would write the same files,

@@ -110,6 +110,8 @@ struct panel_spec {
     bool linear_line = true;
     render::stroke linear_stroke;              // unset colour: the style's grey
     std::string linear_label;                  // markup; empty: the default legend text
+    // Values allowed but likely mistakes, each "file:line:column: ...": the command line prints them.
+    std::vector<std::string> warnings;
 };
 
 struct scene {

@@ -161,3 +161,13 @@ TEST_CASE("scene: every ready scene parses in both languages") {
         }
     CHECK(n >= 14);
 }
+
+TEST_CASE("scene: a phase point's start off the axes is a warning with the degrees it may mean") {
+    const auto sc = scene::parse_scene_text("[video]\nduration = \"1s\"\n[[panel]]\nkind = \"phase-point\"\nstarts = [[170, 0], [1, 0]]\n",
+                                            "w.toml", opts());
+    REQUIRE(sc.panels.size() == 1);
+    REQUIRE(sc.panels[0].warnings.size() == 1);
+    CHECK(sc.panels[0].warnings[0] ==
+          "w.toml:5:11: [[panel]] 1: starts: the start [170, 0] lies outside the axes (φ from -3.5 to 3.5 rad, v from -9.391 to "
+          "9.391 rad/s); a bare number is rad or rad/s; did you mean 170deg?");
+}

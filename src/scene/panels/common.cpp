@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -319,6 +320,39 @@ void read_motions(const table_reader& r, panel_spec& p, bool two, bool generated
         for (std::size_t k = 0; k < want; ++k)
             st[k] = r.quantity_of(*arr->get(k), "starts", k % 2 == 0 ? quantity::angle : quantity::angular_velocity);
         p.motions.push_back(st);
+    }
+}
+
+void warn_starts_off_axes(const table_reader& r, panel_spec& p) {
+    const auto* n = r.node("starts");
+    if (!n || !n->as_array()) return;
+    const double deg = std::numbers::pi / 180;
+    const auto inside = [](double v, const axis_spec& a) { return v >= a.min && v <= a.max; };
+    for (const auto& e : *n->as_array()) {
+        const auto* pair = e.as_array();
+        if (!pair || pair->size() < 2) continue;
+        const toml::node &a = *pair->get(0), &b = *pair->get(1);
+        const double phi = r.quantity_of(a, "starts", quantity::angle), v = r.quantity_of(b, "starts", quantity::angular_velocity);
+        if (inside(phi, p.x) && inside(v, p.y)) continue;
+        const auto text = [](const toml::node& x) {
+            if (const auto* s = x.as_string()) return fmt::format("\"{}\"", s->get());
+            return fmt::format("{:g}", x.is_integer() ? double(x.as_integer()->get()) : x.as_floating_point()->get());
+        };
+        // Only a bare number can have been meant in degrees; the hint is given where that reading fits.
+        std::string hint;
+        const bool bare_phi = !a.is_string(), bare_v = !b.is_string();
+        const double phi_deg = bare_phi ? phi * deg : phi, v_deg = bare_v ? v * deg : v;
+        const bool phi_off = !inside(phi, p.x), v_off = !inside(v, p.y);
+        if ((!phi_off || (bare_phi && inside(phi_deg, p.x))) && (!v_off || (bare_v && inside(v_deg, p.y)))) {
+            std::vector<std::string> s;
+            if (phi_off) s.push_back(fmt::format("{:g}deg", phi));
+            if (v_off) s.push_back(fmt::format("{:g}deg/s", v));
+            hint = fmt::format("; did you mean {}?", fmt::join(s, " and "));
+        }
+        p.warnings.push_back(fmt::format("{}: {}: starts: the start [{}, {}] lies outside the axes (φ from {:.4g} to {:.4g} rad, v from {:.4g} to {:.4g} rad/s); "
+                                         "a bare number is rad or rad/s{}",
+                                         location_of(r.file(), e).str(), r.context(), text(a), text(b), p.x.min, p.x.max, p.y.min,
+                                         p.y.max, hint));
     }
 }
 

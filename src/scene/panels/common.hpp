@@ -84,6 +84,10 @@ void check_markup_at(const table_reader& r, std::string_view key, const std::str
 std::array<double, 2> read_sweep(const table_reader& r);
 // The starts of shown motions: [[phi0, dphi0], ...], or with `two` [[phi0, dphi0, gamma0, dgamma0], ...].
 void read_motions(const table_reader& r, panel_spec& p, bool two, bool generated);
+// A warning in p.warnings for each start [phi0, v0] of `starts` that lies off the panel's phase
+// axes (p.x an angle, p.y an angular velocity), suggesting "120deg" (or "120deg/s") where a bare
+// number read as degrees would lie inside them.
+void warn_starts_off_axes(const table_reader& r, panel_spec& p);
 // A single-pendulum panel's own model (`model`), which needs a single-pendulum scene model.
 void read_panel_model(const table_reader& r, panel_spec& p, const sim::model& m);
 

@@ -31,6 +31,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
         p.cloud_count = int(cl->integer("count", 10000, 4, 200000));
     }
     read_motions(r, p, false, p.cloud_count > 0);
+    warn_starts_off_axes(r, p);
     p.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
     read_panel_model(r, p, m);
     p.separatrix = r.boolean("separatrix", p.model_kind.value_or(m.kind) == sim::model_kind::simple);

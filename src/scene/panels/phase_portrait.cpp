@@ -31,6 +31,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
                                 r.quantity_of(*pair->get(1), "starts", quantity::angular_velocity)});
         }
     }
+    warn_starts_off_axes(r, p);
     if (p.starts.size() > 1000) r.fail("starts", fmt::format("{} trajectories; at most 1000", p.starts.size()));
     if (p.trajectories && p.starts.empty()) r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...]");
     p.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);

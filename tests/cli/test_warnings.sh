@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Starts off a phase portrait's axes: a warning on stderr naming file:line:column and the start,
+# with "did you mean 120deg?" where the bare number read as degrees lies inside; the figure is
+# still written (exit 0). Starts inside the axes give none.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+printf '[scene]\nstyle = "test"\nformats = ["svg"]\n[[panel]]\nkind = "phase-portrait"\ncurves = "trajectories"\nstarts = [[120, 0], ["30deg", 0], [0.5, 300], ["400deg", 0]]\n' >"$tmp/off.toml"
+"$k" render "$tmp/off.toml" -o "$tmp/out" --quiet 2>"$tmp/err"
+[ $? -eq 0 ] && [ -s "$tmp/out/off.svg" ] && ok || bad "a scene with starts off the axes is not rendered"
+want1="kyvadlo: warning: $tmp/off.toml:7:11: [[panel]] 1: starts: the start [120, 0] lies outside the axes (φ from -3.5 to 3.5 rad, v from -9.391 to 9.391 rad/s); a bare number is rad or rad/s; did you mean 120deg?"
+want2="kyvadlo: warning: $tmp/off.toml:7:35: [[panel]] 1: starts: the start [0.5, 300] lies outside the axes (φ from -3.5 to 3.5 rad, v from -9.391 to 9.391 rad/s); a bare number is rad or rad/s; did you mean 300deg/s?"
+want3="kyvadlo: warning: $tmp/off.toml:7:47: [[panel]] 1: starts: the start [\"400deg\", 0] lies outside the axes (φ from -3.5 to 3.5 rad, v from -9.391 to 9.391 rad/s); a bare number is rad or rad/s"
+grep -qxF -- "$want1" "$tmp/err" && ok || bad "warning for [120, 0]: $(cat "$tmp/err")"
+grep -qxF -- "$want2" "$tmp/err" && ok || bad "warning for [0.5, 300]: $(cat "$tmp/err")"
+grep -qxF -- "$want3" "$tmp/err" && ok || bad "warning for [\"400deg\", 0] (no hint: it has a unit)"
+[ "$(grep -c warning "$tmp/err")" -eq 3 ] && ok || bad "expected 3 warnings: $(cat "$tmp/err")"
+# A bare number that in degrees is still off the axes gets no hint.
+printf '[[panel]]\nkind = "phase-portrait"\ncurves = "trajectories"\nstarts = [[1000, 0]]\n' >"$tmp/far.toml"
+"$k" render "$tmp/far.toml" -o "$tmp/out2" --quiet --format svg 2>"$tmp/err2"
+grep -q "the start \[1000, 0\] lies outside the axes" "$tmp/err2" && ! grep -q "did you mean" "$tmp/err2" && ok || bad "1000: $(cat "$tmp/err2")"
+# Inside the axes: no warning.
+printf '[[panel]]\nkind = "phase-portrait"\ncurves = "trajectories"\nstarts = [["120deg", 0], [2, 1]]\n' >"$tmp/in.toml"
+"$k" render "$tmp/in.toml" -o "$tmp/out3" --quiet --format svg 2>"$tmp/err3"
+[ ! -s "$tmp/err3" ] && ok || bad "starts inside the axes warn: $(cat "$tmp/err3")"
+finish test_warnings
