@@ -60,13 +60,13 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-add_test(NAME decimal COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_decimal.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-
-add_test(NAME warnings COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_warnings.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# A figure's decimal separator by language (test_decimal.sh), warnings about starts off the axes
+# (test_warnings.sh).
+foreach(name decimal warnings)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_${name}.sh
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
 
 add_test(NAME faults COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh
