@@ -34,7 +34,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     r.axes = false;
     out.layers.emplace_back(std::move(r));
     const double pook = in_phase ? md.t1_pook : md.t2_pook;
-    auto num = [&](double v) { return render::figure_number(fmt::format("{:.4f}", v), sc.style.decimal); };
+    auto num = [&](double v) { return render::figure_number(fmt::format("{:.4f}", v), render::decimal_of(sc.style)); };
     out.title = fmt::format("{}\n{} = {} s   ({}<sub>{}</sub> = {} s)\n<i>γ</i>/<i>φ</i> = {}", p.title,
                             p.period_label, num(mode.period), "<i>T</i>", in_phase ? "1" : "2", num(pook),
                             num(mode.shape));

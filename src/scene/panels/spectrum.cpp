@@ -41,9 +41,9 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) 
     sim::model m = scene_model;
     if (p.model_kind) m.kind = *p.model_kind;
     const double f = linear_hz(m);
-    const bool cs = r.lang() == "cs";
-    p.x = read_axis(r, "x", quantity::plain, {0, 6 * f, render::axis_scale::linear, render::tick_kind::automatic, cs ? "<i>f</i> (Hz)" : "<i>f</i> (Hz)"});
-    p.y = read_axis(r, "y", quantity::angle, {1e-8, 10, render::axis_scale::log, render::tick_kind::automatic, cs ? "amplituda (rad)" : "amplitude (rad)"});
+    p.x = read_axis(r, "x", quantity::plain, {0, 6 * f, render::axis_scale::linear, render::tick_kind::automatic, "<i>f</i> (Hz)"});
+    p.y = read_axis(r, "y", quantity::angle,
+                    {1e-8, 10, render::axis_scale::log, render::tick_kind::automatic, r.lang() == "cs" ? "amplituda (rad)" : "amplitude (rad)"});
     if (p.x.min < 0) r.fail("x", "frequencies start at 0 Hz or above");
     if (p.y.scale == render::axis_scale::linear && p.y.min > 0) r.fail("y", "a linear amplitude axis starts at 0 or below");
     if (r.has("legend")) p.legend = read_legend(r);
@@ -58,9 +58,9 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) 
     if (exact(m) && r.has("duration")) r.fail("duration", "the simple and linear models' harmonics are exact; duration is for the FFT of other models");
     if (const auto* n = r.node("linear"); n && n->as_table()) {
         static const auto keys = key_names(curve_style_keys());
-        const auto cs_ = read_curve_style(*r.table("linear", keys));
-        p.linear_stroke = stroke_of(cs_, 0);
-        p.linear_label = cs_.label;
+        const auto look = read_curve_style(*r.table("linear", keys));
+        p.linear_stroke = stroke_of(look, 0);
+        p.linear_label = look.label;
         p.linear_line = true;
     } else {
         p.linear_line = r.boolean("linear", !m.is_double());
