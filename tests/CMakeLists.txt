@@ -13,6 +13,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_simple_exact.cpp
   sim/test_exact_multiprecision.cpp
   sim/test_exact_series.cpp
+  sim/test_spectrum.cpp
   sim/test_period.cpp
   sim/test_integrate.cpp
   sim/test_dop853.cpp
@@ -50,7 +51,9 @@ add_executable(kyvadlo_scene_tests
   scene/test_scene_keys.cpp
   scene/test_bounded_input.cpp
   scene/test_series_panels.cpp
-  scene/test_figure_styles.cpp)
+  scene/test_figure_styles.cpp
+  scene/test_spectrum_panel.cpp
+)
 target_link_libraries(kyvadlo_scene_tests PRIVATE kyvadlo_scene doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_scene_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_scene_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
@@ -59,6 +62,14 @@ doctest_discover_tests(kyvadlo_scene_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# A figure's decimal separator by language (test_decimal.sh), warnings about starts off the axes
+# (test_warnings.sh).
+foreach(name decimal warnings)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_${name}.sh
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
 
 add_test(NAME faults COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh

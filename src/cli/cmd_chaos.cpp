@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "render/draw.hpp"
 #include "render/surface.hpp"
+#include "render/ticks.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/scene.hpp"
 #include "scene/limits.hpp"
@@ -86,8 +87,9 @@ scene::scene flipmap_scene(const flipmap_args& a, const sim::model& m, double t_
     const std::string text = fmt::format(
         "[scene]\nname = \"flipmap\"\nsize = [\"15cm\", \"12cm\"]\ndpi = 200\n\n[model]\nkind = \"double\"\n\n"
         "[[panel]]\nkind = \"flip-map\"\nsize = {}\nt_max = {}\ntol = {}\n"
-        "title = {{ cs = \"čas do převrácení, {}×{}, <i>t</i> ≤ {:.3g} s\", en = \"flip time, {}×{}, <i>t</i> ≤ {:.3g} s\" }}\n",
-        a.size, t_max, tol, a.size, a.size, t_max, a.size, a.size, t_max);
+        "title = {{ cs = \"čas do převrácení, {}×{}, <i>t</i> ≤ {} s\", en = \"flip time, {}×{}, <i>t</i> ≤ {} s\" }}\n",
+        a.size, t_max, tol, a.size, a.size, render::figure_number(fmt::format("{:.3g}", t_max), ','), a.size, a.size,
+        render::figure_number(fmt::format("{:.3g}", t_max), '.'));
     scene::parse_options po;
     po.lang = a.lang;
     po.style_override = a.style;

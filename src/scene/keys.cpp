@@ -28,7 +28,10 @@ const table_decl& scene_table() {
          {"formats", "array of strings", "", "[\"svg\", \"pdf\", \"png\"]", "svg, pdf, png, ps, eps",
           "what render writes; --format replaces it"},
          {"panel_letters", "boolean", "", "false", "figures only",
-          "(a), (b), ... at each panel's top left, in reading order (by top, then left)"}}};
+          "(a), (b), ... at each panel's top left, in reading order (by top, then left)"},
+
+         {"decimal", "string", "", "the style's, else the language's (cs: comma, en: point)", "comma, point",
+          "the decimal separator of the numbers the figure writes (ticks, labels, legends); files of data keep the point"}}};
     return t;
 }
 
@@ -90,6 +93,8 @@ const table_decl& style_table() {
          width("tick_length", "0 to 50 pt", "major ticks (drawn inward)"),
          width("arrow_size", "0.5 to 100 pt", "arrow heads along curves"),
          {"grid", "boolean", "", "the style's", "", "grid lines at the major ticks"},
+         {"decimal", "string", "", "the scene's language (cs: comma, en: point)", "comma, point",
+          "the decimal separator of the numbers a figure writes; [scene] decimal overrides it"},
          width("margin", "0 to 500 pt", "space around the figure"),
          width("panel_gap", "0 to 500 pt", "space between panels")}};
     return t;

@@ -36,6 +36,7 @@ enum class panel_kind {
     poincare,             // a Poincare section (gamma, gamma') at phi = 0, phi' > 0
     lyapunov_energy,      // the largest Lyapunov exponent against the energy
     lyapunov_convergence, // the running exponent of both methods against time
+    spectrum,             // the amplitudes of the harmonics of phi(t) for given starts
     // animation panels (a scene with [video])
     pendulum_motion,      // the pendulum swinging, at a fixed scale, with a fading trail of the bob
     phase_point,          // the state moving along its level curve of H in the phase plane
@@ -140,6 +141,12 @@ struct panel_spec {
     std::vector<curve_spec> curves;
     bool x_auto = false, y_auto = false;       // the axis's range from the curves (none given)
     std::string data_root;                     // data: the folder its files must lie in (--data-root; "": the scene's)
+    // spectrum (starts and duration above): the linear model's line at w / 2 pi, and its look
+    bool linear_line = true;
+    render::stroke linear_stroke;              // unset colour: the style's grey
+    std::string linear_label;                  // markup; empty: the default legend text
+    // Values allowed but likely mistakes, each "file:line:column: ...": the command line prints them.
+    std::vector<std::string> warnings;
 };
 
 struct scene {

@@ -129,7 +129,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         if (s->has("size")) {
             const auto size = s->quantities("size", quantity::page_length);
             if (size.size() != 2 || !(size[0] >= 36 && size[1] >= 36 && size[0] <= 14400 && size[1] <= 14400))
-                s->fail("size", "expected [width, height], each from 36pt (1.27cm) to 14400pt (5.08m), e.g. [\"15cm\", \"9cm\"]");
+                s->fail("size", "expected [width, height], each from 36pt (1.27cm) to 14400pt (5.08m), e.g. [\"15cm\", \"9cm\"]; a bare number is pt");
             sc.width_pt = size[0];
             sc.height_pt = size[1];
         }
@@ -199,6 +199,11 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         throw usage_error(fmt::format("{}: {}", style_loc.str(), e.what()));
     }
     if (auto s = top.table("style", style_keys())) apply_style(*s, sc.style);
+    // The decimal separator: [scene] decimal, else the style's, else the language's (Czech: 1,5).
+    if (auto s = top.table("scene", key_names(scene_table().keys)); s && s->has("decimal"))
+        sc.style.decimal = s->choice("decimal", "point", {"comma", "point"}) == "comma" ? ',' : '.';
+    else if (sc.style.decimal == 0)
+        sc.style.decimal = sc.lang == "cs" ? ',' : '.';
 
     if (auto m = top.table("model", key_names(model_table().keys))) sc.model = read_model(*m, sim::model{});
     const auto* panels = top.node("panel");

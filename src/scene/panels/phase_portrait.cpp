@@ -82,6 +82,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (p.levels.size() > 500) r.fail("levels", fmt::format("{} levels; at most 500", p.levels.size()));
     p.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);
     read_trajectories(r, p);
+    warn_starts_off_axes(r, p);
     if (p.starts.size() > 1000) r.fail("starts", fmt::format("{} trajectories; at most 1000", p.starts.size()));
     if (p.trajectories && p.starts.empty())
         r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...] or [[panel.trajectory]] tables");

@@ -19,6 +19,7 @@
 #include "scene/panels/rig_double.hpp"
 #include "scene/panels/rig_simple.hpp"
 #include "scene/panels/time_series.hpp"
+#include "scene/panels/spectrum.hpp"
 
 #include <stdexcept>
 
@@ -41,6 +42,7 @@ const std::vector<const panel_unit*>& panel_units() {
         &lyapunov_convergence_unit(),
         &time_series_unit(),
         &data_unit(),
+        &spectrum_unit(),
         &pendulum_unit(),
         &phase_point_unit(),
         &double_pendulum_unit(),
