@@ -47,6 +47,7 @@ add_library(kyvadlo_render STATIC
   render/contour.cpp
   render/draw_fields.cpp
   render/draw_figure.cpp
+  render/draw_page.cpp
   render/draw_legend.cpp
   render/draw_strokes.cpp
   render/raster_squares.cpp
@@ -80,6 +81,9 @@ add_library(kyvadlo_scene STATIC
   scene/scene_parse.cpp
   scene/shards.cpp
   scene/style_file.cpp
+  scene/page_text.cpp
+  scene/timeline.cpp
+  scene/video_timing.cpp
   scene/toml_reader.cpp
   scene/panels/animation_panel.cpp
   scene/panels/common.cpp

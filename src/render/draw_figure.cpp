@@ -26,16 +26,6 @@ std::vector<point> to_page(const transform& tr, const polyline& pl) {
 }
 
 
-// The device pixels of a page rectangle, a pixel wider each way for anti-aliasing, marked.
-void mark_page(cairo_t* cr, tile_damage& damage, const rect& r) {
-    if (!(r.w > 0 && r.h > 0)) return;
-    double x0 = r.x, y0 = r.y, x1 = r.x + r.w, y1 = r.y + r.h;
-    cairo_user_to_device(cr, &x0, &y0);
-    cairo_user_to_device(cr, &x1, &y1);
-    damage.mark({int(std::floor(std::min(x0, x1))) - 1, int(std::floor(std::min(y0, y1))) - 1, int(std::ceil(std::max(x0, x1))) + 1,
-                 int(std::ceil(std::max(y0, y1))) + 1});
-}
-
 // How far a line layer's marks reach past its points: round joins and caps half the width,
 // markers (the diamond the farthest) 0.6 of their size, arrow heads their size.
 double mark_reach(const line_layer& l, const style& st) {
@@ -340,7 +330,10 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
     set_color(cr, st.background);
     cairo_paint(cr);
     const double m = st.margin_pt;
-    const rect inner{m, m, fig.width_pt - 2 * m, fig.height_pt - 2 * m};
+    rect inner{m, m, fig.width_pt - 2 * m, fig.height_pt - 2 * m};
+    const double title_h = draw_page_title(cr, fig, inner, st);
+    inner.y += title_h;
+    inner.h -= title_h;
     for (const auto& p : fig.panels) {
         const double gx = p.left > 0 ? 0.5 * st.panel_gap_pt : 0, gy = p.top > 0 ? 0.5 * st.panel_gap_pt : 0;
         const double gx2 = p.left + p.width < 0.999 ? 0.5 * st.panel_gap_pt : 0;
@@ -365,6 +358,7 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
             if (const auto* r = std::get_if<rig_layer>(&l)) draw_rig(cr, *r, area, st);
         }
     }
+    draw_page_texts(cr, fig, 0, std::min(fig.fixed_texts, fig.texts.size()), st);
     return layout;
 }
 
@@ -382,6 +376,8 @@ void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_l
             mark_page(cr, *damage, {b.x - w, b.y - w, b.w + 2 * w, b.h + 2 * w});
         }
     }
+    draw_page_texts(cr, fig, fig.fixed_texts, fig.texts.size(), st, damage);
+    draw_page_cover(cr, fig, st, damage);
 }
 
 void draw_figure(cairo_t* cr, const figure& fig, const style& st) {

@@ -66,6 +66,17 @@ void draw_colorbar(cairo_t* cr, const rect& plot, const heatmap_layer& h, const 
 double colorbar_width(cairo_t* cr, const heatmap_layer& h, const style& st);
 void draw_streamlines(cairo_t* cr, const transform& tr, const streamline_layer& s, const style& st);
 
+// The device pixels of a page rectangle, a pixel wider each way for anti-aliasing, marked.
+void mark_page(cairo_t* cr, tile_damage& damage, const rect& r);
+
+// The figure's title at the top of `inner`; returns the height it takes (0 without a title).
+double draw_page_title(cairo_t* cr, const figure& fig, const rect& inner, const style& st);
+// The figure's page texts [first, last); with `damage`, what each draws is marked in it.
+void draw_page_texts(cairo_t* cr, const figure& fig, std::size_t first, std::size_t last, const style& st,
+                     tile_damage* damage = nullptr);
+// The figure's cover, if any, over the whole page (marked in `damage`).
+void draw_page_cover(cairo_t* cr, const figure& fig, const style& st, tile_damage* damage = nullptr);
+
 void draw_surface3d(cairo_t* cr, const surface_layer& s, const rect& area, const style& st);
 void draw_rig(cairo_t* cr, const rig_layer& r, const rect& area, const style& st);
 

@@ -150,9 +150,34 @@ struct panel {
     std::size_t fixed_layers = static_cast<std::size_t>(-1);
 };
 
+// Text placed on the page rather than in a panel: (x, y) are fractions of the page from its top
+// left, anchor as for text_layer.
+struct page_text {
+    std::string markup;
+    double x = 0.5, y = 0.5;
+    double anchor_x = 0.5, anchor_y = 0.5;
+    double size_pt = 0;          // 0: the style's font size
+    std::optional<color> c;      // unset: the style's foreground
+    color box{0, 0, 0, 0};       // alpha > 0: a padded box behind the text
+    double alpha = 1;            // the whole item's opacity (fading in and out)
+};
+
+// The page covered by a colour with text over it, all at `alpha` (an animation's title card).
+struct page_cover {
+    color fill;
+    std::vector<page_text> texts;
+    double alpha = 1;
+};
+
 struct figure {
     double width_pt = 425, height_pt = 283;  // 15 cm x 10 cm
+    std::string title;                       // markup; not empty: drawn above the panels
     std::vector<panel> panels;
+    // Drawn over the panels. Animations: the texts from this index on change from frame to frame
+    // and are drawn by draw_moving, the others with the background.
+    std::vector<page_text> texts;
+    std::size_t fixed_texts = static_cast<std::size_t>(-1);
+    std::optional<page_cover> cover;  // drawn last, by draw_moving
     // Not drawn: what the builder has to say about the figure (a chaotic motion's
     // predictability horizon, ...), printed by the command line.
     std::vector<std::string> notes;

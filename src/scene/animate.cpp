@@ -7,6 +7,7 @@
 #include "render/draw.hpp"
 #include "render/surface.hpp"
 #include "render/tile_damage.hpp"
+#include "scene/page_text.hpp"
 #include "scene/panels/panel_unit.hpp"
 #include "sim/motion_states.hpp"
 #include "sim/simulate.hpp"
@@ -39,10 +40,27 @@ using clock_type = std::chrono::steady_clock;
 
 int cores() { return int(std::max(1u, std::thread::hardware_concurrency())); }
 
+double video_time(const video_spec& vs, long long k) { return double(k) * vs.fps_den / vs.fps_num; }
+
+// The simulation time each frame shows.
 std::vector<double> frame_times(const video_spec& vs) {
     std::vector<double> times(static_cast<std::size_t>(vs.frames));
-    for (long long k = 0; k < vs.frames; ++k) times[std::size_t(k)] = double(k) * vs.fps_den / vs.fps_num;
+    for (long long k = 0; k < vs.frames; ++k) times[std::size_t(k)] = sim_time(vs.clock, video_time(vs, k));
     return times;
+}
+
+// The first frame of each frame's trail of `trail` simulation seconds: the earliest frame
+// within `trail` of it, to half its simulation step (at speed 1, round(trail * fps) frames back,
+// at any speed the frames a faster frame rate would show).
+std::vector<long long> trail_starts(const std::vector<double>& times, double trail) {
+    std::vector<long long> first(times.size(), 0);
+    double step = times.size() > 1 ? times[1] - times[0] : 0;
+    for (std::size_t k = 1; k < times.size(); ++k) {
+        if (times[k] > times[k - 1]) step = times[k] - times[k - 1];  // a hold keeps the step before it
+        const double from = times[k] - trail - 0.5 * step * (1 + 1e-9);
+        first[k] = std::lower_bound(times.begin(), times.begin() + long(k) + 1, from) - times.begin();
+    }
+    return first;
 }
 
 // An animation planned: its frame times, each panel's plan, and the states of every motion,
@@ -51,6 +69,7 @@ struct animation {
     const scene& sc;
     std::vector<double> times;
     std::vector<panel_plan> plans;
+    std::vector<std::vector<long long>> trail_first;  // each plan's trail_starts
     std::unique_ptr<motion_states> states;
     long long trail_frames = 0;  // the longest trail, frames
 
@@ -60,13 +79,14 @@ struct animation {
 
 animation::animation(const scene& s, long long lag, int threads) : sc(s), times(frame_times(s.video)) {
     std::vector<motion> motions;
-    const double fps = double(sc.video.fps_num) / sc.video.fps_den;
     for (const auto& p : sc.panels) {
         const auto& unit = unit_of(p.kind);
         panel_plan pp;
         pp.spec = &p;
+        trail_first.push_back(trail_starts(times, p.trail));
         // Only trails that are drawn keep states alive.
-        if (unit.keeps_trail && unit.keeps_trail(p)) trail_frames = std::max(trail_frames, std::llround(p.trail * fps));
+        if (unit.keeps_trail && unit.keeps_trail(p))
+            for (std::size_t k = 0; k < times.size(); ++k) trail_frames = std::max(trail_frames, static_cast<long long>(k) - trail_first.back()[k]);
         pp.m = sc.model;
         if (p.model_kind) {
             pp.m.kind = *p.model_kind;
@@ -108,8 +128,8 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
     render::figure fig;
     fig.width_pt = sc.width_pt;
     fig.height_pt = sc.height_pt;
-    const double fps = double(sc.video.fps_num) / sc.video.fps_den;
-    for (const auto& pp : an.plans) {
+    for (std::size_t i = 0; i < an.plans.size(); ++i) {
+        const panel_plan& pp = an.plans[i];
         const panel_spec& p = *pp.spec;
         render::panel out;
         out.left = p.position[0];
@@ -117,8 +137,7 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
         out.width = p.position[2];
         out.height = p.position[3];
         out.title = pp.note.empty() ? p.title : p.title + "\n" + pp.note;
-        const long long trail_frames = std::llround(p.trail * fps);
-        const frame_view f{sc, times, k, std::max(0LL, k - trail_frames), fixed, xs};
+        const frame_view f{sc, times, k, an.trail_first[i][std::size_t(k)], fixed, xs};
         unit_of(p.kind).draw_frame(f, pp, out);
         fig.panels.push_back(std::move(out));
     }
@@ -130,8 +149,13 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
         t.anchor_x = 0;
         t.anchor_y = 0;
         t.markup = fmt::format("<i>t</i> = {:.2f} s", times[std::size_t(k)]);
+        if (sc.video.show_speed) t.markup += fmt::format("   ×{:g}", speed_at(sc.video.clock, video_time(sc.video, k)));
         p0.layers.emplace_back(std::move(t));
     }
+    // Page texts: the still ones with the background, the timed ones (and the title card) per frame.
+    if (part == frame_part::moving) fig.fixed_texts = 0;
+    else add_fixed_page(sc, fig);
+    if (part != frame_part::fixed) add_timed_page(sc, video_time(sc.video, k), fig);
     return fig;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "scene/page_text.hpp"
 #include "scene/panels/panel_unit.hpp"
 
 #include <fmt/format.h>
@@ -44,6 +45,7 @@ render::figure build_figure(const scene& sc) {
         unit.build(sc, p, out, fig);
         fig.panels.push_back(std::move(out));
     }
+    add_fixed_page(sc, fig);
     return fig;
 }
 

@@ -12,7 +12,7 @@ namespace kyvadlo::scene {
 
 namespace {
 
-std::vector<const table_decl*> tables() { return {&scene_table(), &video_table(), &model_table(), &style_table()}; }
+std::vector<const table_decl*> tables() { return {&scene_table(), &video_table(), &model_table(), &style_table(), &text_table()}; }
 
 const table_decl* find_table(std::string_view name) {
     for (const auto* t : tables())

@@ -26,7 +26,8 @@ const table_decl& scene_table() {
           "the page size of a figure (an animation's page is its video frame)"},
          {"dpi", "resolution", "dpi", "300", "10 to 2400", "the PNG's resolution; --dpi replaces it"},
          {"formats", "array of strings", "", "[\"svg\", \"pdf\", \"png\"]", "svg, pdf, png, ps, eps",
-          "what render writes; --format replaces it"}}};
+          "what render writes; --format replaces it"},
+         {"show_title", "boolean", "", "false", "", "draws the title above the panels (off: a thesis captions its figures itself)"}}};
     return t;
 }
 
@@ -41,7 +42,17 @@ const table_decl& video_table() {
          {"crf", "integer", "", "20", "0 to 51", "the encoder's constant rate factor: lower is better and larger"},
          {"preset", "string", "", "\"veryfast\"", "ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, veryslow",
           "the encoder's speed against size"},
-         {"format", "string", "", "\"mp4\"", "mp4, webm, png", "H.264 in MP4, VP9 in WebM, or a numbered PNG sequence; --format replaces it"}}};
+         {"format", "string", "", "\"mp4\"", "mp4, webm, png", "H.264 in MP4, VP9 in WebM, or a numbered PNG sequence; --format replaces it"},
+         {"speed", "number", "", "1", "more than 0, at most 1000", "simulation seconds per video second (0.25: four times slower), after the last segment"},
+         {"segment", "array of tables", "", "none", "in order; each starts before the video ends",
+          "parts of the video at their own speed, or stills",
+          {{"until", "time", "s", "required unless hold", "after the previous segment's end", "the simulation time at which the segment ends"},
+           {"speed", "number", "", "[video] speed", "more than 0, at most 1000", "simulation seconds per video second in the segment"},
+           {"hold", "time", "s", "none", "more than 0; not with until or speed", "a still of this many video seconds at the simulation time reached"}}},
+         {"show_speed", "boolean", "", "false", "", "the speed (×0.25) beside the time"},
+         {"title_card", "time", "s", "none", "more than 0, at most the duration; needs [scene] title",
+          "the title shown large over the first seconds, fading into the scene"},
+         {"subtitle", "text", "", "\"\"", "Pango markup; needs title_card", "a line under the title card's title"}}};
     return t;
 }
 
@@ -93,6 +104,22 @@ const table_decl& style_table() {
     return t;
 }
 
+const table_decl& text_table() {
+    static const table_decl t{
+        "text", "Text placed on the page ([[text]], any number): a caption or a note; in animations for a time.",
+        {{"text", "text", "", "required", "Pango markup", "what is written"},
+         {"position", "[x, y] of numbers", "", "required", "each 0 to 1", "where, as fractions of the page from its top left corner"},
+         {"anchor", "string", "", "\"center\"", "top-left, top, top-right, left, center, right, bottom-left, bottom, bottom-right",
+          "which point of the text lies at position"},
+         {"size", "page length", "pt", "the style's font_size; in animations at least 1/30 of the frame's height", "2 to 500 pt", "the font size"},
+         {"color", "string", "", "the style's foreground", "#rrggbb, #rrggbbaa or a colour name (as a curve's color)", "the text's colour"},
+         {"box", "boolean or colour", "", "false", "true (the style's background at 80 %) or #rrggbbaa", "a translucent box behind the text"},
+         {"at", "time", "s", "0 s", "animations; before the video's end", "video time at which the text appears"},
+         {"until", "time", "s", "the video's end", "animations; after at, at most the duration", "video time at which it is gone"},
+         {"fade", "time, or [in, out] of times", "s", "0 s", "animations; each at most half of until - at", "fading in and out"}}};
+    return t;
+}
+
 const std::vector<key_decl>& top_level_keys() {
     static const std::vector<key_decl> keys{
         {"scene", "table", "", "", "", scene_table().summary},
@@ -100,6 +127,7 @@ const std::vector<key_decl>& top_level_keys() {
         {"style", "table", "", "", "", style_table().summary},
         {"panel", "array of tables", "", "required", "one or more [[panel]]", "what is drawn, where"},
         {"video", "table", "", "", "", video_table().summary},
+        {"text", "array of tables", "", "none", "", text_table().summary},
     };
     return keys;
 }

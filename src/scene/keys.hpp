@@ -32,11 +32,13 @@ std::vector<std::string> key_names(const std::vector<key_decl>& keys);
 // The key called `name` in `keys`, or nullptr.
 const key_decl* find_key(const std::vector<key_decl>& keys, std::string_view name);
 
-// The top-level tables: [scene], [video], [model], [style].
+// The top-level tables: [scene], [video], [model], [style], [[text]].
 const table_decl& scene_table();
 const table_decl& video_table();
 const table_decl& model_table();
 const table_decl& style_table();
+// [[text]], any number at the top of a scene.
+const table_decl& text_table();
 // The keys a scene file may have at its top (the tables and [[panel]]).
 const std::vector<key_decl>& top_level_keys();
 

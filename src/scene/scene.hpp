@@ -3,6 +3,7 @@
 #pragma once
 
 #include "scene/limits.hpp"
+#include "scene/timeline.hpp"
 
 #include "core/error.hpp"
 #include "render/figure.hpp"
@@ -47,6 +48,18 @@ struct video_spec {
     int crf = 20;
     std::string preset = "veryfast";
     std::string format = "mp4";      // mp4 | webm | png (a numbered PNG sequence)
+    timeline clock;                  // video time -> simulation time (speed, segments, holds)
+    bool show_speed = false;         // the speed beside the time label
+    double title_card = 0;           // s of video showing the title large (0: none)
+    std::string subtitle;            // markup under the title card's title
+};
+
+// A [[text]]: the item as drawn, and when (video seconds) in an animation.
+struct text_spec {
+    render::page_text item;
+    bool timed = false;              // false: on every frame, drawn with the background
+    double at = 0, until = 0;        // s of video time, until > at (timed only)
+    double fade_in = 0, fade_out = 0;
 };
 
 struct axis_spec {
@@ -120,6 +133,8 @@ struct scene {
     std::vector<panel_spec> panels;
     bool animation = false;  // a [video] table makes the scene an animation
     video_spec video;
+    bool show_title = false;         // the title above the panels
+    std::vector<text_spec> texts;    // [[text]], in order
 };
 
 struct parse_options {

@@ -1,11 +1,13 @@
 // Scene files: [scene], [model], [style], [[panel]]; see scenes/thesis/*.toml.
 #include "render/text.hpp"
 #include "scene/keys.hpp"
+#include "scene/page_text.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/panel_unit.hpp"
 #include "scene/scene.hpp"
 #include "scene/style_reader.hpp"
 #include "scene/toml_reader.hpp"
+#include "scene/video_timing.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -103,6 +105,9 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
             std::any_of(sc.name.begin(), sc.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
             s->fail("name", "a plain file name of 1 to 200 bytes (no '/', no leading '.', no control characters)");
         sc.title = s->text("title", "");
+        sc.show_title = s->boolean("show_title", false);
+        if (sc.show_title && sc.title.empty()) s->fail("show_title", "there is no title to show: give title");
+        if (sc.show_title) panels::check_markup_at(*s, "title", sc.title);
         style_name = s->string("style", style_name);
         if (s->has("style")) style_loc = s->where("style");
         if (s->has("size")) {
@@ -159,6 +164,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         vs.crf = int(v->integer("crf", 20, 0, 51));
         vs.preset = v->choice("preset", "veryfast", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});
         vs.format = v->choice("format", "mp4", {"mp4", "webm", "png"});
+        read_video_timing(*v, sc);
         // A frame is drawn at 1 pt = 1 pixel.
         sc.width_pt = vs.width;
         sc.height_pt = vs.height;
@@ -178,6 +184,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         throw usage_error(fmt::format("{}: {}", style_loc.str(), e.what()));
     }
     if (auto s = top.table("style", style_keys())) apply_style(*s, sc.style);
+    read_texts(top, sc);
 
     if (auto m = top.table("model", key_names(model_table().keys))) {
         std::vector<std::string> names{"linear", "linear-damped", "simple", "damped", "double"};

@@ -1,6 +1,7 @@
 #include "sim/motion_states.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <exception>
 #include <stdexcept>
@@ -27,6 +28,11 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
 void motion_states::prepare() {
     // The frames' spacing as simple_exact::at(span) takes it over all of them at once.
     const long double h = times_.size() >= 2 ? static_cast<long double>(times_[1]) - times_[0] : 0.0L;
+    // The sampler steps by a fixed h: a video that slows down or holds has times that are not
+    // equally spaced, and its closed forms are evaluated at each time instead (simulate's exact path).
+    bool even = true;
+    for (std::size_t k = 2; k < times_.size() && even; ++k)
+        even = std::fabs(times_[k] - times_[0] - double(h) * double(k)) <= 1e-12 * (1.0 + std::fabs(times_[k]));
     const std::size_t count = motions_.size();
     exact_.resize(count);
     runs_.resize(count);
@@ -34,7 +40,7 @@ void motion_states::prepare() {
         for (std::size_t i = i0; i < i1 && !stop_.load(std::memory_order_relaxed); ++i) {
             const motion& mo = motions_[i];
             const sim::method how = sim::resolved_method(mo.m, opt_.how, opt_.tol);
-            const bool closed = !mo.at_frame && mo.m.kind == sim::model_kind::simple && how == sim::method::exact;
+            const bool closed = even && !mo.at_frame && mo.m.kind == sim::model_kind::simple && how == sim::method::exact;
             // The closed form's series needs no more harmonics than the integrations' accuracy:
             // those left out add up to a hundredth of their tolerance at most (half the harmonics
             // of the phase flow's cloud, 10 000 samplers).

@@ -44,7 +44,7 @@ void declare(key_sets& d, const std::string& table, const std::vector<scene::key
 key_sets declared() {
     key_sets d;
     declare(d, "top", scene::top_level_keys());
-    for (const auto* t : {&scene::scene_table(), &scene::video_table(), &scene::model_table(), &scene::style_table()})
+    for (const auto* t : {&scene::scene_table(), &scene::video_table(), &scene::model_table(), &scene::style_table(), &scene::text_table()})
         declare(d, t->name, t->keys);
     for (const auto* u : scene::panel_units()) {
         declare(d, u->decl.name, scene::common_panel_keys());
@@ -72,6 +72,7 @@ key_sets looked_up(const std::string& text, const std::string& name) {
         if (context == "scene file") table = "top";
         else if (context.starts_with("scene file.")) table = context.substr(11);
         else if (context == "style") table = "style";  // a style file: the same keys as [style]
+        else if (context.starts_with("[[text]] ")) table = "text";
         else if (context.starts_with("[[panel]] ")) {
             const std::string rest = context.substr(10);
             const auto dot = rest.find('.');

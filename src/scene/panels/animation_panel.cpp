@@ -80,6 +80,7 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& ou
         const bool two = pp.m.is_double();
         std::vector<render::point> t1, t2;
         for (long long i = f.first; i <= k; ++i) {
+            if (i < k && f.times[std::size_t(i)] == f.times[std::size_t(i) + 1]) continue;  // a hold's repeated frames: one point
             t1.push_back(bob1(pp.m, xs(id, i)));
             if (two) t2.push_back(bob2(pp.m, xs(id, i)));
         }

@@ -135,7 +135,8 @@ double x_axis_pixels_per_radian(const panel_spec& p, double w, double) { return 
 double bob_pixels_per_radian(const panel_spec&, double w, double h) { return std::min(w, h) / 2.24; }
 
 double motion_steps(const scene& sc, const panel_spec& p) {
-    const double seconds = double(sc.video.frames) * sc.video.fps_den / sc.video.fps_num;
+    // Simulation seconds: a slowed video integrates less, a sped-up one more.
+    const double seconds = sim_time(sc.video.clock, double(sc.video.frames) * sc.video.fps_den / sc.video.fps_num);
     const double motions = double(p.motions.size()) + p.cloud_count + p.fan_count;
     double fastest = std::max(std::fabs(p.cloud[2]), std::fabs(p.cloud[3]));
     for (const auto& s : p.motions) fastest = std::max({fastest, std::fabs(s[1]), std::fabs(s[3])});

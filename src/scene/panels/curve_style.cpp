@@ -45,22 +45,25 @@ std::vector<key_decl> curve_style_keys() {
     };
 }
 
+std::optional<render::color> read_color(const table_reader& r, std::string_view key) {
+    const auto* n = r.node(key);
+    if (!n) return std::nullopt;
+    const auto* s = n->as_string();
+    if (!s) r.fail(key, "expected a colour as a string: #rrggbb, #rrggbbaa or one of " + names_of(named_colors()));
+    render::color c;
+    bool found = render::parse_color(s->get(), c);
+    for (const auto& [name, v] : named_colors())
+        if (!found && s->get() == name) c = v, found = true;
+    if (!found)
+        r.fail(key, fmt::format("\"{}\" is not a colour; expected #rrggbb, #rrggbbaa or one of {}", s->get(), names_of(named_colors())));
+    return c;
+}
+
 curve_style read_curve_style(const table_reader& r) {
     curve_style cs;
     cs.label = r.text("label", "");
     check_markup_at(r, "label", cs.label);
-    if (const auto* n = r.node("color")) {
-        const auto* s = n->as_string();
-        if (!s) r.fail("color", "expected a colour as a string: #rrggbb, #rrggbbaa or one of " + names_of(named_colors()));
-        render::color c;
-        bool found = render::parse_color(s->get(), c);
-        for (const auto& [name, v] : named_colors())
-            if (!found && s->get() == name) c = v, found = true;
-        if (!found)
-            r.fail("color", fmt::format("\"{}\" is not a colour; expected #rrggbb, #rrggbbaa or one of {}", s->get(),
-                                        names_of(named_colors())));
-        cs.color = c;
-    }
+    cs.color = read_color(r, "color");
     if (const auto* n = r.node("dash")) {
         if (const auto* s = n->as_string()) {
             for (const auto& [name, v] : named_dashes())

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kyvadlo::scene::panels {
@@ -24,6 +25,8 @@ struct curve_style {
 
 // label, color, dash, width.
 std::vector<key_decl> curve_style_keys();
+// A colour key of `r` (#rrggbb, #rrggbbaa or a name), unset when absent.
+std::optional<render::color> read_color(const table_reader& r, std::string_view key);
 // Reads those four keys of `r`; `label` checked as markup.
 curve_style read_curve_style(const table_reader& r);
 // The stroke of a curve of series index `series`: what `cs` sets, the rest from the style's

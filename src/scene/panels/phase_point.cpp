@@ -111,7 +111,8 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
     for (std::size_t m = 0; m < pp.motion_count && p.cloud_count == 0; ++m) {
         const std::size_t id = pp.first_motion + m;
         std::vector<render::point> trail;
-        for (long long i = f.first; i <= k; ++i) trail.push_back({xs(id, i)[0], xs(id, i)[1]});
+        for (long long i = f.first; i <= k; ++i)
+            if (i == k || f.times[std::size_t(i)] != f.times[std::size_t(i) + 1]) trail.push_back({xs(id, i)[0], xs(id, i)[1]});  // a hold: one point
         const render::color c = st.palette[(m + 1) % st.palette.size()];
         add_trail(out, trail, c, 1.6 * st.line_width_pt);
         render::line_layer pt;
