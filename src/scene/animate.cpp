@@ -149,7 +149,7 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
         t.anchor_x = 0;
         t.anchor_y = 0;
         t.markup = fmt::format("<i>t</i> = {:.2f} s", times[std::size_t(k)]);
-        if (sc.video.show_speed) t.markup += fmt::format("   ×{:g}", speed_at(sc.video.clock, video_time(sc.video, k)));
+        if (sc.video.show_speed) t.markup += fmt::format("   ×{:.3g}", speed_at(sc.video.clock, video_time(sc.video, k)));
         p0.layers.emplace_back(std::move(t));
     }
     // Page texts: the still ones with the background, the timed ones (and the title card) per frame.

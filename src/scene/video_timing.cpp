@@ -1,5 +1,7 @@
 #include "scene/video_timing.hpp"
 
+#include "render/text.hpp"
+
 #include "scene/keys.hpp"
 #include "scene/panels/common.hpp"
 
@@ -63,6 +65,11 @@ void read_video_timing(const table_reader& v, scene& sc) {
         if (!(vs.title_card > 0) || vs.title_card > duration + 1e-9)
             v.fail("title_card", fmt::format("{:g} s: allowed: more than 0 s, at most the video's {:.4g} s", vs.title_card, duration));
         if (sc.title.empty()) v.fail("title_card", "a title card shows the scene's title: give [scene] title");
+        try {
+            render::check_markup(sc.title);
+        } catch (const usage_error& e) {
+            v.fail("title_card", fmt::format("the title card shows [scene] title as markup: {}", e.what()));
+        }
     }
     vs.subtitle = v.text("subtitle", "");
     if (v.has("subtitle")) {
