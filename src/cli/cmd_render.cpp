@@ -82,12 +82,14 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
                 throw usage_error(fmt::format("{} and {} both name their output '{}' in {}: allowed: one scene of a name in one render "
                                               "(rename one with [scene] name, or render them into different folders)",
                                               it->second, sc.file, sc.name, out_dir));
-    const bool video_format = a.formats == "mp4" || a.formats == "webm" || (a.formats == "png" && !animations.empty() && scenes.empty());
+    // png is both: a figure's PNG and an animation's numbered frames (a gallery may hold both).
+    const bool png = a.formats == "png";
+    const bool video_format = a.formats == "mp4" || a.formats == "webm" || png;
     if (!animations.empty() && !a.formats.empty() && !video_format)
         throw value_error("--format", fmt::format("'{}'", a.formats), "mp4, webm or png for an animation");
-    if (!scenes.empty() && video_format && a.formats != "png")
+    if (!scenes.empty() && video_format && !png)
         throw value_error("--format", fmt::format("'{}'", a.formats), std::string(render::format_names) + " for a figure");
-    if (!video_format) req.formats = parse_formats(a.formats);
+    if (!video_format || png) req.formats = parse_formats(a.formats);
     const auto shard = a.shard.empty() ? std::optional<scene::shard_id>{} : scene::parse_shard(a.shard);
     if (shard) {
         // Figures with flip maps: bands of rows (render_figure_shard refuses any other figure).
