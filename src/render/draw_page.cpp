@@ -51,7 +51,7 @@ double draw_page_title(cairo_t* cr, const figure& fig, const rect& inner, const 
     if (fig.title.empty()) return 0;
     // A size step above the panels' titles, so that it reads as the figure's.
     font f = title_font(st);
-    f.size_pt *= 1.25;
+    f.size_pt = fig.title_size_pt > 0 ? fig.title_size_pt : 1.25 * f.size_pt;
     const std::string markup = "<b>" + fig.title + "</b>";
     draw_text(cr, markup, f, st.foreground, inner.x + 0.5 * inner.w, inner.y, 0.5, 0.0);
     return measure_text(cr, markup, f).height + 0.6 * st.font_size_pt;

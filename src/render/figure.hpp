@@ -172,6 +172,7 @@ struct page_cover {
 struct figure {
     double width_pt = 425, height_pt = 283;  // 15 cm x 10 cm
     std::string title;                       // markup; not empty: drawn above the panels
+    double title_size_pt = 0;                // 0: 1.25 times the style's title_font_size
     std::vector<panel> panels;
     // Drawn over the panels. Animations: the texts from this index on change from frame to frame
     // and are drawn by draw_moving, the others with the background.

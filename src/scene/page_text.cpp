@@ -112,6 +112,8 @@ double text_alpha(const text_spec& t, double v) {
 
 void add_fixed_page(const scene& sc, render::figure& fig) {
     if (sc.show_title) fig.title = sc.title;
+    // A frame is as many points as pixels: at least 1/24 of its height, to be read at a glance.
+    if (sc.animation) fig.title_size_pt = std::max(1.25 * sc.style.title_font_size_pt, sc.height_pt / 24);
     for (const auto& t : sc.texts)
         if (!t.timed) fig.texts.push_back(t.item);
     fig.fixed_texts = fig.texts.size();

@@ -63,13 +63,15 @@ std::vector<std::string> png_frames(const std::string& video, const std::string&
     return out;
 }
 
-const fs::path root = fs::temp_directory_path() / "kyvadlo-video-timing";
+// Each case in a folder of its own: ctest runs them as parallel processes.
+fs::path folder(const std::string& name) { return fs::temp_directory_path() / "kyvadlo-video-timing" / name; }
 
 }  // namespace
 
 TEST_CASE("video timing: speed 0.5 at 30 fps gives the frames of speed 1 at 60 fps") {
-    const auto slow = png_frames("fps = 30\nduration = \"1s\"\nspeed = 0.5\n", "", root, "slow");
-    const auto fast = png_frames("fps = 60\nduration = \"0.5s\"\n", "", root, "fast");
+    const fs::path dir = folder("speed");
+    const auto slow = png_frames("fps = 30\nduration = \"1s\"\nspeed = 0.5\n", "", dir, "slow");
+    const auto fast = png_frames("fps = 60\nduration = \"0.5s\"\n", "", dir, "fast");
     REQUIRE(slow.size() == 30);
     REQUIRE(fast.size() == 30);
     for (std::size_t k = 0; k < slow.size(); ++k) {
@@ -77,13 +79,15 @@ TEST_CASE("video timing: speed 0.5 at 30 fps gives the frames of speed 1 at 60 f
         CHECK(slow[k] == fast[k]);
     }
     CHECK(slow[0] != slow[29]);  // and the pendulum moves
+    fs::remove_all(dir);
 }
 
 TEST_CASE("video timing: a hold repeats one frame, and the motion goes on where it stood") {
+    const fs::path dir = folder("hold");
     // 0.2 s at speed 1 (6 frames at 30 fps), a still of 0.3 s (9 frames), then speed 1 again.
     const auto held = png_frames("fps = 30\nduration = \"1s\"\n[[video.segment]]\nuntil = \"0.2s\"\n[[video.segment]]\nhold = \"0.3s\"\n", "",
-                                 root, "held");
-    const auto plain = png_frames("fps = 30\nduration = \"1s\"\n", "", root, "plain");
+                                 dir, "held");
+    const auto plain = png_frames("fps = 30\nduration = \"1s\"\n", "", dir, "plain");
     REQUIRE(held.size() == 30);
     for (std::size_t k = 0; k < 6; ++k) CHECK(held[k] == plain[k]);
     // t = 0.2 s from the end of the run (frame 6) to the start of the next (frame 15, 0.5 s).
@@ -94,15 +98,17 @@ TEST_CASE("video timing: a hold repeats one frame, and the motion goes on where 
         CAPTURE(k);
         CHECK(held[k] == plain[k - 9]);
     }
+    fs::remove_all(dir);
 }
 
 TEST_CASE("video timing: a caption changes only the frames between its at and until") {
+    const fs::path dir = folder("caption");
     const std::string video = "fps = 30\nduration = \"1s\"\n";
-    const auto without = png_frames(video, "", root, "without");
+    const auto without = png_frames(video, "", dir, "without");
     const auto with = png_frames(video,
                                  "[[text]]\ntext = \"<b>Caption</b>\"\nposition = [0.5, 0.9]\nanchor = \"bottom\"\nsize = \"9pt\"\n"
                                  "box = true\nat = \"0.31s\"\nuntil = \"0.69s\"\nfade = \"0.1s\"\n",
-                                 root, "with");
+                                 dir, "with");
     REQUIRE(with.size() == 30);
     // Shown from frame 10 (0.333 s) to frame 20 (0.667 s); faded in frames 10, 11, 19 and 20.
     for (std::size_t k = 0; k < with.size(); ++k) {
@@ -120,12 +126,14 @@ TEST_CASE("video timing: a caption changes only the frames between its at and un
                 faded.at(x, y, 0) != none.at(x, y, 0))
                 ++between;
     CHECK(between > 20);
+    fs::remove_all(dir);
 }
 
 TEST_CASE("video timing: the title card covers the first frames with the title, then is gone") {
+    const fs::path dir = folder("card");
     const std::string video = "fps = 30\nduration = \"1s\"\n";
-    const auto without = png_frames(video, "", root, "nocard");
-    const auto card = png_frames(video + "title_card = \"0.4s\"\nsubtitle = \"A swing\"\n", "", root, "card");
+    const auto without = png_frames(video, "", dir, "nocard");
+    const auto card = png_frames(video + "title_card = \"0.4s\"\nsubtitle = \"A swing\"\n", "", dir, "card");
     REQUIRE(card.size() == 30);
     for (std::size_t k = 0; k < card.size(); ++k) {
         CAPTURE(k);
@@ -147,15 +155,17 @@ TEST_CASE("video timing: the title card covers the first frames with the title, 
     CHECK(outside == 0);  // the pendulum and the time label are covered
     CHECK(inside > 50);
     CHECK(bg.rgb != f0.rgb);
+    fs::remove_all(dir);
 }
 
 TEST_CASE("video timing: frames with page texts and a title card drawn over the cached background are the frames drawn whole") {
+    const fs::path dir = folder("cached");
     const auto sc = parse(std::string(base) +
                               "[video]\nsize = [320, 180]\nfps = 10\nduration = \"2s\"\ntitle_card = \"0.6s\"\nshow_speed = true\nspeed = 0.5\n"
                               "[[text]]\ntext = \"still\"\nposition = [0.02, 0.98]\nanchor = \"bottom-left\"\ncolor = \"red\"\n"
                               "[[text]]\ntext = \"timed\"\nposition = [0.98, 0.5]\nanchor = \"right\"\nbox = \"#ffff00c0\"\nat = \"0.5s\"\n"
                               "until = \"1.5s\"\nfade = [\"0.2s\", \"0.3s\"]\n",
-                          root, "cached");
+                          dir, "cached");
     std::vector<long long> ks(20);
     for (std::size_t i = 0; i < ks.size(); ++i) ks[i] = static_cast<long long>(i);
     const auto whole = scene::render_animation_frames(sc, ks, 1.0);
@@ -172,5 +182,5 @@ TEST_CASE("video timing: frames with page texts and a title card drawn over the 
         CHECK(f.u == cached[i].u);
         CHECK(f.v == cached[i].v);
     }
-    fs::remove_all(root);
+    fs::remove_all(dir);
 }
