@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "scene/panels/annotations.hpp"
+#include "scene/page_text.hpp"
 #include "scene/panels/panel_unit.hpp"
 #include "scene/panel_letters.hpp"
 
@@ -65,6 +66,7 @@ render::figure build_figure(const scene& sc) {
         const auto letters = panel_letters(boxes);
         for (std::size_t i = 0; i < fig.panels.size(); ++i) fig.panels[i].letter = letters[i];
     }
+    add_fixed_page(sc, fig);
     return fig;
 }
 

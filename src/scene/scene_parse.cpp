@@ -2,11 +2,13 @@
 #include "render/text.hpp"
 #include "scene/keys.hpp"
 #include "scene/model_reader.hpp"
+#include "scene/page_text.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/panel_unit.hpp"
 #include "scene/scene.hpp"
 #include "scene/style_reader.hpp"
 #include "scene/toml_reader.hpp"
+#include "scene/video_timing.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -124,6 +126,9 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         sc.title = s->text("title", "");
         sc.panel_letters = s->boolean("panel_letters", false);
         if (sc.panel_letters) letters_loc = s->where("panel_letters");
+        sc.show_title = s->boolean("show_title", false);
+        if (sc.show_title && sc.title.empty()) s->fail("show_title", "there is no title to show: give title");
+        if (sc.show_title) panels::check_markup_at(*s, "title", sc.title);
         style_name = s->string("style", style_name);
         if (s->has("style")) style_loc = s->where("style");
         if (s->has("size")) {
@@ -180,6 +185,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         vs.crf = int(v->integer("crf", 20, 0, 51));
         vs.preset = v->choice("preset", "veryfast", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});
         vs.format = v->choice("format", "mp4", {"mp4", "webm", "png"});
+        read_video_timing(*v, sc);
         // A frame is drawn at 1 pt = 1 pixel.
         sc.width_pt = vs.width;
         sc.height_pt = vs.height;
@@ -204,6 +210,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         sc.style.decimal = s->choice("decimal", "point", {"comma", "point"}) == "comma" ? ',' : '.';
     else if (sc.style.decimal == 0)
         sc.style.decimal = sc.lang == "cs" ? ',' : '.';
+    read_texts(top, sc);
 
     if (auto m = top.table("model", key_names(model_table().keys))) sc.model = read_model(*m, sim::model{});
     const auto* panels = top.node("panel");

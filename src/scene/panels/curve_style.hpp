@@ -32,6 +32,8 @@ std::vector<key_decl> curve_style_keys();
 key_decl curve_table_key(std::string name, std::string meaning);
 // That table's style, or the style's defaults when the table is absent.
 curve_style read_curve_table(const table_reader& r, std::string_view name);
+// A colour key of `r` (#rrggbb, #rrggbbaa or a name), unset when absent.
+std::optional<render::color> read_color(const table_reader& r, std::string_view key);
 // Reads those four keys of `r`; `label` checked as markup.
 curve_style read_curve_style(const table_reader& r);
 // The stroke of a curve of series index `series`: what `cs` sets, the rest from the style's
