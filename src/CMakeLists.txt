@@ -82,6 +82,7 @@ add_library(kyvadlo_scene STATIC
   scene/style_file.cpp
   scene/toml_reader.cpp
   scene/panels/animation_panel.cpp
+  scene/panels/trail_samples.cpp
   scene/panels/common.cpp
   scene/panels/curve_style.cpp
   scene/panels/registry.cpp

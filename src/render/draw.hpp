@@ -24,6 +24,9 @@ struct figure_layout {
     std::vector<rect> plots;
 };
 
+// The layout draw_fixed would draw, computed without drawing.
+figure_layout lay_out_figure(const figure& fig, const style& st);
+
 // draw_figure in two parts, for animations: draw_fixed paints the background and everything of
 // every panel but its moving layers (panel::fixed_layers); draw_moving draws the moving layers
 // (and the legend of a panel that has them) over what draw_fixed drew, from the same layout.

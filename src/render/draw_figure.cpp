@@ -206,7 +206,9 @@ rect layer_bounds(cairo_t* cr, const transform& tr, const layer& item, const sty
 // is marked in it.
 void draw_layers(cairo_t* cr, const panel& p, const transform& tr, std::size_t first, std::size_t last, const style& st,
                  tile_damage* damage = nullptr) {
-    if (first >= last) return;
+    // A plot squeezed to nothing (text larger than its panel) shows nothing: Cairo would take
+    // a negative height as a positive one.
+    if (first >= last || !(tr.plot.w > 0 && tr.plot.h > 0)) return;
     cairo_save(cr);
     cairo_rectangle(cr, tr.plot.x, tr.plot.y, tr.plot.w, tr.plot.h);
     cairo_clip(cr);
@@ -229,8 +231,15 @@ void draw_layers(cairo_t* cr, const panel& p, const transform& tr, std::size_t f
     cairo_restore(cr);
 }
 
-// Everything of a panel with axes but its moving layers; returns the plot area.
-rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
+// Where a panel with axes puts its plot, its ticks and their labels' room.
+struct axes_layout {
+    rect plot;
+    std::vector<tick> xt, yt;
+    double gap = 0, xtick_h = 0;
+    const heatmap_layer* heat = nullptr;
+};
+
+axes_layout lay_out_axes(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
     // About one labelled tick per 5 tick-font sizes of width (4 of height): narrow panels get
     // fewer ticks instead of overlapping labels.
     const int x_target = std::clamp(int(outer.w / (5.0 * st.tick_font_size_pt)), 2, 8);
@@ -270,6 +279,13 @@ rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
         plot.w = w;
         plot.h = h;
     }
+    return {plot, xt, yt, gap, xtick_h, heat};
+}
+
+// Everything of a panel with axes but its moving layers; returns the plot area.
+rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
+    const auto [plot, xt, yt, gap, xtick_h, heat] = lay_out_axes(cr, p, outer, st);
+    const font tf = tick_font(st), bf = body_font(st);
     const transform tr{p.x, p.y, plot};
 
     // Grid at the major ticks.
@@ -333,20 +349,38 @@ rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
     return plot;
 }
 
+// A panel's share of the page: its position within the margins, less half a gap to each
+// neighbour.
+rect outer_rect(const figure& fig, const panel& p, const style& st) {
+    const double m = st.margin_pt;
+    const rect inner{m, m, fig.width_pt - 2 * m, fig.height_pt - 2 * m};
+    const double gx = p.left > 0 ? 0.5 * st.panel_gap_pt : 0, gy = p.top > 0 ? 0.5 * st.panel_gap_pt : 0;
+    const double gx2 = p.left + p.width < 0.999 ? 0.5 * st.panel_gap_pt : 0;
+    const double gy2 = p.top + p.height < 0.999 ? 0.5 * st.panel_gap_pt : 0;
+    return {inner.x + p.left * inner.w + gx, inner.y + p.top * inner.h + gy, p.width * inner.w - gx - gx2,
+            p.height * inner.h - gy - gy2};
+}
+
 }  // namespace
+
+figure_layout lay_out_figure(const figure& fig, const style& st) {
+    // Text is measured without hinting, so any surface measures it as the page will have it.
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t* cr = cairo_create(s);
+    figure_layout layout;
+    for (const auto& p : fig.panels)
+        layout.plots.push_back(p.axes_shown ? lay_out_axes(cr, p, outer_rect(fig, p, st), st).plot : rect{});
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+    return layout;
+}
 
 figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
     figure_layout layout;
     set_color(cr, st.background);
     cairo_paint(cr);
-    const double m = st.margin_pt;
-    const rect inner{m, m, fig.width_pt - 2 * m, fig.height_pt - 2 * m};
     for (const auto& p : fig.panels) {
-        const double gx = p.left > 0 ? 0.5 * st.panel_gap_pt : 0, gy = p.top > 0 ? 0.5 * st.panel_gap_pt : 0;
-        const double gx2 = p.left + p.width < 0.999 ? 0.5 * st.panel_gap_pt : 0;
-        const double gy2 = p.top + p.height < 0.999 ? 0.5 * st.panel_gap_pt : 0;
-        const rect outer{inner.x + p.left * inner.w + gx, inner.y + p.top * inner.h + gy,
-                         p.width * inner.w - gx - gx2, p.height * inner.h - gy - gy2};
+        const rect outer = outer_rect(fig, p, st);
         if (p.axes_shown) {
             const rect plot = draw_axes_panel(cr, p, outer, st);
             layout.plots.push_back(plot);

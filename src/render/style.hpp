@@ -16,6 +16,10 @@ struct style {
     double font_size_pt = 10.0;             // axis labels and legend, pt
     double tick_font_size_pt = 9.0;         // tick labels, pt
     double title_font_size_pt = 11.0;       // panel titles, pt
+    // Animations: the smallest text (the font size of tick labels, overlays, the time) as a
+    // fraction of the frame's height; all text sizes are scaled up together to reach it, so a
+    // frame stays readable when projected.
+    double video_text_height = 0.025;
     // Colours
     color background{1, 1, 1, 1};           // page background
     color foreground{0, 0, 0, 1};           // axes, ticks, text

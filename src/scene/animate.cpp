@@ -6,8 +6,11 @@
 #include "render/background.hpp"
 #include "render/draw.hpp"
 #include "render/surface.hpp"
+#include "render/text.hpp"
 #include "render/tile_damage.hpp"
+#include "scene/panels/animation_panel.hpp"
 #include "scene/panels/panel_unit.hpp"
+#include "sim/models.hpp"
 #include "sim/motion_states.hpp"
 #include "sim/simulate.hpp"
 #include "video/encoder.hpp"
@@ -45,10 +48,33 @@ std::vector<double> frame_times(const video_spec& vs) {
     return times;
 }
 
+// The scene as its frames show it: every text size scaled by one factor so that the smallest
+// is video_text_height of the frame's height, and the panels below a strip across the top of the
+// frame that holds the time, so that the time is never drawn over a panel's content.
+scene for_video(const scene& s, double& strip) {
+    scene v = s;
+    auto& st = v.style;
+    const double smallest = std::min({st.font_size_pt, st.tick_font_size_pt, st.title_font_size_pt});
+    const double f = std::max(1.0, st.video_text_height * v.height_pt / smallest);
+    st.font_size_pt *= f;
+    st.tick_font_size_pt *= f;
+    st.title_font_size_pt *= f;
+    // A line of tick-font text, with the room a frame-less panel leaves above and below its
+    // plot (0.85 of the tick font) and half the gap to the panels below.
+    const double inner = v.height_pt - 2 * st.margin_pt;
+    strip = std::min(0.5, (2.15 * st.tick_font_size_pt + 0.5 * st.panel_gap_pt) / inner);
+    for (auto& p : v.panels) {
+        p.position[1] = strip + (1 - strip) * p.position[1];
+        p.position[3] *= 1 - strip;
+    }
+    return v;
+}
+
 // An animation planned: its frame times, each panel's plan, and the states of every motion,
 // computed as the frames ask for them.
 struct animation {
-    const scene& sc;
+    double time_strip = 0;  // the time's strip, a fraction of the frame's height within the margins
+    const scene sc;
     std::vector<double> times;
     std::vector<panel_plan> plans;
     std::unique_ptr<motion_states> states;
@@ -56,9 +82,66 @@ struct animation {
 
     // `lag`: how many frames rendering workers can be apart; `threads` integrate the motions.
     animation(const scene& s, long long lag, int threads);
+
+private:
+    void fit_rigs(const std::vector<motion>& motions, const sim::integrate_options& o, int threads);
 };
 
-animation::animation(const scene& s, long long lag, int threads) : sc(s), times(frame_times(s.video)) {
+// Each rig panel's drawing area, and the box its bobs reach over the whole video: its motions
+// computed once through before the frames (as the frames will have them), so that one scale,
+// fixed for the video, fits what the motion attains.
+void animation::fit_rigs(const std::vector<motion>& motions, const sim::integrate_options& o, int threads) {
+    std::vector<motion> rig_motions;
+    std::vector<std::size_t> offset(plans.size());
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+        auto& pp = plans[i];
+        if (!panels::is_rig(pp.spec->kind)) continue;
+        render::figure fig;
+        fig.width_pt = sc.width_pt;
+        fig.height_pt = sc.height_pt;
+        render::panel one;
+        const auto& pos = pp.spec->position;
+        one.left = pos[0], one.top = pos[1], one.width = pos[2], one.height = pos[3];
+        one.title = pp.note.empty() ? pp.spec->title : pp.spec->title + "\n" + pp.note;
+        one.frame = false;
+        fig.panels.push_back(one);
+        const render::rect area = render::lay_out_figure(fig, sc.style).plots.at(0);
+        pp.area_w_pt = area.w;
+        pp.area_h_pt = area.h;
+        if (panels::has_overlay(pp)) {
+            // Measured at the start's energy, with room for a digit more.
+            const motion& mo = motions[pp.first_motion];
+            const auto lines = panels::overlay_lines(pp.m, sim::energy(pp.m, mo.at_frame ? mo.at_frame(0) : mo.start));
+            cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+            cairo_t* cr = cairo_create(surface);
+            const render::font f{sc.style.font_family, sc.style.tick_font_size_pt};
+            pp.overlay_w_pt = std::max(render::measure_text(cr, lines[0], f).width, render::measure_text(cr, lines[1], f).width + f.size_pt);
+            cairo_destroy(cr);
+            cairo_surface_destroy(surface);
+        }
+        offset[i] = rig_motions.size();
+        rig_motions.insert(rig_motions.end(), motions.begin() + long(pp.first_motion), motions.begin() + long(pp.first_motion + pp.motion_count));
+    }
+    if (rig_motions.empty()) return;
+    std::vector<std::array<double, 4>> box(plans.size(), std::array<double, 4>{0, 0, 0, 0});
+    motion_states through(std::move(rig_motions), times, o, 0, threads);
+    for (long long k = 0; k < sc.video.frames; ++k) {
+        const auto now = through.get(k, k).at(k);
+        for (std::size_t i = 0; i < plans.size(); ++i) {
+            const auto& pp = plans[i];
+            if (!panels::is_rig(pp.spec->kind)) continue;
+            auto& b = box[i];
+            for (std::size_t m = 0; m < pp.motion_count; ++m) {
+                const sim::state4 x = now(offset[i] + m);
+                for (const auto q : {panels::bob1(pp.m, x), pp.m.is_double() ? panels::bob2(pp.m, x) : panels::bob1(pp.m, x)})
+                    b = {std::min(b[0], q.x), std::max(b[1], q.x), std::min(b[2], q.y), std::max(b[3], q.y)};
+            }
+        }
+    }
+    for (std::size_t i = 0; i < plans.size(); ++i) plans[i].box = box[i];
+}
+
+animation::animation(const scene& s, long long lag, int threads) : sc(for_video(s, time_strip)), times(frame_times(s.video)) {
     std::vector<motion> motions;
     const double fps = double(sc.video.fps_num) / sc.video.fps_den;
     for (const auto& p : sc.panels) {
@@ -86,6 +169,7 @@ animation::animation(const scene& s, long long lag, int threads) : sc(s), times(
     o.estimate_error = false;
     const double ppr = pixels_per_radian(sc);
     o.tol = sc.model.is_double() || ppr <= 0 ? 1e-10 : std::clamp(1e-3 / ppr, 1e-12, 1e-6);
+    fit_rigs(motions, o, threads);
     states = std::make_unique<motion_states>(std::move(motions), times, o, trail_frames + lag, threads);
     // What does not move, while the states' thread prepares the motions.
     for (auto& pp : plans)
@@ -122,16 +206,21 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
         unit_of(p.kind).draw_frame(f, pp, out);
         fig.panels.push_back(std::move(out));
     }
-    // The time, in the first panel's top left corner.
-    if (!fig.panels.empty()) {
-        auto& p0 = fig.panels.front();
-        render::text_layer t;
-        t.at = {p0.x.min + 0.03 * (p0.x.max - p0.x.min), p0.y.max - 0.03 * (p0.y.max - p0.y.min)};
-        t.anchor_x = 0;
-        t.anchor_y = 0;
-        t.markup = fmt::format("<i>t</i> = {:.2f} s", times[std::size_t(k)]);
-        p0.layers.emplace_back(std::move(t));
-    }
+    // The time, at the left of its strip across the top.
+    render::panel strip;
+    strip.height = an.time_strip;
+    strip.frame = false;
+    strip.x = {0, 1, render::axis_scale::linear, render::tick_kind::automatic, ""};
+    strip.y = {0, 1, render::axis_scale::linear, render::tick_kind::automatic, ""};
+    strip.fixed_layers = 0;
+    render::text_layer t;
+    t.at = {0, 0.5};
+    t.anchor_x = 0;
+    t.anchor_y = 0.5;
+    t.size_pt = sc.style.tick_font_size_pt;
+    t.markup = fmt::format("<i>t</i> = {:.2f} s", times[std::size_t(k)]);
+    strip.layers.emplace_back(std::move(t));
+    fig.panels.push_back(std::move(strip));
     return fig;
 }
 
@@ -215,7 +304,7 @@ std::vector<std::string> render_animation_frames(const scene& sc, const std::vec
     for (std::size_t i : order) {
         const render::figure fig = frame(an, ks[i]);
         out[i] = render::render_to_bytes(render::format::png, {sc.width_pt, sc.height_pt, 72.0 * scale, sc.title},
-                                         [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
+                                         [&](cairo_t* cr) { render::draw_figure(cr, fig, an.sc.style); });
     }
     return out;
 }

@@ -73,6 +73,8 @@ const table_decl& style_table() {
          width("font_size", "2 to 200 pt", "axis labels and legends"),
          width("tick_font_size", "2 to 200 pt", "tick labels"),
          width("title_font_size", "2 to 200 pt", "panel titles"),
+         {"video_text_height", "number", "", "0.025", "0.005 to 0.2",
+          "animations: the smallest text's font size as a fraction of the frame's height (all text scaled up together to reach it)"},
          colour("background", "the page"),
          colour("foreground", "axes and text"),
          colour("grid_color", "grid lines"),

@@ -94,6 +94,7 @@ struct panel_spec {
     // animation: the start (phi0, dphi0) or (phi0, dphi0, gamma0, dgamma0) of each shown motion
     std::vector<std::array<double, 4>> motions;
     double trail = 1.0;                        // s of fading trail
+    std::vector<render::color> bob_colors;     // animation rigs: the bobs' colours, cycled (empty: each its trail's)
     std::optional<sim::model_kind> model_kind; // animation: this panel's model instead of the scene's
     std::array<double, 2> sweep{0, 0};         // amplitude swept over the video, rad (pendulum, period-trace)
     std::array<double, 4> cloud{0, 0, 0, 0};   // phase flow: phi range and v range of a cloud of starts

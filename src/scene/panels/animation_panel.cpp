@@ -1,5 +1,6 @@
 #include "scene/panels/animation_panel.hpp"
 
+#include "scene/panels/trail_samples.hpp"
 #include "sim/models.hpp"
 
 #include <algorithm>
@@ -37,9 +38,8 @@ void add_motions(const panel_plan& pp, const std::vector<std::array<double, 4>>&
 
 bool always(const panel_spec&) { return true; }
 
-namespace {
+bool is_rig(panel_kind k) { return k == panel_kind::pendulum_motion || k == panel_kind::double_motion; }
 
-// Bob positions in the panel's data coordinates (y up): simple, or upper and lower bob.
 render::point bob1(const sim::model& m, const sim::state4& x) {
     const double l = m.is_double() ? m.l1 : m.l;
     return {l * std::sin(x[0]), -l * std::cos(x[0])};
@@ -49,70 +49,137 @@ render::point bob2(const sim::model& m, const sim::state4& x) {
     return {b.x + m.l2 * std::sin(x[2]), b.y - m.l2 * std::cos(x[2])};
 }
 
+std::array<render::color, 2> bob_colors(const panel_spec& p, const render::style& st, std::size_t index, std::size_t count) {
+    if (p.fan_count > 0) {
+        const render::color c = render::sample(st.map, double(index) / double(std::max<std::size_t>(1, count - 1)));
+        return {c, c};
+    }
+    const bool two = p.kind == panel_kind::double_motion;
+    if (!p.bob_colors.empty()) {
+        const auto& bc = p.bob_colors;
+        return two ? std::array{bc[(2 * index) % bc.size()], bc[(2 * index + 1) % bc.size()]}
+                   : std::array{bc[index % bc.size()], bc[index % bc.size()]};
+    }
+    const auto& pal = st.palette;
+    return two ? std::array{pal[(index + 2) % pal.size()], pal[(index + 1) % pal.size()]}
+               : std::array{pal[(index + 1) % pal.size()], pal[(index + 1) % pal.size()]};
+}
+
+namespace {
+
+double bob_size_pt(const panel_plan& pp) { return 0.075 * std::min(pp.area_w_pt, pp.area_h_pt); }
+
 }  // namespace
+
+bool has_overlay(const panel_plan& pp) { return pp.motion_count > 0 && pp.spec->fan_count == 0; }
+
+std::array<std::string, 2> overlay_lines(const sim::model& m, double e) {
+    if (m.is_double())
+        return {fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, <i>l</i><sub>2</sub> = {:g} m",
+                            m.m1, m.m2, m.l1, m.l2),
+                fmt::format("<i>E</i> = {:.4f} J", e)};
+    return {fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s", m.l, m.g, m.c), fmt::format("<i>H</i> = {:.4f} 1/s²", e)};
+}
+
+// One scale for the whole video: the box the motion reaches, with room for the bobs, fills the
+// area and is centred in it. The overlay goes beside the motion, in the lower left corner, where
+// the area is wider than the motion needs; else in a strip below it, whichever leaves the
+// motion larger.
+rig_fit fit_rig(const panel_plan& pp, const render::style& st) {
+    const double w = std::max(1.0, pp.area_w_pt), h = std::max(1.0, pp.area_h_pt);
+    const double pad = 0.6 * bob_size_pt(pp) + 0.02 * std::min(w, h);
+    double x0 = pp.box[0], x1 = pp.box[1], y0 = pp.box[2], y1 = pp.box[3];
+    // A motion at rest (or nearly) still gets a frame of a fifth of its reach.
+    const double least = 0.2 * pp.reach;
+    if (x1 - x0 < least) x0 = 0.5 * (x0 + x1) - 0.5 * least, x1 = x0 + least;
+    if (y1 - y0 < least) y0 = 0.5 * (y0 + y1) - 0.5 * least, y1 = y0 + least;
+    const auto scale = [&](double room_w, double room_h) {
+        return std::max(1e-9, std::min((room_w - 2 * pad) / (x1 - x0), (room_h - 2 * pad) / (y1 - y0)));
+    };
+    rig_fit fit;
+    double s = scale(w, h);
+    if (has_overlay(pp)) {
+        const double strip = 2.6 * st.tick_font_size_pt, beside = pp.overlay_w_pt + 0.6 * st.tick_font_size_pt;
+        const double below = scale(w, h - strip), aside = scale(w - 2 * beside, h);
+        if (aside >= below) s = aside, fit.overlay_beside = true;
+        else s = below, fit.strip_pt = strip;
+    }
+    fit.pt_per_m = s;
+    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1), hm = h - fit.strip_pt;
+    fit.lo = {cx - 0.5 * w / s, cy - 0.5 * hm / s - fit.strip_pt / s};
+    fit.hi = {cx + 0.5 * w / s, cy + 0.5 * hm / s};
+    return fit;
+}
 
 void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& out) {
     const panel_spec& p = *pp.spec;
     const render::style& st = f.sc.style;
     const auto& xs = f.xs;
     const long long k = f.k;
-    // The pendulum at a fixed scale, pivot in the middle, y up.
-    const double r = 1.12 * pp.reach;
-    out.x = {-r, r, render::axis_scale::linear, render::tick_kind::automatic, ""};
-    out.y = {-r, r, render::axis_scale::linear, render::tick_kind::automatic, ""};
+    const rig_fit fit = fit_rig(pp, st);
+    out.x = {fit.lo.x, fit.hi.x, render::axis_scale::linear, render::tick_kind::automatic, ""};
+    out.y = {fit.lo.y, fit.hi.y, render::axis_scale::linear, render::tick_kind::automatic, ""};
     out.equal_aspect = true;
     out.frame = false;
     if (f.fixed) {
         render::line_layer vertical;
-        vertical.lines.push_back({{0, 0}, {0, -pp.reach}});
+        vertical.lines.push_back({{0, 0}, {0, std::max(-pp.reach, pp.box[2])}});
         vertical.s.c = st.grid_color;
         vertical.s.dash_pt = std::vector<double>{4, 4};
         vertical.s.width_pt = st.axis_width_pt;
         out.layers.emplace_back(std::move(vertical));
     }
     out.fixed_layers = out.layers.size();
-    const double bob_pt = 0.075 * std::min(f.sc.width_pt * p.position[2], f.sc.height_pt * p.position[3]);
+    const double bob_pt = bob_size_pt(pp);
+    const double px = fit.pt_per_m * f.sc.video.height / f.sc.height_pt;
+    const render::point px_per_m{px, px};
+    const bool fan = p.fan_count > 0, two = pp.m.is_double();
+    const auto rates = [&](const sim::state4& x) { return angle_rates(pp.m, x); };
     for (std::size_t m = 0; m < pp.motion_count; ++m) {
         const std::size_t id = pp.first_motion + m;
-        const bool fan = p.fan_count > 0;
-        const render::color c = fan ? render::sample(st.map, double(m) / double(pp.motion_count - 1))
-                                    : st.palette[(m + 1) % st.palette.size()];
-        const bool two = pp.m.is_double();
-        std::vector<render::point> t1, t2;
-        for (long long i = f.first; i <= k; ++i) {
-            t1.push_back(bob1(pp.m, xs(id, i)));
-            if (two) t2.push_back(bob2(pp.m, xs(id, i)));
-        }
-        if (two && !fan) add_trail(out, t1, st.palette[(m + 2) % st.palette.size()], 1.2 * st.line_width_pt);
-        add_trail(out, two ? t2 : t1, c, (fan ? 0.5 : 1.2) * st.line_width_pt);
+        const auto colors = bob_colors(p, st, m, pp.motion_count);
+        const double trail_w = (fan ? 0.5 : 1.2) * st.line_width_pt;
+        if (two && !fan)
+            add_trail(out, trail_points(xs, id, f.first, k, f.times, rates, [&](const sim::state4& x) { return bob1(pp.m, x); }, px_per_m),
+                      colors[0], trail_w);
+        add_trail(out, trail_points(xs, id, f.first, k, f.times, rates,
+                                    [&](const sim::state4& x) { return two ? bob2(pp.m, x) : bob1(pp.m, x); }, px_per_m),
+                  colors[1], trail_w);
         const auto& x = xs(id, k);
         render::line_layer rod;
         rod.lines.push_back(two ? render::polyline{{0, 0}, bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{{0, 0}, bob1(pp.m, x)});
-        rod.s.c = fan ? render::color{c.r, c.g, c.b, 0.5} : st.foreground;
+        rod.s.c = fan ? with_alpha(colors[1], 0.5) : st.foreground;
         rod.s.width_pt = (fan ? 0.8 : 2.2) * st.line_width_pt;
         rod.s.dash_pt = std::vector<double>{};
         out.layers.emplace_back(std::move(rod));
-        render::line_layer bobs;
-        bobs.line = false;
-        bobs.marker = render::marker_kind::circle;
-        bobs.marker_size_pt = fan ? 0.35 * bob_pt : bob_pt;
-        bobs.s.c = c;
-        bobs.lines.push_back(two ? render::polyline{bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{bob1(pp.m, x)});
-        out.layers.emplace_back(std::move(bobs));
+        // One layer a bob colour: the upper bob, then the lower (or only) one; one layer for both
+        // when they are alike (a fan's).
+        const bool alike = !two || (colors[0].r == colors[1].r && colors[0].g == colors[1].g && colors[0].b == colors[1].b && colors[0].a == colors[1].a);
+        for (int b = alike ? 1 : 0; b < 2; ++b) {
+            render::line_layer bobs;
+            bobs.line = false;
+            bobs.marker = render::marker_kind::circle;
+            bobs.marker_size_pt = fan ? 0.35 * bob_pt : bob_pt;
+            bobs.s.c = colors[std::size_t(b)];
+            if (b == 0 || !two) bobs.lines.push_back({bob1(pp.m, x)});
+            else bobs.lines.push_back(alike ? render::polyline{bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{bob2(pp.m, x)});
+            out.layers.emplace_back(std::move(bobs));
+        }
     }
-    // Overlay: the model's parameters and the first motion's energy.
-    if (pp.motion_count > 0 && p.fan_count == 0) {
-        render::text_layer info;
-        info.at = {-r * 0.97, -r * 0.97};
-        info.anchor_x = 0;
-        info.anchor_y = 1;
-        const double e = sim::energy(pp.m, xs(pp.first_motion, k));
-        info.markup = pp.m.is_double()
-                          ? fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, <i>l</i><sub>2</sub> = {:g} m\n<i>E</i> = {:.4f} J",
-                                        pp.m.m1, pp.m.m2, pp.m.l1, pp.m.l2, e)
-                          : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s\n<i>H</i> = {:.4f} 1/s²", pp.m.l, pp.m.g, pp.m.c, e);
-        info.size_pt = 0.8 * st.font_size_pt;
-        out.layers.emplace_back(std::move(info));
+    // Overlay, in the strip below the motion: the model's parameters and the first motion's energy.
+    if (has_overlay(pp)) {
+        const auto [params, energy] = overlay_lines(pp.m, sim::energy(pp.m, xs(pp.first_motion, k)));
+        // Two lines, each its own layer so that both start at the left.
+        const double pad = 0.3 * st.tick_font_size_pt / fit.pt_per_m, line = 1.2 * st.tick_font_size_pt / fit.pt_per_m;
+        for (const auto& [markup, y] : {std::pair{params, fit.lo.y + pad + line}, std::pair{energy, fit.lo.y + pad}}) {
+            render::text_layer info;
+            info.at = {fit.lo.x + pad, y};
+            info.anchor_x = 0;
+            info.anchor_y = 1;
+            info.markup = markup;
+            info.size_pt = st.tick_font_size_pt;
+            out.layers.emplace_back(std::move(info));
+        }
     }
     render::line_layer pivot;
     pivot.line = false;

@@ -20,6 +20,12 @@ struct panel_plan {
     std::vector<render::polyline> static_curves;     // level curves (phase point)
     std::vector<render::polyline> separatrix;
     double reach = 1;                                // largest distance of a bob from the pivot, m
+    // Rig panels: the box the bobs reach over the whole video (m, the pivot at the origin, y up,
+    // the pivot inside: x0, x1, y0, y1), and the panel's drawing area (pt), so that one scale
+    // fits the motion into it for every frame.
+    std::array<double, 4> box{0, 0, 0, 0};
+    double area_w_pt = 0, area_h_pt = 0;
+    double overlay_w_pt = 0;  // the overlay's width, pt (measured at the start's energy, with room to spare)
     std::string note;                                // shown under the panel's title (a mode's period)
 };
 
@@ -41,6 +47,27 @@ void add_trail(render::panel& out, const std::vector<render::point>& pts, render
 // The panel's pendulums (single or double) at a fixed scale, with trails, rods, bobs and an
 // overlay of the model's parameters and the first motion's energy.
 void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& out);
+// Whether a kind draws with draw_pendulums (and is fitted to its motion's box).
+bool is_rig(panel_kind k);
+// The bobs' positions in the panel (m, pivot at the origin, y up): the upper (or only) one and,
+// for the double pendulum, the lower one.
+render::point bob1(const sim::model& m, const sim::state4& x);
+render::point bob2(const sim::model& m, const sim::state4& x);
+// Each bob's colour for motion `index` of a panel (upper, lower): bob_colors cycled, else the
+// colour of the bob's trail from the palette (a fan: the colour map by index, both alike).
+std::array<render::color, 2> bob_colors(const panel_spec& p, const render::style& st, std::size_t index, std::size_t count);
+// How many page points a metre of the panel is, and the panel's data ranges, for the box and area.
+struct rig_fit {
+    double pt_per_m = 1;
+    render::point lo, hi;  // the data ranges' corners, m
+    double strip_pt = 0;   // the overlay's strip below the motion, pt (0: none, or the overlay beside it)
+    bool overlay_beside = false;
+};
+rig_fit fit_rig(const panel_plan& pp, const render::style& st);
+// Whether a rig panel shows the overlay of parameters and energy (not over a fan), and its two
+// lines for energy `e`.
+bool has_overlay(const panel_plan& pp);
+std::array<std::string, 2> overlay_lines(const sim::model& m, double e);
 // One integrated motion of the panel's model from each start.
 void add_motions(const panel_plan& pp, const std::vector<std::array<double, 4>>& starts, std::vector<sim::motion>& motions);
 bool always(const panel_spec&);

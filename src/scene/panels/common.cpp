@@ -121,6 +121,25 @@ void read_chaos_common(const table_reader& r, panel_spec& p, const sim::model& m
     p.phi = p.gamma = 2.0;
 }
 
+key_decl bob_colors_key() {
+    return {"bob_colors", "array of colours", "", "each bob its trail's colour", "\"#rrggbb\" or \"#rrggbbaa\"; not with fan",
+            "the bobs' colours, cycled: one a pendulum, or upper and lower of each double pendulum; the trails take them too"};
+}
+
+void read_bob_colors(const table_reader& r, panel_spec& p) {
+    const auto* n = r.node("bob_colors");
+    if (!n) return;
+    const auto* arr = n->as_array();
+    if (!arr || arr->empty()) r.fail("bob_colors", "expected a non-empty array of colours \"#rrggbb\" or \"#rrggbbaa\"");
+    if (p.fan_count > 0) r.fail("bob_colors", "a fan is coloured by the colour map, by index; remove bob_colors or fan");
+    for (const auto& e : *arr) {
+        render::color c;
+        if (!e.is_string() || !render::parse_color(e.as_string()->get(), c))
+            r.fail_at(e, "bob_colors", "expected a colour \"#rrggbb\" or \"#rrggbbaa\"");
+        p.bob_colors.push_back(c);
+    }
+}
+
 key_decl trail_key() { return {"trail", "time", "s", "1 s", "0 to 60 s", "the length of the fading trail"}; }
 
 key_decl panel_model_key() {

@@ -48,6 +48,9 @@ key_decl tol_key();
 void read_chaos_common(const table_reader& r, panel_spec& p, const sim::model& m);
 
 key_decl trail_key();
+// Animation rigs: `bob_colors`, the bobs' colours cycled (a double pendulum's upper, lower, ...).
+key_decl bob_colors_key();
+void read_bob_colors(const table_reader& r, panel_spec& p);
 key_decl panel_model_key();
 key_decl sweep_key(std::string def, std::string allowed, std::string meaning);
 

@@ -39,6 +39,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
         p.fan_count = int(fan->integer("count", 100, 2, 5000));
         p.fan_spread = fan->quantity("spread", quantity::angle, 1e-6, 1e-15, 1.0);
     }
+    read_bob_colors(r, p);
 }
 
 // Without starts, a normal mode at small amplitude: the start along its exact shape, from rest.
@@ -70,7 +71,7 @@ const panel_unit& double_pendulum_unit() {
     static const panel_unit u{panel_kind::double_motion, true,
         {"double-pendulum", "Animation: double pendulums swinging, with fading trails of both bobs.",
          {{"starts", "array of [φ0, φ̇0, γ0, γ̇0]", "rad, rad/s", "required unless mode", "", "one double pendulum per start"},
-          trail_key(), fan_key(), mode_key()},
+          trail_key(), fan_key(), mode_key(), bob_colors_key()},
          "[model]\nkind = \"double\"\n\n[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"double-pendulum\"\n"
          "starts = [[\"120deg\", 0, \"120deg\", 0]]\ntrail = \"0.5s\"\nfan = { count = 10, spread = 1e-6 }\n\n"
          "[[panel]]\nkind = \"double-pendulum\"\nposition = [0.5, 0, 0.5, 1]\nmode = { shape = \"anti-phase\", amplitude = \"5deg\" }\n",

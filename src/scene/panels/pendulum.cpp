@@ -17,6 +17,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     read_motions(r, p, false, r.has("sweep"));
     p.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
     read_panel_model(r, p, m);
+    read_bob_colors(r, p);
     p.separatrix = p.model_kind.value_or(m.kind) == sim::model_kind::simple;
 }
 
@@ -45,7 +46,7 @@ const panel_unit& pendulum_unit() {
     static const panel_unit u{panel_kind::pendulum_motion, true,
         {"pendulum", "Animation: single pendulums swinging at a fixed scale, each with a fading trail of its bob.",
          {{"starts", "array of [φ0, v0]", "rad, rad/s", "required unless sweep", "", "one pendulum per start"}, trail_key(),
-          panel_model_key(),
+          panel_model_key(), bob_colors_key(),
           sweep_key("none", "0 < from < to < 180°; simple model",
                     "the amplitude swept over the video (the pendulum swings at the current amplitude)")},
          "[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"pendulum\"\nstarts = [[\"160deg\", 0], [\"30deg\", 0]]\n"

@@ -2,6 +2,7 @@
 
 #include "render/contour.hpp"
 #include "scene/panels/common.hpp"
+#include "scene/panels/trail_samples.hpp"
 #include "sim/models.hpp"
 
 #include <algorithm>
@@ -110,8 +111,12 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
     }
     for (std::size_t m = 0; m < pp.motion_count && p.cloud_count == 0; ++m) {
         const std::size_t id = pp.first_motion + m;
-        std::vector<render::point> trail;
-        for (long long i = f.first; i <= k; ++i) trail.push_back({xs(id, i)[0], xs(id, i)[1]});
+        // Pixels per data unit: of the panel's share of the frame, which its plot is within.
+        const render::point px{f.sc.video.width * p.position[2] / (p.x.max - p.x.min),
+                               f.sc.video.height * p.position[3] / (p.y.max - p.y.min)};
+        const std::vector<render::point> trail = trail_points(
+            xs, id, f.first, k, f.times, [&](const sim::state4& x) { return phase_rates(pp.m, x); },
+            [](const sim::state4& x) { return render::point{x[0], x[1]}; }, px);
         const render::color c = st.palette[(m + 1) % st.palette.size()];
         add_trail(out, trail, c, 1.6 * st.line_width_pt);
         render::line_layer pt;
