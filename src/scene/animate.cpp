@@ -309,6 +309,12 @@ std::vector<std::string> render_animation_frames(const scene& sc, const std::vec
     return out;
 }
 
+frame_description describe_frame(const scene& sc, long long k) {
+    if (k < 0 || k >= sc.video.frames) throw usage_error(fmt::format("frame {}: the animation has {} frames", k, sc.video.frames));
+    const animation an(sc, 0, cores());
+    return {frame(an, k), an.sc.style};
+}
+
 video::encoder_options encoder_settings(const scene& sc, const animate_request& req, std::string& format) {
     const auto& vs = sc.video;
     format = req.format.empty() ? vs.format : req.format;

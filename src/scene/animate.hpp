@@ -48,4 +48,12 @@ void compute_animation_states(const scene& sc);
 // frames for image-regression tests); the trajectories are computed once for all of them.
 std::vector<std::string> render_animation_frames(const scene& sc, const std::vector<long long>& frames, double scale);
 
+// Frame k as plain data, the layers every worker draws, with the style its text is drawn in
+// (the scene's, text scaled to video_text_height); for tests of the layout.
+struct frame_description {
+    render::figure figure;
+    render::style style;
+};
+frame_description describe_frame(const scene& sc, long long k);
+
 }  // namespace kyvadlo::scene
