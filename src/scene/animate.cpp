@@ -62,7 +62,8 @@ scene for_video(const scene& s, double& strip) {
     // A line of tick-font text, with the room a frame-less panel leaves above and below its
     // plot (0.85 of the tick font) and half the gap to the panels below.
     const double inner = v.height_pt - 2 * st.margin_pt;
-    strip = std::min(0.5, (2.15 * st.tick_font_size_pt + 0.5 * st.panel_gap_pt) / inner);
+    // At most a fifth of the frame: on a frame too small for its text the time is left out.
+    strip = std::min(0.2, (2.15 * st.tick_font_size_pt + 0.5 * st.panel_gap_pt) / inner);
     for (auto& p : v.panels) {
         p.position[1] = strip + (1 - strip) * p.position[1];
         p.position[3] *= 1 - strip;

@@ -9,8 +9,8 @@ here=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$here" || exit 1
 fig=scenes/thesis/fig-4-1.toml
 
-anim() {  # anim FILE SECONDS: a small animation, 30 frames a second
-    printf '[video]\nsize = [64, 48]\nfps = 30\nduration = "%ss"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' "$2" >"$1"
+anim() {  # anim FILE SECONDS: a small animation, 30 frames a second (each frame over 1 KiB: the full-disk case needs it)
+    printf '[video]\nsize = [160, 120]\nfps = 30\nduration = "%ss"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' "$2" >"$1"
 }
 # Nothing but the named entries in a folder (no temporary file left beside them).
 only() {

@@ -98,11 +98,16 @@ rig_fit fit_rig(const panel_plan& pp, const render::style& st) {
     };
     rig_fit fit;
     double s = scale(w, h);
+    // An overlay that would leave the motion less than half its size (text too large for the
+    // panel) is left out.
     if (has_overlay(pp)) {
         const double strip = 2.6 * st.tick_font_size_pt, beside = pp.overlay_w_pt + 0.6 * st.tick_font_size_pt;
         const double below = scale(w, h - strip), aside = scale(w - 2 * beside, h);
-        if (aside >= below) s = aside, fit.overlay_beside = true;
-        else s = below, fit.strip_pt = strip;
+        if (std::max(aside, below) >= 0.5 * s) {
+            fit.overlay = true;
+            if (aside >= below) s = aside, fit.overlay_beside = true;
+            else s = below, fit.strip_pt = strip;
+        }
     }
     fit.pt_per_m = s;
     const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1), hm = h - fit.strip_pt;
@@ -167,7 +172,7 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& ou
         }
     }
     // Overlay, in the strip below the motion: the model's parameters and the first motion's energy.
-    if (has_overlay(pp)) {
+    if (fit.overlay) {
         const auto [params, energy] = overlay_lines(pp.m, sim::energy(pp.m, xs(pp.first_motion, k)));
         // Two lines, each its own layer so that both start at the left.
         const double pad = 0.3 * st.tick_font_size_pt / fit.pt_per_m, line = 1.2 * st.tick_font_size_pt / fit.pt_per_m;

@@ -61,11 +61,12 @@ struct rig_fit {
     double pt_per_m = 1;
     render::point lo, hi;  // the data ranges' corners, m
     double strip_pt = 0;   // the overlay's strip below the motion, pt (0: none, or the overlay beside it)
-    bool overlay_beside = false;
+    bool overlay = false;         // the overlay shown
+    bool overlay_beside = false;  // beside the motion, not below it
 };
 rig_fit fit_rig(const panel_plan& pp, const render::style& st);
-// Whether a rig panel shows the overlay of parameters and energy (not over a fan), and its two
-// lines for energy `e`.
+// Whether a rig panel has an overlay of parameters and energy (not over a fan; fit_rig leaves
+// out one that does not fit), and its two lines for energy `e`.
 bool has_overlay(const panel_plan& pp);
 std::array<std::string, 2> overlay_lines(const sim::model& m, double e);
 // One integrated motion of the panel's model from each start.
