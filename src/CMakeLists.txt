@@ -91,6 +91,7 @@ add_library(kyvadlo_scene STATIC
   scene/panels/animation_panel.cpp
   scene/panels/approximation_curves.cpp
   scene/panels/annotations.cpp
+  scene/panels/trail_samples.cpp
   scene/panels/common.cpp
   scene/panels/curve_style.cpp
   scene/panels/curve_panel.cpp

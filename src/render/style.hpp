@@ -19,6 +19,10 @@ struct style {
     // The decimal separator of the numbers a figure writes, '.' or ','; 0 in a style that leaves
     // it to the scene's language (a scene always resolves it: Czech writes 1,5).
     char decimal = 0;
+    // Animations: the smallest text (the font size of tick labels, overlays, the time) as a
+    // fraction of the frame's height; all text sizes are scaled up together to reach it, so a
+    // frame stays readable when projected.
+    double video_text_height = 0.025;
     // Colours
     color background{1, 1, 1, 1};           // page background
     color foreground{0, 0, 0, 1};           // axes, ticks, text

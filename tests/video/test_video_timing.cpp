@@ -84,17 +84,18 @@ TEST_CASE("video timing: speed 0.5 at 30 fps gives the frames of speed 1 at 60 f
 
 TEST_CASE("video timing: a hold repeats one frame, and the motion goes on where it stood") {
     const fs::path dir = folder("hold");
-    // 0.2 s at speed 1 (6 frames at 30 fps), a still of 0.3 s (9 frames), then speed 1 again.
-    const auto held = png_frames("fps = 30\nduration = \"1s\"\n[[video.segment]]\nuntil = \"0.2s\"\n[[video.segment]]\nhold = \"0.3s\"\n", "",
+    // 0.2 s at speed 1 (6 frames at 30 fps), a still of 0.3 s (9 frames), then speed 1 again,
+    // to the same last simulation time as the unheld video (a rig's scale fits all its frames).
+    const auto held = png_frames("fps = 30\nduration = \"1.3s\"\n[[video.segment]]\nuntil = \"0.2s\"\n[[video.segment]]\nhold = \"0.3s\"\n", "",
                                  dir, "held");
     const auto plain = png_frames("fps = 30\nduration = \"1s\"\n", "", dir, "plain");
-    REQUIRE(held.size() == 30);
+    REQUIRE(held.size() == 39);
     for (std::size_t k = 0; k < 6; ++k) CHECK(held[k] == plain[k]);
     // t = 0.2 s from the end of the run (frame 6) to the start of the next (frame 15, 0.5 s).
     for (std::size_t k = 7; k <= 15; ++k) CHECK(held[k] == held[6]);
     CHECK(held[16] != held[15]);
     // After the hold, frame k shows frame k - 9 of the unheld video.
-    for (std::size_t k = 15; k < 30; ++k) {
+    for (std::size_t k = 15; k < 39; ++k) {
         CAPTURE(k);
         CHECK(held[k] == plain[k - 9]);
     }
