@@ -69,7 +69,13 @@ void draw_page_cover(cairo_t* cr, const figure& fig, const style& st, tile_damag
     cairo_push_group(cr);
     set_color(cr, fig.cover->fill);
     cairo_paint(cr);
-    for (const auto& t : fig.cover->texts) draw_one(cr, fig, t, st);
+    for (page_text t : fig.cover->texts) {
+        // A long title is made smaller to fit the frame's width, never cut at its edges.
+        const font f = page_font(t, st);
+        const double w = measure_text(cr, t.markup, f).width, room = 0.92 * fig.width_pt;
+        if (w > room) t.size_pt = f.size_pt * room / w;
+        draw_one(cr, fig, t, st);
+    }
     cairo_pop_group_to_source(cr);
     cairo_paint_with_alpha(cr, fig.cover->alpha);
     if (damage) mark_page(cr, *damage, {0, 0, fig.width_pt, fig.height_pt});
