@@ -173,9 +173,9 @@ expect_status 2 "--method" -- lyapunov --method guess --t-end 1
 "$k" render scenes/teaching/01-large-amplitude.toml -o "$tmp/v1" --threads 1 --quiet && ok || bad "animation render"
 "$k" render scenes/teaching/01-large-amplitude.toml -o "$tmp/v2" --threads 2 --quiet
 cmp -s "$tmp/v1/01-large-amplitude.mp4" "$tmp/v2/01-large-amplitude.mp4" && ok || bad "the video differs between 1 and 2 workers"
-[ "$(ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/v1/01-large-amplitude.mp4")" = "180" ] && ok || bad "ffprobe frame count"
+[ "$(ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/v1/01-large-amplitude.mp4")" = "240" ] && ok || bad "ffprobe frame count"
 "$k" render scenes/teaching/01-large-amplitude.toml -o "$tmp/v3" --format png --quality draft --quiet
-[ "$(ls "$tmp/v3/01-large-amplitude" | wc -l)" -eq 180 ] && ok || bad "PNG frame sequence"
+[ "$(ls "$tmp/v3/01-large-amplitude" | wc -l)" -eq 240 ] && ok || bad "PNG frame sequence"
 expect_status 2 "--format 'svg'" -- render scenes/teaching/01-large-amplitude.toml -o "$tmp/v4" --format svg
 
 # --- an interrupted render: exit 130, no temporary file, the earlier output intact

@@ -206,8 +206,8 @@ TEST_CASE("animation layout: each bob has its trail's colour, a double pendulum'
     };
     const auto same = [](const render::color& a, const render::color& b) { return a.r == b.r && a.g == b.g && a.b == b.b; };
     scene::scene sc = scene::parse_scene_file(std::string(KYVADLO_SOURCE_DIR) + "/scenes/teaching/04-double-trails.toml", options());
-    sc.video.frames = 40;
-    const auto [trails, bobs] = colours(scene::describe_frame(sc, 30).figure.panels.at(0));
+    sc.video.frames = 100;  // past the title card's still (2 s), with a trail behind the bobs
+    const auto [trails, bobs] = colours(scene::describe_frame(sc, 90).figure.panels.at(0));
     REQUIRE(trails.size() == 2);  // upper, lower
     REQUIRE(bobs.size() == 2);
     CHECK(same(bobs[0], trails[0]));

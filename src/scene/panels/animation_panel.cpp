@@ -79,7 +79,11 @@ std::array<std::string, 2> overlay_lines(const sim::model& m, double e) {
         return {fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, <i>l</i><sub>2</sub> = {:g} m",
                             m.m1, m.m2, m.l1, m.l2),
                 fmt::format("<i>E</i> = {:.4f} J", e)};
-    return {fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s", m.l, m.g, m.c), fmt::format("<i>H</i> = {:.4f} 1/s²", e)};
+    // The damping only where the model has one: "c = 0 1/s" on an undamped swing says nothing.
+    const bool damped = m.kind == sim::model_kind::damped || m.kind == sim::model_kind::linear_damped;
+    return {damped ? fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s", m.l, m.g, m.c)
+                   : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s²", m.l, m.g),
+            fmt::format("<i>H</i> = {:.4f} 1/s²", e)};
 }
 
 // One scale for the whole video: the box the motion reaches, with room for the bobs, fills the

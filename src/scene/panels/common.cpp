@@ -365,6 +365,14 @@ void warn_starts_off_axes(const table_reader& r, panel_spec& p) {
     }
 }
 
+void warn_bare_turns(const table_reader& r, const toml::node& angle, std::string_view key, std::vector<std::string>& warnings) {
+    if (angle.is_string() || !(angle.is_integer() || angle.is_floating_point())) return;
+    const double v = angle.is_integer() ? double(angle.as_integer()->get()) : angle.as_floating_point()->get();
+    if (!(std::fabs(v) > 2 * std::numbers::pi)) return;
+    warnings.push_back(fmt::format("{}: {}: {}: the angle {:g} is a bare number, so {:g} rad ({:.3g} turns); did you mean \"{:g}deg\"?",
+                                   location_of(r.file(), angle).str(), r.context(), key, v, v, std::fabs(v) / (2 * std::numbers::pi), v));
+}
+
 void read_panel_model(const table_reader& r, panel_spec& p, const sim::model& m) {
     if (!r.has("model")) return;
     p.model_kind = sim::parse_model_kind(r.choice("model", "simple", {"linear", "linear-damped", "simple", "damped"}));

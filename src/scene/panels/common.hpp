@@ -79,6 +79,10 @@ render::stroke solid(int series = 0);
 std::function<render::point(render::point)> vector_field(const sim::model& m);
 std::vector<render::polyline> separatrix_curves(double w, double x_min, double x_max, int n);
 
+// A bare number for an angle beyond a full turn (120 meaning degrees is 120 rad, 19 turns): a
+// warning into `warnings` that names file:line:column and suggests the degrees.
+void warn_bare_turns(const table_reader& r, const toml::node& angle, std::string_view key, std::vector<std::string>& warnings);
+
 void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup);
 // An amplitude sweep [from, to], 0 < from < to < 180 deg.
 std::array<double, 2> read_sweep(const table_reader& r);

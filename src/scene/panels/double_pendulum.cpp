@@ -77,7 +77,7 @@ const panel_unit& double_pendulum_unit() {
          "[model]\nkind = \"double\"\n\n[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"double-pendulum\"\n"
          "starts = [[\"120deg\", 0, \"120deg\", 0]]\ntrail = \"0.5s\"\nfan = { count = 10, spread = 1e-6 }\n\n"
          "[[panel]]\nkind = \"double-pendulum\"\nposition = [0.5, 0, 0.5, 1]\nmode = { shape = \"anti-phase\", amplitude = \"5deg\" }\n",
-         "../tests/references/05-chaos-fan.frame-000240.png"},
+         "../tests/references/05-chaos-fan.frame-000300.png"},
         parse, nullptr, motion_steps, bob_pixels_per_radian, plan, nullptr, draw_pendulums, always};
     return u;
 }

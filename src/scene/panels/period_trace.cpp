@@ -67,7 +67,7 @@ const panel_unit& period_trace_unit() {
          "[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"period-trace\"\nsweep = [\"1deg\", \"170deg\"]\n"
          "approximations = [\"T0\", \"bernoulli\"]\nx = { range = [\"0deg\", \"180deg\"], ticks = \"degrees\" }\ny = { range = [0.9, 3] }\n"
          "legend = \"top-left\"\n",
-         "../tests/references/07-period-error.frame-000180.png"},
+         "../tests/references/07-period-error.frame-000210.png"},
         parse, nullptr, nullptr, nullptr, nullptr, nullptr, draw_frame};
     return u;
 }

@@ -52,6 +52,7 @@ void read_trajectories(const table_reader& r, panel_spec& p) {
             const auto* s = t.node("start");
             if (!s) t.fail("start", "a trajectory needs start = [phi0, dphi0]");
             p.starts.push_back(read_start(t, *s, "start"));
+            if (const auto* a = s->as_array(); a && !a->empty()) warn_bare_turns(t, *a->get(0), "start", p.warnings);
             p.durations.push_back(t.quantity("duration", quantity::time, p.duration, 1e-6, 1e6));
             p.curve_styles.push_back(read_curve_style(t));
         }

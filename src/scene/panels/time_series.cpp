@@ -75,7 +75,7 @@ sim::model curve_model(const table_reader& t, const sim::model& scene_model) {
     return m;
 }
 
-void parse_curve(const table_reader& t, curve_spec& c, const sim::model& scene_model) {
+void parse_curve(const table_reader& t, curve_spec& c, const sim::model& scene_model, std::vector<std::string>& warnings) {
     c.model = curve_model(t, scene_model);
     const sim::model& m = c.model;
     c.quantity = t.choice("quantity", "phi", quantities);
@@ -96,6 +96,7 @@ void parse_curve(const table_reader& t, curve_spec& c, const sim::model& scene_m
         const auto& e = *sn->as_array()->get(k);
         c.start[k] = t.quantity_of(e, "start", k % 2 == 0 ? quantity::angle : quantity::angular_velocity);
         if (std::fabs(c.start[k]) > 1e4) t.fail_at(e, "start", "each value at most 1e4 rad or rad/s in size");
+        if (k % 2 == 0) warn_bare_turns(t, e, "start", warnings);
     }
     const std::string how = t.choice("method", "auto", method_list());
     c.how = *sim::parse_method(how);
@@ -122,7 +123,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     for (std::size_t i = 0; i < tables.size(); ++i) {
         curve_spec c;
         c.loc = locs[i];
-        parse_curve(tables[i], c, m);
+        parse_curve(tables[i], c, m, p.warnings);
         read_curve_look(tables[i], c, int(i));
         p.curves.push_back(std::move(c));
     }
