@@ -1,6 +1,7 @@
 // Styled curves, legends, annotations and panel letters, checked on the built figures (plain
 // data, before drawing): what a scene asks for is what the layers hold.
 #include "core/error.hpp"
+#include "english_scene.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/panel_letters.hpp"
 #include "scene/scene.hpp"
@@ -16,12 +17,7 @@ using namespace kyvadlo;
 
 namespace {
 
-scene::scene parse(const std::string& text) {
-    scene::parse_options o;
-    o.lang = "en";
-    o.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
-    return scene::parse_scene_text(text, "styles.toml", o);
-}
+scene::scene parse(const std::string& text) { return test::parse_english(text, "styles.toml"); }
 
 std::string error_of(const std::string& text) {
     try {

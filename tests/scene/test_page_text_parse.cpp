@@ -1,6 +1,7 @@
 // [[text]], show_title and the video's clock keys as the parser resolves them: defaults, units,
 // languages, colours and the segments in order.
 #include "core/error.hpp"
+#include "english_scene.hpp"
 #include "scene/page_text.hpp"
 #include "scene/scene.hpp"
 
@@ -12,12 +13,7 @@ using namespace kyvadlo;
 
 namespace {
 
-scene::scene parse(const std::string& text) {
-    scene::parse_options o;
-    o.lang = "en";
-    o.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
-    return scene::parse_scene_text(text, "t.toml", o);
-}
+scene::scene parse(const std::string& text) { return test::parse_english(text, "t.toml"); }
 
 const char* video = "[video]\nsize = [640, 360]\nfps = 30\nduration = \"4s\"\n[[panel]]\nkind = \"pendulum\"\nstarts = [[\"30deg\", 0]]\n";
 

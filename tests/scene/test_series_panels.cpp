@@ -1,6 +1,7 @@
 // The time-series panel's curves against independently written references, its errors at the
 // curve's key, and the data panel's reading of a CSV.
 #include "core/error.hpp"
+#include "english_scene.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/scene.hpp"
 
@@ -15,12 +16,7 @@ using namespace kyvadlo;
 
 namespace {
 
-scene::scene parse(const std::string& text) {
-    scene::parse_options o;
-    o.lang = "en";
-    o.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
-    return scene::parse_scene_text(text, "series.toml", o);
-}
+scene::scene parse(const std::string& text) { return test::parse_english(text, "series.toml"); }
 
 const render::polyline& curve(const render::figure& f, std::size_t k) {
     return std::get<render::line_layer>(f.panels.at(0).layers.at(k)).lines.at(0);

@@ -1,6 +1,7 @@
 // The spectrum panel built from scenes: its stems stand at the harmonics of each start, the
 // linear model's line at w / 2 pi, and the FFT models' curve peaks at the damped frequency.
 #include "scene/build_figure.hpp"
+#include "english_scene.hpp"
 #include "scene/scene.hpp"
 #include "sim/spectrum.hpp"
 
@@ -14,12 +15,7 @@
 using namespace kyvadlo;
 
 namespace {
-scene::scene parse(const std::string& text) {
-    scene::parse_options o;
-    o.lang = "en";
-    o.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
-    return scene::parse_scene_text(text, "spectrum.toml", o);
-}
+scene::scene parse(const std::string& text) { return test::parse_english(text, "spectrum.toml"); }
 std::vector<render::line_layer> lines_of(const render::panel& p) {
     std::vector<render::line_layer> out;
     for (const auto& l : p.layers)
