@@ -49,7 +49,7 @@ FONTCONFIG_FILE=$prefix/share/kyvadlo/fonts.conf "$k" compare --scenes "$prefix/
 if command -v ffprobe >/dev/null; then
     frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height \
              -of csv=p=0 video/01-large-amplitude.mp4 2>&1)
-    [ "$frames" = "1280,720,180" ] && ok || bad "teaching video: width,height,frames = $frames, wanted 1280,720,180"
+    [ "$frames" = "1280,720,240" ] && ok || bad "teaching video: width,height,frames = $frames, wanted 1280,720,240"
 else
     bad "ffprobe is not installed (scripts/setup.sh installs ffmpeg)"
 fi
