@@ -30,5 +30,7 @@ rc=0
 mkdir -p docs/img
 cp "$tmp"/strip/fig-4-1.png "$tmp"/strip/fig-4-2.png "$tmp"/strip/fig-5-1.png docs/img/
 cp "$tmp/example/first-figure.png" docs/img/
-cp "$tmp/frames/01-large-amplitude.frame-000090.png" docs/img/01-large-amplitude.png
+# The middle key frame (the first is the title card).
+middle=$(ls "$tmp"/frames/01-large-amplitude.frame-*.png | sort | sed -n 2p)
+cp "$middle" docs/img/01-large-amplitude.png
 echo "readme-images: wrote $(cd docs/img && echo *.png)"
