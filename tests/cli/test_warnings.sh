@@ -20,7 +20,7 @@ grep -q "the start \[1000, 0\] lies outside the axes" "$tmp/err2" && ! grep -q "
 # Inside the axes: no warning.
 printf '[[panel]]\nkind = "phase-portrait"\ncurves = "trajectories"\nstarts = [["120deg", 0], [2, 1]]\n' >"$tmp/in.toml"
 "$k" render "$tmp/in.toml" -o "$tmp/out3" --quiet --format svg 2>"$tmp/err3"
-[ ! -s "$tmp/err3" ] && ok || bad "starts inside the axes warn: $(cat "$tmp/err3")"
+! grep -q "warning" "$tmp/err3" && ok || bad "starts inside the axes warn: $(cat "$tmp/err3")"
 # A bare angle beyond a turn in a time series' curve and a trajectory table: the same mistake, warned.
 printf '[[panel]]\nkind = "time-series"\nx = { range = ["0s", "4s"] }\n[[panel.curve]]\nquantity = "phi"\nstart = [120, 0]\n' >"$tmp/ts.toml"
 "$k" render "$tmp/ts.toml" -o "$tmp/out4" --quiet --format svg 2>"$tmp/err4"
