@@ -124,8 +124,9 @@ void run_flipmap(const flipmap_args& a) {
     std::optional<scene::scene> picture;
     if (ext != ".csv") picture = flipmap_scene(a, m, t_max, tol);
     const auto fm = sim::compute_flip_map(m, a.size, t_max, tol, a.threads);
-    fmt::print("flip map {}x{}: {} of {} starts integrated (the rest cannot flip by energy), {:.2f} s on {} thread(s)\n", a.size,
-               a.size, fm.integrated, std::size_t(a.size) * a.size, fm.seconds, fm.threads);
+    fmt::print("flip map {}x{}: {} of {} starts integrated, {} more taken from (-phi0, -gamma0) by the symmetry, the rest "
+               "cannot flip by energy; {:.2f} s on {} thread(s)\n",
+               a.size, a.size, fm.integrated, std::size_t(a.size) * a.size, fm.mirrored, fm.seconds, fm.threads);
     if (ext == ".csv") {
         std::string csv = "phi0,gamma0,t_flip\n";
         for (int j = 0; j < a.size; ++j)

@@ -52,8 +52,9 @@ double flip_time(const model& m, double phi0, double gamma0, double t_max, doubl
 }
 
 double flip_map_angle(int size, int index) {
-    constexpr double pi = std::numbers::pi;
-    return -pi + (index + 0.5) * 2 * pi / size;
+    // (2 index + 1 - size) is an exact integer, so the cell across the centre has exactly the
+    // opposite angle: the map's symmetry holds bit for bit.
+    return double(2 * index + 1 - size) * (std::numbers::pi / size);
 }
 
 flip_map compute_flip_map(const model& m, int size, double t_max, double tol, int threads, int row0, int row1) {
@@ -74,14 +75,21 @@ flip_map compute_flip_map(const model& m, int size, double t_max, double tol, in
     std::exception_ptr failure;
     std::mutex failure_m;
     std::atomic<bool> failed{false};
-    // The symmetry (phi0, gamma0) -> (-phi0, -gamma0) of the equations is not used to halve the
-    // work: computing every start keeps the map an honest test of it.
+    // The equations are odd under (phi, gamma) -> (-phi, -gamma) and the grid is symmetric about
+    // 0 (flip_map_angle), so the start across the centre runs the negated trajectory, rounding
+    // included (sine is odd in IEEE arithmetic), and flips at the same time to the bit. A row
+    // whose mirror row lies in [row0, row1) is taken from it; the middle row of an odd size
+    // computes its first half.
+    auto mirror_in_band = [&](int j) { return size - 1 - j >= std::max(0, row0) && size - 1 - j < end_row; };
     auto worker = [&] {
         try {
             for (int j = next_row++; j < end_row && !failed; j = next_row++) {
                 throw_if_interrupted();
+                const int jm = size - 1 - j;
+                if (jm < j && mirror_in_band(j)) continue;
                 const double g0 = flip_map_angle(size, j);
                 for (int i = 0; i < size; ++i) {
+                    if (jm == j && size - 1 - i < i) break;
                     const double p0 = flip_map_angle(size, i);
                     if (flip_impossible(m, p0, g0)) continue;
                     ++integrated;
@@ -100,6 +108,16 @@ flip_map compute_flip_map(const model& m, int size, double t_max, double tol, in
     worker();
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
+    auto cell = [&](int j, int i) -> double& { return fm.t_flip[std::size_t(j) * size + i]; };
+    for (int j = std::max(0, row0); j < end_row; ++j) {
+        const int jm = size - 1 - j;
+        if (jm > j || !mirror_in_band(j)) continue;
+        for (int i = jm == j ? (size + 1) / 2 : 0; i < size; ++i) {
+            if (flip_impossible(m, flip_map_angle(size, i), flip_map_angle(size, j))) continue;
+            cell(j, i) = cell(jm, size - 1 - i);
+            ++fm.mirrored;
+        }
+    }
     fm.integrated = integrated;
     log.set_trajectories(fm.integrated);
     fm.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -21,16 +21,18 @@ double flip_time(const model& m, double phi0, double gamma0, double t_max, doubl
 struct flip_map {
     int size = 0;                 // size x size starts, cell centres of [-pi, pi]^2
     std::vector<double> t_flip;   // row-major [j * size + i]: phi0 = centre(i), gamma0 = centre(j); < 0: no flip
-    std::size_t integrated = 0;   // starts that needed an integration
+    std::size_t integrated = 0;   // starts integrated
+    std::size_t mirrored = 0;     // starts that needed an integration, taken from the start at (-phi0, -gamma0)
     double seconds = 0;           // wall time
     int threads = 1;
 };
 
-double flip_map_angle(int size, int index);  // the cell centre -pi + (index + 1/2) 2 pi / size
+double flip_map_angle(int size, int index);  // the cell centre (2 index + 1 - size) pi / size
 
 // Computes the map on `threads` threads (0: one per core); the result does not depend on it.
 // Rows [row0, row1) of the map only (row1 < 0: to the last); the other rows stay -1 (for
-// shards: each cell is computed on its own, so a band equals the same rows of the whole map).
+// shards: a cell's value does not depend on the band, so a band equals the same rows of the
+// whole map).
 flip_map compute_flip_map(const model& m, int size, double t_max, double tol, int threads, int row0 = 0, int row1 = -1);
 
 }  // namespace kyvadlo::sim

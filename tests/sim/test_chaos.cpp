@@ -47,22 +47,37 @@ TEST_CASE("lyapunov: the predictability horizon") {
     CHECK_THROWS_AS(sim::largest_lyapunov(single(sim::model_kind::simple), {1, 0}, {}), usage_error);
 }
 
-TEST_CASE("flip map: the symmetry (phi0, gamma0) -> (-phi0, -gamma0)") {
+TEST_CASE("flip map: the symmetry (phi0, gamma0) -> (-phi0, -gamma0) holds to the bit, and the map is its cells") {
     const auto m = double_pendulum(1.0, 1.0, 1.0, 1.0);
-    const int n = 24;
-    const auto fm = sim::compute_flip_map(m, n, 30.0, 1e-8, 2);
-    int flipped = 0;
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const double a = fm.t_flip[std::size_t(j) * n + i], b = fm.t_flip[std::size_t(n - 1 - j) * n + (n - 1 - i)];
-            CAPTURE(i);
-            CAPTURE(j);
-            REQUIRE(a == doctest::Approx(b).epsilon(1e-9));
-            flipped += a > 0;
-        }
-    CHECK(flipped > n * n / 4);
-    // The same map on one thread: identical.
-    CHECK(sim::compute_flip_map(m, n, 30.0, 1e-8, 1).t_flip == fm.t_flip);
+    for (const int n : {24, 25}) {
+        CAPTURE(n);
+        const auto fm = sim::compute_flip_map(m, n, 30.0, 1e-8, 2);
+        int flipped = 0;
+        std::size_t needed = 0;
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                CAPTURE(i);
+                CAPTURE(j);
+                const double p0 = sim::flip_map_angle(n, i), g0 = sim::flip_map_angle(n, j);
+                REQUIRE(sim::flip_map_angle(n, n - 1 - i) == -p0);
+                // Each cell, whether integrated or mirrored, is its own start's flip time, and the
+                // start across the centre integrated on its own gives the same bits.
+                const double t = fm.t_flip[std::size_t(j) * n + i];
+                REQUIRE(t == sim::flip_time(m, p0, g0, 30.0, 1e-8));
+                REQUIRE(t == sim::flip_time(m, -p0, -g0, 30.0, 1e-8));
+                flipped += t > 0;
+                needed += !sim::flip_impossible(m, p0, g0);
+            }
+        CHECK(flipped > n * n / 4);
+        CHECK(fm.integrated + fm.mirrored == needed);
+        CHECK(fm.integrated <= needed / 2 + std::size_t(n));
+        // The same map on one thread: identical; a band of rows whose mirror lies outside it:
+        // the same rows.
+        CHECK(sim::compute_flip_map(m, n, 30.0, 1e-8, 1).t_flip == fm.t_flip);
+        const auto band = sim::compute_flip_map(m, n, 30.0, 1e-8, 2, 3, n / 2 + 2);
+        for (int j = 3; j < n / 2 + 2; ++j)
+            for (int i = 0; i < n; ++i) REQUIRE(band.t_flip[std::size_t(j) * n + i] == fm.t_flip[std::size_t(j) * n + i]);
+    }
 }
 
 TEST_CASE("flip map: no start in the energy-forbidden region ever flips") {
