@@ -378,7 +378,7 @@ void run_scenes_report(const scenes_args& a) {
         // A time series draws more than angles (rates, the energy, its relative error): each
         // curve's own row gives the estimated error of what it draws, in the quantity's units.
         for (std::size_t i = 0; i < sc.panels.size(); ++i) {
-            const auto& unit = scene::unit_of(sc.panels[i].kind);
+            const auto& unit = *sc.panels[i].unit;
             if (!unit.curve_reports) continue;
             const auto curves = unit.curve_reports(sc, sc.panels[i]);
             for (std::size_t k = 0; k < curves.size(); ++k) {

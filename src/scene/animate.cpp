@@ -116,7 +116,7 @@ void animation::fit_rigs(const std::vector<motion>& motions, const sim::integrat
     std::vector<std::size_t> offset(plans.size());
     for (std::size_t i = 0; i < plans.size(); ++i) {
         auto& pp = plans[i];
-        if (!panels::is_rig(pp.spec->kind)) continue;
+        if (!panels::is_rig(*pp.spec)) continue;
         render::figure fig;
         fig.width_pt = sc.width_pt;
         fig.height_pt = sc.height_pt;
@@ -150,7 +150,7 @@ void animation::fit_rigs(const std::vector<motion>& motions, const sim::integrat
         const auto now = through.get(k, k).at(k);
         for (std::size_t i = 0; i < plans.size(); ++i) {
             const auto& pp = plans[i];
-            if (!panels::is_rig(pp.spec->kind)) continue;
+            if (!panels::is_rig(*pp.spec)) continue;
             auto& b = box[i];
             for (std::size_t m = 0; m < pp.motion_count; ++m) {
                 const sim::state4 x = now(offset[i] + m);
@@ -165,16 +165,18 @@ void animation::fit_rigs(const std::vector<motion>& motions, const sim::integrat
 animation::animation(const scene& s, long long lag, int threads) : sc(for_video(s, time_strip)), times(frame_times(s.video)) {
     std::vector<motion> motions;
     for (const auto& p : sc.panels) {
-        const auto& unit = unit_of(p.kind);
+        const auto& unit = *p.unit;
         panel_plan pp;
         pp.spec = &p;
-        trail_first.push_back(trail_starts(times, p.trail));
+        // Every animation panel's keys derive from motion_options (the parser refuses others in a video).
+        const auto& mo = p.options<motion_options>();
+        trail_first.push_back(trail_starts(times, mo.trail));
         // Only trails that are drawn keep states alive.
         if (unit.keeps_trail && unit.keeps_trail(p))
             for (std::size_t k = 0; k < times.size(); ++k) trail_frames = std::max(trail_frames, static_cast<long long>(k) - trail_first.back()[k]);
         pp.m = sc.model;
-        if (p.model_kind) {
-            pp.m.kind = *p.model_kind;
+        if (mo.model_kind) {
+            pp.m.kind = *mo.model_kind;
             if (!pp.m.is_damped()) pp.m.c = 0;
         }
         if (unit.plan) unit.plan(sc, times, pp, motions);
@@ -195,7 +197,7 @@ animation::animation(const scene& s, long long lag, int threads) : sc(for_video(
     states = std::make_unique<motion_states>(std::move(motions), times, o, trail_frames + lag, threads);
     // What does not move, while the states' thread prepares the motions.
     for (auto& pp : plans)
-        if (const auto& unit = unit_of(pp.spec->kind); unit.prepare) unit.prepare(pp);
+        if (const auto& unit = *pp.spec->unit; unit.prepare) unit.prepare(pp);
 }
 
 // Which of a frame's layers to describe: all of them; the moving ones alone (a worker draws the
@@ -224,7 +226,7 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
         out.height = p.position[3];
         out.title = pp.note.empty() ? p.title : p.title + "\n" + pp.note;
         const frame_view f{sc, times, k, an.trail_first[i][std::size_t(k)], fixed, xs};
-        unit_of(p.kind).draw_frame(f, pp, out);
+        p.unit->draw_frame(f, pp, out);
         if (fixed) panels::add_annotations(p, out, fig);  // still: drawn with the background
         fig.panels.push_back(std::move(out));
     }

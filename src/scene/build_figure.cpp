@@ -50,7 +50,7 @@ render::figure build_figure(const scene& sc) {
     fig.height_pt = sc.height_pt;
     for (const auto& p : sc.panels) {
         render::panel out = frame_of(p);
-        const auto& unit = unit_of(p.kind);
+        const auto& unit = *p.unit;
         if (!unit.build)
             throw usage_error(fmt::format("{}: an animation panel is drawn frame by frame (render the scene as a video)", p.loc.str()));
         unit.build(sc, p, out, fig);

@@ -28,7 +28,7 @@ double integration_work(const scene& sc, double fastest_speed, double trajectori
 }
 
 double estimated_steps(const scene& sc, const panel_spec& p) {
-    const auto& u = unit_of(p.kind);
+    const auto& u = *p.unit;
     return u.steps ? u.steps(sc, p) : 0;
 }
 
@@ -59,12 +59,15 @@ void check_scene_limits(const scene& sc, const limits& lim) {
             throw usage_error(fmt::format("{}: with the panels before it, the scene needs about {:.2g} integration steps; at most {:.2g} "
                                           "(fewer or smaller panels, or raise --max-steps)",
                                           where, total, lim.max_steps));
-        const panel_unit& u = unit_of(p.kind);
+        const panel_unit& u = *p.unit;
         if (u.curves) curves += u.curves(p);
         if (!(curves <= max_curves))
             throw usage_error(fmt::format("{}: the scene's panels would draw {:.0f} curves (levels and trajectories); at most {:.0f}",
                                           where, curves, max_curves));
-        points += double(p.motions.size()) + p.cloud_count + p.fan_count;
+        if (u.animated) {
+            const auto& mo = p.options<motion_options>();
+            points += double(mo.motions.size()) + mo.cloud_count + mo.fan_count;
+        }
         if (!(points <= max_moving_points))
             throw usage_error(fmt::format("{}: the animation would move {:.0f} points (starts, clouds, fans); at most {:.0f}",
                                           where, points, max_moving_points));
@@ -79,7 +82,7 @@ double pixels_per_radian(const scene& sc) {
     const double px_w = sc.width_pt * sc.dpi / 72, px_h = sc.height_pt * sc.dpi / 72;
     double best = 0;
     for (const auto& p : sc.panels) {
-        const auto& u = unit_of(p.kind);
+        const auto& u = *p.unit;
         if (u.pixels_per_radian) best = std::max(best, u.pixels_per_radian(p, px_w * p.position[2], px_h * p.position[3]));
     }
     return best;

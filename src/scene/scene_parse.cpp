@@ -64,7 +64,7 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
     const table_reader r(t, file, context, keys, lang);
 
     panel_spec p;
-    p.kind = unit->kind;
+    p.unit = unit;
     p.loc = location_of(file, t);
     p.data_root = opt.data_root;
     if (r.has("position")) {
@@ -220,7 +220,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
     int index = 0;
     for (const auto& e : *arr) {
         sc.panels.push_back(read_panel(*e.as_table(), path, ++index, opt, sc.model));
-        const bool animated = unit_of(sc.panels.back().kind).animated;
+        const bool animated = sc.panels.back().unit->animated;
         if (animated != sc.animation)
             throw usage_error(fmt::format("{}: [[panel]] {}: kind: {}", sc.panels.back().loc.str(), index,
                                           animated ? "an animation panel needs a [video] table in the scene"

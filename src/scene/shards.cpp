@@ -292,7 +292,7 @@ namespace {
 std::vector<std::size_t> sharded_panels(const scene& sc) {
     std::vector<std::size_t> out;
     for (std::size_t i = 0; i < sc.panels.size(); ++i)
-        if (unit_of(sc.panels[i].kind).shards) out.push_back(i);
+        if (sc.panels[i].unit->shards) out.push_back(i);
     return out;
 }
 }  // namespace
@@ -305,7 +305,7 @@ std::string render_figure_shard(const scene& sc, const std::string& out_dir, sha
     std::string data, ranges = "rows = [";
     for (std::size_t k = 0; k < panels.size(); ++k) {
         const panel_spec& p = sc.panels[panels[k]];
-        const row_shards& sh = *unit_of(p.kind).shards;
+        const row_shards& sh = *p.unit->shards;
         const auto [r0, r1] = shard_frames(sh.rows(p), s);
         const auto values = sh.compute(sc, p, r0, r1);
         data.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(double));
@@ -323,8 +323,8 @@ render_report merge_figure(const scene& sc_in, const render_request& req, const 
     scene sc = sc_in;
     const auto panels = sharded_panels(sc);
     if (panels.empty()) throw usage_error(fmt::format("{}: no panel of this figure is sharded (a flip map is): nothing to merge", sc.file));
-    auto rows_of = [&](std::size_t k) { return unit_of(sc.panels[panels[k]].kind).shards->rows(sc.panels[panels[k]]); };
-    auto columns_of = [&](std::size_t k) { return unit_of(sc.panels[panels[k]].kind).shards->columns(sc.panels[panels[k]]); };
+    auto rows_of = [&](std::size_t k) { return sc.panels[panels[k]].unit->shards->rows(sc.panels[panels[k]]); };
+    auto columns_of = [&](std::size_t k) { return sc.panels[panels[k]].unit->shards->columns(sc.panels[panels[k]]); };
     const auto parts = collect_shards(sc, req.out_dir, o, "panel-rows", [&](const shard_part& p, shard_id s) {
         const auto* rows = p.t["rows"].as_array();
         if (!rows || rows->size() != panels.size())

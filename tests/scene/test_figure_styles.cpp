@@ -4,6 +4,7 @@
 #include "english_scene.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/panel_letters.hpp"
+#include "scene/panels/phase_portrait.hpp"
 #include "scene/scene.hpp"
 
 #include <doctest/doctest.h>
@@ -73,7 +74,7 @@ TEST_CASE("styles: [[panel.trajectory]] sets start, duration, label, colour, das
     CHECK(*t.s.dash_pt == std::vector<double>{3, 1});
     CHECK(*t.s.width_pt == doctest::Approx(2.0));
     CHECK(t.lines[0].front().x == doctest::Approx(std::numbers::pi / 3));
-    CHECK(sc.panels[0].durations == std::vector<double>{1.0, 0.5});
+    CHECK(sc.panels[0].options<scene::panels::phase_portrait_options>().durations == std::vector<double>{1.0, 0.5});
     CHECK(scene::detail::has_legend_entry(fig.panels[0]));
     CHECK(fig.warnings.empty());
 }

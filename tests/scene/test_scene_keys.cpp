@@ -91,7 +91,7 @@ key_sets looked_up(const std::string& text, const std::string& name) {
             const std::size_t index = std::stoul(rest.substr(0, dot));
             REQUIRE(index >= 1);
             REQUIRE(index <= sc.panels.size());
-            table = scene::unit_of(sc.panels[index - 1].kind).decl.name;
+            table = sc.panels[index - 1].unit->decl.name;
             if (dot != std::string::npos) table += rest.substr(dot);
         } else {
             FAIL("a reader with an unexpected context: " << context);
@@ -152,11 +152,10 @@ TEST_CASE("scene keys: every kind has a summary, an example of its own kind and 
         INFO(u->decl.name);
         CHECK(names.insert(u->decl.name).second);
         CHECK(!u->decl.summary.empty());
-        CHECK(&scene::unit_of(u->kind) == u);
         CHECK(fs::exists(fs::path(KYVADLO_SOURCE_DIR) / "docs" / u->decl.picture));
         const auto sc = scene::parse_scene_text(u->decl.example, example_path(*u), opts());
         REQUIRE(!sc.panels.empty());
-        for (const auto& p : sc.panels) CHECK(p.kind == u->kind);
+        for (const auto& p : sc.panels) CHECK(p.unit == u);
         CHECK(sc.animation == u->animated);
         for (const auto& k : u->decl.keys) {
             INFO(k.name);

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "english_scene.hpp"
 #include "scene/build_figure.hpp"
+#include "scene/panels/curve_panel.hpp"
 #include "scene/scene.hpp"
 
 #include <doctest/doctest.h>
@@ -161,8 +162,8 @@ file = "data/simple-120deg.csv"
 x = "t"
 y = "energy"
 )", std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/data-test.toml", o);
-    REQUIRE(sc.panels.at(0).curves.size() == 1);
-    const auto& pts = sc.panels[0].curves[0].points;
+    REQUIRE(sc.panels.at(0).options<scene::panels::curve_panel_options>().curves.size() == 1);
+    const auto& pts = sc.panels[0].options<scene::panels::curve_panel_options>().curves[0].points;
     REQUIRE(pts.size() == 561);
     CHECK(pts.front().x == 0.0);
     CHECK(pts.back().x == doctest::Approx(2.8).epsilon(1e-15));

@@ -2,6 +2,7 @@
 // linear model's line at w / 2 pi, and the FFT models' curve peaks at the damped frequency.
 #include "scene/build_figure.hpp"
 #include "english_scene.hpp"
+#include "scene/panels/spectrum.hpp"
 #include "scene/scene.hpp"
 #include "sim/spectrum.hpp"
 
@@ -29,7 +30,7 @@ TEST_CASE("spectrum panel: stems at the odd harmonics of the exact period, the l
     const auto sc = parse("[model]\nkind = \"simple\"\nl = 1\ng = 9.8\n[[panel]]\nkind = \"spectrum\"\n"
                           "starts = [[\"120deg\", 0]]\nx = { range = [0, 3] }\n");
     REQUIRE(sc.panels.size() == 1);
-    CHECK(sc.panels[0].kind == scene::panel_kind::spectrum);
+    CHECK(sc.panels[0].unit->decl.name == "spectrum");
     CHECK(sc.panels[0].y.scale == render::axis_scale::log);
     const auto fig = scene::build_figure(sc);
     const auto ls = lines_of(fig.panels[0]);
@@ -70,6 +71,6 @@ TEST_CASE("spectrum panel: the double model has no single linear line") {
     CHECK_THROWS_WITH_AS(parse("[model]\nkind = \"double\"\n[[panel]]\nkind = \"spectrum\"\nstarts = [[1, 0, 0, 0]]\nlinear = true\n"),
                          doctest::Contains("two normal modes"), usage_error);
     const auto sc = parse("[model]\nkind = \"double\"\n[[panel]]\nkind = \"spectrum\"\nstarts = [[1, 0, 0.5, 0]]\nduration = 20\n");
-    CHECK(!sc.panels[0].linear_line);
+    CHECK(!sc.panels[0].options<scene::panels::spectrum_options>().linear_line);
     CHECK(lines_of(scene::build_figure(sc).panels[0]).size() == 1);
 }

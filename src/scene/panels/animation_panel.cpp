@@ -39,7 +39,7 @@ void add_motions(const panel_plan& pp, const std::vector<std::array<double, 4>>&
 
 bool always(const panel_spec&) { return true; }
 
-bool is_rig(panel_kind k) { return k == panel_kind::pendulum_motion || k == panel_kind::double_motion; }
+bool is_rig(const panel_spec& p) { return p.options<motion_options>().rig; }
 
 render::point bob1(const sim::model& m, const sim::state4& x) {
     const double l = m.is_double() ? m.l1 : m.l;
@@ -50,14 +50,14 @@ render::point bob2(const sim::model& m, const sim::state4& x) {
     return {b.x + m.l2 * std::sin(x[2]), b.y - m.l2 * std::cos(x[2])};
 }
 
-std::array<render::color, 2> bob_colors(const panel_spec& p, const render::style& st, std::size_t index, std::size_t count) {
-    if (p.fan_count > 0) {
+std::array<render::color, 2> bob_colors(const panel_spec& p, bool two, const render::style& st, std::size_t index, std::size_t count) {
+    const auto& own = p.options<motion_options>();
+    if (own.fan_count > 0) {
         const render::color c = render::sample(st.map, double(index) / double(std::max<std::size_t>(1, count - 1)));
         return {c, c};
     }
-    const bool two = p.kind == panel_kind::double_motion;
-    if (!p.bob_colors.empty()) {
-        const auto& bc = p.bob_colors;
+    if (!own.bob_colors.empty()) {
+        const auto& bc = own.bob_colors;
         return two ? std::array{bc[(2 * index) % bc.size()], bc[(2 * index + 1) % bc.size()]}
                    : std::array{bc[index % bc.size()], bc[index % bc.size()]};
     }
@@ -72,7 +72,7 @@ double bob_size_pt(const panel_plan& pp) { return 0.075 * std::min(pp.area_w_pt,
 
 }  // namespace
 
-bool has_overlay(const panel_plan& pp) { return pp.motion_count > 0 && pp.spec->fan_count == 0; }
+bool has_overlay(const panel_plan& pp) { return pp.motion_count > 0 && pp.spec->options<motion_options>().fan_count == 0; }
 
 std::array<std::string, 2> overlay_lines(const sim::model& m, double e) {
     if (m.is_double())
@@ -123,6 +123,7 @@ rig_fit fit_rig(const panel_plan& pp, const render::style& st) {
 
 void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& out) {
     const panel_spec& p = *pp.spec;
+    const auto& own = p.options<motion_options>();
     const render::style& st = f.sc.style;
     const auto& xs = f.xs;
     const long long k = f.k;
@@ -143,11 +144,11 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& ou
     const double bob_pt = bob_size_pt(pp);
     const double px = fit.pt_per_m * f.sc.video.height / f.sc.height_pt;
     const render::point px_per_m{px, px};
-    const bool fan = p.fan_count > 0, two = pp.m.is_double();
+    const bool fan = own.fan_count > 0, two = pp.m.is_double();
     const auto rates = [&](const sim::state4& x) { return angle_rates(pp.m, x); };
     for (std::size_t m = 0; m < pp.motion_count; ++m) {
         const std::size_t id = pp.first_motion + m;
-        const auto colors = bob_colors(p, st, m, pp.motion_count);
+        const auto colors = bob_colors(p, two, st, m, pp.motion_count);
         const double trail_w = (fan ? 0.5 : 1.2) * st.line_width_pt;
         if (two && !fan)
             add_trail(out, trail_points(xs, id, f.first, k, f.times, rates, [&](const sim::state4& x) { return bob1(pp.m, x); }, px_per_m),

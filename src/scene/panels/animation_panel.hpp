@@ -7,10 +7,27 @@
 #include "sim/motion_states.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace kyvadlo::scene {
+
+// What every animation panel kind's keys say about the motions it shows: its starts, trails,
+// model and the starts generated as a fan (double pendulum) or a cloud (phase point). A kind
+// derives its own keys from it.
+struct motion_options : panel_options {
+    // the start (phi0, dphi0) or (phi0, dphi0, gamma0, dgamma0) of each shown motion
+    std::vector<std::array<double, 4>> motions;
+    double trail = 1.0;                        // s of fading trail
+    std::vector<render::color> bob_colors;     // rigs: the bobs' colours, cycled (empty: each its trail's)
+    std::optional<sim::model_kind> model_kind; // this panel's model instead of the scene's
+    std::array<double, 4> cloud{0, 0, 0, 0};   // phase point: phi range and v range of a cloud of starts
+    int cloud_count = 0;                       // ... of this many points (0: no cloud)
+    int fan_count = 0;                         // double pendulum: copies of the first start ...
+    double fan_spread = 0;                     // ... whose phi0 differ by this, rad, coloured by index
+    bool rig = false;                          // drawn by draw_pendulums, fitted to the motion's box
+};
 
 // An animation panel planned.
 struct panel_plan {
@@ -47,15 +64,15 @@ void add_trail(render::panel& out, const std::vector<render::point>& pts, render
 // The panel's pendulums (single or double) at a fixed scale, with trails, rods, bobs and an
 // overlay of the model's parameters and the first motion's energy.
 void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& out);
-// Whether a kind draws with draw_pendulums (and is fitted to its motion's box).
-bool is_rig(panel_kind k);
+// Whether the panel draws with draw_pendulums (and is fitted to its motion's box).
+bool is_rig(const panel_spec& p);
 // The bobs' positions in the panel (m, pivot at the origin, y up): the upper (or only) one and,
 // for the double pendulum, the lower one.
 render::point bob1(const sim::model& m, const sim::state4& x);
 render::point bob2(const sim::model& m, const sim::state4& x);
 // Each bob's colour for motion `index` of a panel (upper, lower): bob_colors cycled, else the
 // colour of the bob's trail from the palette (a fan: the colour map by index, both alike).
-std::array<render::color, 2> bob_colors(const panel_spec& p, const render::style& st, std::size_t index, std::size_t count);
+std::array<render::color, 2> bob_colors(const panel_spec& p, bool two, const render::style& st, std::size_t index, std::size_t count);
 // How many page points a metre of the panel is, and the panel's data ranges, for the box and area.
 struct rig_fit {
     double pt_per_m = 1;

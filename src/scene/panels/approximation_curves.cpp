@@ -27,20 +27,20 @@ approximation_look look_of(const std::string& name, const render::style& st) {
     return look;
 }
 
-void read_period_panel(const table_reader& r, panel_spec& p, const sim::model& m, kyvadlo::quantity yq) {
+void read_period_panel(const table_reader& r, panel_spec& p, period_options& own, const sim::model& m, kyvadlo::quantity yq) {
     p.x = read_axis(r, "x", quantity::angle, period_x());
     p.y = read_axis(r, "y", yq, period_y());
     if (r.has("legend")) p.legend = read_legend(r);
-    read_approximations(r, p);
-    p.markers = r.boolean("markers", false);
+    own.approximations = read_approximations(r);
+    own.markers = r.boolean("markers", false);
     if (p.x.max >= 3.14159265358979) r.fail("x", "amplitudes must stay below 180 deg");
     if (p.x.min < 0) r.fail("x", "amplitudes must be >= 0");
     if (m.kind != sim::model_kind::simple) r.fail("kind", "period panels need the simple model");
 }
 
-void add_approximation_curves(const scene& sc, const panel_spec& p, const std::vector<double>& amp,
+void add_approximation_curves(const scene& sc, const period_options& own, const std::vector<double>& amp,
                               const std::function<double(double (*ratio)(double), double a)>& value, render::panel& out) {
-    for (const auto& name : p.approximations) {
+    for (const auto& name : own.approximations) {
         const auto look = look_of(name, sc.style);
         render::line_layer l;
         l.s = look.s;
@@ -49,7 +49,7 @@ void add_approximation_curves(const scene& sc, const panel_spec& p, const std::v
         const auto ratio = find_approximation(name).ratio;
         for (double a : amp) pl.push_back({a, value(ratio, a)});
         l.lines.push_back(std::move(pl));
-        if (p.markers) {
+        if (own.markers) {
             // About 12 a curve, staggered so that curves that meet do not stack them.
             const int k = look.index;
             l.marker = look.marker;

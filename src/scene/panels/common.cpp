@@ -64,15 +64,15 @@ key_decl approximations_key() {
             "the names in numerics.md (kyvadlo period --help), or \"all\"", "which approximations are drawn"};
 }
 
-void build_rig(const scene& sc, const panel_spec& p, render::panel& out, render::rig_layer::kind which) {
+void build_rig(const scene& sc, const rig_options& o, render::panel& out, render::rig_layer::kind which) {
     out.axes_shown = false;
     render::rig_layer r;
     r.which = which;
     r.l1 = sc.model.is_double() ? sc.model.l1 : sc.model.l;
     r.l2 = sc.model.l2;
-    r.phi = p.phi;
-    r.gamma = p.gamma;
-    r.forces = p.forces;
+    r.phi = o.phi;
+    r.gamma = o.gamma;
+    r.forces = o.forces;
     out.layers.emplace_back(std::move(r));
 }
 
@@ -80,8 +80,8 @@ key_decl markers_key() {
     return {"markers", "boolean", "", "false", "", "a different marker shape on each approximation, for black-and-white print"};
 }
 
-void read_approximations(const table_reader& r, panel_spec& p) {
-    std::vector<std::string> names;
+std::vector<std::string> read_approximations(const table_reader& r) {
+    std::vector<std::string> shown, names;
     for (const auto& a : sim::period_approximations()) names.emplace_back(a.name);
     if (const auto* n = r.node("approximations")) {
         const auto* arr = n->as_array();
@@ -90,7 +90,7 @@ void read_approximations(const table_reader& r, panel_spec& p) {
             if (!e.is_string()) r.fail_at(e, "approximations", "expected a name");
             const std::string a(e.as_string()->get());
             if (a == "all") {
-                for (const auto& nm : names) p.approximations.push_back(nm);
+                for (const auto& nm : names) shown.push_back(nm);
                 continue;
             }
             if (std::find(names.begin(), names.end(), a) == names.end()) {
@@ -99,27 +99,20 @@ void read_approximations(const table_reader& r, panel_spec& p) {
                                                            hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
                                                            fmt::join(names, ", ")));
             }
-            p.approximations.push_back(a);
+            shown.push_back(a);
         }
-    } else {
-        p.approximations = {"T0", "lima-arun", "bernoulli"};
+        return shown;
     }
+    return {"T0", "lima-arun", "bernoulli"};
 }
 
 key_decl tol_key() {
     return {"tol", "number", "", "1e-8", "1e-14 to 1e-3", "the integration's absolute tolerance a step (dop853)"};
 }
 
-void read_chaos_common(const table_reader& r, panel_spec& p, const sim::model& m) {
+double read_chaos_tol(const table_reader& r, const sim::model& m) {
     if (!m.is_double()) r.fail("kind", "chaos panels need the double model");
-    p.tol = r.quantity("tol", quantity::plain, 1e-8, 1e-14, 1e-3);
-    // Fields another chaos kind reads keep the values they had when one parse served all four.
-    p.duration = 60.0;
-    p.count = 24;
-    p.size = 120;
-    p.t_max = 100 * std::sqrt(m.l1 / m.g);
-    p.energy = 0.0;
-    p.phi = p.gamma = 2.0;
+    return r.quantity("tol", quantity::plain, 1e-8, 1e-14, 1e-3);
 }
 
 key_decl bob_colors_key() {
@@ -127,7 +120,7 @@ key_decl bob_colors_key() {
             "the bobs' colours, cycled: one a pendulum, or upper and lower of each double pendulum; the trails take them too"};
 }
 
-void read_bob_colors(const table_reader& r, panel_spec& p) {
+void read_bob_colors(const table_reader& r, motion_options& p) {
     const auto* n = r.node("bob_colors");
     if (!n) return;
     const auto* arr = n->as_array();
@@ -154,7 +147,8 @@ key_decl sweep_key(std::string def, std::string allowed, std::string meaning) {
 double x_axis_pixels_per_radian(const panel_spec& p, double w, double) { return w / (p.x.max - p.x.min); }
 double bob_pixels_per_radian(const panel_spec&, double w, double h) { return std::min(w, h) / 2.24; }
 
-double motion_steps(const scene& sc, const panel_spec& p) {
+double motion_steps(const scene& sc, const panel_spec& spec) {
+    const auto& p = spec.options<motion_options>();
     // Simulation seconds: a slowed video integrates less, a sped-up one more.
     const double seconds = sim_time(sc.video.clock, double(sc.video.frames) * sc.video.fps_den / sc.video.fps_num);
     const double motions = double(p.motions.size()) + p.cloud_count + p.fan_count;
@@ -316,7 +310,8 @@ std::array<double, 2> read_sweep(const table_reader& r) {
     return {sw[0], sw[1]};
 }
 
-void read_motions(const table_reader& r, panel_spec& p, bool two, bool generated) {
+std::vector<std::array<double, 4>> read_motions(const table_reader& r, bool two, bool generated) {
+    std::vector<std::array<double, 4>> motions;
     const auto* n = r.node("starts");
     if (!generated && (!n || !n->as_array() || n->as_array()->empty()))
         r.fail("starts", two ? "expected [[phi0, dphi0, gamma0, dgamma0], ...]" : "expected [[phi0, dphi0], ...]");
@@ -328,8 +323,9 @@ void read_motions(const table_reader& r, panel_spec& p, bool two, bool generated
         std::array<double, 4> st{0, 0, 0, 0};
         for (std::size_t k = 0; k < want; ++k)
             st[k] = r.quantity_of(*arr->get(k), "starts", k % 2 == 0 ? quantity::angle : quantity::angular_velocity);
-        p.motions.push_back(st);
+        motions.push_back(st);
     }
+    return motions;
 }
 
 void warn_starts_off_axes(const table_reader& r, panel_spec& p) {
@@ -373,10 +369,11 @@ void warn_bare_turns(const table_reader& r, const toml::node& angle, std::string
                                    location_of(r.file(), angle).str(), r.context(), key, v, v, std::fabs(v) / (2 * std::numbers::pi), v));
 }
 
-void read_panel_model(const table_reader& r, panel_spec& p, const sim::model& m) {
-    if (!r.has("model")) return;
-    p.model_kind = sim::parse_model_kind(r.choice("model", "simple", {"linear", "linear-damped", "simple", "damped"}));
+std::optional<sim::model_kind> read_panel_model(const table_reader& r, const sim::model& m) {
+    if (!r.has("model")) return std::nullopt;
+    const auto kind = sim::parse_model_kind(r.choice("model", "simple", {"linear", "linear-damped", "simple", "damped"}));
     if (m.is_double()) r.fail("model", "a single-pendulum model, with a single-pendulum scene model");
+    return kind;
 }
 
 }  // namespace kyvadlo::scene::panels

@@ -4,12 +4,14 @@
 
 #include "render/contour.hpp"
 #include "scene/keys.hpp"
+#include "scene/panels/animation_panel.hpp"
 #include "scene/scene.hpp"
 #include "scene/toml_reader.hpp"
 #include "sim/period.hpp"
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,20 +39,25 @@ key_decl period_x_key();
 key_decl approximations_key();
 key_decl markers_key();
 
+// The rig figures' own keys (rig-simple, rig-double).
+struct rig_options : panel_options {
+    double phi = 0.6, gamma = 0.3;  // rad
+    bool forces = true;
+};
 // Rig panels: the arms of the scene's model at the panel's angles, as a diagram without axes.
-void build_rig(const scene& sc, const panel_spec& p, render::panel& out, render::rig_layer::kind which);
+void build_rig(const scene& sc, const rig_options& o, render::panel& out, render::rig_layer::kind which);
 // `approximations`: names of sim::period_approximations() or "all"; T0, lima-arun, bernoulli
 // when absent.
-void read_approximations(const table_reader& r, panel_spec& p);
+std::vector<std::string> read_approximations(const table_reader& r);
 
 // Chaos panels: the double model, and `tol` of the integration.
 key_decl tol_key();
-void read_chaos_common(const table_reader& r, panel_spec& p, const sim::model& m);
+double read_chaos_tol(const table_reader& r, const sim::model& m);
 
 key_decl trail_key();
 // Animation rigs: `bob_colors`, the bobs' colours cycled (a double pendulum's upper, lower, ...).
 key_decl bob_colors_key();
-void read_bob_colors(const table_reader& r, panel_spec& p);
+void read_bob_colors(const table_reader& r, motion_options& p);
 key_decl panel_model_key();
 key_decl sweep_key(std::string def, std::string allowed, std::string meaning);
 
@@ -87,12 +94,12 @@ void check_markup_at(const table_reader& r, std::string_view key, const std::str
 // An amplitude sweep [from, to], 0 < from < to < 180 deg.
 std::array<double, 2> read_sweep(const table_reader& r);
 // The starts of shown motions: [[phi0, dphi0], ...], or with `two` [[phi0, dphi0, gamma0, dgamma0], ...].
-void read_motions(const table_reader& r, panel_spec& p, bool two, bool generated);
+std::vector<std::array<double, 4>> read_motions(const table_reader& r, bool two, bool generated);
 // A warning in p.warnings for each start [phi0, v0] of `starts` that lies off the panel's phase
 // axes (p.x an angle, p.y an angular velocity), suggesting "120deg" (or "120deg/s") where a bare
 // number read as degrees would lie inside them.
 void warn_starts_off_axes(const table_reader& r, panel_spec& p);
 // A single-pendulum panel's own model (`model`), which needs a single-pendulum scene model.
-void read_panel_model(const table_reader& r, panel_spec& p, const sim::model& m);
+std::optional<sim::model_kind> read_panel_model(const table_reader& r, const sim::model& m);
 
 }  // namespace kyvadlo::scene::panels

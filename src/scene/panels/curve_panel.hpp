@@ -7,10 +7,33 @@
 #include "scene/scene.hpp"
 #include "scene/toml_reader.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace kyvadlo::scene::panels {
+
+// One [[panel.curve]] of a time-series or data panel.
+struct curve_spec {
+    file_loc loc;                       // the curve's table
+    std::string label;                  // markup; empty: not in the legend
+    render::stroke stroke;              // colour, dash and width as given, else the style's by series
+    // time-series
+    std::string quantity;               // phi | dphi | gamma | dgamma | energy | energy-error
+    std::array<double, 4> start{0, 0, 0, 0};  // phi0, dphi0, gamma0, dgamma0 (rad, rad/s)
+    sim::model model;                   // the curve's own model, else the scene's
+    sim::method how = sim::method::automatic;
+    double tol = 1e-10;                 // adaptive methods' tolerance (and the default fixed step's)
+    double step = 0;                    // fixed step of rk4 and symplectic, s; 0: from tol
+    // data: the (x, y) rows of the file, in its order
+    std::vector<render::point> points;
+};
+
+// A time-series or data panel's own keys: its curves, and which axes fit their range to them.
+struct curve_panel_options : panel_options {
+    std::vector<curve_spec> curves;
+    bool x_auto = false, y_auto = false;  // the axis's range from the curves (none given)
+};
 
 // The most curves one panel may have.
 inline constexpr int max_panel_curves = 64;
@@ -25,8 +48,8 @@ std::vector<table_reader> curve_tables(const table_reader& r, const key_decl& de
 void read_curve_look(const table_reader& t, curve_spec& c, int series);
 // Whether axis `key` gives its own range (else it is fitted to the curves).
 bool axis_has_range(const table_reader& r, const char* key);
-// Sets out's x (with p.x_auto) and y (with p.y_auto) ranges to the finite points of its line
+// Sets out's x (with x_auto) and y (with y_auto) ranges to the finite points of its line
 // layers, widened to whole steps of 1, 2 or 5 times a power of ten (whole decades on a log axis).
-void fit_ranges(const panel_spec& p, render::panel& out);
+void fit_ranges(const curve_panel_options& o, render::panel& out);
 
 }  // namespace kyvadlo::scene::panels

@@ -49,6 +49,7 @@ std::string required_string(const table_reader& t, const char* key) {
 }
 
 void parse(const table_reader& r, panel_spec& p, const sim::model&) {
+    auto& own = p.set_options<curve_panel_options>();
     std::vector<file_loc> locs;
     const auto tables = curve_tables(r, data_curve_key(), locs);
     std::vector<std::string> xs, ys;
@@ -75,7 +76,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
         read_curve_look(t, c, int(i));
         xs.push_back(cols[0]);
         ys.push_back(cols[1]);
-        p.curves.push_back(std::move(c));
+        own.curves.push_back(std::move(c));
     }
     const auto same = [](const std::vector<std::string>& v) {
         return std::all_of(v.begin(), v.end(), [&](const std::string& s) { return s == v.front(); });
@@ -86,16 +87,17 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
         return read_axis(r, key, one ? quantity_of_column(cols.front()) : quantity::plain,
                          {1.0, 10.0, render::axis_scale::linear, render::tick_kind::automatic, one ? escaped(cols.front()) : ""});
     };
-    p.x_auto = !axis_has_range(r, "x");
-    p.y_auto = !axis_has_range(r, "y");
+    own.x_auto = !axis_has_range(r, "x");
+    own.y_auto = !axis_has_range(r, "y");
     p.x = axis("x", xs);
     p.y = axis("y", ys);
     if (r.has("legend")) p.legend = read_legend(r);
 }
 
 void build(const scene&, const panel_spec& p, render::panel& out, render::figure&) {
+    const auto& own = p.options<curve_panel_options>();
     const bool log_x = p.x.scale == render::axis_scale::log, log_y = p.y.scale == render::axis_scale::log;
-    for (const auto& c : p.curves) {
+    for (const auto& c : own.curves) {
         render::line_layer l;
         l.s = c.stroke;
         l.legend = c.label;
@@ -109,13 +111,13 @@ void build(const scene&, const panel_spec& p, render::panel& out, render::figure
         l.lines.push_back(std::move(pl));
         out.layers.emplace_back(std::move(l));
     }
-    fit_ranges(p, out);
+    fit_ranges(own, out);
 }
 
 }  // namespace
 
 const panel_unit& data_unit() {
-    static const panel_unit u{panel_kind::data, false,
+    static const panel_unit u{false,
         {"data", "Columns of CSV files drawn against each other, such as a trajectory written by kyvadlo simulate.",
          {axis_key("x", "x column", "SI; t, phi, dphi, gamma, dgamma take their units",
                    "range fitted to the data, label the column's name"),

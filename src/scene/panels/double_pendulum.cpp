@@ -9,6 +9,11 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct double_pendulum_options : motion_options {
+    std::string mode = "in-phase";  // without starts: the normal mode started along ...
+    double phi = 0.6;               // ... at this amplitude of the upper arm, rad
+};
+
 
 const key_decl& fan_key() {
     static const key_decl fan{"fan", "table", "", "none", "", "copies of the first start whose φ0 differ by spread each, coloured by index",
@@ -25,42 +30,44 @@ const key_decl& mode_key() {
 }
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<double_pendulum_options>();
     if (!m.is_double()) r.fail("kind", "double-pendulum panels need the double model");
     if (auto md = r.table("mode", key_names(mode_key().keys))) {
         const std::string shape = md->choice("shape", "in-phase", {"in-phase", "anti-phase"});
         const double a = md->quantity("amplitude", quantity::angle, 0.1, 1e-6, 0.5);
-        p.mode = shape;
-        p.phi = a;
+        own.mode = shape;
+        own.phi = a;
     }
-    read_motions(r, p, true, r.has("mode"));
-    p.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
-    p.separatrix = false;
+    own.motions = read_motions(r, true, r.has("mode"));
+    own.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
+    own.rig = true;
     if (auto fan = r.table("fan", key_names(fan_key().keys))) {
-        if (p.motions.empty()) r.fail("fan", "a fan needs a first start in starts");
-        p.fan_count = int(fan->integer("count", 100, 2, 5000));
-        p.fan_spread = fan->quantity("spread", quantity::angle, 1e-6, 1e-15, 1.0);
+        if (own.motions.empty()) r.fail("fan", "a fan needs a first start in starts");
+        own.fan_count = int(fan->integer("count", 100, 2, 5000));
+        own.fan_spread = fan->quantity("spread", quantity::angle, 1e-6, 1e-15, 1.0);
     }
-    read_bob_colors(r, p);
+    read_bob_colors(r, own);
 }
 
 // Without starts, a normal mode at small amplitude: the start along its exact shape, from rest.
 // A fan: copies of the first start.
 void plan(const scene& sc, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {
     const panel_spec& p = *pp.spec;
-    std::vector<std::array<double, 4>> starts = p.motions;
+    const auto& own = p.options<double_pendulum_options>();
+    std::vector<std::array<double, 4>> starts = own.motions;
     if (starts.empty()) {
         const auto md = sim::normal_modes(pp.m);
-        const auto& mode = p.mode == "anti-phase" ? md.anti_phase : md.in_phase;
-        starts.push_back({p.phi, 0, p.phi * mode.shape, 0});
+        const auto& mode = own.mode == "anti-phase" ? md.anti_phase : md.in_phase;
+        starts.push_back({own.phi, 0, own.phi * mode.shape, 0});
         pp.note = render::figure_number(fmt::format("{} = {:.4f} s (<i>T</i><sub>{}</sub> Pook = {:.4f} s)", "<i>T</i>", mode.period,
-                                                    p.mode == "anti-phase" ? 2 : 1, p.mode == "anti-phase" ? md.t2_pook : md.t1_pook),
+                                                    own.mode == "anti-phase" ? 2 : 1, own.mode == "anti-phase" ? md.t2_pook : md.t1_pook),
                                         render::decimal_of(sc.style));
     }
-    if (p.fan_count > 0) {
+    if (own.fan_count > 0) {
         starts.clear();
-        for (int i = 0; i < p.fan_count; ++i) {
-            auto s0 = p.motions.front();
-            s0[0] += i * p.fan_spread;
+        for (int i = 0; i < own.fan_count; ++i) {
+            auto s0 = own.motions.front();
+            s0[0] += i * own.fan_spread;
             starts.push_back(s0);
         }
     }
@@ -70,7 +77,7 @@ void plan(const scene& sc, const std::vector<double>&, panel_plan& pp, std::vect
 }  // namespace
 
 const panel_unit& double_pendulum_unit() {
-    static const panel_unit u{panel_kind::double_motion, true,
+    static const panel_unit u{true,
         {"double-pendulum", "Animation: double pendulums swinging, with fading trails of both bobs.",
          {{"starts", "array of [φ0, φ̇0, γ0, γ̇0]", "rad, rad/s", "required unless mode", "", "one double pendulum per start"},
           trail_key(), fan_key(), mode_key(), bob_colors_key()},

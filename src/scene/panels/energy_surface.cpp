@@ -8,25 +8,32 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct energy_surface_options : panel_options {
+    double azimuth = -37.5, elevation = 30, z_min = 0, z_max = 1;  // the view (deg) and the H range
+    std::string z_label, plane_label;
+};
+
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<energy_surface_options>();
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
     const auto z = r.quantities("z", quantity::plain);
     if (!z.empty() && (z.size() != 2 || !(z[1] > z[0]) || !(std::fabs(z[0]) <= 1e12 && std::fabs(z[1]) <= 1e12)))
         r.fail("z", "expected [min, max] with min < max, each within ±1e12");
-    p.z_min = z.empty() ? -m.omega() * m.omega() : z[0];
-    p.z_max = z.empty() ? 3 * m.omega() * m.omega() : z[1];
-    p.z_label = r.text("z_label", "<i>H</i>(<i>φ</i>, <i>v</i>)");
-    p.plane_label = r.text("plane_label", "<i>h</i> = <i>ω</i><sup>2</sup>");
-    check_markup_at(r, "z_label", p.z_label);
-    check_markup_at(r, "plane_label", p.plane_label);
-    p.azimuth = r.quantity("azimuth", quantity::plain, -37.5, -360, 360);
-    p.elevation = r.quantity("elevation", quantity::plain, 30, 0, 90);
+    own.z_min = z.empty() ? -m.omega() * m.omega() : z[0];
+    own.z_max = z.empty() ? 3 * m.omega() * m.omega() : z[1];
+    own.z_label = r.text("z_label", "<i>H</i>(<i>φ</i>, <i>v</i>)");
+    own.plane_label = r.text("plane_label", "<i>h</i> = <i>ω</i><sup>2</sup>");
+    check_markup_at(r, "z_label", own.z_label);
+    check_markup_at(r, "plane_label", own.plane_label);
+    own.azimuth = r.quantity("azimuth", quantity::plain, -37.5, -360, 360);
+    own.elevation = r.quantity("elevation", quantity::plain, 30, 0, 90);
     if (m.kind != sim::model_kind::simple) r.fail("kind", "the energy surface is drawn for the simple model");
 }
 
 // H(phi, v) on a 61 x 41 grid, meshed every third line, and the plane h = w^2.
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const auto& own = p.options<energy_surface_options>();
     out.axes_shown = false;
     render::surface_layer s;
     s.grid.nx = 61;
@@ -41,15 +48,15 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
             const double v = s.grid.y0 + (s.grid.y1 - s.grid.y0) * j / (s.grid.ny - 1);
             s.grid.values.push_back(sim::energy(sc.model, {phi, v, 0, 0}));
         }
-    s.z_min = p.z_min;
-    s.z_max = p.z_max;
+    s.z_min = own.z_min;
+    s.z_max = own.z_max;
     s.plane_z = sc.model.g / sc.model.l;  // h = w^2, the separatrix's level
-    s.plane_label = p.plane_label;
-    s.azimuth_deg = p.azimuth;
-    s.elevation_deg = p.elevation;
+    s.plane_label = own.plane_label;
+    s.azimuth_deg = own.azimuth;
+    s.elevation_deg = own.elevation;
     s.x_label = p.x.label;
     s.y_label = p.y.label;
-    s.z_label = p.z_label;
+    s.z_label = own.z_label;
     s.x_ticks = p.x.ticks;
     s.y_ticks = p.y.ticks;
     s.mesh_every = 3;
@@ -58,7 +65,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }  // namespace
 
 const panel_unit& energy_surface_unit() {
-    static const panel_unit u{panel_kind::energy_surface, false,
+    static const panel_unit u{false,
         {"energy-surface", "The simple pendulum's energy H(φ, v) as a surface in 3-D, cut by the plane h = ω² (Figure 4.2).",
          {x_phase_key(), y_phase_key(),
           {"z", "[min, max] of numbers", "1/s²", "[-ω², 3ω²]", "min < max, each within ±1e12", "the height range"},

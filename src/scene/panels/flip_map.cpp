@@ -15,6 +15,12 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct flip_map_options : panel_options {
+    int size = 120;    // starts per side
+    double t_max = 0;  // the longest time, s
+    double tol = 1e-8; // the integration's tolerance
+};
+
 constexpr double pi = std::numbers::pi;
 
 // The colour bar spans 0 to log10(t_max): every flip time the map can hold, whatever the
@@ -34,56 +40,62 @@ render::heatmap_layer flip_heatmap(const sim::flip_map& fm, const sim::model& m,
 }
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
+    const auto& own = p.options<flip_map_options>();
     const sim::model& m = sc.model;
-    const double t_max = p.t_max;
+    const double t_max = own.t_max;
     sim::flip_map fm;
     if (p.joined_rows) {  // joined from shards
-        fm.size = p.size;
+        fm.size = own.size;
         fm.t_flip = *p.joined_rows;
     } else {
-        fm = sim::compute_flip_map(m, p.size, t_max, p.tol, 0);
+        fm = sim::compute_flip_map(m, own.size, t_max, own.tol, 0);
     }
     out.equal_aspect = true;
     out.layers.emplace_back(flip_heatmap(fm, m, t_max));
     // Chaotic starts lose their individual flip times past the predictability horizon.
     sim::lyapunov_options lo;
     lo.t_end = std::min(100.0, t_max);
-    lo.tol = p.tol;
+    lo.tol = own.tol;
     const double lambda = sim::largest_lyapunov(m, {2 * pi / 3, 0, 2 * pi / 3, 0}, lo).lambda_max;
-    const double horizon = sim::predictability_horizon(lambda, p.tol, 0.1);
+    const double horizon = sim::predictability_horizon(lambda, own.tol, 0.1);
     fig.notes.push_back(fmt::format(
         "{}: flip times past the predictability horizon {:.3g} s (lambda = {:.3g} 1/s at phi0 = gamma0 = 120 deg, tolerance "
         "{:g}, display limit 0.1 rad) are not individually trustworthy; {} shows times up to {:g} s",
-        sc.name, horizon, lambda, p.tol, horizon < t_max ? "the map" : "the map stays within it:", t_max));
+        sc.name, horizon, lambda, own.tol, horizon < t_max ? "the map" : "the map stays within it:", t_max));
 }
 
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<flip_map_options>();
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angle, p.y);
-    read_chaos_common(r, p, m);
-    p.size = int(r.integer("size", 120, 2, 4000));
-    p.t_max = r.quantity("t_max", quantity::time, 0.0, 0.0, 1e6);
-    if (p.t_max == 0) p.t_max = 100 * std::sqrt(m.l1 / m.g);  // not given (or 0): 100 time units
+    own.tol = read_chaos_tol(r, m);
+    own.size = int(r.integer("size", 120, 2, 4000));
+    own.t_max = r.quantity("t_max", quantity::time, 0.0, 0.0, 1e6);
+    if (own.t_max == 0) own.t_max = 100 * std::sqrt(m.l1 / m.g);  // not given (or 0): 100 time units
     if (!r.has("x")) p.x = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>φ</i><sub>0</sub>"};
     if (!r.has("y")) p.y = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
     p.x.q = p.y.q = quantity::angle;  // annotations are written in the axes' units
 }
 
-double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, 0, double(p.size) * p.size, p.t_max, p.tol); }
-double cells(const panel_spec& p) { return double(p.size) * p.size; }
+double steps(const scene& sc, const panel_spec& p) {
+    const auto& own = p.options<flip_map_options>();
+    return integration_work(sc, 0, double(own.size) * own.size, own.t_max, own.tol);
+}
+double cells(const panel_spec& p) { return std::pow(double(p.options<flip_map_options>().size), 2); }
 
-long side(const panel_spec& p) { return p.size; }
+long side(const panel_spec& p) { return p.options<flip_map_options>().size; }
 std::vector<double> rows(const scene& sc, const panel_spec& p, long r0, long r1) {
-    const auto fm = sim::compute_flip_map(sc.model, p.size, p.t_max, p.tol, 0, int(r0), int(r1));
-    return {fm.t_flip.begin() + r0 * p.size, fm.t_flip.begin() + r1 * p.size};
+    const auto& own = p.options<flip_map_options>();
+    const auto fm = sim::compute_flip_map(sc.model, own.size, own.t_max, own.tol, 0, int(r0), int(r1));
+    return {fm.t_flip.begin() + r0 * own.size, fm.t_flip.begin() + r1 * own.size};
 }
 const row_shards flip_map_shards{side, side, rows};
 }  // namespace
 
 const panel_unit& flip_map_unit() {
     static const panel_unit unit = [] {
-        panel_unit u{panel_kind::flip_map, false,
+        panel_unit u{false,
             {"flip-map",
              "The double pendulum's flip-time map: from rest at (φ0, γ0), the time until either arm first passes over the top, as a "
              "heat map with a colour bar.",

@@ -12,18 +12,25 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+// The linearised portrait's own keys.
+struct linearized_options : panel_options {
+    int arrows = 0;  // arrows per curve
+};
+
 
 constexpr double pi = std::numbers::pi;
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<linearized_options>();
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
-    p.arrows = int(r.integer("arrows", 1, 0, 20));
+    own.arrows = int(r.integer("arrows", 1, 0, 20));
     if (m.kind != sim::model_kind::simple && m.kind != sim::model_kind::damped)
         r.fail("kind", "the linearised portrait is drawn for the simple or damped model");
 }
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const auto& own = p.options<linearized_options>();
     // Each equilibrium's linearisation x' = J (x - x*) drawn in its own band
     // |phi - phi*| < pi/2, with J computed by the simulation stage.
     const auto eqs = sim::equilibria(sc.model);
@@ -36,7 +43,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     const double half = 0.5 * pi;
     render::line_layer curves, separatrices;
     curves.s = solid();
-    curves.arrows_per_line = p.arrows;
+    curves.arrows_per_line = own.arrows;
     separatrices.s = highlight(sc);
     separatrices.arrows_per_line = 0;
 
@@ -111,7 +118,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }  // namespace
 
 const panel_unit& linearized_portrait_unit() {
-    static const panel_unit u{panel_kind::linearized_portrait, false,
+    static const panel_unit u{false,
         {"linearized-portrait",
          "The simple or damped model linearised about each equilibrium φ = kπ, each in its own band of the φ axis (Figures 4.5, 4.6).",
          {x_phase_key(), y_phase_key(), annotation_key(), {"arrows", "integer", "", "1", "0 to 20", "arrows a curve"}},

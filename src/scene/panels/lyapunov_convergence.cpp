@@ -10,29 +10,40 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct lyapunov_convergence_options : panel_options {
+    double tol = 1e-8;             // the integration's tolerance
+    double duration = 60;          // s
+    double phi = 2, gamma = 2;     // the start from rest, rad
+};
+
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<lyapunov_convergence_options>();
     p.x = read_axis(r, "x", quantity::time, p.x);
     p.y = read_axis(r, "y", quantity::plain, p.y);
     if (r.has("legend")) p.legend = read_legend(r);
-    read_chaos_common(r, p, m);
-    p.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
-    p.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
-    p.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
+    own.tol = read_chaos_tol(r, m);
+    own.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
+    own.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
+    own.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
     p.curve_styles = {read_curve_table(r, "variational"), read_curve_table(r, "two_trajectories")};
 }
 
-double steps(const scene& sc, const panel_spec& p) { return 6 * integration_work(sc, 0, 1, p.duration, p.tol); }
+double steps(const scene& sc, const panel_spec& p) {
+    const auto& own = p.options<lyapunov_convergence_options>();
+    return 6 * integration_work(sc, 0, 1, own.duration, own.tol);
+}
 // Both methods' running exponents, and a note with the exponent and the predictability horizon.
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
+    const auto& own = p.options<lyapunov_convergence_options>();
     const sim::model& m = sc.model;
-    const sim::initial_state s{p.phi, 0, p.gamma, 0};
+    const sim::initial_state s{own.phi, 0, own.gamma, 0};
     int series = 0;
     double lambda = 0;
     for (auto how : {sim::lyapunov_method::variational, sim::lyapunov_method::two_trajectories}) {
         sim::lyapunov_options lo;
         lo.how = how;
-        lo.t_end = p.duration;
-        lo.tol = p.tol;
+        lo.t_end = own.duration;
+        lo.tol = own.tol;
         const auto r = sim::largest_lyapunov(m, s, lo);
         const curve_style& cs = p.curve_styles[std::size_t(series)];
         render::line_layer l;
@@ -47,13 +58,13 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         if (how == sim::lyapunov_method::variational) lambda = r.lambda_max;
     }
     fig.notes.push_back(fmt::format("{}: lambda_max = {:.4g} 1/s; predictability horizon {:.3g} s at tolerance {:g} for a 0.01 rad display limit",
-                                    sc.name, lambda, sim::predictability_horizon(lambda, p.tol, 0.01), p.tol));
+                                    sc.name, lambda, sim::predictability_horizon(lambda, own.tol, 0.01), own.tol));
 }
 
 }  // namespace
 
 const panel_unit& lyapunov_convergence_unit() {
-    static const panel_unit u{panel_kind::lyapunov_convergence, false,
+    static const panel_unit u{false,
         {"lyapunov-convergence",
          "The running Lyapunov exponent of both methods (variational equations, two nearby trajectories) against time, for one "
          "start of the double pendulum from rest.",

@@ -10,18 +10,27 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct lyapunov_energy_options : panel_options {
+    double tol = 1e-8;             // the integration's tolerance
+    double duration = 60;          // s of each run
+    int count = 24;                // energies
+    std::vector<double> energies;  // [min, max], J
+};
+
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<lyapunov_energy_options>();
     p.x = read_axis(r, "x", quantity::plain, p.x);
     p.y = read_axis(r, "y", quantity::plain, p.y);
-    read_chaos_common(r, p, m);
-    p.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
-    p.count = int(r.integer("count", 24, 1, 1000));
-    p.energies = r.quantities("energies", quantity::plain);
-    if (p.energies.size() != 2 || !(p.energies[1] > p.energies[0]) || !(std::fabs(p.energies[0]) <= 1e12 && std::fabs(p.energies[1]) <= 1e12))
+    own.tol = read_chaos_tol(r, m);
+    own.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
+    own.count = int(r.integer("count", 24, 1, 1000));
+    own.energies = r.quantities("energies", quantity::plain);
+    if (own.energies.size() != 2 || !(own.energies[1] > own.energies[0]) || !(std::fabs(own.energies[0]) <= 1e12 && std::fabs(own.energies[1]) <= 1e12))
         r.fail("energies", "expected [min, max] energies in J, min < max, each within ±1e12");
 }
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const auto& own = p.options<lyapunov_energy_options>();
     // Starts from phi = gamma = 0 with phi' = gamma' = w: E = V(0, 0) + w^2 C.
     const sim::model& m = sc.model;
     const double v00 = -(m.m1 + m.m2) * m.g * m.l1 - m.m2 * m.g * m.l2;
@@ -31,13 +40,13 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     l.marker_size_pt = 3;
     l.s.series = 0;
     render::polyline pl;
-    for (int k = 0; k < p.count; ++k) {
-        const double e = p.energies[0] + (p.energies[1] - p.energies[0]) * k / std::max(1, p.count - 1);
+    for (int k = 0; k < own.count; ++k) {
+        const double e = own.energies[0] + (own.energies[1] - own.energies[0]) * k / std::max(1, own.count - 1);
         if (e <= v00) continue;
         const double w = std::sqrt((e - v00) / c);
         sim::lyapunov_options lo;
-        lo.t_end = p.duration;
-        lo.tol = p.tol;
+        lo.t_end = own.duration;
+        lo.tol = own.tol;
         pl.push_back({e, sim::largest_lyapunov(m, {0, w, 0, w}, lo).lambda_max});
     }
     l.lines.push_back(std::move(pl));
@@ -45,13 +54,14 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }
 // The variational method integrates 20 equations instead of 4.
 double steps(const scene& sc, const panel_spec& p) {
-    const double e = p.energies.size() == 2 ? std::max(std::fabs(p.energies[0]), std::fabs(p.energies[1])) : 0;
-    return 5 * integration_work(sc, speed_of_energy(sc.model, e), p.count, p.duration, p.tol);
+    const auto& own = p.options<lyapunov_energy_options>();
+    const double e = own.energies.size() == 2 ? std::max(std::fabs(own.energies[0]), std::fabs(own.energies[1])) : 0;
+    return 5 * integration_work(sc, speed_of_energy(sc.model, e), own.count, own.duration, own.tol);
 }
 }  // namespace
 
 const panel_unit& lyapunov_energy_unit() {
-    static const panel_unit u{panel_kind::lyapunov_energy, false,
+    static const panel_unit u{false,
         {"lyapunov-energy",
          "The double pendulum's largest Lyapunov exponent against the energy, the orbits started from φ = γ = 0 with φ̇ = γ̇.",
          {annotation_key(), axis_key("x", "energy", "J", "range [-3.5, 3.5], label φ: give the energy range"),

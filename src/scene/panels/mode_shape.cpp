@@ -11,38 +11,46 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct mode_shape_options : panel_options {
+    std::string mode = "in-phase";  // which normal mode
+    double phi = 0.35;              // the upper arm's amplitude, rad
+    std::string period_label;       // markup before the periods
+};
+
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    p.mode = r.choice("mode", "in-phase", {"in-phase", "anti-phase"});
-    p.phi = r.quantity("phi", quantity::angle, 0.35, 0.01, 1.2);
-    p.period_label = r.text("period_label", "<i>T</i>");
-    check_markup_at(r, "period_label", p.period_label);
+    auto& own = p.set_options<mode_shape_options>();
+    own.mode = r.choice("mode", "in-phase", {"in-phase", "anti-phase"});
+    own.phi = r.quantity("phi", quantity::angle, 0.35, 0.01, 1.2);
+    own.period_label = r.text("period_label", "<i>T</i>");
+    check_markup_at(r, "period_label", own.period_label);
     if (!m.is_double()) r.fail("kind", "mode shapes need the double model");
 }
 
 // The arms along the mode's exact shape, its period beside Pook's T1 or T2 and the ratio γ/φ.
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const auto& own = p.options<mode_shape_options>();
     out.axes_shown = false;
     const auto md = sim::normal_modes(sc.model);
-    const bool in_phase = p.mode == "in-phase";
+    const bool in_phase = own.mode == "in-phase";
     const sim::normal_mode& mode = in_phase ? md.in_phase : md.anti_phase;
     render::rig_layer r;
     r.which = render::rig_layer::kind::double_pendulum;
     r.l1 = sc.model.l1;
     r.l2 = sc.model.l2;
-    r.phi = p.phi;
-    r.gamma = p.phi * mode.shape;
+    r.phi = own.phi;
+    r.gamma = own.phi * mode.shape;
     r.axes = false;
     out.layers.emplace_back(std::move(r));
     const double pook = in_phase ? md.t1_pook : md.t2_pook;
     auto num = [&](double v) { return render::figure_number(fmt::format("{:.4f}", v), render::decimal_of(sc.style)); };
     out.title = fmt::format("{}\n{} = {} s   ({}<sub>{}</sub> = {} s)\n<i>γ</i>/<i>φ</i> = {}", p.title,
-                            p.period_label, num(mode.period), "<i>T</i>", in_phase ? "1" : "2", num(pook),
+                            own.period_label, num(mode.period), "<i>T</i>", in_phase ? "1" : "2", num(pook),
                             num(mode.shape));
 }
 }  // namespace
 
 const panel_unit& mode_shape_unit() {
-    static const panel_unit u{panel_kind::mode_shape, false,
+    static const panel_unit u{false,
         {"mode-shape", "A normal mode of the double pendulum drawn as the arms' shape, with its exact period beside T1, T2.",
          {{"mode", "string", "", "\"in-phase\"", "in-phase, anti-phase", "which mode"},
           {"phi", "angle", "rad", "0.35 rad", "0.01 to 1.2 rad", "the drawn amplitude of the upper arm"},

@@ -37,7 +37,6 @@ struct curve_report {
 };
 
 struct panel_unit {
-    panel_kind kind;
     bool animated;   // draws the frames of an animation (a scene with [video]), not a figure
     table_decl decl;  // decl.name is the kind as a scene file writes it; keys beyond the common ones
     // Reads the kind's own keys (its axes and legend among them) into p; `m` is the scene's model.
@@ -73,7 +72,6 @@ struct panel_unit {
 const std::vector<const panel_unit*>& panel_units();
 // The unit of a kind written in a scene file, or nullptr.
 const panel_unit* find_panel_unit(std::string_view name);
-const panel_unit& unit_of(panel_kind kind);
 
 // Keys every panel has (kind, position, title), read by the scene parser before the kind's own.
 const std::vector<key_decl>& common_panel_keys();

@@ -8,26 +8,32 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct pendulum_options : motion_options {
+    std::array<double, 2> sweep{0, 0};  // amplitudes swept over the video, rad ([0, 0]: none)
+};
+
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<pendulum_options>();
     if (m.is_double()) r.fail("kind", "this panel needs a single-pendulum model");
     if (r.has("sweep")) {
-        p.sweep = read_sweep(r);
+        own.sweep = read_sweep(r);
         if (m.kind != sim::model_kind::simple) r.fail("sweep", "an amplitude sweep needs the simple model");
     }
-    read_motions(r, p, false, r.has("sweep"));
-    p.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
-    read_panel_model(r, p, m);
-    read_bob_colors(r, p);
-    p.separatrix = p.model_kind.value_or(m.kind) == sim::model_kind::simple;
+    own.motions = read_motions(r, false, r.has("sweep"));
+    own.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
+    own.rig = true;
+    own.model_kind = read_panel_model(r, m);
+    read_bob_colors(r, own);
 }
 
 // With a sweep, the amplitude sweeps over the video: at frame k the exact solution released from
 // rest at a_k, at time t_k (not one trajectory: a sequence of swings, one a frame).
 void plan(const scene&, const std::vector<double>& times, panel_plan& pp, std::vector<sim::motion>& motions) {
     const panel_spec& p = *pp.spec;
-    if (p.sweep[1] > 0) {
+    const auto& own = p.options<pendulum_options>();
+    if (own.sweep[1] > 0) {
         const double n = double(std::max<std::size_t>(1, times.size() - 1));
-        const double w2 = pp.m.g / pp.m.l, a0 = p.sweep[0], a1 = p.sweep[1];
+        const double w2 = pp.m.g / pp.m.l, a0 = own.sweep[0], a1 = own.sweep[1];
         const std::vector<double>* ts = &times;
         sim::motion mo;
         mo.at_frame = [=](long long k) {
@@ -37,13 +43,13 @@ void plan(const scene&, const std::vector<double>& times, panel_plan& pp, std::v
         };
         motions.push_back(std::move(mo));
     }
-    add_motions(pp, p.motions, motions);
+    add_motions(pp, own.motions, motions);
 }
 
 }  // namespace
 
 const panel_unit& pendulum_unit() {
-    static const panel_unit u{panel_kind::pendulum_motion, true,
+    static const panel_unit u{true,
         {"pendulum", "Animation: single pendulums swinging at a fixed scale, each with a fading trail of its bob.",
          {{"starts", "array of [φ0, v0]", "rad, rad/s", "required unless sweep", "", "one pendulum per start"}, trail_key(),
           panel_model_key(), bob_colors_key(),

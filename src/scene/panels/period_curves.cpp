@@ -7,15 +7,17 @@ namespace kyvadlo::scene::panels {
 
 namespace {
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    read_period_panel(r, p, m, quantity::time);
-    p.exact = r.boolean("exact", true);
+    auto& own = p.set_options<period_options>();
+    read_period_panel(r, p, own, m, quantity::time);
+    own.exact = r.boolean("exact", true);
 }
 
 // The exact T (the style's first series) and T0 times each approximation's ratio.
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const auto& own = p.options<period_options>();
     const double T0 = sim::period_small_angle(sc.model.l, sc.model.g);
     const auto amp = amplitudes(sc, p);
-    if (p.exact) {
+    if (own.exact) {
         render::line_layer l;
         l.s = solid(0);
         l.legend = "<i>T</i>";
@@ -24,12 +26,12 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         l.lines.push_back(std::move(pl));
         out.layers.emplace_back(std::move(l));
     }
-    add_approximation_curves(sc, p, amp, [T0](double (*ratio)(double), double a) { return T0 * ratio(a); }, out);
+    add_approximation_curves(sc, own, amp, [T0](double (*ratio)(double), double a) { return T0 * ratio(a); }, out);
 }
 }  // namespace
 
 const panel_unit& period_curves_unit() {
-    static const panel_unit u{panel_kind::period_curves, false,
+    static const panel_unit u{false,
         {"period-curves", "The simple pendulum's period T against the amplitude φ0, exact and approximated (Figure 4.3).",
          {period_x_key(), axis_key("y", "period", "s", "range [0, 1], no label"), approximations_key(),
           {"exact", "boolean", "", "true", "", "draw the exact period"},

@@ -10,14 +10,14 @@ namespace kyvadlo::scene::panels {
 
 namespace {
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    read_period_panel(r, p, m, quantity::plain);
-    p.exact = false;
+    auto& own = p.set_options<period_options>();
+    read_period_panel(r, p, own, m, quantity::plain);
 }
 
 // Each approximation's relative error against the exact period; its magnitude on a log axis.
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
     const bool log = p.y.scale == render::axis_scale::log;
-    add_approximation_curves(sc, p, amplitudes(sc, p), [log](double (*ratio)(double), double a) {
+    add_approximation_curves(sc, p.options<period_options>(), amplitudes(sc, p), [log](double (*ratio)(double), double a) {
         const double exact = sim::period_ratio_exact(a);
         const double e = (ratio(a) - exact) / exact;
         // On a log axis the magnitude; zero crossings become gaps, not -infinity.
@@ -27,7 +27,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }  // namespace
 
 const panel_unit& period_errors_unit() {
-    static const panel_unit u{panel_kind::period_errors, false,
+    static const panel_unit u{false,
         {"period-errors", "The relative errors |T_approx/T - 1| of period approximations against the amplitude (Figure 4.4).",
          {period_x_key(), axis_key("y", "relative error", "", "range [0, 1], no label; scale = \"log\" suits errors"),
           approximations_key(),

@@ -9,32 +9,39 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct period_trace_options : motion_options {
+    std::array<double, 2> sweep{0, 0};         // amplitudes swept over the video, rad
+    std::vector<std::string> approximations;   // names from sim::period_approximations()
+};
+
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<period_trace_options>();
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::plain, p.y);
     if (r.has("legend")) p.legend = read_legend(r);
-    p.sweep = read_sweep(r);
-    read_approximations(r, p);
+    own.sweep = read_sweep(r);
+    own.approximations = read_approximations(r);
     if (m.kind != sim::model_kind::simple) r.fail("kind", "the period trace needs the simple model");
 }
 
 // T/T0 and the approximations up to the current amplitude, with a marker on each.
 void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
     const panel_spec& p = *pp.spec;
+    const auto& own = p.options<period_trace_options>();
     const render::style& st = f.sc.style;
     out.x = {p.x.min, p.x.max, p.x.scale, render::tick_kind::degrees, p.x.label};
     out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
     out.legend = p.legend;
     out.fixed_layers = 0;
     const double n = double(std::max<std::size_t>(1, f.times.size() - 1));
-    const double a_now = p.sweep[0] + (p.sweep[1] - p.sweep[0]) * double(f.k) / n;
+    const double a_now = own.sweep[0] + (own.sweep[1] - own.sweep[0]) * double(f.k) / n;
     auto trace = [&](auto ratio, const render::stroke& s, const std::string& legend) {
         render::line_layer l;
         l.s = s;
         l.legend = legend;
         render::polyline pl;
         for (int i = 0; i <= 400; ++i) {
-            const double a = p.sweep[0] + (a_now - p.sweep[0]) * i / 400.0;
+            const double a = own.sweep[0] + (a_now - own.sweep[0]) * i / 400.0;
             pl.push_back({a, ratio(a)});
         }
         l.lines.push_back(std::move(pl));
@@ -49,14 +56,14 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
     };
     trace([](double a) { return sim::period_ratio_exact(a); }, solid(0), "<i>T</i>/<i>T</i><sub>0</sub>");
     // Each approximation with the look it has in the period figures.
-    for (const auto& name : p.approximations)
+    for (const auto& name : own.approximations)
         trace(find_approximation(name).ratio, look_of(name, st).s, approximation_legend(name, f.sc.lang));
 }
 
 }  // namespace
 
 const panel_unit& period_trace_unit() {
-    static const panel_unit u{panel_kind::period_trace, true,
+    static const panel_unit u{true,
         {"period-trace", "Animation: T/T0 and its approximations traced as the amplitude sweeps, with the pendulum at the current amplitude.",
          {axis_key("x", "amplitude", "rad", "range [-3.5, 3.5], label φ: give an amplitude range such as [\"0deg\", \"180deg\"]"),
           axis_key("y", "period ratio", "", "range [-3ω, 3ω], label v: give the ratios' range"),

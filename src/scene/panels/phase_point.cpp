@@ -11,6 +11,10 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct phase_point_options : motion_options {
+    bool separatrix = false;  // highlight H = w^2
+};
+
 
 const key_decl& cloud_key() {
     static const key_decl cloud{"cloud", "table", "", "none", "", "a cloud of states, evenly spread over a rectangle, carried by the flow",
@@ -21,6 +25,7 @@ const key_decl& cloud_key() {
 }
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<phase_point_options>();
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
     if (m.is_double()) r.fail("kind", "this panel needs a single-pendulum model");
@@ -28,26 +33,27 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
         const auto ph = cl->quantities("phi", quantity::angle), v = cl->quantities("v", quantity::angular_velocity);
         if (ph.size() != 2 || v.size() != 2 || !(ph[1] > ph[0]) || !(v[1] > v[0]))
             cl->fail("phi", "expected phi = [min, max] and v = [min, max]");
-        p.cloud = {ph[0], ph[1], v[0], v[1]};
-        p.cloud_count = int(cl->integer("count", 10000, 4, 200000));
+        own.cloud = {ph[0], ph[1], v[0], v[1]};
+        own.cloud_count = int(cl->integer("count", 10000, 4, 200000));
     }
-    read_motions(r, p, false, p.cloud_count > 0);
+    own.motions = read_motions(r, false, own.cloud_count > 0);
     warn_starts_off_axes(r, p);
-    p.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
-    read_panel_model(r, p, m);
-    p.separatrix = r.boolean("separatrix", p.model_kind.value_or(m.kind) == sim::model_kind::simple);
+    own.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
+    own.model_kind = read_panel_model(r, m);
+    own.separatrix = r.boolean("separatrix", own.model_kind.value_or(m.kind) == sim::model_kind::simple);
 }
 
 // The motions from the starts, and a cloud of starts on a grid over the given rectangle.
 void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {
     const panel_spec& p = *pp.spec;
-    std::vector<std::array<double, 4>> starts = p.motions;
-    if (p.cloud_count > 0) {
-        const int side = int(std::ceil(std::sqrt(double(p.cloud_count))));
+    const auto& own = p.options<phase_point_options>();
+    std::vector<std::array<double, 4>> starts = own.motions;
+    if (own.cloud_count > 0) {
+        const int side = int(std::ceil(std::sqrt(double(own.cloud_count))));
         for (int j = 0; j < side; ++j)
             for (int i = 0; i < side; ++i)
-                starts.push_back({p.cloud[0] + (p.cloud[1] - p.cloud[0]) * (i + 0.5) / side,
-                                  p.cloud[2] + (p.cloud[3] - p.cloud[2]) * (j + 0.5) / side, 0, 0});
+                starts.push_back({own.cloud[0] + (own.cloud[1] - own.cloud[0]) * (i + 0.5) / side,
+                                  own.cloud[2] + (own.cloud[3] - own.cloud[2]) * (j + 0.5) / side, 0, 0});
     }
     add_motions(pp, starts, motions);
 }
@@ -56,19 +62,21 @@ void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<
 // cloud, and the separatrix.
 void prepare(panel_plan& pp) {
     const panel_spec& p = *pp.spec;
+    const auto& own = p.options<phase_point_options>();
     const render::grid2d g = energy_grid(pp.m, p, 500, 300);
-    if (p.cloud_count > 0) {
+    if (own.cloud_count > 0) {
         const auto [lo, hi] = std::minmax_element(g.values.begin(), g.values.end());
         for (int k = 1; k <= 12; ++k)
             for (auto& c : render::contour_lines(g, *lo + (*hi - *lo) * k / 13.0)) pp.static_curves.push_back(std::move(c));
     } else if (!pp.m.is_damped() || pp.m.c == 0)
-        for (const auto& m0 : p.motions)
+        for (const auto& m0 : own.motions)
             for (auto& c : render::contour_lines(g, sim::energy(pp.m, {m0[0], m0[1], 0, 0}))) pp.static_curves.push_back(std::move(c));
-    if (p.separatrix && pp.m.kind == sim::model_kind::simple) pp.separatrix = separatrix_curves(pp.m.omega(), p.x.min, p.x.max, 800);
+    if (own.separatrix && pp.m.kind == sim::model_kind::simple) pp.separatrix = separatrix_curves(pp.m.omega(), p.x.min, p.x.max, 800);
 }
 
 void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
     const panel_spec& p = *pp.spec;
+    const auto& own = p.options<phase_point_options>();
     const render::style& st = f.sc.style;
     const auto& xs = f.xs;
     const long long k = f.k;
@@ -89,7 +97,7 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
         }
     }
     out.fixed_layers = out.layers.size();
-    if (p.cloud_count > 0) {
+    if (own.cloud_count > 0) {
         // The cloud: one marker per point, coloured by where it started.
         const std::size_t n = pp.motion_count;
         const auto now = xs.at(k);
@@ -110,7 +118,7 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
             out.layers.emplace_back(std::move(cloud));
         }
     }
-    for (std::size_t m = 0; m < pp.motion_count && p.cloud_count == 0; ++m) {
+    for (std::size_t m = 0; m < pp.motion_count && own.cloud_count == 0; ++m) {
         const std::size_t id = pp.first_motion + m;
         // Pixels per data unit: of the panel's share of the frame, which its plot is within.
         const render::point px{f.sc.video.width * p.position[2] / (p.x.max - p.x.min),
@@ -132,12 +140,12 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
 
 // A cloud draws one marker a point and no trail: 1 s kept for 20 000 points would hold 60 frames
 // of all of them (66 MB at 60 fps).
-bool keeps_trail(const panel_spec& p) { return p.cloud_count == 0; }
+bool keeps_trail(const panel_spec& p) { return p.options<phase_point_options>().cloud_count == 0; }
 
 }  // namespace
 
 const panel_unit& phase_point_unit() {
-    static const panel_unit u{panel_kind::phase_point, true,
+    static const panel_unit u{true,
         {"phase-point", "Animation: states moving along their level curves of H in the phase plane, with trails.",
          {x_phase_key(), y_phase_key(), annotation_key(),
           {"starts", "array of [φ0, v0]", "rad, rad/s", "required unless cloud", "", "one moving point per start"}, trail_key(),

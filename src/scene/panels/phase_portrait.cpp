@@ -32,28 +32,28 @@ std::array<double, 2> read_start(const table_reader& r, const toml::node& e, std
 }
 
 // `starts` (the style's look by index) and then each [[panel.trajectory]] with its own.
-void read_trajectories(const table_reader& r, panel_spec& p) {
+void read_trajectories(const table_reader& r, panel_spec& p, phase_portrait_options& own) {
     if (const auto* n = r.node("starts")) {
         const auto* arr = n->as_array();
         if (!arr) r.fail("starts", "expected an array of [phi0, dphi0] pairs");
         for (const auto& e : *arr) {
-            p.starts.push_back(read_start(r, e, "starts"));
-            p.durations.push_back(p.duration);
+            own.starts.push_back(read_start(r, e, "starts"));
+            own.durations.push_back(own.duration);
             p.curve_styles.emplace_back();
         }
     }
     if (const auto* n = r.node("trajectory")) {
         const auto* arr = n->as_array();
         if (!arr || !arr->is_array_of_tables()) r.fail("trajectory", "expected [[panel.trajectory]] tables");
-        if (!p.trajectories) r.fail("trajectory", "[[panel.trajectory]] needs curves = \"trajectories\"");
+        if (!own.trajectories) r.fail("trajectory", "[[panel.trajectory]] needs curves = \"trajectories\"");
         static const auto keys = key_names(trajectory_key().keys);
         for (const auto& e : *arr) {
             const table_reader t(*e.as_table(), r.file(), r.context() + ".trajectory", keys, r.lang());
             const auto* s = t.node("start");
             if (!s) t.fail("start", "a trajectory needs start = [phi0, dphi0]");
-            p.starts.push_back(read_start(t, *s, "start"));
+            own.starts.push_back(read_start(t, *s, "start"));
             if (const auto* a = s->as_array(); a && !a->empty()) warn_bare_turns(t, *a->get(0), "start", p.warnings);
-            p.durations.push_back(t.quantity("duration", quantity::time, p.duration, 1e-6, 1e6));
+            own.durations.push_back(t.quantity("duration", quantity::time, own.duration, 1e-6, 1e6));
             p.curve_styles.push_back(read_curve_style(t));
         }
     }
@@ -74,35 +74,37 @@ double drawn_duration(const sim::model& m, const std::array<double, 2>& st, doub
 }
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<phase_portrait_options>();
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
     if (r.has("legend")) p.legend = read_legend(r);
-    p.trajectories = r.choice("curves", "levels", {"levels", "trajectories"}) == "trajectories";
-    p.levels = r.quantities("levels", quantity::plain);
-    p.level_count = int(r.integer("level_count", 12, 1, 500));
-    if (p.levels.size() > 500) r.fail("levels", fmt::format("{} levels; at most 500", p.levels.size()));
-    p.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);
-    read_trajectories(r, p);
+    own.trajectories = r.choice("curves", "levels", {"levels", "trajectories"}) == "trajectories";
+    own.levels = r.quantities("levels", quantity::plain);
+    own.level_count = int(r.integer("level_count", 12, 1, 500));
+    if (own.levels.size() > 500) r.fail("levels", fmt::format("{} levels; at most 500", own.levels.size()));
+    own.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);
+    read_trajectories(r, p, own);
     warn_starts_off_axes(r, p);
-    if (p.starts.size() > 1000) r.fail("starts", fmt::format("{} trajectories; at most 1000", p.starts.size()));
-    if (p.trajectories && p.starts.empty())
+    if (own.starts.size() > 1000) r.fail("starts", fmt::format("{} trajectories; at most 1000", own.starts.size()));
+    if (own.trajectories && own.starts.empty())
         r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...] or [[panel.trajectory]] tables");
-    p.separatrix = r.boolean("separatrix", false);
-    if (p.separatrix && m.kind != sim::model_kind::simple) r.fail("separatrix", "the separatrix exists for the simple model only");
-    p.arrows = int(r.integer("arrows", 0, 0, 20));
-    p.field = r.choice("field", "none", {"none", "quiver", "streamlines"});
-    p.heatmap = r.boolean("heatmap", false);
-    p.heatmap_label = r.text("heatmap_label", "<i>H</i>");
-    check_markup_at(r, "heatmap_label", p.heatmap_label);
-    p.level_labels = r.boolean("level_labels", false);
-    if (p.level_labels && p.trajectories) r.fail("level_labels", "level labels need curves = \"levels\"");
+    own.separatrix = r.boolean("separatrix", false);
+    if (own.separatrix && m.kind != sim::model_kind::simple) r.fail("separatrix", "the separatrix exists for the simple model only");
+    own.arrows = int(r.integer("arrows", 0, 0, 20));
+    own.field = r.choice("field", "none", {"none", "quiver", "streamlines"});
+    own.heatmap = r.boolean("heatmap", false);
+    own.heatmap_label = r.text("heatmap_label", "<i>H</i>");
+    check_markup_at(r, "heatmap_label", own.heatmap_label);
+    own.level_labels = r.boolean("level_labels", false);
+    if (own.level_labels && own.trajectories) r.fail("level_labels", "level labels need curves = \"levels\"");
     if (m.is_double()) r.fail("kind", "a phase portrait needs a single-pendulum model");
 }
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const auto& own = p.options<phase_portrait_options>();
     const sim::model& m = sc.model;
     const double w2 = m.g / m.l;
-    if (p.heatmap) {
+    if (own.heatmap) {
         // One cell per ~3 pt: smooth to the eye, compact in vector files.
         render::heatmap_layer h;
         h.grid = energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2] / 3), 20, 600),
@@ -110,10 +112,10 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         const auto [lo, hi] = std::minmax_element(h.grid.values.begin(), h.grid.values.end());
         h.v_min = *lo;
         h.v_max = *hi;
-        h.bar_label = p.heatmap_label;
+        h.bar_label = own.heatmap_label;
         out.layers.emplace_back(std::move(h));
     }
-    if (p.field == "quiver") {
+    if (own.field == "quiver") {
         render::quiver_layer q;
         q.s = solid();
         q.s.c = sc.style.palette.size() > 1 ? sc.style.palette[1] : sc.style.foreground;
@@ -127,7 +129,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
                 q.vec.push_back(f(at));
             }
         out.layers.emplace_back(std::move(q));
-    } else if (p.field == "streamlines") {
+    } else if (own.field == "streamlines") {
         render::streamline_layer sl;
         sl.field = vector_field(m);
         sl.seeds_x = 12;
@@ -137,20 +139,20 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         sl.s.width_pt = 0.6 * sc.style.line_width_pt;
         out.layers.emplace_back(std::move(sl));
     }
-    if (p.trajectories) {
+    if (own.trajectories) {
         const int n = std::max(400, 4 * detail::samples_for(sc, p));
         sim::integrate_options o;
         o.estimate_error = false;
         o.tol = 1e-9;
-        const auto times = sim::sample_times(p.duration, std::size_t(n));
+        const auto times = sim::sample_times(own.duration, std::size_t(n));
         // One layer a trajectory, so that each has its own look (series k) and legend entry.
-        for (std::size_t k = 0; k < p.starts.size(); ++k) {
+        for (std::size_t k = 0; k < own.starts.size(); ++k) {
             render::line_layer l;
             l.s = stroke_of(p.curve_styles[k], int(k));
             l.legend = p.curve_styles[k].label;
-            l.arrows_per_line = p.arrows;
-            const double d = drawn_duration(m, p.starts[k], p.durations[k]);
-            const auto tr = sim::simulate(m, {p.starts[k][0], p.starts[k][1]}, d == p.duration ? times : sim::sample_times(d, std::size_t(n)), o);
+            l.arrows_per_line = own.arrows;
+            const double d = drawn_duration(m, own.starts[k], own.durations[k]);
+            const auto tr = sim::simulate(m, {own.starts[k][0], own.starts[k][1]}, d == own.duration ? times : sim::sample_times(d, std::size_t(n)), o);
             render::polyline pl;
             for (const auto& x : tr.x) pl.push_back({x[0], x[1]});
             l.lines.push_back(std::move(pl));
@@ -162,16 +164,16 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         c.grid = energy_grid(m, p, std::clamp(int(sc.width_pt * p.position[2]), 60, 1200),
                              std::clamp(int(sc.height_pt * p.position[3]), 60, 1200));
         const auto [lo, hi] = std::minmax_element(c.grid.values.begin(), c.grid.values.end());
-        c.levels = p.levels;
+        c.levels = own.levels;
         if (c.levels.empty())
-            for (int k = 0; k < p.level_count; ++k) c.levels.push_back(*lo + (*hi - *lo) * (k + 0.5) / p.level_count);
+            for (int k = 0; k < own.level_count; ++k) c.levels.push_back(*lo + (*hi - *lo) * (k + 0.5) / own.level_count);
         c.s = solid();
-        c.arrows_per_curve = p.arrows;
+        c.arrows_per_curve = own.arrows;
         c.direction = vector_field(m);
-        c.inline_labels = p.level_labels;
+        c.inline_labels = own.level_labels;
         out.layers.emplace_back(std::move(c));
     }
-    if (p.separatrix) {
+    if (own.separatrix) {
         // H = w^2 exactly: v = +-2 w cos(phi/2), drawn from its closed form.
         const double w = std::sqrt(w2);
         render::line_layer sep;
@@ -181,20 +183,22 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     }
 }
 double steps(const scene& sc, const panel_spec& p) {
-    if (!p.trajectories) return 0;
+    const auto& own = p.options<phase_portrait_options>();
+    if (!own.trajectories) return 0;
     double fastest = 0, longest = 0;
-    for (const auto& s : p.starts) fastest = std::max(fastest, std::fabs(s[1]));
-    for (double d : p.durations) longest = std::max(longest, d);
-    return integration_work(sc, fastest, double(p.starts.size()), longest, 1e-10);
+    for (const auto& s : own.starts) fastest = std::max(fastest, std::fabs(s[1]));
+    for (double d : own.durations) longest = std::max(longest, d);
+    return integration_work(sc, fastest, double(own.starts.size()), longest, 1e-10);
 }
 double curves(const panel_spec& p) {
-    return double(p.trajectories ? p.starts.size() : p.levels.empty() ? std::size_t(p.level_count) : p.levels.size());
+    const auto& own = p.options<phase_portrait_options>();
+    return double(own.trajectories ? own.starts.size() : own.levels.empty() ? std::size_t(own.level_count) : own.levels.size());
 }
 }  // namespace
 
 const panel_unit& phase_portrait_unit() {
     static const panel_unit unit = [] {
-        panel_unit u{panel_kind::phase_portrait, false,
+        panel_unit u{false,
             {"phase-portrait",
              "The phase plane (φ, v) of a single-pendulum model (Figures 3.1, 3.2, 4.1): level curves of the energy, or trajectories "
              "from given starts.",

@@ -9,25 +9,34 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+struct poincare_options : panel_options {
+    double tol = 1e-8;      // the integration's tolerance
+    double duration = 60;   // s of each orbit
+    int count = 24;         // orbits
+    double energy = 0;      // J
+};
+
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<poincare_options>();
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
-    read_chaos_common(r, p, m);
-    p.duration = r.quantity("duration", quantity::time, 300.0, 1e-3, 1e6);
-    p.count = int(r.integer("count", 12, 1, 1000));
-    p.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
+    own.tol = read_chaos_tol(r, m);
+    own.duration = r.quantity("duration", quantity::time, 300.0, 1e-3, 1e6);
+    own.count = int(r.integer("count", 12, 1, 1000));
+    own.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
     if (!r.has("energy")) r.fail("energy", "a Poincare section needs the energy (J)");
 }
 
 // One series a start, evenly spread in gamma over (-pi, pi) at the given energy.
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
+    const auto& own = p.options<poincare_options>();
     const sim::model& m = sc.model;
     int series = 0;
-    for (int k = 0; k < p.count; ++k) {
-        const double g0 = -std::numbers::pi + 2 * std::numbers::pi * (k + 0.5) / p.count;
+    for (int k = 0; k < own.count; ++k) {
+        const double g0 = -std::numbers::pi + 2 * std::numbers::pi * (k + 0.5) / own.count;
         sim::initial_state s;
-        if (!sim::section_start(m, p.energy, g0, s)) continue;
-        const auto pts = sim::poincare_section(m, s, p.duration, p.tol);
+        if (!sim::section_start(m, own.energy, g0, s)) continue;
+        const auto pts = sim::poincare_section(m, s, own.duration, own.tol);
         render::line_layer l;
         l.line = false;
         l.marker = render::marker_kind::circle;
@@ -39,11 +48,14 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         out.layers.emplace_back(std::move(l));
     }
 }
-double steps(const scene& sc, const panel_spec& p) { return integration_work(sc, speed_of_energy(sc.model, p.energy), p.count, p.duration, p.tol); }
+double steps(const scene& sc, const panel_spec& p) {
+    const auto& own = p.options<poincare_options>();
+    return integration_work(sc, speed_of_energy(sc.model, own.energy), own.count, own.duration, own.tol);
+}
 }  // namespace
 
 const panel_unit& poincare_unit() {
-    static const panel_unit u{panel_kind::poincare, false,
+    static const panel_unit u{false,
         {"poincare", "A Poincaré section of the double pendulum: the crossings of φ = 0 with φ̇ > 0 in (γ, γ̇), for orbits of one energy.",
          {x_phase_key(), y_phase_key(), annotation_key(),
           {"energy", "number", "J", "required", "-1e12 to 1e12", "the energy of the section's orbits"},

@@ -57,12 +57,6 @@ const panel_unit* find_panel_unit(std::string_view name) {
     return nullptr;
 }
 
-const panel_unit& unit_of(panel_kind kind) {
-    for (const auto* u : panel_units())
-        if (u->kind == kind) return *u;
-    throw std::logic_error("a panel kind without a unit in the registry");
-}
-
 const std::vector<key_decl>& common_panel_keys() {
     static const std::vector<key_decl> keys{
         {"kind", "string", "", "required", "the panel kinds (kyvadlo explain)", "what the panel shows"},

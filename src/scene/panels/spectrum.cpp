@@ -21,8 +21,9 @@ constexpr double two_pi = 2 * std::numbers::pi;
 
 // The panel's model: the scene's, or its kind replaced by the panel's `model`.
 sim::model model_of(const scene& sc, const panel_spec& p) {
+    const auto& own = p.options<spectrum_options>();
     sim::model m = sc.model;
-    if (p.model_kind) m.kind = *p.model_kind;
+    if (own.model_kind) m.kind = *own.model_kind;
     return m;
 }
 double linear_hz(const sim::model& m) { return std::sqrt(m.g / (m.is_double() ? m.l1 : m.l)) / two_pi; }
@@ -30,16 +31,18 @@ double linear_hz(const sim::model& m) { return std::sqrt(m.g / (m.is_double() ? 
 bool exact(const sim::model& m) { return m.kind == sim::model_kind::simple || m.kind == sim::model_kind::linear; }
 // The FFT's samples: a power of two, the Nyquist frequency at least twice the x axis's end.
 std::size_t fft_samples(const panel_spec& p) {
-    const double want = 4 * p.x.max * p.duration;
+    const auto& own = p.options<spectrum_options>();
+    const double want = 4 * p.x.max * own.duration;
     std::size_t n = 4096;
     while (double(n) < want && n < (std::size_t(1) << 20)) n <<= 1;
     return n;
 }
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) {
-    read_panel_model(r, p, scene_model);
+    auto& own = p.set_options<spectrum_options>();
+    own.model_kind = read_panel_model(r, scene_model);
     sim::model m = scene_model;
-    if (p.model_kind) m.kind = *p.model_kind;
+    if (own.model_kind) m.kind = *own.model_kind;
     const double f = linear_hz(m);
     p.x = read_axis(r, "x", quantity::plain, {0, 6 * f, render::axis_scale::linear, render::tick_kind::automatic, "<i>f</i> (Hz)"});
     p.y = read_axis(r, "y", quantity::angle,
@@ -47,25 +50,25 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) 
     if (p.x.min < 0) r.fail("x", "frequencies start at 0 Hz or above");
     if (p.y.scale == render::axis_scale::linear && p.y.min > 0) r.fail("y", "a linear amplitude axis starts at 0 or below");
     if (r.has("legend")) p.legend = read_legend(r);
-    read_motions(r, p, m.is_double(), false);
-    if (p.motions.size() > 12) r.fail("starts", fmt::format("{} starts; at most 12", p.motions.size()));
-    for (const auto& s : p.motions) {
+    own.starts = read_motions(r, m.is_double(), false);
+    if (own.starts.size() > 12) r.fail("starts", fmt::format("{} starts; at most 12", own.starts.size()));
+    for (const auto& s : own.starts) {
         if (s[0] == 0 && s[1] == 0 && s[2] == 0 && s[3] == 0) r.fail("starts", "a start at rest has no spectrum");
         if (m.kind == sim::model_kind::simple && sim::simple_period(m.g / m.l, s[0], s[1]) == 0)
             r.fail("starts", fmt::format("[{:g}, {:g}] lies on the separatrix: the motion has no period and no harmonics", s[0], s[1]));
     }
-    p.duration = r.quantity("duration", quantity::time, 40 * m.time_scale(), 1e-3, 1e6);
+    own.duration = r.quantity("duration", quantity::time, 40 * m.time_scale(), 1e-3, 1e6);
     if (exact(m) && r.has("duration")) r.fail("duration", "the simple and linear models' harmonics are exact; duration is for the FFT of other models");
     if (const auto* n = r.node("linear"); n && n->as_table()) {
         static const auto keys = key_names(curve_style_keys());
         const auto look = read_curve_style(*r.table("linear", keys));
-        p.linear_stroke = stroke_of(look, 0);
-        p.linear_label = look.label;
-        p.linear_line = true;
+        own.linear_stroke = stroke_of(look, 0);
+        own.linear_label = look.label;
+        own.linear_line = true;
     } else {
-        p.linear_line = r.boolean("linear", !m.is_double());
+        own.linear_line = r.boolean("linear", !m.is_double());
     }
-    if (p.linear_line && m.is_double()) r.fail("linear", "the double pendulum has two normal modes, not one linear line; set linear = false");
+    if (own.linear_line && m.is_double()) r.fail("linear", "the double pendulum has two normal modes, not one linear line; set linear = false");
 }
 
 // A start's legend: its angle in degrees, and its speed where it has one.
@@ -84,19 +87,20 @@ render::marker_kind marker_of(std::size_t i) {
 }
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
+    const auto& own = p.options<spectrum_options>();
     const sim::model m = model_of(sc, p);
     const bool log = p.y.scale == render::axis_scale::log;
     const double floor = log ? p.y.min : 0.0;
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    if (p.linear_line) {
+    if (own.linear_line) {
         // The linear model's one line at w / 2 pi, of amplitude sqrt(phi0^2 + (v0/w)^2) for each start.
         render::line_layer l;
-        l.s = p.linear_stroke;
+        l.s = own.linear_stroke;
         if (!l.s.c) l.s.c = render::color{0.45, 0.45, 0.45, 1};
         if (!l.s.dash_pt) l.s.dash_pt = std::vector<double>{5, 2.5};
-        l.legend = !p.linear_label.empty() ? p.linear_label : sc.lang == "cs" ? "lineární model" : "linear model";
+        l.legend = !own.linear_label.empty() ? own.linear_label : sc.lang == "cs" ? "lineární model" : "linear model";
         const double w = std::sqrt(m.g / m.l), f = w / two_pi;
-        for (const auto& s : p.motions) l.lines.push_back({{f, floor}, {f, std::hypot(s[0], s[1] / w)}});
+        for (const auto& s : own.starts) l.lines.push_back({{f, floor}, {f, std::hypot(s[0], s[1] / w)}});
         l.marker = render::marker_kind::diamond;
         l.marker_first = 1;
         l.marker_every = 2;
@@ -104,8 +108,8 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     }
     if (exact(m)) {
         const double w2 = m.g / m.l;
-        for (std::size_t i = 0; i < p.motions.size(); ++i) {
-            const auto& s = p.motions[i];
+        for (std::size_t i = 0; i < own.starts.size(); ++i) {
+            const auto& s = own.starts[i];
             std::vector<sim::spectral_line> lines;
             if (m.kind == sim::model_kind::linear) {
                 lines.push_back({1, std::sqrt(w2) / two_pi, std::hypot(s[0], s[1] / std::sqrt(w2))});
@@ -135,12 +139,12 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     // No period: a Hann-windowed FFT of the integrated angle over the panel's duration.
     const std::size_t n = fft_samples(p);
     std::vector<double> times(n);
-    for (std::size_t j = 0; j < n; ++j) times[j] = p.duration * double(j) / double(n);
+    for (std::size_t j = 0; j < n; ++j) times[j] = own.duration * double(j) / double(n);
     sim::integrate_options o;
     o.estimate_error = false;
     o.tol = 1e-10;
-    for (std::size_t i = 0; i < p.motions.size(); ++i) {
-        const auto& s = p.motions[i];
+    for (std::size_t i = 0; i < own.starts.size(); ++i) {
+        const auto& s = own.starts[i];
         const auto tr = sim::simulate(m, {s[0], s[1], s[2], s[3]}, times, o);
         std::vector<double> phi(n);
         for (std::size_t j = 0; j < n; ++j) phi[j] = tr.x[j][0];
@@ -151,7 +155,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         l.legend = start_legend(s, render::decimal_of(sc.style));
         render::polyline pl;
         for (std::size_t k = 0; k < amp.size(); ++k) {
-            const double f = double(k) / p.duration;
+            const double f = double(k) / own.duration;
             if (f < p.x.min) continue;
             if (f > p.x.max) break;
             pl.push_back({f, log && !(amp[k] > 0) ? nan : amp[k]});
@@ -160,14 +164,15 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         out.layers.emplace_back(std::move(l));
     }
     fig.notes.push_back(fmt::format("spectrum: FFT of {:g} s of phi(t) in {} samples under a Hann window, resolution {:.4g} Hz",
-                                    p.duration, n, 1 / p.duration));
+                                    own.duration, n, 1 / own.duration));
 }
 
 double steps(const scene& sc, const panel_spec& p) {
+    const auto& own = p.options<spectrum_options>();
     if (exact(model_of(sc, p))) return 0;
     double fastest = 0;
-    for (const auto& s : p.motions) fastest = std::max({fastest, std::fabs(s[1]), std::fabs(s[3])});
-    return integration_work(sc, fastest, double(p.motions.size()), p.duration, 1e-10);
+    for (const auto& s : own.starts) fastest = std::max({fastest, std::fabs(s[1]), std::fabs(s[3])});
+    return integration_work(sc, fastest, double(own.starts.size()), own.duration, 1e-10);
 }
 }  // namespace
 
@@ -175,7 +180,7 @@ const panel_unit& spectrum_unit() {
     auto linear = key_decl{"linear", "boolean or table", "", "true (false for the double model)",
                            "true, false, or a table of the keys below", "the linear model's single line at ω/2π, dashed grey unless its table says"};
     linear.keys = curve_style_keys();
-    static const panel_unit u{panel_kind::spectrum, false,
+    static const panel_unit u{false,
         {"spectrum",
          "The amplitudes of the harmonics of φ(t) for given starts against the frequency in Hz: exact stems from the "
          "closed form's nome series for the simple and linear models, a Hann-windowed FFT of the integrated motion for the "

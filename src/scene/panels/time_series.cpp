@@ -118,6 +118,7 @@ void parse_curve(const table_reader& t, curve_spec& c, const sim::model& scene_m
 }
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
+    auto& own = p.set_options<curve_panel_options>();
     std::vector<file_loc> locs;
     const auto tables = curve_tables(r, series_curve_key(), locs);
     for (std::size_t i = 0; i < tables.size(); ++i) {
@@ -125,21 +126,21 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
         c.loc = locs[i];
         parse_curve(tables[i], c, m, p.warnings);
         read_curve_look(tables[i], c, int(i));
-        p.curves.push_back(std::move(c));
+        own.curves.push_back(std::move(c));
     }
-    const auto& q = p.curves.front().quantity;
-    const bool same = std::all_of(p.curves.begin(), p.curves.end(), [&](const curve_spec& c) { return c.quantity == q; });
+    const auto& q = own.curves.front().quantity;
+    const bool same = std::all_of(own.curves.begin(), own.curves.end(), [&](const curve_spec& c) { return c.quantity == q; });
     const bool lang_cs = r.lang() == "cs";
     p.x = read_axis(r, "x", quantity::time,
                     {0.0, 10.0, render::axis_scale::linear, render::tick_kind::automatic, lang_cs ? "čas <i>t</i> [s]" : "time <i>t</i> [s]"});
     if (!(p.x.min >= 0)) r.fail("x", "the time axis starts at 0 s or later (the motions start at t = 0)");
     if (p.x.max > 1e7) r.fail("x", "at most 1e7 s");
     const bool angles = same && (q == "phi" || q == "gamma"), rates = same && (q == "dphi" || q == "dgamma");
-    p.y_auto = !axis_has_range(r, "y");
+    own.y_auto = !axis_has_range(r, "y");
     // A fitted range replaces [1, 10], which a log axis allows too.
     p.y = read_axis(r, "y", angles ? quantity::angle : rates ? quantity::angular_velocity : quantity::plain,
                     {1.0, 10.0, q == "energy-error" ? render::axis_scale::log : render::axis_scale::linear, render::tick_kind::automatic,
-                     same ? y_label(q, p.curves.front().model.is_double(), r.lang()) : ""});
+                     same ? y_label(q, own.curves.front().model.is_double(), r.lang()) : ""});
     if (r.has("legend")) p.legend = read_legend(r);
 }
 
@@ -147,6 +148,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
 // period of the fastest swing (a kink-free sine at any zoom), up to 16 a pixel; a period
 // shorter than that is drawn as a band either way.
 std::size_t sample_count(const scene& sc, const panel_spec& p, const curve_spec& c) {
+    const auto& own = p.options<curve_panel_options>();
     const double px = sc.width_pt * p.position[2] * sc.dpi / 72;
     const sim::model& m = c.model;
     const double w = 2 * std::numbers::pi / m.time_scale();
@@ -154,7 +156,7 @@ std::size_t sample_count(const scene& sc, const panel_spec& p, const curve_spec&
     const double periods = (p.x.max - p.x.min) * fastest / (2 * std::numbers::pi);
     const double n = std::max(4 * px, std::min(256 * periods, 16 * px));
     // At most 4e6 samples a panel: its states and points stay within about 200 MB.
-    return std::size_t(std::clamp(n, 200.0, std::max(200.0, std::min(400000.0, 4e6 / double(p.curves.size())))));
+    return std::size_t(std::clamp(n, 200.0, std::max(200.0, std::min(400000.0, 4e6 / double(own.curves.size())))));
 }
 
 struct computed_curve {
@@ -202,19 +204,21 @@ computed_curve compute(const scene& sc, const panel_spec& p, const curve_spec& c
 }
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    for (const auto& c : p.curves) {
+    const auto& own = p.options<curve_panel_options>();
+    for (const auto& c : own.curves) {
         render::line_layer l;
         l.s = c.stroke;
         l.legend = c.label;
         l.lines.push_back(compute(sc, p, c, false).line);
         out.layers.emplace_back(std::move(l));
     }
-    fit_ranges(p, out);
+    fit_ranges(own, out);
 }
 
 double steps(const scene&, const panel_spec& p) {
+    const auto& own = p.options<curve_panel_options>();
     double total = 0;
-    for (const auto& c : p.curves) {
+    for (const auto& c : own.curves) {
         const auto how = sim::resolved_method(c.model, c.how, c.tol);
         if (how == sim::method::exact) continue;
         if (sim::is_fixed_step(how)) {
@@ -237,8 +241,9 @@ std::string unit_of_quantity(const std::string& q, bool double_model) {
 }
 
 std::vector<curve_report> reports(const scene& sc, const panel_spec& p) {
+    const auto& own = p.options<curve_panel_options>();
     std::vector<curve_report> out;
-    for (const auto& c : p.curves) {
+    for (const auto& c : own.curves) {
         const auto cc = compute(sc, p, c, true);
         out.push_back({c.quantity, unit_of_quantity(c.quantity, c.model.is_double()), cc.tr.used, cc.tr.tol, cc.tr.step, cc.tr.t.size(), cc.error});
     }
@@ -249,7 +254,7 @@ std::vector<curve_report> reports(const scene& sc, const panel_spec& p) {
 
 const panel_unit& time_series_unit() {
     static const panel_unit unit = [] {
-        panel_unit u{panel_kind::time_series, false,
+        panel_unit u{false,
         {"time-series", "Quantities of motions against time: φ, φ̇, γ, γ̇, the energy or its relative error, each curve its own start, "
                         "model and method.",
          {series_x_key(), series_y_key(), legend_key(), series_curve_key()},
