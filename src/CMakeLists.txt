@@ -78,6 +78,7 @@ add_library(kyvadlo_scene STATIC
   scene/explain.cpp
   scene/keys.cpp
   scene/limits.cpp
+  scene/panel_warnings.cpp
   scene/panel_letters.cpp
   scene/render_scene.cpp
   scene/scene_parse.cpp

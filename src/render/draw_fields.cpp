@@ -8,10 +8,32 @@
 
 namespace kyvadlo::render::detail {
 
+namespace {
+
+// Abutting cells on a raster: antialiased edges let the background show through where two
+// partly covered edges meet (faint stripes at 100-150 dpi), so each pixel goes to the cell over
+// its centre instead. Vector files keep antialiasing to their viewer.
+class cells_snapped {
+public:
+    explicit cells_snapped(cairo_t* cr) : cr_(cr), was_(cairo_get_antialias(cr)) {
+        if (cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_IMAGE) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+    }
+    ~cells_snapped() { cairo_set_antialias(cr_, was_); }
+    cells_snapped(const cells_snapped&) = delete;
+    cells_snapped& operator=(const cells_snapped&) = delete;
+
+private:
+    cairo_t* cr_;
+    cairo_antialias_t was_;
+};
+
+}  // namespace
+
 void draw_heatmap(cairo_t* cr, const transform& tr, const heatmap_layer& h, const style& st) {
     // Cells as filled rectangles, so that vector files stay vector; runs of equal colour along
     // a row (after quantising to 96 levels, below what the eye separates in these maps) are
     // merged into one rectangle.
+    const cells_snapped snapped(cr);
     const auto& g = h.grid;
     const double dx = (g.x1 - g.x0) / (g.nx - 1), dy = (g.y1 - g.y0) / (g.ny - 1);
     for (int j = 0; j < g.ny; ++j) {
@@ -50,11 +72,14 @@ double colorbar_width(cairo_t* cr, const heatmap_layer& h, const style& st) {
 void draw_colorbar(cairo_t* cr, const rect& plot, const heatmap_layer& h, const style& st) {
     const double x = plot.x + plot.w + 0.8 * st.font_size_pt, w = 1.2 * st.font_size_pt;
     const int n = 128;
-    for (int k = 0; k < n; ++k) {
-        const double y0 = plot.y + plot.h * (1.0 - double(k + 1) / n), y1 = plot.y + plot.h * (1.0 - double(k) / n);
-        cairo_rectangle(cr, x, y0 - 0.1, w, y1 - y0 + 0.2);
-        set_color(cr, sample(st.map, (k + 0.5) / n));
-        cairo_fill(cr);
+    {
+        const cells_snapped snapped(cr);
+        for (int k = 0; k < n; ++k) {
+            const double y0 = plot.y + plot.h * (1.0 - double(k + 1) / n), y1 = plot.y + plot.h * (1.0 - double(k) / n);
+            cairo_rectangle(cr, x, y0 - 0.1, w, y1 - y0 + 0.2);
+            set_color(cr, sample(st.map, (k + 0.5) / n));
+            cairo_fill(cr);
+        }
     }
     set_color(cr, st.foreground);
     cairo_set_line_width(cr, st.axis_width_pt);

@@ -3,6 +3,7 @@
 #include "scene/keys.hpp"
 #include "scene/model_reader.hpp"
 #include "scene/page_text.hpp"
+#include "scene/panel_warnings.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/panel_unit.hpp"
 #include "scene/scene.hpp"
@@ -82,6 +83,7 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
     // Annotations are read here for every kind that declares them, in its axes' units.
     if (find_key(unit->decl.keys, "annotation")) p.annotations = panels::read_annotations(r, p);
     if (const auto* n = t.get("legend")) p.legend_loc = location_of(file, *n);
+    warn_panel_table(t, file, context, find_key(unit->decl.keys, "legend") != nullptr, p);
     return p;
 }
 

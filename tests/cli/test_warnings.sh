@@ -29,4 +29,21 @@ grep -qxF "kyvadlo: warning: $tmp/ts.toml:6:10: [[panel]] 1.curve: start: the an
 printf '[[panel]]\nkind = "phase-portrait"\ncurves = "trajectories"\n[[panel.trajectory]]\nstart = [60, 0]\n' >"$tmp/tr.toml"
 "$k" render "$tmp/tr.toml" -o "$tmp/out5" --quiet --format svg 2>"$tmp/err5"
 grep -qF "tr.toml:5:10: [[panel]] 1.trajectory: start: the angle 60 is a bare number" "$tmp/err5" && ok || bad "trajectory start 60: $(cat "$tmp/err5")"
+# A labelled curve in a panel without legend: its label is drawn nowhere.
+printf '[[panel]]\nkind = "time-series"\nx = { range = ["0s", "4s"] }\n[[panel.curve]]\nquantity = "phi"\nstart = ["30deg", 0]\nlabel = "small"\n' >"$tmp/lab.toml"
+"$k" render "$tmp/lab.toml" -o "$tmp/out6" --quiet --format svg 2>"$tmp/err6"
+grep -qxF "kyvadlo: warning: $tmp/lab.toml:7:9: [[panel]] 1: curve: the curve has a label but the panel has no legend, so the label is drawn nowhere; add legend = \"top-right\" (or top-left, bottom-left, bottom-right, outside-right)" "$tmp/err6" &&
+  [ -s "$tmp/out6/lab.svg" ] && ok || bad "label without legend: $(cat "$tmp/err6")"
+printf '[[panel]]\nkind = "time-series"\nlegend = "top-left"\nx = { range = ["0s", "4s"] }\n[[panel.curve]]\nquantity = "phi"\nstart = ["30deg", 0]\nlabel = "small"\n' >"$tmp/lab2.toml"
+"$k" render "$tmp/lab2.toml" -o "$tmp/out7" --quiet --format svg 2>"$tmp/err7"
+! grep -q "warning" "$tmp/err7" && ok || bad "label with a legend warns: $(cat "$tmp/err7")"
+# Bare numbers beyond a turn on a degree axis are radians: warned with the degrees suggested; a
+# range with units, or within a turn, is not.
+printf '[[panel]]\nkind = "phase-portrait"\nx = { range = [-120, 120], ticks = "degrees" }\n' >"$tmp/deg.toml"
+"$k" render "$tmp/deg.toml" -o "$tmp/out8" --quiet --format svg 2>"$tmp/err8"
+grep -qxF "kyvadlo: warning: $tmp/deg.toml:3:15: [[panel]] 1: x.range: a bare number is radians, so the degree ticks span 38.2 turns; did you mean [\"-120deg\", \"120deg\"]?" "$tmp/err8" &&
+  ok || bad "bare degree range: $(cat "$tmp/err8")"
+printf '[[panel]]\nkind = "phase-portrait"\nx = { range = ["-120deg", "120deg"], ticks = "degrees" }\n[[panel]]\nkind = "phase-portrait"\nx = { range = [-3, 3], ticks = "degrees" }\n' >"$tmp/deg2.toml"
+"$k" render "$tmp/deg2.toml" -o "$tmp/out9" --quiet --format svg 2>"$tmp/err9"
+! grep -q "warning" "$tmp/err9" && ok || bad "a degree range with units warns: $(cat "$tmp/err9")"
 finish test_warnings

@@ -107,7 +107,7 @@ std::vector<std::string> read_approximations(const table_reader& r) {
 }
 
 key_decl tol_key() {
-    return {"tol", "number", "", "1e-8", "1e-14 to 1e-3", "the integration's absolute tolerance a step (dop853)"};
+    return {"tol", "number", "", "1e-8", "1e-14 to 1e-3", "the integration's absolute tolerance a step (dop853); flips and section crossings are then found on the step's dense output, as closely as a double resolves"};
 }
 
 double read_chaos_tol(const table_reader& r, const sim::model& m) {

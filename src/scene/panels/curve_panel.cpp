@@ -70,8 +70,8 @@ void round_out(double& lo, double& hi, bool log) {
 }
 }  // namespace
 
-void fit_ranges(const curve_panel_options& own, render::panel& out) {
-    const bool fit[2] = {own.x_auto, own.y_auto};
+void fit_ranges(bool fit_x, bool fit_y, render::panel& out) {
+    const bool fit[2] = {fit_x, fit_y};
     render::axis* axes[2] = {&out.x, &out.y};
     for (int k = 0; k < 2; ++k) {
         if (!fit[k]) continue;

@@ -48,8 +48,8 @@ std::vector<table_reader> curve_tables(const table_reader& r, const key_decl& de
 void read_curve_look(const table_reader& t, curve_spec& c, int series);
 // Whether axis `key` gives its own range (else it is fitted to the curves).
 bool axis_has_range(const table_reader& r, const char* key);
-// Sets out's x (with x_auto) and y (with y_auto) ranges to the finite points of its line
+// Sets out's x (with fit_x) and y (with fit_y) ranges to the finite points of its line
 // layers, widened to whole steps of 1, 2 or 5 times a power of ten (whole decades on a log axis).
-void fit_ranges(const curve_panel_options& o, render::panel& out);
+void fit_ranges(bool fit_x, bool fit_y, render::panel& out);
 
 }  // namespace kyvadlo::scene::panels

@@ -111,7 +111,7 @@ void build(const scene&, const panel_spec& p, render::panel& out, render::figure
         l.lines.push_back(std::move(pl));
         out.layers.emplace_back(std::move(l));
     }
-    fit_ranges(own, out);
+    fit_ranges(own.x_auto, own.y_auto, out);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
+#include "scene/panels/curve_panel.hpp"
 #include "scene/panels/curve_style.hpp"
 #include "sim/lyapunov.hpp"
 
@@ -14,15 +15,17 @@ struct lyapunov_convergence_options : panel_options {
     double tol = 1e-8;             // the integration's tolerance
     double duration = 60;          // s
     double phi = 2, gamma = 2;     // the start from rest, rad
+    bool y_auto = false;           // the exponents' range from the curves (none given)
 };
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     auto& own = p.set_options<lyapunov_convergence_options>();
-    p.x = read_axis(r, "x", quantity::time, p.x);
-    p.y = read_axis(r, "y", quantity::plain, p.y);
     if (r.has("legend")) p.legend = read_legend(r);
     own.tol = read_chaos_tol(r, m);
     own.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
+    p.x = read_axis(r, "x", quantity::time, {0, own.duration, render::axis_scale::linear, render::tick_kind::automatic, "<i>t</i> [s]"});
+    own.y_auto = !axis_has_range(r, "y");
+    p.y = read_axis(r, "y", quantity::plain, {0, 1, render::axis_scale::linear, render::tick_kind::automatic, "<i>λ</i> [1/s]"});
     own.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
     own.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
     p.curve_styles = {read_curve_table(r, "variational"), read_curve_table(r, "two_trajectories")};
@@ -57,6 +60,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         out.layers.emplace_back(std::move(l));
         if (how == sim::lyapunov_method::variational) lambda = r.lambda_max;
     }
+    fit_ranges(false, own.y_auto, out);
     fig.notes.push_back(fmt::format("{}: lambda_max = {:.4g} 1/s; predictability horizon {:.3g} s at tolerance {:g} for a 0.01 rad display limit",
                                     sc.name, lambda, sim::predictability_horizon(lambda, own.tol, 0.01), own.tol));
 }
@@ -68,8 +72,8 @@ const panel_unit& lyapunov_convergence_unit() {
         {"lyapunov-convergence",
          "The running Lyapunov exponent of both methods (variational equations, two nearby trajectories) against time, for one "
          "start of the double pendulum from rest.",
-         {annotation_key(), axis_key("x", "time", "s", "range [-3.5, 3.5], label φ: give the time range"),
-          axis_key("y", "exponent", "1/s", "range [-3ω, 3ω], label v: give the exponents' range"),
+         {annotation_key(), axis_key("x", "time", "s", "range [0, duration], label t [s]"),
+          axis_key("y", "exponent", "1/s", "range fitted to the curves, label λ [1/s]"),
           {"phi", "angle", "rad", "2 rad", "-10 to 10 rad", "the upper arm's start, from rest"},
           {"gamma", "angle", "rad", "2 rad", "-10 to 10 rad", "the lower arm's start, from rest"},
           {"duration", "time", "s", "60 s", "1e-3 to 1e6 s", "the horizon"}, tol_key(), legend_key(),

@@ -2,6 +2,7 @@
 
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
+#include "scene/panels/curve_panel.hpp"
 #include "sim/lyapunov.hpp"
 
 #include <algorithm>
@@ -15,18 +16,21 @@ struct lyapunov_energy_options : panel_options {
     double duration = 60;          // s of each run
     int count = 24;                // energies
     std::vector<double> energies;  // [min, max], J
+    bool y_auto = false;           // the exponents' range from the exponents (none given)
 };
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     auto& own = p.set_options<lyapunov_energy_options>();
-    p.x = read_axis(r, "x", quantity::plain, p.x);
-    p.y = read_axis(r, "y", quantity::plain, p.y);
     own.tol = read_chaos_tol(r, m);
     own.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
     own.count = int(r.integer("count", 24, 1, 1000));
     own.energies = r.quantities("energies", quantity::plain);
     if (own.energies.size() != 2 || !(own.energies[1] > own.energies[0]) || !(std::fabs(own.energies[0]) <= 1e12 && std::fabs(own.energies[1]) <= 1e12))
         r.fail("energies", "expected [min, max] energies in J, min < max, each within ±1e12");
+    p.x = read_axis(r, "x", quantity::plain,
+                    {own.energies[0], own.energies[1], render::axis_scale::linear, render::tick_kind::automatic, "<i>E</i> [J]"});
+    own.y_auto = !axis_has_range(r, "y");
+    p.y = read_axis(r, "y", quantity::plain, {0, 1, render::axis_scale::linear, render::tick_kind::automatic, "<i>λ</i><sub>max</sub> [1/s]"});
 }
 
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
@@ -51,6 +55,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     }
     l.lines.push_back(std::move(pl));
     out.layers.emplace_back(std::move(l));
+    fit_ranges(false, own.y_auto, out);
 }
 // The variational method integrates 20 equations instead of 4.
 double steps(const scene& sc, const panel_spec& p) {
@@ -64,8 +69,8 @@ const panel_unit& lyapunov_energy_unit() {
     static const panel_unit u{false,
         {"lyapunov-energy",
          "The double pendulum's largest Lyapunov exponent against the energy, the orbits started from φ = γ = 0 with φ̇ = γ̇.",
-         {annotation_key(), axis_key("x", "energy", "J", "range [-3.5, 3.5], label φ: give the energy range"),
-          axis_key("y", "exponent", "1/s", "range [-3ω, 3ω], label v: give the exponents' range"),
+         {annotation_key(), axis_key("x", "energy", "J", "range the energies', label E [J]"),
+          axis_key("y", "exponent", "1/s", "range fitted to the exponents, label λmax [1/s]"),
           {"energies", "[min, max] of numbers", "J", "required", "min < max, each within ±1e12", "the energy range"},
           {"count", "integer", "", "24", "1 to 1000", "energies in that range"},
           {"duration", "time", "s", "60 s", "1e-3 to 1e6 s", "each exponent's horizon"}, tol_key()},

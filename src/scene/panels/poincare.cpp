@@ -4,7 +4,10 @@
 #include "scene/panels/common.hpp"
 #include "sim/poincare.hpp"
 
+#include <cmath>
 #include <numbers>
+
+#include <fmt/format.h>
 
 namespace kyvadlo::scene::panels {
 
@@ -18,13 +21,23 @@ struct poincare_options : panel_options {
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     auto& own = p.set_options<poincare_options>();
-    p.x = read_axis(r, "x", quantity::angle, p.x);
-    p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
     own.tol = read_chaos_tol(r, m);
     own.duration = r.quantity("duration", quantity::time, 300.0, 1e-3, 1e6);
     own.count = int(r.integer("count", 12, 1, 1000));
     own.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
     if (!r.has("energy")) r.fail("energy", "a Poincare section needs the energy (J)");
+    // Below V(0, 0) no motion exists; at it the pendulum hangs at rest and never crosses.
+    const double least = -(m.m1 + m.m2) * m.g * m.l1 - m.m2 * m.g * m.l2;
+    if (!(own.energy > least))
+        r.fail("energy", fmt::format("{:g} J is at or below the least energy V(0, 0) = -(m1 + m2) g l1 - m2 g l2 = {:.4g} J of this model, "
+                                     "where the pendulum hangs at rest (V = 0 at the pivot's height); give more",
+                                     own.energy, least));
+    // The section lives in (gamma, gamma'): gamma over a turn, gamma' within the largest speed
+    // the energy allows, sqrt(2 T (m1 + m2) / (m1 m2 l2^2)) with all of T = E - V(0, 0) in it.
+    const double top = std::sqrt(2 * (own.energy - least) * (m.m1 + m.m2) / (m.m1 * m.m2 * m.l2 * m.l2));
+    p.x = read_axis(r, "x", quantity::angle, {-std::numbers::pi, std::numbers::pi, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i>"});
+    p.y = read_axis(r, "y", quantity::angular_velocity,
+                    {-1.05 * top, 1.05 * top, render::axis_scale::linear, render::tick_kind::automatic, "<i>γ̇</i> [rad/s]"});
 }
 
 // One series a start, evenly spread in gamma over (-pi, pi) at the given energy.
@@ -57,9 +70,13 @@ double steps(const scene& sc, const panel_spec& p) {
 const panel_unit& poincare_unit() {
     static const panel_unit u{false,
         {"poincare", "A Poincaré section of the double pendulum: the crossings of φ = 0 with φ̇ > 0 in (γ, γ̇), for orbits of one energy.",
-         {x_phase_key(), y_phase_key(), annotation_key(),
-          {"energy", "number", "J", "required", "-1e12 to 1e12", "the energy of the section's orbits"},
-          {"count", "integer", "", "12", "1 to 1000", "orbits, started at γ evenly spread over (-π, π)"},
+         {axis_key("x", "angle γ", "rad", "range [-π, π] with π ticks, label γ"),
+          axis_key("y", "angular velocity γ̇", "rad/s", "range ±1.05 of the largest γ̇ the energy allows, label γ̇ [rad/s]"),
+          annotation_key(),
+          {"energy", "number", "J", "required", "above V(0, 0) = -(m1 + m2) g l1 - m2 g l2",
+           "the orbits' energy T + V, with V = -(m1 + m2) g l1 cos φ - m2 g l2 cos γ (0 at the pivot's height)"},
+          {"count", "integer", "", "12", "1 to 1000",
+           "orbits, started on the section at φ = 0, γ̇ = 0, γ evenly spread over (-π, π) where the energy reaches, φ̇ > 0 from the energy"},
           {"duration", "time", "s", "300 s", "1e-3 to 1e6 s", "each orbit's length"}, tol_key()},
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"poincare\"\nenergy = -15\ncount = 4\nduration = \"30s\"\ntol = 1e-8\n"
          "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>γ</i>\" }\ny = { range = [-8, 8], label = \"<i>γ̇</i>\" }\n",

@@ -212,7 +212,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         l.lines.push_back(compute(sc, p, c, false).line);
         out.layers.emplace_back(std::move(l));
     }
-    fit_ranges(own, out);
+    fit_ranges(own.x_auto, own.y_auto, out);
 }
 
 double steps(const scene&, const panel_spec& p) {
