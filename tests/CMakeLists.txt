@@ -97,7 +97,8 @@ add_test(NAME signals COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyva
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_signals.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_animation.cpp video/test_video_timing.cpp video/test_frame_layout.cpp)
+add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_animation.cpp video/test_video_timing.cpp video/test_frame_layout.cpp
+  video/test_pipeline.cpp)
 target_link_libraries(kyvadlo_video_tests PRIVATE kyvadlo_scene kyvadlo_compare kyvadlo_video PkgConfig::LIBAV doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_video_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_video_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})

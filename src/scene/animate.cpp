@@ -266,19 +266,20 @@ public:
     // Frame k onto the canvas (of the video's size); its `drawn` boxes become frame k's.
     void draw(frame_canvas& c, const animation& an, long long k) const { cached_.draw(c, frame(an, k, frame_part::moving), an.sc.style, k); }
 
-    // The canvas's frame into `f`: whole when `f` is new, else only where its own earlier
-    // frame or this one differ from the background.
-    static void convert(const frame_canvas& c, video::yuv_frame& f) {
+    // The canvas's frame into `f`: whole when its picture is new, else only where its own
+    // earlier frame or this one differ from the background.
+    static void convert(const frame_canvas& c, video::reused_frame& f) {
         const int w = cairo_image_surface_get_width(c.surface), h = cairo_image_surface_get_height(c.surface);
         const std::uint8_t* data = cairo_image_surface_get_data(c.surface);
         const int stride = cairo_image_surface_get_stride(c.surface);
-        if (f.width != w || f.height != h || f.y.size() != std::size_t(w) * std::size_t(h)) {
-            video::bgra_to_yuv420(data, stride, w, h, f);
+        video::yuv_frame& pic = f.picture;
+        if (pic.width != w || pic.height != h || pic.y.size() != std::size_t(w) * std::size_t(h)) {
+            video::bgra_to_yuv420(data, stride, w, h, pic);
         } else {
             render::tile_damage tiles(w, h);
             for (const auto& b : f.painted) tiles.mark(b);
             for (const auto& b : c.drawn) tiles.mark(b);
-            video::bgra_to_yuv420_boxes(data, stride, w, h, tiles.runs(), f);
+            video::bgra_to_yuv420_boxes(data, stride, w, h, tiles.runs(), pic);
         }
         f.painted = c.drawn;
     }
@@ -304,12 +305,12 @@ std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
     // Drawn as a pipeline's worker draws them: one canvas, and yuv buffers reused in turn (three
     // of them, so that a buffer comes back holding a frame other than the canvas's last).
     frame_canvas c(sc.video.width, sc.video.height);
-    std::array<video::yuv_frame, 3> buffers;
+    std::array<video::reused_frame, 3> buffers;
     for (std::size_t k = 0; k < out.size(); ++k) {
         background.draw(c, an, static_cast<long long>(k));
         auto& f = buffers[k % buffers.size()];
         fixed_background::convert(c, f);
-        out[k] = f;
+        out[k] = f.picture;
     }
     return out;
 }
@@ -410,7 +411,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     // A worker's own canvas, drawn over the background; a PNG frame is written by the worker.
     const auto make_worker = [&]() -> video::draw_frame {
         auto c = std::make_shared<frame_canvas>(vs.width, vs.height);
-        return [&, c](long long k, video::yuv_frame& f) {
+        return [&, c](long long k, video::reused_frame& f) {
             background.draw(*c, an, k);
             if (png)
                 frames->write(fmt::format("frame-{:06d}.png", k), render::encode_png(c->surface));

@@ -3,7 +3,7 @@
 // video's length, and the encoder takes frames strictly in order.
 #pragma once
 
-#include "video/encoder.hpp"
+#include "video/reused_frame.hpp"
 
 #include <condition_variable>
 #include <map>
@@ -18,7 +18,7 @@ public:
 
     // Blocks while `index` is `capacity` or more frames ahead of the next one to be encoded.
     // Returns false when the queue was cancelled.
-    bool push(long long index, yuv_frame&& f) {
+    bool push(long long index, reused_frame&& f) {
         std::unique_lock lock(m_);
         room_.wait(lock, [&] { return cancelled_ || index < next_ + capacity_; });
         if (cancelled_) return false;
@@ -28,7 +28,7 @@ public:
     }
 
     // Blocks until the next frame in order is there; false when cancelled.
-    bool pop(yuv_frame& out) {
+    bool pop(reused_frame& out) {
         std::unique_lock lock(m_);
         have_next_.wait(lock, [&] { return cancelled_ || ready_.count(next_) > 0; });
         if (cancelled_) return false;
@@ -49,14 +49,14 @@ public:
 
     // A frame whose buffers the encoder is done with (so workers reuse memory that is already
     // mapped instead of faulting in fresh pages every frame), or an empty one.
-    yuv_frame spare() {
+    reused_frame spare() {
         std::lock_guard lock(m_);
         if (spares_.empty()) return {};
-        yuv_frame f = std::move(spares_.back());
+        reused_frame f = std::move(spares_.back());
         spares_.pop_back();
         return f;
     }
-    void recycle(yuv_frame&& f) {
+    void recycle(reused_frame&& f) {
         std::lock_guard lock(m_);
         spares_.push_back(std::move(f));
     }
@@ -71,8 +71,8 @@ public:
 private:
     std::mutex m_;
     std::condition_variable room_, have_next_;
-    std::map<long long, yuv_frame> ready_;
-    std::vector<yuv_frame> spares_;
+    std::map<long long, reused_frame> ready_;
+    std::vector<reused_frame> spares_;
     long long next_ = 0;
     long long capacity_;
     bool cancelled_ = false;

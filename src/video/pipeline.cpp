@@ -30,7 +30,7 @@ int run_pipeline(const pipeline_options& opt, const std::function<draw_frame()>&
             const draw_frame draw = make_worker();
             for (long long k = next++; k < end; k = next++) {
                 throw_if_interrupted();
-                yuv_frame f = queue.spare();
+                reused_frame f = queue.spare();
                 draw(k, f);
                 if (!queue.push(k - first, std::move(f))) break;
             }
@@ -43,7 +43,7 @@ int run_pipeline(const pipeline_options& opt, const std::function<draw_frame()>&
     std::vector<std::thread> pool;
     for (int w = 0; w < opt.first_workers; ++w) pool.emplace_back(worker);
     try {
-        yuv_frame f;
+        reused_frame f;
         double waited = 0;
         auto interval = clock_type::now();
         for (long long k = 0; k < n; ++k) {
@@ -67,7 +67,7 @@ int run_pipeline(const pipeline_options& opt, const std::function<draw_frame()>&
                 waited = 0;
                 interval = clock_type::now();
             }
-            consume(f);
+            consume(f.picture);
             queue.recycle(std::move(f));
             if (opt.progress) opt.progress(k + 1, n);
         }

@@ -4,15 +4,15 @@
 // consumer waits on them.
 #pragma once
 
-#include "video/encoder.hpp"
+#include "video/reused_frame.hpp"
 
 #include <functional>
 
 namespace kyvadlo::video {
 
-// Draws frame k into `f` (a spare frame whose buffers may be reused), or writes the frame
-// elsewhere and leaves `f` as it is.
-using draw_frame = std::function<void(long long k, yuv_frame& f)>;
+// Draws frame k into `f` (buffers an earlier frame may have left, with where that frame
+// differs from the background), or writes the frame elsewhere and leaves `f` as it is.
+using draw_frame = std::function<void(long long k, reused_frame& f)>;
 
 struct pipeline_options {
     long long first = 0, end = 0;  // frames [first, end)
@@ -23,7 +23,8 @@ struct pipeline_options {
 };
 
 // Runs the pipeline: `make_worker` is called on each worker's thread for its own drawing
-// function (its canvas), `consume` gets frame first + i as i = 0, 1, ... on the calling thread.
+// function (its canvas), `consume` gets frame first + i's picture as i = 0, 1, ... on the
+// calling thread (it may take the picture's planes).
 // SIGINT and SIGTERM end it (core/interrupt.hpp); the first exception of a worker or of the
 // consumer cancels the rest and is rethrown. Returns how many workers ran.
 int run_pipeline(const pipeline_options& opt, const std::function<draw_frame()>& make_worker,

@@ -16,9 +16,6 @@ struct yuv_frame {
     // a quarter of it each, would waste most of one.
     std::vector<std::uint8_t, huge_page_allocator<std::uint8_t>> y;
     std::vector<std::uint8_t> u, v;
-    // For whoever reuses the frame's buffers (the encoder ignores it): where this frame may
-    // differ from a background that every frame shares.
-    std::vector<pixel_box> painted;
 };
 
 // BGRA (Cairo's ARGB32 on little-endian, opaque) to yuv420p with the BT.709 matrix, limited
