@@ -54,7 +54,8 @@ add_executable(kyvadlo_scene_tests
   scene/test_figure_styles.cpp
   scene/test_spectrum_panel.cpp
   scene/test_timeline.cpp
-  scene/test_page_text_parse.cpp)
+  scene/test_page_text_parse.cpp
+  scene/test_error_contexts.cpp)
 target_link_libraries(kyvadlo_scene_tests PRIVATE kyvadlo_scene doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_scene_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_scene_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})

@@ -94,9 +94,9 @@ void read_texts(const table_reader& top, scene& sc) {
     if (!n) return;
     const auto* arr = n->as_array();
     if (!arr || !arr->is_array_of_tables()) top.fail("text", "expected [[text]] tables");
-    int index = 0;
+    std::size_t index = 0;
     for (const auto& e : *arr) {
-        const table_reader r(*e.as_table(), top.file(), fmt::format("[[text]] {}", ++index), key_names(text_table().keys), top.lang());
+        const table_reader r = top.element("text", *e.as_table(), ++index, key_names(text_table().keys));
         sc.texts.push_back(read_text(r, sc));
     }
 }

@@ -298,4 +298,24 @@ std::optional<table_reader> table_reader::table(std::string_view key, std::vecto
                         std::move(keys), lang_);
 }
 
+table_reader table_reader::element(std::string_view key, const toml::table& t, std::size_t index, std::vector<std::string> keys) const {
+    std::string context;
+    if (context_ == top_level_context) {
+        context = fmt::format("[[{}]] {}", key, index);
+    } else if (const auto open = context_.rfind("[["); open != std::string::npos) {
+        // "[[panel]] 1" or "[[panel]] 1.x": the header is panel.KEY or panel.x.KEY.
+        const auto close = context_.find("]]", open);
+        const auto rest = context_.find_first_not_of("0123456789", close + 3);
+        const std::string sub = rest == std::string::npos ? "" : context_.substr(rest);
+        context = fmt::format("{}, [[{}{}.{}]] {}", context_, context_.substr(open + 2, close - open - 2), sub, key, index);
+    } else if (context_.starts_with("[")) {
+        // "[video]" or "[video].x": one table of its name, so the element's index says all.
+        const auto close = context_.find(']');
+        context = fmt::format("[[{}{}.{}]] {}", context_.substr(1, close - 1), context_.substr(close + 1), key, index);
+    } else {
+        context = fmt::format("{}, [[{}]] {}", context_, key, index);
+    }
+    return table_reader(t, file_, std::move(context), std::move(keys), lang_);
+}
+
 }  // namespace kyvadlo::scene

@@ -30,8 +30,8 @@ file_loc location_of(const std::string& file, const toml::node& n);
 std::optional<std::string> did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
 
 // Told of every key a table_reader looks up, with the reader's context ("[[panel]] 2",
-// "[[panel]] 2.x"): the tests check that the parse reads exactly the declared keys. None by
-// default; set per thread.
+// "[[panel]] 2.x", "[[panel]] 2, [[panel.curve]] 1", "[[video.segment]] 1"): the tests check
+// that the parse reads exactly the declared keys. None by default; set per thread.
 using key_observer = std::function<void(const std::string& context, std::string_view key)>;
 void set_key_observer(key_observer observer);
 
@@ -63,6 +63,11 @@ public:
     // Text: a string, or a table of languages { cs = "...", en = "..." } resolved to lang.
     std::string text(std::string_view key, std::string def) const;
     std::optional<table_reader> table(std::string_view key, std::vector<std::string> keys) const;
+    // The reader of `t`, the index-th (from 1) table of the array of tables `key` of this table
+    // (which the caller has looked up), named by its header and index as the top level names
+    // "[[panel]] 2": "[[video.segment]] 3" in [video]; "[[panel]] 1, [[panel.curve]] 2" in a
+    // table that is itself one of several, so that both indexes are said.
+    table_reader element(std::string_view key, const toml::table& t, std::size_t index, std::vector<std::string> keys) const;
 
     const std::string& file() const { return file_; }
     const std::string& context() const { return context_; }

@@ -33,8 +33,9 @@ void read_video_timing(const table_reader& v, scene& sc) {
         if (!arr || !arr->is_array_of_tables()) v.fail("segment", "expected [[video.segment]] tables");
         double reached = 0;  // simulation time at the end of the segments so far
         const auto keys = key_names(find_key(video_table().keys, "segment")->keys);
+        std::size_t index = 0;
         for (const auto& e : *arr) {
-            const table_reader r(*e.as_table(), v.file(), v.context() + ".segment", keys, v.lang());
+            const table_reader r = v.element("segment", *e.as_table(), ++index, keys);
             time_segment seg;
             if (r.has("hold")) {
                 if (r.has("until") || r.has("speed"))

@@ -24,9 +24,9 @@ printf '[[panel]]\nkind = "phase-portrait"\ncurves = "trajectories"\nstarts = [[
 # A bare angle beyond a turn in a time series' curve and a trajectory table: the same mistake, warned.
 printf '[[panel]]\nkind = "time-series"\nx = { range = ["0s", "4s"] }\n[[panel.curve]]\nquantity = "phi"\nstart = [120, 0]\n' >"$tmp/ts.toml"
 "$k" render "$tmp/ts.toml" -o "$tmp/out4" --quiet --format svg 2>"$tmp/err4"
-grep -qxF "kyvadlo: warning: $tmp/ts.toml:6:10: [[panel]] 1.curve: start: the angle 120 is a bare number, so 120 rad (19.1 turns); did you mean \"120deg\"?" "$tmp/err4" &&
+grep -qxF "kyvadlo: warning: $tmp/ts.toml:6:10: [[panel]] 1, [[panel.curve]] 1: start: the angle 120 is a bare number, so 120 rad (19.1 turns); did you mean \"120deg\"?" "$tmp/err4" &&
   [ -s "$tmp/out4/ts.svg" ] && ok || bad "time-series start 120: $(cat "$tmp/err4")"
 printf '[[panel]]\nkind = "phase-portrait"\ncurves = "trajectories"\n[[panel.trajectory]]\nstart = [60, 0]\n' >"$tmp/tr.toml"
 "$k" render "$tmp/tr.toml" -o "$tmp/out5" --quiet --format svg 2>"$tmp/err5"
-grep -qF "tr.toml:5:10: [[panel]] 1.trajectory: start: the angle 60 is a bare number" "$tmp/err5" && ok || bad "trajectory start 60: $(cat "$tmp/err5")"
+grep -qF "tr.toml:5:10: [[panel]] 1, [[panel.trajectory]] 1: start: the angle 60 is a bare number" "$tmp/err5" && ok || bad "trajectory start 60: $(cat "$tmp/err5")"
 finish test_warnings

@@ -172,16 +172,16 @@ TEST_CASE("styles: annotations outside the axes are warnings with their place") 
 
 TEST_CASE("styles: bad annotations and trajectories name file:line:column, the key and what is allowed") {
     const std::string a = portrait + "starts = [[0.5, 0]]\n[[panel.annotation]]\n";
-    CHECK(error_of(a + "kind = \"text\"\ntext = \"a\"\n").starts_with("styles.toml:8:1: [[panel]] 1.annotation: at: a text annotation needs at = [x, y]"));
+    CHECK(error_of(a + "kind = \"text\"\ntext = \"a\"\n").starts_with("styles.toml:8:1: [[panel]] 1, [[panel.annotation]] 1: at: a text annotation needs at = [x, y]"));
     CHECK(error_of(a + "kind = \"text\"\ntext = \"a\"\nat = [0, 0]\nanchor = \"middle\"\n")
-              .starts_with("styles.toml:12:10: [[panel]] 1.annotation: anchor: 'middle' is not an anchor; allowed: top-left"));
-    CHECK(error_of(a + "kind = \"band\"\nx = [1, 0]\n").starts_with("styles.toml:10:5: [[panel]] 1.annotation: x: expected [a, b] with a < b"));
+              .starts_with("styles.toml:12:10: [[panel]] 1, [[panel.annotation]] 1: anchor: 'middle' is not an anchor; allowed: top-left"));
+    CHECK(error_of(a + "kind = \"band\"\nx = [1, 0]\n").starts_with("styles.toml:10:5: [[panel]] 1, [[panel.annotation]] 1: x: expected [a, b] with a < b"));
     CHECK(error_of(a + "kind = \"band\"\nx = [0, 1]\ny = [0, 1]\n").find("a band needs either x = [a, b] or y = [a, b]") != std::string::npos);
-    CHECK(error_of(a + "kind = \"arrow\"\nfrom = [0, 0]\n").starts_with("styles.toml:8:1: [[panel]] 1.annotation: to: an arrow needs"));
+    CHECK(error_of(a + "kind = \"arrow\"\nfrom = [0, 0]\n").starts_with("styles.toml:8:1: [[panel]] 1, [[panel.annotation]] 1: to: an arrow needs"));
     CHECK(error_of(a + "kind = \"text\"\ntext = \"a\"\nat = [0, 0]\ndash = \"dashed\"\n")
-              .starts_with("styles.toml:12:8: [[panel]] 1.annotation: dash: not a key of a text annotation"));
+              .starts_with("styles.toml:12:8: [[panel]] 1, [[panel.annotation]] 1: dash: not a key of a text annotation"));
     CHECK(error_of(a + "kind = \"circle\"\n").find("kind: ") != std::string::npos);
-    CHECK(error_of(portrait + "[[panel.trajectory]]\nlabel = \"a\"\n").starts_with("styles.toml:7:1: [[panel]] 1.trajectory: start:"));
+    CHECK(error_of(portrait + "[[panel.trajectory]]\nlabel = \"a\"\n").starts_with("styles.toml:7:1: [[panel]] 1, [[panel.trajectory]] 1: start:"));
     CHECK(error_of("[model]\nkind = \"simple\"\n[[panel]]\nkind = \"phase-portrait\"\n[[panel.trajectory]]\nstart = [0, 1]\n")
               .find("needs curves = \"trajectories\"") != std::string::npos);
     CHECK(error_of("[scene]\npanel_letters = true\n[video]\nduration = 1\n[[panel]]\nkind = \"pendulum\"\nstarts = [[0.5, 0]]\n")

@@ -84,15 +84,22 @@ key_sets looked_up(const std::string& text, const std::string& name) {
         if (context == scene::top_level_context) table = "top";
         else if (context.starts_with("[") && !context.starts_with("[[")) table = context.substr(1, context.find(']') - 1) + context.substr(context.find(']') + 1);
         else if (context == "style") table = "style";  // a style file: the same keys as [style]
-        else if (context.starts_with("[[text]] ")) table = "text";
-        else if (context.starts_with("[[panel]] ")) {
-            const std::string rest = context.substr(10);
-            const auto dot = rest.find('.');
-            const std::size_t index = std::stoul(rest.substr(0, dot));
-            REQUIRE(index >= 1);
-            REQUIRE(index <= sc.panels.size());
-            table = scene::unit_of(sc.panels[index - 1].kind).decl.name;
-            if (dot != std::string::npos) table += rest.substr(dot);
+        else if (context.starts_with("[[")) {
+            // An array's table, named by its header and index, the last one innermost:
+            // "[[text]] 2" -> "text", "[[video.segment]] 3" -> "video.segment", "[[panel]] 2.x"
+            // -> "KIND.x", "[[panel]] 2, [[panel.curve]] 1" -> "KIND.curve".
+            const auto open = context.rfind("[["), close = context.find("]] ", open);
+            REQUIRE(close != std::string::npos);
+            const auto digits = context.find_first_not_of("0123456789", close + 3);
+            REQUIRE(std::stoul(context.substr(close + 3)) >= 1);
+            table = context.substr(open + 2, close - open - 2) + (digits == std::string::npos ? "" : context.substr(digits));
+            if (table == "panel" || table.starts_with("panel.")) {
+                REQUIRE(context.starts_with("[[panel]] "));
+                const std::size_t index = std::stoul(context.substr(10));
+                REQUIRE(index >= 1);
+                REQUIRE(index <= sc.panels.size());
+                table = scene::unit_of(sc.panels[index - 1].kind).decl.name + table.substr(5);
+            }
         } else {
             FAIL("a reader with an unexpected context: " << context);
         }

@@ -111,7 +111,7 @@ step = "50ms"
 
 TEST_CASE("time-series: curves that do not fit their model are errors at the key") {
     const std::string head = "[[panel]]\nkind = \"time-series\"\n[[panel.curve]]\n";
-    CHECK(error_of(head + "quantity = \"gamma\"\nstart = [1, 0]\n").find("series.toml:4:12: [[panel]] 1.curve: quantity: 'gamma' is the lower arm's") == 0);
+    CHECK(error_of(head + "quantity = \"gamma\"\nstart = [1, 0]\n").find("series.toml:4:12: [[panel]] 1, [[panel.curve]] 1: quantity: 'gamma' is the lower arm's") == 0);
     CHECK(error_of(head + "quantity = \"energy-error\"\nstart = [1, 0]\nmodel = { kind = \"damped\", c = \"0.3/s\" }\n")
               .find("loses energy by its damping") != std::string::npos);
     CHECK(error_of(head + "start = [1, 0]\nmodel = \"damped\"\n").empty());
@@ -119,7 +119,7 @@ TEST_CASE("time-series: curves that do not fit their model are errors at the key
     CHECK(error_of(head + "quantity = \"energy-error\"\nstart = [1, 0]\n").empty());
     CHECK(error_of("[[panel]]\nkind = \"time-series\"\ny = { scale = \"log\" }\n[[panel.curve]]\nstart = [1, 0]\n").empty());
     CHECK(error_of(head + "start = [1, 0]\nmodel = { kind = \"damped\", c = 0.1 }\nmethod = \"symplectic\"\n")
-              .find("series.toml:6:10: [[panel]] 1.curve: method: 'symplectic' does not apply to the curve's damped model") == 0);
+              .find("series.toml:6:10: [[panel]] 1, [[panel.curve]] 1: method: 'symplectic' does not apply to the curve's damped model") == 0);
     CHECK(error_of(head + "start = [1, 0]\nmethod = \"dopri5\"\nstep = 0.01\n").find("step: a fixed step needs") != std::string::npos);
     CHECK(error_of(head + "start = [1, 0, 0, 0]\n").find("start: expected [phi0, dphi0] for the simple model") != std::string::npos);
     CHECK(error_of(head + "start = [1, 0]\nmodel = \"double\"\n").find("expected [phi0, dphi0, gamma0, dgamma0]") != std::string::npos);

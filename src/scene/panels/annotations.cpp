@@ -158,7 +158,7 @@ std::vector<annotation> read_annotations(const table_reader& panel, const panel_
     if (arr->size() > 200) panel.fail("annotation", fmt::format("{} annotations; at most 200", arr->size()));
     static const auto keys = key_names(annotation_key().keys);
     for (const auto& e : *arr) {
-        const table_reader t(*e.as_table(), panel.file(), panel.context() + ".annotation", keys, panel.lang());
+        const table_reader t = panel.element("annotation", *e.as_table(), out.size() + 1, keys);
         out.push_back(read_one(t, p));
     }
     return out;

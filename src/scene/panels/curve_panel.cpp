@@ -25,7 +25,7 @@ std::vector<table_reader> curve_tables(const table_reader& r, const key_decl& de
         r.fail("curve", fmt::format("{} curves; at most {}", arr->size(), max_panel_curves));
     std::vector<table_reader> out;
     for (const auto& e : *arr) {
-        out.emplace_back(*e.as_table(), r.file(), r.context() + ".curve", key_names(decl.keys), r.lang());
+        out.push_back(r.element("curve", *e.as_table(), out.size() + 1, key_names(decl.keys)));
         locs.push_back(location_of(r.file(), e));
     }
     return out;

@@ -17,7 +17,7 @@ inline constexpr int max_panel_curves = 64;
 
 // `curve`: an array of tables with the kind's `own` keys and the curve_style keys.
 key_decl curve_key(std::vector<key_decl> own, std::string meaning);
-// A reader for each [[panel.curve]] table (context "[[panel]] N.curve") with the keys of
+// A reader for each [[panel.curve]] table (context "[[panel]] N, [[panel.curve]] M") with the keys of
 // `decl` (the kind's curve_key), at least one; `locs` gets each table's place.
 std::vector<table_reader> curve_tables(const table_reader& r, const key_decl& decl, std::vector<file_loc>& locs);
 // The curve's label, colour, dash and width (read_curve_style); `series` picks the style's

@@ -47,8 +47,9 @@ void read_trajectories(const table_reader& r, panel_spec& p) {
         if (!arr || !arr->is_array_of_tables()) r.fail("trajectory", "expected [[panel.trajectory]] tables");
         if (!p.trajectories) r.fail("trajectory", "[[panel.trajectory]] needs curves = \"trajectories\"");
         static const auto keys = key_names(trajectory_key().keys);
+        std::size_t index = 0;
         for (const auto& e : *arr) {
-            const table_reader t(*e.as_table(), r.file(), r.context() + ".trajectory", keys, r.lang());
+            const table_reader t = r.element("trajectory", *e.as_table(), ++index, keys);
             const auto* s = t.node("start");
             if (!s) t.fail("start", "a trajectory needs start = [phi0, dphi0]");
             p.starts.push_back(read_start(t, *s, "start"));
