@@ -116,7 +116,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
             continue;
         }
         const auto rep = scene::render_animation(sc, ar);
-        for (const auto& w : rep.warnings) fmt::print(stderr, "warning: {}\n", w);
+        for (const auto& w : rep.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", w);
         if (!a.quiet)
             fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s, {} drawing thread{})\n", rep.path,
                        rep.frames, rep.bytes, 1e3 * rep.sim_seconds, rep.seconds, double(rep.frames) / rep.seconds, rep.workers,
@@ -154,7 +154,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         if (j.failure) std::rethrow_exception(j.failure);
     throw_if_interrupted();
     for (const auto& j : jobs) {
-        for (const auto& w : j.report.warnings) fmt::print(stderr, "warning: {}\n", w);
+        for (const auto& w : j.report.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", w);
         for (const auto& n : j.report.notes) fmt::print(stderr, "note: {}\n", n);
     }
     if (a.quiet) return;
