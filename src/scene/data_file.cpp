@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -65,6 +66,12 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
+// A cell or a name without one pair of surrounding double quotes (quoted commas are not read).
+std::string_view unquoted(std::string_view c) {
+    if (c.size() >= 2 && c.front() == '"' && c.back() == '"') c = c.substr(1, c.size() - 2);
+    return c;
+}
+
 std::vector<std::string_view> split(std::string_view line) {
     std::vector<std::string_view> cells;
     for (std::size_t a = 0;;) {
@@ -79,7 +86,7 @@ std::vector<std::string_view> split(std::string_view line) {
 }  // namespace
 
 csv_columns read_data_csv(const std::string& scene_file, const std::string& name, const std::string& data_root,
-                          const std::vector<std::string>& wanted) {
+                          const std::vector<std::string>& wanted, const std::vector<row_filter>& where) {
     const fs::path given(name);
     if (name.empty()) throw usage_error("an empty file name");
     if (name.find('\0') != std::string::npos) throw usage_error("a file name with a NUL byte");
@@ -107,8 +114,14 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
 
     csv_columns t;
     t.path = sanitized(name, 200);
-    std::vector<std::size_t> index;  // of each wanted column in the rows
-    std::size_t line_no = 0, pos = 0, rows = 0;
+    std::vector<std::size_t> index, filter_index;  // of each wanted and each filter column in the rows
+    // For the message when no row is kept: how many rows each filter keeps, and the column's first values.
+    struct filter_seen {
+        std::size_t matches = 0;
+        std::vector<std::string> values;
+    };
+    std::vector<filter_seen> seen(where.size());
+    std::size_t line_no = 0, pos = 0, rows = 0, kept = 0;
     const std::string_view all(text);
     bool header = true;
     while (pos < all.size()) {
@@ -126,21 +139,20 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
         if (header) {
             if (cells.size() > max_data_columns)
                 throw usage_error(fmt::format("{}:{}: {} columns; at most {}", t.path, line_no, cells.size(), max_data_columns));
-            for (auto c : cells) {
-                if (c.size() >= 2 && c.front() == '"' && c.back() == '"') c = c.substr(1, c.size() - 2);
-                t.names.emplace_back(c);
-            }
-            for (std::size_t w = 0; w < wanted.size(); ++w) {
+            for (auto c : cells) t.names.emplace_back(unquoted(c));
+            const auto column = [&](const std::string& col, std::size_t which) {
                 std::size_t k = 0;
-                while (k < t.names.size() && t.names[k] != wanted[w]) ++k;
+                while (k < t.names.size() && t.names[k] != col) ++k;
                 if (k == t.names.size()) {
                     std::string list;
                     for (std::size_t j = 0; j < t.names.size() && j < 50; ++j) list += (j ? ", " : "") + sanitized(t.names[j], 40);
                     if (t.names.size() > 50) list += fmt::format(" and {} more", t.names.size() - 50);
-                    throw missing_column(w, fmt::format("{}: no column '{}'; the header has: {}", t.path, sanitized(wanted[w], 40), list));
+                    throw missing_column(which, fmt::format("{}: no column '{}'; the header has: {}", t.path, sanitized(col, 40), list));
                 }
-                index.push_back(k);
-            }
+                return k;
+            };
+            for (std::size_t w = 0; w < wanted.size(); ++w) index.push_back(column(wanted[w], w));
+            for (std::size_t f = 0; f < where.size(); ++f) filter_index.push_back(column(where[f].column, wanted.size() + f));
             t.columns.resize(wanted.size());
             header = false;
             continue;
@@ -149,6 +161,16 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
             throw usage_error(fmt::format("{}:{}: {} cells where the header has {} columns", t.path, line_no, cells.size(), t.names.size()));
         if (++rows > max_data_rows)
             throw usage_error(fmt::format("{}: more than {} rows; a data file may have at most {}", t.path, max_data_rows, max_data_rows));
+        bool keep = true;
+        for (std::size_t f = 0; f < where.size(); ++f) {
+            const std::string_view cell = unquoted(cells[filter_index[f]]);
+            if (cell == where[f].value) ++seen[f].matches;
+            else keep = false;
+            if (seen[f].values.size() < 12 && std::find(seen[f].values.begin(), seen[f].values.end(), cell) == seen[f].values.end())
+                seen[f].values.emplace_back(cell);
+        }
+        if (!keep) continue;
+        ++kept;
         for (std::size_t w = 0; w < wanted.size(); ++w) {
             const auto c = cells[index[w]];
             double v = 0;
@@ -161,6 +183,19 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
     }
     if (header) throw usage_error(fmt::format("{}: the file is empty; expected a header row of column names and rows of numbers", t.path));
     if (rows == 0) throw usage_error(fmt::format("{}: only a header row; expected rows of numbers below it", t.path));
+    if (kept == 0) {
+        for (std::size_t f = 0; f < where.size(); ++f) {
+            if (seen[f].matches > 0) continue;
+            std::string list;
+            for (std::size_t j = 0; j < seen[f].values.size(); ++j) list += fmt::format("{}\"{}\"", j ? ", " : "", sanitized(seen[f].values[j], 40));
+            throw no_rows_kept(fmt::format("{}: no row has {} = \"{}\" (compared exactly); the column holds {}{}", t.path,
+                                           sanitized(where[f].column, 40), sanitized(where[f].value, 40), list,
+                                           seen[f].values.size() == 12 ? ", ..." : ""));
+        }
+        std::string both;
+        for (std::size_t f = 0; f < where.size(); ++f) both += fmt::format("{}{} = \"{}\"", f ? " and " : "", sanitized(where[f].column, 40), sanitized(where[f].value, 40));
+        throw no_rows_kept(fmt::format("{}: no row has {} together; each holds on some rows, never all on one", t.path, both));
+    }
     return t;
 }
 

@@ -20,10 +20,18 @@ inline constexpr std::size_t max_data_columns = 1000;
 struct csv_columns {
     std::string path;                          // as the scene names it, sanitised, for messages
     std::vector<std::string> names;            // the header's
-    std::vector<std::vector<double>> columns;  // one for each wanted name, all as long as the rows
+    std::vector<std::vector<double>> columns;  // one for each wanted name, all as long as the kept rows
 };
 
-// A wanted column the header does not have; the message lists those it has.
+// Keeps only the rows whose cell in `column` is exactly `value` (a tidy file's `method` or
+// `case` column). The cell is compared as the reader has it: spaces and tabs around it and one
+// pair of surrounding double quotes removed, then byte for byte (case matters).
+struct row_filter {
+    std::string column, value;
+};
+
+// A wanted or filter column the header does not have; the message lists those it has.
+// which(): the index in `wanted`, or wanted.size() + the index in the filters.
 class missing_column : public usage_error {
 public:
     missing_column(std::size_t which, const std::string& what) : usage_error(what), which_(which) {}
@@ -33,14 +41,22 @@ private:
     std::size_t which_;
 };
 
+// The filters keep no row; the message says which value no row has and what the column holds.
+class no_rows_kept : public usage_error {
+public:
+    using usage_error::usage_error;
+};
+
 // Opens `name` as a scene writes it (relative to the scene file's folder) and reads the columns
 // `wanted` of it as CSV: a header row of names, then rows of as many comma-separated cells.
 // Without `data_root` the file must lie in the scene's folder or below: no absolute path, no
 // `..`, no symbolic link leading out. With `data_root` any path is allowed that resolves into
 // that folder. Every component is opened without following links (openat, O_NOFOLLOW), so a
-// link planted after the check is refused too. Errors are usage_errors without a scene place.
+// link planted after the check is refused too. With `where`, only the rows all its filters
+// keep are read, and only their wanted cells must be numbers. Errors are usage_errors without
+// a scene place.
 csv_columns read_data_csv(const std::string& scene_file, const std::string& name, const std::string& data_root,
-                          const std::vector<std::string>& wanted);
+                          const std::vector<std::string>& wanted, const std::vector<row_filter>& where = {});
 
 // At most `max` characters of `s` as printable ASCII: other bytes become '?', a longer text
 // ends in "...". For quoting a hostile file's text in a message.

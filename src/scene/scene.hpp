@@ -90,8 +90,10 @@ struct curve_spec {
     sim::method how = sim::method::automatic;
     double tol = 1e-10;                 // adaptive methods' tolerance (and the default fixed step's)
     double step = 0;                    // fixed step of rk4 and symplectic, s; 0: from tol
-    // data: the (x, y) rows of the file, in its order
+    // data: the (x, y) rows of the file (those its `where` keeps), in its order, and their look
     std::vector<render::point> points;
+    render::marker_kind marker = render::marker_kind::none;  // a marker on every point
+    bool line = true;                                        // false: the markers only
 };
 
 struct panel_spec {

@@ -78,6 +78,49 @@ printf 't,phi\n0,1\n1,2,3\n' >"$s/ragged.csv"
 scene ragged ragged.csv
 refused ragged file "ragged.csv:3: 3 cells where the header has 2 columns"
 
+# --- where: a tidy file's rows picked by their text cells
+printf 'method , case,x,y\ndopri5,"a b",1,10\nrk4,a b,2,oops\n"dopri5", a b ,3,30\ndopri5,c,x,y\ndopri5,a b,4,40\n' >"$s/tidy.csv"
+tidy() {  # tidy NAME WHERE [MORE]: a data panel of tidy.csv's x and y with `where = WHERE`
+    printf '[[panel]]\nkind = "data"\nx = { range = [0, 5] }\ny = { range = [0, 50] }\n[[panel.curve]]\nfile = "tidy.csv"\nx = "x"\ny = "y"\nwhere = %s\n%b' "$2" "${3:-}" >"$s/$1.toml"
+}
+# Three rows have method dopri5 and case "a b" once the reader's spaces and quotes are gone;
+# the rk4 row's and the c row's cells are no numbers and are not read. The picture is the one
+# of those three points written alone.
+tidy kept '{ method = "dopri5", case = "a b" }' 'marker = "circle"\n'
+printf 'x,y\n1,10\n3,30\n4,40\n' >"$s/three.csv"
+printf '[[panel]]\nkind = "data"\nx = { range = [0, 5] }\ny = { range = [0, 50] }\n[[panel.curve]]\nfile = "three.csv"\nx = "x"\ny = "y"\nmarker = "circle"\n' >"$s/three.toml"
+if "$k" render "$s/kept.toml" "$s/three.toml" --style test --format png -o "$tmp/where" --quiet; then
+    cmp -s "$tmp/where/kept.png" "$tmp/where/three.png" && ok || bad "where: the kept rows do not give the picture of those rows alone"
+    "$k" compare "$tmp/where/kept.png" "$tmp/where/three.png" >/dev/null 2>&1 && ok || bad "where: the pictures differ"
+else
+    bad "where: a tidy file's rows are refused"
+fi
+# The same file without the marker differs (the markers are drawn).
+tidy plain '{ method = "dopri5", case = "a b" }'
+if "$k" render "$s/plain.toml" --style test --format png -o "$tmp/where" --quiet; then
+    cmp -s "$tmp/where/kept.png" "$tmp/where/plain.png" && bad "marker: the markers draw nothing" || ok
+else bad "where: the plain curve is refused"; fi
+# A kept row's cell that is no number stays an error with the data file's line.
+tidy rk4 '{ method = "rk4" }'
+refused rk4 file "tidy.csv:3: column 'y': 'oops' is not a finite number"
+tidy nocolumn '{ method = "dopri5", tool = "kyvadlo" }'
+refused nocolumn where "tidy.csv: no column 'tool'; the header has: method, case, x, y"
+# The place is the filter's own value, on the where line.
+grep -qF "nocolumn.toml:$(grep -n '^where' "$s/nocolumn.toml" | cut -d: -f1):$(($(grep '^where' "$s/nocolumn.toml" | awk '{ print index($0, "\"kyvadlo\"") }'))):" "$tmp/log" && ok \
+    || bad "nocolumn: the message does not point at tool's value: $(cat "$tmp/log")"
+tidy norow '{ method = "Dopri5" }'
+refused norow where "tidy.csv: no row has method = \"Dopri5\" (compared exactly); the column holds \"dopri5\", \"rk4\""
+tidy together '{ method = "rk4", case = "c" }'
+refused together where "no row has case = \"c\" and method = \"rk4\" together"
+tidy number '{ x = 1 }'
+refused number where "column 'x': expected the cells' text as a string"
+tidy empty-where '{}'
+refused empty-where where "an empty table"
+tidy noline '{ method = "dopri5", case = "a b" }' 'line = false\n'
+refused noline line "false without a marker would draw nothing"
+tidy badmarker '{ method = "dopri5", case = "a b" }' 'marker = "star"\n'
+refused badmarker marker "allowed: none, circle, square, triangle, diamond"
+
 # --- paths out of the scene's folder
 printf 't,phi\n0,0\n1,1\n' >"$tmp/outside/out.csv"
 scene absolute "$tmp/outside/out.csv"

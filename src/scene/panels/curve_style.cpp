@@ -102,6 +102,38 @@ curve_style read_curve_style(const table_reader& r) {
     return cs;
 }
 
+namespace {
+const std::vector<std::pair<std::string, render::marker_kind>>& marker_names() {
+    static const std::vector<std::pair<std::string, render::marker_kind>> names{
+        {"none", render::marker_kind::none},         {"circle", render::marker_kind::circle},
+        {"square", render::marker_kind::square},     {"triangle", render::marker_kind::triangle},
+        {"diamond", render::marker_kind::diamond},
+    };
+    return names;
+}
+}  // namespace
+
+std::vector<key_decl> point_mark_keys() {
+    return {
+        {"marker", "string", "", "\"none\"", names_of(marker_names()),
+         "a filled marker of the curve's colour on every point (4 pt across), in the legend too"},
+        {"line", "boolean", "", "true", "false needs a marker", "join the points by the curve's line; false: the markers alone"},
+    };
+}
+
+point_marks read_point_marks(const table_reader& r) {
+    point_marks m;
+    std::vector<std::string> allowed;
+    for (const auto& [name, v] : marker_names()) allowed.push_back(name);
+    const std::string name = r.choice("marker", "none", allowed);
+    for (const auto& [n, v] : marker_names())
+        if (n == name) m.marker = v;
+    m.line = r.boolean("line", true);
+    if (!m.line && m.marker == render::marker_kind::none)
+        r.fail("line", "false without a marker would draw nothing; give marker = \"circle\" (or square, triangle, diamond) too");
+    return m;
+}
+
 render::stroke stroke_of(const curve_style& cs, int series) {
     render::stroke s;
     s.series = series;

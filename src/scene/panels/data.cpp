@@ -3,6 +3,7 @@
 #include "scene/data_file.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/curve_panel.hpp"
+#include "scene/panels/curve_style.hpp"
 
 #include <algorithm>
 
@@ -14,16 +15,46 @@ namespace {
 
 // Points a data panel keeps, all its curves together (16 bytes each).
 constexpr std::size_t max_panel_points = 8'000'000;
+// Columns one curve's `where` may compare.
+constexpr std::size_t max_filters = 16;
 
 key_decl data_curve_key() {
-    return curve_key(
-        {{"file", "string", "", "required",
+    std::vector<key_decl> own{{"file", "string", "", "required",
           fmt::format("a CSV file in the scene file's folder or below (or below --data-root); at most {} MiB and {} rows",
                       max_data_bytes >> 20, max_data_rows),
           "the data: a header row of column names, then rows of numbers, comma-separated"},
          {"x", "string", "", "required", "a column name of the file's header", "the column drawn along x"},
-         {"y", "string", "", "required", "a column name of the file's header", "the column drawn along y"}},
-        "the curves, each two columns of a file");
+         {"y", "string", "", "required", "a column name of the file's header", "the column drawn along y"},
+         {"where", "table of strings", "", "every row", fmt::format("1 to {} column = \"text\" pairs, columns of the header", max_filters),
+          "only the rows whose cells in these columns are exactly these texts (spaces and one pair of quotes around a cell "
+          "removed, case kept); other rows' x and y cells may hold anything"}};
+    for (auto& k : point_mark_keys()) own.push_back(std::move(k));
+    return curve_key(std::move(own), "the curves, each two columns of a file");
+}
+
+// `where = { column = "text", ... }`: the column names are the file's, so they are not keys of
+// a declared table, and each value must be text (a number's spelling in a file varies).
+std::vector<row_filter> read_where(const table_reader& t) {
+    const auto* n = t.node("where");
+    if (!n) return {};
+    const auto* tab = n->as_table();
+    if (!tab) t.fail("where", "expected a table of column = \"text\", e.g. where = { method = \"dopri5\" }");
+    if (tab->empty()) t.fail("where", "an empty table; give at least one column = \"text\"");
+    if (tab->size() > max_filters) t.fail("where", fmt::format("{} columns; at most {}", tab->size(), max_filters));
+    std::vector<row_filter> out;
+    for (const auto& [k, v] : *tab) {
+        const auto* s = v.as_string();
+        if (!s)
+            t.fail_at(v, "where", fmt::format("column '{}': expected the cells' text as a string (\"...\"); rows are kept by exact text",
+                                              sanitized(std::string(k.str()), 40)));
+        out.push_back({std::string(k.str()), s->get()});
+    }
+    return out;
+}
+
+// The node of the filter of column `column` in `where`, for an error's place.
+const toml::node& where_entry(const table_reader& t, const std::string& column) {
+    return *t.node("where")->as_table()->get(column);
 }
 
 // A column name as markup (names come from the file).
@@ -59,11 +90,15 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
         c.loc = locs[i];
         const std::string file = required_string(t, "file");
         const std::vector<std::string> cols{required_string(t, "x"), required_string(t, "y")};
+        const std::vector<row_filter> where = read_where(t);
         csv_columns data;
         try {
-            data = read_data_csv(r.file(), file, p.data_root, cols);
+            data = read_data_csv(r.file(), file, p.data_root, cols, where);
         } catch (const missing_column& e) {
+            if (e.which() >= cols.size()) t.fail_at(where_entry(t, where[e.which() - cols.size()].column), "where", e.what());
             t.fail(e.which() == 0 ? "x" : "y", e.what());
+        } catch (const no_rows_kept& e) {
+            t.fail("where", e.what());
         } catch (const usage_error& e) {
             t.fail("file", e.what());
         }
@@ -73,6 +108,9 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
         c.points.reserve(data.columns[0].size());
         for (std::size_t k = 0; k < data.columns[0].size(); ++k) c.points.push_back({data.columns[0][k], data.columns[1][k]});
         read_curve_look(t, c, int(i));
+        const point_marks marks = read_point_marks(t);
+        c.marker = marks.marker;
+        c.line = marks.line;
         xs.push_back(cols[0]);
         ys.push_back(cols[1]);
         p.curves.push_back(std::move(c));
@@ -99,6 +137,8 @@ void build(const scene&, const panel_spec& p, render::panel& out, render::figure
         render::line_layer l;
         l.s = c.stroke;
         l.legend = c.label;
+        l.marker = c.marker;
+        l.line = c.line;
         render::polyline pl;
         pl.reserve(c.points.size());
         // A log axis cannot show 0 or below: a gap there.
