@@ -96,6 +96,7 @@ add_library(kyvadlo_scene STATIC
   scene/panels/curve_style.cpp
   scene/panels/curve_panel.cpp
   scene/panels/data.cpp
+  scene/panels/legend.cpp
   scene/panels/time_series.cpp
   scene/data_file.cpp
   scene/panels/registry.cpp

@@ -45,7 +45,8 @@ enum class panel_kind {
     period_trace,         // T/T0 and approximations traced as the amplitude sweeps
     // figure panels of curves, each a [[panel.curve]]
     time_series,          // a quantity of a motion against time
-    data                  // columns of a CSV file against each other
+    data,                 // columns of a CSV file against each other
+    legend                // a key of its own, for panels that share their curves' looks
 };
 
 // An animation's frames and encoding.

@@ -5,6 +5,7 @@
 #include "scene/panels/double_pendulum.hpp"
 #include "scene/panels/energy_surface.hpp"
 #include "scene/panels/flip_map.hpp"
+#include "scene/panels/legend.hpp"
 #include "scene/panels/linearized_portrait.hpp"
 #include "scene/panels/lyapunov_convergence.hpp"
 #include "scene/panels/lyapunov_energy.hpp"
@@ -42,6 +43,7 @@ const std::vector<const panel_unit*>& panel_units() {
         &lyapunov_convergence_unit(),
         &time_series_unit(),
         &data_unit(),
+        &legend_unit(),
         &spectrum_unit(),
         &pendulum_unit(),
         &phase_point_unit(),
