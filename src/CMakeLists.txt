@@ -145,6 +145,7 @@ target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT
 add_executable(kyvadlo-full
   cli/main.cpp
   cli/cmd_accuracy.cpp
+  cli/work_precision_scene.cpp
   cli/cmd_bench.cpp
   cli/cmd_render.cpp
   cli/cmd_compare.cpp

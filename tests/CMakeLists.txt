@@ -84,6 +84,11 @@ add_test(NAME data-panel COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:k
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_data_panel.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# kyvadlo bench accuracy's work-precision diagram as a scene, rendered again by kyvadlo render.
+add_test(NAME work-precision COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_work_precision.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME shards COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_shards.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,15 +1,15 @@
-// kyvadlo bench accuracy: the work-precision report (CSV, Markdown, diagrams drawn by kyvadlo)
-// and the table of the period approximations; scipy's points join from a peer CSV.
+// kyvadlo bench accuracy: the work-precision report (CSV, Markdown, and the diagram as a scene
+// rendered like any other) and the table of the period approximations; scipy's points join
+// from a peer CSV.
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
+#include "cli/work_precision_scene.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "render/draw.hpp"
-#include "render/figure.hpp"
-#include "render/surface.hpp"
 #include "scene/animate.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/panels/panel_unit.hpp"
+#include "scene/render_scene.hpp"
 #include "scene/scene.hpp"
 #include "sim/exact_simple.hpp"
 #include "sim/sim_log.hpp"
@@ -44,6 +44,7 @@ struct accuracy_args {
     double long_periods = 1e5;
     std::vector<std::string> peers;  // CSV files of other tools' points
     std::string export_dir;          // where to write each case and its reference, for peers
+    std::string style = "thesis";    // the diagram's style: a name or a .toml file
 };
 
 // A case and its reference as JSON, for a peer script to integrate and measure alike.
@@ -103,88 +104,6 @@ const row* best(const std::vector<row>& rows, const std::string& tool, const std
     for (const auto& r : rows)
         if (r.tool == tool && r.case_name == c && r.method != "auto" && r.error <= level && (!b || r.ms < b->ms)) b = &r;
     return b;
-}
-
-void draw_diagrams(const std::vector<sim::accuracy_case>& cases, const std::vector<row>& rows, const fs::path& out) {
-    const render::style st = scene::load_style("thesis", {(data_dir() / "styles").string()});
-    render::figure fig;
-    // One panel a case, and the legend in a panel of its own after them.
-    const int cols = 3, rows_n = int((cases.size() + cols) / cols);
-    // Diverged points (rk4 past its stability limit) and angle errors beyond a turn say
-    // nothing on a log scale: they stay in the tables, not in the diagrams.
-    auto shown = [](const row& r) { return std::isfinite(r.error) && r.error > 0 && r.error < 10 && r.ms > 0; };
-    fig.width_pt = 3 * 200;
-    fig.height_pt = rows_n * 170.0;
-    std::vector<std::string> series;  // tool/method names in order of appearance, for colours
-    for (const auto& r : rows)
-        if (r.method != "auto" && std::find(series.begin(), series.end(), r.tool + " " + r.method) == series.end())
-            series.push_back(r.tool + " " + r.method);
-    // The panel in grid cell `i`, and series `s`'s stroke and marker (the same in the key).
-    auto cell = [&](std::size_t i) {
-        render::panel p;
-        p.left = double(i % cols) / cols;
-        p.top = double(i / cols) / rows_n;
-        p.width = 1.0 / cols;
-        p.height = 1.0 / rows_n;
-        return p;
-    };
-    // Twelve colours, so that up to twelve series (eight methods of kyvadlo's, three of scipy's)
-    // differ in colour as well as in dash and marker (the style's palette has six).
-    static const render::color colours[] = {
-        {0.0, 0.0, 0.0, 1},   {0.0, 0.27, 0.68, 1}, {0.75, 0.1, 0.1, 1},  {0.0, 0.5, 0.2, 1},
-        {0.55, 0.3, 0.0, 1},  {0.45, 0.1, 0.55, 1}, {0.0, 0.55, 0.6, 1},  {0.9, 0.5, 0.0, 1},
-        {0.8, 0.2, 0.6, 1},   {0.45, 0.5, 0.0, 1},  {0.45, 0.45, 0.45, 1}, {0.3, 0.65, 0.95, 1}};
-    auto series_layer = [](std::size_t s) {
-        render::line_layer l;
-        l.s.series = int(s);
-        l.s.c = colours[s % std::size(colours)];
-        l.marker = render::marker_kind(1 + s % 4);
-        l.marker_size_pt = 3.5;
-        return l;
-    };
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        render::panel p = cell(i);
-        p.title = cases[i].name;
-        double emin = 1e300, emax = 0, tmin = 1e300, tmax = 0;
-        for (const auto& r : rows)
-            if (r.case_name == cases[i].name && shown(r)) {
-                emin = std::min(emin, r.error);
-                emax = std::max(emax, r.error);
-                tmin = std::min(tmin, r.ms);
-                tmax = std::max(tmax, r.ms);
-            }
-        if (emax == 0) continue;
-        const double e0 = std::pow(10.0, std::floor(std::log10(std::max(emin, 1e-17)))), e1 = std::pow(10.0, std::ceil(std::log10(std::max(emax, 10 * e0))));
-        const double t0 = std::pow(10.0, std::floor(std::log10(tmin))), t1 = std::pow(10.0, std::ceil(std::log10(std::max(tmax, 10 * t0))));
-        p.x = {e0, e1, render::axis_scale::log, render::tick_kind::automatic, cases[i].energy ? "relative energy error" : "largest angle error [rad]"};
-        p.y = {t0, t1, render::axis_scale::log, render::tick_kind::automatic, "time [ms]"};
-        for (std::size_t s = 0; s < series.size(); ++s) {
-            render::line_layer l = series_layer(s);
-            render::polyline pts;
-            for (const auto& r : rows)
-                if (r.case_name == cases[i].name && r.tool + " " + r.method == series[s] && shown(r))
-                    pts.push_back({std::max(r.error, e0), r.ms});
-            if (pts.empty()) continue;
-            std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a.x < b.x; });
-            l.lines.push_back(std::move(pts));
-            p.layers.emplace_back(std::move(l));
-        }
-        fig.panels.push_back(std::move(p));
-    }
-    render::panel key = cell(cases.size());
-    key.frame = false;
-    key.legend = render::panel::legend_pos::top_left;
-    for (std::size_t s = 0; s < series.size(); ++s) {
-        render::line_layer l = series_layer(s);
-        l.legend = series[s];
-        key.layers.emplace_back(std::move(l));
-    }
-    fig.panels.push_back(std::move(key));
-    for (const auto fmt_kind : {render::format::svg, render::format::png}) {
-        const std::string bytes = render::render_to_bytes(fmt_kind, {fig.width_pt, fig.height_pt, 150, "kyvadlo work-precision"},
-                                                          [&](cairo_t* cr) { render::draw_figure(cr, fig, st); });
-        write_file_atomic((out / (fmt_kind == render::format::svg ? "work-precision.svg" : "work-precision.png")).string(), bytes);
-    }
 }
 
 std::string period_table() {
@@ -253,8 +172,29 @@ std::string closed_form_table() {
     return md;
 }
 
+// The diagram: its scene and data written beside the report, then rendered as `kyvadlo
+// render` renders it (the same parse and drawing), so that it can be restyled and rendered again.
+void draw_diagram(const std::vector<sim::accuracy_case>& cases, const std::vector<row>& rows, const std::string& style,
+                  const render::style& st, const fs::path& out) {
+    std::vector<wp_case> panels;
+    for (const auto& c : cases) panels.push_back({c.name, c.energy ? "relative energy error" : "largest angle error [rad]"});
+    std::vector<wp_point> points;
+    for (const auto& r : rows) points.push_back({r.tool, r.case_name, r.method, r.error, r.ms});
+    const fs::path file = write_work_precision_scene(panels, points, style, st, out);
+    scene::parse_options po;
+    po.style_dirs = {(data_dir() / "styles").string()};
+    const scene::scene sc = scene::parse_scene_file(file.string(), po);
+    scene::render_request req;
+    req.out_dir = out.string();
+    (void)scene::render_scene(sc, req);
+}
+
 void run_accuracy(const accuracy_args& a) {
     const fs::path out(a.out);
+    // The style is checked before the minutes of measuring; the scene names it, as a path
+    // from anywhere when it is a file.
+    const std::string style = a.style.ends_with(".toml") ? fs::absolute(a.style).string() : a.style;
+    const render::style st = scene::load_style(style, {(data_dir() / "styles").string()});
     fs::create_directories(out);
     const auto cases = sim::accuracy_cases(a.long_periods);
     if (!a.export_dir.empty()) {
@@ -309,10 +249,12 @@ void run_accuracy(const accuracy_args& a) {
     write_file_atomic((out / "accuracy.csv").string(), csv);
     write_file_atomic((out / "accuracy.md").string(), summary + "\n" + full + "\n### Period approximations: largest relative error of T over the amplitude range\n\n" + periods +
                                                           "\n### The closed form's samples, two ways\n\n" + closed);
-    draw_diagrams(cases, rows, out);
+    draw_diagram(cases, rows, style, st, out);
     fmt::print("{}\nPeriod approximations: largest |T_approx / T - 1| over each amplitude range, and the cost of one evaluation\n\n{}\n", summary, periods);
     fmt::print("The closed form's samples (1000 over 10 periods), through the nome series and by the addition theorems\n\n{}\n", closed);
-    fmt::print("Written: {0}/accuracy.csv, {0}/accuracy.md, {0}/work-precision.svg, {0}/work-precision.png\n", out.string());
+    fmt::print("Written: {0}/accuracy.csv, {0}/accuracy.md, {0}/work-precision.csv, {0}/work-precision.toml, {0}/work-precision.svg, "
+               "{0}/work-precision.png\n",
+               out.string());
 }
 
 // What each scene computes: the methods and tolerances its trajectories used, their largest
@@ -404,12 +346,15 @@ void add_accuracy_bench(CLI::App& bench) {
 
     auto a = std::make_shared<accuracy_args>();
     auto* sub = bench.add_subcommand("accuracy", "Work-precision report: every method over a ladder of tolerances on the hard cases "
-                                                 "(CSV, Markdown, diagrams), and the period approximations' errors");
+                                                 "(CSV, Markdown, and the work-precision diagram as a scene: its data, work-precision.toml, SVG and PNG), "
+                                                 "and the period approximations' errors");
     sub->add_option("-o,--output", a->out, "Output folder")->capture_default_str();
     sub->add_option("--samples", a->samples, "Samples per trajectory")->check(CLI::Range(3, 1'000'000))->capture_default_str();
     sub->add_option("--repeat", a->repeat, "Timed runs per point (the median is kept)")->check(CLI::Range(1, 100))->capture_default_str();
     sub->add_option("--long-periods", a->long_periods, "Periods of the long energy run")->check(in_range(10, 1e7))->capture_default_str();
     sub->add_option("--peer", a->peers, "CSV of another tool's points (tool,case,method,param,error,ms,rhs_evals), e.g. from bench/scipy_accuracy.py");
+    sub->add_option("--style", a->style, "The diagram's style: a name from the styles folder or a .toml file (written into work-precision.toml)")
+        ->capture_default_str();
     sub->add_option("--export", a->export_dir, "Only write each case and its reference (JSON) into this folder, for bench/scipy_accuracy.py");
     sub->callback([a] { run_accuracy(*a); });
 }

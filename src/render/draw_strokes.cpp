@@ -43,9 +43,7 @@ std::size_t dash_index(int series, const style& st) {
 void apply_stroke(cairo_t* cr, const stroke& s, const style& st) {
     set_color(cr, stroke_color(s, st));
     cairo_set_line_width(cr, s.width_pt.value_or(st.line_width_pt));
-    const std::vector<double> dash =
-        s.dash_pt ? *s.dash_pt
-                  : (st.dashes.empty() ? std::vector<double>{} : st.dashes[dash_index(s.series, st)]);
+    const std::vector<double> dash = s.dash_pt ? *s.dash_pt : series_dash(st, s.series);
     cairo_set_dash(cr, dash.data(), int(dash.size()), 0);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_line_cap(cr, dash.empty() ? CAIRO_LINE_CAP_ROUND : CAIRO_LINE_CAP_BUTT);
@@ -167,5 +165,9 @@ void marker_path(cairo_t* cr, marker_kind m, point c, double size) {
 }
 
 }  // namespace detail
+
+std::vector<double> series_dash(const style& st, int series) {
+    return st.dashes.empty() ? std::vector<double>{} : st.dashes[detail::dash_index(series, st)];
+}
 
 }  // namespace kyvadlo::render

@@ -47,6 +47,9 @@ struct style {
     double panel_gap_pt = 14.0;             // space between panels, pt
 };
 
+// The dash pattern (pt; {} solid) of a curve of series index `series` that sets none itself.
+std::vector<double> series_dash(const style& st, int series);
+
 // The decimal separator that style `st` writes: its own, '.' where none is resolved.
 inline char decimal_of(const style& st) { return st.decimal ? st.decimal : '.'; }
 
