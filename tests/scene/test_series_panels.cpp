@@ -176,3 +176,60 @@ y = "energy"
     CHECK(fig.panels[0].x.label == "t");
     CHECK(fig.panels[0].y.label == "energy");
 }
+
+TEST_CASE("data: where keeps a tidy file's rows by exact text; markers and a legend panel reach the figure") {
+    scene::parse_options o;
+    o.lang = "en";
+    o.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
+    // scenes/examples/data/work-precision-simple.csv: 32 rows of two cases and three methods.
+    const auto sc = scene::parse_scene_text(R"([[panel]]
+kind = "data"
+position = [0, 0, 0.7, 1]
+[[panel.curve]]
+file = "data/work-precision-simple.csv"
+where = { case = "simple 90 deg", method = "dop853" }
+x = "error"
+y = "rhs_evals"
+marker = "square"
+line = false
+[[panel]]
+kind = "legend"
+position = [0.7, 0, 0.3, 1]
+[[panel.entry]]
+label = "dop853"
+marker = "square"
+line = false
+)", std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/data-test.toml", o);
+    const auto& pts = sc.panels.at(0).curves.at(0).points;
+    // The file's five dop853 rows of that case, in its order (tol 1e-4 ... 1e-12).
+    REQUIRE(pts.size() == 5);
+    const double error[] = {2.056e-03, 8.593e-06, 7.257e-08, 9.130e-11, 1.632e-12}, evals[] = {989, 1977, 3218, 5203, 7993};
+    for (std::size_t i = 0; i < 5; ++i) {
+        CHECK(pts[i].x == error[i]);
+        CHECK(pts[i].y == evals[i]);
+    }
+    const auto fig = scene::build_figure(sc);
+    const auto& l = std::get<render::line_layer>(fig.panels.at(0).layers.at(0));
+    CHECK(l.marker == render::marker_kind::square);
+    CHECK(!l.line);
+    const auto& key = fig.panels.at(1);
+    CHECK(!key.frame);
+    CHECK(key.legend == render::panel::legend_pos::top_left);
+    REQUIRE(key.layers.size() == 1);
+    const auto& entry = std::get<render::line_layer>(key.layers[0]);
+    CHECK(entry.legend == "dop853");
+    CHECK(entry.marker == render::marker_kind::square);
+    CHECK(!entry.line);
+    CHECK(entry.lines.empty());
+    // A case spelled otherwise keeps no row: exact text, case kept.
+    CHECK_THROWS_WITH_AS(scene::parse_scene_text(R"([[panel]]
+kind = "data"
+[[panel.curve]]
+file = "data/work-precision-simple.csv"
+where = { case = "Simple 90 deg" }
+x = "error"
+y = "rhs_evals"
+)", std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/data-test.toml", o),
+                         doctest::Contains("data-test.toml:5:9: [[panel]] 1.curve: where: data/work-precision-simple.csv: no row has case = \"Simple 90 deg\""),
+                         usage_error);
+}

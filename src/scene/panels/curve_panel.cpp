@@ -37,6 +37,15 @@ void read_curve_look(const table_reader& t, curve_spec& c, int series) {
     c.stroke = stroke_of(cs, series);
 }
 
+render::line_layer layer_of(const curve_spec& c) {
+    render::line_layer l;
+    l.s = c.stroke;
+    l.legend = c.label;
+    l.marker = c.marker;
+    l.line = c.line;
+    return l;
+}
+
 bool axis_has_range(const table_reader& r, const char* key) {
     const auto* n = r.node(key);
     return n && n->is_table() && n->as_table()->contains("range");

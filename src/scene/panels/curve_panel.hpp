@@ -23,6 +23,8 @@ std::vector<table_reader> curve_tables(const table_reader& r, const key_decl& de
 // The curve's label, colour, dash and width (read_curve_style); `series` picks the style's
 // palette colour and dash pattern for what the table leaves out.
 void read_curve_look(const table_reader& t, curve_spec& c, int series);
+// A line layer of the curve's look (stroke, legend entry, markers), without points yet.
+render::line_layer layer_of(const curve_spec& c);
 // Whether axis `key` gives its own range (else it is fitted to the curves).
 bool axis_has_range(const table_reader& r, const char* key);
 // Sets out's x (with p.x_auto) and y (with p.y_auto) ranges to the finite points of its line

@@ -134,11 +134,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
 void build(const scene&, const panel_spec& p, render::panel& out, render::figure&) {
     const bool log_x = p.x.scale == render::axis_scale::log, log_y = p.y.scale == render::axis_scale::log;
     for (const auto& c : p.curves) {
-        render::line_layer l;
-        l.s = c.stroke;
-        l.legend = c.label;
-        l.marker = c.marker;
-        l.line = c.line;
+        render::line_layer l = layer_of(c);
         render::polyline pl;
         pl.reserve(c.points.size());
         // A log axis cannot show 0 or below: a gap there.

@@ -42,14 +42,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
 void build(const scene&, const panel_spec& p, render::panel& out, render::figure&) {
     out.frame = false;
     out.legend = render::panel::legend_pos::top_left;
-    for (const auto& c : p.curves) {
-        render::line_layer l;
-        l.s = c.stroke;
-        l.legend = c.label;
-        l.marker = c.marker;
-        l.line = c.line;
-        out.layers.emplace_back(std::move(l));
-    }
+    for (const auto& c : p.curves) out.layers.emplace_back(layer_of(c));
 }
 
 }  // namespace
