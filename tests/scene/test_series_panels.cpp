@@ -17,6 +17,8 @@ using namespace kyvadlo;
 namespace {
 
 scene::scene parse(const std::string& text) { return test::parse_english(text, "series.toml"); }
+// Parsed as if it lay in scenes/examples/, beside its data files.
+const std::string beside_data = std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/data-test.toml";
 
 const render::polyline& curve(const render::figure& f, std::size_t k) {
     return std::get<render::line_layer>(f.panels.at(0).layers.at(k)).lines.at(0);
@@ -149,18 +151,15 @@ start = ["90deg", 0, "90deg", 0]
 }
 
 TEST_CASE("data: a CSV of kyvadlo simulate read into points, a log axis fitted to whole decades") {
-    scene::parse_options o;
-    o.lang = "en";
-    o.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
     // Parsed as if it lay in scenes/examples/, beside data/simple-120deg.csv (561 rows, t in [0, 2.8] s).
-    const auto sc = scene::parse_scene_text(R"([[panel]]
+    const auto sc = test::parse_english(R"([[panel]]
 kind = "data"
 y = { scale = "log" }
 [[panel.curve]]
 file = "data/simple-120deg.csv"
 x = "t"
 y = "energy"
-)", std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/data-test.toml", o);
+)", beside_data);
     REQUIRE(sc.panels.at(0).curves.size() == 1);
     const auto& pts = sc.panels[0].curves[0].points;
     REQUIRE(pts.size() == 561);
@@ -178,11 +177,8 @@ y = "energy"
 }
 
 TEST_CASE("data: where keeps a tidy file's rows by exact text; markers and a legend panel reach the figure") {
-    scene::parse_options o;
-    o.lang = "en";
-    o.style_dirs = {std::string(KYVADLO_SOURCE_DIR) + "/styles"};
     // scenes/examples/data/work-precision-simple.csv: 32 rows of two cases and three methods.
-    const auto sc = scene::parse_scene_text(R"([[panel]]
+    const auto sc = test::parse_english(R"([[panel]]
 kind = "data"
 position = [0, 0, 0.7, 1]
 [[panel.curve]]
@@ -199,7 +195,7 @@ position = [0.7, 0, 0.3, 1]
 label = "dop853"
 marker = "square"
 line = false
-)", std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/data-test.toml", o);
+)", beside_data);
     const auto& pts = sc.panels.at(0).curves.at(0).points;
     // The file's five dop853 rows of that case, in its order (tol 1e-4 ... 1e-12).
     REQUIRE(pts.size() == 5);
@@ -222,14 +218,14 @@ line = false
     CHECK(!entry.line);
     CHECK(entry.lines.empty());
     // A case spelled otherwise keeps no row: exact text, case kept.
-    CHECK_THROWS_WITH_AS(scene::parse_scene_text(R"([[panel]]
+    CHECK_THROWS_WITH_AS(test::parse_english(R"([[panel]]
 kind = "data"
 [[panel.curve]]
 file = "data/work-precision-simple.csv"
 where = { case = "Simple 90 deg" }
 x = "error"
 y = "rhs_evals"
-)", std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/data-test.toml", o),
+)", beside_data),
                          doctest::Contains("data-test.toml:5:9: [[panel]] 1.curve: where: data/work-precision-simple.csv: no row has case = \"Simple 90 deg\""),
                          usage_error);
 }
