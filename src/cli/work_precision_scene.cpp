@@ -79,14 +79,18 @@ fs::path write_work_precision_scene(const std::vector<wp_case>& cases, const std
             all.push_back(s);
     }
     const int rows = int((cases.size() + columns) / columns);  // the legend takes the cell after the cases
+    // A case's cell is 200 x 170 pt for 10 pt text; a style of larger text gets a larger page,
+    // so that its ticks and labels keep their room.
+    const double grow = std::max(1.0, st.font_size_pt / 10);
+    const double marker_size = std::round(3.5 * grow * 10) / 10;  // pt
     std::string csv = "tool,case,method,error,ms\n";
     std::string toml = fmt::format(
         "# The work-precision diagram of kyvadlo bench accuracy: one panel a case, one curve a tool's method, from\n"
         "# work-precision.csv beside this file. Render it again, restyled or edited, with\n"
         "#   kyvadlo render work-precision.toml [--style NAME]\n"
-        "[scene]\nname = \"work-precision\"\ntitle = \"kyvadlo work-precision\"\nstyle = \"{}\"\nsize = [600, {}]\ndpi = 150\n"
+        "[scene]\nname = \"work-precision\"\ntitle = \"kyvadlo work-precision\"\nstyle = \"{}\"\nsize = [{:g}, {:g}]\ndpi = 150\n"
         "formats = [\"svg\", \"png\"]\n",
-        toml_escaped(style), rows * 170);
+        toml_escaped(style), std::round(columns * 200 * grow), std::round(rows * 170 * grow));
     for (const auto& c : cases) {
         const std::string name = as_cell(c.name);
         double emin = 1e300, emax = 0;
@@ -105,9 +109,9 @@ fs::path write_work_precision_scene(const std::vector<wp_case>& cases, const std
             for (const auto& [e, ms] : pts) csv += fmt::format("{},{},{},{:.17g},{:.17g}\n", all[s].tool, name, all[s].method, e, ms);
             curves += fmt::format(
                 "\n[[panel.curve]]\nfile = \"work-precision.csv\"\nwhere = {{ case = \"{}\", tool = \"{}\", method = \"{}\" }}\n"
-                "x = \"error\"\ny = \"ms\"\ncolor = \"{}\"\ndash = {}\nmarker = \"{}\"\n",
+                "x = \"error\"\ny = \"ms\"\ncolor = \"{}\"\ndash = {}\nmarker = \"{}\"\nmarker_size = {:g}\n",
                 toml_escaped(name), toml_escaped(all[s].tool), toml_escaped(all[s].method), colours[s % std::size(colours)], dash_of(st, s),
-                markers[s % std::size(markers)]);
+                markers[s % std::size(markers)], marker_size);
         }
         toml += fmt::format("\n[[panel]]\nkind = \"data\"\nposition = {}\ntitle = \"{}\"\nx = {{ scale = \"log\", label = \"{}\" }}\n"
                             "y = {{ scale = \"log\", label = \"time [ms]\" }}\n{}",
@@ -115,9 +119,9 @@ fs::path write_work_precision_scene(const std::vector<wp_case>& cases, const std
     }
     toml += fmt::format("\n[[panel]]\nkind = \"legend\"\nposition = {}\n", cell_position(cases.size(), rows));
     for (std::size_t s = 0; s < all.size(); ++s)
-        toml += fmt::format("\n[[panel.entry]]\nlabel = \"{}\"\ncolor = \"{}\"\ndash = {}\nmarker = \"{}\"\n",
+        toml += fmt::format("\n[[panel.entry]]\nlabel = \"{}\"\ncolor = \"{}\"\ndash = {}\nmarker = \"{}\"\nmarker_size = {:g}\n",
                             toml_escaped(markup_escaped(all[s].tool + " " + all[s].method)), colours[s % std::size(colours)], dash_of(st, s),
-                            markers[s % std::size(markers)]);
+                            markers[s % std::size(markers)], marker_size);
     write_file_atomic((out / "work-precision.csv").string(), csv);
     const fs::path scene = out / "work-precision.toml";
     write_file_atomic(scene.string(), toml);

@@ -26,8 +26,9 @@ struct wp_case {
 // and times > 0; errors below the panel's first decade, at most 1e-17, drawn on it) and
 // work-precision.toml into `out`: one data panel a case, one curve a tool's method (the
 // "auto" points left out), each series in one colour, dash and marker in every panel, and a
-// legend panel with all series. `style` is the style the scene names and `st` that style,
-// whose dash cycle gives the series' dashes. Returns the scene file's path.
+// legend panel with all series, on a page that grows with the style's text. `style` is the
+// style the scene names and `st` that style, whose dash cycle gives the series' dashes.
+// Returns the scene file's path.
 std::filesystem::path write_work_precision_scene(const std::vector<wp_case>& cases, const std::vector<wp_point>& points,
                                                  const std::string& style, const render::style& st, const std::filesystem::path& out);
 

@@ -94,6 +94,7 @@ struct curve_spec {
     // data: the (x, y) rows of the file (those its `where` keeps), in its order, and their look
     std::vector<render::point> points;
     render::marker_kind marker = render::marker_kind::none;  // a marker on every point
+    double marker_size_pt = 4;                               // across
     bool line = true;                                        // false: the markers only
 };
 

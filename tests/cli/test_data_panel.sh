@@ -100,6 +100,13 @@ tidy plain '{ method = "dopri5", case = "a b" }'
 if "$k" render "$s/plain.toml" --style test --format png -o "$tmp/where" --quiet; then
     cmp -s "$tmp/where/kept.png" "$tmp/where/plain.png" && bad "marker: the markers draw nothing" || ok
 else bad "where: the plain curve is refused"; fi
+# marker_size sizes them.
+tidy big '{ method = "dopri5", case = "a b" }' 'marker = "circle"\nmarker_size = "8pt"\n'
+if "$k" render "$s/big.toml" --style test --format png -o "$tmp/where" --quiet; then
+    cmp -s "$tmp/where/kept.png" "$tmp/where/big.png" && bad "marker_size: the size changes nothing" || ok
+else bad "marker_size: refused"; fi
+tidy sizeonly '{ method = "dopri5", case = "a b" }' 'marker_size = 8\n'
+refused sizeonly marker_size "sizes no marker"
 # A kept row's cell that is no number stays an error with the data file's line.
 tidy rk4 '{ method = "rk4" }'
 refused rk4 file "tidy.csv:3: column 'y': 'oops' is not a finite number"

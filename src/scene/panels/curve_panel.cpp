@@ -42,6 +42,7 @@ render::line_layer layer_of(const curve_spec& c) {
     l.s = c.stroke;
     l.legend = c.label;
     l.marker = c.marker;
+    l.marker_size_pt = c.marker_size_pt;
     l.line = c.line;
     return l;
 }

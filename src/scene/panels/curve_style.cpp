@@ -116,7 +116,8 @@ const std::vector<std::pair<std::string, render::marker_kind>>& marker_names() {
 std::vector<key_decl> point_mark_keys() {
     return {
         {"marker", "string", "", "\"none\"", names_of(marker_names()),
-         "a filled marker of the curve's colour on every point (4 pt across), in the legend too"},
+         "a filled marker of the curve's colour on every point, in the legend too"},
+        {"marker_size", "number", "pt", "4 pt", "0.5 to 50 pt; needs a marker", "the markers' size across"},
         {"line", "boolean", "", "true", "false needs a marker", "join the points by the curve's line; false: the markers alone"},
     };
 }
@@ -128,6 +129,10 @@ point_marks read_point_marks(const table_reader& r) {
     const std::string name = r.choice("marker", "none", allowed);
     for (const auto& [n, v] : marker_names())
         if (n == name) m.marker = v;
+    if (r.has("marker_size")) {
+        if (m.marker == render::marker_kind::none) r.fail("marker_size", "sizes no marker; give marker = \"circle\" (or square, triangle, diamond) too");
+        m.size_pt = r.quantity("marker_size", quantity::page_length, 4, 0.5, 50);
+    }
     m.line = r.boolean("line", true);
     if (!m.line && m.marker == render::marker_kind::none)
         r.fail("line", "false without a marker would draw nothing; give marker = \"circle\" (or square, triangle, diamond) too");

@@ -37,15 +37,16 @@ std::optional<render::color> read_color(const table_reader& r, std::string_view 
 // Reads those four keys of `r`; `label` checked as markup.
 curve_style read_curve_style(const table_reader& r);
 // A curve of measured points may mark each point: `marker` (none, circle, square, triangle,
-// diamond) and `line` (false: the markers alone). Declared here once; only the kinds whose
+// diamond), `marker_size` and `line` (false: the markers alone). Declared here once; only the kinds whose
 // curves are points (data) take them: a computed curve's points are a few a pixel, where
 // markers would merge into a thick smear.
 struct point_marks {
     render::marker_kind marker = render::marker_kind::none;
+    double size_pt = 4;  // across
     bool line = true;
 };
 std::vector<key_decl> point_mark_keys();
-// Reads those two keys of `r`; `line = false` without a marker is an error (nothing would show).
+// Reads those keys of `r`; `line = false` without a marker is an error (nothing would show).
 point_marks read_point_marks(const table_reader& r);
 
 // The stroke of a curve of series index `series`: what `cs` sets, the rest from the style's

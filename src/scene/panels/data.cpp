@@ -110,6 +110,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
         read_curve_look(t, c, int(i));
         const point_marks marks = read_point_marks(t);
         c.marker = marks.marker;
+        c.marker_size_pt = marks.size_pt;
         c.line = marks.line;
         xs.push_back(cols[0]);
         ys.push_back(cols[1]);

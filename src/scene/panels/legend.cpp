@@ -33,6 +33,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
         if (c.label.empty()) t.fail("label", "must not be empty");
         const point_marks marks = read_point_marks(t);
         c.marker = marks.marker;
+        c.marker_size_pt = marks.size_pt;
         c.line = marks.line;
         p.curves.push_back(std::move(c));
     }
