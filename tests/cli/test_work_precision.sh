@@ -52,6 +52,11 @@ if "$k" bench accuracy "${small[@]}" --style test -o "$tmp/styled" >"$tmp/log" 2
 else
     bad "bench accuracy --style test failed: $(tail -3 "$tmp/log")"
 fi
+# The page is 200 x 170 pt a case for 10 pt text, and grows with a style's text (slides: 20 pt).
+grep -q '^size = \[600, 680\]' "$a/work-precision.toml" && ok || bad "the thesis page is not 600 x 680 pt"
+if "$k" bench accuracy "${small[@]}" --style slides -o "$tmp/slides" >"$tmp/log" 2>&1; then
+    grep -q '^size = \[1200, 1360\]' "$tmp/slides/work-precision.toml" && ok || bad "the slides page did not grow: $(grep '^size' "$tmp/slides/work-precision.toml")"
+else bad "bench accuracy --style slides failed"; fi
 # A bad style is refused at once: exit 2, nothing written.
 rc=0
 "$k" bench accuracy "${small[@]}" --style no-such-style -o "$tmp/nostyle" >"$tmp/log" 2>&1 || rc=$?
