@@ -97,6 +97,7 @@ add_library(kyvadlo_scene STATIC
   scene/panels/curve_style.cpp
   scene/panels/curve_panel.cpp
   scene/panels/data.cpp
+  scene/panels/legend.cpp
   scene/panels/time_series.cpp
   scene/data_file.cpp
   scene/panels/registry.cpp
@@ -145,6 +146,7 @@ target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT
 add_executable(kyvadlo-full
   cli/main.cpp
   cli/cmd_accuracy.cpp
+  cli/work_precision_scene.cpp
   cli/cmd_bench.cpp
   cli/cmd_render.cpp
   cli/cmd_compare.cpp

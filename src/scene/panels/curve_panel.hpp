@@ -25,8 +25,11 @@ struct curve_spec {
     sim::method how = sim::method::automatic;
     double tol = 1e-10;                 // adaptive methods' tolerance (and the default fixed step's)
     double step = 0;                    // fixed step of rk4 and symplectic, s; 0: from tol
-    // data: the (x, y) rows of the file, in its order
+    // data: the (x, y) rows of the file (those its `where` keeps), in its order, and their look
     std::vector<render::point> points;
+    render::marker_kind marker = render::marker_kind::none;  // a marker on every point
+    double marker_size_pt = 4;                               // across
+    bool line = true;                                        // false: the markers only
 };
 
 // A time-series or data panel's own keys: its curves, and which axes fit their range to them.
@@ -46,6 +49,8 @@ std::vector<table_reader> curve_tables(const table_reader& r, const key_decl& de
 // The curve's label, colour, dash and width (read_curve_style); `series` picks the style's
 // palette colour and dash pattern for what the table leaves out.
 void read_curve_look(const table_reader& t, curve_spec& c, int series);
+// A line layer of the curve's look (stroke, legend entry, markers), without points yet.
+render::line_layer layer_of(const curve_spec& c);
 // Whether axis `key` gives its own range (else it is fitted to the curves).
 bool axis_has_range(const table_reader& r, const char* key);
 // Sets out's x (with fit_x) and y (with fit_y) ranges to the finite points of its line
