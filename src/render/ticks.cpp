@@ -65,10 +65,12 @@ std::vector<tick> degree_ticks(double lo, double hi, int target) {
     return t;
 }
 
-std::vector<tick> log_ticks(double lo, double hi) {
+std::vector<tick> log_ticks(double lo, double hi, int target) {
     std::vector<tick> t;
     const int e0 = int(std::floor(std::log10(lo) + 1e-9)), e1 = int(std::ceil(std::log10(hi) - 1e-9));
-    const int every = std::max(1, (e1 - e0 + 7) / 8);  // at most ~8 labelled decades
+    // About `target` labelled decades (at most 8), so that a narrow panel's labels do not meet.
+    const int per = std::clamp(target, 1, 8);
+    const int every = std::max(1, (e1 - e0 + per - 1) / per);
     for (int e = e0; e <= e1; ++e) {
         const double base = std::pow(10.0, e);
         if (base >= lo * (1 - 1e-9) && base <= hi * (1 + 1e-9)) {
@@ -120,7 +122,7 @@ std::string pi_label(long num, long den) {
 
 std::vector<tick> make_ticks(const axis& a, int target, char decimal) {
     const double lo = std::fmin(a.min, a.max), hi = std::fmax(a.min, a.max);
-    if (a.scale == axis_scale::log) return log_ticks(lo, hi);
+    if (a.scale == axis_scale::log) return log_ticks(lo, hi, target);
     switch (a.ticks) {
     case tick_kind::pi: return pi_ticks(lo, hi, target);
     case tick_kind::degrees: return degree_ticks(lo, hi, target);
