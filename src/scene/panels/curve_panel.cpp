@@ -37,6 +37,13 @@ void read_curve_look(const table_reader& t, curve_spec& c, int series) {
     c.stroke = stroke_of(cs, series);
 }
 
+void read_curve_marks(const table_reader& t, curve_spec& c) {
+    const point_marks marks = read_point_marks(t);
+    c.marker = marks.marker;
+    c.marker_size_pt = marks.size_pt;
+    c.line = marks.line;
+}
+
 render::line_layer layer_of(const curve_spec& c) {
     render::line_layer l;
     l.s = c.stroke;

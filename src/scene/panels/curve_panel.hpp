@@ -49,6 +49,8 @@ std::vector<table_reader> curve_tables(const table_reader& r, const key_decl& de
 // The curve's label, colour, dash and width (read_curve_style); `series` picks the style's
 // palette colour and dash pattern for what the table leaves out.
 void read_curve_look(const table_reader& t, curve_spec& c, int series);
+// The curve's markers and whether its line is drawn (read_point_marks; data and legend entries).
+void read_curve_marks(const table_reader& t, curve_spec& c);
 // A line layer of the curve's look (stroke, legend entry, markers), without points yet.
 render::line_layer layer_of(const curve_spec& c);
 // Whether axis `key` gives its own range (else it is fitted to the curves).

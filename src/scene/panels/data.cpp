@@ -109,10 +109,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
         c.points.reserve(data.columns[0].size());
         for (std::size_t k = 0; k < data.columns[0].size(); ++k) c.points.push_back({data.columns[0][k], data.columns[1][k]});
         read_curve_look(t, c, int(i));
-        const point_marks marks = read_point_marks(t);
-        c.marker = marks.marker;
-        c.marker_size_pt = marks.size_pt;
-        c.line = marks.line;
+        read_curve_marks(t, c);
         xs.push_back(cols[0]);
         ys.push_back(cols[1]);
         own.curves.push_back(std::move(c));

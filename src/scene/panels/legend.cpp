@@ -36,10 +36,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
         c.loc = location_of(r.file(), e);
         read_curve_look(t, c, int(own.entries.size()));
         if (c.label.empty()) t.fail("label", "must not be empty");
-        const point_marks marks = read_point_marks(t);
-        c.marker = marks.marker;
-        c.marker_size_pt = marks.size_pt;
-        c.line = marks.line;
+        read_curve_marks(t, c);
         own.entries.push_back(std::move(c));
     }
 }

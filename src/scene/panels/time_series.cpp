@@ -206,9 +206,7 @@ computed_curve compute(const scene& sc, const panel_spec& p, const curve_spec& c
 void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
     const auto& own = p.options<curve_panel_options>();
     for (const auto& c : own.curves) {
-        render::line_layer l;
-        l.s = c.stroke;
-        l.legend = c.label;
+        render::line_layer l = layer_of(c);
         l.lines.push_back(compute(sc, p, c, false).line);
         out.layers.emplace_back(std::move(l));
     }
