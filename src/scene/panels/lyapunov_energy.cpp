@@ -4,6 +4,7 @@
 #include "scene/panels/common.hpp"
 #include "scene/panels/curve_panel.hpp"
 #include "sim/lyapunov.hpp"
+#include "sim/models.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +38,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     const auto& own = p.options<lyapunov_energy_options>();
     // Starts from phi = gamma = 0 with phi' = gamma' = w: E = V(0, 0) + w^2 C.
     const sim::model& m = sc.model;
-    const double v00 = -(m.m1 + m.m2) * m.g * m.l1 - m.m2 * m.g * m.l2;
+    const double v00 = sim::energy(m, {0, 0, 0, 0});
     const double c = 0.5 * (m.m1 + m.m2) * m.l1 * m.l1 + 0.5 * m.m2 * m.l2 * m.l2 + m.m2 * m.l1 * m.l2;
     render::line_layer l;
     l.marker = render::marker_kind::circle;

@@ -2,6 +2,7 @@
 
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
+#include "sim/models.hpp"
 #include "sim/poincare.hpp"
 
 #include <cmath>
@@ -27,7 +28,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     own.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
     if (!r.has("energy")) r.fail("energy", "a Poincare section needs the energy (J)");
     // Below V(0, 0) no motion exists; at it the pendulum hangs at rest and never crosses.
-    const double least = -(m.m1 + m.m2) * m.g * m.l1 - m.m2 * m.g * m.l2;
+    const double least = sim::energy(m, {0, 0, 0, 0});  // V(0, 0)
     if (!(own.energy > least))
         r.fail("energy", fmt::format("{:g} J is at or below the least energy V(0, 0) = -(m1 + m2) g l1 - m2 g l2 = {:.4g} J of this model, "
                                      "where the pendulum hangs at rest (V = 0 at the pivot's height); give more",
