@@ -24,6 +24,7 @@ add_library(kyvadlo_sim STATIC
   sim/integrate.cpp
   sim/methods.cpp
   sim/simulate.cpp
+  sim/input_rounding.cpp
   sim/crossings.cpp
   sim/normal_modes.cpp
   sim/eigen2.cpp

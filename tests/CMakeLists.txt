@@ -12,6 +12,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_linear.cpp
   sim/test_simple_exact.cpp
   sim/test_exact_multiprecision.cpp
+  sim/test_closed_form_hard.cpp
   sim/test_exact_series.cpp
   sim/test_spectrum.cpp
   sim/test_period.cpp
@@ -27,6 +28,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_atomic_file.cpp
   sim/test_motion_states.cpp)
 target_link_libraries(kyvadlo_sim_tests PRIVATE kyvadlo_sim doctest::doctest kyvadlo_options)
+target_compile_definitions(kyvadlo_sim_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 include(doctest)
 doctest_discover_tests(kyvadlo_sim_tests)

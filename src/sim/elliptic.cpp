@@ -54,6 +54,7 @@ jacobi_elliptic::jacobi_elliptic(long double k, long double kp) : k_(k), kp_(kp)
     // Away from the separatrix the descent loses nothing in double, at a fraction of the cost;
     // near it (c_n / a_n close to 1 in the first steps) it needs the long double.
     fast_ = kp >= 1e-2L;
+    separatrix_ = kp <= 1e-9L;
 }
 
 jacobi_elliptic::reduced jacobi_elliptic::reduce(long double u) const {
@@ -70,8 +71,50 @@ jacobi_elliptic::reduced jacobi_elliptic::reduce(long double u) const {
     return out;
 }
 
+// Within 1e-9 of k = 1 the descent's first steps are nearly singular (asin of 1 - O(k') with
+// k' ~ 1e-16 loses 7 digits at 180 deg - 1 ulp). There the expansion in k'^2 about the
+// separatrix (DLMF 22.10.ii) holds on |z| <= K/2, its next term below k'^4 cosh^4 z <= k'^2,
+// and Jacobi's quarter-period shift (DLMF 22.4.iii) reaches the rest, keeping dn and cn to full
+// relative accuracy near the top where they are ~k':
+//   sn(z +- K) = +-cn z / dn z,  cn(z +- K) = -+k' sn z / dn z,  dn(z +- K) = k' / dn z.
+jacobi_values jacobi_elliptic::near_separatrix(long double m, long double r, long double sign) const {
+    const bool shifted = std::fabs(r) > 0.5L * quarter_;
+    const long double z = shifted ? r - std::copysign(quarter_, r) : r;
+    // One exponential for all three where sinh does not cancel (sh ch - z cancels anyway).
+    long double ch, sh;
+    if (std::fabs(z) < 0.5L) {
+        ch = std::cosh(z);
+        sh = std::sinh(z);
+    } else {
+        const long double e = std::exp(z), ie = 1.0L / e;
+        ch = 0.5L * (e + ie);
+        sh = 0.5L * (e - ie);
+    }
+    const long double sech = 1.0L / ch, th = sh * sech;
+    const long double q = 0.25L * kp_ * kp_;
+    const long double sn = th + q * (sh * ch - z) * sech * sech;
+    const long double cn = sech - q * (sh * ch - z) * th * sech;
+    const long double dn = sech + q * (sh * ch + z) * th * sech;
+    jacobi_values out;
+    if (shifted) {
+        const long double side = r > 0.0L ? 1.0L : -1.0L;  // r = z + side K
+        out.sn = side * cn / dn;
+        out.cn = -side * kp_ * sn / dn;
+        out.dn = kp_ / dn;
+    } else {
+        out.sn = sn;
+        out.cn = cn;
+        out.dn = dn;
+    }
+    out.am = std::atan2(out.sn, out.cn) + m * pi_l;  // cn >= 0 on |r| <= K
+    out.sn *= sign;
+    out.cn *= sign;
+    return out;
+}
+
 jacobi_values jacobi_elliptic::at_precise(long double u) const {
     const auto [m, r, sign] = reduce(u);
+    if (separatrix_) return near_separatrix(m, r, sign);
     long double phi = scale_ * r;
     for (int i = n_; i > 0; --i) phi = 0.5L * (phi + std::asin(ratio_[i] * std::sin(phi)));
     jacobi_values out;
@@ -84,6 +127,7 @@ jacobi_values jacobi_elliptic::at_precise(long double u) const {
 
 jacobi_values jacobi_elliptic::at(long double u) const {
     const auto [m, r, sign] = reduce(u);
+    if (separatrix_) return near_separatrix(m, r, sign);
     jacobi_values out;
     if (fast_) {
         double p = double(scale_ * r);

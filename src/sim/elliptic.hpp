@@ -29,7 +29,8 @@ struct jacobi_values {
 };
 
 // am, sn, cn, dn for the modulus k (0 <= k < 1) with k' = sqrt(1 - k^2) given, through the
-// descending Landen (AGM) transformation; dn is formed as sqrt(k'^2 + k^2 cn^2), which keeps
+// descending Landen (AGM) transformation (within 1e-9 of k = 1, the expansion about the
+// separatrix instead); dn is formed as sqrt(k'^2 + k^2 cn^2), which keeps
 // full relative accuracy near u = K. The Landen sequence is computed once per modulus.
 class jacobi_elliptic {
 public:
@@ -44,6 +45,7 @@ private:
         long double m, r, sign;  // u = r + 2K m, |r| <= K; sign = (-1)^m
     };
     reduced reduce(long double u) const;
+    jacobi_values near_separatrix(long double m, long double r, long double sign) const;
     static constexpr int max_steps = 64;
     long double k_, kp_;
     // c_n / a_n, n = 0 .. n_: as long as the descent (a handful of steps away from the
@@ -53,6 +55,7 @@ private:
     long double quarter_ = 0.0L;        // K = pi / (2 a_N)
     int n_ = 0;
     bool fast_ = false;                 // descend in double (k' >= 1e-2)
+    bool separatrix_ = false;           // expand about k = 1 instead (k' <= 1e-9)
 };
 
 }  // namespace kyvadlo::sim

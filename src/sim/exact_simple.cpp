@@ -11,10 +11,18 @@ namespace kyvadlo::sim {
 
 namespace {
 constexpr long double pi_l = std::numbers::pi_v<long double>;
+constexpr long double eps_l = std::numeric_limits<long double>::epsilon();
+// The bound on phi's error that one addition-theorem step adds is this over dn (a few roundings
+// of sn and cn, times 2 for phi's rate in u), and stepping stops before the sum passes a
+// sixteenth of a double's rounding of an angle near pi.
+constexpr long double drift_per_step = 8.0L * eps_l;
+constexpr long double drift_limit = 0x1p-52L * 3.0L / 16.0L;
 }
 
 simple_exact::simple_exact(double w2, double phi0_in, double v0_in)
     : w_(std::sqrt(static_cast<long double>(w2))) {
+    start_.phi0 = phi0_in;
+    start_.dphi0 = v0_in;
     // Take phi0 to (-pi, pi]; the removed multiple of 2 pi is added back to every result.
     long double phi0 = phi0_in;
     offset_ = 2.0L * pi_l * std::nearbyint(phi0 / (2.0L * pi_l));
@@ -23,7 +31,13 @@ simple_exact::simple_exact(double w2, double phi0_in, double v0_in)
     const long double v0 = v0_in;
     const long double s = std::sin(0.5L * phi0), c = std::cos(0.5L * phi0);  // c >= 0
     const long double p = v0 / (2.0L * w_);
-    const long double q = (c - std::fabs(p)) * (c + std::fabs(p));  // k'^2 = 1 - k^2
+    // k'^2 = 1 - k^2 = c^2 - v0^2 / (4 w^2), formed as (4 w^2 c^2 - v0^2) / (4 w^2) with v0^2
+    // split exactly into two doubles: launched from the bottom (c = 1, 4 w^2 exact) it keeps
+    // full relative accuracy at any distance from the separatrix speed, where forming p first
+    // left k'^2 to within eps / k'^2 (3e-3 of phi after 100 s at 1 ulp from it).
+    const double sq_hi = v0_in * v0_in, sq_lo = std::fma(v0_in, v0_in, -sq_hi);
+    const long double four_w2 = 4.0L * static_cast<long double>(w2);
+    const long double q = ((four_w2 * c * c - sq_hi) - sq_lo) / four_w2;
     const long double k2 = s * s + p * p;
 
     if (q > 0.0L || (q == 0.0L && v0 == 0.0L)) {
@@ -164,18 +178,14 @@ state2 simple_exact_samples::next(double t) {
 state2 simple_exact_samples::next_by_theorems(theorem_steps& st, double t) const {
     const simple_exact& e = *e_;
     constexpr std::size_t block = 32;
-    if (st.count % block == 0) {
-        // Anchored afresh every 32 samples.
-        st.anchor_t = t;
-        st.count = 0;
-        st.j = e.jac_->at(e.scale_ * st.anchor_t + e.u0_);
-    } else {
+    if (st.count % block != 0) {
         // sn, cn, dn of u + h from those of u and h (the addition theorems), put back onto
         // sn^2 + cn^2 = 1: off it, errors grow from step to step (by 10x in three steps of
         // u = 1.3 at 170 deg without this). The theorems' common denominator
         // 1 - k^2 sn^2(u) sn^2(h) is the length of the numerators' vector, so that one
         // normalisation divides by both. dn then from cn (stable near u = K).
         jacobi_values& j = st.j;
+        const long double dn_before = j.dn;
         const long double predicted = j.am + e.scale_ * h_ * j.dn;  // am grows at the rate dn
         const long double sn = j.sn * st.cd + st.d.sn * j.cn * j.dn;
         const long double cn = j.cn * st.d.cn - j.sn * st.sd * j.dn;
@@ -191,6 +201,19 @@ state2 simple_exact_samples::next_by_theorems(theorem_steps& st, double t) const
             const double n = double(static_cast<long long>(turns + (turns >= 0.0 ? 0.5 : -0.5)));
             j.am = p + 2.0L * pi_l * n;
         }
+        // A step's rounding moves (sn, cn) along the circle by a few eps, which is a shift of
+        // the phase u by that over dn (the speed of (sn, cn) in u), and phi moves by at most
+        // twice the phase: near the top (dn -> k' -> 0 at the separatrix) one step can cost
+        // more than the whole angle's rounding. The shifts' bound is summed, and the sample is
+        // evaluated afresh before it passes a fraction of the angle's rounding.
+        st.drift += drift_per_step / std::min(dn_before, j.dn);
+    }
+    if (st.count % block == 0 || st.drift > drift_limit) {
+        // Anchored afresh every 32 samples, and wherever the stepping's bound says so.
+        st.anchor_t = t;
+        st.count = 0;
+        st.drift = 0.0L;
+        st.j = e.jac_->at(e.scale_ * st.anchor_t + e.u0_);
     }
     const jacobi_values& j = st.j;
     long double phi, v, sin_phi;

@@ -38,12 +38,15 @@ public:
     template <class State>
     void fill(std::span<const double> times, std::span<State> out) const;
     motion_regime regime() const { return regime_; }
+    // The start it was made from, as given.
+    initial_state start() const { return start_; }
     // Libration: the full period 4K/w. Rotation: the time of one turn 2K(1/k)/(k w).
     // Separatrix: infinity.
     double period() const;
 
 private:
     friend class simple_exact_samples;
+    initial_state start_;
     motion_regime regime_ = motion_regime::libration;
     long double w_ = 1.0L;
     long double k_ = 0.0L, kp_ = 1.0L;  // modulus and complementary modulus used by sn, cn
@@ -62,7 +65,8 @@ private:
 // Away from the separatrix the harmonics of the motion's nome series step by fixed rotations
 // (exact_series.hpp), the cheapest way; near it, where the series would need more than 32
 // harmonics, the Jacobi functions step by their addition theorems in long double, anchored
-// afresh by the Landen descent every 32 samples so that rounding does not accumulate.
+// afresh by the Landen descent every 32 samples, and sooner wherever a bound on the steps'
+// rounding (which grows as 1/dn near the top) would pass the angle's own rounding.
 // The solution must outlive the sampler.
 class simple_exact_samples {
 public:
@@ -85,6 +89,7 @@ public:
         const auto* s = std::get_if<series_samples>(&steps_);
         return s ? s->harmonics() : 0;
     }
+    const simple_exact& solution() const { return *e_; }
     // A bound on the angle's error from the harmonics left out (0 where none are).
     double truncation() const {
         const auto* s = std::get_if<series_samples>(&steps_);
@@ -100,6 +105,7 @@ private:
         jacobi_values j{};                 // the last sample's
         long double anchor_t = 0.0L;
         std::size_t count = 0;             // samples since the last anchor
+        long double drift = 0.0L;          // a bound on phi's error since the last anchor
     };
     state2 next_by_theorems(theorem_steps& st, double t) const;
     const simple_exact* e_;

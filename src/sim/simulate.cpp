@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "sim/exact_linear.hpp"
 #include "sim/exact_simple.hpp"
+#include "sim/input_rounding.hpp"
 #include "sim/models.hpp"
 
 #include <algorithm>
@@ -93,6 +94,15 @@ void closed_form_estimate(trajectory& tr, std::span<const double> times) {
     tr.error_basis = "closed form, rounding level";
 }
 
+// The inputs' rounding's effect added to every estimate, and said so.
+void add_input_spread(trajectory& tr, const input_spread& d) {
+    for (std::size_t k = 0; k < 4; ++k) tr.component_error[k] += d.component[k];
+    tr.energy_error += d.energy;
+    tr.input_error = tr.m.is_double() ? std::fmax(d.component[0], d.component[2]) : d.component[0];
+    tr.error_estimate = tr.m.is_double() ? std::fmax(tr.component_error[0], tr.component_error[2]) : tr.component_error[0];
+    tr.error_basis += ", and the inputs' rounding propagated";
+}
+
 // The trajectory into the open sim_log, timed from `t0`.
 void log_trajectory(const trajectory& tr, std::chrono::steady_clock::time_point t0) {
     detail::sim_log_add({tr.used, tr.tol, tr.step, tr.error_estimate, tr.t.size(),
@@ -128,7 +138,7 @@ void estimate_from(trajectory& tr, const std::vector<state4>& other, double fact
 
 template <class Sys, class State>
 void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<const double> times,
-                     const integrate_options& o) {
+                     const integrate_options& o, const initial_state& start) {
     auto to4 = [](const State& s) {
         state4 r{};
         std::copy(s.begin(), s.end(), r.begin());
@@ -172,6 +182,15 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
         estimate_from(tr, tight_x, 1.0, times);
         tr.error_basis = "difference to a companion run at tol/32";
     }
+    // The inputs' effect is the problem's, whatever solves it: where a closed form exists it
+    // gives that effect exactly and cheaply; elsewhere the variational equations.
+    if (tr.m.has_closed_form()) {
+        std::vector<state4> exact(times.size());
+        closed_form_fill(tr.m, start, times, exact);
+        add_input_spread(tr, closed_form_spread(tr.m, start, times, exact));
+    } else {
+        add_input_spread(tr, integrated_spread(tr.m, start, times));
+    }
 }
 
 }  // namespace
@@ -191,6 +210,20 @@ method resolved_method(const model& m, method how, double tol) {
     return tol <= 1e-9 ? method::dop853 : method::dopri5;
 }
 
+void closed_form_fill(const model& m, const initial_state& s, std::span<const double> times, std::span<state4> out) {
+    const double w2 = m.g / m.l;
+    if (m.kind == model_kind::simple) {
+        simple_exact(w2, s.phi0, s.dphi0).fill(times, out);
+        return;
+    }
+    if (!m.has_closed_form()) throw std::logic_error("closed_form_fill: the model has no closed form");
+    const double c = m.kind == model_kind::linear ? 0.0 : m.c;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const state2 x = linear_exact(w2, c, s.phi0, s.dphi0, times[i]);
+        out[i] = {x[0], x[1], 0.0, 0.0};
+    }
+}
+
 static trajectory simulate_unlogged(const model& m, const initial_state& s, std::span<const double> times,
                                     const integrate_options& o) {
     validate(m);
@@ -204,17 +237,9 @@ static trajectory simulate_unlogged(const model& m, const initial_state& s, std:
 
     if (tr.used == method::exact) {
         tr.x.resize(times.size());
-        const double w2 = m.g / m.l;
-        if (m.kind == model_kind::simple) {
-            simple_exact(w2, s.phi0, s.dphi0).fill(times, std::span<state4>(tr.x));
-        } else {
-            const double c = m.kind == model_kind::linear ? 0.0 : m.c;
-            for (std::size_t i = 0; i < times.size(); ++i) {
-                const state2 x = linear_exact(w2, c, s.phi0, s.dphi0, times[i]);
-                tr.x[i] = {x[0], x[1], 0.0, 0.0};
-            }
-        }
+        closed_form_fill(m, s, times, tr.x);
         closed_form_estimate(tr, times);
+        if (o.estimate_error) add_input_spread(tr, closed_form_spread(m, s, times, tr.x));
         return tr;
     }
 
@@ -226,15 +251,15 @@ static trajectory simulate_unlogged(const model& m, const initial_state& s, std:
     switch (m.kind) {
     case model_kind::linear:
     case model_kind::linear_damped:
-        run_integration(tr, make_linear_rhs(m), state2{s.phi0, s.dphi0}, times, o);
+        run_integration(tr, make_linear_rhs(m), state2{s.phi0, s.dphi0}, times, o, s);
         break;
     case model_kind::simple:
     case model_kind::damped:
-        run_integration(tr, make_pendulum_rhs(m), state2{s.phi0, s.dphi0}, times, o);
+        run_integration(tr, make_pendulum_rhs(m), state2{s.phi0, s.dphi0}, times, o, s);
         break;
     case model_kind::double_pendulum:
         run_integration(tr, make_double_rhs(m), state4{s.phi0, s.dphi0, s.gamma0, s.dgamma0},
-                        times, o);
+                        times, o, s);
         break;
     }
     return tr;
@@ -256,6 +281,11 @@ trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::sp
         tr.error_estimate = tr.component_error[0] = samples.truncation();
         tr.error_basis = "closed form, its series truncated (the angle's bound)";
     }
+    // The spread between closed forms evaluated alike (the sampler's may be a truncated series).
+    const initial_state start = samples.solution().start();
+    std::vector<state4> own(times.size());
+    closed_form_fill(m, start, times, own);
+    add_input_spread(tr, closed_form_spread(m, start, times, own));
     if (detail::sim_log_open()) log_trajectory(tr, t0);
     return tr;
 }

@@ -29,6 +29,9 @@ struct trajectory {
     // the angles': with m2 >> m1 the lower arm's rate can be off 25 times as much.
     state4 component_error{};
     double energy_error = 0.0;
+    // The part of error_estimate that comes from the inputs' rounding (input_rounding.hpp): what
+    // the answer may move for starts and parameters within the last bit of those given.
+    double input_error = 0.0;
     std::string error_basis;  // how the estimates were obtained
     std::size_t rhs_evals = 0;  // right-hand-side evaluations, companion run included
     std::size_t steps = 0;      // accepted steps of the main run
@@ -48,6 +51,10 @@ method resolved_method(const model& m, method how, double tol);
 // trajectory at `times` (ascending, >= 0). Integration failures throw numeric_error.
 trajectory simulate(const model& m, const initial_state& s, std::span<const double> times,
                     const integrate_options& opt);
+
+// The closed form of a model that has one (linear, linear-damped, simple) at `times`, into the
+// first two elements of each of `out` (gamma's two set to 0 for the linear models).
+void closed_form_fill(const model& m, const initial_state& s, std::span<const double> times, std::span<state4> out);
 
 // The closed form of an undamped simple pendulum (m.kind == simple) at the next of its equally
 // spaced `times`, from a sampler the caller keeps (exact_simple.hpp): what simulate gives with

@@ -174,7 +174,8 @@ TEST_CASE("exact series: truncated to a tolerance, fewer harmonics, the error wi
         for (std::size_t i = 0; i < ts.size(); ++i) worst = std::max(worst, std::fabs(tr.x[i][0] - ex.at(ts[i])[0]));
         CHECK(worst <= cut.truncation() + 16 * eps);
         CHECK(worst > 1e-3 * cut.truncation());  // the bound is not loose by orders of magnitude
-        CHECK(tr.error_estimate == cut.truncation());
+        CHECK(tr.error_estimate == cut.truncation() + tr.input_error);
+        CHECK(tr.input_error < 1e-12);
     }
 }
 
