@@ -15,6 +15,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_exact_series.cpp
   sim/test_spectrum.cpp
   sim/test_period.cpp
+  sim/test_period_references.cpp
   sim/test_integrate.cpp
   sim/test_dop853.cpp
   sim/test_dopri5.cpp
@@ -27,6 +28,8 @@ add_executable(kyvadlo_sim_tests
   sim/test_atomic_file.cpp
   sim/test_motion_states.cpp)
 target_link_libraries(kyvadlo_sim_tests PRIVATE kyvadlo_sim doctest::doctest kyvadlo_options)
+# Stored references (tests/sim/data) are read from the source tree.
+target_compile_definitions(kyvadlo_sim_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 include(doctest)
 doctest_discover_tests(kyvadlo_sim_tests)
@@ -67,8 +70,8 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # A figure's decimal separator by language (test_decimal.sh), warnings about starts off the axes
-# (test_warnings.sh).
-foreach(name decimal warnings)
+# (test_warnings.sh), the numbers of period (test_numbers.sh).
+foreach(name decimal warnings numbers)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_${name}.sh
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include "cli/json_writer.hpp"
 #include "sim/period.hpp"
 
+#include <cmath>
 #include <memory>
 #include <numbers>
 
@@ -26,12 +27,16 @@ void run_period(const period_args& a) {
     sim::validate(m);
     const double T = sim::period_exact(phi0, m.l, m.g);
     const double T0 = sim::period_small_angle(m.l, m.g);
+    const sim::period_modulus mod = sim::period_modulus_of(phi0);
 
     std::string text;
     if (a.json) {
         json_writer j;
         j.begin_object().field("phi0", phi0).field("l", m.l).field("g", m.g);
-        j.field("T", T).field("T0", T0).key("approximations").begin_object();
+        j.field("T", T).field("T0", T0);
+        // K' is infinite at phi0 = 0: written as null, as JSON has no infinity.
+        j.field("k", mod.k).field("k_prime", mod.kp).field("K", mod.K).field("K_prime", mod.Kp).field("q", mod.q);
+        j.key("approximations").begin_object();
         for (const auto& ap : sim::period_approximations()) {
             const double Ta = T0 * ap.ratio(phi0);
             j.key(ap.name).begin_object().field("T", Ta).field("relative_error", (Ta - T) / T);
@@ -40,10 +45,15 @@ void run_period(const period_args& a) {
         j.end_object().end_object();
         text = j.str() + "\n";
     } else {
-        text += fmt::format("phi0 = {:.12g} rad = {:.10g} deg,  l = {} m,  g = {} m/s^2\n", phi0,
+        // Shortest round-trip forms: 179.9999999999 deg must not read as 180.
+        text += fmt::format("phi0 = {} rad = {} deg,  l = {} m,  g = {} m/s^2\n", phi0,
                             phi0 * 180.0 / std::numbers::pi, m.l, m.g);
         text += fmt::format("T  (exact, T0/AGM(1, cos(phi0/2))) = {:.15g} s\n", T);
-        text += fmt::format("T0 (small angle, 2 pi sqrt(l/g))   = {:.15g} s\n\n", T0);
+        text += fmt::format("T0 (small angle, 2 pi sqrt(l/g))   = {:.15g} s\n", T0);
+        // k' beside k: near pi, k rounds to 1 and k' carries the digits K depends on.
+        text += fmt::format("k = sin(phi0/2) = {},  k' = cos(phi0/2) = {}\n", mod.k, mod.kp);
+        text += fmt::format("K = K(k) = {},  K' = K(k') = {},  q = exp(-pi K'/K) = {}\n\n", mod.K,
+                            std::isfinite(mod.Kp) ? fmt::format("{}", mod.Kp) : "infinite (k = 0)", mod.q);
         text += fmt::format("{:<15} {:>20} {:>15}  {}\n", "approximation", "T [s]", "rel. error",
                             "source");
         for (const auto& ap : sim::period_approximations()) {
@@ -66,7 +76,7 @@ void add_period_command(CLI::App& app) {
         ->required();
     sub->add_option("--l", args->l, "Length, m")->capture_default_str();
     sub->add_option("--g", args->g, "Gravitational acceleration, m/s^2")->capture_default_str();
-    sub->add_flag("--json", args->json, "JSON output: T and T0 in s, approximations: name -> {T, relative_error}");
+    sub->add_flag("--json", args->json, "JSON output: T and T0 in s; the modulus k, k_prime, K, K_prime (K' = K(k'); null at phi0 = 0) and the nome q; approximations: name -> {T, relative_error}");
     sub->add_option("-o,--output", args->out, "Write to this file instead of standard output");
     sub->callback([args] { run_period(*args); });
 }

@@ -25,6 +25,13 @@ long double agm(long double a, long double b) {
 
 long double ellint_k_from_kp(long double kp) { return pi_l / (2.0L * agm(1.0L, kp)); }
 
+quarter_periods quarter_periods_of(long double k, long double kp) {
+    const long double K = ellint_k_from_kp(kp);
+    if (k == 0.0L) return {K, std::numeric_limits<long double>::infinity(), 0.0L};
+    // K'/K = AGM(1, k') / AGM(1, k): the same AGMs, no division of two large numbers.
+    return {K, ellint_k_from_kp(k), std::exp(-pi_l * agm(1.0L, kp) / agm(1.0L, k))};
+}
+
 long double ellint_f(long double s, long double c, long double kp) {
     const long double r = std::hypot(s, c);
     s /= r;

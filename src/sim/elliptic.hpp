@@ -17,6 +17,15 @@ long double agm(long double a, long double b);
 // K(k) = pi / (2 AGM(1, k')), from the complementary modulus k' in (0, 1].
 long double ellint_k_from_kp(long double kp);
 
+// The quarter periods K = K(k), K' = K(k') and the nome q = exp(-pi K'/K) of the modulus k,
+// from k and k' = sqrt(1 - k^2) both given, each formed without cancellation by the caller: K
+// depends on the digits of k' as k -> 1, K' on those of k as k -> 0. At k = 0, K' is infinite
+// and q = 0.
+struct quarter_periods {
+    long double K, Kp, q;
+};
+quarter_periods quarter_periods_of(long double k, long double kp);
+
 // F(a | k) for the amplitude a given by its sine and cosine (s, c; scaled to s^2 + c^2 = 1),
 // a in (-pi, pi], from the complementary modulus k' in (0, 1], through Carlson's R_F.
 // Taking sin and cos rather than a keeps F accurate near a = pi/2 where k' is tiny: there F

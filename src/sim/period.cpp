@@ -31,7 +31,10 @@ double ratio_bernoulli(double phi0) { return 1.0 + phi0 * phi0 / 16.0; }
 double ratio_lima_arun(double phi0) {
     const double x = one_minus_cos_half(phi0);
     if (x == 0.0) return 1.0;
-    return -std::log1p(-x) / x;
+    // ln a: log1p(-x) while a is near 1 (x small and exact); past x = 1/2, a = cos(phi0/2) itself,
+    // which keeps its relative accuracy near pi where 1 - x cancels (0.6 % off at pi - 2e-15).
+    if (x < 0.5) return -std::log1p(-x) / x;
+    return -std::log(std::cos(0.5 * phi0)) / x;
 }
 
 // Kidd & Fogg, Phys. Teach. 40, 81 (2002): T = T0 / sqrt(cos(phi0/2)).
@@ -120,6 +123,14 @@ double period_ratio_exact(double phi0) {
 
 double period_exact(double phi0, double l, double g) {
     return period_small_angle(l, g) * period_ratio_exact(phi0);
+}
+
+period_modulus period_modulus_of(double phi0) {
+    require_libration_amplitude(phi0);
+    const long double h = 0.5L * static_cast<long double>(phi0);
+    const long double k = std::fabs(std::sin(h)), kp = std::cos(h);
+    const auto [K, Kp, q] = quarter_periods_of(k, kp);
+    return {double(k), double(kp), double(K), double(Kp), double(q)};
 }
 
 double period_ratio_series(double phi0, int n_terms) {

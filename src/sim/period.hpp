@@ -17,6 +17,14 @@ double period_exact(double phi0, double l, double g);
 // Exact T / T0 for release from rest at phi0, |phi0| < pi.
 double period_ratio_exact(double phi0);
 
+// The modulus of the release from rest at phi0 (|phi0| < pi): k = |sin(phi0/2)| and
+// k' = cos(phi0/2), each evaluated directly; K = K(k), K' = K(k') and the nome
+// q = exp(-pi K'/K). T = 4 sqrt(l/g) K. At phi0 = 0, K' is infinite and q = 0.
+struct period_modulus {
+    double k, kp, K, Kp, q;
+};
+period_modulus period_modulus_of(double phi0);
+
 // Partial sum with n_terms terms of T/T0 = sum_n [(2n)! / (2^n n!)^2]^2 sin^(2n)(phi0/2).
 double period_ratio_series(double phi0, int n_terms);
 

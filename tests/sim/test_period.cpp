@@ -4,6 +4,7 @@
 #include "sim/crossings.hpp"
 #include "sim/period.hpp"
 
+#include <boost/math/special_functions/ellint_1.hpp>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 
 #include <doctest/doctest.h>
@@ -188,4 +189,27 @@ TEST_CASE("period approximations: Ganley within 5 % to 160 deg, Molina's error a
     const double at160 = sim::period_ratio_exact(160 * deg);
     CHECK(approx("ganley").ratio(160 * deg) / at160 - 1 == doctest::Approx(-0.0477).epsilon(0.01));
     CHECK(approx("molina").ratio(160 * deg) / at160 - 1 == doctest::Approx(0.0948).epsilon(0.01));
+}
+
+TEST_CASE("period: k, K, K' and q of a release from rest against Boost.Math at 50 digits") {
+    // From near 0, where K' = K(k') grows as ln(4/k), to near pi, where K grows as ln(4/k').
+    for (double phi0 : {1e-12, 1e-6, 10 * deg, 90 * deg, 170 * deg, 179.9999 * deg, pi - 1e-12, std::nextafter(pi, 0.0)}) {
+        CAPTURE(phi0);
+        const big k = boost::multiprecision::sin(big(phi0) / 2), kp = boost::multiprecision::cos(big(phi0) / 2);
+        // ellint_1(k') at 50 digits of k' = cos(phi0/2) (not 1 - k^2, which would lose it near pi).
+        const big K = boost::math::ellint_1(k), Kp = boost::math::ellint_1(kp);
+        const big q = boost::multiprecision::exp(-boost::math::constants::pi<big>() * Kp / K);
+        const auto got = sim::period_modulus_of(phi0);
+        CHECK(std::fabs(got.k / double(k) - 1) < 1e-15);
+        CHECK(std::fabs(got.kp / double(kp) - 1) < 1e-15);
+        CHECK(std::fabs(got.K / double(K) - 1) < 1e-14);
+        CHECK(std::fabs(got.Kp / double(Kp) - 1) < 1e-14);
+        CHECK(std::fabs(got.q / double(q) - 1) < 1e-13);
+        // T = 4 sqrt(l/g) K (thesis 4.6).
+        CHECK(std::fabs(sim::period_exact(phi0, 1, 9.8) / (4 * std::sqrt(1 / 9.8) * got.K) - 1) < 1e-14);
+    }
+    const auto rest = sim::period_modulus_of(0);
+    CHECK(rest.k == 0);
+    CHECK(rest.q == 0);
+    CHECK(std::isinf(rest.Kp));
 }
