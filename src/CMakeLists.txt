@@ -20,6 +20,7 @@ add_library(kyvadlo_sim STATIC
   sim/exact_series.cpp
   sim/exact_simple.cpp
   sim/spectrum.cpp
+  sim/spectrum_peaks.cpp
   sim/period.cpp
   sim/integrate.cpp
   sim/methods.cpp
@@ -138,6 +139,7 @@ add_library(kyvadlo_cli_sim STATIC
   cli/cli_values.cpp
   cli/cmd_period.cpp
   cli/cmd_simulate.cpp
+  cli/cmd_spectrum.cpp
   cli/cmd_stability.cpp)
 target_link_libraries(kyvadlo_cli_sim PUBLIC kyvadlo_sim CLI11::CLI11 PRIVATE kyvadlo_options)
 # Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).

@@ -7,6 +7,7 @@ namespace kyvadlo::cli {
 
 void add_period_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
+void add_spectrum_command(CLI::App& app);
 void add_stability_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_accuracy_bench(CLI::App& bench);  // under `bench`

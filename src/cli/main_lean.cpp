@@ -2,8 +2,8 @@
 // stage libraries; errors in what the user asked for exit with status 2, failures of a
 // computation with status 1.
 //
-// This executable links only the simulation stage: `period`, `simulate` and `stability` run
-// here and start in a few milliseconds (the whole renderer links ~150 shared libraries, Cairo,
+// This executable links only the simulation stage: `period`, `simulate`, `spectrum` and
+// `stability` run here and start in a few milliseconds (the whole renderer links ~150 shared libraries, Cairo,
 // Pango and libav* among them, which take far longer to load before main). Every other command line
 // is handed, unchanged, to kyvadlo-full beside this executable.
 #include "cli/commands.hpp"
@@ -20,10 +20,11 @@
 
 int main(int argc, char** argv) {
     const std::string_view cmd = argc > 1 ? argv[1] : "";
-    if (cmd == "period" || cmd == "simulate" || cmd == "stability")
+    if (cmd == "period" || cmd == "simulate" || cmd == "spectrum" || cmd == "stability")
         return kyvadlo::cli::run_cli(argc, argv, [](CLI::App& app) {
             kyvadlo::cli::add_period_command(app);
             kyvadlo::cli::add_simulate_command(app);
+            kyvadlo::cli::add_spectrum_command(app);
             kyvadlo::cli::add_stability_command(app);
         });
     char self[PATH_MAX] = {0};

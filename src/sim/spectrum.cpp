@@ -9,7 +9,6 @@
 namespace kyvadlo::sim {
 
 namespace {
-constexpr long double pi_l = std::numbers::pi_v<long double>;
 
 // The modulus of the motion: k^2 = sin^2(phi0/2) + (v0/2w)^2, and k'^2 = cos^2(phi0/2) - (v0/2w)^2
 // formed directly (not as 1 - k^2, which loses k' near the separatrix). k'^2 < 0: rotation.
@@ -32,16 +31,35 @@ double simple_period(double w2, double phi0, double v0) {
     return double(2.0L * ellint_k_from_kp(std::sqrt(-kp2) / k) / (k * w));
 }
 
+namespace {
+// The series' modulus and its complement, in long double.
+struct series_modulus {
+    bool rotation;
+    long double k, kp;
+};
+std::optional<series_modulus> series_modulus_of(double w2, double phi0, double v0) {
+    const auto [k2, kp2, w] = modulus_of(w2, phi0, v0);
+    if (!(k2 > 0) || kp2 == 0) return std::nullopt;
+    const bool rotation = kp2 < 0;
+    const long double k = rotation ? 1.0L / std::sqrt(k2) : std::sqrt(k2);
+    return series_modulus{rotation, k, rotation ? std::sqrt(-kp2) * k : std::sqrt(kp2)};
+}
+}  // namespace
+
+std::optional<simple_nome> simple_nome_of(double w2, double phi0, double v0) {
+    const auto s = series_modulus_of(w2, phi0, v0);
+    if (!s) return std::nullopt;
+    const auto [K, Kp, q] = quarter_periods_of(s->k, s->kp);
+    return simple_nome{s->rotation, double(s->k), double(K), double(Kp), double(q), simple_period(w2, phi0, v0)};
+}
+
 std::vector<spectral_line> simple_harmonics(double w2, double phi0, double v0, int max_harmonic) {
     std::vector<spectral_line> out;
     const double T = simple_period(w2, phi0, v0);
-    if (!(T > 0)) return out;
-    const auto [k2, kp2, w] = modulus_of(w2, phi0, v0);
-    const bool rotation = kp2 < 0;
-    const long double k = rotation ? 1.0L / std::sqrt(k2) : std::sqrt(k2);
-    const long double kp = rotation ? std::sqrt(-kp2) * k : std::sqrt(kp2);
-    // q = exp(-pi K'/K) = exp(-pi AGM(1, k') / AGM(1, k)).
-    const long double q = std::exp(-pi_l * agm(1.0L, kp) / agm(1.0L, k));
+    const auto s = series_modulus_of(w2, phi0, v0);
+    if (!(T > 0) || !s) return out;
+    const bool rotation = s->rotation;
+    const long double q = quarter_periods_of(s->k, s->kp).q;
     for (int m = 1; m <= max_harmonic; m += rotation ? 1 : 2) {
         long double a;
         if (rotation) {

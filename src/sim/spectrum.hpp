@@ -3,6 +3,7 @@
 #pragma once
 
 #include <complex>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -25,6 +26,15 @@ struct spectral_line {
 std::vector<spectral_line> simple_harmonics(double w2, double phi0, double v0, int max_harmonic);
 // The period whose harmonics simple_harmonics gives, s; 0 where there is none.
 double simple_period(double w2, double phi0, double v0);
+
+// What those series are made of: the modulus of the Jacobi functions (k in libration, 1/k in
+// rotation), its quarter periods K and K' and nome q = exp(-pi K'/K), and the period.
+struct simple_nome {
+    bool rotation = false;
+    double k = 0, K = 0, Kp = 0, q = 0, period = 0;
+};
+// Empty at rest and on the separatrix (no period).
+std::optional<simple_nome> simple_nome_of(double w2, double phi0, double v0);
 
 // In-place radix-2 FFT, X_k = sum_j x_j exp(-2 pi i jk/n); n a power of two.
 void fft(std::vector<std::complex<double>>& a);

@@ -5,6 +5,7 @@
 #include "scene/panels/spectrum.hpp"
 #include "scene/scene.hpp"
 #include "sim/spectrum.hpp"
+#include "sim/spectrum_peaks.hpp"
 
 #include <doctest/doctest.h>
 
@@ -73,4 +74,30 @@ TEST_CASE("spectrum panel: the double model has no single linear line") {
     const auto sc = parse("[model]\nkind = \"double\"\n[[panel]]\nkind = \"spectrum\"\nstarts = [[1, 0, 0.5, 0]]\nduration = 20\n");
     CHECK(!sc.panels[0].options<scene::panels::spectrum_options>().linear_line);
     CHECK(lines_of(scene::build_figure(sc).panels[0]).size() == 1);
+}
+
+TEST_CASE("spectrum panel: its numbers are kyvadlo spectrum's, the nome series' and the FFT's bins") {
+    // With the panel's default axes and duration the command analyses the same samples: its
+    // lines are the panel's stems, and each FFT peak's bin value is the panel's curve there.
+    const auto exact = scene::build_figure(parse("[model]\nkind = \"simple\"\n[[panel]]\nkind = \"spectrum\"\n"
+                                                 "starts = [[\"170deg\", 0]]\nlinear = false\n"));
+    const auto tops = lines_of(exact.panels[0])[1].lines[0];
+    const auto lines = sim::simple_harmonics(9.8, 170 * pi / 180, 0, 2 * int(tops.size()) - 1);
+    REQUIRE(tops.size() >= 5);
+    for (std::size_t j = 0; j < tops.size(); ++j) {
+        CHECK(tops[j].x == lines[j].hz);
+        CHECK(tops[j].y == lines[j].amplitude);
+    }
+    const auto sc = parse("[model]\nkind = \"damped\"\nc = 0.05\n[[panel]]\nkind = \"spectrum\"\nstarts = [[\"90deg\", 0]]\nlinear = false\n");
+    const auto curve = lines_of(scene::build_figure(sc).panels[0])[0].lines[0];
+    const double D = sim::spectrum_default_duration(sc.model);
+    const auto f = sim::fft_spectrum_of(sc.model, {90 * pi / 180, 0, 0, 0}, D, sim::fft_sample_count(D, sim::spectrum_default_top_hz(sc.model)),
+                                        1e-10, 3);
+    REQUIRE(!f.peaks.empty());
+    for (const auto& p : f.peaks) {
+        const std::size_t k = std::size_t(std::lround(p.bin_hz * D));
+        REQUIRE(k < curve.size());  // the curve starts at bin 0 (x from 0 Hz)
+        CHECK(curve[k].x == p.bin_hz);
+        CHECK(curve[k].y == p.bin_amplitude);
+    }
 }

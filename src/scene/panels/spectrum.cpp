@@ -6,6 +6,7 @@
 #include "scene/panels/curve_style.hpp"
 #include "sim/simulate.hpp"
 #include "sim/spectrum.hpp"
+#include "sim/spectrum_peaks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,25 +27,17 @@ sim::model model_of(const scene& sc, const panel_spec& p) {
     if (own.model_kind) m.kind = *own.model_kind;
     return m;
 }
-double linear_hz(const sim::model& m) { return std::sqrt(m.g / (m.is_double() ? m.l1 : m.l)) / two_pi; }
 // Closed forms: the simple pendulum's nome series, the linear one's single line; the rest by FFT.
 bool exact(const sim::model& m) { return m.kind == sim::model_kind::simple || m.kind == sim::model_kind::linear; }
 // The FFT's samples: a power of two, the Nyquist frequency at least twice the x axis's end.
-std::size_t fft_samples(const panel_spec& p) {
-    const auto& own = p.options<spectrum_options>();
-    const double want = 4 * p.x.max * own.duration;
-    std::size_t n = 4096;
-    while (double(n) < want && n < (std::size_t(1) << 20)) n <<= 1;
-    return n;
-}
+std::size_t fft_samples(const panel_spec& p) { return sim::fft_sample_count(p.options<spectrum_options>().duration, p.x.max); }
 
 void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) {
     auto& own = p.set_options<spectrum_options>();
     own.model_kind = read_panel_model(r, scene_model);
     sim::model m = scene_model;
     if (own.model_kind) m.kind = *own.model_kind;
-    const double f = linear_hz(m);
-    p.x = read_axis(r, "x", quantity::plain, {0, 6 * f, render::axis_scale::linear, render::tick_kind::automatic, "<i>f</i> (Hz)"});
+    p.x = read_axis(r, "x", quantity::plain, {0, sim::spectrum_default_top_hz(m), render::axis_scale::linear, render::tick_kind::automatic, "<i>f</i> (Hz)"});
     p.y = read_axis(r, "y", quantity::angle,
                     {1e-8, 10, render::axis_scale::log, render::tick_kind::automatic, r.lang() == "cs" ? "amplituda (rad)" : "amplitude (rad)"});
     if (p.x.min < 0) r.fail("x", "frequencies start at 0 Hz or above");
@@ -57,7 +50,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) 
         if (m.kind == sim::model_kind::simple && sim::simple_period(m.g / m.l, s[0], s[1]) == 0)
             r.fail("starts", fmt::format("[{:g}, {:g}] lies on the separatrix: the motion has no period and no harmonics", s[0], s[1]));
     }
-    own.duration = r.quantity("duration", quantity::time, 40 * m.time_scale(), 1e-3, 1e6);
+    own.duration = r.quantity("duration", quantity::time, sim::spectrum_default_duration(m), 1e-3, 1e6);
     if (exact(m) && r.has("duration")) r.fail("duration", "the simple and linear models' harmonics are exact; duration is for the FFT of other models");
     if (const auto* n = r.node("linear"); n && n->as_table()) {
         static const auto keys = key_names(curve_style_keys());
