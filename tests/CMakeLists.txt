@@ -71,7 +71,7 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # A figure's decimal separator by language (test_decimal.sh), warnings about starts off the axes
-# (test_warnings.sh), the numbers of spectrum and period (test_numbers.sh).
+# (test_warnings.sh), the numbers of spectrum, period and lyapunov (test_numbers.sh).
 foreach(name decimal warnings numbers)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_${name}.sh

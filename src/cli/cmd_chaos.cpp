@@ -50,15 +50,22 @@ void run_lyapunov(const lyapunov_args& a) {
         throw value_error("--renormalise", a.renorm, fmt::format("an interval in (0, t-end] s, at most {:g} of them in t-end", sim::max_renormalisations));
     if (!(limit > 0 && limit <= 10)) throw value_error("--display-limit", a.limit, "an angle from 0 to 10 rad");
     // The variational method integrates 20 equations, the two trajectories 8, instead of 4.
+    // The main run, and three companions at a second tolerance for the uncertainty.
     const double speed = std::max(std::fabs(s.dphi0), std::fabs(s.dgamma0));
-    scene::check_steps((o.how == sim::lyapunov_method::variational ? 5 : 2) *
-                           scene::trajectory_steps(std::sqrt(m.g / m.l1), speed, 1, o.t_end, o.tol),
-                       a.max_steps, "lyapunov", "--max-steps");
-    const auto r = sim::largest_lyapunov(m, s, o);
+    const auto steps = [&](double tol) {
+        return (o.how == sim::lyapunov_method::variational ? 5 : 2) * scene::trajectory_steps(std::sqrt(m.g / m.l1), speed, 1, o.t_end, tol);
+    };
+    scene::check_steps(steps(o.tol) + 3 * steps(sim::lyapunov_companion_tol(o.tol)), a.max_steps, "lyapunov", "--max-steps");
+    const auto est = sim::largest_lyapunov_with_uncertainty(m, s, o);
+    const auto& r = est.main;
     const double horizon = sim::predictability_horizon(r.lambda_max, o.tol, limit);
     if (a.json) {
         json_writer j;
-        j.begin_object().field("lambda_max", r.lambda_max).field("method", a.method).field("t_end", o.t_end);
+        j.begin_object().field("lambda_max", r.lambda_max).field("uncertainty", est.uncertainty).field("uncertainty_basis", est.basis);
+        j.key("companions").begin_array();
+        for (double c : est.companions) j.value(c);
+        j.end_array().field("companion_spread", est.companion_spread).field("batch_standard_error", est.batch_error);
+        j.field("method", a.method).field("t_end", o.t_end);
         j.field("tol", o.tol).field("display_limit", limit).field("predictability_horizon", horizon);
         j.key("convergence").begin_array();
         for (std::size_t i = 0; i < r.t.size(); ++i) j.begin_array().value(r.t[i]).value(r.running[i]).end_array();
@@ -66,7 +73,10 @@ void run_lyapunov(const lyapunov_args& a) {
         fmt::print("{}\n", j.str());
         return;
     }
-    fmt::print("largest Lyapunov exponent: {:.6g} 1/s ({}, {} s, tolerance {:g})\n", r.lambda_max, a.method, o.t_end, o.tol);
+    fmt::print("largest Lyapunov exponent: {:.6g} +- {:.2g} 1/s ({}, {} s, tolerance {:g})\n", r.lambda_max, est.uncertainty, a.method,
+               o.t_end, o.tol);
+    fmt::print("uncertainty: {} (the companions' exponents {:.6g}, {:.6g}, {:.6g})\n", est.basis, est.companions[0], est.companions[1],
+               est.companions[2]);
     const std::size_t n = r.running.size();
     fmt::print("convergence: at t = {:g} s: {:.6g}, {:g} s: {:.6g}, {:g} s: {:.6g}\n", r.t[n / 4], r.running[n / 4],
                r.t[n / 2], r.running[n / 2], r.t[n - 1], r.running[n - 1]);
@@ -163,7 +173,7 @@ void add_chaos_commands(CLI::App& app) {
     ly->add_option("--max-steps", l->max_steps, "Refuse a run estimated to need more integration steps")
         ->check(in_range(1, scene::max_steps_ceiling))
         ->capture_default_str();
-    ly->add_flag("--json", l->json, "JSON output: lambda_max in 1/s, predictability_horizon in s, convergence [[t, lambda]]");
+    ly->add_flag("--json", l->json, "JSON output: lambda_max and its uncertainty in 1/s, uncertainty_basis, companions (their exponents), companion_spread, batch_standard_error, predictability_horizon in s, convergence [[t, lambda]]");
     ly->callback([l] { run_lyapunov(*l); });
 
     auto f = std::make_shared<flipmap_args>();

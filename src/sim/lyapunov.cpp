@@ -7,9 +7,11 @@
 #include "sim/sim_log.hpp"
 
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -101,6 +103,49 @@ lyapunov_result largest_lyapunov(const model& m, const initial_state& s, const l
     }
     r.lambda_max = r.running.back();
     return r;
+}
+
+double lyapunov_companion_tol(double tol) { return tol * 100 <= 1e-3 ? tol * 100 : tol / 100; }
+
+lyapunov_estimate largest_lyapunov_with_uncertainty(const model& m, const initial_state& s, const lyapunov_options& o) {
+    lyapunov_estimate e;
+    e.main = largest_lyapunov(m, s, o);
+    lyapunov_options c = o;
+    c.tol = lyapunov_companion_tol(o.tol);
+    e.companion_tol = c.tol;
+    initial_state moved_phi = s, moved_gamma = s;
+    moved_phi.phi0 += e.nudge;
+    moved_gamma.gamma0 += e.nudge;
+    for (const auto& start : {s, moved_phi, moved_gamma}) {
+        const double lambda = largest_lyapunov(m, start, c).lambda_max;
+        e.companions.push_back(lambda);
+        e.companion_spread = std::max(e.companion_spread, std::fabs(lambda - e.main.lambda_max));
+    }
+    // Batch means: the running sum of logarithms is running * t; each batch's exponent is its
+    // growth over its own stretch.
+    const auto& t = e.main.t;
+    const std::size_t n = t.size();
+    e.batches = int(std::min<std::size_t>(10, n));
+    if (e.batches >= 2) {
+        std::vector<double> lambda(std::size_t(e.batches));
+        double s0 = 0, t0 = 0, mean = 0;
+        for (std::size_t b = 0; b < lambda.size(); ++b) {
+            const std::size_t last = (b + 1) * n / lambda.size() - 1;
+            const double s1 = e.main.running[last] * t[last];
+            lambda[b] = (s1 - s0) / (t[last] - t0);
+            mean += lambda[b] / double(lambda.size());
+            s0 = s1;
+            t0 = t[last];
+        }
+        double var = 0;
+        for (double l : lambda) var += (l - mean) * (l - mean) / double(lambda.size() - 1);
+        e.batch_error = std::sqrt(var / double(lambda.size()));
+    }
+    e.uncertainty = std::max(e.companion_spread, e.batch_error);
+    e.basis = fmt::format("the larger of the largest difference from 3 companion runs at tol {:g} (the same start, and phi0, gamma0 each "
+                          "moved by {:g} rad), {:.2g}, and the standard error of the time average from {} batch means, {:.2g}",
+                          c.tol, e.nudge, e.companion_spread, e.batches, e.batch_error);
+    return e;
 }
 
 double predictability_horizon(double lambda, double tol, double display_limit) {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The numbers users ask for: `kyvadlo spectrum` (the spectrum panel's lines), the period's
-# modulus and nome, and amplitudes that round-trip.
+# modulus and nome, amplitudes that round-trip, and the Lyapunov exponent's uncertainty.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 expect2() {  # expect2 PATTERN ARGS...: exit status 2, one line naming the option
@@ -127,5 +127,20 @@ z = json.load(open(sys.argv[2]))
 assert z["k"] == 0 and z["q"] == 0 and z["K_prime"] is None and abs(z["K"] - math.pi / 2) < 1e-15
 PY
 "$k" period --phi0 0 >"$tmp/p0.txt" && grep -q "K' = K(k') = infinite (k = 0)" "$tmp/p0.txt" && ! grep -qi "inf[^i]\|nan" "$tmp/p0.txt" && ok || bad "period at 0: $(cat "$tmp/p0.txt")"
+
+# --- lyapunov: the exponent with its uncertainty and how it was obtained
+"$k" lyapunov --phi0 120deg --gamma0 120deg --t-end 60 --json >"$tmp/ly.json" &&
+"$k" lyapunov --phi0 120deg --gamma0 120deg --t-end 60 >"$tmp/ly.txt" || bad "lyapunov ran"
+python3 - "$tmp/ly.json" "$tmp/ly.txt" <<'PY' && ok || bad "lyapunov uncertainty"
+import json, sys
+d = json.load(open(sys.argv[1]))
+c = d["companions"]
+assert len(c) == 3 and "companion runs at tol 1e-08" in d["uncertainty_basis"], d["uncertainty_basis"]
+assert d["companion_spread"] == max(abs(x - d["lambda_max"]) for x in c) > 0
+assert d["uncertainty"] == max(d["companion_spread"], d["batch_standard_error"]) and d["batch_standard_error"] > 0
+assert "10 batch means" in d["uncertainty_basis"]
+text = open(sys.argv[2]).read()
+assert f"+- {d['uncertainty']:.2g} 1/s" in text and "uncertainty: the larger of the largest difference from 3 companion runs" in text, text
+PY
 
 finish numbers

@@ -6,6 +6,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
+#include <vector>
+
 using namespace kyvadlo;
 using namespace kyvadlo::test;
 
@@ -39,6 +43,47 @@ TEST_CASE("lyapunov: a chaotic orbit's exponent is reproducible and both methods
     // Finite-time estimates of one orbit: they wander by a few per cent with the horizon (and
     // with the equations' rounding, which chaos amplifies). 8 % apart at most, relative.
     CHECK(b == doctest::Approx(a).epsilon(0.08).scale(0));
+}
+
+TEST_CASE("lyapunov: the uncertainty is the spread of runs it did not make, and small for a regular orbit") {
+    const auto m = double_pendulum();
+    const sim::initial_state chaotic{120 * deg, 0, 120 * deg, 0};
+    sim::lyapunov_options o;
+    const auto e = sim::largest_lyapunov_with_uncertainty(m, chaotic, o);
+    REQUIRE(e.companions.size() == 3);
+    CHECK(e.companion_tol == 1e-8);
+    CHECK(e.main.lambda_max == sim::largest_lyapunov(m, chaotic, o).lambda_max);
+    double spread = 0;
+    for (double c : e.companions) spread = std::max(spread, std::fabs(c - e.main.lambda_max));
+    CHECK(e.companion_spread == spread);
+    CHECK(e.batches == 10);
+    CHECK(e.uncertainty == std::max(spread, e.batch_error));
+    // Twelve runs it never made, at other tolerances and from other starts within 2e-6 rad:
+    // their standard deviation is the uncertainty's size (a standard uncertainty, estimated from
+    // few samples: within a factor of 2 above, 3 below), and their mean within 3 uncertainties.
+    std::vector<double> others;
+    for (int i = 0; i < 12; ++i) {
+        sim::lyapunov_options other = o;
+        other.tol = std::array{1e-9, 1e-11, 1e-12}[std::size_t(i % 3)];
+        others.push_back(sim::largest_lyapunov(m, {120 * deg + i * 1.7e-7, 0, 120 * deg - i * 1.1e-7, 0}, other).lambda_max);
+    }
+    double mean = 0, var = 0;
+    for (double x : others) mean += x / double(others.size());
+    for (double x : others) var += (x - mean) * (x - mean) / double(others.size() - 1);
+    const double sd = std::sqrt(var);
+    MESSAGE("lambda ", e.main.lambda_max, " +- ", e.uncertainty, "; twelve other runs: mean ", mean, ", standard deviation ", sd);
+    CHECK(sd <= 2 * e.uncertainty);
+    CHECK(sd >= e.uncertainty / 3);
+    CHECK(std::fabs(mean - e.main.lambda_max) <= 3 * e.uncertainty);
+    CHECK(e.main.lambda_max > 5 * e.uncertainty);  // clearly chaotic
+    // A regular orbit: the companions agree to a few digits, but the batches' spread says the
+    // exponent itself is consistent with 0, as it is (the finite-time estimate decays like ln(t)/t).
+    const auto r = sim::largest_lyapunov_with_uncertainty(m, {5 * deg, 0, 5 * deg, 0}, o);
+    CHECK(r.companion_spread < 1e-5);
+    CHECK(r.uncertainty > std::fabs(r.main.lambda_max));
+    // At the loosest tolerance the companions run at a tighter one.
+    CHECK(sim::lyapunov_companion_tol(1e-3) == doctest::Approx(1e-5));
+    CHECK(sim::lyapunov_companion_tol(1e-10) == doctest::Approx(1e-8));
 }
 
 TEST_CASE("lyapunov: the predictability horizon") {
