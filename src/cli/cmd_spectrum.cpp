@@ -64,6 +64,7 @@ spectrum_result compute(const spectrum_args& a, const sim::model& m, const sim::
     if (!(duration >= 1e-3 && duration <= 1e6)) throw value_error("--duration", a.duration, "a duration from 1e-3 to 1e6 s");
     const double tol = parse_option("--tol", a.tol, quantity::plain);
     if (!(tol >= 1e-14 && tol <= 1e-3)) throw value_error("--tol", a.tol, "a tolerance in [1e-14, 1e-3]");
+    if (a.harmonics > 100) throw value_error("--harmonics", fmt::format("{}", a.harmonics), "at most 100 peaks for the FFT models");
     r.method = "fft";
     r.fft = sim::fft_spectrum_of(m, s, duration, sim::fft_sample_count(duration, sim::spectrum_default_top_hz(m)), tol,
                                  std::size_t(a.harmonics));
@@ -164,7 +165,7 @@ void add_spectrum_command(CLI::App& app) {
                     "error estimates for the damped and double models");
     add_model_options(*sub, a->model, true);
     sub->add_option("--harmonics", a->harmonics,
-                    "Lines listed: the first N odd harmonics of a libration, harmonics 1..N of a rotation, the N largest FFT peaks")
+                    "Lines listed: the first N odd harmonics of a libration, harmonics 1..N of a rotation, the N largest FFT peaks (N <= 100)")
         ->capture_default_str();
     sub->add_option("--duration", a->duration, "FFT models: the span of phi(t) analysed, s (default 40 2pi sqrt(l/g), the panel's)");
     sub->add_option("--tol", a->tol, "FFT models: local error tolerance of the integration, absolute (rad, rad/s)")->capture_default_str();

@@ -110,16 +110,24 @@ std::vector<spectral_peak> spectral_peaks(std::span<const double> amp, double du
     const double floor = 64 * std::numeric_limits<double>::epsilon() * top + bin_error;
     std::vector<candidate> local;
     for (std::size_t k = 2; k + 2 < amp.size(); ++k)
-        if (amp[k] > amp[k - 1] && amp[k] >= amp[k + 1] && amp[k] > floor) {
-            const double a[3] = {amp[k - 1], amp[k], amp[k + 1]};
-            local.push_back({k, refine(k, a, n)});
-        }
+        if (amp[k] > amp[k - 1] && amp[k] >= amp[k + 1] && amp[k] > floor) local.push_back({k, {}});
+    // Only the largest 16 keep of them (by their bins) are looked at: each costs a pass over
+    // those kept, and the smaller ones of a long, noisy record are its noise.
+    const std::size_t keep = 4 * max_peaks + 20;
+    const auto by_bin = [&](const candidate& x, const candidate& y) { return amp[x.k] > amp[y.k]; };
+    if (local.size() > 16 * keep) {
+        std::nth_element(local.begin(), local.begin() + std::ptrdiff_t(16 * keep), local.end(), by_bin);
+        local.resize(16 * keep);
+    }
+    for (auto& c : local) {
+        const double a[3] = {amp[c.k - 1], amp[c.k], amp[c.k + 1]};
+        c.t = refine(c.k, a, n);
+    }
     std::sort(local.begin(), local.end(), [](const candidate& x, const candidate& y) { return x.t.amplitude > y.t.amplitude; });
     // Largest first: a peak counts where it is 3 bins or more from every larger one (Hann's main
     // lobe is 4 bins wide) and stands 4 times above what they leak into its bin. A few more
     // than are asked for are kept, for their leakage into those reported.
     std::vector<candidate> kept;
-    const std::size_t keep = 4 * max_peaks + 20;
     for (const auto& c : local) {
         if (kept.size() == keep) break;
         bool apart = true;

@@ -90,6 +90,7 @@ PY
 expect2 "--phi0 0.*not at rest" spectrum
 expect2 "--dphi0.*separatrix" spectrum --g 4 --dphi0 4  # v0 = 2 sqrt(g/l) exactly
 expect2 "--harmonics 0.*from 1 to 10000" spectrum --phi0 1 --harmonics 0
+expect2 "--harmonics 101.*at most 100" spectrum --model damped --phi0 1 --harmonics 101
 expect2 "--duration.*exact" spectrum --phi0 1 --duration 10
 expect2 "--duration 1e9.*1e-3 to 1e6" spectrum --model damped --c 1 --phi0 1 --duration 1e9
 expect2 "--tol 1.*1e-14, 1e-3" spectrum --model damped --c 1 --phi0 1 --tol 1
