@@ -26,6 +26,7 @@ add_library(kyvadlo_sim STATIC
   sim/methods.cpp
   sim/simulate.cpp
   sim/input_rounding.cpp
+  sim/hard_cases.cpp
   sim/crossings.cpp
   sim/normal_modes.cpp
   sim/eigen2.cpp
@@ -151,6 +152,7 @@ add_executable(kyvadlo-full
   cli/cmd_accuracy.cpp
   cli/work_precision_scene.cpp
   cli/cmd_bench.cpp
+  cli/cmd_hard_cases.cpp
   cli/cmd_render.cpp
   cli/cmd_compare.cpp
   cli/cmd_chaos.cpp

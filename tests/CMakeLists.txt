@@ -165,3 +165,8 @@ add_test(NAME docs-scene-keys
 add_test(NAME hostile COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The hard cases' table: every estimate at least two thirds of its true error (or the error
+# below 1e-12 rad), against the stored and long-double references.
+add_test(NAME bench-hard-cases COMMAND $<TARGET_FILE:kyvadlo> bench hard-cases --check
+         --data ${CMAKE_CURRENT_SOURCE_DIR}/sim/data)

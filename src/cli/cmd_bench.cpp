@@ -274,6 +274,7 @@ void add_bench_command(CLI::App& app) {
     video_cmd->add_option("--seconds", v->seconds, "Length rendered")->check(in_range(0.1, 600))->capture_default_str();
     video_cmd->callback([v] { run_video_bench(*v); });
     add_accuracy_bench(*bench);
+    add_hard_cases_bench(*bench);
 }
 
 }  // namespace kyvadlo::cli

@@ -144,16 +144,16 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
         std::copy(s.begin(), s.end(), r.begin());
         return r;
     };
-    auto run = [&](double tol, double step) {
-        if (has_dense_output(tr.used)) {
+    auto run = [&](double tol, double step, method how) {
+        if (has_dense_output(how)) {
             // Sampled straight into 4-element states (the same steps as integrate's; tested).
-            dense_run r(tr.m, tr.used, to4(x0), tol, o.max_steps);
+            dense_run r(tr.m, how, to4(x0), tol, o.max_steps);
             std::vector<state4> out(times.size());
             r.sample(times, out);
             tr.rhs_evals += r.rhs_evals();
             return std::pair{std::move(out), r.steps()};
         }
-        auto res = integrate(sys, x0, times, tr.used, tol, step, o.max_steps);
+        auto res = integrate(sys, x0, times, how, tol, step, o.max_steps);
         tr.rhs_evals += res.rhs_evals;
         if constexpr (std::is_same_v<State, state4>) {
             return std::pair{std::move(res.x), res.steps};
@@ -163,7 +163,7 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
             return std::pair{std::move(out), res.steps};
         }
     };
-    auto [main_x, main_steps] = run(tr.tol, tr.step);
+    auto [main_x, main_steps] = run(tr.tol, tr.step, tr.used);
     tr.x = std::move(main_x);
     tr.steps = main_steps;
     if (!o.estimate_error) {
@@ -172,15 +172,20 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
     }
     if (is_fixed_step(tr.used)) {
         // Richardson: the error of step h is (x_h - x_{h/2}) 2^p / (2^p - 1).
-        auto [half_x, half_steps] = run(0.0, 0.5 * tr.step);
+        auto [half_x, half_steps] = run(0.0, 0.5 * tr.step, tr.used);
         const double p = nominal_order(tr.used);
         estimate_from(tr, half_x, std::pow(2.0, p) / (std::pow(2.0, p) - 1.0), times);
         tr.error_basis = fmt::format("step halving (Richardson, order {})", int(p));
     } else {
         // A companion run at tol/32 is ~32x more accurate; their difference estimates the error.
-        auto [tight_x, tight_steps] = run(tr.tol / 32.0, 0.0);
+        // Bulirsch-Stoer's companion is dop853's: under stiff damping its extrapolation's rounding
+        // leaves a bias that a second Bulirsch-Stoer run shares (true errors 4-5x its own
+        // companion's difference at c = 1e4, w^2 = 980).
+        const method companion = tr.used == method::bulirsch_stoer ? method::dop853 : tr.used;
+        auto [tight_x, tight_steps] = run(tr.tol / 32.0, 0.0, companion);
         estimate_from(tr, tight_x, 1.0, times);
-        tr.error_basis = "difference to a companion run at tol/32";
+        tr.error_basis = companion == tr.used ? "difference to a companion run at tol/32"
+                                              : fmt::format("difference to a companion run by {} at tol/32", to_string(companion));
     }
     // The inputs' effect is the problem's, whatever solves it: where a closed form exists it
     // gives that effect exactly and cheaply; elsewhere the variational equations.
