@@ -22,6 +22,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_long_runs.cpp
   sim/test_double.cpp
   sim/test_stability.cpp
+  sim/test_stability_range.cpp
   sim/test_chaos.cpp
   sim/test_npy.cpp
   sim/test_atomic_file.cpp

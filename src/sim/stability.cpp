@@ -5,9 +5,12 @@
 #include "sim/models.hpp"
 #include "sim/normal_modes.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
+
+#include <fmt/format.h>
 
 namespace kyvadlo::sim {
 
@@ -28,6 +31,8 @@ std::vector<std::vector<double>> jacobian_of(const Sys& sys, const std::array<do
 // Classification of a planar equilibrium from the signs of the determinant, the trace and the
 // discriminant of its Jacobian, each taken as zero only within the rounding of the entries it is
 // made of: a damping many orders above or below w still has a non-zero trace and determinant.
+// Where one is zero within rounding, the eigenvalues printed are those of the class named (a
+// zero root, a purely imaginary pair, a repeated real root), and the note says it was so decided.
 void classify2(equilibrium& e, bool conservative) {
     const auto& J = e.jacobian;
     const eigen2 ev = eigenvalues2(J[0][0], J[0][1], J[1][0], J[1][1]);
@@ -36,10 +41,15 @@ void classify2(equilibrium& e, bool conservative) {
         e.eigenvalues = {ev.small, ev.large};
     else
         e.eigenvalues = {ev.large, ev.small};
+    const double tr = 2.0 * ev.half_trace;
     if (ev.det_zero()) {
         e.type = "degenerate (zero eigenvalue)";
         e.stable = false;
-        e.note = "linearisation does not decide";
+        e.eigenvalues = {std::max(tr, 0.0), std::min(tr, 0.0)};  // det = 0: the roots 0 and tr
+        e.note = ev.det == 0.0 ? "linearisation does not decide"
+                               : fmt::format("det zero within rounding (|det| = {:.3g} <= {:.3g}): a zero "
+                                             "eigenvalue; linearisation does not decide",
+                                             std::fabs(ev.det), ev.det_bound);
     } else if (ev.det < 0.0) {
         e.type = "saddle";
         e.stable = false;
@@ -47,17 +57,28 @@ void classify2(equilibrium& e, bool conservative) {
     } else if (ev.trace_zero()) {
         e.type = "centre";
         e.stable = conservative;
+        const double im = std::sqrt(ev.det);  // tr = 0: the roots +-i sqrt(det)
+        e.eigenvalues = {{0.0, im}, {0.0, -im}};
         e.note = conservative
                      ? "purely imaginary eigenvalues; stable because the energy H is conserved "
                        "and has a strict minimum here (linearisation alone does not decide)"
                      : "purely imaginary eigenvalues";
+        if (tr != 0.0)
+            e.note += fmt::format(" (trace zero within rounding: |tr| = {:.3g} <= {:.3g})", std::fabs(tr),
+                                  ev.trace_bound);
     } else {
         const bool decays = ev.half_trace < 0.0;
         const std::string dir = decays ? "stable" : "unstable";
         e.stable = decays;
         if (ev.disc_zero()) {
             e.type = dir + " degenerate node";
-            e.note = "repeated real eigenvalue (critical damping)";
+            e.eigenvalues = {ev.half_trace, ev.half_trace};  // disc = 0: the double root tr/2
+            e.note = ev.disc == 0.0
+                         ? "repeated real eigenvalue (critical damping)"
+                         : fmt::format("critically damped within rounding: the discriminant tr^2/4 - det is "
+                                       "{:.3g} of its terms' size, within their rounding ({:.3g}); the "
+                                       "repeated real eigenvalue tr/2",
+                                       ev.disc / ev.disc_size, ev.disc_bound / ev.disc_size);
         } else if (ev.disc < 0.0) {
             e.type = dir + " focus";
             e.note = "complex eigenvalues with real part " + std::string(decays ? "< 0" : "> 0");
