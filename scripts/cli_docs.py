@@ -74,8 +74,10 @@ of date.
 Values take units where they are physical quantities, as in scene files ([scenes.md](scenes.md#values)):
 angles `170deg`, `2.9rad`, `pi/2`, `-3pi`; angular velocities `deg/s`, `rad/s`; lengths `m`, `cm`,
 `mm`; times `s`, `ms`; masses `kg`, `g`. A bare number is SI, and output is SI. Bad input exits
-with status 2 and one line naming the option, the value and what is allowed; a numerical failure
-exits with status 1; an interrupted render (SIGINT, SIGTERM) with 130. Output files are written
+with status 2 and one line naming the option, the value and what is allowed, combinations
+included: g with l, c with g/l, a start's rate, whose squares or energies would overflow or
+underflow, each refused with the range that works for it ([numerics.md](numerics.md#ranges)); a
+numerical failure exits with status 1; an interrupted render (SIGINT, SIGTERM) with 130. Output files are written
 to a temporary file beside them and renamed, so a failed run never leaves a partial file or
 harms an earlier one; a link at an output is replaced, a device or FIFO written to
 ([threat-model.md](threat-model.md#files-and-signals)).

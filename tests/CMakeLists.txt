@@ -23,6 +23,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_double.cpp
   sim/test_stability.cpp
   sim/test_stability_range.cpp
+  sim/test_ranges.cpp
   sim/test_chaos.cpp
   sim/test_npy.cpp
   sim/test_atomic_file.cpp
@@ -69,7 +70,7 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
 
 # A figure's decimal separator by language (test_decimal.sh), warnings about starts off the axes
 # (test_warnings.sh).
-foreach(name decimal warnings)
+foreach(name decimal warnings ranges)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_${name}.sh
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

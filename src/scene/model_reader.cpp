@@ -1,5 +1,7 @@
 #include "scene/model_reader.hpp"
 
+#include "core/error.hpp"
+
 namespace kyvadlo::scene {
 
 sim::model read_model(const table_reader& m, const sim::model& base) {
@@ -14,6 +16,12 @@ sim::model read_model(const table_reader& m, const sim::model& base) {
     out.l1 = m.quantity("l1", quantity::length, base.l1, 1e-6, 1e6);
     out.l2 = m.quantity("l2", quantity::length, base.l2, 1e-6, 1e6);
     if (out.c > 0 && !out.is_damped()) m.fail("c", "damping needs kind = \"linear-damped\" or \"damped\"");
+    // The combinations (g with l, c with g/l, ...) as the command line checks them, said at the key.
+    try {
+        sim::validate(out);
+    } catch (const value_error& e) {
+        m.fail(e.name(), "allowed: " + e.allowed());
+    }
     return out;
 }
 

@@ -53,8 +53,7 @@ std::vector<double> crossings_of(const model& m, Sys sys, const State& x0, doubl
 
 std::vector<double> upward_crossings(const model& m, const initial_state& s, double t_end,
                                      int index, double level, double tol) {
-    validate(m);
-    validate(s);
+    validate(m, s);
     switch (m.kind) {
     case model_kind::linear:
     case model_kind::linear_damped:

@@ -44,8 +44,7 @@ double norm4(const double* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2
 }  // namespace
 
 lyapunov_result largest_lyapunov(const model& m, const initial_state& s, const lyapunov_options& o) {
-    validate(m);
-    validate(s);
+    validate(m, s);
     if (!m.is_double()) throw usage_error("the Lyapunov exponent is computed for the double pendulum");
     if (!(o.t_end > 0)) throw value_error("t-end", fmt::format("{}", o.t_end), "a duration > 0 s");
     if (!(o.renormalise > 0 && o.renormalise <= o.t_end))

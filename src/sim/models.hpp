@@ -94,11 +94,16 @@ inline pendulum_rhs make_pendulum_rhs(const model& m) {
 }
 inline double_rhs make_double_rhs(const model& m) {
     double_rhs r;
-    r.m1 = m.m1;
-    r.m2 = m.m2;
-    r.l1 = m.l1;
-    r.l2 = m.l2;
-    r.g = m.g;
+    // The accelerations depend on the masses' ratio and on g and the lengths through their
+    // ratios only: masses, and g with the lengths, are each scaled by one power of two (exact) to
+    // the larger's order 1, so that no product, nor the square of the denominator l1 D that the
+    // Jacobian's derivative forms, overflows or underflows.
+    const int em = std::ilogb(std::fmax(m.m1, m.m2)), el = std::ilogb(std::fmax(m.l1, m.l2));
+    r.m1 = std::ldexp(m.m1, -em);
+    r.m2 = std::ldexp(m.m2, -em);
+    r.l1 = std::ldexp(m.l1, -el);
+    r.l2 = std::ldexp(m.l2, -el);
+    r.g = std::ldexp(m.g, -el);
     return r;
 }
 

@@ -49,8 +49,20 @@ struct initial_state {
     double dgamma0 = 0.0;  // double pendulum only
 };
 
-// Throws value_error naming the first parameter that is not allowed for this model.
+// The ranges in which every command's numbers stay finite and keep full precision (see
+// docs/numerics.md, "Ranges"): squared rates (g/l, g/l1, g/l2, c times a rate, dphi0^2) and
+// energies from 2^-1020 to 2^1020, rates themselves up to 2^510. Beyond them a rate's square,
+// an energy or the slow root w^2/c of strong damping would overflow or underflow.
+inline constexpr double rate2_min = 0x1p-1020;  // 1/s^2
+inline constexpr double rate2_max = 0x1p1020;   // 1/s^2
+inline constexpr double rate_max = 0x1p510;     // 1/s
+
+// Throws value_error naming the first parameter that is not allowed for this model: each on its
+// own, and in the combinations above (g with l, c with g/l).
 void validate(const model& m);
 void validate(const initial_state& s);
+// Both, and the state with the model: the largest rate the motion reaches (from dphi0, and
+// from w and the energy) and the damping term c times it stay within the ranges.
+void validate(const model& m, const initial_state& s);
 
 }  // namespace kyvadlo::sim

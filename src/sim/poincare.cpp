@@ -22,7 +22,7 @@ bool section_start(const model& m, double energy, double gamma0, initial_state& 
 }
 
 std::vector<std::array<double, 2>> poincare_section(const model& m, const initial_state& s, double t_end, double tol) {
-    validate(m);
+    validate(m, s);
     if (!m.is_double()) throw usage_error("Poincare sections are computed for the double pendulum");
     constexpr double pi = std::numbers::pi;
     // phi is compared modulo 2 pi: a crossing of any 2 k pi from below counts.

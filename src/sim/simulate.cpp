@@ -59,6 +59,27 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
     }
 }
 
+// The integrators' steps are at least 64 eps s (run_guard's step-size floor, absolute in
+// seconds): a motion faster than integrated_rate_max cannot be resolved by them and would end in
+// a step-size underflow. Refused before the run, naming the start's rate or g, whichever is the
+// faster (the closed forms have no such limit).
+void require_resolvable_rates(const model& m, const initial_state& s) {
+    const double fall = m.is_double() ? 2.0 * std::sqrt(m.g / std::fmin(m.l1, m.l2)) : 2.0 * m.omega();
+    const double start = std::fmax(std::fabs(s.dphi0), std::fabs(s.dgamma0));
+    if (std::fmax(fall, start) <= integrated_rate_max) return;
+    const std::string why = fmt::format("an integrator's steps, at least {:.2g} s, cannot follow faster motion; "
+                                        "the closed form (method exact) can, where the model has one",
+                                        64.0 * eps);
+    if (start >= fall)
+        throw value_error(std::fabs(s.dphi0) >= std::fabs(s.dgamma0) ? "dphi0" : "dgamma0", fmt::format("{}", start),
+                          fmt::format("rates up to {:.3g} rad/s for an integrated motion: {}", integrated_rate_max, why));
+    throw value_error("g", fmt::format("{}", m.g),
+                      fmt::format("a g/{} whose rate 2 sqrt(g/{}) is up to {:.3g} 1/s for an integrated motion (here "
+                                  "{:.3g} 1/s): {}",
+                                  m.is_double() ? "min(l1, l2)" : "l", m.is_double() ? "min(l1, l2)" : "l",
+                                  integrated_rate_max, fall, why));
+}
+
 // Rounding-level error of a closed form: a few ulps of the largest angle (or rate, or energy),
 // growing with the number of periods spanned (the phase w t is known to a relative eps).
 struct rounding_scale {
@@ -193,14 +214,14 @@ method resolved_method(const model& m, method how, double tol) {
 
 static trajectory simulate_unlogged(const model& m, const initial_state& s, std::span<const double> times,
                                     const integrate_options& o) {
-    validate(m);
-    validate(s);
+    validate(m, s);
     validate_options(m, o, times);
 
     trajectory tr;
     tr.m = m;
     tr.t.assign(times.begin(), times.end());
     tr.used = resolved_method(m, o.how, o.tol);
+    if (tr.used != method::exact) require_resolvable_rates(m, s);
 
     if (tr.used == method::exact) {
         tr.x.resize(times.size());
@@ -282,9 +303,9 @@ trajectory simulate(const model& m, const initial_state& s, std::span<const doub
 namespace {
 state4 start_of(const initial_state& s) { return {s.phi0, s.dphi0, s.gamma0, s.dgamma0}; }
 const model& validated(const model& m, const initial_state& s, const integrate_options& o) {
-    validate(m);
-    validate(s);
+    validate(m, s);
     validate_options(m, o, {});
+    require_resolvable_rates(m, s);
     if (!has_dense_output(resolved_method(m, o.how, o.tol)))
         throw std::logic_error("dense_motion: the method must be dopri5, dop853 or rosenbrock4");
     return m;

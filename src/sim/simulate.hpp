@@ -34,6 +34,10 @@ struct trajectory {
     std::size_t steps = 0;      // accepted steps of the main run
 };
 
+// The largest rate (1/s: the start's, or the fall's 2 sqrt(g/l)) an integrated motion may have:
+// its steps cannot go below 64 eps s. Faster starts and models are refused with a value_error.
+inline constexpr double integrated_rate_max = 1e10;
+
 // n equally spaced times over [0, t_end], both ends included (n >= 2).
 std::vector<double> sample_times(double t_end, std::size_t n);
 
