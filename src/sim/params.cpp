@@ -42,7 +42,7 @@ namespace {
 void require_positive(std::string_view name, double v, std::string_view unit) {
     if (!(std::isfinite(v) && v >= std::numeric_limits<double>::min()))
         throw value_error(std::string(name), fmt::format("{}", v),
-                          fmt::format("a finite number >= 2.23e-308 ({})", unit));
+                          fmt::format("a finite number > 0, from 2.23e-308 ({})", unit));
 }
 
 void require_finite(std::string_view name, double v, std::string_view unit) {
