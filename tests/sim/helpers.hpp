@@ -2,13 +2,31 @@
 #pragma once
 
 #include "core/error.hpp"
+#include "sim/exact_simple.hpp"
 #include "sim/simulate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 namespace kyvadlo::test {
+
+// The largest difference of the angle between equally spaced samples stepped from one to the
+// next and each evaluated by itself, and the largest angle (at least 1), over `ts`.
+struct stepped_difference {
+    double worst = 0, scale = 1;
+};
+inline stepped_difference stepped_vs_direct(const sim::simple_exact& ex, const std::vector<double>& ts) {
+    const auto stepped = ex.at(std::span<const double>(ts));
+    stepped_difference d;
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+        const auto x = ex.at(ts[i]);
+        d.worst = std::max(d.worst, std::fabs(stepped[i][0] - x[0]));
+        d.scale = std::max(d.scale, std::fabs(x[0]));
+    }
+    return d;
+}
 
 inline constexpr double deg = std::numbers::pi / 180.0;
 inline constexpr double pi = std::numbers::pi;

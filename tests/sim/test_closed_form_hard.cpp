@@ -95,18 +95,12 @@ TEST_CASE("exact: stepped samples are the direct evaluation's to rounding from 1
                     CAPTURE(rotation);
                     CAPTURE(periods);
                     CAPTURE(n);
-                    const auto ts = sim::sample_times(periods * period, n);
-                    const auto stepped = ex.at(std::span<const double>(ts));
-                    double worst = 0, scale = 1;
-                    for (std::size_t i = 0; i < n; ++i) {
-                        const auto x = ex.at(ts[i]);
-                        worst = std::max(worst, std::fabs(stepped[i][0] - x[0]));
-                        scale = std::max(scale, std::fabs(x[0]));
-                    }
+                    const double t_end = periods * period;
+                    const auto d = test::stepped_vs_direct(ex, sim::sample_times(t_end, n));
                     // The direct evaluation's own rounding: a few ulps of the angle, and of the
                     // phase w t (long double) as it grows.
-                    const double phase = std::sqrt(w2) * ts.back() * std::max(1.0, v0 / (2 * std::sqrt(w2)));
-                    CHECK(worst <= 8 * std::numeric_limits<double>::epsilon() * scale +
+                    const double phase = std::sqrt(w2) * t_end * std::max(1.0, v0 / (2 * std::sqrt(w2)));
+                    CHECK(d.worst <= 8 * std::numeric_limits<double>::epsilon() * d.scale +
                                        8 * double(std::numeric_limits<long double>::epsilon()) * phase);
                 }
         }

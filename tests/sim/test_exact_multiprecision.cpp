@@ -1,6 +1,7 @@
 // The simple pendulum's closed form against a 50-digit evaluation (Boost.Multiprecision with
 // Boost.Math's Jacobi functions): exact to rounding, sample by sample and when stepping
 // between equally spaced samples by the addition theorems.
+#include "helpers.hpp"
 #include "sim/exact_simple.hpp"
 #include "sim/simulate.hpp"
 
@@ -55,15 +56,8 @@ TEST_CASE("exact: stepping between samples agrees with one-by-one evaluation, co
                 CAPTURE(v0);
                 CAPTURE(n);
                 CAPTURE(t_end);
-                const auto ts = sim::sample_times(t_end, n);
-                const auto stepped = ex.at(std::span<const double>(ts));
-                double worst = 0, scale = 1;
-                for (std::size_t i = 0; i < n; ++i) {
-                    const auto x = ex.at(ts[i]);
-                    worst = std::max(worst, std::fabs(stepped[i][0] - x[0]));
-                    scale = std::max(scale, std::fabs(x[0]));
-                }
-                CHECK(worst <= 16 * std::numeric_limits<double>::epsilon() * scale);
+                const auto d = test::stepped_vs_direct(ex, sim::sample_times(t_end, n));
+                CHECK(d.worst <= 16 * std::numeric_limits<double>::epsilon() * d.scale);
             }
     }
 }
