@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -58,7 +59,11 @@ void run_lyapunov(const lyapunov_args& a) {
     scene::check_steps(steps(o.tol) + 3 * steps(sim::lyapunov_companion_tol(o.tol)), a.max_steps, "lyapunov", "--max-steps");
     const auto est = sim::largest_lyapunov_with_uncertainty(m, s, o);
     const auto& r = est.main;
-    const double horizon = sim::predictability_horizon(r.lambda_max, o.tol, limit);
+    // Only an exponent clear of zero by twice its uncertainty makes a horizon; one consistent
+    // with zero is regular motion as far as this run can tell.
+    const bool positive = r.lambda_max > 2.0 * est.uncertainty;
+    const double horizon = positive ? sim::predictability_horizon(r.lambda_max, o.tol, limit)
+                                    : std::numeric_limits<double>::infinity();
     if (a.json) {
         json_writer j;
         j.begin_object().field("lambda_max", r.lambda_max).field("uncertainty", est.uncertainty).field("uncertainty_basis", est.basis);
@@ -83,7 +88,8 @@ void run_lyapunov(const lyapunov_args& a) {
     if (std::isfinite(horizon))
         fmt::print("predictability horizon: {:.3g} s (an error of {:g} grows to {:g} rad)\n", horizon, o.tol, limit);
     else
-        fmt::print("predictability horizon: none found (the exponent is not positive: regular motion)\n");
+        fmt::print("predictability horizon: none found (the exponent is not clear of zero by twice its uncertainty: "
+                   "regular motion as far as this run tells)\n");
 }
 
 struct flipmap_args {

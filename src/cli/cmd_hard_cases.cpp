@@ -27,11 +27,12 @@ void run_hard_cases(const hard_cases_args& a) {
     } catch (const std::runtime_error& e) {
         throw usage_error(fmt::format("{} (--data names the folder of the stored references)", e.what()));
     }
-    std::string text = "| case | phi | reference | true error | estimate | true / estimate |\n|---|---|---|---|---|---|\n";
+    std::string text =
+        "| case | phi | reference | true error | estimate | of it the computation's | true / estimate |\n|---|---|---|---|---|---|---|\n";
     std::size_t dishonest = 0;
     for (const auto& r : rows) {
-        text += fmt::format("| {} | {:.17g} | {:.17g} | {:.3g} | {:.3g} | {:.3g}{} |\n", r.name, r.value, r.reference, r.error,
-                            r.estimate, r.ratio(), r.honest() ? "" : " **over 1.5**");
+        text += fmt::format("| {} | {:.17g} | {:.17g} | {:.3g} | {:.3g} | {:.3g} | {:.3g}{} |\n", r.name, r.value, r.reference,
+                            r.error, r.estimate, r.computation, r.ratio(), r.honest() ? "" : " **over 1.5**");
         if (!r.honest()) ++dishonest;
     }
     text += fmt::format("\n{} cases; {} with a true error above 1e-12 rad and over 1.5 times its estimate.\n", rows.size(), dishonest);

@@ -93,7 +93,8 @@ std::string to_json(const sim::trajectory& tr, double seconds) {
     j.field("error_estimate", tr.error_estimate).field("error_basis", tr.error_basis);
     // The part of the estimate that the inputs' last bits may move: the computation's own is
     // the rest.
-    if (tr.error_basis.find("inputs") != std::string::npos) j.field("error_from_inputs", tr.input_error);
+    if (tr.error_basis.find("inputs") != std::string::npos)
+        j.field("error_of_computation", tr.computation_error).field("error_from_inputs", tr.input_error);
     // One estimate per column of the samples: the angles' error says nothing of the rates'.
     if (tr.error_basis != "not estimated") {
         j.key("error_estimates").begin_object().field("phi", tr.component_error[0]).field("dphi", tr.component_error[1]);

@@ -30,6 +30,7 @@ hard_case_row compare(std::string name, const trajectory& tr, const std::vector<
     hard_case_row r;
     r.name = std::move(name);
     r.estimate = tr.error_estimate;
+    r.computation = tr.computation_error;
     const std::size_t n = at.empty() ? ref.size() : at.size();
     for (std::size_t j = 0; j < n; ++j) {
         const std::size_t i = at.empty() ? j : at[j];

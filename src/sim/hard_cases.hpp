@@ -16,6 +16,7 @@ struct hard_case_row {
     double reference = 0;  // the reference there
     double error = 0;      // the largest |phi - reference| over the samples
     double estimate = 0;   // the error estimate reported with the result
+    double computation = 0;  // its part that is the computation's own (the rest is the inputs')
     double ratio() const { return estimate > 0 ? error / estimate : 0.0; }
     // Honest: the true error within 1.5 times the estimate, or below 1e-12 rad.
     bool honest() const { return error <= 1e-12 || error <= 1.5 * estimate; }

@@ -101,6 +101,15 @@ void require_damping(const model& m, double vmax, std::string_view rate_what) {
                           bound_text(by_term, true), rate_what, vmax, rate2_max));
 }
 
+// Past 1e6 rad (160 000 turns) a double keeps less than 1e-10 rad of an angle's last turn,
+// which no reduction modulo 2 pi can give back: the motion would start from another angle.
+void require_angle(std::string_view name, double v) {
+    if (!(std::fabs(v) <= 1e6))
+        throw value_error(std::string(name), fmt::format("{}", v),
+                          "an angle with |x| up to 1e6 rad (5.7e7 deg): beyond it a double keeps less than "
+                          "1e-10 rad of the angle's last turn; give it modulo 360 deg");
+}
+
 void require_rate(std::string_view name, double v) {
     if (!(std::fabs(v) <= rate_max))
         throw value_error(std::string(name), fmt::format("{}", v),
@@ -198,6 +207,8 @@ void validate(const initial_state& s) {
     require_finite("dphi0", s.dphi0, "rad/s");
     require_finite("gamma0", s.gamma0, "rad");
     require_finite("dgamma0", s.dgamma0, "rad/s");
+    require_angle("phi0", s.phi0);
+    require_angle("gamma0", s.gamma0);
 }
 
 void validate(const model& m, const initial_state& s) {

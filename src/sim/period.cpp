@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -107,7 +108,8 @@ constexpr std::array approximations{
 void require_libration_amplitude(double phi0) {
     if (!(std::isfinite(phi0) && std::fabs(phi0) < pi))
         throw value_error("phi0", fmt::format("{}", phi0),
-                          "an amplitude with |phi0| < pi rad (180 deg); at pi the period is infinite");
+                          "an amplitude with |phi0| < pi rad (180 deg): the double nearest pi, 3.141592653589793, "
+                          "stands for pi, where the period is infinite; the largest amplitude is 3.1415926535897927");
 }
 
 }  // namespace
@@ -123,6 +125,28 @@ double period_ratio_exact(double phi0) {
 
 double period_exact(double phi0, double l, double g) {
     return period_small_angle(l, g) * period_ratio_exact(phi0);
+}
+
+period_error period_error_of(double phi0, double l, double g) {
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    const double T = period_exact(phi0, l, g);
+    period_error e;
+    // T0 and the AGM in long double: a few roundings of T.
+    e.computation = 4.0 * eps * T;
+    // T goes as (g/l)^(-1/2): g/l's 1.5 units in the last place move T by 0.75 of them.
+    e.inputs = 0.75 * eps * T;
+    // The amplitude moved by its last bit either way (up to the top, where T is unbounded).
+    double worst = 0.0;
+    for (const double sign : {-1.0, 1.0}) {
+        const double moved = phi0 + sign * eps * std::fabs(phi0);
+        if (!(std::fabs(moved) < pi)) {
+            e.bounded = false;
+            continue;
+        }
+        worst = std::fmax(worst, std::fabs(period_exact(moved, l, g) - T));
+    }
+    e.inputs += worst;
+    return e;
 }
 
 period_modulus period_modulus_of(double phi0) {

@@ -14,6 +14,16 @@ double period_small_angle(double l, double g);
 // s. Accurate to rounding for every |phi0| < pi; throws value_error("phi0", ...) otherwise.
 double period_exact(double phi0, double l, double g);
 
+// How far period_exact may be off, s: its own rounding, and what the inputs' last bits may move it
+// (phi0 by one unit in its last place either way, g/l by 1.5 units, as simulate's estimates
+// take them). `bounded` is false where phi0 moved by its last bit reaches pi: the true period of
+// the amplitude meant may then be any larger one.
+struct period_error {
+    double computation = 0, inputs = 0;
+    bool bounded = true;
+};
+period_error period_error_of(double phi0, double l, double g);
+
 // Exact T / T0 for release from rest at phi0, |phi0| < pi.
 double period_ratio_exact(double phi0);
 

@@ -35,7 +35,7 @@ namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-void validate_options(const model& m, const integrate_options& o, std::span<const double> times) {
+void validate_options(const model& m, const integrate_options& o, std::span<const double> times, const initial_state& s = {}) {
     require_applicable(o.how, {m.is_double(), m.c > 0.0, m.has_closed_form()});
     if (!(std::isfinite(o.tol) && o.tol >= 1e-15 && o.tol <= 1e-1))
         throw value_error("tol", fmt::format("{}", o.tol), "a tolerance in [1e-15, 0.1]");
@@ -52,7 +52,17 @@ void validate_options(const model& m, const integrate_options& o, std::span<cons
         bad |= static_cast<unsigned>(!good_after(prev, t));
         prev = t;
     }
-    if (bad == 0) return;
+    if (bad == 0) {
+        // The phase (rate t) is known to a relative eps at best: past 1e12 rad, 1e-4 rad of it.
+        const double rate = std::fmax(2.0 * std::numbers::pi / m.time_scale(), std::fmax(std::fabs(s.dphi0), std::fabs(s.dgamma0)));
+        if (!times.empty() && times.back() * rate > 1e12)
+            throw value_error("t-end", fmt::format("{}", times.back()),
+                              fmt::format("a time up to {:.3g} s for this model and start: the motion's phase (its rate "
+                                          "{:.3g} rad/s times t) must stay below 1e12 rad, or more than 1e-4 rad of it is "
+                                          "rounding",
+                                          1e12 / rate, rate));
+        return;
+    }
     prev = 0.0;
     for (const double t : times) {
         if (!good_after(prev, t)) throw value_error("times", fmt::format("{}", t), "finite, ascending times >= 0 s");
@@ -117,6 +127,7 @@ void closed_form_estimate(trajectory& tr, std::span<const double> times) {
 
 // The inputs' rounding's effect added to every estimate, and said so.
 void add_input_spread(trajectory& tr, const input_spread& d) {
+    tr.computation_error = tr.error_estimate;
     for (std::size_t k = 0; k < 4; ++k) tr.component_error[k] += d.component[k];
     tr.energy_error += d.energy;
     tr.input_error = tr.m.is_double() ? std::fmax(d.component[0], d.component[2]) : d.component[0];
@@ -253,7 +264,7 @@ void closed_form_fill(const model& m, const initial_state& s, std::span<const do
 static trajectory simulate_unlogged(const model& m, const initial_state& s, std::span<const double> times,
                                     const integrate_options& o) {
     validate(m, s);
-    validate_options(m, o, times);
+    validate_options(m, o, times, s);
 
     trajectory tr;
     tr.m = m;

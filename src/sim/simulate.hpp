@@ -32,6 +32,8 @@ struct trajectory {
     // The part of error_estimate that comes from the inputs' rounding (input_rounding.hpp): what
     // the answer may move for starts and parameters within the last bit of those given.
     double input_error = 0.0;
+    // The computation's own part (the angles'), as estimated before the inputs' was added.
+    double computation_error = 0.0;
     std::string error_basis;  // how the estimates were obtained
     std::size_t rhs_evals = 0;  // right-hand-side evaluations, companion run included
     std::size_t steps = 0;      // accepted steps of the main run

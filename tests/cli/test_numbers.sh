@@ -144,4 +144,38 @@ text = open(sys.argv[2]).read()
 assert f"+- {d['uncertainty']:.2g} 1/s" in text and "uncertainty: the larger of the largest difference from 3 companion runs" in text, text
 PY
 
+# --- the period's error: its own rounding and what the inputs' last bits move it
+"$k" period --phi0 170deg --json >"$tmp/e170.json" &&
+"$k" period --phi0 179.9999999999deg --json >"$tmp/e180.json" &&
+"$k" period --phi0 3.1415926535897927 --json >"$tmp/etop.json" || bad "period ran"
+python3 - "$tmp/e170.json" "$tmp/e180.json" "$tmp/etop.json" <<'PY' && ok || bad "period error"
+import json, sys
+a, b, c = (json.load(open(f)) for f in sys.argv[1:])
+assert 0 < a["T_error_of_computation"] < 1e-13 and 0 < a["T_error_from_inputs"] < 1e-13, a
+# the neighbouring doubles of 179.9999999999 deg have periods 3e-4 s apart
+assert 1e-4 < b["T_error_from_inputs"] < 1e-2, b["T_error_from_inputs"]
+assert c["T_error_from_inputs"] is None, c  # one bit higher is pi itself
+PY
+expect2 "--phi0.*largest amplitude is 3.1415926535897927" period --phi0 pi
+
+# --- angles and phases a double cannot hold are refused, not computed from another start
+expect2 "--phi0 1e+20: allowed: an angle with |x| up to 1e6 rad" simulate --phi0 1e20 --t-end 1 --samples 3
+expect2 "--gamma0 -10000000: allowed: an angle" simulate --model double --gamma0 -1e7 --t-end 1 --samples 3
+expect2 "--t-end 1: allowed: a time up to .* phase" simulate --g 1e200 --phi0 1 --t-end 1 --samples 3
+expect2 "--t-end 10000000000000: allowed: a time up to" simulate --model damped --c 0.1 --phi0 1 --t-end 1e13 --samples 3
+
+# --- simulate's JSON separates the computation's error from the inputs'
+"$k" simulate --phi0 0 --dphi0 6.260990336999411 --t-end 12.7 --samples 2 -o "$tmp/sep.json" || bad "simulate near the separatrix"
+python3 - "$tmp/sep.json" <<'PY' && ok || bad "error parts"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["error_of_computation"] < 1e-11 < 1 < d["error_from_inputs"], d
+assert abs(d["error_estimate"] - d["error_of_computation"] - d["error_from_inputs"]) < 1e-12 * d["error_estimate"]
+assert "inputs' rounding propagated" in d["error_basis"]
+PY
+
+# --- no predictability horizon for an exponent consistent with zero
+"$k" lyapunov --phi0 10deg --gamma0 10deg --t-end 200 >"$tmp/reg.txt" || bad "lyapunov of a regular orbit"
+grep -q "predictability horizon: none found" "$tmp/reg.txt" && ok || bad "regular orbit's horizon: $(cat "$tmp/reg.txt")"
+
 finish numbers
