@@ -195,10 +195,10 @@ void run_accuracy(const accuracy_args& a) {
     // from anywhere when it is a file.
     const std::string style = a.style.ends_with(".toml") ? fs::absolute(a.style).string() : a.style;
     const render::style st = scene::load_style(style, {(data_dir() / "styles").string()});
-    fs::create_directories(out);
+    create_output_folder(out.string());
     const auto cases = sim::accuracy_cases(a.long_periods);
     if (!a.export_dir.empty()) {
-        fs::create_directories(a.export_dir);
+        create_output_folder(a.export_dir);
         for (std::size_t i = 0; i < cases.size(); ++i) export_case(cases[i], a.samples, a.export_dir, int(i));
         fmt::print("Written: {} cases and their references into {}\n", cases.size(), a.export_dir);
         return;

@@ -2,6 +2,7 @@
 // (or the long-double reference) and the time per trajectory. A benchmark, not a test.
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "scene/animate.hpp"
 #include "scene/scene.hpp"
@@ -221,7 +222,7 @@ void video_bench_scene(const std::string& file, const video_bench_args& a, const
 void run_video_bench(const video_bench_args& a) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / fmt::format("kyvadlo-bench-{}", ::getpid());
-    fs::create_directories(dir);
+    create_output_folder(dir.string());
     fmt::print("kyvadlo bench video: {}x{}, {} fps, {} s ({} frames) a run, median of {}; this machine: {} cores\n\n", a.width, a.height,
                a.fps, a.seconds, std::llround(a.seconds * a.fps), a.repeat, std::thread::hardware_concurrency());
     fmt::print("| scene | pipeline, final (frames/s) | pipeline, draft: CRF 28, ultrafast | libx264 alone on the same frames "

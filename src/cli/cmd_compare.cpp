@@ -93,8 +93,8 @@ void compare_batch(const compare_args& a) {
     po.data_root = a.data_root;
     std::vector<scene::scene> scenes;
     for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, po));
-    fs::create_directories(a.work);
-    if (update) fs::create_directories(a.references);
+    create_output_folder(a.work);
+    if (update) create_output_folder(a.references);
     int failures = 0, total = 0;
     std::string rows;
     for (const auto& sc : scenes) {
@@ -170,7 +170,7 @@ void compare_batch(const compare_args& a) {
             "<table>\n<tr><th>scene</th><th>status</th><th>measure</th></tr>\n{}</table>\n</body></html>\n",
             total, failures, a.tol.threshold, a.tol.max_pixels,
             a.tol.max_rms >= 0 ? fmt::format(", RMS at most {}", a.tol.max_rms) : "", rows);
-        if (const auto dir = fs::path(a.report).parent_path(); !dir.empty()) fs::create_directories(dir);
+        if (const auto dir = fs::path(a.report).parent_path(); !dir.empty()) create_output_folder(dir.string());
         write_file_atomic(a.report, html);
         fmt::print("report: {}\n", a.report);
     }

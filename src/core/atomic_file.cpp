@@ -187,6 +187,12 @@ int create_temporary_beside(const std::string& path, std::string& tmp) {
     fail("create a temporary file beside", path, EEXIST);
 }
 
+void create_output_folder(const std::string& path) {
+    std::error_code ec;
+    std::filesystem::create_directories(path, ec);
+    if (ec) throw error(fmt::format("cannot create the output folder '{}': {}", path, ec.message()));
+}
+
 void write_file_atomic(const std::string& path, std::string_view bytes) { write_files_atomic({{path, bytes}}); }
 
 void write_files_atomic(const std::vector<file_bytes>& files) {

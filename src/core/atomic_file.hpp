@@ -25,6 +25,10 @@ struct file_bytes {
     std::string_view bytes;
 };
 
+// Creates the folder `path` and its parents where missing. Throws kyvadlo::error naming the path
+// and the system's reason where it cannot be made (a file or FIFO stands where a folder must).
+void create_output_folder(const std::string& path);
+
 // Throws kyvadlo::error naming the path and the system's reason on failure.
 void write_file_atomic(const std::string& path, std::string_view bytes);
 

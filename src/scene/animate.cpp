@@ -1,6 +1,7 @@
 #include "scene/animate.hpp"
 
 #include "render/ticks.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/staged_folder.hpp"
@@ -390,7 +391,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
 
     std::string format;
     const video::encoder_options eo = encoder_settings(sc, req, format);
-    fs::create_directories(req.out_dir);
+    create_output_folder(req.out_dir);
     const bool png = format == "png";
     rep.path = (fs::path(req.out_dir) / (!req.file_name.empty() ? req.file_name : png ? sc.name : fmt::format("{}.{}", sc.name, format))).string();
     std::unique_ptr<video::encoder> enc;

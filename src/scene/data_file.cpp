@@ -72,16 +72,20 @@ std::string_view unquoted(std::string_view c) {
     return c;
 }
 
-std::vector<std::string_view> split(std::string_view line) {
-    std::vector<std::string_view> cells;
+// The cells of a line into `cells`, at most `most` + 1 of them: a row of a million commas is
+// refused for having more than `most` without being split (or held) whole.
+void split(std::string_view line, std::size_t most, std::vector<std::string_view>& cells) {
+    cells.clear();
     for (std::size_t a = 0;;) {
         const std::size_t b = line.find(',', a);
         cells.push_back(trim(line.substr(a, b == std::string_view::npos ? std::string_view::npos : b - a)));
-        if (b == std::string_view::npos) break;
+        if (b == std::string_view::npos || cells.size() > most) break;
         a = b + 1;
     }
-    return cells;
 }
+
+// The number of cells in a line (its commas and one).
+std::size_t cell_count(std::string_view line) { return std::size_t(std::count(line.begin(), line.end(), ',')) + 1; }
 
 }  // namespace
 
@@ -122,8 +126,11 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
     };
     std::vector<filter_seen> seen(where.size());
     std::size_t line_no = 0, pos = 0, rows = 0, kept = 0;
-    const std::string_view all(text);
+    std::string_view all(text);
+    // A byte-order mark (spreadsheets write one) is not part of the first column's name.
+    if (all.substr(0, 3) == "\xEF\xBB\xBF") all.remove_prefix(3);
     bool header = true;
+    std::vector<std::string_view> cells;
     while (pos < all.size()) {
         std::size_t end = all.find('\n', pos);
         if (end == std::string_view::npos) end = all.size();
@@ -135,10 +142,10 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
             if (all.find_first_not_of(" \t\r\n", pos) == std::string_view::npos) break;
             throw usage_error(fmt::format("{}:{}: an empty line among the rows", t.path, line_no));
         }
-        const auto cells = split(line);
+        split(line, header ? max_data_columns : t.names.size(), cells);
         if (header) {
             if (cells.size() > max_data_columns)
-                throw usage_error(fmt::format("{}:{}: {} columns; at most {}", t.path, line_no, cells.size(), max_data_columns));
+                throw usage_error(fmt::format("{}:{}: {} columns; at most {}", t.path, line_no, cell_count(line), max_data_columns));
             for (auto c : cells) t.names.emplace_back(unquoted(c));
             const auto column = [&](const std::string& col, std::size_t which) {
                 std::size_t k = 0;
@@ -158,7 +165,7 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
             continue;
         }
         if (cells.size() != t.names.size())
-            throw usage_error(fmt::format("{}:{}: {} cells where the header has {} columns", t.path, line_no, cells.size(), t.names.size()));
+            throw usage_error(fmt::format("{}:{}: {} cells where the header has {} columns", t.path, line_no, cell_count(line), t.names.size()));
         if (++rows > max_data_rows)
             throw usage_error(fmt::format("{}: more than {} rows; a data file may have at most {}", t.path, max_data_rows, max_data_rows));
         bool keep = true;
@@ -172,7 +179,8 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
         if (!keep) continue;
         ++kept;
         for (std::size_t w = 0; w < wanted.size(); ++w) {
-            const auto c = cells[index[w]];
+            // A quoted number is a number, as a quoted name is a name.
+            const auto c = unquoted(cells[index[w]]);
             double v = 0;
             const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
             if (c.empty() || ec != std::errc{} || ptr != c.data() + c.size() || !std::isfinite(v))

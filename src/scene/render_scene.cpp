@@ -22,9 +22,7 @@ render_report render_scene(const scene& sc, const render_request& req) {
     const auto t0 = clock::now();
     const render::figure fig = build_figure(sc);
     const auto t1 = clock::now();
-    std::error_code ec;
-    std::filesystem::create_directories(req.out_dir, ec);
-    if (ec) throw error(fmt::format("cannot create the output folder '{}': {}", req.out_dir, ec.message()));
+    create_output_folder(req.out_dir);
     render::page pg{sc.width_pt, sc.height_pt, sc.dpi, sc.title};
     // The figure is described (and its physics computed) once; each format draws it.
     auto formats = req.formats.empty() ? sc.formats : req.formats;

@@ -312,7 +312,7 @@ std::string render_figure_shard(const scene& sc, const std::string& out_dir, sha
         ranges += fmt::format("{}[{}, {}, {}]", k ? ", " : "", r0, r1, sh.rows(p));
     }
     ranges += "]\n";
-    fs::create_directories(out_dir);
+    create_output_folder(out_dir);
     const std::string part = part_name(sc, s, "f64");
     write_file_atomic((fs::path(out_dir) / part).string(), data);
     write_file_atomic((fs::path(out_dir) / part_name(sc, s, "toml")).string(), manifest_text(sc, o, s, "panel-rows", fs::path(out_dir) / part, ranges));

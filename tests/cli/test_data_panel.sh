@@ -158,4 +158,18 @@ scene inside inside.csv
 if "$k" render "$s/inside.toml" -o "$tmp/inside" --format png --quiet && [ -s "$tmp/inside/inside.png" ]; then ok
 else bad "a link to a file inside the scene's folder is refused"; fi
 
+# --- bombs and spreadsheet habits: a second line of 32 Mi commas (a 32 MiB file) is refused
+# quickly in little memory, not split whole; a byte-order mark and quoted numbers are read.
+python3 -c "import sys; sys.stdout.write('t,phi\\n' + ',' * (32 << 20) + '\\n')" >"$s/commas.csv"
+scene commas commas.csv
+/usr/bin/time -f "%M" -o "$tmp/rss" "$k" render "$s/commas.toml" -o "$tmp/out-commas" --format png >"$tmp/log" 2>&1
+rc=$?
+rss=$(tail -1 "$tmp/rss")
+[ "$rc" -eq 2 ] && grep -q "33554433 cells where the header has 2 columns" "$tmp/log" && [ "$rss" -lt 300000 ] &&
+    ok || bad "a row of commas: exit $rc, peak $rss kB: $(cat "$tmp/log")"
+printf '\xef\xbb\xbft,phi\n"0","0.5"\n1,"1"\n' >"$s/bom.csv"
+scene bom bom.csv
+"$k" render "$s/bom.toml" -o "$tmp/out-bom" --format png --quiet && [ -s "$tmp/out-bom/bom.png" ] && ok ||
+    bad "a CSV with a byte-order mark and quoted numbers: $("$k" render "$s/bom.toml" -o "$tmp/out-bom" --format png 2>&1)"
+
 finish data-panel

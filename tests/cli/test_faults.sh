@@ -42,6 +42,22 @@ rc=$?
 
 # Limits: refused below them (exit 2, nothing written), rendered once raised.
 printf '[video]\nsize = [64, 48]\nfps = 30\nduration = "2s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/short.toml"
+
+# The same for a video, its PNG frames, a shard and a gallery, and with a FIFO in the way: a
+# message naming the path, never an internal error.
+mkfifo "$tmp/a-fifo"
+for o in "$tmp/a-file" "$tmp/a-file/sub" "$tmp/a-fifo"; do
+    for args in "$tmp/short.toml --format mp4" "$tmp/short.toml --format png" "$tmp/short.toml --shard 1/2"; do
+        # shellcheck disable=SC2086
+        "$k" render $args -o "$o" --quiet >/dev/null 2>"$tmp/err"
+        rc=$?
+        [ "$rc" -eq 1 ] && grep -q "cannot create the output folder '$o'" "$tmp/err" && ! grep -q "internal error" "$tmp/err" &&
+            ok || bad "render $args -o $o: exit $rc: $(cat "$tmp/err")"
+    done
+done
+"$k" gallery chaos -o "$tmp/a-fifo" --format png --dpi 20 >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] && grep -q "cannot create the output folder" "$tmp/err" && ok || bad "gallery at a FIFO: exit $rc: $(cat "$tmp/err")"
 fresh_out
 "$k" render "$tmp/short.toml" -o "$tmp/out" --max-frames 59 --quiet 2>"$tmp/err"
 rc=$?
