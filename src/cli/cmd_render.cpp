@@ -206,7 +206,10 @@ void add_render_options(CLI::App& sub, render_args& a) {
         ->check(in_range(1, scene::max_steps_ceiling))
         ->capture_default_str();
     sub.add_option("--shard", a.shard, "I/N: render only the I-th of N parts (an animation's frames, a flip map's rows, a gallery's scenes); "
-                                       "kyvadlo merge joins an animation's or a flip map's parts");
+                                       "kyvadlo merge joins an animation's or a flip map's parts")
+        // Empty would read as "not given" and render everything.
+        ->check(CLI::Validator([](std::string& t) { return t.empty() ? std::string("an empty shard: give I/N, e.g. 1/4") : std::string(); },
+                               "I/N"));
     sub.add_option("--data-root", a.data_root, "Data panels may read CSV files anywhere below this folder (default: only in the "
                                                "scene file's folder or below)");
     sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")

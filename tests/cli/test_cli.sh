@@ -37,6 +37,7 @@ expect_status 2 "--method symplectic.*undamped" -- simulate --model damped --c 1
 expect_status 2 "--method symplectic.*not separable" -- simulate --model double --method symplectic --t-end 1 --samples 3
 expect_status 2 "--phi0 '12parsec'.*deg" -- simulate --phi0 12parsec --t-end 1 --samples 3
 expect_status 2 "--phi0.*< pi" -- period --phi0 180deg
+expect_status 2 "--shard: an empty shard" -- render scenes/thesis/fig-4-1.toml -o "$tmp/empty-shard" --shard ""
 expect_status 2 "--c 1.*damping needs" -- simulate --model simple --c 1 --t-end 1 --samples 3
 expect_status 2 "" -- simulate --samples 3
 expect_status 2 "" -- nosuchcommand
