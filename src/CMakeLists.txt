@@ -7,7 +7,8 @@ add_library(kyvadlo_core STATIC
   core/interrupt.cpp
   core/huge_pages.cpp
   core/npy.cpp
-  core/input_file.cpp)
+  core/input_file.cpp
+  core/quote.cpp)
 target_include_directories(kyvadlo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kyvadlo_core PUBLIC fmt::fmt PRIVATE kyvadlo_options)
 
@@ -103,6 +104,7 @@ add_library(kyvadlo_scene STATIC
   scene/panels/legend.cpp
   scene/panels/time_series.cpp
   scene/data_file.cpp
+  scene/confined_file.cpp
   scene/panels/registry.cpp
   scene/panels/double_pendulum.cpp
   scene/panels/energy_surface.cpp

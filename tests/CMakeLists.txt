@@ -168,6 +168,12 @@ add_test(NAME docs-scene-keys
 add_test(NAME hostile COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# A scene's style path confined like its data files (test_hostile_styles.sh).
+foreach(name styles)
+  add_test(NAME hostile-${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile_${name}.sh
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
 
 # The hard cases' table: every estimate at least two thirds of its true error (or the error
 # below 1e-12 rad), against the stored and long-double references.

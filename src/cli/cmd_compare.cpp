@@ -199,8 +199,8 @@ void add_compare_command(CLI::App& app) {
     sub->add_option("--report", a->report, "Batch: write an HTML report with the side-by-side images of every failure");
     sub->add_option("--style", a->style, "Batch: style to render in (the frozen test style by default)")->capture_default_str();
     sub->add_option("--lang", a->lang, "Batch: language of the labels")->capture_default_str();
-    sub->add_option("--data-root", a->data_root, "Batch: data panels may read CSV files anywhere below this folder (default: only in "
-                                                  "the scene file's folder or below)");
+    sub->add_option("--data-root", a->data_root, "Batch: data panels' CSV files and a scene's style file may lie anywhere below this "
+                                                  "folder (default: only in the scene file's folder or below)");
     sub->add_flag("--update-references", a->update,
                   "Batch: rewrite the references from this rendering (the run still fails; also KYVADLO_UPDATE_REFERENCES=1)");
     sub->add_option("--max-image-pixels", a->max_image_pixels,

@@ -191,7 +191,7 @@ std::vector<std::string> gallery_names() {
 void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("-o,--output", a.out, "Output folder (created if missing)")->capture_default_str();
     sub.add_option("--format", a.formats, "Figures: svg,pdf,png,ps,eps (comma-separated); animations: mp4, webm or png (frames). Default: the scene's");
-    sub.add_option("--style", a.style, "Style name (styles/NAME.toml) or a .toml path, instead of the scene's");
+    sub.add_option("--style", a.style, "Style name (styles/NAME.toml) or the path of any .toml file, instead of the scene's");
     sub.add_option("--lang", a.lang, "Language of the labels: cs or en")->capture_default_str();
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
     sub.add_option("--quality", a.quality, "Animations: draft (fast, crf 28, ultrafast) or final (the scene's crf and preset)");
@@ -207,8 +207,8 @@ void add_render_options(CLI::App& sub, render_args& a) {
         ->capture_default_str();
     sub.add_option("--shard", a.shard, "I/N: render only the I-th of N parts (an animation's frames, a flip map's rows, a gallery's scenes); "
                                        "kyvadlo merge joins an animation's or a flip map's parts");
-    sub.add_option("--data-root", a.data_root, "Data panels may read CSV files anywhere below this folder (default: only in the "
-                                               "scene file's folder or below)");
+    sub.add_option("--data-root", a.data_root, "Data panels' CSV files and the scene's style file may lie anywhere below this "
+                                               "folder (default: only in the scene file's folder or below)");
     sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")
         ->check(CLI::Range(1, 256));
 }

@@ -2,6 +2,8 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/quote.hpp"
+#include "scene/confined_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -11,54 +13,13 @@
 #include <filesystem>
 #include <string_view>
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <fmt/format.h>
 
 namespace kyvadlo::scene {
 
 namespace fs = std::filesystem;
 
-std::string sanitized(const std::string& s, std::size_t max) {
-    std::string out;
-    for (std::size_t i = 0; i < s.size() && i < max; ++i) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        out += (c >= 0x20 && c < 0x7f) ? char(c) : '?';
-    }
-    if (s.size() > max) out += "...";
-    return out;
-}
-
 namespace {
-
-// The canonical `p` (links resolved), or a usage_error saying why not.
-fs::path canonical_of(const fs::path& p, const std::string& shown, const char* what) {
-    std::error_code ec;
-    fs::path c = fs::canonical(p, ec);
-    if (ec) throw usage_error(fmt::format("{}: cannot find the {}: {}", sanitized(shown, 200), what, ec.message()));
-    return c;
-}
-
-// Opens `rel` (no links, no . or ..) below the folder `root` one component at a time, never
-// following a link: one that appears after the canonical path was found is refused.
-int open_below(const fs::path& root, const fs::path& rel, const std::string& shown) {
-    int dir = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dir < 0) throw usage_error(fmt::format("{}: cannot open its folder: {}", sanitized(shown, 200), std::strerror(errno)));
-    std::vector<std::string> parts;
-    for (const auto& c : rel) parts.push_back(c.string());
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-        const bool last = i + 1 == parts.size();
-        const int fd = ::openat(dir, parts[i].c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | (last ? O_NONBLOCK : O_DIRECTORY));
-        const int e = errno;
-        ::close(dir);
-        if (fd < 0)
-            throw usage_error(fmt::format("{}: cannot open the data file: {}", sanitized(shown, 200),
-                                          e == ELOOP ? "a symbolic link appeared on its path" : std::strerror(e)));
-        dir = fd;
-    }
-    return dir;
-}
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -87,33 +48,10 @@ std::vector<std::string_view> split(std::string_view line) {
 
 csv_columns read_data_csv(const std::string& scene_file, const std::string& name, const std::string& data_root,
                           const std::vector<std::string>& wanted, const std::vector<row_filter>& where) {
-    const fs::path given(name);
-    if (name.empty()) throw usage_error("an empty file name");
-    if (name.find('\0') != std::string::npos) throw usage_error("a file name with a NUL byte");
-    if (data_root.empty()) {
-        if (given.is_absolute())
-            throw usage_error(fmt::format("'{}' is an absolute path; a data file must lie in the scene file's folder or below "
-                                          "(or allow another folder with --data-root)",
-                                          sanitized(name, 200)));
-        for (const auto& c : given)
-            if (c == "..")
-                throw usage_error(fmt::format("'{}' has a '..' component; a data file must lie in the scene file's folder or below "
-                                              "(or allow another folder with --data-root)",
-                                              sanitized(name, 200)));
-    }
-    const fs::path scene_dir = fs::absolute(fs::path(scene_file)).parent_path();
-    const fs::path root = canonical_of(data_root.empty() ? scene_dir : fs::path(data_root), data_root.empty() ? scene_dir.string() : data_root,
-                                       data_root.empty() ? "scene file's folder" : "--data-root folder");
-    const fs::path file = canonical_of(given.is_absolute() ? given : scene_dir / given, name, "data file");
-    const fs::path rel = file.lexically_relative(root);
-    if (rel.empty() || *rel.begin() == ".." || rel == ".")
-        throw usage_error(fmt::format("'{}' resolves to {}, outside {} ({}); data files must lie below it{}", sanitized(name, 200),
-                                      sanitized(file.string(), 200), data_root.empty() ? "the scene file's folder" : "the --data-root folder",
-                                      sanitized(root.string(), 200), data_root.empty() ? " (or allow another folder with --data-root)" : ""));
-    const std::string text = read_input_fd(open_below(root, rel, name), sanitized(name, 200), max_data_bytes, "data file");
+    const std::string text = read_input_fd(open_confined(scene_file, name, data_root, "data file"), quote_input(name), max_data_bytes, "data file");
 
     csv_columns t;
-    t.path = sanitized(name, 200);
+    t.path = quote_input(name);
     std::vector<std::size_t> index, filter_index;  // of each wanted and each filter column in the rows
     // For the message when no row is kept: how many rows each filter keeps, and the column's first values.
     struct filter_seen {
@@ -145,9 +83,9 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
                 while (k < t.names.size() && t.names[k] != col) ++k;
                 if (k == t.names.size()) {
                     std::string list;
-                    for (std::size_t j = 0; j < t.names.size() && j < 50; ++j) list += (j ? ", " : "") + sanitized(t.names[j], 40);
+                    for (std::size_t j = 0; j < t.names.size() && j < 50; ++j) list += (j ? ", " : "") + quote_input(t.names[j], 40);
                     if (t.names.size() > 50) list += fmt::format(" and {} more", t.names.size() - 50);
-                    throw missing_column(which, fmt::format("{}: no column '{}'; the header has: {}", t.path, sanitized(col, 40), list));
+                    throw missing_column(which, fmt::format("{}: no column '{}'; the header has: {}", t.path, quote_input(col, 40), list));
                 }
                 return k;
             };
@@ -177,7 +115,7 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
             const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
             if (c.empty() || ec != std::errc{} || ptr != c.data() + c.size() || !std::isfinite(v))
                 throw usage_error(fmt::format("{}:{}: column '{}': '{}' is not a finite number", t.path, line_no,
-                                              sanitized(t.names[index[w]]), sanitized(std::string(c))));
+                                              quote_input(t.names[index[w]], 24), quote_input(c, 24)));
             t.columns[w].push_back(v);
         }
     }
@@ -187,13 +125,13 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
         for (std::size_t f = 0; f < where.size(); ++f) {
             if (seen[f].matches > 0) continue;
             std::string list;
-            for (std::size_t j = 0; j < seen[f].values.size(); ++j) list += fmt::format("{}\"{}\"", j ? ", " : "", sanitized(seen[f].values[j], 40));
+            for (std::size_t j = 0; j < seen[f].values.size(); ++j) list += fmt::format("{}\"{}\"", j ? ", " : "", quote_input(seen[f].values[j], 40));
             throw no_rows_kept(fmt::format("{}: no row has {} = \"{}\" (compared exactly); the column holds {}{}", t.path,
-                                           sanitized(where[f].column, 40), sanitized(where[f].value, 40), list,
+                                           quote_input(where[f].column, 40), quote_input(where[f].value, 40), list,
                                            seen[f].values.size() == 12 ? ", ..." : ""));
         }
         std::string both;
-        for (std::size_t f = 0; f < where.size(); ++f) both += fmt::format("{}{} = \"{}\"", f ? " and " : "", sanitized(where[f].column, 40), sanitized(where[f].value, 40));
+        for (std::size_t f = 0; f < where.size(); ++f) both += fmt::format("{}{} = \"{}\"", f ? " and " : "", quote_input(where[f].column, 40), quote_input(where[f].value, 40));
         throw no_rows_kept(fmt::format("{}: no row has {} together; each holds on some rows, never all on one", t.path, both));
     }
     return t;

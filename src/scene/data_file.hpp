@@ -1,6 +1,5 @@
-// Data files that a scene names (the data panel's CSV): found only inside an allowed folder,
-// read only as a regular file of bounded size, parsed strictly. Scenes run in other people's
-// CI, so a scene must not read what lies outside its folder.
+// Data files that a scene names (the data panel's CSV): found only inside an allowed folder
+// (confined_file.hpp), read only as a regular file of bounded size, parsed strictly.
 #pragma once
 
 #include "core/error.hpp"
@@ -49,17 +48,10 @@ public:
 
 // Opens `name` as a scene writes it (relative to the scene file's folder) and reads the columns
 // `wanted` of it as CSV: a header row of names, then rows of as many comma-separated cells.
-// Without `data_root` the file must lie in the scene's folder or below: no absolute path, no
-// `..`, no symbolic link leading out. With `data_root` any path is allowed that resolves into
-// that folder. Every component is opened without following links (openat, O_NOFOLLOW), so a
-// link planted after the check is refused too. With `where`, only the rows all its filters
+// The file is found as open_confined finds it (confined_file.hpp). With `where`, only the rows all its filters
 // keep are read, and only their wanted cells must be numbers. Errors are usage_errors without
 // a scene place.
 csv_columns read_data_csv(const std::string& scene_file, const std::string& name, const std::string& data_root,
                           const std::vector<std::string>& wanted, const std::vector<row_filter>& where = {});
-
-// At most `max` characters of `s` as printable ASCII: other bytes become '?', a longer text
-// ends in "...". For quoting a hostile file's text in a message.
-std::string sanitized(const std::string& s, std::size_t max = 24);
 
 }  // namespace kyvadlo::scene

@@ -20,7 +20,7 @@ const table_decl& scene_table() {
         "scene", "The figure's title, output name, style, page size, resolution and formats.",
         {{"name", "string", "", "the file's stem", "a plain file name of 1 to 200 bytes: no / or \\, not starting with ., no control characters", "base name of the outputs"},
          {"title", "text", "", "\"\"", "", "the document's title (PDF metadata)"},
-         {"style", "string", "", "\"thesis\"", "a style in styles/ (kyvadlo list) or a path ending in .toml",
+         {"style", "string", "", "\"thesis\"", "a style in styles/ (kyvadlo list), or a path ending in .toml in the scene file's folder or below (or below --data-root)",
           "the look; --style replaces it"},
          {"size", "[width, height] of page lengths", "pt", "[425.2, 255.1] pt (15 × 9 cm)", "each 36 pt to 14400 pt",
           "the page size of a figure (an animation's page is its video frame)"},

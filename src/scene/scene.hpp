@@ -124,7 +124,7 @@ struct parse_options {
     std::vector<std::string> style_dirs;     // where "NAME" is looked up as NAME.toml
     double dpi = 0;                          // > 0: replaces the scene's PNG resolution
     kyvadlo::scene::limits limits;           // what a scene may ask for
-    std::string data_root;                   // data panels may read files below this folder; "": the scene's folder
+    std::string data_root;                   // data panels and the scene's style file may be read below this folder; "": the scene's folder
 };
 
 // Parses and validates a scene file; throws usage_error naming file:line:column.
@@ -132,7 +132,12 @@ scene parse_scene_file(const std::string& path, const parse_options& opt);
 // The same for a scene's text in memory; `path` names it in messages.
 scene parse_scene_text(std::string_view text, const std::string& path, const parse_options& opt);
 
-// Reads a style file (styles/NAME.toml) over the defaults.
+// Reads a style over the defaults: a NAME from the installed style folders `dirs`, or a path
+// ending in .toml wherever it is (the command line's --style: the user's own choice).
 render::style load_style(const std::string& name_or_path, const std::vector<std::string>& dirs);
+// The same for a scene's [scene] style: a path ending in .toml must lie where a data panel's
+// file may (open_confined, confined_file.hpp), relative paths from the scene file's folder.
+render::style load_scene_style(const std::string& name_or_path, const std::string& scene_file, const std::string& data_root,
+                               const std::vector<std::string>& dirs);
 
 }  // namespace kyvadlo::scene

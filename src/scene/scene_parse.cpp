@@ -197,12 +197,13 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
     if (sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72 > opt.limits.max_pixels)
         top.fail("scene", fmt::format("the PNG would have {:.3g} pixels; at most {:.3g} (lower dpi or size, or raise --max-pixels)",
                                       sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72, opt.limits.max_pixels));
-    if (!opt.style_override.empty()) {
-        style_name = opt.style_override;
-        style_loc = file_loc{};  // "<command line>"
-    }
     try {
-        sc.style = load_style(style_name, opt.style_dirs);
+        if (!opt.style_override.empty()) {
+            style_loc = file_loc{};  // "<command line>"
+            sc.style = load_style(opt.style_override, opt.style_dirs);
+        } else {
+            sc.style = load_scene_style(style_name, path, opt.data_root, opt.style_dirs);
+        }
     } catch (const usage_error& e) {
         throw usage_error(fmt::format("{}: {}", style_loc.str(), e.what()));
     }

@@ -1,4 +1,7 @@
 // Style files: styles/NAME.toml, every key a field of render::style.
+#include "core/input_file.hpp"
+#include "core/quote.hpp"
+#include "scene/confined_file.hpp"
 #include "scene/keys.hpp"
 #include "scene/scene.hpp"
 #include "scene/style_reader.hpp"
@@ -76,40 +79,62 @@ void apply_style(const table_reader& r, render::style& st) {
     st.panel_gap_pt = r.quantity("panel_gap", pt, st.panel_gap_pt, 0, 500);
 }
 
-render::style load_style(const std::string& name_or_path, const std::vector<std::string>& dirs) {
+namespace {
+
+// The style named `name` (no ".toml") in the installed style folders `dirs`.
+std::string named_style_path(const std::string& name, const std::vector<std::string>& dirs) {
+    // A name is looked up inside the style folders only; the file system's own errors (a
+    // name too long, a folder that cannot be listed) become the caller's located error.
+    if (name.empty() || name.size() > 200 || name.find_first_of("/\\") != std::string::npos || name.starts_with(".") ||
+        name.find('\0') != std::string::npos)
+        throw usage_error(fmt::format("style '{}' is not a style name: a plain name of 1 to 200 bytes (no '/', no leading '.'), "
+                                      "or a path ending in .toml",
+                                      quote_input(name, 60)));
     std::string path;
-    if (name_or_path.ends_with(".toml")) {
-        path = name_or_path;
-    } else {
-        // A name is looked up inside the style folders only; the file system's own errors (a
-        // name too long, a folder that cannot be listed) become the caller's located error.
-        if (name_or_path.empty() || name_or_path.size() > 200 || name_or_path.find_first_of("/\\") != std::string::npos ||
-            name_or_path.starts_with(".") || name_or_path.find('\0') != std::string::npos)
-            throw usage_error(fmt::format("style '{:.60}{}' is not a style name: a plain name of 1 to 200 bytes (no '/', no leading '.'), "
-                                          "or a path ending in .toml",
-                                          name_or_path, name_or_path.size() > 60 ? "..." : ""));
-        std::vector<std::string> known;
-        for (const auto& d : dirs) {
-            std::error_code ec;
-            const auto p = std::filesystem::path(d) / (name_or_path + ".toml");
-            if (path.empty() && std::filesystem::exists(p, ec)) path = p.string();
-            if (std::filesystem::is_directory(d, ec))
-                for (const auto& e : std::filesystem::directory_iterator(d, ec))
-                    if (e.path().extension() == ".toml") known.push_back(e.path().stem().string());
-        }
-        if (path.empty()) {
-            std::sort(known.begin(), known.end());
-            const auto hint = did_you_mean(name_or_path, known);
-            throw usage_error(fmt::format("style '{}' not found{}; known styles: {}", name_or_path,
-                                          hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
-                                          fmt::join(known, ", ")));
-        }
+    std::vector<std::string> known;
+    for (const auto& d : dirs) {
+        std::error_code ec;
+        const auto p = std::filesystem::path(d) / (name + ".toml");
+        if (path.empty() && std::filesystem::exists(p, ec)) path = p.string();
+        if (std::filesystem::is_directory(d, ec))
+            for (const auto& e : std::filesystem::directory_iterator(d, ec))
+                if (e.path().extension() == ".toml") known.push_back(quote_input(e.path().stem().string(), 60));
     }
-    const toml::table t = parse_toml_file(path);
+    if (path.empty()) {
+        std::sort(known.begin(), known.end());
+        const auto hint = did_you_mean(name, known);
+        throw usage_error(fmt::format("style '{}' not found{}; known styles: {}", quote_input(name, 60),
+                                      hint ? fmt::format(" (did you mean '{}'?)", *hint) : "", fmt::join(known, ", ")));
+    }
+    return path;
+}
+
+render::style style_of(const toml::table& t, const std::string& path) {
     render::style st;
     st.name = std::filesystem::path(path).stem().string();
     apply_style(table_reader(t, path, "style", style_keys(), "cs"), st);
     return st;
+}
+
+}  // namespace
+
+render::style load_style(const std::string& name_or_path, const std::vector<std::string>& dirs) {
+    // A path is the user's own choice on the command line: read wherever it is.
+    const std::string path = name_or_path.ends_with(".toml") ? name_or_path : named_style_path(name_or_path, dirs);
+    return style_of(parse_toml_file(path), path);
+}
+
+render::style load_scene_style(const std::string& name_or_path, const std::string& scene_file, const std::string& data_root,
+                               const std::vector<std::string>& dirs) {
+    if (!name_or_path.ends_with(".toml")) {
+        const std::string path = named_style_path(name_or_path, dirs);
+        return style_of(parse_toml_file(path), path);
+    }
+    // A scene's style file is confined as its data files are: nothing outside is opened, so
+    // no message can quote what such a file holds.
+    const std::string shown = quote_input(name_or_path);
+    const int fd = open_confined(scene_file, name_or_path, data_root, "style file");
+    return style_of(parse_toml_text(read_input_fd(fd, shown, max_toml_bytes, "style file"), shown), shown);
 }
 
 }  // namespace kyvadlo::scene

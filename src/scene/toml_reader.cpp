@@ -16,7 +16,6 @@ namespace {
 
 // What reaches toml++ is bounded first: its parser recurses once per dotted-key part and per
 // nested array or inline table, so a long key or deep nesting would overflow the stack.
-constexpr std::size_t max_toml_bytes = 1 << 20;
 constexpr int max_key_parts = 64;
 constexpr int max_nesting = 64;
 

@@ -9,11 +9,15 @@
 
 #include <functional>
 #include <optional>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace kyvadlo::scene {
+
+// The most bytes a TOML file here may hold (scene, style, manifest).
+inline constexpr std::size_t max_toml_bytes = 1 << 20;
 
 // Parses a TOML file (a regular file of at most 1 MiB); a syntax error becomes a usage_error
 // naming file:line:column. Keys of more than 64 dotted parts and arrays or tables nested more

@@ -52,10 +52,10 @@ refused missing file "nope.csv: cannot find the data file"
 scene column sim.csv t psi
 refused column y "no column 'psi'; the header has: t, phi, dphi, energy"
 
-# A hostile cell: an escape sequence and far more than a message should quote.
+# A hostile cell: an escape sequence (quoted as \x1b) and far more than a message should quote.
 printf 't,phi\n0,1\n1,\033[31m%s\n' "$(head -c 300 /dev/zero | tr '\0' 'x')" >"$s/cell.csv"
 scene cell cell.csv
-refused cell file "cell.csv:3: column 'phi': '?[31mxxxxxxxxxxxxxxxxxxx...' is not a finite number"
+refused cell file "cell.csv:3: column 'phi': '\\x1b[31mxxxxxxxxxxxxxxxxxxx...' is not a finite number"
 if grep -q $'\033' "$tmp/log"; then bad "cell: the message quotes the escape character"; else ok; fi
 
 truncate -s $((64 * 1024 * 1024 + 1)) "$s/huge.csv"

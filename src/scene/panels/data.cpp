@@ -1,5 +1,6 @@
 #include "scene/panels/data.hpp"
 
+#include "core/quote.hpp"
 #include "scene/data_file.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/curve_panel.hpp"
@@ -46,7 +47,7 @@ std::vector<row_filter> read_where(const table_reader& t) {
         const auto* s = v.as_string();
         if (!s)
             t.fail_at(v, "where", fmt::format("column '{}': expected the cells' text as a string (\"...\"); rows are kept by exact text",
-                                              sanitized(std::string(k.str()), 40)));
+                                              quote_input(k.str(), 40)));
         out.push_back({std::string(k.str()), s->get()});
     }
     return out;
