@@ -46,6 +46,7 @@ add_executable(kyvadlo_render_tests
   render/test_surface.cpp
   render/test_ticks.cpp
   core/test_huge_pages.cpp
+  core/test_quote.cpp
   compare/test_metrics.cpp)
 target_link_libraries(kyvadlo_render_tests PRIVATE kyvadlo_render kyvadlo_compare doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_render_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -168,8 +169,9 @@ add_test(NAME docs-scene-keys
 add_test(NAME hostile COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# A scene's style path confined like its data files (test_hostile_styles.sh).
-foreach(name styles)
+# A scene's style path confined like its data files (test_hostile_styles.sh); no control byte
+# of hostile input in any output (test_hostile_escapes.sh).
+foreach(name styles escapes)
   add_test(NAME hostile-${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile_${name}.sh
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

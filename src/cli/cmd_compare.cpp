@@ -6,12 +6,14 @@
 #include "compare/metrics.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/quote.hpp"
 #include "core/interrupt.hpp"
 #include "scene/animate.hpp"
 #include "scene/render_scene.hpp"
 #include "scene/scene.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -51,15 +53,30 @@ void compare_pair(const compare_args& a) {
         fmt::print("{}: {}\n", r.within ? "within tolerance" : "different", r.summary());
     if (!a.diff.empty() && (!r.within || !r.same_size)) {
         compare::save_png(compare::side_by_side(e, x, a.tol.threshold), a.diff);
-        fmt::print("expected | difference | actual: {}\n", a.diff);
+        fmt::print("expected | difference | actual: {}\n", terminal_safe(a.diff));
     }
     exit_status = r.within ? 0 : 1;
 }
 
-// Text and attribute values alike: a scene name is the user's, and quotes would end an attribute.
-std::string html_escape(const std::string& s) {
+// A relative file path as a link: every byte but letters, digits and -._~/ percent-encoded (a
+// control character, '%', '#', '?', quotes), and "./" in front so that no scheme ("javascript:")
+// can begin it.
+std::string url_path(const std::string& path) {
+    std::string o = "./";
+    for (const char c : path) {
+        const auto u = static_cast<unsigned char>(c);
+        if (std::isalnum(u) && u < 0x80) o += c;
+        else if (c == '-' || c == '.' || c == '_' || c == '~' || c == '/') o += c;
+        else o += fmt::format("%{:02X}", unsigned(u));
+    }
+    return o;
+}
+
+// Text and attribute values alike: a scene name is the user's, and quotes would end an attribute;
+// control characters are escaped as in messages.
+std::string html_escape(const std::string& text) {
     std::string o;
-    for (char c : s) {
+    for (char c : terminal_safe(text)) {
         if (c == '<') o += "&lt;";
         else if (c == '>') o += "&gt;";
         else if (c == '&') o += "&amp;";
@@ -154,12 +171,12 @@ void compare_batch(const compare_args& a) {
                 }
             }
             ++total;
-            fmt::print("{}: {}{}{}\n", name, status, detail.empty() ? "" : " — " + detail,
-                       diff_file.empty() ? "" : fmt::format("\n  expected | difference | actual: {}", diff_file));
+            fmt::print("{}: {}{}{}\n", terminal_safe(name), status, detail.empty() ? "" : " — " + terminal_safe(detail),
+                       diff_file.empty() ? "" : fmt::format("\n  expected | difference | actual: {}", terminal_safe(diff_file)));
             rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>\n", html_escape(name), html_escape(status), html_escape(detail));
             if (!diff_file.empty())
                 rows += fmt::format("<tr><td colspan=\"3\"><img src=\"{}\" alt=\"expected | difference | actual\"></td></tr>\n",
-                                    html_escape(fs::relative(diff_file, a.report.empty() ? fs::path(a.work) : fs::absolute(a.report).parent_path()).string()));
+                                    url_path(fs::relative(diff_file, a.report.empty() ? fs::path(a.work) : fs::absolute(a.report).parent_path()).string()));
         }
     }
     if (!a.report.empty()) {
@@ -172,7 +189,7 @@ void compare_batch(const compare_args& a) {
             a.tol.max_rms >= 0 ? fmt::format(", RMS at most {}", a.tol.max_rms) : "", rows);
         if (const auto dir = fs::path(a.report).parent_path(); !dir.empty()) fs::create_directories(dir);
         write_file_atomic(a.report, html);
-        fmt::print("report: {}\n", a.report);
+        fmt::print("report: {}\n", terminal_safe(a.report));
     }
     fmt::print("{} passed, {} failed\n", total - failures, failures);
     exit_status = failures == 0 ? 0 : 1;

@@ -3,6 +3,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/quote.hpp"
 #include "scene/animate.hpp"
 #include "scene/shards.hpp"
 #include "scene/render_scene.hpp"
@@ -74,7 +75,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     for (const auto& f : files) {
         auto sc = scene::parse_scene_file(f, po);
         for (const auto& p : sc.panels)
-            for (const auto& w : p.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", w);
+            for (const auto& w : p.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
         (sc.animation ? animations : scenes).push_back(std::move(sc));
     }
     // Outputs are named by the scene's name: two scenes of one name would write the same files,
@@ -99,7 +100,8 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         // Figures with flip maps: bands of rows (render_figure_shard refuses any other figure).
         for (const auto& sc : scenes) {
             const auto path = scene::render_figure_shard(sc, out_dir, *shard, {a.quality, a.formats, a.style, a.lang});
-            if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", path, shard->index, shard->count, sc.file, out_dir);
+            if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", terminal_safe(path), shard->index, shard->count,
+                                  terminal_safe(sc.file), terminal_safe(out_dir));
         }
         scenes.clear();
     }
@@ -112,13 +114,14 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         ar.progress = !a.quiet && ::isatty(2);
         if (shard) {
             const auto path = scene::render_animation_shard(sc, ar, *shard, {a.quality, ar.format, a.style, a.lang});
-            if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", path, shard->index, shard->count, sc.file, out_dir);
+            if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", terminal_safe(path), shard->index, shard->count,
+                                  terminal_safe(sc.file), terminal_safe(out_dir));
             continue;
         }
         const auto rep = scene::render_animation(sc, ar);
-        for (const auto& w : rep.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", w);
+        for (const auto& w : rep.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
         if (!a.quiet)
-            fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s, {} drawing thread{})\n", rep.path,
+            fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s, {} drawing thread{})\n", terminal_safe(rep.path),
                        rep.frames, rep.bytes, 1e3 * rep.sim_seconds, rep.seconds, double(rep.frames) / rep.seconds, rep.workers,
                        rep.workers == 1 ? "" : "s");
     }
@@ -154,15 +157,15 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         if (j.failure) std::rethrow_exception(j.failure);
     throw_if_interrupted();
     for (const auto& j : jobs) {
-        for (const auto& w : j.report.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", w);
-        for (const auto& n : j.report.notes) fmt::print(stderr, "note: {}\n", n);
+        for (const auto& w : j.report.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
+        for (const auto& n : j.report.notes) fmt::print(stderr, "note: {}\n", terminal_safe(n));
     }
     if (a.quiet) return;
     std::size_t n_files = 0;
     for (const auto& j : jobs)
         for (const auto& f : j.report.files) {
             ++n_files;
-            fmt::print("{}  ({} bytes; computed in {:.1f} ms, drawn and encoded in {:.1f} ms for all formats)\n", f.path, f.bytes,
+            fmt::print("{}  ({} bytes; computed in {:.1f} ms, drawn and encoded in {:.1f} ms for all formats)\n", terminal_safe(f.path), f.bytes,
                        1e3 * j.report.build_seconds, 1e3 * j.report.draw_seconds);
         }
     fmt::print("{} scene(s), {} file(s) in {:.2f} s on {} thread(s)\n", scenes.size(), n_files,
@@ -278,7 +281,7 @@ void add_render_commands(CLI::App& app) {
             rr.formats = parse_formats(o.format);
             const auto rep = scene::merge_figure(sc, rr, o);
             if (!m->quiet)
-                for (const auto& f : rep.files) fmt::print("{}  ({} bytes)\n", f.path, f.bytes);
+                for (const auto& f : rep.files) fmt::print("{}  ({} bytes)\n", terminal_safe(f.path), f.bytes);
             return;
         }
         scene::animate_request ar;
@@ -287,7 +290,7 @@ void add_render_commands(CLI::App& app) {
         ar.quality = o.quality;
         const auto path = scene::merge_animation(sc, ar, o);
         if (!m->quiet)
-            fmt::print("{}  (merged in {:.2f} s)\n", path, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            fmt::print("{}  (merged in {:.2f} s)\n", terminal_safe(path), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     });
 
     auto* list = app.add_subcommand("list", "List the ready galleries, their scenes, and the styles");

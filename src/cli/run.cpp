@@ -3,6 +3,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/quote.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -15,6 +16,8 @@ namespace kyvadlo::cli {
 
 int exit_status = 0;
 
+// Every message passes terminal_safe: whatever input it quotes, no control byte reaches the
+// terminal (the places that quote input cut it short with quote_input as well).
 int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_commands) {
     CLI::App app{"kyvadlo: pendulum dynamics, exact where an exact answer exists"};
     app.require_subcommand(1);
@@ -24,23 +27,24 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-        fmt::print(stderr, "kyvadlo: error: {} (see kyvadlo --help)\n", e.what());
+        fmt::print(stderr, "kyvadlo: error: {} (see kyvadlo --help)\n", terminal_safe(e.what()));
         return 2;
     } catch (const interrupted& e) {
-        fmt::print(stderr, "kyvadlo: {}\n", e.what());
+        fmt::print(stderr, "kyvadlo: {}\n", terminal_safe(e.what()));
         return 130;
     } catch (const value_error& e) {
         const std::string& n = e.name();
-        fmt::print(stderr, "kyvadlo: error: {}{} {}: allowed: {}\n", n.starts_with("-") ? "" : "--", n, e.value(), e.allowed());
+        fmt::print(stderr, "kyvadlo: error: {}{} {}: allowed: {}\n", n.starts_with("-") ? "" : "--", terminal_safe(n), quote_input(e.value()),
+                   terminal_safe(e.allowed()));
         return 2;
     } catch (const usage_error& e) {
-        fmt::print(stderr, "kyvadlo: error: {}\n", e.what());
+        fmt::print(stderr, "kyvadlo: error: {}\n", terminal_safe(e.what()));
         return 2;
     } catch (const error& e) {
-        fmt::print(stderr, "kyvadlo: failed: {}\n", e.what());
+        fmt::print(stderr, "kyvadlo: failed: {}\n", terminal_safe(e.what()));
         return 1;
     } catch (const std::exception& e) {
-        fmt::print(stderr, "kyvadlo: internal error: {}\n", e.what());
+        fmt::print(stderr, "kyvadlo: internal error: {}\n", terminal_safe(e.what()));
         return 1;
     }
     // What the commands printed sits in stdout's buffer: a write error shows only now.

@@ -1,6 +1,7 @@
 #include "core/units.hpp"
 
 #include "core/error.hpp"
+#include "core/quote.hpp"
 
 #include <array>
 #include <span>
@@ -68,7 +69,7 @@ std::size_t read_number(std::string_view s, double& value) {
 }
 
 [[noreturn]] void fail(std::string_view text, quantity q, std::string_view why) {
-    throw usage_error(fmt::format("'{}' {}; expected a number{}", text, why,
+    throw usage_error(fmt::format("'{}' {}; expected a number{}", quote_input(text), why,
                                   q == quantity::plain
                                       ? std::string{}
                                       : fmt::format(" with an optional unit ({}; {})", allowed_units(q), bare_number_meaning(q))));

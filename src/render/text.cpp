@@ -1,6 +1,7 @@
 #include "render/text.hpp"
 
 #include "core/error.hpp"
+#include "core/quote.hpp"
 
 #include <pango/pangocairo.h>
 
@@ -110,12 +111,12 @@ void check_markup(std::string_view markup) {
     if (!pango_parse_markup(markup.data(), int(markup.size()), 0, &attrs, nullptr, nullptr, &err)) {
         const std::string why = err ? err->message : "unknown error";
         if (err) g_error_free(err);
-        throw usage_error(fmt::format("bad text markup '{}': {}", markup, why));
+        throw usage_error(fmt::format("bad text markup '{}': {}", quote_input(markup), why));
     }
     const std::string why = attrs ? markup_limit_problem(attrs) : "";
     if (attrs) pango_attr_list_unref(attrs);
     if (!why.empty())
-        throw usage_error(fmt::format("bad text markup '{:.80}{}': {}", markup, markup.size() > 80 ? "..." : "", why));
+        throw usage_error(fmt::format("bad text markup '{}': {}", quote_input(markup, 80), why));
 }
 
 text_box measure_text(cairo_t* cr, std::string_view markup, const font& f) {

@@ -1,6 +1,7 @@
 #include "scene/explain.hpp"
 
 #include "core/error.hpp"
+#include "core/quote.hpp"
 #include "scene/keys.hpp"
 #include "scene/panels/panel_unit.hpp"
 #include "scene/toml_reader.hpp"
@@ -113,7 +114,7 @@ std::string explain_text(std::string_view topic) {
     if (const auto* u = find_panel_unit(topic)) return text_of(u->decl, true);
     const auto topics = explain_topics();
     const auto hint = did_you_mean(topic, topics);
-    throw usage_error(fmt::format("explain: '{}' is neither a table nor a panel kind{}; allowed: {}", topic,
+    throw usage_error(fmt::format("explain: '{}' is neither a table nor a panel kind{}; allowed: {}", quote_input(topic),
                                   hint ? fmt::format(" (did you mean '{}'?)", *hint) : "", fmt::join(topics, ", ")));
 }
 

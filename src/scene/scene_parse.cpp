@@ -1,4 +1,5 @@
 // Scene files: [scene], [model], [style], [[panel]]; see scenes/thesis/*.toml.
+#include "core/quote.hpp"
 #include "render/text.hpp"
 #include "scene/keys.hpp"
 #include "scene/model_reader.hpp"
@@ -45,7 +46,7 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
     if (!unit) {
         const auto hint = did_you_mean(kind, kind_names());
         throw usage_error(fmt::format("{}: {}: kind: '{}' is not a panel kind{}; allowed: {}", location_of(file, *kn).str(),
-                                      context, kind, hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
+                                      context, quote_input(kind), hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
                                       fmt::join(kind_names(), ", ")));
     }
     std::vector<std::string> keys = key_names(common_panel_keys());
@@ -109,6 +110,14 @@ scene parse_scene_text(std::string_view text, const std::string& path, const par
 
 namespace {
 
+// The name becomes file names (NAME.png, NAME.frame-000000.diff.png): it must fit the file system,
+// and it is printed, so no control character.
+constexpr const char* plain_name_rule = "a plain file name of 1 to 200 bytes (no '/', no leading '.', no control characters)";
+bool plain_name(const std::string& n) {
+    return !(n.empty() || n.size() > 200 || n.find_first_of("/\\") != std::string::npos || n.starts_with(".") ||
+             std::any_of(n.begin(), n.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }));
+}
+
 scene parse_scene_root(const toml::table& root, const std::string& path, const parse_options& opt) {
     const table_reader top(root, path, std::string(top_level_context), key_names(top_level_keys()), opt.lang);
     scene sc;
@@ -121,10 +130,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
     file_loc letters_loc;
     if (auto s = top.table("scene", key_names(scene_table().keys))) {
         sc.name = s->string("name", sc.name);
-        // The name becomes file names (NAME.png, NAME.frame-000000.diff.png): it must fit the file system.
-        if (sc.name.empty() || sc.name.size() > 200 || sc.name.find_first_of("/\\") != std::string::npos || sc.name.starts_with(".") ||
-            std::any_of(sc.name.begin(), sc.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
-            s->fail("name", "a plain file name of 1 to 200 bytes (no '/', no leading '.', no control characters)");
+        if (!plain_name(sc.name)) s->fail("name", plain_name_rule);
         sc.title = s->text("title", "");
         sc.panel_letters = s->boolean("panel_letters", false);
         if (sc.panel_letters) letters_loc = s->where("panel_letters");
@@ -193,6 +199,10 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         sc.height_pt = vs.height;
         sc.dpi = 72;
     }
+    // The file's stem, when no name is given, must be a name too: it is printed and names files.
+    if (!plain_name(sc.name))
+        throw usage_error(fmt::format("{}: the scene's output name '{}' (the file's stem) is not {}: give [scene] name", path,
+                                      quote_input(sc.name), plain_name_rule));
     if (opt.dpi > 0 && !sc.animation) sc.dpi = opt.dpi;
     if (sc.width_pt * sc.dpi / 72 * sc.height_pt * sc.dpi / 72 > opt.limits.max_pixels)
         top.fail("scene", fmt::format("the PNG would have {:.3g} pixels; at most {:.3g} (lower dpi or size, or raise --max-pixels)",

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/quote.hpp"
 #include "core/interrupt.hpp"
 #include "scene/panels/panel_unit.hpp"
 
@@ -114,7 +115,7 @@ shard_options options_in(const toml::table& t) {
     return o;
 }
 
-std::string shown(const std::string& v) { return v.empty() ? "(not given)" : "'" + v + "'"; }
+std::string shown(const std::string& v) { return v.empty() ? "(not given)" : "'" + quote_input(v, 40) + "'"; }
 
 struct shard_part {
     fs::path manifest, data;
@@ -133,19 +134,20 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
         shard_part p;
         p.manifest = path;
         p.t = read_manifest(path);
-        const std::string m = path.string();
+        const std::string m = quote_input(path.string(), 4096);  // a file name from the folder: quoted
         const auto ver = p.t["kyvadlo"].value_or(std::string());
         if (ver.empty()) throw usage_error(fmt::format("{}: no kyvadlo version: not a shard manifest kyvadlo wrote", m));
-        if (ver != version) throw usage_error(fmt::format("{}: rendered by kyvadlo {}, this is {}: render the shards again", m, ver, version));
+        if (ver != version) throw usage_error(fmt::format("{}: rendered by kyvadlo {}, this is {}: render the shards again", m, quote_input(ver, 40), version));
         const auto their_scene = p.t["scene_hash"].value_or(std::string());
         if (their_scene != this_scene)
             throw usage_error(fmt::format("{}: a shard of another scene file ({}, {}; {} is {}): render the shards of this scene again", m,
-                                          p.t["scene_file"].value_or(std::string("?")), their_scene, sc.file, this_scene));
+                                          quote_input(p.t["scene_file"].value_or(std::string("?"))), quote_input(their_scene, 40), sc.file,
+                                          this_scene));
         if (p.t["fingerprint"].value_or(std::string()) != fingerprint)
             throw usage_error(fmt::format("{}: rendered with other options than the other shards (fingerprint {}, expected {})", m,
-                                          p.t["fingerprint"].value_or(std::string()), fingerprint));
+                                          quote_input(p.t["fingerprint"].value_or(std::string()), 40), fingerprint));
         if (p.t["kind"].value_or(std::string()) != kind)
-            throw usage_error(fmt::format("{}: a shard of a {}, not of a {}", m, p.t["kind"].value_or(std::string("?")), kind));
+            throw usage_error(fmt::format("{}: a shard of a {}, not of a {}", m, quote_input(p.t["kind"].value_or(std::string("?")), 40), kind));
         // Bounded before anything is sized by them: a count of 2^31 must not reach the loops below.
         const long long index = p.t["shard"].value_or(0LL), of = p.t["of"].value_or(0LL);
         check_shard_count(of, m);
@@ -157,16 +159,16 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
         const std::string part = p.t["part"].value_or(std::string());
         const fs::path part_path(part);
         if (part.empty() || part_path.is_absolute() || part_path.has_parent_path() || part == "." || part == "..")
-            throw usage_error(fmt::format("{}: part {} is not a file name beside the manifest (absolute paths, folders and '..' are refused)", m,
-                                          toml_quote(part)));
+            throw usage_error(fmt::format("{}: part \"{}\" is not a file name beside the manifest (absolute paths, folders and '..' are refused)", m,
+                                          quote_input(part)));
         p.data = dir / part_path;
         std::error_code ec;  // a name too long for the file system is a bad manifest, not a crash
         if (!fs::is_regular_file(p.data, ec))
-            throw usage_error(fmt::format("{}: its part {} is missing{}", m, toml_quote(part), ec ? " (" + ec.message() + ")" : ""));
+            throw usage_error(fmt::format("{}: its part \"{}\" is missing{}", m, quote_input(part), ec ? " (" + ec.message() + ")" : ""));
         const auto want = p.t["part_hash"].value_or(std::string()), got = hash_of_file(p.data);
         if (got != want)
             throw usage_error(fmt::format("{}: its bytes ({}) are not those its manifest {} records ({}): a damaged part or one of another render",
-                                          p.data.string(), got, m, want));
+                                          quote_input(p.data.string(), 4096), got, m, quote_input(want, 40)));
         check(p, {int(index), int(of)});
         parts[int(index)] = std::move(p);
     }
@@ -234,7 +236,7 @@ shard_options shard_options_of(const std::string& dir, const std::string& scene_
                                            std::tuple{"--style", given.style, found->style}, std::tuple{"--lang", given.lang, found->lang}})
         if (!want.empty() && want != have)
             throw usage_error(fmt::format("merge {} '{}' contradicts the shards, rendered with {} {} ({}); leave {} out: merge takes it from the shards",
-                                          name, want, name, shown(have), first.string(), name));
+                                          name, quote_input(want, 40), name, shown(have), first.string(), name));
     return *found;
 }
 

@@ -1,6 +1,7 @@
 #include "scene/toml_reader.hpp"
 
 #include "core/input_file.hpp"
+#include "core/quote.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -157,7 +158,7 @@ table_reader::table_reader(const toml::table& t, std::string file, std::string c
                 }))
                 hint = known;
         const file_loc loc{file_, int(k.source().begin.line), int(k.source().begin.column)};
-        throw usage_error(fmt::format("{}: {}: unknown key '{}'{}; allowed: {}", loc.str(), context_, key,
+        throw usage_error(fmt::format("{}: {}: unknown key '{}'{}; allowed: {}", loc.str(), context_, quote_input(key),
                                       hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
                                       fmt::join(keys_, ", ")));
     }
@@ -209,7 +210,7 @@ std::string table_reader::choice(std::string_view key, std::string def, const st
     const std::string v = string(key, std::move(def));
     if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
     const auto hint = did_you_mean(v, allowed);
-    fail(key, fmt::format("'{}' is not allowed{}; allowed: {}", v, hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
+    fail(key, fmt::format("'{}' is not allowed{}; allowed: {}", quote_input(v), hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
                           fmt::join(allowed, ", ")));
 }
 
