@@ -6,6 +6,7 @@
 #include "cli/work_precision_scene.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/quote.hpp"
 #include "scene/animate.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/panels/panel_unit.hpp"
@@ -200,7 +201,7 @@ void run_accuracy(const accuracy_args& a) {
     if (!a.export_dir.empty()) {
         fs::create_directories(a.export_dir);
         for (std::size_t i = 0; i < cases.size(); ++i) export_case(cases[i], a.samples, a.export_dir, int(i));
-        fmt::print("Written: {} cases and their references into {}\n", cases.size(), a.export_dir);
+        fmt::print("Written: {} cases and their references into {}\n", cases.size(), terminal_safe(a.export_dir));
         return;
     }
     std::vector<row> rows;
@@ -254,7 +255,7 @@ void run_accuracy(const accuracy_args& a) {
     fmt::print("The closed form's samples (1000 over 10 periods), through the nome series and by the addition theorems\n\n{}\n", closed);
     fmt::print("Written: {0}/accuracy.csv, {0}/accuracy.md, {0}/work-precision.csv, {0}/work-precision.toml, {0}/work-precision.svg, "
                "{0}/work-precision.png\n",
-               out.string());
+               terminal_safe(out.string()));
 }
 
 // What each scene computes: the methods and tolerances its trajectories used, their largest

@@ -4,6 +4,7 @@
 #include "cli/json_writer.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/quote.hpp"
 #include "render/draw.hpp"
 #include "render/surface.hpp"
 #include "render/ticks.hpp"
@@ -161,7 +162,7 @@ void run_flipmap(const flipmap_args& a) {
                                                           [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
         write_file_atomic(a.out, bytes);
     }
-    fmt::print("{}\n", a.out);
+    fmt::print("{}\n", terminal_safe(a.out));
 }
 
 }  // namespace
