@@ -269,6 +269,12 @@ void add_render_commands(CLI::App& app) {
         scene::scene sc = scene::parse_scene_file(m->gallery, po);
         // The scene's name finds its manifests; their options decide how the scene is read.
         const auto o = scene::shard_options_of(m->out, sc.name, given);
+        // A manifest is input like a scene: a style file it names is read only when merge's own
+        // command line names it too (a named style comes from the installed styles).
+        if (given.style.empty() && o.style.ends_with(".toml"))
+            throw usage_error(fmt::format("{}: the shards of '{}' were rendered with --style '{}', a style file; merge reads a style file "
+                                          "only when its command line names it: give merge --style with that path",
+                                          m->out, sc.name, quote_input(o.style)));
         if ((!o.lang.empty() && o.lang != po.lang) || o.style != po.style_override) {
             po.lang = o.lang.empty() ? "cs" : o.lang;
             po.style_override = o.style;

@@ -63,4 +63,18 @@ rc=$?
 [ "$rc" -eq 2 ] && grep -qF "<command line>: $tmp/elsewhere/secret.toml:1:13: style: font_size: 'hunter2'" "$tmp/err" && ok ||
     bad "--style FILE.toml: exit $rc: $(cat "$tmp/err")"
 
+# A shard manifest's [options] style is input too: a style file it names is read only when
+# merge's command line names the same one.
+printf '[video]\nsize = [64, 36]\nduration = "0.2s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/small.toml"
+"$k" render "$tmp/small.toml" --shard 1/1 -o "$tmp/shards" --quiet 2>"$tmp/err" || bad "shard render: $(cat "$tmp/err")"
+sed -i "s|^style = .*|style = \"$tmp/elsewhere/secret.toml\"|" "$tmp/shards/small.shard-1-of-1.toml"
+"$k" merge "$tmp/small.toml" -o "$tmp/shards" >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -qF "were rendered with --style '$tmp/elsewhere/secret.toml', a style file; merge reads a style file only when its command line names it" "$tmp/err" &&
+    ! grep -q hunter2 "$tmp/err" && ok || bad "a manifest naming a style file: exit $rc: $(cat "$tmp/err")"
+rm -rf "$tmp/shards"
+"$k" render "$tmp/small.toml" --shard 1/1 -o "$tmp/shards" --quiet --style "$tmp/sc/sub/good.toml" 2>"$tmp/err" || bad "shard render with a style file: $(cat "$tmp/err")"
+"$k" merge "$tmp/small.toml" -o "$tmp/shards" --quiet --style "$tmp/sc/sub/good.toml" 2>"$tmp/err" && [ -s "$tmp/shards/small.mp4" ] && ok ||
+    bad "merge --style FILE.toml of shards rendered so: $(cat "$tmp/err")"
+
 finish hostile-styles
