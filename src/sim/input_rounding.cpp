@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <utility>
 
 // GCC 12 reports odeint's stepper copies as "maybe uninitialized" (as in integrate.cpp).
 #pragma GCC diagnostic push
@@ -48,6 +49,23 @@ void add(input_spread& total, const input_spread& one) {
     total.energy += one.energy;
 }
 
+// For each input, the problem's model with that input moved by a relative +eta and by -eta
+// (inputs of the start leave the model as it is).
+std::vector<std::pair<model, model>> models_moved(const problem& p, double eta) {
+    problem q = p;
+    const std::size_t n = inputs_of(q).size();
+    std::vector<std::pair<model, model>> out;
+    for (std::size_t i = 0; i < n; ++i) {
+        problem hi = p, lo = p;
+        if (i >= start_inputs(p.m)) {
+            *inputs_of(hi)[i].field *= 1.0 + eta;
+            *inputs_of(lo)[i].field *= 1.0 - eta;
+        }
+        out.emplace_back(hi.m, lo.m);
+    }
+    return out;
+}
+
 namespace odeint = boost::numeric::odeint;
 using big_state = std::vector<double>;
 
@@ -63,15 +81,10 @@ struct variational_rhs {
     static constexpr double eta = 1e-6;
 
     variational_rhs(const problem& p, Make mk) : base(p), make(mk), sys(mk(p.m)) {
-        problem q = p;
-        const auto in = inputs_of(q);
-        for (std::size_t i = start_inputs(p.m); i < in.size(); ++i) {
-            const double keep = *in[i].field;
-            *in[i].field = keep * (1.0 + eta);
-            up.push_back(make(q.m));
-            *in[i].field = keep * (1.0 - eta);
-            down.push_back(make(q.m));
-            *in[i].field = keep;
+        const auto moved = models_moved(p, eta);
+        for (std::size_t i = start_inputs(p.m); i < moved.size(); ++i) {
+            up.push_back(make(moved[i].first));
+            down.push_back(make(moved[i].second));
         }
     }
 
@@ -107,6 +120,7 @@ input_spread variational_spread(const problem& p, std::span<const double> times,
     for (std::size_t i = 0; i < start_inputs(p.m); ++i) x[N * (i + 1) + i] = std::fabs(*in[i].field);
 
     constexpr double eta = variational_rhs<N, Sys, Make>::eta;
+    const auto moved = models_moved(p, eta);  // made once: the observer runs at every step
     input_spread out;
     auto observe = [&](const big_state& y, double) {
         state4 xs{};
@@ -114,11 +128,6 @@ input_spread variational_spread(const problem& p, std::span<const double> times,
         input_spread here;  // the inputs' effects summed at this sample
         for (std::size_t i = 0; i < in.size(); ++i) {
             // The energy's change along the input's direction, by a central difference.
-            problem hi = p, lo = p;
-            if (i >= start_inputs(p.m)) {
-                *inputs_of(hi)[i].field *= 1.0 + eta;
-                *inputs_of(lo)[i].field *= 1.0 - eta;
-            }
             state4 xh = xs, xl = xs;
             for (std::size_t k = 0; k < N; ++k) {
                 const double d = y[N * (i + 1) + k];
@@ -126,7 +135,7 @@ input_spread variational_spread(const problem& p, std::span<const double> times,
                 xh[k] += eta * d;
                 xl[k] -= eta * d;
             }
-            here.energy += in[i].rounding * std::fabs((energy(hi.m, xh) - energy(lo.m, xl)) / (2.0 * eta));
+            here.energy += in[i].rounding * std::fabs((energy(moved[i].first, xh) - energy(moved[i].second, xl)) / (2.0 * eta));
         }
         for (std::size_t k = 0; k < 4; ++k) out.component[k] = std::fmax(out.component[k], here.component[k]);
         out.energy = std::fmax(out.energy, here.energy);
@@ -178,6 +187,12 @@ input_spread closed_form_spread(const model& m, const initial_state& s, std::spa
         add(total, worst);
     }
     return total;
+}
+
+input_spread closed_form_spread(const model& m, const initial_state& s, std::span<const double> times) {
+    std::vector<state4> x(times.size());
+    closed_form_fill(m, s, times, x);
+    return closed_form_spread(m, s, times, x);
 }
 
 }  // namespace kyvadlo::sim

@@ -28,6 +28,9 @@ struct input_spread {
 // rounding either way.
 input_spread closed_form_spread(const model& m, const initial_state& s, std::span<const double> times,
                                 const std::vector<state4>& x);
+// The same with the closed form evaluated here (for states that came another way: an
+// integration, or a sampler's truncated series).
+input_spread closed_form_spread(const model& m, const initial_state& s, std::span<const double> times);
 
 // An integrated motion's (any model): the largest over [0, the last time] (an envelope of what
 // the samples may see) from the variational equations, the derivatives of the state by

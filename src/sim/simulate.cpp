@@ -125,13 +125,16 @@ void closed_form_estimate(trajectory& tr, std::span<const double> times) {
     tr.error_basis = "closed form, rounding level";
 }
 
+// The larger of the angles' errors among a state's components' (phi's alone for one pendulum).
+double angles_of(const model& m, const state4& e) { return m.is_double() ? std::fmax(e[0], e[2]) : e[0]; }
+
 // The inputs' rounding's effect added to every estimate, and said so.
 void add_input_spread(trajectory& tr, const input_spread& d) {
     tr.computation_error = tr.error_estimate;
     for (std::size_t k = 0; k < 4; ++k) tr.component_error[k] += d.component[k];
     tr.energy_error += d.energy;
-    tr.input_error = tr.m.is_double() ? std::fmax(d.component[0], d.component[2]) : d.component[0];
-    tr.error_estimate = tr.m.is_double() ? std::fmax(tr.component_error[0], tr.component_error[2]) : tr.component_error[0];
+    tr.input_error = angles_of(tr.m, d.component);
+    tr.error_estimate = angles_of(tr.m, tr.component_error);
     tr.error_basis += ", and the inputs' rounding propagated";
 }
 
@@ -165,7 +168,7 @@ void estimate_from(trajectory& tr, const std::vector<state4>& other, double fact
     tr.component_error[0] = std::fmax(tr.component_error[0], f * r.angle);
     tr.component_error[1] = std::fmax(tr.component_error[1], f * r.rate);
     tr.energy_error = std::fmax(factor * de, f * r.energy);
-    tr.error_estimate = tr.m.is_double() ? std::fmax(tr.component_error[0], tr.component_error[2]) : tr.component_error[0];
+    tr.error_estimate = angles_of(tr.m, tr.component_error);
 }
 
 template <class Sys, class State>
@@ -222,9 +225,7 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
     // The inputs' effect is the problem's, whatever solves it: where a closed form exists it
     // gives that effect exactly and cheaply; elsewhere the variational equations.
     if (tr.m.has_closed_form()) {
-        std::vector<state4> exact(times.size());
-        closed_form_fill(tr.m, start, times, exact);
-        add_input_spread(tr, closed_form_spread(tr.m, start, times, exact));
+        add_input_spread(tr, closed_form_spread(tr.m, start, times));
     } else {
         add_input_spread(tr, integrated_spread(tr.m, start, times));
     }
@@ -319,10 +320,7 @@ trajectory simulate_exact(const model& m, simple_exact_samples& samples, std::sp
         tr.error_basis = "closed form, its series truncated (the angle's bound)";
     }
     // The spread between closed forms evaluated alike (the sampler's may be a truncated series).
-    const initial_state start = samples.solution().start();
-    std::vector<state4> own(times.size());
-    closed_form_fill(m, start, times, own);
-    add_input_spread(tr, closed_form_spread(m, start, times, own));
+    add_input_spread(tr, closed_form_spread(m, samples.solution().start(), times));
     if (detail::sim_log_open()) log_trajectory(tr, t0);
     return tr;
 }
