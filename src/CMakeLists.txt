@@ -133,7 +133,7 @@ pkg_check_modules(POPPLER REQUIRED IMPORTED_TARGET poppler-glib)
 add_library(kyvadlo_compare STATIC
   compare/image.cpp
   compare/metrics.cpp)
-target_link_libraries(kyvadlo_compare PUBLIC kyvadlo_render PRIVATE PkgConfig::RSVG PkgConfig::POPPLER kyvadlo_options)
+target_link_libraries(kyvadlo_compare PUBLIC kyvadlo_render PRIVATE PkgConfig::RSVG PkgConfig::POPPLER PkgConfig::LIBPNG kyvadlo_options)
 
 # The command line: the simulation commands and the shared running code, used by both
 # executables; `kyvadlo` (those commands only, the simulation stage only: it starts in a few

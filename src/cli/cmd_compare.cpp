@@ -44,6 +44,15 @@ struct compare_args {
 void compare_pair(const compare_args& a) {
     if (a.expected.empty() || a.actual.empty())
         throw usage_error("compare: give EXPECTED and ACTUAL images, or --scenes and --references for a batch");
+    // Where the difference goes is checked before minutes of decoding, not after.
+    if (!a.diff.empty()) {
+        std::error_code ec;
+        const fs::path parent = fs::path(a.diff).has_parent_path() ? fs::path(a.diff).parent_path() : fs::path(".");
+        if (fs::is_directory(a.diff, ec))
+            throw usage_error(fmt::format("--diff '{}' is a folder; name the PNG file to write", a.diff));
+        if (!fs::is_directory(parent, ec))
+            throw usage_error(fmt::format("--diff '{}': the folder '{}' does not exist", a.diff, parent.string()));
+    }
     const auto e = compare::load_image(a.expected, a.dpi, a.max_image_pixels);
     const auto x = compare::load_image(a.actual, a.dpi, a.max_image_pixels);
     const auto r = compare::compare_images(e, x, a.tol);

@@ -7,6 +7,7 @@
 
 #include <cairo.h>
 #include <librsvg/rsvg.h>
+#include <png.h>
 #include <poppler.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <memory>
 #include <new>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -82,6 +84,24 @@ cairo_status_t read_png_bytes(void* closure, unsigned char* data, unsigned int l
     return CAIRO_STATUS_SUCCESS;
 }
 
+// Cairo reports every libpng failure (a bad checksum, a truncated stream) as "out of memory" or a
+// read error; libpng's own reader says what is wrong, so a failed file is read once more by it.
+std::string png_failure(const std::string& bytes, cairo_status_t st) {
+    png_image im{};
+    im.version = PNG_IMAGE_VERSION;
+    std::string why;
+    if (png_image_begin_read_from_memory(&im, bytes.data(), bytes.size())) {
+        im.format = PNG_FORMAT_RGBA;
+        std::vector<png_byte> px(PNG_IMAGE_SIZE(im));
+        if (!png_image_finish_read(&im, nullptr, px.data(), 0, nullptr)) why = im.message;
+    } else {
+        why = im.message;
+    }
+    png_image_free(&im);
+    if (why.empty()) why = cairo_status_to_string(st);
+    return fmt::format("not a valid PNG ({})", why);
+}
+
 image decode_png(const std::string& bytes, const std::string& path, double max_pixels) {
     // The signature, then IHDR: its length, its type, width and height (big-endian).
     if (bytes.size() < 33 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || bytes.compare(12, 4, "IHDR") != 0)
@@ -89,7 +109,7 @@ image decode_png(const std::string& bytes, const std::string& path, double max_p
     checked_size(path, double(be32(bytes, 16)), double(be32(bytes, 20)), max_pixels);
     png_reader r{bytes};
     surface_guard g{cairo_image_surface_create_from_png_stream(read_png_bytes, &r)};
-    if (cairo_surface_status(g.s) != CAIRO_STATUS_SUCCESS) unreadable(path, cairo_status_to_string(cairo_surface_status(g.s)));
+    if (cairo_surface_status(g.s) != CAIRO_STATUS_SUCCESS) unreadable(path, png_failure(bytes, cairo_surface_status(g.s)));
     // Convert any PNG format to ARGB32 first.
     const int w = cairo_image_surface_get_width(g.s), h = cairo_image_surface_get_height(g.s);
     surface_guard argb{cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h)};
@@ -147,7 +167,8 @@ image decode_pdf(const std::string& bytes, const std::string& path, double dpi, 
         unreadable(path, why);
     }
     std::unique_ptr<PopplerDocument, void (*)(PopplerDocument*)> document(doc, [](PopplerDocument* p) { g_object_unref(p); });
-    PopplerPage* page = poppler_document_get_page(doc, 0);
+    // Asking a document without pages for its first one makes Poppler print an assertion.
+    PopplerPage* page = poppler_document_get_n_pages(doc) > 0 ? poppler_document_get_page(doc, 0) : nullptr;
     if (!page) unreadable(path, "the PDF has no pages");
     std::unique_ptr<PopplerPage, void (*)(PopplerPage*)> first(page, [](PopplerPage* p) { g_object_unref(p); });
     double w_pt = 0, h_pt = 0;

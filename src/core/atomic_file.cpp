@@ -188,9 +188,21 @@ int create_temporary_beside(const std::string& path, std::string& tmp) {
 }
 
 void create_output_folder(const std::string& path) {
+    namespace fs = std::filesystem;
     std::error_code ec;
-    std::filesystem::create_directories(path, ec);
-    if (ec) throw error(fmt::format("cannot create the output folder '{}': {}", path, ec.message()));
+    fs::create_directories(path, ec);
+    if (!ec) return;
+    // The system says only "File exists" or "Not a directory"; say what stands there.
+    std::string what = ec.message();
+    std::error_code ec2;
+    const auto here = fs::symlink_status(path, ec2);
+    if (here.type() == fs::file_type::symlink && !fs::exists(path, ec2))
+        what = fmt::format("it is a symbolic link to '{}', which does not exist", fs::read_symlink(path, ec2).string());
+    else if (here.type() == fs::file_type::regular)
+        what = "a file of that name stands there";
+    else if (here.type() == fs::file_type::fifo)
+        what = "a FIFO of that name stands there";
+    throw error(fmt::format("cannot create the output folder '{}': {}", path, what));
 }
 
 void write_file_atomic(const std::string& path, std::string_view bytes) { write_files_atomic({{path, bytes}}); }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -84,11 +85,40 @@ void staged_folder::write(const std::string& name, std::string_view bytes) const
         fail("flush", shown, err);
     }
     if (::close(fd) != 0) fail("close", shown, errno);
+    ++written_;
 }
+
+namespace {
+bool same_inode(const struct stat& a, const struct stat& b) { return a.st_dev == b.st_dev && a.st_ino == b.st_ino; }
+
+std::size_t entries(int dir_fd) {
+    const int fd = ::openat(dir_fd, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return 0;
+    DIR* d = ::fdopendir(fd);
+    if (!d) {
+        ::close(fd);
+        return 0;
+    }
+    std::size_t n = 0;
+    while (const dirent* e = ::readdir(d))
+        if (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0) ++n;
+    ::closedir(d);
+    return n;
+}
+}  // namespace
 
 void staged_folder::commit() {
     throw_if_interrupted();
     if (::fsync(dir_fd_) != 0 && errno != EINVAL) fail("flush", path_, errno);
+    // The files went in through the folder's descriptor; the renames below go by name, so the
+    // name must still be that folder, whole.
+    struct stat own{}, named{};
+    const std::size_t held = entries(dir_fd_), written = written_.load();
+    if (::fstat(dir_fd_, &own) != 0 || own.st_nlink == 0 || ::lstat(tmp_.c_str(), &named) != 0 || !same_inode(own, named) ||
+        held != written)
+        throw error(fmt::format("cannot write '{}': its temporary folder '{}' was moved, removed or changed while the "
+                                "render filled it ({} of {} files left); nothing was written",
+                                path_, tmp_, held, written));
     struct stat st{};
     if (::lstat(path_.c_str(), &st) != 0) {
         if (errno != ENOENT) fail("replace", path_, errno);
@@ -115,6 +145,8 @@ void staged_folder::commit() {
         std::error_code ec;
         fs::remove_all(old, ec);  // never follows links: a link's target stays untouched
     }
+    if (::lstat(path_.c_str(), &named) != 0 || !same_inode(own, named))
+        throw error(fmt::format("cannot write '{}': the folder was replaced as it was renamed into place", path_));
     const fs::path parent = fs::path(path_).has_parent_path() ? fs::path(path_).parent_path() : fs::path(".");
     if (const int fd = ::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); fd >= 0) {
         ::fsync(fd);

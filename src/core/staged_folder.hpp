@@ -5,6 +5,8 @@
 // that is a link is replaced by the folder, never followed.
 #pragma once
 
+#include <atomic>
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -20,13 +22,16 @@ public:
     // Safe to call from several threads at once; each name once. Throws kyvadlo::error.
     void write(const std::string& name, std::string_view bytes) const;
     // The destination, absent or a folder, link or regular file, is replaced; a device, FIFO
-    // or socket there is an error, left as it is.
+    // or socket there is an error, left as it is. A temporary folder that was moved, removed
+    // or emptied of any file while it filled is an error: what it held is lost, and saying
+    // so beats reporting a render that exists nowhere.
     void commit();
     const std::string& path() const { return path_; }
 
 private:
     std::string path_, tmp_;
     int dir_fd_ = -1;
+    mutable std::atomic<std::size_t> written_{0};
     bool done_ = false;
 };
 

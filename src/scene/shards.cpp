@@ -163,6 +163,9 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
                                           quote_input(part)));
         p.data = dir / part_path;
         std::error_code ec;  // a name too long for the file system is a bad manifest, not a crash
+        const auto status = fs::status(p.data, ec);
+        if (status.type() != fs::file_type::regular && status.type() != fs::file_type::not_found && !ec)
+            throw usage_error(fmt::format("{}: its part \"{}\" is not a regular file", m, quote_input(part)));
         if (!fs::is_regular_file(p.data, ec))
             throw usage_error(fmt::format("{}: its part \"{}\" is missing{}", m, quote_input(part), ec ? " (" + ec.message() + ")" : ""));
         const auto want = p.t["part_hash"].value_or(std::string()), got = hash_of_file(p.data);
@@ -173,10 +176,14 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
         parts[int(index)] = std::move(p);
     }
     if (count == 0) throw usage_error(fmt::format("{}: no shards of '{}' (NAME.shard-I-of-N.toml)", dir.string(), sc.name));
+    // A manifest may claim any count up to the limit: name the first few missing, count the rest.
     std::string missing;
+    long long absent = 0;
     for (long long i = 1; i <= count; ++i)
-        if (!parts.count(int(i))) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", i);
-    if (!missing.empty()) throw usage_error(fmt::format("{}: shard(s) {} of {} of '{}' missing; nothing merged", dir.string(), missing, count, sc.name));
+        if (!parts.count(int(i)) && ++absent <= 10) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", i);
+    if (absent > 10) missing += fmt::format(" and {} more", absent - 10);
+    if (absent > 0)
+        throw usage_error(fmt::format("{}: shard(s) {} of {} of '{}' missing; nothing merged", dir.string(), missing, count, sc.name));
     return parts;
 }
 
@@ -280,10 +287,14 @@ std::string merge_animation(const scene& sc, const animate_request& req, const s
     for (const auto& [index, p] : parts) {
         const long long got = video::read_frames(p.data.string(), [&](video::yuv_frame& f) {
             throw_if_interrupted();
+            if (f.width != eo.width || f.height != eo.height)
+                throw usage_error(fmt::format("{}: its frames are {}x{}, the scene's {}x{}", quote_input(p.data.string(), 4096), f.width,
+                                              f.height, eo.width, eo.height));
             enc.write(f);
         });
         const long long want = p.t["end_frame"].value_or(0LL) - p.t["first_frame"].value_or(0LL);
-        if (got != want) throw error(fmt::format("{}: {} frames decoded, its manifest says {}", p.data.string(), got, want));
+        if (got != want)
+            throw usage_error(fmt::format("{}: {} frames decoded, its manifest says {}", quote_input(p.data.string(), 4096), got, want));
     }
     enc.finish();
     return out;

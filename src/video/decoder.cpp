@@ -6,6 +6,7 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/error.h>
+#include <libavutil/log.h>
 }
 
 #include <fmt/format.h>
@@ -14,11 +15,13 @@ namespace kyvadlo::video {
 
 namespace {
 
+// The file read is input (a shard's part): what libav cannot read in it is the input's fault.
 void check(int ret, const std::string& what) {
     if (ret >= 0) return;
+    if (ret == AVERROR(ENOMEM)) throw error(fmt::format("video: {}: out of memory", what));
     char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
     av_strerror(ret, buf, sizeof buf);
-    throw error(fmt::format("video: {}: {}", what, buf));
+    throw usage_error(fmt::format("video: {}: {}", what, buf));
 }
 
 struct reader {
@@ -38,12 +41,15 @@ struct reader {
 
 long long read_frames(const std::string& path, const std::function<void(yuv_frame&)>& on_frame) {
     reader r;
+    // libav's own lines about a damaged file would reach the terminal unquoted; its errors still
+    // come back as return codes, which say it once.
+    av_log_set_level(AV_LOG_QUIET);
     check(avformat_open_input(&r.fmt, path.c_str(), nullptr, nullptr), fmt::format("opening '{}'", path));
     check(avformat_find_stream_info(r.fmt, nullptr), fmt::format("reading '{}'", path));
     const int si = av_find_best_stream(r.fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
     check(si, fmt::format("finding a video stream in '{}'", path));
     const AVCodec* codec = avcodec_find_decoder(r.fmt->streams[si]->codecpar->codec_id);
-    if (!codec) throw error(fmt::format("video: '{}': no decoder for its codec", path));
+    if (!codec) throw usage_error(fmt::format("video: '{}': no decoder for its codec", path));
     r.ctx = avcodec_alloc_context3(codec);
     r.pkt = av_packet_alloc();
     r.frame = av_frame_alloc();
@@ -59,7 +65,7 @@ long long read_frames(const std::string& path, const std::function<void(yuv_fram
             if (ret == AVERROR(EAGAIN) || ret == AVERROR_EOF) return;
             check(ret, fmt::format("decoding '{}'", path));
             if (r.frame->format != AV_PIX_FMT_YUV420P)
-                throw error(fmt::format("video: '{}': frame {} is not yuv420p", path, n));
+                throw usage_error(fmt::format("video: '{}': frame {} is not yuv420p", path, n));
             const int w = r.frame->width, h = r.frame->height;
             f.width = w;
             f.height = h;

@@ -88,5 +88,40 @@ if [ "$rc" -ne 0 ] && grep -q "File too large" "$tmp/err" && [ "$(cat "$tmp/out/
     [ "$(ls -A "$tmp/out" | sort | tr '\n' ' ')" = "01-large-amplitude.mp4 keep.txt " ]; then ok; else
     bad "full disk, video: exit $rc: $(cat "$tmp/err"); left: $(ls -A "$tmp/out")"
 fi
+# -o at a dangling symbolic link: the message says what stands there.
+ln -s "$tmp/nowhere/at-all" "$tmp/dangling"
+"$k" render "$tmp/short.toml" -o "$tmp/dangling" --quiet >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] && grep -q "symbolic link to '$tmp/nowhere/at-all', which does not exist" "$tmp/err" && ok ||
+    bad "-o at a dangling link: exit $rc: $(cat "$tmp/err")"
+
+# The output folder removed while a video or PNG frames are written into it: the render is
+# stopped once its temporary output holds a few frames' worth, the folder removed, the render
+# continued; or only the frames written so far deleted. Exit 1 with a message, never 0 for a
+# result that exists nowhere or in part.
+printf '[video]\nsize = [320, 240]\nfps = 30\nduration = "20s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/long.toml"
+for case in png mp4 png-frames; do
+    format=${case%-frames}
+    rm -rf "$tmp/gone" && mkdir -p "$tmp/gone"
+    "$k" render "$tmp/long.toml" -o "$tmp/gone" --format "$format" --quiet >/dev/null 2>"$tmp/err" &
+    pid=$!
+    for _ in $(seq 400); do
+        # PNG: a temporary folder with frames in it; MP4: a temporary file of some size.
+        [ "$(find "$tmp/gone" -mindepth 1 -name '.long*' \( -type f -size +20k -o -type d \) 2>/dev/null | head -1)" ] &&
+            { [ "$format" = mp4 ] || [ "$(find "$tmp/gone" -mindepth 2 -type f | wc -l)" -ge 5 ]; } && break
+        sleep 0.05
+    done
+    kill -STOP "$pid"
+    if [ "$case" = png-frames ]; then  # the frames written so far deleted, their folder kept
+        find "$tmp/gone" -mindepth 2 -type f -delete
+    else
+        rm -rf "$tmp/gone"
+    fi
+    kill -CONT "$pid"
+    wait "$pid"
+    rc=$?
+    [ "$rc" -eq 1 ] && grep -q "cannot .*$tmp/gone/.*long" "$tmp/err" && [ ! -e "$tmp/gone/long" ] && [ ! -e "$tmp/gone/long.mp4" ] && ok ||
+        bad "output removed during a $case render: exit $rc: $(cat "$tmp/err")"
+done
 
 finish "faults ($scenes bad scenes)"

@@ -102,6 +102,20 @@ python3 "$py" pdf-300-1 "$tmp/small-white.pdf"
 mkfifo "$tmp/fifo.png"
 expect2 "a FIFO as an image" "not a regular file" "$k" compare "$tmp/fifo.png" "$tmp/fifo.png"
 expect2 "a missing image" "missing.png" "$k" compare "$tmp/missing.png" "$tmp/big.png"
+# Damaged files say what the reader found, in kyvadlo's one line (no library's chatter).
+python3 "$py" png-crc "$tmp/crc.png"
+python3 "$py" png-truncated "$tmp/cut.png"
+python3 "$py" pdf-no-pages "$tmp/nopages.pdf"
+for f in crc.png cut.png nopages.pdf; do
+    want="not a valid PNG ("
+    [ "$f" = nopages.pdf ] && want="the PDF has no pages"
+    expect2 "a damaged $f" "$want" "$k" compare "$tmp/$f" "$tmp/$f"
+    [ "$(wc -l <"$tmp/err")" -eq 1 ] && ok || bad "a damaged $f: more than one line: $(head -c 400 "$tmp/err")"
+done
+grep -q "CRC error" <("$k" compare "$tmp/crc.png" "$tmp/crc.png" 2>&1) && ok || bad "a bad checksum is not named as one"
+# --diff at a folder is refused before anything is decoded (the images here could not be).
+mkdir -p "$tmp/a-folder"
+expect2 "compare --diff at a folder" "--diff" "$k" compare "$tmp/crc.png" "$tmp/crc.png" --diff "$tmp/a-folder"
 
 # compare --scenes: key frames at --dpi 2400 are under the pixel limit like a figure.
 expect2 "key frames at 2400 dpi" "key frames of 21333 x 12000 pixels" "$k" compare --scenes scenes/teaching/01-large-amplitude.toml \

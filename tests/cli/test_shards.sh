@@ -89,4 +89,32 @@ refused "no shards of 'small'" "$tmp/none"
 # A gallery's shards together are the whole gallery.
 for i in 1 2 3; do "$k" gallery examples --shard $i/3 -o "$tmp/g" --format png --dpi 20 --quiet || bad "gallery shard $i"; done
 [ "$(ls "$tmp/g" | wc -l)" -eq "$(ls scenes/examples/*.toml | wc -l)" ] && ok || bad "gallery shards: $(ls "$tmp/g")"
+# Parts that are not what they should be, with manifests that agree with them (their hashes
+# rewritten): a truncated, a garbled and an empty video, and a FIFO, each refused with exit 2
+# in one line of kyvadlo's own, no decoder's chatter; nothing merged.
+fnv() { python3 -c 'import sys
+h=0xcbf29ce484222325
+for x in open(sys.argv[1],"rb").read(): h=((h^x)*0x100000001b3)&0xffffffffffffffff
+print("fnv1a64:%016x"%h)' "$1"; }
+for damage in truncated garbled empty fifo; do
+    d="$tmp/damaged-$damage" && rm -rf "$d" && mkdir -p "$d" && cp "$tmp/parts"/small.shard-* "$d/"
+    part="$d/small.shard-2-of-3.mp4" && size=$(stat -c %s "$part")
+    case $damage in
+    truncated) head -c $((size / 2)) "$tmp/parts/small.shard-2-of-3.mp4" >"$part" ;;
+    garbled) { head -c 100 "$tmp/parts/small.shard-2-of-3.mp4"; head -c $((size - 100)) /dev/urandom; } >"$part" ;;
+    empty) : >"$part" ;;
+    fifo) rm -f "$part" && mkfifo "$part" ;;
+    esac
+    [ "$damage" = fifo ] || sed -i "s/^part_hash = .*/part_hash = \"$(fnv "$part")\"/" "$d/small.shard-2-of-3.toml"
+    want="small.shard-2-of-3.mp4"
+    [ "$damage" = fifo ] && want="its part \"small.shard-2-of-3.mp4\" is not a regular file"
+    refused "$want" "$d"
+    [ "$(wc -l <"$tmp/err")" -eq 1 ] && ok || bad "$damage part: more than kyvadlo's line: $(cat "$tmp/err")"
+done
+# A count of 100000 claimed by the one shard there: the first missing indices and how many more.
+printf '[scene]\nstyle = "test"\n[video]\nsize = [64, 48]\nfps = 1\nduration = "100000s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/long.toml"
+"$k" render "$tmp/long.toml" -o "$tmp/long" --shard 7/100000 --quiet || bad "shard 7 of 100000"
+"$k" merge "$tmp/long.toml" -o "$tmp/long" 2>"$tmp/err" >/dev/null
+[ $? -eq 2 ] && grep -q "shard(s) 1, 2, 3, 4, 5, 6, 8, 9, 10, 11 and 99989 more of 100000 of 'long' missing" "$tmp/err" &&
+    [ "$(wc -c <"$tmp/err")" -lt 300 ] && ok || bad "100000 shards, one there: $(head -c 400 "$tmp/err")"
 finish shards
