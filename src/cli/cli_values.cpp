@@ -43,6 +43,20 @@ CLI::Validator in_range(double lo, double hi) {
         fmt::format("NUMBER in [{:g} - {:g}]", lo, hi));
 }
 
+CLI::Validator whole_in_range(double lo, double hi) {
+    return CLI::Validator(
+        [lo, hi](std::string& text) -> std::string {
+            double v = 0;
+            const char* b = text.data();
+            const auto [end, ec] = std::from_chars(b, b + text.size(), v);
+            if (ec != std::errc{} || end != b + text.size() || !(v >= lo && v <= hi) || v != std::floor(v))
+                return fmt::format("'{}' is not a whole number from {:.0f} to {:.0f}", text, lo, hi);
+            text = fmt::format("{:.0f}", v);  // 1e6 is a count as much as 1000000 is
+            return {};
+        },
+        fmt::format("INTEGER in [{:.0f} - {:.0f}]", lo, hi));
+}
+
 void add_model_options(CLI::App& app, model_options& o, bool with_state) {
     app.add_option("--model", o.model, "Model: linear, linear-damped, simple, damped, double")
         ->capture_default_str();

@@ -18,6 +18,9 @@ double parse_option(const std::string& option, const std::string& text, quantity
 // A CLI11 check that a number lies in [lo, hi]; unlike CLI::Range it refuses NaN, which
 // compares false with everything and would pass as no limit at all.
 CLI::Validator in_range(double lo, double hi);
+// The same for a count: a whole number, written 1000000 or 1e6, rewritten to its digits (use
+// it with ->transform, so that the option's integer receives them).
+CLI::Validator whole_in_range(double lo, double hi);
 
 // The model parameters and initial state as typed on the command line.
 struct model_options {

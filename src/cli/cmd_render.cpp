@@ -203,7 +203,7 @@ void add_render_options(CLI::App& sub, render_args& a) {
         ->check(in_range(1, scene::max_pixels_ceiling))
         ->capture_default_str();
     sub.add_option("--max-frames", a.limits.max_frames, "Refuse animations with more frames")
-        ->check(in_range(1, scene::max_frames_ceiling))
+        ->transform(whole_in_range(1, scene::max_frames_ceiling))
         ->capture_default_str();
     sub.add_option("--max-steps", a.limits.max_steps, "Refuse scenes estimated to need more integration steps (all panels together)")
         ->check(in_range(1, scene::max_steps_ceiling))

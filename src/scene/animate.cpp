@@ -10,6 +10,7 @@
 #include "render/surface.hpp"
 #include "render/text.hpp"
 #include "render/tile_damage.hpp"
+#include "scene/limits.hpp"
 #include "scene/page_text.hpp"
 #include "scene/panels/animation_panel.hpp"
 #include "scene/panels/panel_unit.hpp"
@@ -374,7 +375,8 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     const auto t0 = clock_type::now();
     animate_report rep;
     const auto& vs = sc.video;
-    if (vs.frames > 10'000'000) throw usage_error(fmt::format("{}: {} frames: allowed: at most 10^7", sc.file, vs.frames));
+    if (double(vs.frames) > max_frames_ceiling)  // parsing refuses more; a scene built in code is checked here
+        throw usage_error(fmt::format("{}: {} frames: allowed: at most {:.0f}", sc.file, vs.frames, max_frames_ceiling));
     const long long first = req.first_frame, end = req.end_frame < 0 ? vs.frames : req.end_frame;
     if (first < 0 || end > vs.frames || first >= end)
         throw usage_error(fmt::format("{}: frames {} to {}: the animation has frames 0 to {}", sc.file, first, end - 1, vs.frames - 1));

@@ -21,7 +21,7 @@ struct limits {
 
 // The largest values each --max-* option accepts (a NaN or an infinity is no limit).
 inline constexpr double max_pixels_ceiling = 1.1e9;   // Cairo's 32767 x 32767
-inline constexpr double max_frames_ceiling = 1e9;
+inline constexpr double max_frames_ceiling = 1e7;  // the timeline's and the shards' frame indices
 inline constexpr double max_steps_ceiling = 1e18;
 
 // Memory bounds of one scene, summed over its panels.

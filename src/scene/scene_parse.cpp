@@ -187,8 +187,10 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         const double frames = std::round(duration * vs.fps_num / vs.fps_den);
         if (frames < 1) v->fail("duration", "at least one frame");
         if (frames > double(opt.limits.max_frames))
-            v->fail("duration", fmt::format("{:.4g} frames at {:g} frames/s; at most {} (a shorter duration, or raise --max-frames)", frames,
-                                            double(vs.fps_num) / vs.fps_den, opt.limits.max_frames));
+            v->fail("duration", fmt::format("{:.0f} frames at {:g} frames/s; at most {} ({})", frames, double(vs.fps_num) / vs.fps_den,
+                                            opt.limits.max_frames,
+                                            double(opt.limits.max_frames) < max_frames_ceiling ? "a shorter duration, or raise --max-frames"
+                                                                                              : "a shorter duration or a lower fps: no more can be rendered"));
         vs.frames = static_cast<long long>(frames);
         vs.crf = int(v->integer("crf", 20, 0, 51));
         vs.preset = v->choice("preset", "veryfast", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});

@@ -63,6 +63,16 @@ fresh_out
 rc=$?
 [ "$rc" -eq 2 ] && grep -q "at most 59.*--max-frames" "$tmp/err" && untouched && ok || bad "--max-frames 59: exit $rc: $(cat "$tmp/err")"
 "$k" render "$tmp/short.toml" -o "$tmp/out" --max-frames 60 --quiet && [ -s "$tmp/out/short.mp4" ] && ok || bad "--max-frames 60"
+# The option's range is the real one, written as a count either way; a count over it exact.
+"$k" render "$tmp/short.toml" -o "$tmp/out" --max-frames 6e1 --quiet && ok || bad "--max-frames 6e1 refused"
+for m in 1e8 10000001 2.5 0; do
+    "$k" render "$tmp/short.toml" -o "$tmp/out" --max-frames $m --quiet 2>"$tmp/err"
+    [ $? -eq 2 ] && grep -q "'$m' is not a whole number from 1 to 10000000" "$tmp/err" && ok || bad "--max-frames $m: $(cat "$tmp/err")"
+done
+printf '[video]\nsize = [64, 48]\nfps = 60\nduration = "200001s"\n[[panel]]\nkind = "pendulum"\nstarts = [["30deg", 0]]\n' >"$tmp/huge.toml"
+"$k" render "$tmp/huge.toml" -o "$tmp/out" --max-frames 1e7 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "huge.toml:4:12: .*12000060 frames at 60 frames/s; at most 10000000 (a shorter duration or a lower fps" "$tmp/err" && ok ||
+    bad "12000060 frames: $(cat "$tmp/err")"
 fresh_out
 "$k" render scenes/thesis/fig-4-1.toml -o "$tmp/out" --format png --dpi 30 --max-pixels 1000 2>"$tmp/err"
 rc=$?
