@@ -8,6 +8,7 @@
 // is handed, unchanged, to kyvadlo-full beside this executable.
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
+#include "core/interrupt.hpp"
 
 #include <unistd.h>
 
@@ -19,6 +20,9 @@
 #include <string_view>
 
 int main(int argc, char** argv) {
+    // Held from the first instruction to the handlers of whichever executable does the work
+    // (run_cli installs them, here or in kyvadlo-full after exec): a signal in between waits.
+    kyvadlo::block_interrupts_for_exec();
     const std::string_view cmd = argc > 1 ? argv[1] : "";
     if (cmd == "period" || cmd == "simulate" || cmd == "spectrum" || cmd == "stability")
         return kyvadlo::cli::run_cli(argc, argv, [](CLI::App& app) {

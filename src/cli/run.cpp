@@ -19,10 +19,10 @@ int exit_status = 0;
 // Every message passes terminal_safe: whatever input it quotes, no control byte reaches the
 // terminal (the places that quote input cut it short with quote_input as well).
 int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_commands) {
+    install_interrupt_handlers();
     CLI::App app{"kyvadlo: pendulum dynamics, exact where an exact answer exists"};
     app.require_subcommand(1);
     add_commands(app);
-    install_interrupt_handlers();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -3,6 +3,8 @@
 #include <atomic>
 #include <csignal>
 
+#include <pthread.h>
+#include <signal.h>
 #include <time.h>
 
 namespace kyvadlo {
@@ -42,6 +44,21 @@ void install_interrupt_handlers() {
     // A file-size limit (ulimit -f) then makes write() fail with EFBIG, reported like a full
     // disk with the temporary file removed, instead of killing the process mid-write.
     std::signal(SIGXFSZ, SIG_IGN);
+    // The front executable blocks both before it hands over (block_interrupts_for_exec), so a
+    // signal sent while this process loaded its libraries waits, and arrives here, now.
+    sigset_t both;
+    sigemptyset(&both);
+    sigaddset(&both, SIGINT);
+    sigaddset(&both, SIGTERM);
+    ::pthread_sigmask(SIG_UNBLOCK, &both, nullptr);
+}
+
+void block_interrupts_for_exec() {
+    sigset_t both;
+    sigemptyset(&both);
+    sigaddset(&both, SIGINT);
+    sigaddset(&both, SIGTERM);
+    ::pthread_sigmask(SIG_BLOCK, &both, nullptr);
 }
 
 bool interrupt_requested() { return flag.load(std::memory_order_relaxed); }

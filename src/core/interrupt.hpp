@@ -14,6 +14,9 @@ public:
 };
 
 void install_interrupt_handlers();
+// Blocks SIGINT and SIGTERM, a mask that exec keeps: the executable exec'd then receives a
+// signal sent during its start-up once its handlers are in place, instead of dying of it.
+void block_interrupts_for_exec();
 bool interrupt_requested();
 inline void throw_if_interrupted() {
     if (interrupt_requested()) throw interrupted();

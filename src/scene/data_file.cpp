@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/interrupt.hpp"
 #include "core/quote.hpp"
 #include "scene/confined_file.hpp"
 
@@ -74,7 +75,8 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
         if (end == std::string_view::npos) end = all.size();
         const std::string_view line = all.substr(pos, end - pos);
         pos = end + 1;
-        ++line_no;
+        // A file of a million rows takes a while: a signal is honoured within a few thousand.
+        if (++line_no % 4096 == 0) throw_if_interrupted();
         if (trim(line).empty()) {
             // Blank lines only at the end (a trailing newline or two); elsewhere a row is missing.
             if (all.find_first_not_of(" \t\r\n", pos) == std::string_view::npos) break;
