@@ -32,7 +32,8 @@ std::vector<std::string> kind_names() {
     return n;
 }
 
-panel_spec read_panel(const toml::table& t, const std::string& file, int index, const parse_options& opt, const sim::model& m) {
+panel_spec read_panel(const toml::table& t, const table_reader& top, int index, const parse_options& opt, const sim::model& m) {
+    const std::string& file = top.file();
     const std::string& lang = opt.lang;
     const std::string context = fmt::format("[[panel]] {}", index);
     // The kind decides the other keys, so read it before checking them.
@@ -63,7 +64,8 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
         throw usage_error(fmt::format("{}: {}: '{}' is not a key of a {} panel; {} panels take it ('kyvadlo explain {}' lists its keys)",
                                       loc.str(), context, key, kind, fmt::join(takers, ", "), kind));
     }
-    const table_reader r(t, file, context, keys, lang);
+    table_reader r(t, file, context, keys, lang);
+    r.share_text_tally(top);
 
     panel_spec p;
     p.unit = unit;
@@ -234,7 +236,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
     if (!arr || !arr->is_array_of_tables()) top.fail("panel", "expected [[panel]] tables");
     int index = 0;
     for (const auto& e : *arr) {
-        sc.panels.push_back(read_panel(*e.as_table(), path, ++index, opt, sc.model));
+        sc.panels.push_back(read_panel(*e.as_table(), top, ++index, opt, sc.model));
         const bool animated = sc.panels.back().unit->animated;
         if (animated != sc.animation)
             throw usage_error(fmt::format("{}: [[panel]] {}: kind: {}", sc.panels.back().loc.str(), index,

@@ -275,14 +275,31 @@ std::vector<double> table_reader::quantities(std::string_view key, kyvadlo::quan
 std::string table_reader::text(std::string_view key, std::string def) const {
     const auto* n = node(key);
     if (!n) return def;
-    if (n->is_string()) return std::string(n->as_string()->get());
+    const auto counted = [&](const toml::node& v) {
+        std::string s(v.as_string()->get());
+        // Characters as code points: a byte that does not start one (10xxxxxx) is not counted.
+        const std::size_t chars = std::size_t(std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+        const std::size_t lines = std::size_t(std::count(s.begin(), s.end(), '\n')) + 1;
+        if (chars > max_text_chars || lines > max_text_lines)
+            fail_at(v, key, fmt::format("a text of {} characters in {} {}; at most {} characters and {} lines a text", chars, lines,
+                                        lines == 1 ? "line" : "lines", max_text_chars, max_text_lines));
+        if (!tally_->counted.insert(&v).second) return s;
+        tally_->chars += chars;
+        tally_->lines += lines;
+        if (tally_->chars > max_scene_text_chars || tally_->lines > max_scene_text_lines)
+            fail_at(v, key, fmt::format("the scene's texts reach {} characters in {} {} here; at most {} characters and {} lines in all",
+                                        tally_->chars, tally_->lines, tally_->lines == 1 ? "line" : "lines", max_scene_text_chars,
+                                        max_scene_text_lines));
+        return s;
+    };
+    if (n->is_string()) return counted(*n);
     if (const auto* t = n->as_table()) {
         for (auto&& [k, v] : *t) {
             if (k.str() != "cs" && k.str() != "en")
                 fail_at(v, key, fmt::format("unknown language '{}'; allowed: cs, en", k.str()));
             if (!v.is_string()) fail_at(v, key, "expected a string");
         }
-        if (const auto* v = t->get(lang_)) return std::string(v->as_string()->get());
+        if (const auto* v = t->get(lang_)) return counted(*v);
         fail(key, fmt::format("no text for the language '{}'", lang_));
     }
     fail(key, fmt::format("expected a string or a table {{ cs = \"...\", en = \"...\" }}, found {}", type_name(*n)));
@@ -294,8 +311,10 @@ std::optional<table_reader> table_reader::table(std::string_view key, std::vecto
     const auto* t = n->as_table();
     if (!t) fail(key, fmt::format("expected a table, found {}", type_name(*n)));
     // A top-level table is named as the file writes it: "[model]", not "top level.model".
-    return table_reader(*t, file_, context_ == top_level_context ? fmt::format("[{}]", key) : fmt::format("{}.{}", context_, key),
-                        std::move(keys), lang_);
+    table_reader r(*t, file_, context_ == top_level_context ? fmt::format("[{}]", key) : fmt::format("{}.{}", context_, key),
+                   std::move(keys), lang_);
+    r.tally_ = tally_;
+    return r;
 }
 
 table_reader table_reader::element(std::string_view key, const toml::table& t, std::size_t index, std::vector<std::string> keys) const {
@@ -315,7 +334,9 @@ table_reader table_reader::element(std::string_view key, const toml::table& t, s
     } else {
         context = fmt::format("{}, [[{}]] {}", context_, key, index);
     }
-    return table_reader(t, file_, std::move(context), std::move(keys), lang_);
+    table_reader r(t, file_, std::move(context), std::move(keys), lang_);
+    r.tally_ = tally_;
+    return r;
 }
 
 }  // namespace kyvadlo::scene

@@ -8,7 +8,9 @@
 #include <toml++/toml.h>
 
 #include <functional>
+#include <memory>
 #include <optional>
+#include <set>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -18,6 +20,11 @@ namespace kyvadlo::scene {
 
 // The most bytes a TOML file here may hold (scene, style, manifest).
 inline constexpr std::size_t max_toml_bytes = 1 << 20;
+// Text a scene may hold (titles, labels, captions, [[text]]), in characters and lines: each
+// text, and all of a scene's texts together. Pango's layout time grows with the square of a
+// text's lines; these are far above what a figure or a frame can show.
+inline constexpr std::size_t max_text_chars = 2000, max_text_lines = 50;
+inline constexpr std::size_t max_scene_text_chars = 20000, max_scene_text_lines = 500;
 
 // Parses a TOML file (a regular file of at most 1 MiB); a syntax error becomes a usage_error
 // naming file:line:column. Keys of more than 64 dotted parts and arrays or tables nested more
@@ -64,7 +71,9 @@ public:
     double quantity_of(const toml::node& n, std::string_view key, kyvadlo::quantity q) const;
     // A list of quantities.
     std::vector<double> quantities(std::string_view key, kyvadlo::quantity q) const;
-    // Text: a string, or a table of languages { cs = "...", en = "..." } resolved to lang.
+    // Text: a string, or a table of languages { cs = "...", en = "..." } resolved to lang;
+    // within max_text_* and, with every text read through this reader and the readers made
+    // from it, within max_scene_text_*.
     std::string text(std::string_view key, std::string def) const;
     std::optional<table_reader> table(std::string_view key, std::vector<std::string> keys) const;
     // The reader of `t`, the index-th (from 1) table of the array of tables `key` of this table
@@ -72,6 +81,10 @@ public:
     // "[[panel]] 2": "[[video.segment]] 3" in [video]; "[[panel]] 1, [[panel.curve]] 2" in a
     // table that is itself one of several, so that both indexes are said.
     table_reader element(std::string_view key, const toml::table& t, std::size_t index, std::vector<std::string> keys) const;
+
+    // Texts read through this reader count against the same scene totals as those of `other`
+    // (a reader made apart from the top level's, such as a panel's).
+    void share_text_tally(const table_reader& other) { tally_ = other.tally_; }
 
     const std::string& file() const { return file_; }
     const std::string& context() const { return context_; }
@@ -82,6 +95,11 @@ private:
     const toml::table* t_;
     std::string file_, context_, lang_;
     std::vector<std::string> keys_;
+    struct text_tally {
+        std::size_t chars = 0, lines = 0;
+        std::set<const toml::node*> counted;  // a text read twice is counted once
+    };
+    std::shared_ptr<text_tally> tally_ = std::make_shared<text_tally>();  // shared by the readers made from this one
 
     // A lookup of a key the table does not declare is a bug in the parse (std::logic_error).
     void note(std::string_view key) const;
