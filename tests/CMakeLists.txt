@@ -100,6 +100,12 @@ add_test(NAME work-precision COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FI
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_work_precision.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# Every numeric option of the computing commands at a double's extremes: a result, a refusal or
+# a failure that says why, and never nan, inf or an internal error.
+add_test(NAME numeric-extremes COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_numeric_extremes.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME shards COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_shards.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

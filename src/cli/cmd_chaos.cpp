@@ -38,6 +38,7 @@ void run_lyapunov(const lyapunov_args& a) {
     sim::model m = to_model(a.model);
     if (!m.is_double()) throw value_error("--model", fmt::format("'{}'", a.model.model), "double (the exponent is for the double pendulum)");
     const sim::initial_state s = to_state(a.model);
+    sim::validate(m, s);  // the ranges simulate's inputs have: no speed, mass or length overflows the energy
     sim::lyapunov_options o;
     o.t_end = parse_option("--t-end", a.t_end, quantity::time);
     o.tol = parse_option("--tol", a.tol, quantity::plain);
@@ -120,6 +121,7 @@ scene::scene flipmap_scene(const flipmap_args& a, const sim::model& m, double t_
 void run_flipmap(const flipmap_args& a) {
     sim::model m = to_model(a.model);
     m.kind = sim::model_kind::double_pendulum;
+    sim::validate(m);
     const double scale = std::sqrt(m.l1 / m.g);  // time unit sqrt(l/g)
     const double t_max = a.t_max.empty() ? 100 * scale : parse_option("--t-max", a.t_max, quantity::time);
     const double tol = parse_option("--tol", a.tol, quantity::plain);

@@ -18,9 +18,12 @@
 // stages; e3 and e5 the error estimates' weights, d the dense output's last four coefficients.
 #pragma once
 
+#include "sim/error_norm.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 
 namespace kyvadlo::sim {
@@ -86,13 +89,17 @@ public:
             double e3 = 0.0, e5 = 0.0;
             for (std::size_t i = 0; i < N; ++i) {
                 tmp[i] = x_[i] + h * sum<12>(i, std::make_index_sequence<12>{});
-                e3 = std::fmax(e3, std::fabs(sum<16>(i, std::make_index_sequence<12>{})));
-                e5 = std::fmax(e5, std::fabs(sum<17>(i, std::make_index_sequence<12>{})));
+                e3 = worse(e3, std::fabs(sum<16>(i, std::make_index_sequence<12>{})));
+                e5 = worse(e5, std::fabs(sum<17>(i, std::make_index_sequence<12>{})));
             }
             e3 /= tol_;
             e5 /= tol_;
             const double den = e5 * e5 + 0.01 * e3 * e3;
-            const double err = den > 0.0 ? std::fabs(h) * e5 * e5 / std::sqrt(den) : 0.0;
+            // A try whose stages overflowed (a step far too long for a fast motion) is rejected
+            // and shrunk by the most a rejection allows, never taken as an error of 0.
+            const double err = !(den < std::numeric_limits<double>::infinity()) ? std::numeric_limits<double>::infinity()
+                               : den > 0.0                                       ? std::fabs(h) * e5 * e5 / std::sqrt(den)
+                                                                                 : 0.0;
             const double grow = err > 0.0 ? 0.9 * std::pow(err, -1.0 / 8) : 6.0;
             if (!(err <= 1.0)) {
                 dt_ = h * std::fmax(1.0 / 3, std::fmin(grow, 1.0));

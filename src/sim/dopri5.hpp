@@ -11,6 +11,8 @@
 // agree with odeint's to rounding (tested).
 #pragma once
 
+#include "sim/error_norm.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -76,9 +78,10 @@ public:
                 err[i] = dt * dc1 * k1[i] + dt * dc3 * k3[i] + dt * dc4 * k4[i] + dt * dc5 * k5[i] +
                          dt * dc6 * k6[i] + dt * dc7 * k7[i];
                 // odeint's rel_error with eps_rel = 0, then its infinity norm.
-                max_err = std::fmax(max_err, std::fabs(std::fabs(err[i]) / (tol_ + 0.0 * (std::fabs(x[i]) + std::fabs(dt) * std::fabs(k1[i])))));
+                max_err = worse(max_err, std::fabs(std::fabs(err[i]) / (tol_ + 0.0 * (std::fabs(x[i]) + std::fabs(dt) * std::fabs(k1[i])))));
             }
-            if (max_err > 1.0) {
+            // NaN (stages that overflowed) rejects the try too, and shrinks it fivefold.
+            if (!(max_err <= 1.0)) {
                 dt_ = dt * std::fmax(9.0 / 10 * std::pow(max_err, -1.0 / 3), 1.0 / 5);
                 continue;
             }

@@ -37,6 +37,24 @@ TEST_CASE("double: energy stays within 10x the tolerance over a chaotic 30 s run
     }
 }
 
+TEST_CASE("double: a start so fast that the first try's stages overflow is integrated, not failed as NaN") {
+    // At 1e5 rad/s the first try (1 ms, 100 rad) overflows within its stages; such a try must
+    // be rejected and shrunk like any too-long one, where a NaN error once read as none.
+    const auto m = double_pendulum();
+    for (double speed : {1e5, -3e5}) {
+        for (method how : {method::dopri5, method::dop853}) {
+            CAPTURE(speed);
+            CAPTURE(sim::to_string(how));
+            const sim::initial_state s{0.0, speed, 0.0, 0.0};
+            const auto tr = run(m, s, 2e-3, 3, how, 1e-10, 0.0, false);
+            for (const auto& x : tr.x)
+                for (const double v : x) CHECK(std::isfinite(v));
+            const double e0 = sim::energy(m, tr.x[0]);
+            CHECK(max_energy_error(tr) / e0 < 1e-9);  // the energy, ~1e10 J, kept as a fast rotation keeps it
+        }
+    }
+}
+
 TEST_CASE("double: time-reversible over a short span") {
     const auto m = double_pendulum();
     const sim::initial_state s{120 * deg, 0.3, -30 * deg, -0.2};
