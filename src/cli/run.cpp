@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <new>
 
 #include <fmt/format.h>
 
@@ -42,6 +43,11 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
         return 2;
     } catch (const error& e) {
         fmt::print(stderr, "kyvadlo: failed: {}\n", terminal_safe(e.what()));
+        return 1;
+    } catch (const std::bad_alloc&) {
+        // Memory ran out (a limit such as ulimit -v, or a machine too small for the request):
+        // a failure of this run, not a bug.
+        fmt::print(stderr, "kyvadlo: failed: out of memory; a smaller request (size, dpi, duration, samples) or more memory\n");
         return 1;
     } catch (const std::exception& e) {
         fmt::print(stderr, "kyvadlo: internal error: {}\n", terminal_safe(e.what()));

@@ -102,6 +102,10 @@ python3 "$py" pdf-300-1 "$tmp/small-white.pdf"
 mkfifo "$tmp/fifo.png"
 expect2 "a FIFO as an image" "not a regular file" "$k" compare "$tmp/fifo.png" "$tmp/fifo.png"
 expect2 "a missing image" "missing.png" "$k" compare "$tmp/missing.png" "$tmp/big.png"
+# Memory that runs out is a failure of the run that says so (exit 1), not an internal error.
+(ulimit -v 300000; "$k" simulate --t-end 1 --samples 20000000 -o /dev/null) >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] && grep -q "kyvadlo: failed: out of memory" "$tmp/err" && ok || bad "out of memory: exit $rc: $(head -c 300 "$tmp/err")"
 # Damaged files say what the reader found, in kyvadlo's one line (no library's chatter).
 python3 "$py" png-crc "$tmp/crc.png"
 python3 "$py" png-truncated "$tmp/cut.png"
