@@ -60,7 +60,7 @@ while [ "$(date +%s)" -lt "$end" ]; do
         [ "$(date +%s)" -lt "$end" ] || break
         runs=$((runs + 1))
         rc=0
-        (ulimit -v 2097152; timeout -k 5 60 "$k" render "$f" -o "$work/out" --quiet --dpi 30 --max-frames 120 --max-steps 1e8 \
+        (ulimit -v 2097152; timeout -k 5 60 "$k" render "$f" -o "$work/out" --quiet --dpi 30 --max-frames 900 --max-steps 1e8 \
             >/dev/null 2>"$work/err") || rc=$?
         why=""
         case $rc in 0 | 1 | 2) ;; 124 | 137) why="timed out" ;; *) why="exit $rc" ;; esac

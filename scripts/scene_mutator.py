@@ -80,12 +80,24 @@ def mutate(scene):
     donors = [copy(s) for s in rng.sample(scenes, min(3, len(scenes)))]
     # Assemble: panels and top-level tables from other scenes.
     for d in donors:
-        if rng.random() < 0.5 and isinstance(d.get('panel'), list) and d['panel']:
+        # Panels from a scene of the same sort (a figure's or an animation's): a moving panel
+        # in a figure is refused at once, and says nothing more.
+        same_sort = ('video' in d) == ('video' in scene)
+        if same_sort and rng.random() < 0.5 and isinstance(d.get('panel'), list) and d['panel']:
             scene.setdefault('panel', []).append(copy(rng.choice(d['panel'])))
         for key in ('model', 'video', 'style', 'scene'):
             if key in d and rng.random() < 0.2:
                 scene[key] = copy(d[key])
-    for _ in range(rng.choice([1, 2, 3, 5, 8])):
+    # A video made small and short first (a mutation may still change that): a render is then
+    # seconds, and the run's --max-frames does not refuse every teaching scene.
+    if isinstance(scene.get('video'), dict):
+        scene['video']['size'] = [96, 64]
+        if 'segment' not in scene['video']:  # segments are placed in the scene's own duration
+            scene['video']['duration'] = '2s'
+            scene['video'].pop('title_card', None)
+            scene['video'].pop('subtitle', None)
+    # Few mutations: most of a scene stays valid, so the render gets past the parse.
+    for _ in range(rng.choice([0, 1, 1, 2, 3])):
         spots = list(leaves(scene))
         if not spots:
             break
