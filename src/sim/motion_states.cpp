@@ -26,13 +26,22 @@ motion_states::motion_states(std::vector<motion> motions, std::vector<double> ti
 // (a cloud's 10 000 are a tenth of a second's work: shared among the threads, while the caller
 // goes on with what does not need them).
 void motion_states::prepare() {
-    // The frames' spacing as simple_exact::at(span) takes it over all of them at once.
-    const long double h = times_.size() >= 2 ? static_cast<long double>(times_[1]) - times_[0] : 0.0L;
-    // The sampler steps by a fixed h: a video that slows down or holds has times that are not
-    // equally spaced, and its closed forms are evaluated at each time instead (simulate's exact path).
-    bool even = true;
-    for (std::size_t k = 2; k < times_.size() && even; ++k)
-        even = std::fabs(times_[k] - times_[0] - double(h) * double(k)) <= 1e-12 * (1.0 + std::fabs(times_[k]));
+    // The distinct times in runs of equal spacing (to 1e-12 relative, as simple_exact::fill
+    // takes them: the times' own rounding is far below that); a video at one speed is one run.
+    std::vector<std::size_t> fresh;  // the frames whose time is new
+    for (std::size_t k = 0; k < times_.size(); ++k)
+        if (k == 0 || times_[k] != times_[k - 1]) fresh.push_back(k);
+    run_of_.assign(times_.size(), no_run);
+    for (std::size_t s = 0; s < fresh.size();) {
+        const double t0 = times_[fresh[s]];
+        const long double h = s + 1 < fresh.size() ? static_cast<long double>(times_[fresh[s + 1]]) - t0 : 0.0L;
+        std::size_t j = s + 1;
+        while (j < fresh.size() && std::fabs(times_[fresh[j]] - t0 - double(h) * double(j - s)) <= 1e-12 * (1.0 + std::fabs(times_[fresh[j]])))
+            ++j;
+        for (std::size_t i = s; i < j; ++i) run_of_[fresh[i]] = run_step_.size();
+        run_step_.push_back(h);
+        s = j;
+    }
     const std::size_t count = motions_.size();
     exact_.resize(count);
     runs_.resize(count);
@@ -40,11 +49,8 @@ void motion_states::prepare() {
         for (std::size_t i = i0; i < i1 && !stop_.load(std::memory_order_relaxed); ++i) {
             const motion& mo = motions_[i];
             const sim::method how = sim::resolved_method(mo.m, opt_.how, opt_.tol);
-            const bool closed = even && !mo.at_frame && mo.m.kind == sim::model_kind::simple && how == sim::method::exact;
-            // The closed form's series needs no more harmonics than the integrations' accuracy:
-            // those left out add up to a hundredth of their tolerance at most (half the harmonics
-            // of the phase flow's cloud, 10 000 samplers).
-            if (closed) exact_[i] = std::make_unique<closed_form>(mo.m, mo.start, h, 0.01 * opt_.tol);
+            if (!mo.at_frame && mo.m.kind == sim::model_kind::simple && how == sim::method::exact)
+                exact_[i] = std::make_unique<closed_form>(mo.m, mo.start);
             if (!mo.at_frame && sim::has_dense_output(how))
                 runs_[i] = std::make_unique<sim::dense_motion>(mo.m, sim::initial_state{mo.start[0], mo.start[1], mo.start[2], mo.start[3]}, opt_);
         }
@@ -130,6 +136,33 @@ double motion_states::seconds() const {
     return seconds_;
 }
 
+// Motion i's closed form at the frames from `first` on, as many as `piece` holds: each run of
+// distinct times stepped by its own sampler, a repeated time copied from the frame before.
+void motion_states::sample_closed_form(std::size_t i, long long first, std::span<sim::state4> piece) {
+    closed_form& cf = *exact_[i];
+    const motion& mo = motions_[i];
+    const std::size_t k0 = std::size_t(first), n = piece.size();
+    for (std::size_t k = 0; k < n;) {
+        const std::size_t run = run_of_[k0 + k];
+        if (run == no_run) {
+            piece[k] = k == 0 ? last_[i] : piece[k - 1];
+            ++k;
+            continue;
+        }
+        std::size_t end = k + 1;  // the frames of this run in a row
+        while (end < n && run_of_[k0 + end] == run) ++end;
+        if (!cf.samples || cf.run != run) {
+            // The harmonics needn't be more accurate than the integrations: those left out add
+            // up to a hundredth of their tolerance at most (half the harmonics of the phase
+            // flow's cloud, 10 000 samplers).
+            cf.samples.emplace(cf.solution, run_step_[run], 0.01 * opt_.tol);
+            cf.run = run;
+        }
+        sim::sample_exact(mo.m, *cf.samples, std::span(times_).subspan(k0 + k, end - k), piece.subspan(k, end - k));
+        k = end;
+    }
+}
+
 std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) {
     const long long n = static_cast<long long>(times_.size());
     auto out = std::make_shared<chunk>();
@@ -150,7 +183,7 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
             if (runs_[i]) {
                 runs_[i]->sample(chunk_times, piece);
             } else if (exact_[i]) {
-                sim::sample_exact(mo.m, exact_[i]->samples, chunk_times, piece);
+                sample_closed_form(i, out->first, piece);
             } else if (mo.at_frame) {
                 for (long long k = out->first; k < end; ++k) piece[std::size_t(k - out->first)] = mo.at_frame(k);
             } else {

@@ -14,6 +14,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <span>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -107,6 +109,7 @@ public:
 private:
     std::shared_ptr<const chunk> compute(long long c);
     void prepare();
+    void sample_closed_form(std::size_t i, long long first, std::span<sim::state4> piece);
     void produce();
     void in_parallel(std::size_t count, const std::function<void(std::size_t, std::size_t)>& range) const;
 
@@ -127,17 +130,25 @@ private:
     std::exception_ptr failure_;         // what computing a chunk threw
     std::thread producer_;
     std::vector<sim::state4> last_;      // each motion's state at the last computed frame
-    // The closed form of each undamped simple pendulum, built once from its start, and its
-    // sampler, which carries on from chunk to chunk (null for the others).
+    // The closed form of each undamped simple pendulum, built once from its start, and the
+    // sampler of the run of equally spaced times being sampled, which carries on from chunk to
+    // chunk (null for the others).
     struct closed_form {
         sim::simple_exact solution;
-        sim::simple_exact_samples samples;
-        closed_form(const sim::model& m, const sim::state4& x0, long double h, double tail)
-            : solution(m.g / m.l, x0[0], x0[1]), samples(solution, h, tail) {}
+        std::optional<sim::simple_exact_samples> samples;
+        std::size_t run = 0;  // the run `samples` steps through
+        closed_form(const sim::model& m, const sim::state4& x0) : solution(m.g / m.l, x0[0], x0[1]) {}
         closed_form(const closed_form&) = delete;
         closed_form& operator=(const closed_form&) = delete;
     };
     std::vector<std::unique_ptr<closed_form>> exact_;
+    // The frame times as the closed forms take them: a frame whose time repeats the frame
+    // before's (a hold) is not sampled again but copied, and the distinct times fall into runs
+    // of equal spacing (the segments of a slow-motion video), each stepped by a sampler of its
+    // own spacing. `run_of_[k]` is frame k's run, or no_run where its time repeats.
+    static constexpr std::size_t no_run = std::size_t(-1);
+    std::vector<std::size_t> run_of_;
+    std::vector<long double> run_step_;  // each run's spacing (0: a run of one time)
     // The integration of each motion that a dense-output method integrates, continued from chunk
     // to chunk (a fresh start at every chunk cost more than the steps: the phase flow's damped
     // cloud).

@@ -107,3 +107,53 @@ TEST_CASE("animation: an undamped pendulum's states, a chunk at a time, are the 
         CHECK(off[i] <= 0.01 * o.tol + 1e-15);
     }
 }
+
+TEST_CASE("animation: an undamped pendulum through holds and changes of speed is its closed form from its start at every frame, each run of equal spacing stepped by its own sampler, a held frame the same state") {
+    sim::model m;
+    m.kind = sim::model_kind::simple;
+    // A hold of 20 frames at 0, 40 frames at 1/60 s, 30 at 1/120 s, a hold of 10, 50 at 1/60 s.
+    std::vector<double> times(20, 0.0);
+    // The distinct times of each run of equal spacing.
+    std::vector<double> first{0.0}, second, third;
+    double t = 0;
+    auto run = [&](std::vector<double>& r, int frames, double h) {
+        const double t0 = t;
+        for (int k = 1; k <= frames; ++k) r.push_back(t = t0 + k * h);
+        times.insert(times.end(), r.end() - frames, r.end());
+    };
+    run(first, 40, 1 / 60.0);
+    run(second, 30, 1 / 120.0);
+    times.insert(times.end(), 10, t);
+    run(third, 50, 1 / 60.0);
+    sim::integrate_options o;
+    o.estimate_error = false;
+    const sim::state4 x0{2.5, 0.3, 0, 0};
+    // Chunks of 8 frames: runs and holds start and end inside chunks and across them.
+    sim::motion_states st({{m, x0, {}}}, times, o, 10, 1, 8);
+    REQUIRE(st.chunk_frames() == 8);
+    const sim::simple_exact ex(m.g / m.l, x0[0], x0[1]);
+    std::vector<sim::state4> expected;
+    for (const auto* rp : {&first, &second, &third}) {
+        const auto& r = *rp;
+        sim::simple_exact_samples samples(ex, static_cast<long double>(r[1]) - r[0], 0.01 * o.tol);
+        const auto tr = sim::simulate_exact(m, samples, r);
+        expected.insert(expected.end(), tr.x.begin(), tr.x.end());
+    }
+    const auto whole = sim::simulate(m, {x0[0], x0[1], 0, 0}, times, o);
+    std::size_t next = 0, differ = 0;
+    double off = 0;
+    for (long long k = 0; k < static_cast<long long>(times.size()); ++k) {
+        const auto x = st.get(k, k)(0, k);
+        if (k > 0 && times[std::size_t(k)] == times[std::size_t(k - 1)]) {
+            CHECK((x[0] == st.get(k - 1, k)(0, k - 1)[0] && x[1] == st.get(k - 1, k)(0, k - 1)[1]));
+        } else {
+            REQUIRE(next < expected.size());
+            if (x[0] != expected[next][0] || x[1] != expected[next][1]) ++differ;
+            ++next;
+        }
+        off = std::max(off, std::fabs(x[0] - whole.x[std::size_t(k)][0]));
+    }
+    CHECK(next == expected.size());
+    CHECK(differ == 0);
+    CHECK(off <= 0.01 * o.tol + 1e-14);
+}
