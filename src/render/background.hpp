@@ -31,7 +31,9 @@ struct frame_canvas {
 // (tested), for much less work.
 class cached_background {
 public:
-    // `fixed`: a frame whose fixed layers (panel::fixed_layers) are the background's.
+    // `fixed`: a frame whose fixed layers (panel::fixed_layers) are the background's, and whose
+    // cover, if it has one, is every frame's cover but for its alpha (an animation's title
+    // card): drawn once too.
     cached_background(int width, int height, const figure& fixed, const style& st);
     ~cached_background();
     cached_background(const cached_background&) = delete;
@@ -45,6 +47,8 @@ public:
 private:
     cairo_surface_t* surface_;
     figure_layout layout_;
+    cairo_surface_t* cover_ = nullptr;  // the cover's contents (null: none)
+    bool cover_opaque_ = false;         // they hide everything under them at alpha 1
 };
 
 }  // namespace kyvadlo::render

@@ -39,6 +39,8 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st);
 // clipped to its plot, and one for each legend drawn with them, a pixel wider for
 // anti-aliasing. Outside the marked tiles the page is left as it was, so an animation's frame
 // differs from its background only there.
-void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout, tile_damage* damage = nullptr);
+// `cover`: the figure's cover as draw_cover_contents draws it, drawn once for many frames.
+void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout, tile_damage* damage = nullptr,
+                 cairo_surface_t* cover = nullptr);
 
 }  // namespace kyvadlo::render

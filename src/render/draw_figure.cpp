@@ -410,7 +410,7 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
     return layout;
 }
 
-void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout, tile_damage* damage) {
+void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout, tile_damage* damage, cairo_surface_t* cover) {
     if (layout.plots.size() != fig.panels.size()) throw std::logic_error("draw_moving: the layout is of another figure");
     for (std::size_t i = 0; i < fig.panels.size(); ++i) {
         const panel& p = fig.panels[i];
@@ -425,7 +425,7 @@ void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_l
         }
     }
     draw_page_texts(cr, fig, fig.fixed_texts, fig.texts.size(), st, damage);
-    draw_page_cover(cr, fig, st, damage);
+    draw_page_cover(cr, fig, st, damage, cover);
 }
 
 void draw_figure(cairo_t* cr, const figure& fig, const style& st) {

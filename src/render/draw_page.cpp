@@ -64,9 +64,7 @@ void draw_page_texts(cairo_t* cr, const figure& fig, std::size_t first, std::siz
     }
 }
 
-void draw_page_cover(cairo_t* cr, const figure& fig, const style& st, tile_damage* damage) {
-    if (!fig.cover || !(fig.cover->alpha > 0)) return;
-    cairo_push_group(cr);
+void draw_cover_contents(cairo_t* cr, const figure& fig, const style& st) {
     set_color(cr, fig.cover->fill);
     cairo_paint(cr);
     for (page_text t : fig.cover->texts) {
@@ -76,7 +74,17 @@ void draw_page_cover(cairo_t* cr, const figure& fig, const style& st, tile_damag
         if (w > room) t.size_pt = f.size_pt * room / w;
         draw_one(cr, fig, t, st);
     }
-    cairo_pop_group_to_source(cr);
+}
+
+void draw_page_cover(cairo_t* cr, const figure& fig, const style& st, tile_damage* damage, cairo_surface_t* drawn) {
+    if (!fig.cover || !(fig.cover->alpha > 0)) return;
+    if (drawn) {
+        cairo_set_source_surface(cr, drawn, 0, 0);
+    } else {
+        cairo_push_group(cr);
+        draw_cover_contents(cr, fig, st);
+        cairo_pop_group_to_source(cr);
+    }
     cairo_paint_with_alpha(cr, fig.cover->alpha);
     if (damage) mark_page(cr, *damage, {0, 0, fig.width_pt, fig.height_pt});
 }

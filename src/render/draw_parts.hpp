@@ -77,8 +77,11 @@ double draw_page_title(cairo_t* cr, const figure& fig, const rect& inner, const 
 // The figure's page texts [first, last); with `damage`, what each draws is marked in it.
 void draw_page_texts(cairo_t* cr, const figure& fig, std::size_t first, std::size_t last, const style& st,
                      tile_damage* damage = nullptr);
-// The figure's cover, if any, over the whole page (marked in `damage`).
-void draw_page_cover(cairo_t* cr, const figure& fig, const style& st, tile_damage* damage = nullptr);
+// The figure's cover, if any, over the whole page (marked in `damage`): drawn afresh, or
+// `drawn`, its contents as draw_cover_contents drew them onto a clear surface of the page's size.
+void draw_page_cover(cairo_t* cr, const figure& fig, const style& st, tile_damage* damage = nullptr, cairo_surface_t* drawn = nullptr);
+// The cover's fill and texts, opaque (its alpha is draw_page_cover's).
+void draw_cover_contents(cairo_t* cr, const figure& fig, const style& st);
 
 void draw_surface3d(cairo_t* cr, const surface_layer& s, const rect& area, const style& st);
 void draw_rig(cairo_t* cr, const rig_layer& r, const rect& area, const style& st);

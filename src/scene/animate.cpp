@@ -263,8 +263,7 @@ using render::frame_canvas;
 // frame drew on) are converted.
 class fixed_background {
 public:
-    explicit fixed_background(const animation& an)
-        : cached_(an.sc.video.width, an.sc.video.height, frame(an, 0, frame_part::fixed), an.sc.style) {}
+    explicit fixed_background(const animation& an) : cached_(an.sc.video.width, an.sc.video.height, with_title_card(an), an.sc.style) {}
 
     // Frame k onto the canvas (of the video's size); its `drawn` boxes become frame k's.
     void draw(frame_canvas& c, const animation& an, long long k) const { cached_.draw(c, frame(an, k, frame_part::moving), an.sc.style, k); }
@@ -288,6 +287,16 @@ public:
     }
 
 private:
+    // The background's frame, with the title card as every frame that shows it has it (its
+    // alpha aside), so that the card is drawn once.
+    static render::figure with_title_card(const animation& an) {
+        render::figure fig = frame(an, 0, frame_part::fixed);
+        render::figure card;
+        add_timed_page(an.sc, 0, card);
+        fig.cover = std::move(card.cover);
+        return fig;
+    }
+
     render::cached_background cached_;
 };
 
