@@ -10,6 +10,7 @@
 #include <chrono>
 #include <iterator>
 #include <span>
+#include <thread>
 #include <string_view>
 #include <memory>
 #include <vector>
@@ -28,6 +29,7 @@ struct simulate_args {
     long long samples = 0;
     long long max_steps = 100'000'000;
     bool no_error_estimate = false;
+    int threads = 0;  // 0: one per core
 };
 
 constexpr std::array<std::string_view, 4> single_columns{"t", "phi", "dphi", "energy"};
@@ -132,6 +134,7 @@ void run_simulate(const simulate_args& a) {
     if (a.max_steps < 1) throw value_error("--max-steps", fmt::format("{}", a.max_steps), "an integer >= 1");
     opt.max_steps = std::size_t(a.max_steps);
     opt.estimate_error = !a.no_error_estimate;
+    opt.threads = a.threads > 0 ? a.threads : int(std::max(1u, std::thread::hardware_concurrency()));
 
     const auto times = sim::sample_times(t_end, std::size_t(a.samples));
     const auto t0 = std::chrono::steady_clock::now();
@@ -167,6 +170,8 @@ void add_simulate_command(CLI::App& app) {
         ->capture_default_str();
     sub->add_flag("--no-error-estimate", a->no_error_estimate,
                   "Skip the companion run that estimates the global error (about half the time)");
+    sub->add_option("--threads", a->threads, "Threads (default: one per core): with two, the error estimate's companion run goes beside the main one; the output is the same for any count")
+        ->check(CLI::Range(1, 256));
     sub->add_option("-o,--output", a->out, "Output file (.json for JSON, .npy for NumPy, else CSV); standard output (CSV) if absent");
     sub->callback([a] { run_simulate(*a); });
 }

@@ -66,6 +66,9 @@ struct integrate_options {
     double tol = 1e-10;
     double step = 0.0;       // fixed step of rk4 and symplectic, s; 0: h = (T/2pi) tol^(1/4)
     bool estimate_error = true;  // run a companion integration to estimate the global error
+    // 2: that companion (or the half-step run of a fixed-step method) runs on a thread of its
+    // own beside the main integration; the same results as 1, which runs one after the other.
+    int threads = 1;
     std::size_t max_steps = 100'000'000;  // an integration needing more steps is refused
 };
 

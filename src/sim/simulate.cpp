@@ -12,6 +12,9 @@
 #include <chrono>
 #include <stdexcept>
 #include <cmath>
+#include <exception>
+#include <future>
+#include <optional>
 #include <limits>
 #include <type_traits>
 #include <numbers>
@@ -179,56 +182,76 @@ void run_integration(trajectory& tr, const Sys& sys, const State& x0, std::span<
         std::copy(s.begin(), s.end(), r.begin());
         return r;
     };
-    auto run = [&](double tol, double step, method how) {
+    // One run's states, its steps and its right-hand side evaluations; touches nothing shared,
+    // so that the estimate's run can go on another thread.
+    struct run_out {
+        std::vector<state4> x;
+        std::size_t steps = 0, evals = 0;
+    };
+    const model& m = tr.m;
+    auto run = [&m, &x0, times, &o, &sys, &to4](double tol, double step, method how) {
         if (has_dense_output(how)) {
             // Sampled straight into 4-element states (the same steps as integrate's; tested).
-            dense_run r(tr.m, how, to4(x0), tol, o.max_steps);
+            dense_run r(m, how, to4(x0), tol, o.max_steps);
             std::vector<state4> out(times.size());
             r.sample(times, out);
-            tr.rhs_evals += r.rhs_evals();
-            return std::pair{std::move(out), r.steps()};
+            return run_out{std::move(out), r.steps(), r.rhs_evals()};
         }
         auto res = integrate(sys, x0, times, how, tol, step, o.max_steps);
-        tr.rhs_evals += res.rhs_evals;
         if constexpr (std::is_same_v<State, state4>) {
-            return std::pair{std::move(res.x), res.steps};
+            return run_out{std::move(res.x), res.steps, res.rhs_evals};
         } else {
             std::vector<state4> out(res.x.size());
             std::transform(res.x.begin(), res.x.end(), out.begin(), to4);
-            return std::pair{std::move(out), res.steps};
+            return run_out{std::move(out), res.steps, res.rhs_evals};
         }
     };
-    auto [main_x, main_steps] = run(tr.tol, tr.step, tr.used);
-    tr.x = std::move(main_x);
-    tr.steps = main_steps;
+    // The estimate's run: halving a fixed step (Richardson), else a companion at tol/32, ~32x
+    // more accurate. Bulirsch-Stoer's companion is dop853's: under stiff damping its
+    // extrapolation's rounding leaves a bias that a second Bulirsch-Stoer run shares (true
+    // errors 4-5x its own companion's difference at c = 1e4, w^2 = 980).
+    const bool fixed = is_fixed_step(tr.used);
+    const method companion = fixed ? tr.used : tr.used == method::bulirsch_stoer ? method::dop853 : tr.used;
+    const double tight_tol = fixed ? 0.0 : tr.tol / 32.0, tight_step = fixed ? 0.5 * tr.step : 0.0;
+    // Started first on its own thread where one is given: it is the longer run.
+    std::future<run_out> beside;
+    if (o.estimate_error && o.threads >= 2)
+        beside = std::async(std::launch::async, [&run, tight_tol, tight_step, companion] { return run(tight_tol, tight_step, companion); });
+    run_out main_run = run(tr.tol, tr.step, tr.used);
+    tr.x = std::move(main_run.x);
+    tr.steps = main_run.steps;
+    tr.rhs_evals += main_run.evals;
     if (!o.estimate_error) {
         tr.error_basis = "not estimated";
         return;
     }
-    if (is_fixed_step(tr.used)) {
+    // The inputs' effect is the problem's, whatever solves it: where a closed form exists it
+    // gives that effect exactly and cheaply; elsewhere the variational equations. Computed here
+    // while the estimate's run goes on beside; a failure of that run still comes first.
+    const auto inputs = [&] { return tr.m.has_closed_form() ? closed_form_spread(tr.m, start, times) : integrated_spread(tr.m, start, times); };
+    std::optional<input_spread> spread;
+    std::exception_ptr spread_failed;
+    if (beside.valid()) {
+        try {
+            spread = inputs();
+        } catch (...) {
+            spread_failed = std::current_exception();
+        }
+    }
+    const run_out tight = beside.valid() ? beside.get() : run(tight_tol, tight_step, companion);
+    if (spread_failed) std::rethrow_exception(spread_failed);
+    tr.rhs_evals += tight.evals;
+    if (fixed) {
         // Richardson: the error of step h is (x_h - x_{h/2}) 2^p / (2^p - 1).
-        auto [half_x, half_steps] = run(0.0, 0.5 * tr.step, tr.used);
         const double p = nominal_order(tr.used);
-        estimate_from(tr, half_x, std::pow(2.0, p) / (std::pow(2.0, p) - 1.0), times);
+        estimate_from(tr, tight.x, std::pow(2.0, p) / (std::pow(2.0, p) - 1.0), times);
         tr.error_basis = fmt::format("step halving (Richardson, order {})", int(p));
     } else {
-        // A companion run at tol/32 is ~32x more accurate; their difference estimates the error.
-        // Bulirsch-Stoer's companion is dop853's: under stiff damping its extrapolation's rounding
-        // leaves a bias that a second Bulirsch-Stoer run shares (true errors 4-5x its own
-        // companion's difference at c = 1e4, w^2 = 980).
-        const method companion = tr.used == method::bulirsch_stoer ? method::dop853 : tr.used;
-        auto [tight_x, tight_steps] = run(tr.tol / 32.0, 0.0, companion);
-        estimate_from(tr, tight_x, 1.0, times);
+        estimate_from(tr, tight.x, 1.0, times);
         tr.error_basis = companion == tr.used ? "difference to a companion run at tol/32"
                                               : fmt::format("difference to a companion run by {} at tol/32", to_string(companion));
     }
-    // The inputs' effect is the problem's, whatever solves it: where a closed form exists it
-    // gives that effect exactly and cheaply; elsewhere the variational equations.
-    if (tr.m.has_closed_form()) {
-        add_input_spread(tr, closed_form_spread(tr.m, start, times));
-    } else {
-        add_input_spread(tr, integrated_spread(tr.m, start, times));
-    }
+    add_input_spread(tr, spread ? *spread : inputs());
 }
 
 }  // namespace

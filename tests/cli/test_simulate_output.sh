@@ -37,4 +37,20 @@ PY
 else
     echo "note: NumPy is not installed; numpy.load not checked (python3-numpy)"
 fi
+# The error estimate's companion run on a thread of its own gives the same bytes as run after
+# the main one: the CSV, and the JSON's estimates (all but its timing), for an adaptive method,
+# a fixed-step one (step halving), Bulirsch-Stoer (a dop853 companion) and the double pendulum.
+for args in "--model simple --phi0 163deg --t-end 64 --samples 3001 --method dopri5 --tol 1e-9" \
+            "--model simple --phi0 2 --t-end 10 --samples 501 --method rk4" \
+            "--model damped --c 0.5 --phi0 2 --t-end 10 --samples 501 --method bulirsch-stoer" \
+            "--model double --phi0 2 --gamma0 1 --t-end 3 --samples 301"; do
+    for t in 1 2; do
+        # shellcheck disable=SC2086
+        "$k" simulate $args --threads $t -o "$tmp/t$t.csv" && "$k" simulate $args --threads $t -o "$tmp/t$t.json" || bad "simulate $args --threads $t"
+        sed 's/"seconds":[^,}]*//' "$tmp/t$t.json" >"$tmp/t$t.est"
+    done
+    cmp -s "$tmp/t1.csv" "$tmp/t2.csv" && ok || bad "simulate $args: the CSV differs between --threads 1 and 2"
+    cmp -s "$tmp/t1.est" "$tmp/t2.est" && ok || bad "simulate $args: the JSON differs between --threads 1 and 2"
+    grep -q "\"error_estimates\".*\"samples\":\[\[" "$tmp/t2.est" && ok || bad "simulate $args: no error estimate"
+done
 finish simulate-output
