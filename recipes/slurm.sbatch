@@ -16,9 +16,12 @@
 #   resubmit the failed task (sbatch --array=I ...), then the merge again.
 #
 # Each shard renders with the CPUs Slurm gives it (--cpus-per-task); the bytes do not depend on it.
+# Memory: what the scene needs at its size (docs/performance.md, "Memory"). The request below
+# fits every teaching scene at 4K (a whole render peaks at 1016 MB, a 4K merge below that);
+# at 1080p they peak at 340 MB at most: pass --mem=400M to sbatch for such scenes.
 #SBATCH --job-name=kyvadlo
 #SBATCH --cpus-per-task=2
-#SBATCH --mem=1G
+#SBATCH --mem=1200M
 set -euo pipefail
 scene=$1 n=$2 out=$3
 shift 3
