@@ -57,6 +57,8 @@ add_executable(kyvadlo_scene_tests
   main.cpp
   scene/test_scene_parse.cpp
   scene/test_scene_keys.cpp
+  scene/test_declared_defaults.cpp
+  scene/test_axes_capability.cpp
   scene/test_bounded_input.cpp
   scene/test_series_panels.cpp
   scene/test_figure_styles.cpp

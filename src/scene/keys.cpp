@@ -1,6 +1,11 @@
 // The top-level tables' keys; the panel kinds declare theirs in panels/.
 #include "scene/keys.hpp"
 
+#include <cmath>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 namespace kyvadlo::scene {
 
 std::vector<std::string> key_names(const std::vector<key_decl>& keys) {
@@ -13,6 +18,89 @@ const key_decl* find_key(const std::vector<key_decl>& keys, std::string_view nam
     for (const auto& k : keys)
         if (k.name == name) return &k;
     return nullptr;
+}
+
+std::string short_number(double x) {
+    // A power of ten far from 1 as 1e-3, 1e6; else fmt's shortest form without the exponent's
+    // plus and leading zeros.
+    if (x > 0 && (x < 0.01 || x >= 1e4)) {
+        const double e = std::round(std::log10(x));
+        if (std::pow(10.0, e) == x) return fmt::format("1e{}", static_cast<int>(e));
+    }
+    std::string s = fmt::format("{:g}", x);
+    if (const auto e = s.find("e+"); e != std::string::npos) s.erase(e + 1, 1);
+    for (const char* z : {"e0", "e-0"})
+        if (const auto e = s.find(z); e != std::string::npos) s.erase(e + std::string(z).size() - 1, 1);
+    return s;
+}
+
+std::string key_decl::value_decl::toml() const {
+    if (kind == of::choice) return choice_def.empty() ? "" : fmt::format("\"{}\"", choice_def);
+    if (!def) return "";
+    if (kind == of::boolean) return *def != 0 ? "true" : "false";
+    if (kind == of::integer) return fmt::format("{}", static_cast<long long>(*def));
+    // Exactly the value (the shortest text that reads back as the same double), in SI.
+    const std::string s = fmt::format("{}", *def);
+    return s.find_first_of(".en") == std::string::npos ? s + ".0" : s;
+}
+
+namespace {
+std::string with_unit(const std::string& number, kyvadlo::quantity q) {
+    const auto u = bare_unit(q);
+    return u.empty() ? number : number + " " + std::string(u);
+}
+std::string range_text(double lo, double hi, kyvadlo::quantity q) {
+    return with_unit(short_number(lo) + " to " + short_number(hi), q);
+}
+}  // namespace
+
+key_decl number_key(std::string name, std::string type, kyvadlo::quantity q, double def, double lo, double hi, std::string meaning) {
+    key_decl k = number_key(std::move(name), std::move(type), q, with_unit(short_number(def), q), lo, hi, std::move(meaning));
+    k.value->def = def;
+    return k;
+}
+
+key_decl number_key(std::string name, std::string type, kyvadlo::quantity q, std::string def_text, double lo, double hi,
+                    std::string meaning) {
+    key_decl k{std::move(name), std::move(type), std::string(bare_unit(q)), std::move(def_text), range_text(lo, hi, q), std::move(meaning)};
+    k.value = key_decl::value_decl{.kind = key_decl::value_decl::of::number, .q = q, .lo = lo, .hi = hi};
+    return k;
+}
+
+key_decl integer_key(std::string name, long long def, long long lo, long long hi, std::string meaning) {
+    key_decl k{std::move(name), "integer", "", fmt::format("{}", def), fmt::format("{} to {}", lo, hi), std::move(meaning)};
+    k.value = key_decl::value_decl{.kind = key_decl::value_decl::of::integer, .lo = double(lo), .hi = double(hi), .def = double(def)};
+    return k;
+}
+
+key_decl boolean_key(std::string name, bool def, std::string meaning) {
+    key_decl k = computed_boolean_key(std::move(name), def ? "true" : "false", std::move(meaning));
+    k.value->def = def ? 1 : 0;
+    return k;
+}
+
+key_decl computed_boolean_key(std::string name, std::string def_text, std::string meaning) {
+    key_decl k{std::move(name), "boolean", "", std::move(def_text), "", std::move(meaning)};
+    k.value = key_decl::value_decl{.kind = key_decl::value_decl::of::boolean};
+    return k;
+}
+
+key_decl choice_key(std::string name, std::string def, std::vector<std::string> choices, std::string meaning) {
+    key_decl k{std::move(name), "string", "", fmt::format("\"{}\"", def), fmt::format("{}", fmt::join(choices, ", ")), std::move(meaning)};
+    k.value = key_decl::value_decl{.kind = key_decl::value_decl::of::choice};
+    k.value->choices = std::move(choices);
+    k.value->choice_def = std::move(def);
+    return k;
+}
+
+key_decl with_allowed(key_decl k, std::string allowed) {
+    k.allowed = std::move(allowed);
+    return k;
+}
+
+key_decl with_unit(key_decl k, std::string unit) {
+    k.unit = std::move(unit);
+    return k;
 }
 
 const table_decl& scene_table() {

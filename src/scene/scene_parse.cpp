@@ -81,8 +81,11 @@ panel_spec read_panel(const toml::table& t, const std::string& file, int index, 
     p.x = panels::default_x(m);
     p.y = panels::default_y(m);
     unit->parse(r, p, m);
-    // Annotations are read here for every kind that declares them, in its axes' units.
-    if (find_key(unit->decl.keys, "annotation")) p.annotations = panels::read_annotations(r, p);
+    // The axes' keys are read here for every kind with axes, annotations in its axes' units.
+    if (unit->axes) {
+        p.legend = panels::read_legend(r);
+        p.annotations = panels::read_annotations(r, p);
+    }
     if (const auto* n = t.get("legend")) p.legend_loc = location_of(file, *n);
     warn_panel_table(t, file, context, find_key(unit->decl.keys, "legend") != nullptr, p);
     return p;

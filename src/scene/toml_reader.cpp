@@ -262,6 +262,38 @@ double table_reader::quantity(std::string_view key, kyvadlo::quantity q, double 
     return v;
 }
 
+namespace {
+const key_decl::value_decl& value_of(const key_decl& k, key_decl::value_decl::of kind) {
+    if (!k.value || k.value->kind != kind) throw std::logic_error("key '" + k.name + "' is read as another type than it is declared");
+    return *k.value;
+}
+}  // namespace
+
+double table_reader::quantity(const key_decl& k, std::optional<double> def) const {
+    const auto& v = value_of(k, key_decl::value_decl::of::number);
+    if (!def) def = v.def;
+    if (!def && !has(k.name)) fail(k.name, "required");
+    return quantity(k.name, v.q, def.value_or(0), v.lo, v.hi);
+}
+
+long long table_reader::integer(const key_decl& k) const {
+    const auto& v = value_of(k, key_decl::value_decl::of::integer);
+    if (!v.def && !has(k.name)) fail(k.name, "required");
+    return integer(k.name, static_cast<long long>(v.def.value_or(0)), static_cast<long long>(v.lo), static_cast<long long>(v.hi));
+}
+
+bool table_reader::boolean(const key_decl& k, std::optional<bool> def) const {
+    const auto& v = value_of(k, key_decl::value_decl::of::boolean);
+    if (!def && v.def) def = *v.def != 0;
+    if (!def) throw std::logic_error("key '" + k.name + "' has no declared default; the parse gives it");
+    return boolean(k.name, *def);
+}
+
+std::string table_reader::choice(const key_decl& k) const {
+    const auto& v = value_of(k, key_decl::value_decl::of::choice);
+    return choice(k.name, v.choice_def, v.choices);
+}
+
 std::vector<double> table_reader::quantities(std::string_view key, kyvadlo::quantity q) const {
     const auto* n = node(key);
     if (!n) return {};

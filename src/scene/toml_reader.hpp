@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "scene/keys.hpp"
 
 #include <toml++/toml.h>
 
@@ -67,6 +68,14 @@ public:
     // Text: a string, or a table of languages { cs = "...", en = "..." } resolved to lang.
     std::string text(std::string_view key, std::string def) const;
     std::optional<table_reader> table(std::string_view key, std::vector<std::string> keys) const;
+
+    // The same, read through a declaration (number_key, ...): its quantity, range and default.
+    // A key declared without a default that is absent is an error ("required"), unless `def`
+    // gives the value it takes here.
+    double quantity(const key_decl& k, std::optional<double> def = std::nullopt) const;
+    long long integer(const key_decl& k) const;
+    bool boolean(const key_decl& k, std::optional<bool> def = std::nullopt) const;
+    std::string choice(const key_decl& k) const;
     // The reader of `t`, the index-th (from 1) table of the array of tables `key` of this table
     // (which the caller has looked up), named by its header and index as the top level names
     // "[[panel]] 2": "[[video.segment]] 3" in [video]; "[[panel]] 1, [[panel.curve]] 2" in a

@@ -37,7 +37,7 @@ void add_motions(const panel_plan& pp, const std::vector<std::array<double, 4>>&
     for (const auto& m0 : starts) motions.push_back({pp.m, {m0[0], m0[1], m0[2], m0[3]}, {}});
 }
 
-bool always(const panel_spec&) { return true; }
+bool always(const panel_spec&, const panel_options&) { return true; }
 
 bool is_rig(const panel_spec& p) { return p.options<motion_options>().rig; }
 
@@ -121,9 +121,8 @@ rig_fit fit_rig(const panel_plan& pp, const render::style& st) {
     return fit;
 }
 
-void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& out) {
+void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_options& own, render::panel& out) {
     const panel_spec& p = *pp.spec;
-    const auto& own = p.options<motion_options>();
     const render::style& st = f.sc.style;
     const auto& xs = f.xs;
     const long long k = f.k;

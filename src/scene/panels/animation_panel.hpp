@@ -63,7 +63,7 @@ render::color with_alpha(render::color c, double a);
 void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width);
 // The panel's pendulums (single or double) at a fixed scale, with trails, rods, bobs and an
 // overlay of the model's parameters and the first motion's energy.
-void draw_pendulums(const frame_view& f, const panel_plan& pp, render::panel& out);
+void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_options& own, render::panel& out);
 // Whether the panel draws with draw_pendulums (and is fitted to its motion's box).
 bool is_rig(const panel_spec& p);
 // The bobs' positions in the panel (m, pivot at the origin, y up): the upper (or only) one and,
@@ -88,7 +88,7 @@ bool has_overlay(const panel_plan& pp);
 std::array<std::string, 2> overlay_lines(const sim::model& m, double e);
 // One integrated motion of the panel's model from each start.
 void add_motions(const panel_plan& pp, const std::vector<std::array<double, 4>>& starts, std::vector<sim::motion>& motions);
-bool always(const panel_spec&);
+bool always(const panel_spec&, const panel_options&);
 
 }  // namespace panels
 

@@ -30,9 +30,8 @@ approximation_look look_of(const std::string& name, const render::style& st) {
 void read_period_panel(const table_reader& r, panel_spec& p, period_options& own, const sim::model& m, kyvadlo::quantity yq) {
     p.x = read_axis(r, "x", quantity::angle, period_x());
     p.y = read_axis(r, "y", yq, period_y());
-    if (r.has("legend")) p.legend = read_legend(r);
     own.approximations = read_approximations(r);
-    own.markers = r.boolean("markers", false);
+    own.markers = r.boolean(markers_key());
     if (p.x.max >= 3.14159265358979) r.fail("x", "amplitudes must stay below 180 deg");
     if (p.x.min < 0) r.fail("x", "amplitudes must be >= 0");
     if (m.kind != sim::model_kind::simple) r.fail("kind", "period panels need the simple model");

@@ -17,14 +17,19 @@
 
 namespace kyvadlo::scene::panels {
 
+namespace {
+key_decl ticks_key() { return choice_key("ticks", "auto", {"auto", "pi", "degrees"}, "tick labels: plain numbers, multiples of π, or degrees"); }
+key_decl scale_key() { return choice_key("scale", "linear", {"linear", "log"}, "the axis's scale"); }
+}  // namespace
+
 key_decl axis_key(std::string name, std::string quantity, std::string unit, std::string def) {
     key_decl k{std::move(name), "table", "", std::move(def), "",
                "the " + std::string(quantity) + " axis: its range, ticks, label and scale"};
     k.keys = {
         {"range", "[min, max], " + quantity, unit, "per kind (above)", "min < max, each within ±1e12, max - min at least 1e-9 of their size; a log axis needs min > 0", "the axis's range"},
-        {"ticks", "string", "", "\"auto\"", "auto, pi, degrees", "tick labels: plain numbers, multiples of π, or degrees"},
+        ticks_key(),
         {"label", "text", "", "per kind (above)", "Pango markup", "the axis label"},
-        {"scale", "string", "", "\"linear\"", "linear, log", "the axis's scale"},
+        scale_key(),
     };
     return k;
 }
@@ -35,8 +40,8 @@ key_decl y_phase_key() {
 }
 
 key_decl legend_key() {
-    return {"legend", "string", "", "\"none\"", "none, top-left, top-right, bottom-left, bottom-right, outside-right",
-            "where the legend is drawn"};
+    return choice_key("legend", "none", {"none", "top-left", "top-right", "bottom-left", "bottom-right", "outside-right"},
+                      "where the legend is drawn");
 }
 
 axis_spec default_x(const sim::model&) {
@@ -77,7 +82,7 @@ void build_rig(const scene& sc, const rig_options& o, render::panel& out, render
 }
 
 key_decl markers_key() {
-    return {"markers", "boolean", "", "false", "", "a different marker shape on each approximation, for black-and-white print"};
+    return boolean_key("markers", false, "a different marker shape on each approximation, for black-and-white print");
 }
 
 std::vector<std::string> read_approximations(const table_reader& r) {
@@ -107,12 +112,13 @@ std::vector<std::string> read_approximations(const table_reader& r) {
 }
 
 key_decl tol_key() {
-    return {"tol", "number", "", "1e-8", "1e-14 to 1e-3", "the integration's absolute tolerance a step (dop853); flips and section crossings are then found on the step's dense output, as closely as a double resolves"};
+    return number_key("tol", "number", quantity::plain, 1e-8, 1e-14, 1e-3,
+                      "the integration's absolute tolerance a step (dop853); flips and section crossings are then found on the step's dense output, as closely as a double resolves");
 }
 
 double read_chaos_tol(const table_reader& r, const sim::model& m) {
     if (!m.is_double()) r.fail("kind", "chaos panels need the double model");
-    return r.quantity("tol", quantity::plain, 1e-8, 1e-14, 1e-3);
+    return r.quantity(tol_key());
 }
 
 key_decl bob_colors_key() {
@@ -134,21 +140,24 @@ void read_bob_colors(const table_reader& r, motion_options& p) {
     }
 }
 
-key_decl trail_key() { return {"trail", "time", "s", "1 s", "0 to 60 s", "the length of the fading trail"}; }
+key_decl trail_key() { return number_key("trail", "time", quantity::time, 1.0, 0, 60, "the length of the fading trail"); }
 
 key_decl panel_model_key() {
-    return {"model", "string", "", "the scene's", "linear, linear-damped, simple, damped", "this panel's model instead of the scene's"};
+    // Read only when given: its default is the scene's model, not one of the choices.
+    auto k = choice_key("model", "simple", {"linear", "linear-damped", "simple", "damped"}, "this panel's model instead of the scene's");
+    k.def = std::string("the scene's");
+    k.value->choice_def.clear();
+    return k;
 }
 
 key_decl sweep_key(std::string def, std::string allowed, std::string meaning) {
     return {"sweep", "[from, to] of angles", "rad", std::move(def), std::move(allowed), std::move(meaning)};
 }
 
-double x_axis_pixels_per_radian(const panel_spec& p, double w, double) { return w / (p.x.max - p.x.min); }
-double bob_pixels_per_radian(const panel_spec&, double w, double h) { return std::min(w, h) / 2.24; }
+double x_axis_pixels_per_radian(const panel_spec& p, const panel_options&, double w, double) { return w / (p.x.max - p.x.min); }
+double bob_pixels_per_radian(const panel_spec&, const panel_options&, double w, double h) { return std::min(w, h) / 2.24; }
 
-double motion_steps(const scene& sc, const panel_spec& spec) {
-    const auto& p = spec.options<motion_options>();
+double motion_steps(const scene& sc, const panel_spec&, const motion_options& p) {
     // Simulation seconds: a slowed video integrates less, a sped-up one more.
     const double seconds = sim_time(sc.video.clock, double(sc.video.frames) * sc.video.fps_den / sc.video.fps_num);
     const double motions = double(p.motions.size()) + p.cloud_count + p.fan_count;
@@ -283,9 +292,9 @@ axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q,
         a.min = r[0];
         a.max = r[1];
     }
-    const std::string ticks = t->choice("ticks", "auto", {"auto", "pi", "degrees"});
+    const std::string ticks = t->choice(ticks_key());
     a.ticks = ticks == "pi" ? render::tick_kind::pi : ticks == "degrees" ? render::tick_kind::degrees : render::tick_kind::automatic;
-    a.scale = t->choice("scale", "linear", {"linear", "log"}) == "log" ? render::axis_scale::log : render::axis_scale::linear;
+    a.scale = t->choice(scale_key()) == "log" ? render::axis_scale::log : render::axis_scale::linear;
     if (a.scale == render::axis_scale::log && !(a.min > 0)) t->fail("range", "a log axis needs min > 0");
     a.label = t->text("label", a.label);
     check_markup_at(*t, "label", a.label);
@@ -293,7 +302,7 @@ axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q,
 }
 
 render::panel::legend_pos read_legend(const table_reader& r) {
-    const std::string v = r.choice("legend", "none", {"none", "top-left", "top-right", "bottom-left", "bottom-right", "outside-right"});
+    const std::string v = r.choice(legend_key());
     using lp = render::panel::legend_pos;
     if (v == "top-left") return lp::top_left;
     if (v == "top-right") return lp::top_right;
@@ -371,7 +380,7 @@ void warn_bare_turns(const table_reader& r, const toml::node& angle, std::string
 
 std::optional<sim::model_kind> read_panel_model(const table_reader& r, const sim::model& m) {
     if (!r.has("model")) return std::nullopt;
-    const auto kind = sim::parse_model_kind(r.choice("model", "simple", {"linear", "linear-damped", "simple", "damped"}));
+    const auto kind = sim::parse_model_kind(r.choice(panel_model_key()));
     if (m.is_double()) r.fail("model", "a single-pendulum model, with a single-pendulum scene model");
     return kind;
 }

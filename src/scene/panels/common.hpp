@@ -41,8 +41,8 @@ key_decl markers_key();
 
 // The rig figures' own keys (rig-simple, rig-double).
 struct rig_options : panel_options {
-    double phi = 0.6, gamma = 0.3;  // rad
-    bool forces = true;
+    double phi = 0, gamma = 0;  // rad
+    bool forces = true;         // rig-double has no such key: it always draws them
 };
 // Rig panels: the arms of the scene's model at the panel's angles, as a diagram without axes.
 void build_rig(const scene& sc, const rig_options& o, render::panel& out, render::rig_layer::kind which);
@@ -63,10 +63,10 @@ key_decl sweep_key(std::string def, std::string allowed, std::string meaning);
 
 // The angle scale of a panel whose x axis is an angle, and of a pendulum's bob (the panel spans
 // 2.24 reaches across).
-double x_axis_pixels_per_radian(const panel_spec& p, double w, double h);
-double bob_pixels_per_radian(const panel_spec& p, double w, double h);
+double x_axis_pixels_per_radian(const panel_spec& p, const panel_options&, double w, double h);
+double bob_pixels_per_radian(const panel_spec& p, const panel_options&, double w, double h);
 // An animation panel's motions over the whole video, integrated at 1e-10.
-double motion_steps(const scene& sc, const panel_spec& p);
+double motion_steps(const scene& sc, const panel_spec& p, const motion_options& own);
 
 const sim::period_approximation& find_approximation(const std::string& name);
 // An approximation's legend text in the scene's language.

@@ -35,6 +35,10 @@ std::string names_of(const auto& list) {
 }
 }  // namespace
 
+namespace {
+key_decl width_key() { return number_key("width", "number", quantity::page_length, "the style's line width", 0.05, 20, "the curve's line width"); }
+}  // namespace
+
 std::vector<key_decl> curve_style_keys() {
     return {
         {"label", "text", "", "\"\"", "Pango markup", "the curve's entry in the legend; none without it"},
@@ -42,7 +46,7 @@ std::vector<key_decl> curve_style_keys() {
          "the curve's colour"},
         {"dash", "string or array of numbers", "pt", "the style's next dash pattern",
          names_of(named_dashes()) + ", or [on, off, ...] lengths > 0", "the curve's dash pattern"},
-        {"width", "number", "pt", "the style's line width", "0.05 to 20 pt", "the curve's line width"},
+        width_key(),
     };
 }
 
@@ -98,7 +102,7 @@ curve_style read_curve_style(const table_reader& r) {
             r.fail("dash", "expected a name (" + names_of(named_dashes()) + ") or an array of lengths in pt");
         }
     }
-    if (r.has("width")) cs.width_pt = r.quantity("width", quantity::page_length, 1, 0.05, 20);
+    if (r.has("width")) cs.width_pt = r.quantity(width_key());
     return cs;
 }
 
@@ -111,29 +115,33 @@ const std::vector<std::pair<std::string, render::marker_kind>>& marker_names() {
     };
     return names;
 }
+
+key_decl marker_key() {
+    std::vector<std::string> allowed;
+    for (const auto& [name, v] : marker_names()) allowed.push_back(name);
+    return choice_key("marker", "none", std::move(allowed), "a filled marker of the curve's colour on every point, in the legend too");
+}
+key_decl marker_size_key() {
+    return with_allowed(number_key("marker_size", "number", quantity::page_length, 4.0, 0.5, 50, "the markers' size across"),
+                        "0.5 to 50 pt; needs a marker");
+}
+key_decl line_key() {
+    return with_allowed(boolean_key("line", true, "join the points by the curve's line; false: the markers alone"), "false needs a marker");
+}
 }  // namespace
 
-std::vector<key_decl> point_mark_keys() {
-    return {
-        {"marker", "string", "", "\"none\"", names_of(marker_names()),
-         "a filled marker of the curve's colour on every point, in the legend too"},
-        {"marker_size", "number", "pt", "4 pt", "0.5 to 50 pt; needs a marker", "the markers' size across"},
-        {"line", "boolean", "", "true", "false needs a marker", "join the points by the curve's line; false: the markers alone"},
-    };
-}
+std::vector<key_decl> point_mark_keys() { return {marker_key(), marker_size_key(), line_key()}; }
 
 point_marks read_point_marks(const table_reader& r) {
     point_marks m;
-    std::vector<std::string> allowed;
-    for (const auto& [name, v] : marker_names()) allowed.push_back(name);
-    const std::string name = r.choice("marker", "none", allowed);
+    const std::string name = r.choice(marker_key());
     for (const auto& [n, v] : marker_names())
         if (n == name) m.marker = v;
     if (r.has("marker_size")) {
         if (m.marker == render::marker_kind::none) r.fail("marker_size", "sizes no marker; give marker = \"circle\" (or square, triangle, diamond) too");
-        m.size_pt = r.quantity("marker_size", quantity::page_length, 4, 0.5, 50);
+        m.size_pt = r.quantity(marker_size_key());
     }
-    m.line = r.boolean("line", true);
+    m.line = r.boolean(line_key());
     if (!m.line && m.marker == render::marker_kind::none)
         r.fail("line", "false without a marker would draw nothing; give marker = \"circle\" (or square, triangle, diamond) too");
     return m;

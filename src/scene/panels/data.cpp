@@ -1,4 +1,4 @@
-#include "scene/panels/data.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "core/quote.hpp"
 #include "scene/data_file.hpp"
@@ -80,8 +80,7 @@ std::string required_string(const table_reader& t, const char* key) {
     return v;
 }
 
-void parse(const table_reader& r, panel_spec& p, const sim::model&) {
-    auto& own = p.set_options<curve_panel_options>();
+void parse(const table_reader& r, panel_spec& p, curve_panel_options& own, const sim::model&) {
     std::vector<file_loc> locs;
     const auto tables = curve_tables(r, data_curve_key(), locs);
     std::vector<std::string> xs, ys;
@@ -128,11 +127,9 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
     own.y_auto = !axis_has_range(r, "y");
     p.x = axis("x", xs);
     p.y = axis("y", ys);
-    if (r.has("legend")) p.legend = read_legend(r);
 }
 
-void build(const scene&, const panel_spec& p, render::panel& out, render::figure&) {
-    const auto& own = p.options<curve_panel_options>();
+void build(const scene&, const panel_spec& p, const curve_panel_options& own, render::panel& out, render::figure&) {
     const bool log_x = p.x.scale == render::axis_scale::log, log_y = p.y.scale == render::axis_scale::log;
     for (const auto& c : own.curves) {
         render::line_layer l = layer_of(c);
@@ -152,18 +149,18 @@ void build(const scene&, const panel_spec& p, render::panel& out, render::figure
 }  // namespace
 
 const panel_unit& data_unit() {
-    static const panel_unit u{false,
-        {"data", "Columns of CSV files drawn against each other, such as a trajectory written by kyvadlo simulate.",
+    static const panel_unit u = make_unit(kind<curve_panel_options>{
+        .axes = true,
+        .decl = {"data", "Columns of CSV files drawn against each other, such as a trajectory written by kyvadlo simulate.",
          {axis_key("x", "x column", "SI; t, phi, dphi, gamma, dgamma take their units",
                    "range fitted to the data, label the column's name"),
           axis_key("y", "y column", "SI; t, phi, dphi, gamma, dgamma take their units",
                    "range fitted to the data, label the column's name"),
-          legend_key(),
           data_curve_key()},
          "[[panel]]\nkind = \"data\"\nx = { range = [0, 2.8], label = \"<i>t</i> [s]\" }\ny = { label = \"<i>φ</i> [rad]\" }\n"
          "legend = \"top-right\"\n\n[[panel.curve]]\nfile = \"data/simple-120deg.csv\"\nx = \"t\"\ny = \"phi\"\nlabel = \"simulate\"\n",
          "../tests/references/data-phase-plane.png"},
-        parse, build};
+        .parse = parse, .build = build});
     return u;
 }
 

@@ -1,4 +1,4 @@
-#include "scene/panels/double_pendulum.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "render/ticks.hpp"
 #include "scene/panels/common.hpp"
@@ -29,8 +29,7 @@ const key_decl& mode_key() {
     return mode;
 }
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<double_pendulum_options>();
+void parse(const table_reader& r, panel_spec&, double_pendulum_options& own, const sim::model& m) {
     if (!m.is_double()) r.fail("kind", "double-pendulum panels need the double model");
     if (auto md = r.table("mode", key_names(mode_key().keys))) {
         const std::string shape = md->choice("shape", "in-phase", {"in-phase", "anti-phase"});
@@ -39,7 +38,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
         own.phi = a;
     }
     own.motions = read_motions(r, true, r.has("mode"));
-    own.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
+    own.trail = r.quantity(trail_key());
     own.rig = true;
     if (auto fan = r.table("fan", key_names(fan_key().keys))) {
         if (own.motions.empty()) r.fail("fan", "a fan needs a first start in starts");
@@ -51,9 +50,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
 
 // Without starts, a normal mode at small amplitude: the start along its exact shape, from rest.
 // A fan: copies of the first start.
-void plan(const scene& sc, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {
-    const panel_spec& p = *pp.spec;
-    const auto& own = p.options<double_pendulum_options>();
+void plan(const scene& sc, const std::vector<double>&, panel_plan& pp, const double_pendulum_options& own, std::vector<sim::motion>& motions) {
     std::vector<std::array<double, 4>> starts = own.motions;
     if (starts.empty()) {
         const auto md = sim::normal_modes(pp.m);
@@ -77,15 +74,16 @@ void plan(const scene& sc, const std::vector<double>&, panel_plan& pp, std::vect
 }  // namespace
 
 const panel_unit& double_pendulum_unit() {
-    static const panel_unit u{true,
-        {"double-pendulum", "Animation: double pendulums swinging, with fading trails of both bobs.",
+    static const panel_unit u = make_unit(kind<double_pendulum_options>{
+        .animated = true,
+        .decl = {"double-pendulum", "Animation: double pendulums swinging, with fading trails of both bobs.",
          {{"starts", "array of [φ0, φ̇0, γ0, γ̇0]", "rad, rad/s", "required unless mode", "", "one double pendulum per start"},
           trail_key(), fan_key(), mode_key(), bob_colors_key()},
          "[model]\nkind = \"double\"\n\n[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"double-pendulum\"\n"
          "starts = [[\"120deg\", 0, \"120deg\", 0]]\ntrail = \"0.5s\"\nfan = { count = 10, spread = 1e-6 }\n\n"
          "[[panel]]\nkind = \"double-pendulum\"\nposition = [0.5, 0, 0.5, 1]\nmode = { shape = \"anti-phase\", amplitude = \"5deg\" }\n",
          "../tests/references/05-chaos-fan.frame-000300.png"},
-        parse, nullptr, motion_steps, bob_pixels_per_radian, plan, nullptr, draw_pendulums, always};
+        .parse = parse, .steps = motion_steps, .pixels_per_radian = bob_pixels_per_radian, .plan = plan, .draw_frame = draw_pendulums, .keeps_trail = always});
     return u;
 }
 

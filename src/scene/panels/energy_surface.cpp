@@ -1,4 +1,4 @@
-#include "scene/panels/energy_surface.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/panels/common.hpp"
 #include "sim/models.hpp"
@@ -9,12 +9,15 @@ namespace kyvadlo::scene::panels {
 
 namespace {
 struct energy_surface_options : panel_options {
-    double azimuth = -37.5, elevation = 30, z_min = 0, z_max = 1;  // the view (deg) and the H range
+    double azimuth = 0, elevation = 0, z_min = 0, z_max = 1;  // the view (deg) and the H range
     std::string z_label, plane_label;
 };
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<energy_surface_options>();
+// The view's angles are plain numbers in degrees, as the 3-D view takes them.
+const key_decl azimuth_key = with_unit(number_key("azimuth", "number", quantity::plain, -37.5, -360, 360, "the view's direction"), "degrees");
+const key_decl elevation_key = with_unit(number_key("elevation", "number", quantity::plain, 30, 0, 90, "the view's height"), "degrees");
+
+void parse(const table_reader& r, panel_spec& p, energy_surface_options& own, const sim::model& m) {
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
     const auto z = r.quantities("z", quantity::plain);
@@ -26,14 +29,13 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     own.plane_label = r.text("plane_label", "<i>h</i> = <i>ω</i><sup>2</sup>");
     check_markup_at(r, "z_label", own.z_label);
     check_markup_at(r, "plane_label", own.plane_label);
-    own.azimuth = r.quantity("azimuth", quantity::plain, -37.5, -360, 360);
-    own.elevation = r.quantity("elevation", quantity::plain, 30, 0, 90);
+    own.azimuth = r.quantity(azimuth_key);
+    own.elevation = r.quantity(elevation_key);
     if (m.kind != sim::model_kind::simple) r.fail("kind", "the energy surface is drawn for the simple model");
 }
 
 // H(phi, v) on a 61 x 41 grid, meshed every third line, and the plane h = w^2.
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    const auto& own = p.options<energy_surface_options>();
+void build(const scene& sc, const panel_spec& p, const energy_surface_options& own, render::panel& out, render::figure&) {
     out.axes_shown = false;
     render::surface_layer s;
     s.grid.nx = 61;
@@ -65,18 +67,17 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }  // namespace
 
 const panel_unit& energy_surface_unit() {
-    static const panel_unit u{false,
-        {"energy-surface", "The simple pendulum's energy H(φ, v) as a surface in 3-D, cut by the plane h = ω² (Figure 4.2).",
+    static const panel_unit u = make_unit(kind<energy_surface_options>{
+        .decl = {"energy-surface", "The simple pendulum's energy H(φ, v) as a surface in 3-D, cut by the plane h = ω² (Figure 4.2).",
          {x_phase_key(), y_phase_key(),
           {"z", "[min, max] of numbers", "1/s²", "[-ω², 3ω²]", "min < max, each within ±1e12", "the height range"},
           {"z_label", "text", "", "H(φ, v)", "Pango markup", "the height axis's label"},
           {"plane_label", "text", "", "h = ω²", "Pango markup", "the plane's label"},
-          {"azimuth", "number", "degrees", "-37.5", "-360 to 360", "the view's direction"},
-          {"elevation", "number", "degrees", "30", "0 to 90", "the view's height"}},
+          azimuth_key, elevation_key},
          "[[panel]]\nkind = \"energy-surface\"\nx = { range = [\"-pi\", \"pi\"], ticks = \"pi\" }\ny = { range = [-7, 7] }\n"
          "z = [-10, 30]\nz_label = \"<i>H</i>\"\nplane_label = \"<i>h</i>\"\nazimuth = -37.5\nelevation = 30\n",
          "img/fig-4-2.png"},
-        parse, build};
+        .parse = parse, .build = build});
     return u;
 }
 

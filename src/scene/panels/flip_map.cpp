@@ -1,4 +1,4 @@
-#include "scene/panels/flip_map.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
@@ -39,8 +39,7 @@ render::heatmap_layer flip_heatmap(const sim::flip_map& fm, const sim::model& m,
     return h;
 }
 
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
-    const auto& own = p.options<flip_map_options>();
+void build(const scene& sc, const panel_spec& p, const flip_map_options& own, render::panel& out, render::figure& fig) {
     const sim::model& m = sc.model;
     const double t_max = own.t_max;
     sim::flip_map fm;
@@ -65,54 +64,50 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }
 
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<flip_map_options>();
+const key_decl size_key = integer_key("size", 120, 2, 4000, "starts a side: the map has size × size starts");
+const key_decl t_max_key =
+    with_allowed(number_key("t_max", "time", quantity::time, "100 √(l1/g)", 0, 1e6, "how long each start is followed"), "0 to 1e6 s (0: the default)");
+
+void parse(const table_reader& r, panel_spec& p, flip_map_options& own, const sim::model& m) {
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angle, p.y);
     own.tol = read_chaos_tol(r, m);
-    own.size = int(r.integer("size", 120, 2, 4000));
-    own.t_max = r.quantity("t_max", quantity::time, 0.0, 0.0, 1e6);
+    own.size = int(r.integer(size_key));
+    own.t_max = r.quantity(t_max_key, 0.0);
     if (own.t_max == 0) own.t_max = 100 * std::sqrt(m.l1 / m.g);  // not given (or 0): 100 time units
     if (!r.has("x")) p.x = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>φ</i><sub>0</sub>"};
     if (!r.has("y")) p.y = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
     p.x.q = p.y.q = quantity::angle;  // annotations are written in the axes' units
 }
 
-double steps(const scene& sc, const panel_spec& p) {
-    const auto& own = p.options<flip_map_options>();
+double steps(const scene& sc, const panel_spec&, const flip_map_options& own) {
     return integration_work(sc, 0, double(own.size) * own.size, own.t_max, own.tol);
 }
-double cells(const panel_spec& p) { return std::pow(double(p.options<flip_map_options>().size), 2); }
+double cells(const panel_spec&, const flip_map_options& own) { return std::pow(double(own.size), 2); }
 
-long side(const panel_spec& p) { return p.options<flip_map_options>().size; }
-std::vector<double> rows(const scene& sc, const panel_spec& p, long r0, long r1) {
-    const auto& own = p.options<flip_map_options>();
+long side(const panel_spec&, const flip_map_options& own) { return own.size; }
+std::vector<double> rows(const scene& sc, const panel_spec&, const flip_map_options& own, long r0, long r1) {
     const auto fm = sim::compute_flip_map(sc.model, own.size, own.t_max, own.tol, 0, int(r0), int(r1));
     return {fm.t_flip.begin() + r0 * own.size, fm.t_flip.begin() + r1 * own.size};
 }
-const row_shards flip_map_shards{side, side, rows};
 }  // namespace
 
 const panel_unit& flip_map_unit() {
-    static const panel_unit unit = [] {
-        panel_unit u{false,
-            {"flip-map",
-             "The double pendulum's flip-time map: from rest at (φ0, γ0), the time until either arm first passes over the top, as a "
-             "heat map with a colour bar.",
-             {annotation_key(), axis_key("x", "angle", "rad", "range [-π, π], π ticks, label φ0 (without x: all of these)"),
-              axis_key("y", "angle", "rad", "range [-π, π], π ticks, label γ0 (without y: all of these)"),
-              {"size", "integer", "", "120", "2 to 4000", "starts a side: the map has size × size starts"},
-              {"t_max", "time", "s", "100 √(l1/g)", "0 to 1e6 s (0: the default)", "how long each start is followed"}, tol_key()},
-             "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"flip-map\"\nsize = 24\nt_max = \"10s\"\ntol = 1e-6\n"
-             "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>φ</i><sub>0</sub>\" }\n"
-             "y = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>γ</i><sub>0</sub>\" }\n",
-             "../tests/references/flip-map.png"},
-            parse, build, steps};
-        u.grid_cells = cells;
-        u.shards = &flip_map_shards;
-        return u;
-    }();
-    return unit;
+    static const panel_unit u = make_unit(kind<flip_map_options>{
+        .axes = true,
+        .decl = {"flip-map",
+         "The double pendulum's flip-time map: from rest at (φ0, γ0), the time until either arm first passes over the top, as a "
+         "heat map with a colour bar.",
+         {axis_key("x", "angle", "rad", "range [-π, π], π ticks, label φ0 (without x: all of these)"),
+          axis_key("y", "angle", "rad", "range [-π, π], π ticks, label γ0 (without y: all of these)"),
+          size_key, t_max_key, tol_key()},
+         "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"flip-map\"\nsize = 24\nt_max = \"10s\"\ntol = 1e-6\n"
+         "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>φ</i><sub>0</sub>\" }\n"
+         "y = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>γ</i><sub>0</sub>\" }\n",
+         "../tests/references/flip-map.png"},
+        .parse = parse, .build = build, .steps = steps, .grid_cells = cells,
+        .shard_rows = side, .shard_columns = side, .shard_compute = rows});
+    return u;
 }
 
 }  // namespace kyvadlo::scene::panels

@@ -1,4 +1,4 @@
-#include "scene/panels/legend.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/panels/curve_panel.hpp"
 #include "scene/panels/curve_style.hpp"
@@ -21,8 +21,7 @@ key_decl entry_key() {
             "the entries, top to bottom: a text beside a sample of a curve's look", std::move(own)};
 }
 
-void parse(const table_reader& r, panel_spec& p, const sim::model&) {
-    auto& own = p.set_options<legend_options>();
+void parse(const table_reader& r, panel_spec&, legend_options& own, const sim::model&) {
     const auto* n = r.node("entry");
     if (!n) r.fail("entry", "the panel needs at least one [[panel.entry]] table");
     const auto* arr = n->as_array();
@@ -42,22 +41,22 @@ void parse(const table_reader& r, panel_spec& p, const sim::model&) {
 }
 
 // No axes: each entry is a line layer without points, which the legend box draws as its sample.
-void build(const scene&, const panel_spec& p, render::panel& out, render::figure&) {
+void build(const scene&, const panel_spec&, const legend_options& own, render::panel& out, render::figure&) {
     out.frame = false;
     out.legend = render::panel::legend_pos::top_left;
-    for (const auto& c : p.options<legend_options>().entries) out.layers.emplace_back(layer_of(c));
+    for (const auto& c : own.entries) out.layers.emplace_back(layer_of(c));
 }
 
 }  // namespace
 
 const panel_unit& legend_unit() {
-    static const panel_unit u{false,
-        {"legend", "A legend of its own, at the panel's top left: one key for the panels of a figure whose curves look alike.",
+    static const panel_unit u = make_unit(kind<legend_options>{
+        .decl = {"legend", "A legend of its own, at the panel's top left: one key for the panels of a figure whose curves look alike.",
          {entry_key()},
          "[[panel]]\nkind = \"legend\"\n\n[[panel.entry]]\nlabel = \"dopri5\"\nmarker = \"circle\"\n\n"
          "[[panel.entry]]\nlabel = \"rk4\"\ncolor = \"#b2182b\"\ndash = \"dashed\"\nwidth = 1\nmarker = \"triangle\"\nline = false\n",
          "../tests/references/data-markers.png"},
-        parse, build};
+        .parse = parse, .build = build});
     return u;
 }
 

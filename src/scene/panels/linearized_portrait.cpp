@@ -1,4 +1,4 @@
-#include "scene/panels/linearized_portrait.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/build_figure.hpp"
 #include "scene/panels/common.hpp"
@@ -20,17 +20,17 @@ struct linearized_options : panel_options {
 
 constexpr double pi = std::numbers::pi;
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<linearized_options>();
+const key_decl arrows_key = integer_key("arrows", 1, 0, 20, "arrows a curve");
+
+void parse(const table_reader& r, panel_spec& p, linearized_options& own, const sim::model& m) {
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
-    own.arrows = int(r.integer("arrows", 1, 0, 20));
+    own.arrows = int(r.integer(arrows_key));
     if (m.kind != sim::model_kind::simple && m.kind != sim::model_kind::damped)
         r.fail("kind", "the linearised portrait is drawn for the simple or damped model");
 }
 
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    const auto& own = p.options<linearized_options>();
+void build(const scene& sc, const panel_spec& p, const linearized_options& own, render::panel& out, render::figure&) {
     // Each equilibrium's linearisation x' = J (x - x*) drawn in its own band
     // |phi - phi*| < pi/2, with J computed by the simulation stage.
     const auto eqs = sim::equilibria(sc.model);
@@ -118,13 +118,14 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }  // namespace
 
 const panel_unit& linearized_portrait_unit() {
-    static const panel_unit u{false,
-        {"linearized-portrait",
+    static const panel_unit u = make_unit(kind<linearized_options>{
+        .axes = true,
+        .decl = {"linearized-portrait",
          "The simple or damped model linearised about each equilibrium φ = kπ, each in its own band of the φ axis (Figures 4.5, 4.6).",
-         {x_phase_key(), y_phase_key(), annotation_key(), {"arrows", "integer", "", "1", "0 to 20", "arrows a curve"}},
+         {x_phase_key(), y_phase_key(), arrows_key},
          "[[panel]]\nkind = \"linearized-portrait\"\nx = { range = [\"-3pi\", \"3pi\"], ticks = \"pi\" }\ny = { range = [-8, 8] }\n",
          "../tests/references/fig-4-5.png"},
-        parse, build, nullptr, x_axis_pixels_per_radian};
+        .parse = parse, .build = build, .pixels_per_radian = x_axis_pixels_per_radian});
     return u;
 }
 

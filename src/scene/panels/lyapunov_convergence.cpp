@@ -1,4 +1,4 @@
-#include "scene/panels/lyapunov_convergence.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
@@ -12,32 +12,32 @@ namespace kyvadlo::scene::panels {
 
 namespace {
 struct lyapunov_convergence_options : panel_options {
-    double tol = 1e-8;             // the integration's tolerance
-    double duration = 60;          // s
-    double phi = 2, gamma = 2;     // the start from rest, rad
+    double tol = 0;                // the integration's tolerance
+    double duration = 0;           // s
+    double phi = 0, gamma = 0;     // the start from rest, rad
     bool y_auto = false;           // the exponents' range from the curves (none given)
 };
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<lyapunov_convergence_options>();
-    if (r.has("legend")) p.legend = read_legend(r);
+const key_decl phi_key = number_key("phi", "angle", quantity::angle, 2.0, -10, 10, "the upper arm's start, from rest");
+const key_decl gamma_key = number_key("gamma", "angle", quantity::angle, 2.0, -10, 10, "the lower arm's start, from rest");
+const key_decl duration_key = number_key("duration", "time", quantity::time, 60.0, 1e-3, 1e6, "the horizon");
+
+void parse(const table_reader& r, panel_spec& p, lyapunov_convergence_options& own, const sim::model& m) {
     own.tol = read_chaos_tol(r, m);
-    own.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
+    own.duration = r.quantity(duration_key);
     p.x = read_axis(r, "x", quantity::time, {0, own.duration, render::axis_scale::linear, render::tick_kind::automatic, "<i>t</i> [s]"});
     own.y_auto = !axis_has_range(r, "y");
     p.y = read_axis(r, "y", quantity::plain, {0, 1, render::axis_scale::linear, render::tick_kind::automatic, "<i>λ</i> [1/s]"});
-    own.phi = r.quantity("phi", quantity::angle, 2.0, -10, 10);
-    own.gamma = r.quantity("gamma", quantity::angle, 2.0, -10, 10);
+    own.phi = r.quantity(phi_key);
+    own.gamma = r.quantity(gamma_key);
     p.curve_styles = {read_curve_table(r, "variational"), read_curve_table(r, "two_trajectories")};
 }
 
-double steps(const scene& sc, const panel_spec& p) {
-    const auto& own = p.options<lyapunov_convergence_options>();
+double steps(const scene& sc, const panel_spec&, const lyapunov_convergence_options& own) {
     return 6 * integration_work(sc, 0, 1, own.duration, own.tol);
 }
 // Both methods' running exponents, and a note with the exponent and the predictability horizon.
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
-    const auto& own = p.options<lyapunov_convergence_options>();
+void build(const scene& sc, const panel_spec& p, const lyapunov_convergence_options& own, render::panel& out, render::figure& fig) {
     const sim::model& m = sc.model;
     const sim::initial_state s{own.phi, 0, own.gamma, 0};
     int series = 0;
@@ -68,22 +68,20 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }  // namespace
 
 const panel_unit& lyapunov_convergence_unit() {
-    static const panel_unit u{false,
-        {"lyapunov-convergence",
+    static const panel_unit u = make_unit(kind<lyapunov_convergence_options>{
+        .axes = true,
+        .decl = {"lyapunov-convergence",
          "The running Lyapunov exponent of both methods (variational equations, two nearby trajectories) against time, for one "
          "start of the double pendulum from rest.",
-         {annotation_key(), axis_key("x", "time", "s", "range [0, duration], label t [s]"),
+         {axis_key("x", "time", "s", "range [0, duration], label t [s]"),
           axis_key("y", "exponent", "1/s", "range fitted to the curves, label λ [1/s]"),
-          {"phi", "angle", "rad", "2 rad", "-10 to 10 rad", "the upper arm's start, from rest"},
-          {"gamma", "angle", "rad", "2 rad", "-10 to 10 rad", "the lower arm's start, from rest"},
-          {"duration", "time", "s", "60 s", "1e-3 to 1e6 s", "the horizon"}, tol_key(), legend_key(),
-          curve_table_key("variational", "the variational equations' curve: its label (default \"variational equations\"), colour, dash, width"),
+          phi_key, gamma_key, duration_key, tol_key(), curve_table_key("variational", "the variational equations' curve: its label (default \"variational equations\"), colour, dash, width"),
           curve_table_key("two_trajectories", "the two nearby trajectories' curve: its label, colour, dash, width")},
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"lyapunov-convergence\"\nphi = 2\ngamma = 2\nduration = \"10s\"\ntol = 1e-8\n"
          "x = { range = [0, 10], label = \"<i>t</i> (s)\" }\ny = { range = [0, 4], label = \"<i>λ</i> (1/s)\" }\nlegend = \"top-right\"\n"
          "variational = { label = \"variational\", color = \"blue\", width = \"1.2pt\" }\ntwo_trajectories = { color = \"#cc0000\", dash = \"dashed\" }\n",
          "../tests/references/lyapunov-convergence.png"},
-        parse, build, steps};
+        .parse = parse, .build = build, .steps = steps});
     return u;
 }
 

@@ -1,4 +1,4 @@
-#include "scene/panels/lyapunov_energy.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
@@ -13,18 +13,20 @@ namespace kyvadlo::scene::panels {
 
 namespace {
 struct lyapunov_energy_options : panel_options {
-    double tol = 1e-8;             // the integration's tolerance
-    double duration = 60;          // s of each run
-    int count = 24;                // energies
+    double tol = 0;                // the integration's tolerance
+    double duration = 0;           // s of each run
+    int count = 0;                 // energies
     std::vector<double> energies;  // [min, max], J
     bool y_auto = false;           // the exponents' range from the exponents (none given)
 };
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<lyapunov_energy_options>();
+const key_decl count_key = integer_key("count", 24, 1, 1000, "energies in that range");
+const key_decl duration_key = number_key("duration", "time", quantity::time, 60.0, 1e-3, 1e6, "each exponent's horizon");
+
+void parse(const table_reader& r, panel_spec& p, lyapunov_energy_options& own, const sim::model& m) {
     own.tol = read_chaos_tol(r, m);
-    own.duration = r.quantity("duration", quantity::time, 60.0, 1e-3, 1e6);
-    own.count = int(r.integer("count", 24, 1, 1000));
+    own.duration = r.quantity(duration_key);
+    own.count = int(r.integer(count_key));
     own.energies = r.quantities("energies", quantity::plain);
     if (own.energies.size() != 2 || !(own.energies[1] > own.energies[0]) || !(std::fabs(own.energies[0]) <= 1e12 && std::fabs(own.energies[1]) <= 1e12))
         r.fail("energies", "expected [min, max] energies in J, min < max, each within ±1e12");
@@ -34,8 +36,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.y = read_axis(r, "y", quantity::plain, {0, 1, render::axis_scale::linear, render::tick_kind::automatic, "<i>λ</i><sub>max</sub> [1/s]"});
 }
 
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    const auto& own = p.options<lyapunov_energy_options>();
+void build(const scene& sc, const panel_spec&, const lyapunov_energy_options& own, render::panel& out, render::figure&) {
     // Starts from phi = gamma = 0 with phi' = gamma' = w: E = V(0, 0) + w^2 C.
     const sim::model& m = sc.model;
     const double v00 = sim::energy(m, {0, 0, 0, 0});
@@ -59,26 +60,25 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
     fit_ranges(false, own.y_auto, out);
 }
 // The variational method integrates 20 equations instead of 4.
-double steps(const scene& sc, const panel_spec& p) {
-    const auto& own = p.options<lyapunov_energy_options>();
+double steps(const scene& sc, const panel_spec&, const lyapunov_energy_options& own) {
     const double e = own.energies.size() == 2 ? std::max(std::fabs(own.energies[0]), std::fabs(own.energies[1])) : 0;
     return 5 * integration_work(sc, speed_of_energy(sc.model, e), own.count, own.duration, own.tol);
 }
 }  // namespace
 
 const panel_unit& lyapunov_energy_unit() {
-    static const panel_unit u{false,
-        {"lyapunov-energy",
+    static const panel_unit u = make_unit(kind<lyapunov_energy_options>{
+        .axes = true,
+        .decl = {"lyapunov-energy",
          "The double pendulum's largest Lyapunov exponent against the energy, the orbits started from φ = γ = 0 with φ̇ = γ̇.",
-         {annotation_key(), axis_key("x", "energy", "J", "range the energies', label E [J]"),
+         {axis_key("x", "energy", "J", "range the energies', label E [J]"),
           axis_key("y", "exponent", "1/s", "range fitted to the exponents, label λmax [1/s]"),
           {"energies", "[min, max] of numbers", "J", "required", "min < max, each within ±1e12", "the energy range"},
-          {"count", "integer", "", "24", "1 to 1000", "energies in that range"},
-          {"duration", "time", "s", "60 s", "1e-3 to 1e6 s", "each exponent's horizon"}, tol_key()},
+          count_key, duration_key, tol_key()},
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"lyapunov-energy\"\nenergies = [-15, 40]\ncount = 6\nduration = \"10s\"\n"
          "tol = 1e-8\nx = { range = [-20, 45], label = \"<i>E</i> (J)\" }\ny = { range = [0, 3], label = \"<i>λ</i> (1/s)\" }\n",
          "../tests/references/lyapunov-energy.png"},
-        parse, build, steps};
+        .parse = parse, .build = build, .steps = steps});
     return u;
 }
 

@@ -1,4 +1,4 @@
-#include "scene/panels/period_curves.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/panels/approximation_curves.hpp"
 #include "scene/panels/common.hpp"
@@ -6,15 +6,15 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<period_options>();
+const key_decl exact_key = boolean_key("exact", true, "draw the exact period");
+
+void parse(const table_reader& r, panel_spec& p, period_options& own, const sim::model& m) {
     read_period_panel(r, p, own, m, quantity::time);
-    own.exact = r.boolean("exact", true);
+    own.exact = r.boolean(exact_key);
 }
 
 // The exact T (the style's first series) and T0 times each approximation's ratio.
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    const auto& own = p.options<period_options>();
+void build(const scene& sc, const panel_spec& p, const period_options& own, render::panel& out, render::figure&) {
     const double T0 = sim::period_small_angle(sc.model.l, sc.model.g);
     const auto amp = amplitudes(sc, p);
     if (own.exact) {
@@ -31,18 +31,17 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
 }  // namespace
 
 const panel_unit& period_curves_unit() {
-    static const panel_unit u{false,
-        {"period-curves", "The simple pendulum's period T against the amplitude φ0, exact and approximated (Figure 4.3).",
+    static const panel_unit u = make_unit(kind<period_options>{
+        .axes = true,
+        .decl = {"period-curves", "The simple pendulum's period T against the amplitude φ0, exact and approximated (Figure 4.3).",
          {period_x_key(), axis_key("y", "period", "s", "range [0, 1], no label"), approximations_key(),
-          {"exact", "boolean", "", "true", "", "draw the exact period"},
-          legend_key(),
-          markers_key(),
-          annotation_key()},
+          exact_key,
+          markers_key()},
          "[[panel]]\nkind = \"period-curves\"\napproximations = [\"T0\", \"bernoulli\"]\nexact = true\nmarkers = true\n"
          "x = { range = [\"0deg\", \"170deg\"], ticks = \"degrees\" }\ny = { range = [\"1.8s\", \"5s\"], label = \"<i>T</i> (s)\" }\n"
          "legend = \"top-left\"\n",
          "../tests/references/fig-4-3.png"},
-        parse, build};
+        .parse = parse, .build = build});
     return u;
 }
 

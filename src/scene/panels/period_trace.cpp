@@ -1,4 +1,4 @@
-#include "scene/panels/period_trace.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/panels/approximation_curves.hpp"
 #include "scene/panels/common.hpp"
@@ -14,24 +14,20 @@ struct period_trace_options : motion_options {
     std::vector<std::string> approximations;   // names from sim::period_approximations()
 };
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<period_trace_options>();
+void parse(const table_reader& r, panel_spec& p, period_trace_options& own, const sim::model& m) {
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::plain, p.y);
-    if (r.has("legend")) p.legend = read_legend(r);
     own.sweep = read_sweep(r);
     own.approximations = read_approximations(r);
     if (m.kind != sim::model_kind::simple) r.fail("kind", "the period trace needs the simple model");
 }
 
 // T/T0 and the approximations up to the current amplitude, with a marker on each.
-void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
+void draw_frame(const frame_view& f, const panel_plan& pp, const period_trace_options& own, render::panel& out) {
     const panel_spec& p = *pp.spec;
-    const auto& own = p.options<period_trace_options>();
     const render::style& st = f.sc.style;
     out.x = {p.x.min, p.x.max, p.x.scale, render::tick_kind::degrees, p.x.label};
     out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
-    out.legend = p.legend;
     out.fixed_layers = 0;
     const double n = double(std::max<std::size_t>(1, f.times.size() - 1));
     const double a_now = own.sweep[0] + (own.sweep[1] - own.sweep[0]) * double(f.k) / n;
@@ -63,19 +59,19 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
 }  // namespace
 
 const panel_unit& period_trace_unit() {
-    static const panel_unit u{true,
-        {"period-trace", "Animation: T/T0 and its approximations traced as the amplitude sweeps, with the pendulum at the current amplitude.",
+    static const panel_unit u = make_unit(kind<period_trace_options>{
+        .animated = true,
+        .axes = true,
+        .decl = {"period-trace", "Animation: T/T0 and its approximations traced as the amplitude sweeps, with the pendulum at the current amplitude.",
          {axis_key("x", "amplitude", "rad", "range [-3.5, 3.5], label φ: give an amplitude range such as [\"0deg\", \"180deg\"]"),
           axis_key("y", "period ratio", "", "range [-3ω, 3ω], label v: give the ratios' range"),
           approximations_key(),
-          sweep_key("required", "0 < from < to < 180°", "the amplitudes swept over the video"),
-          legend_key(),
-          annotation_key()},
+          sweep_key("required", "0 < from < to < 180°", "the amplitudes swept over the video")},
          "[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"period-trace\"\nsweep = [\"1deg\", \"170deg\"]\n"
          "approximations = [\"T0\", \"bernoulli\"]\nx = { range = [\"0deg\", \"180deg\"], ticks = \"degrees\" }\ny = { range = [0.9, 3] }\n"
          "legend = \"top-left\"\n",
          "../tests/references/07-period-error.frame-000210.png"},
-        parse, nullptr, nullptr, nullptr, nullptr, nullptr, draw_frame};
+        .parse = parse, .draw_frame = draw_frame});
     return u;
 }
 

@@ -1,4 +1,4 @@
-#include "scene/panels/phase_point.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "render/contour.hpp"
 #include "scene/panels/common.hpp"
@@ -16,16 +16,19 @@ struct phase_point_options : motion_options {
 };
 
 
+const key_decl cloud_count_key = integer_key("count", 10000, 4, 200000, "the cloud's states");
+
 const key_decl& cloud_key() {
     static const key_decl cloud{"cloud", "table", "", "none", "", "a cloud of states, evenly spread over a rectangle, carried by the flow",
         {{"phi", "[min, max] of angles", "rad", "required", "min < max", "the cloud's φ range"},
                   {"v", "[min, max] of angular velocities", "rad/s", "required", "min < max", "the cloud's v range"},
-                  {"count", "integer", "", "10000", "4 to 200000", "the cloud's states"}}};
+                  cloud_count_key}};
     return cloud;
 }
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<phase_point_options>();
+const key_decl separatrix_key = computed_boolean_key("separatrix", "true when the shown model is simple", "the separatrix, dashed");
+
+void parse(const table_reader& r, panel_spec& p, phase_point_options& own, const sim::model& m) {
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
     if (m.is_double()) r.fail("kind", "this panel needs a single-pendulum model");
@@ -34,19 +37,17 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
         if (ph.size() != 2 || v.size() != 2 || !(ph[1] > ph[0]) || !(v[1] > v[0]))
             cl->fail("phi", "expected phi = [min, max] and v = [min, max]");
         own.cloud = {ph[0], ph[1], v[0], v[1]};
-        own.cloud_count = int(cl->integer("count", 10000, 4, 200000));
+        own.cloud_count = int(cl->integer(cloud_count_key));
     }
     own.motions = read_motions(r, false, own.cloud_count > 0);
     warn_starts_off_axes(r, p);
-    own.trail = r.quantity("trail", quantity::time, 1.0, 0.0, 60.0);
+    own.trail = r.quantity(trail_key());
     own.model_kind = read_panel_model(r, m);
-    own.separatrix = r.boolean("separatrix", own.model_kind.value_or(m.kind) == sim::model_kind::simple);
+    own.separatrix = r.boolean(separatrix_key, own.model_kind.value_or(m.kind) == sim::model_kind::simple);
 }
 
 // The motions from the starts, and a cloud of starts on a grid over the given rectangle.
-void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<sim::motion>& motions) {
-    const panel_spec& p = *pp.spec;
-    const auto& own = p.options<phase_point_options>();
+void plan(const scene&, const std::vector<double>&, panel_plan& pp, const phase_point_options& own, std::vector<sim::motion>& motions) {
     std::vector<std::array<double, 4>> starts = own.motions;
     if (own.cloud_count > 0) {
         const int side = int(std::ceil(std::sqrt(double(own.cloud_count))));
@@ -60,9 +61,8 @@ void plan(const scene&, const std::vector<double>&, panel_plan& pp, std::vector<
 
 // The level curve of each motion's start (its whole orbit when undamped), or 12 levels under a
 // cloud, and the separatrix.
-void prepare(panel_plan& pp) {
+void prepare(panel_plan& pp, const phase_point_options& own) {
     const panel_spec& p = *pp.spec;
-    const auto& own = p.options<phase_point_options>();
     const render::grid2d g = energy_grid(pp.m, p, 500, 300);
     if (own.cloud_count > 0) {
         const auto [lo, hi] = std::minmax_element(g.values.begin(), g.values.end());
@@ -74,9 +74,8 @@ void prepare(panel_plan& pp) {
     if (own.separatrix && pp.m.kind == sim::model_kind::simple) pp.separatrix = separatrix_curves(pp.m.omega(), p.x.min, p.x.max, 800);
 }
 
-void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
+void draw_frame(const frame_view& f, const panel_plan& pp, const phase_point_options& own, render::panel& out) {
     const panel_spec& p = *pp.spec;
-    const auto& own = p.options<phase_point_options>();
     const render::style& st = f.sc.style;
     const auto& xs = f.xs;
     const long long k = f.k;
@@ -140,22 +139,23 @@ void draw_frame(const frame_view& f, const panel_plan& pp, render::panel& out) {
 
 // A cloud draws one marker a point and no trail: 1 s kept for 20 000 points would hold 60 frames
 // of all of them (66 MB at 60 fps).
-bool keeps_trail(const panel_spec& p) { return p.options<phase_point_options>().cloud_count == 0; }
+bool keeps_trail(const panel_spec&, const phase_point_options& own) { return own.cloud_count == 0; }
 
 }  // namespace
 
 const panel_unit& phase_point_unit() {
-    static const panel_unit u{true,
-        {"phase-point", "Animation: states moving along their level curves of H in the phase plane, with trails.",
-         {x_phase_key(), y_phase_key(), annotation_key(),
-          {"starts", "array of [φ0, v0]", "rad, rad/s", "required unless cloud", "", "one moving point per start"}, trail_key(),
-          {"separatrix", "boolean", "", "true when the shown model is simple", "", "the separatrix, dashed"}, panel_model_key(),
+    static const panel_unit u = make_unit(kind<phase_point_options>{
+        .animated = true,
+        .axes = true,
+        .decl = {"phase-point", "Animation: states moving along their level curves of H in the phase plane, with trails.",
+         {x_phase_key(), y_phase_key(), {"starts", "array of [φ0, v0]", "rad, rad/s", "required unless cloud", "", "one moving point per start"}, trail_key(),
+          separatrix_key, panel_model_key(),
           cloud_key()},
          "[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"phase-point\"\nstarts = [[\"160deg\", 0]]\n"
          "trail = \"0.5s\"\nseparatrix = true\nmodel = \"simple\"\ncloud = { phi = [-1, 1], v = [-1, 1], count = 100 }\n"
          "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\" }\ny = { range = [-7, 7] }\n",
          "img/01-large-amplitude.png"},
-        parse, nullptr, motion_steps, x_axis_pixels_per_radian, plan, prepare, draw_frame, keeps_trail};
+        .parse = parse, .steps = motion_steps, .pixels_per_radian = x_axis_pixels_per_radian, .plan = plan, .prepare = prepare, .draw_frame = draw_frame, .keeps_trail = keeps_trail});
     return u;
 }
 

@@ -16,6 +16,18 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
+const key_decl curves_key = choice_key("curves", "levels", {"levels", "trajectories"}, "what the curves are");
+const key_decl level_count_key =
+    integer_key("level_count", 12, 1, 500, "without levels: this many levels evenly spaced over the range of H in the plot");
+const key_decl duration_key = number_key("duration", "time", quantity::time, 10.0, 1e-6, 1e6,
+                                         "each trajectory's length; a closed orbit (undamped libration) at most one period");
+const key_decl separatrix_key = with_allowed(boolean_key("separatrix", false, "the separatrix H = ω² highlighted"), "simple model only");
+const key_decl arrows_key = integer_key("arrows", 0, 0, 20, "arrows a curve showing the direction of motion");
+const key_decl field_key = choice_key("field", "none", {"none", "quiver", "streamlines"}, "the vector field (φ̇, v̇) drawn under the curves");
+const key_decl heatmap_key = boolean_key("heatmap", false, "the energy as a heat map with a colour bar");
+const key_decl level_labels_key =
+    with_allowed(boolean_key("level_labels", false, "each level's value written on its curve"), "needs curves = \"levels\"");
+
 key_decl trajectory_key() {
     key_decl k{"trajectory", "array of tables", "", "none", "[[panel.trajectory]] tables; with curves = \"trajectories\"",
                "a trajectory each, after those of starts, with its own look and legend entry"};
@@ -74,35 +86,32 @@ double drawn_duration(const sim::model& m, const std::array<double, 2>& st, doub
     return std::min(duration, sim::period_exact(std::acos(-h / w2), m.l, m.g));
 }
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<phase_portrait_options>();
+void parse(const table_reader& r, panel_spec& p, phase_portrait_options& own, const sim::model& m) {
     p.x = read_axis(r, "x", quantity::angle, p.x);
     p.y = read_axis(r, "y", quantity::angular_velocity, p.y);
-    if (r.has("legend")) p.legend = read_legend(r);
-    own.trajectories = r.choice("curves", "levels", {"levels", "trajectories"}) == "trajectories";
+    own.trajectories = r.choice(curves_key) == "trajectories";
     own.levels = r.quantities("levels", quantity::plain);
-    own.level_count = int(r.integer("level_count", 12, 1, 500));
+    own.level_count = int(r.integer(level_count_key));
     if (own.levels.size() > 500) r.fail("levels", fmt::format("{} levels; at most 500", own.levels.size()));
-    own.duration = r.quantity("duration", quantity::time, 10.0, 1e-6, 1e6);
+    own.duration = r.quantity(duration_key);
     read_trajectories(r, p, own);
     warn_starts_off_axes(r, p);
     if (own.starts.size() > 1000) r.fail("starts", fmt::format("{} trajectories; at most 1000", own.starts.size()));
     if (own.trajectories && own.starts.empty())
         r.fail("starts", "curves = \"trajectories\" needs starts = [[phi0, dphi0], ...] or [[panel.trajectory]] tables");
-    own.separatrix = r.boolean("separatrix", false);
+    own.separatrix = r.boolean(separatrix_key);
     if (own.separatrix && m.kind != sim::model_kind::simple) r.fail("separatrix", "the separatrix exists for the simple model only");
-    own.arrows = int(r.integer("arrows", 0, 0, 20));
-    own.field = r.choice("field", "none", {"none", "quiver", "streamlines"});
-    own.heatmap = r.boolean("heatmap", false);
+    own.arrows = int(r.integer(arrows_key));
+    own.field = r.choice(field_key);
+    own.heatmap = r.boolean(heatmap_key);
     own.heatmap_label = r.text("heatmap_label", "<i>H</i>");
     check_markup_at(r, "heatmap_label", own.heatmap_label);
-    own.level_labels = r.boolean("level_labels", false);
+    own.level_labels = r.boolean(level_labels_key);
     if (own.level_labels && own.trajectories) r.fail("level_labels", "level labels need curves = \"levels\"");
     if (m.is_double()) r.fail("kind", "a phase portrait needs a single-pendulum model");
 }
 
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    const auto& own = p.options<phase_portrait_options>();
+void build(const scene& sc, const panel_spec& p, const phase_portrait_options& own, render::panel& out, render::figure&) {
     const sim::model& m = sc.model;
     const double w2 = m.g / m.l;
     if (own.heatmap) {
@@ -183,50 +192,43 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         out.layers.emplace_back(std::move(sep));
     }
 }
-double steps(const scene& sc, const panel_spec& p) {
-    const auto& own = p.options<phase_portrait_options>();
+double steps(const scene& sc, const panel_spec&, const phase_portrait_options& own) {
     if (!own.trajectories) return 0;
     double fastest = 0, longest = 0;
     for (const auto& s : own.starts) fastest = std::max(fastest, std::fabs(s[1]));
     for (double d : own.durations) longest = std::max(longest, d);
     return integration_work(sc, fastest, double(own.starts.size()), longest, 1e-10);
 }
-double curves(const panel_spec& p) {
-    const auto& own = p.options<phase_portrait_options>();
+double curves(const panel_spec&, const phase_portrait_options& own) {
     return double(own.trajectories ? own.starts.size() : own.levels.empty() ? std::size_t(own.level_count) : own.levels.size());
 }
 }  // namespace
 
 const panel_unit& phase_portrait_unit() {
-    static const panel_unit unit = [] {
-        panel_unit u{false,
-            {"phase-portrait",
-             "The phase plane (φ, v) of a single-pendulum model (Figures 3.1, 3.2, 4.1): level curves of the energy, or trajectories "
-             "from given starts.",
-             {x_phase_key(), y_phase_key(),
-              {"curves", "string", "", "\"levels\"", "levels, trajectories", "what the curves are"},
-              {"levels", "array of numbers", "1/s²", "evenly spaced levels", "at most 500", "the energies H of the level curves"},
-              {"level_count", "integer", "", "12", "1 to 500", "without levels: this many levels evenly spaced over the range of H in the plot"},
-              {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "at most 1000 with the trajectory tables; these or [[panel.trajectory]] with curves = \"trajectories\"",
-               "the trajectories' starts, each in the style's next colour and dash"},
-              {"duration", "time", "s", "10 s", "1e-6 to 1e6 s", "each trajectory's length; a closed orbit (undamped libration) at most one period"},
-              trajectory_key(),
-              {"separatrix", "boolean", "", "false", "simple model only", "the separatrix H = ω² highlighted"},
-              {"arrows", "integer", "", "0", "0 to 20", "arrows a curve showing the direction of motion"},
-              legend_key(),
-              {"field", "string", "", "\"none\"", "none, quiver, streamlines", "the vector field (φ̇, v̇) drawn under the curves"},
-              {"heatmap", "boolean", "", "false", "", "the energy as a heat map with a colour bar"},
-              {"heatmap_label", "text", "", "H", "Pango markup", "the colour bar's label"},
-              {"level_labels", "boolean", "", "false", "needs curves = \"levels\"", "each level's value written on its curve"},
-              annotation_key()},
-             "[[panel]]\nkind = \"phase-portrait\"\nx = { range = [\"-3pi\", \"3pi\"], ticks = \"pi\", label = \"<i>φ</i>\" }\n"
-             "y = { range = [-8, 8], scale = \"linear\", label = \"<i>v</i>\" }\nlevels = [-9, -4.5, 1, 7.5, 14]\nseparatrix = true\narrows = 1\n",
-             "../tests/references/fig-4-1.png"},
-            parse, build, steps, x_axis_pixels_per_radian};
-        u.curves = curves;
-        return u;
-    }();
-    return unit;
+    static const panel_unit u = make_unit(kind<phase_portrait_options>{
+        .axes = true,
+        .decl = {"phase-portrait",
+         "The phase plane (φ, v) of a single-pendulum model (Figures 3.1, 3.2, 4.1): level curves of the energy, or trajectories "
+         "from given starts.",
+         {x_phase_key(), y_phase_key(),
+          curves_key,
+          {"levels", "array of numbers", "1/s²", "evenly spaced levels", "at most 500", "the energies H of the level curves"},
+          level_count_key,
+          {"starts", "array of [φ0, v0]", "rad, rad/s", "none", "at most 1000 with the trajectory tables; these or [[panel.trajectory]] with curves = \"trajectories\"",
+           "the trajectories' starts, each in the style's next colour and dash"},
+          duration_key,
+          trajectory_key(),
+          separatrix_key,
+          arrows_key,
+          field_key,
+          heatmap_key,
+          {"heatmap_label", "text", "", "H", "Pango markup", "the colour bar's label"},
+          level_labels_key},
+         "[[panel]]\nkind = \"phase-portrait\"\nx = { range = [\"-3pi\", \"3pi\"], ticks = \"pi\", label = \"<i>φ</i>\" }\n"
+         "y = { range = [-8, 8], scale = \"linear\", label = \"<i>v</i>\" }\nlevels = [-9, -4.5, 1, 7.5, 14]\nseparatrix = true\narrows = 1\n",
+         "../tests/references/fig-4-1.png"},
+        .parse = parse, .build = build, .steps = steps, .pixels_per_radian = x_axis_pixels_per_radian, .curves = curves});
+    return u;
 }
 
 }  // namespace kyvadlo::scene::panels

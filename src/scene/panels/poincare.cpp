@@ -1,4 +1,4 @@
-#include "scene/panels/poincare.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/limits.hpp"
 #include "scene/panels/common.hpp"
@@ -14,19 +14,24 @@ namespace kyvadlo::scene::panels {
 
 namespace {
 struct poincare_options : panel_options {
-    double tol = 1e-8;      // the integration's tolerance
-    double duration = 60;   // s of each orbit
-    int count = 24;         // orbits
+    double tol = 0;         // the integration's tolerance
+    double duration = 0;    // s of each orbit
+    int count = 0;          // orbits
     double energy = 0;      // J
 };
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<poincare_options>();
+const key_decl energy_key = number_key("energy", "number", quantity::plain, "required", -1e12, 1e12,
+                                       "the orbits' energy T + V, with V = -(m1 + m2) g l1 cos φ - m2 g l2 cos γ (0 at the pivot's height)");
+const key_decl count_key = integer_key("count", 12, 1, 1000,
+                                       "orbits, started on the section at φ = 0, γ̇ = 0, γ evenly spread over (-π, π) where the energy reaches, φ̇ > 0 from the energy");
+const key_decl duration_key = number_key("duration", "time", quantity::time, 300.0, 1e-3, 1e6, "each orbit's length");
+
+void parse(const table_reader& r, panel_spec& p, poincare_options& own, const sim::model& m) {
     own.tol = read_chaos_tol(r, m);
-    own.duration = r.quantity("duration", quantity::time, 300.0, 1e-3, 1e6);
-    own.count = int(r.integer("count", 12, 1, 1000));
-    own.energy = r.quantity("energy", quantity::plain, 0.0, -1e12, 1e12);
+    own.duration = r.quantity(duration_key);
+    own.count = int(r.integer(count_key));
     if (!r.has("energy")) r.fail("energy", "a Poincare section needs the energy (J)");
+    own.energy = r.quantity(energy_key);
     // Below V(0, 0) no motion exists; at it the pendulum hangs at rest and never crosses.
     const double least = sim::energy(m, {0, 0, 0, 0});  // V(0, 0)
     if (!(own.energy > least))
@@ -42,8 +47,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
 }
 
 // One series a start, evenly spread in gamma over (-pi, pi) at the given energy.
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    const auto& own = p.options<poincare_options>();
+void build(const scene& sc, const panel_spec&, const poincare_options& own, render::panel& out, render::figure&) {
     const sim::model& m = sc.model;
     int series = 0;
     for (int k = 0; k < own.count; ++k) {
@@ -62,27 +66,23 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         out.layers.emplace_back(std::move(l));
     }
 }
-double steps(const scene& sc, const panel_spec& p) {
-    const auto& own = p.options<poincare_options>();
+double steps(const scene& sc, const panel_spec&, const poincare_options& own) {
     return integration_work(sc, speed_of_energy(sc.model, own.energy), own.count, own.duration, own.tol);
 }
 }  // namespace
 
 const panel_unit& poincare_unit() {
-    static const panel_unit u{false,
-        {"poincare", "A Poincaré section of the double pendulum: the crossings of φ = 0 with φ̇ > 0 in (γ, γ̇), for orbits of one energy.",
+    static const panel_unit u = make_unit(kind<poincare_options>{
+        .axes = true,
+        .decl = {"poincare", "A Poincaré section of the double pendulum: the crossings of φ = 0 with φ̇ > 0 in (γ, γ̇), for orbits of one energy.",
          {axis_key("x", "angle γ", "rad", "range [-π, π] with π ticks, label γ"),
           axis_key("y", "angular velocity γ̇", "rad/s", "range ±1.05 of the largest γ̇ the energy allows, label γ̇ [rad/s]"),
-          annotation_key(),
-          {"energy", "number", "J", "required", "above V(0, 0) = -(m1 + m2) g l1 - m2 g l2",
-           "the orbits' energy T + V, with V = -(m1 + m2) g l1 cos φ - m2 g l2 cos γ (0 at the pivot's height)"},
-          {"count", "integer", "", "12", "1 to 1000",
-           "orbits, started on the section at φ = 0, γ̇ = 0, γ evenly spread over (-π, π) where the energy reaches, φ̇ > 0 from the energy"},
-          {"duration", "time", "s", "300 s", "1e-3 to 1e6 s", "each orbit's length"}, tol_key()},
+          with_allowed(with_unit(energy_key, "J"), "above V(0, 0) = -(m1 + m2) g l1 - m2 g l2"),
+          count_key, duration_key, tol_key()},
          "[model]\nkind = \"double\"\n\n[[panel]]\nkind = \"poincare\"\nenergy = -15\ncount = 4\nduration = \"30s\"\ntol = 1e-8\n"
          "x = { range = [\"-pi\", \"pi\"], ticks = \"pi\", label = \"<i>γ</i>\" }\ny = { range = [-8, 8], label = \"<i>γ̇</i>\" }\n",
          "../tests/references/poincare.png"},
-        parse, build, steps, x_axis_pixels_per_radian};
+        .parse = parse, .build = build, .steps = steps, .pixels_per_radian = x_axis_pixels_per_radian});
     return u;
 }
 

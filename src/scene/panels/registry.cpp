@@ -1,28 +1,35 @@
-// The panel kinds. A new kind is one unit in this folder, its tests and one line here.
+// The panel kinds. A new kind is one unit in this folder, its tests and two lines here (its
+// declaration and its place in the list).
 #include "scene/panels/panel_unit.hpp"
 
-#include "scene/panels/data.hpp"
-#include "scene/panels/double_pendulum.hpp"
-#include "scene/panels/energy_surface.hpp"
-#include "scene/panels/flip_map.hpp"
-#include "scene/panels/legend.hpp"
-#include "scene/panels/linearized_portrait.hpp"
-#include "scene/panels/lyapunov_convergence.hpp"
-#include "scene/panels/lyapunov_energy.hpp"
-#include "scene/panels/mode_shape.hpp"
-#include "scene/panels/pendulum.hpp"
-#include "scene/panels/period_curves.hpp"
-#include "scene/panels/period_errors.hpp"
-#include "scene/panels/period_trace.hpp"
-#include "scene/panels/phase_point.hpp"
-#include "scene/panels/phase_portrait.hpp"
-#include "scene/panels/poincare.hpp"
-#include "scene/panels/rig_double.hpp"
-#include "scene/panels/rig_simple.hpp"
-#include "scene/panels/time_series.hpp"
-#include "scene/panels/spectrum.hpp"
+#include "scene/panels/annotations.hpp"
+#include "scene/panels/common.hpp"
 
 #include <stdexcept>
+
+namespace kyvadlo::scene::panels {
+// Each kind's unit, defined in its own file in this folder (KIND.cpp).
+const panel_unit& phase_portrait_unit();
+const panel_unit& linearized_portrait_unit();
+const panel_unit& period_curves_unit();
+const panel_unit& period_errors_unit();
+const panel_unit& energy_surface_unit();
+const panel_unit& rig_simple_unit();
+const panel_unit& rig_double_unit();
+const panel_unit& mode_shape_unit();
+const panel_unit& flip_map_unit();
+const panel_unit& poincare_unit();
+const panel_unit& lyapunov_energy_unit();
+const panel_unit& lyapunov_convergence_unit();
+const panel_unit& time_series_unit();
+const panel_unit& data_unit();
+const panel_unit& legend_unit();
+const panel_unit& spectrum_unit();
+const panel_unit& pendulum_unit();
+const panel_unit& phase_point_unit();
+const panel_unit& double_pendulum_unit();
+const panel_unit& period_trace_unit();
+}  // namespace kyvadlo::scene::panels
 
 namespace kyvadlo::scene {
 
@@ -58,6 +65,8 @@ const panel_unit* find_panel_unit(std::string_view name) {
         if (u->decl.name == name) return u;
     return nullptr;
 }
+
+std::vector<key_decl> axes_keys() { return {panels::legend_key(), panels::annotation_key()}; }
 
 const std::vector<key_decl>& common_panel_keys() {
     static const std::vector<key_decl> keys{

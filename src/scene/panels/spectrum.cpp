@@ -21,8 +21,7 @@ namespace {
 constexpr double two_pi = 2 * std::numbers::pi;
 
 // The panel's model: the scene's, or its kind replaced by the panel's `model`.
-sim::model model_of(const scene& sc, const panel_spec& p) {
-    const auto& own = p.options<spectrum_options>();
+sim::model model_of(const scene& sc, const spectrum_options& own) {
     sim::model m = sc.model;
     if (own.model_kind) m.kind = *own.model_kind;
     return m;
@@ -30,10 +29,15 @@ sim::model model_of(const scene& sc, const panel_spec& p) {
 // Closed forms: the simple pendulum's nome series, the linear one's single line; the rest by FFT.
 bool exact(const sim::model& m) { return m.kind == sim::model_kind::simple || m.kind == sim::model_kind::linear; }
 // The FFT's samples: a power of two, the Nyquist frequency at least twice the x axis's end.
-std::size_t fft_samples(const panel_spec& p) { return sim::fft_sample_count(p.options<spectrum_options>().duration, p.x.max); }
+std::size_t fft_samples(const panel_spec& p, const spectrum_options& own) { return sim::fft_sample_count(own.duration, p.x.max); }
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) {
-    auto& own = p.set_options<spectrum_options>();
+key_decl duration_key() {
+    return with_allowed(number_key("duration", "time", quantity::time, "40 · 2π/ω", 1e-3, 1e6,
+                                   "the span of φ(t) the FFT analyses; its resolution is 1/duration"),
+                        "1e-3 to 1e6 s; only for the FFT (damped and double models)");
+}
+
+void parse(const table_reader& r, panel_spec& p, spectrum_options& own, const sim::model& scene_model) {
     own.model_kind = read_panel_model(r, scene_model);
     sim::model m = scene_model;
     if (own.model_kind) m.kind = *own.model_kind;
@@ -42,7 +46,6 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) 
                     {1e-8, 10, render::axis_scale::log, render::tick_kind::automatic, r.lang() == "cs" ? "amplituda (rad)" : "amplitude (rad)"});
     if (p.x.min < 0) r.fail("x", "frequencies start at 0 Hz or above");
     if (p.y.scale == render::axis_scale::linear && p.y.min > 0) r.fail("y", "a linear amplitude axis starts at 0 or below");
-    if (r.has("legend")) p.legend = read_legend(r);
     own.starts = read_motions(r, m.is_double(), false);
     if (own.starts.size() > 12) r.fail("starts", fmt::format("{} starts; at most 12", own.starts.size()));
     for (const auto& s : own.starts) {
@@ -50,7 +53,7 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& scene_model) 
         if (m.kind == sim::model_kind::simple && sim::simple_period(m.g / m.l, s[0], s[1]) == 0)
             r.fail("starts", fmt::format("[{:g}, {:g}] lies on the separatrix: the motion has no period and no harmonics", s[0], s[1]));
     }
-    own.duration = r.quantity("duration", quantity::time, sim::spectrum_default_duration(m), 1e-3, 1e6);
+    own.duration = r.quantity(duration_key(), sim::spectrum_default_duration(m));
     if (exact(m) && r.has("duration")) r.fail("duration", "the simple and linear models' harmonics are exact; duration is for the FFT of other models");
     if (const auto* n = r.node("linear"); n && n->as_table()) {
         static const auto keys = key_names(curve_style_keys());
@@ -79,9 +82,8 @@ render::marker_kind marker_of(std::size_t i) {
     return k[i % 4];
 }
 
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig) {
-    const auto& own = p.options<spectrum_options>();
-    const sim::model m = model_of(sc, p);
+void build(const scene& sc, const panel_spec& p, const spectrum_options& own, render::panel& out, render::figure& fig) {
+    const sim::model m = model_of(sc, own);
     const bool log = p.y.scale == render::axis_scale::log;
     const double floor = log ? p.y.min : 0.0;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -130,7 +132,7 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
         return;
     }
     // No period: a Hann-windowed FFT of the integrated angle over the panel's duration.
-    const std::size_t n = fft_samples(p);
+    const std::size_t n = fft_samples(p, own);
     std::vector<double> times(n);
     for (std::size_t j = 0; j < n; ++j) times[j] = own.duration * double(j) / double(n);
     sim::integrate_options o;
@@ -160,9 +162,8 @@ void build(const scene& sc, const panel_spec& p, render::panel& out, render::fig
                                     own.duration, n, 1 / own.duration));
 }
 
-double steps(const scene& sc, const panel_spec& p) {
-    const auto& own = p.options<spectrum_options>();
-    if (exact(model_of(sc, p))) return 0;
+double steps(const scene& sc, const panel_spec&, const spectrum_options& own) {
+    if (exact(model_of(sc, own))) return 0;
     double fastest = 0;
     for (const auto& s : own.starts) fastest = std::max({fastest, std::fabs(s[1]), std::fabs(s[3])});
     return integration_work(sc, fastest, double(own.starts.size()), own.duration, 1e-10);
@@ -173,8 +174,9 @@ const panel_unit& spectrum_unit() {
     auto linear = key_decl{"linear", "boolean or table", "", "true (false for the double model)",
                            "true, false, or a table of the keys below", "the linear model's single line at ω/2π, dashed grey unless its table says"};
     linear.keys = curve_style_keys();
-    static const panel_unit u{false,
-        {"spectrum",
+    static const panel_unit u = make_unit(kind<spectrum_options>{
+        .axes = true,
+        .decl = {"spectrum",
          "The amplitudes of the harmonics of φ(t) for given starts against the frequency in Hz: exact stems from the "
          "closed form's nome series for the simple and linear models, a Hann-windowed FFT of the integrated motion for the "
          "damped and double ones.",
@@ -183,15 +185,13 @@ const panel_unit& spectrum_unit() {
           {"starts", "array of [φ0, v0] (double model: [φ0, v0, γ0, w0])", "rad, rad/s", "required", "1 to 12 starts, not at rest nor on the separatrix",
            "the motions whose spectra are drawn"},
           panel_model_key(),
-          {"duration", "time", "s", "40 · 2π/ω", "1e-3 to 1e6 s; only for the FFT (damped and double models)",
-           "the span of φ(t) the FFT analyses; its resolution is 1/duration"},
-          linear,
-          legend_key()},
+          duration_key(),
+          linear},
          "[[panel]]\nkind = \"spectrum\"\nstarts = [[\"30deg\", 0], [\"120deg\", 0], [\"170deg\", 0]]\n"
          "x = { range = [0, 4] }\ny = { range = [1e-10, 10], scale = \"log\" }\nlinear = { dash = \"dashed\", label = \"linear\", color = \"grey\", width = 0.8 }\n"
          "legend = \"top-right\"\n",
          "../tests/references/spectrum.png"},
-        parse, build, steps};
+        .parse = parse, .build = build, .steps = steps});
     return u;
 }
 

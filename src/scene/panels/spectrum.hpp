@@ -14,5 +14,4 @@ struct spectrum_options : panel_options {
     std::string linear_label;                  // ... and legend (markup; empty: the default text)
 };
 
-const panel_unit& spectrum_unit();
 }  // namespace kyvadlo::scene::panels

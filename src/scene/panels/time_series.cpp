@@ -1,4 +1,4 @@
-#include "scene/panels/time_series.hpp"
+#include "scene/panels/panel_unit.hpp"
 
 #include "scene/model_reader.hpp"
 #include "scene/panels/common.hpp"
@@ -30,10 +30,26 @@ std::vector<std::string> method_list() {
     return names;
 }
 
+key_decl quantity_key() {
+    return with_allowed(choice_key("quantity", "phi", quantities, "what is drawn against time; energy-error is |E(t) − E(0)| / |E(0)|"),
+                        "phi, dphi, gamma, dgamma (double model), energy, energy-error (undamped models)");
+}
+key_decl method_key() {
+    return with_allowed(choice_key("method", "auto", method_list(), "the integration method (numerics.md)"),
+                        sim::method_names() + "; those that apply to the curve's model");
+}
+key_decl curve_tol_key() {
+    return number_key("tol", "number", quantity::plain, 1e-10, 1e-14, 1e-3,
+                      "the adaptive methods' tolerance; for rk4 and symplectic without step, the step (T/2π) tol^(1/4)");
+}
+key_decl step_key() {
+    return with_allowed(number_key("step", "time", quantity::time, "(T/2π) tol^(1/4)", 1e-6, 10, "the fixed step"),
+                        "1e-6 to 10 s; only with rk4 and symplectic");
+}
+
 key_decl series_curve_key() {
     return curve_key(
-        {{"quantity", "string", "", "\"phi\"", "phi, dphi, gamma, dgamma (double model), energy, energy-error (undamped models)",
-          "what is drawn against time; energy-error is |E(t) − E(0)| / |E(0)|"},
+        {quantity_key(),
          {"start", "[phi0, dphi0] or [phi0, dphi0, gamma0, dgamma0]", "rad, rad/s", "required", "four values for the double model",
           "the motion's initial state"},
          {"model", "string or table", "", "the scene's [model]",
@@ -41,10 +57,7 @@ key_decl series_curve_key() {
           "over the scene's",
           "this curve's model",
           model_table().keys},
-         {"method", "string", "", "\"auto\"", sim::method_names() + "; those that apply to the curve's model",
-          "the integration method (numerics.md)"},
-         {"tol", "number", "", "1e-10", "1e-14 to 1e-3", "the adaptive methods' tolerance; for rk4 and symplectic without step, the step (T/2π) tol^(1/4)"},
-         {"step", "time", "s", "(T/2π) tol^(1/4)", "1e-6 to 10 s; only with rk4 and symplectic", "the fixed step"}},
+         method_key(), curve_tol_key(), step_key()},
         "the curves, each a quantity of one motion");
 }
 
@@ -78,7 +91,7 @@ sim::model curve_model(const table_reader& t, const sim::model& scene_model) {
 void parse_curve(const table_reader& t, curve_spec& c, const sim::model& scene_model, std::vector<std::string>& warnings) {
     c.model = curve_model(t, scene_model);
     const sim::model& m = c.model;
-    c.quantity = t.choice("quantity", "phi", quantities);
+    c.quantity = t.choice(quantity_key());
     if ((c.quantity == "gamma" || c.quantity == "dgamma") && !m.is_double())
         t.fail("quantity", fmt::format("'{}' is the lower arm's, which only the double model has; allowed for the {} model: phi, dphi, "
                                        "energy{}",
@@ -98,17 +111,17 @@ void parse_curve(const table_reader& t, curve_spec& c, const sim::model& scene_m
         if (std::fabs(c.start[k]) > 1e4) t.fail_at(e, "start", "each value at most 1e4 rad or rad/s in size");
         if (k % 2 == 0) warn_bare_turns(t, e, "start", warnings);
     }
-    const std::string how = t.choice("method", "auto", method_list());
+    const std::string how = t.choice(method_key());
     c.how = *sim::parse_method(how);
     try {
         sim::require_applicable(c.how, {m.is_double(), m.c > 0, m.has_closed_form()});
     } catch (const value_error& e) {
         t.fail("method", fmt::format("'{}' does not apply to the curve's {} model; allowed: {}", how, sim::to_string(m.kind), e.allowed()));
     }
-    c.tol = t.quantity("tol", quantity::plain, 1e-10, 1e-14, 1e-3);
+    c.tol = t.quantity(curve_tol_key());
     if (t.has("step")) {
         if (!sim::is_fixed_step(c.how)) t.fail("step", fmt::format("a fixed step needs method = \"rk4\" or \"symplectic\", not \"{}\"", how));
-        c.step = t.quantity("step", quantity::time, 0, 1e-6, 10);
+        c.step = t.quantity(step_key());
     }
     if (c.quantity == "energy-error") {
         const double e0 = sim::energy(m, c.start);
@@ -117,8 +130,7 @@ void parse_curve(const table_reader& t, curve_spec& c, const sim::model& scene_m
     }
 }
 
-void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
-    auto& own = p.set_options<curve_panel_options>();
+void parse(const table_reader& r, panel_spec& p, curve_panel_options& own, const sim::model& m) {
     std::vector<file_loc> locs;
     const auto tables = curve_tables(r, series_curve_key(), locs);
     for (std::size_t i = 0; i < tables.size(); ++i) {
@@ -141,14 +153,12 @@ void parse(const table_reader& r, panel_spec& p, const sim::model& m) {
     p.y = read_axis(r, "y", angles ? quantity::angle : rates ? quantity::angular_velocity : quantity::plain,
                     {1.0, 10.0, q == "energy-error" ? render::axis_scale::log : render::axis_scale::linear, render::tick_kind::automatic,
                      same ? y_label(q, own.curves.front().model.is_double(), r.lang()) : ""});
-    if (r.has("legend")) p.legend = read_legend(r);
 }
 
 // Samples: at least four per pixel of the panel's width at the output's resolution, and 256 a
 // period of the fastest swing (a kink-free sine at any zoom), up to 16 a pixel; a period
 // shorter than that is drawn as a band either way.
-std::size_t sample_count(const scene& sc, const panel_spec& p, const curve_spec& c) {
-    const auto& own = p.options<curve_panel_options>();
+std::size_t sample_count(const scene& sc, const panel_spec& p, const curve_spec& c, std::size_t curves) {
     const double px = sc.width_pt * p.position[2] * sc.dpi / 72;
     const sim::model& m = c.model;
     const double w = 2 * std::numbers::pi / m.time_scale();
@@ -156,7 +166,7 @@ std::size_t sample_count(const scene& sc, const panel_spec& p, const curve_spec&
     const double periods = (p.x.max - p.x.min) * fastest / (2 * std::numbers::pi);
     const double n = std::max(4 * px, std::min(256 * periods, 16 * px));
     // At most 4e6 samples a panel: its states and points stay within about 200 MB.
-    return std::size_t(std::clamp(n, 200.0, std::max(200.0, std::min(400000.0, 4e6 / double(own.curves.size())))));
+    return std::size_t(std::clamp(n, 200.0, std::max(200.0, std::min(400000.0, 4e6 / double(curves)))));
 }
 
 struct computed_curve {
@@ -165,8 +175,9 @@ struct computed_curve {
     double error = 0;
 };
 
-computed_curve compute(const scene& sc, const panel_spec& p, const curve_spec& c, bool estimate) {
-    const std::size_t n = sample_count(sc, p, c);
+// `curves`: the panel's, which share its samples' budget.
+computed_curve compute(const scene& sc, const panel_spec& p, const curve_spec& c, std::size_t curves, bool estimate) {
+    const std::size_t n = sample_count(sc, p, c, curves);
     std::vector<double> times(n);
     const bool log_x = p.x.scale == render::axis_scale::log;
     for (std::size_t i = 0; i < n; ++i) {
@@ -203,18 +214,16 @@ computed_curve compute(const scene& sc, const panel_spec& p, const curve_spec& c
     return out;
 }
 
-void build(const scene& sc, const panel_spec& p, render::panel& out, render::figure&) {
-    const auto& own = p.options<curve_panel_options>();
+void build(const scene& sc, const panel_spec& p, const curve_panel_options& own, render::panel& out, render::figure&) {
     for (const auto& c : own.curves) {
         render::line_layer l = layer_of(c);
-        l.lines.push_back(compute(sc, p, c, false).line);
+        l.lines.push_back(compute(sc, p, c, own.curves.size(), false).line);
         out.layers.emplace_back(std::move(l));
     }
     fit_ranges(own.x_auto, own.y_auto, out);
 }
 
-double steps(const scene&, const panel_spec& p) {
-    const auto& own = p.options<curve_panel_options>();
+double steps(const scene&, const panel_spec& p, const curve_panel_options& own) {
     double total = 0;
     for (const auto& c : own.curves) {
         const auto how = sim::resolved_method(c.model, c.how, c.tol);
@@ -238,11 +247,10 @@ std::string unit_of_quantity(const std::string& q, bool double_model) {
     return "relative";
 }
 
-std::vector<curve_report> reports(const scene& sc, const panel_spec& p) {
-    const auto& own = p.options<curve_panel_options>();
+std::vector<curve_report> reports(const scene& sc, const panel_spec& p, const curve_panel_options& own) {
     std::vector<curve_report> out;
     for (const auto& c : own.curves) {
-        const auto cc = compute(sc, p, c, true);
+        const auto cc = compute(sc, p, c, own.curves.size(), true);
         out.push_back({c.quantity, unit_of_quantity(c.quantity, c.model.is_double()), cc.tr.used, cc.tr.tol, cc.tr.step, cc.tr.t.size(), cc.error});
     }
     return out;
@@ -251,21 +259,18 @@ std::vector<curve_report> reports(const scene& sc, const panel_spec& p) {
 }  // namespace
 
 const panel_unit& time_series_unit() {
-    static const panel_unit unit = [] {
-        panel_unit u{false,
-        {"time-series", "Quantities of motions against time: φ, φ̇, γ, γ̇, the energy or its relative error, each curve its own start, "
+    static const panel_unit u = make_unit(kind<curve_panel_options>{
+        .axes = true,
+        .decl = {"time-series", "Quantities of motions against time: φ, φ̇, γ, γ̇, the energy or its relative error, each curve its own start, "
                         "model and method.",
-         {series_x_key(), series_y_key(), legend_key(), series_curve_key()},
+         {series_x_key(), series_y_key(), series_curve_key()},
          "[[panel]]\nkind = \"time-series\"\nx = { range = [\"0s\", \"6s\"] }\nlegend = \"top-right\"\n\n"
          "[[panel.curve]]\nquantity = \"phi\"\nstart = [\"120deg\", 0]\nlabel = \"simple\"\n\n"
          "[[panel.curve]]\nquantity = \"phi\"\nstart = [\"120deg\", 0]\nmodel = { kind = \"damped\", c = \"0.3/s\" }\nmethod = \"rk4\"\n"
          "step = \"5ms\"\ntol = 1e-9\nlabel = \"damped\"\ncolor = \"red\"\ndash = \"dashed\"\nwidth = 1\n",
          "../tests/references/phi-linear-vs-nonlinear.png"},
-        parse, build, steps};
-        u.curve_reports = reports;
-        return u;
-    }();
-    return unit;
+        .parse = parse, .build = build, .steps = steps, .curve_reports = reports});
+    return u;
 }
 
 }  // namespace kyvadlo::scene::panels
