@@ -8,7 +8,7 @@ set(KYVADLO_TEST_ENV "FONTCONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/fonts.conf")
 
 add_executable(kyvadlo_sim_tests
   main.cpp
-  sim/test_units.cpp
+  core/test_units.cpp
   sim/test_linear.cpp
   sim/test_simple_exact.cpp
   sim/test_exact_multiprecision.cpp
@@ -28,8 +28,8 @@ add_executable(kyvadlo_sim_tests
   sim/test_stability_range.cpp
   sim/test_ranges.cpp
   sim/test_chaos.cpp
-  sim/test_npy.cpp
-  sim/test_atomic_file.cpp
+  core/test_npy.cpp
+  core/test_atomic_file.cpp
   sim/test_motion_states.cpp)
 target_link_libraries(kyvadlo_sim_tests PRIVATE kyvadlo_sim doctest::doctest kyvadlo_options)
 # Stored references (tests/sim/data) are read from the source tree.
@@ -115,8 +115,10 @@ add_test(NAME signals COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyva
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_signals.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_animation.cpp video/test_video_timing.cpp video/test_frame_layout.cpp
-  video/test_pipeline.cpp)
+# The encoder, yuv and pipeline, and the scene's animations, which are read back through libav
+# (their tests live with the scene stage they test, in tests/scene/).
+add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_pipeline.cpp
+  scene/test_animation.cpp scene/test_video_timing.cpp scene/test_frame_layout.cpp)
 target_link_libraries(kyvadlo_video_tests PRIVATE kyvadlo_scene kyvadlo_compare kyvadlo_video PkgConfig::LIBAV doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_video_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_video_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})

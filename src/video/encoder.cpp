@@ -297,8 +297,6 @@ void encoder::finish() {
     p.finished = true;
 }
 
-long long encoder::frames_written() const { return p_->next_pts; }
-
 long long encoder::bytes_written() const { return p_->size; }
 
 }  // namespace kyvadlo::video

@@ -41,7 +41,6 @@ public:
     // libav and `f` come back empty (converted afresh by whoever reuses it).
     void write(yuv_frame& f);
     void finish();
-    long long frames_written() const;
     long long bytes_written() const;  // the finished file's size
 
 private:

@@ -19,7 +19,7 @@ namespace kyvadlo::scene {
 struct motion_options : panel_options {
     // the start (phi0, dphi0) or (phi0, dphi0, gamma0, dgamma0) of each shown motion
     std::vector<std::array<double, 4>> motions;
-    double trail = 1.0;                        // s of fading trail
+    double trail = 0;                          // s of fading trail (trail_key's default unless given)
     std::vector<render::color> bob_colors;     // rigs: the bobs' colours, cycled (empty: each its trail's)
     std::optional<sim::model_kind> model_kind; // this panel's model instead of the scene's
     std::array<double, 4> cloud{0, 0, 0, 0};   // phase point: phi range and v range of a cloud of starts

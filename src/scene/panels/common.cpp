@@ -2,6 +2,7 @@
 
 #include "render/text.hpp"
 #include "scene/build_figure.hpp"
+#include "scene/localized.hpp"
 #include "scene/limits.hpp"
 #include "sim/exact_linear.hpp"
 #include "sim/models.hpp"
@@ -175,8 +176,7 @@ const sim::period_approximation& find_approximation(const std::string& name) {
 
 // Legend text of an approximation in the scene's language.
 std::string approximation_legend(const std::string& name, const std::string& lang) {
-    const bool cs = lang == "cs";
-    static const std::map<std::string, std::pair<std::string, std::string>> text{
+    static const std::map<std::string, localized> text{
         {"T0", {"<i>T</i><sub>0</sub>", "<i>T</i><sub>0</sub>"}},
         {"bernoulli", {"<i>T</i><sub>BR</sub>", "<i>T</i><sub>BR</sub>"}},
         {"lima-arun", {"<i>T</i><sub>log</sub>", "<i>T</i><sub>log</sub>"}},
@@ -193,7 +193,7 @@ std::string approximation_legend(const std::string& name, const std::string& lan
     };
     const auto it = text.find(name);
     if (it == text.end()) return name;
-    return cs ? it->second.first : it->second.second;
+    return it->second(lang);
 }
 
 // Amplitudes across the x axis; the first sample is moved off 0 where the curve needs it.

@@ -137,10 +137,9 @@ point_marks read_point_marks(const table_reader& r) {
     const std::string name = r.choice(marker_key());
     for (const auto& [n, v] : marker_names())
         if (n == name) m.marker = v;
-    if (r.has("marker_size")) {
-        if (m.marker == render::marker_kind::none) r.fail("marker_size", "sizes no marker; give marker = \"circle\" (or square, triangle, diamond) too");
-        m.size_pt = r.quantity(marker_size_key());
-    }
+    if (r.has("marker_size") && m.marker == render::marker_kind::none)
+        r.fail("marker_size", "sizes no marker; give marker = \"circle\" (or square, triangle, diamond) too");
+    m.size_pt = r.quantity(marker_size_key());
     m.line = r.boolean(line_key());
     if (!m.line && m.marker == render::marker_kind::none)
         r.fail("line", "false without a marker would draw nothing; give marker = \"circle\" (or square, triangle, diamond) too");

@@ -42,7 +42,7 @@ curve_style read_curve_style(const table_reader& r);
 // markers would merge into a thick smear.
 struct point_marks {
     render::marker_kind marker = render::marker_kind::none;
-    double size_pt = 4;  // across
+    double size_pt = 0;  // across (read_point_marks: the declared default without one)
     bool line = true;
 };
 std::vector<key_decl> point_mark_keys();

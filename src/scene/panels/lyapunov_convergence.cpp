@@ -1,6 +1,7 @@
 #include "scene/panels/panel_unit.hpp"
 
 #include "scene/limits.hpp"
+#include "scene/localized.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/curve_panel.hpp"
 #include "scene/panels/curve_style.hpp"
@@ -52,8 +53,8 @@ void build(const scene& sc, const panel_spec& p, const lyapunov_convergence_opti
         render::line_layer l;
         l.s = stroke_of(cs, series++);
         l.legend = !cs.label.empty() ? cs.label
-                 : how == sim::lyapunov_method::variational ? (sc.lang == "cs" ? "variační rovnice" : "variational equations")
-                                                            : (sc.lang == "cs" ? "dvě blízké trajektorie" : "two nearby trajectories");
+                 : how == sim::lyapunov_method::variational ? localized{"variační rovnice", "variational equations"}(sc.lang)
+                                                            : localized{"dvě blízké trajektorie", "two nearby trajectories"}(sc.lang);
         render::polyline pl;
         for (std::size_t i = 0; i < r.t.size(); ++i) pl.push_back({r.t[i], r.running[i]});
         l.lines.push_back(std::move(pl));

@@ -2,6 +2,7 @@
 
 #include "render/ticks.hpp"
 #include "scene/limits.hpp"
+#include "scene/localized.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/curve_style.hpp"
 #include "sim/simulate.hpp"
@@ -43,7 +44,7 @@ void parse(const table_reader& r, panel_spec& p, spectrum_options& own, const si
     if (own.model_kind) m.kind = *own.model_kind;
     p.x = read_axis(r, "x", quantity::plain, {0, sim::spectrum_default_top_hz(m), render::axis_scale::linear, render::tick_kind::automatic, "<i>f</i> (Hz)"});
     p.y = read_axis(r, "y", quantity::angle,
-                    {1e-8, 10, render::axis_scale::log, render::tick_kind::automatic, r.lang() == "cs" ? "amplituda (rad)" : "amplitude (rad)"});
+                    {1e-8, 10, render::axis_scale::log, render::tick_kind::automatic, localized{"amplituda (rad)", "amplitude (rad)"}(r.lang())});
     if (p.x.min < 0) r.fail("x", "frequencies start at 0 Hz or above");
     if (p.y.scale == render::axis_scale::linear && p.y.min > 0) r.fail("y", "a linear amplitude axis starts at 0 or below");
     own.starts = read_motions(r, m.is_double(), false);
@@ -93,7 +94,7 @@ void build(const scene& sc, const panel_spec& p, const spectrum_options& own, re
         l.s = own.linear_stroke;
         if (!l.s.c) l.s.c = render::color{0.45, 0.45, 0.45, 1};
         if (!l.s.dash_pt) l.s.dash_pt = std::vector<double>{5, 2.5};
-        l.legend = !own.linear_label.empty() ? own.linear_label : sc.lang == "cs" ? "lineární model" : "linear model";
+        l.legend = !own.linear_label.empty() ? own.linear_label : localized{"lineární model", "linear model"}(sc.lang);
         const double w = std::sqrt(m.g / m.l), f = w / two_pi;
         for (const auto& s : own.starts) l.lines.push_back({{f, floor}, {f, std::hypot(s[0], s[1] / w)}});
         l.marker = render::marker_kind::diamond;

@@ -1,6 +1,7 @@
 #include "scene/panels/panel_unit.hpp"
 
 #include "scene/model_reader.hpp"
+#include "scene/localized.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/curve_panel.hpp"
 #include "sim/models.hpp"
@@ -68,14 +69,13 @@ key_decl series_y_key() {
     return axis_key("y", "quantity", "rad, rad/s, 1/s² or J", "range fitted to the curves, label of their quantity");
 }
 
-std::string y_label(const std::string& q, bool double_model, const std::string& lang) {
-    const bool cs = lang == "cs";
+std::string y_label(const std::string& q, bool double_model) {
     if (q == "phi") return "<i>φ</i> [rad]";
     if (q == "dphi") return "<i>φ̇</i> [rad/s]";
     if (q == "gamma") return "<i>γ</i> [rad]";
     if (q == "dgamma") return "<i>γ̇</i> [rad/s]";
     if (q == "energy") return double_model ? "<i>E</i> [J]" : "<i>H</i> [1/s²]";
-    return cs ? "|<i>E</i>(<i>t</i>) − <i>E</i>(0)| / |<i>E</i>(0)|" : "|<i>E</i>(<i>t</i>) − <i>E</i>(0)| / |<i>E</i>(0)|";
+    return "|<i>E</i>(<i>t</i>) − <i>E</i>(0)| / |<i>E</i>(0)|";  // the same in both languages
 }
 
 sim::model curve_model(const table_reader& t, const sim::model& scene_model) {
@@ -142,9 +142,8 @@ void parse(const table_reader& r, panel_spec& p, curve_panel_options& own, const
     }
     const auto& q = own.curves.front().quantity;
     const bool same = std::all_of(own.curves.begin(), own.curves.end(), [&](const curve_spec& c) { return c.quantity == q; });
-    const bool lang_cs = r.lang() == "cs";
     p.x = read_axis(r, "x", quantity::time,
-                    {0.0, 10.0, render::axis_scale::linear, render::tick_kind::automatic, lang_cs ? "čas <i>t</i> [s]" : "time <i>t</i> [s]"});
+                    {0.0, 10.0, render::axis_scale::linear, render::tick_kind::automatic, localized{"čas <i>t</i> [s]", "time <i>t</i> [s]"}(r.lang())});
     if (!(p.x.min >= 0)) r.fail("x", "the time axis starts at 0 s or later (the motions start at t = 0)");
     if (p.x.max > 1e7) r.fail("x", "at most 1e7 s");
     const bool angles = same && (q == "phi" || q == "gamma"), rates = same && (q == "dphi" || q == "dgamma");
@@ -152,7 +151,7 @@ void parse(const table_reader& r, panel_spec& p, curve_panel_options& own, const
     // A fitted range replaces [1, 10], which a log axis allows too.
     p.y = read_axis(r, "y", angles ? quantity::angle : rates ? quantity::angular_velocity : quantity::plain,
                     {1.0, 10.0, q == "energy-error" ? render::axis_scale::log : render::axis_scale::linear, render::tick_kind::automatic,
-                     same ? y_label(q, own.curves.front().model.is_double(), r.lang()) : ""});
+                     same ? y_label(q, own.curves.front().model.is_double()) : ""});
 }
 
 // Samples: at least four per pixel of the panel's width at the output's resolution, and 256 a

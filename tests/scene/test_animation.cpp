@@ -6,7 +6,7 @@
 #include "sim/exact_simple.hpp"
 #include "sim/simulate.hpp"
 
-#include "read_video.hpp"
+#include "../video/read_video.hpp"
 
 #include <doctest/doctest.h>
 
