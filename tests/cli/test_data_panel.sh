@@ -172,4 +172,16 @@ scene bom bom.csv
 "$k" render "$s/bom.toml" -o "$tmp/out-bom" --format png --quiet && [ -s "$tmp/out-bom/bom.png" ] && ok ||
     bad "a CSV with a byte-order mark and quoted numbers: $("$k" render "$s/bom.toml" -o "$tmp/out-bom" --format png 2>&1)"
 
+# --- annotations on a data panel, placed against the axes fitted to the data: an arrow at the
+# first maximum (inside them) draws without a warning, one beyond them warns with their range.
+for to in '[0.1, 2.09]' '[25, 2.09]'; do
+    printf '[scene]\nsize = ["12cm", "6cm"]\nformats = ["svg"]\n[[panel]]\nkind = "data"\n[[panel.curve]]\nfile = "sim.csv"\nx = "t"\ny = "phi"\n[[panel.annotation]]\nkind = "arrow"\nfrom = [2, 1.5]\nto = %s\ntext = "first maximum"\n[[panel.annotation]]\nkind = "band"\nx = [4, 5]\n' "$to" >"$s/annotated.toml"
+    "$k" render "$s/annotated.toml" -o "$tmp/annotated" --quiet 2>"$tmp/err" || bad "annotated data panel: $(cat "$tmp/err")"
+    if [ "$to" = '[0.1, 2.09]' ]; then
+        [ ! -s "$tmp/err" ] && [ -s "$tmp/annotated/annotated.svg" ] && ok || bad "an arrow inside the data's axes warned: $(cat "$tmp/err")"
+    else
+        grep -q "annotation: to (25, 2.09) lies outside the axes \[0, 6\]" "$tmp/err" && ok || bad "an arrow beyond the data's axes: $(cat "$tmp/err")"
+    fi
+done
+
 finish data-panel

@@ -114,12 +114,14 @@ annotation read_one(const table_reader& t, const panel_spec& p) {
     return a;
 }
 
-bool inside(const axis_spec& ax, double v) { return v >= std::min(ax.min, ax.max) && v <= std::max(ax.min, ax.max); }
+bool inside(const render::axis& ax, double v) { return v >= std::min(ax.min, ax.max) && v <= std::max(ax.min, ax.max); }
 
-void warn_outside(const panel_spec& p, const annotation& a, const char* what, render::point q, render::figure& fig) {
-    if (inside(p.x, q.x) && inside(p.y, q.y)) return;
+// Against the axes as drawn: a kind that fits its axes to its data (data, time-series,
+// spectrum) knows their range only once it is built.
+void warn_outside(const render::panel& out, const annotation& a, const char* what, render::point q, render::figure& fig) {
+    if (inside(out.x, q.x) && inside(out.y, q.y)) return;
     fig.warnings.push_back(fmt::format("{}: annotation: {} ({:g}, {:g}) lies outside the axes [{:g}, {:g}] x [{:g}, {:g}]; it is clipped",
-                                       a.loc.str(), what, q.x, q.y, p.x.min, p.x.max, p.y.min, p.y.max));
+                                       a.loc.str(), what, q.x, q.y, out.x.min, out.x.max, out.y.min, out.y.max));
 }
 
 }  // namespace
@@ -183,7 +185,7 @@ void add_annotations(const panel_spec& p, render::panel& out, render::figure& fi
         if (!s.dash_pt) s.dash_pt = std::vector<double>{};  // solid unless a dash is asked for
         switch (a.kind) {
         case annotation::shape::text: {
-            warn_outside(p, a, "at", a.at, fig);
+            warn_outside(out, a, "at", a.at, fig);
             render::text_layer t;
             t.at = a.at;
             t.markup = a.text;
@@ -194,14 +196,14 @@ void add_annotations(const panel_spec& p, render::panel& out, render::figure& fi
             break;
         }
         case annotation::shape::arrow: {
-            warn_outside(p, a, "from", a.from, fig);
-            warn_outside(p, a, "to", a.to, fig);
+            warn_outside(out, a, "from", a.from, fig);
+            warn_outside(out, a, "to", a.to, fig);
             put(over, render::arrow_layer{a.from, a.to, s, a.text, a.anchor});
             break;
         }
         case annotation::shape::line:
         case annotation::shape::band: {
-            const axis_spec& ax = a.vertical ? p.x : p.y;
+            const render::axis& ax = a.vertical ? out.x : out.y;
             const double lo = std::min(ax.min, ax.max), hi = std::max(ax.min, ax.max);
             if (a.hi < lo || a.lo > hi)
                 fig.warnings.push_back(fmt::format("{}: annotation: the {} at {} = {} lies outside the axis [{:g}, {:g}]; it is not drawn",
