@@ -28,11 +28,12 @@ scene::scene parsed(const std::string& text, const scene::panel_unit& u) { retur
 // the panel's own tables (so that they belong to the first [[panel]], the examples' only one
 // where they have more). Bare numbers are in the axes' SI units.
 // The value a fraction f along an axis.
-double along(const scene::axis_spec& a, double f) {
+double along(const render::axis& a, double f) {
     return a.scale == render::axis_scale::log ? a.min * std::pow(a.max / a.min, f) : a.min + (a.max - a.min) * f;
 }
 
-std::string annotated(const std::string& example, const scene::panel_spec& p) {
+// `p` is the first panel as drawn: its axes are those the kind fitted (a data panel's to its data).
+std::string annotated(const std::string& example, const render::panel& p) {
     const auto at = [&](double fx, double fy) { return fmt::format("[{:.17g}, {:.17g}]", along(p.x, fx), along(p.y, fy)); };
     std::string s = example;
     s += fmt::format("\n[[panel.annotation]]\nkind = \"text\"\ntext = \"note\"\nat = {}\n", at(0.3, 0.7));
@@ -40,6 +41,11 @@ std::string annotated(const std::string& example, const scene::panel_spec& p) {
     s += fmt::format("\n[[panel.annotation]]\nkind = \"line\"\ny = {:.17g}\nlabel = \"reference\"\n", along(p.y, 0.4));
     s += fmt::format("\n[[panel.annotation]]\nkind = \"band\"\nx = [{:.17g}, {:.17g}]\ntext = \"band\"\n", along(p.x, 0.2), along(p.x, 0.35));
     return s;
+}
+
+render::panel drawn_panel(const scene::scene& sc) {
+    if (sc.animation) return scene::describe_frame(sc, 0).figure.panels.at(0);
+    return scene::build_figure(sc).panels.at(0);
 }
 
 int count_of(const std::vector<render::layer>& layers, std::size_t index) {
@@ -73,7 +79,7 @@ TEST_CASE("axes capability: every kind with axes takes legend and [[panel.annota
         if (!u->axes) continue;
         with_axes.insert(u->decl.name);
         const scene::scene plain = parsed(u->decl.example, *u);
-        const std::string text = annotated(u->decl.example, plain.panels.at(0));
+        const std::string text = annotated(u->decl.example, drawn_panel(plain));
         INFO(text);
         const scene::scene marked = parsed(text, *u);
         const auto& p = marked.panels.at(0);
