@@ -65,7 +65,7 @@ if(NOT KYVADLO_FUZZ)
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   set(KYVADLO_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/kyvadlo)
-  install(TARGETS kyvadlo kyvadlo-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS kyvadlo kyvadlo-figure kyvadlo-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(DIRECTORY styles DESTINATION ${KYVADLO_DATA_INSTALL_DIR} FILES_MATCHING PATTERN "*.toml")
   foreach(gallery thesis teaching examples chaos)
     install(DIRECTORY scenes/${gallery} DESTINATION ${KYVADLO_DATA_INSTALL_DIR}/scenes FILES_MATCHING PATTERN "*.toml" PATTERN "*.csv")
@@ -82,7 +82,7 @@ if(NOT KYVADLO_FUZZ)
                      COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
                              ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cli_docs.py
                              $<TARGET_FILE:kyvadlo> ${PROJECT_VERSION} ${man_page} ${completion}
-                     DEPENDS kyvadlo kyvadlo-full ${PROJECT_SOURCE_DIR}/scripts/cli_docs.py
+                     DEPENDS kyvadlo kyvadlo-figure kyvadlo-full ${PROJECT_SOURCE_DIR}/scripts/cli_docs.py
                      COMMENT "kyvadlo(1) and the bash completion from kyvadlo --help")
   add_custom_target(kyvadlo_cli_docs ALL DEPENDS ${man_page} ${completion})
   install(FILES ${man_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

@@ -43,7 +43,7 @@ done
 k=${KYVADLO:-}
 if [ -z "$k" ]; then
     cmake --preset ci >/dev/null
-    cmake --build build/ci --target kyvadlo kyvadlo-full >/dev/null
+    cmake --build build/ci --target kyvadlo kyvadlo-figure kyvadlo-full >/dev/null
     k=build/ci/src/kyvadlo
 fi
 export FONTCONFIG_FILE=${FONTCONFIG_FILE:-$PWD/build/ci/tests/fonts.conf}

@@ -76,8 +76,9 @@ if(NOT TARGET tomlplusplus::tomlplusplus)
   pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
   add_library(tomlplusplus::tomlplusplus ALIAS PkgConfig::TOMLPP)
 endif()
+# Figures only: links no libav (kyvadlo-figure renders figures with it; kyvadlo_scene_video adds
+# animations and shards).
 add_library(kyvadlo_scene STATIC
-  scene/animate.cpp
   scene/build_figure.cpp
   scene/explain.cpp
   scene/keys.cpp
@@ -87,7 +88,7 @@ add_library(kyvadlo_scene STATIC
   scene/render_scene.cpp
   scene/scene_parse.cpp
   scene/model_reader.cpp
-  scene/shards.cpp
+  scene/shard_id.cpp
   scene/style_file.cpp
   scene/page_text.cpp
   scene/timeline.cpp
@@ -123,7 +124,11 @@ add_library(kyvadlo_scene STATIC
   scene/panels/rig_double.cpp
   scene/panels/rig_simple.cpp
   scene/panels/spectrum.cpp)
-target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render kyvadlo_video tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
+target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
+
+# Animations, shards and merge: the scene stage with the encoding stage (libav).
+add_library(kyvadlo_scene_video STATIC scene/animate.cpp scene/shards.cpp)
+target_link_libraries(kyvadlo_scene_video PUBLIC kyvadlo_scene kyvadlo_video PRIVATE kyvadlo_options)
 # Shard manifests carry the version: shards of another kyvadlo are refused.
 set_source_files_properties(scene/shards.cpp PROPERTIES COMPILE_DEFINITIONS KYVADLO_VERSION="${PROJECT_VERSION}")
 
@@ -149,18 +154,27 @@ target_link_libraries(kyvadlo_cli_sim PUBLIC kyvadlo_sim CLI11::CLI11 PRIVATE ky
 # Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
 target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The figure commands (render, gallery, list, explain), without libav, librsvg or poppler; what
+# needs the encoding stage (animations, shards) goes through render_video_stage (render_args.hpp).
+add_library(kyvadlo_cli_figure STATIC cli/cmd_render.cpp cli/cmd_explain.cpp)
+target_link_libraries(kyvadlo_cli_figure PUBLIC kyvadlo_cli_sim kyvadlo_scene PRIVATE kyvadlo_options)
+
 add_executable(kyvadlo-full
   cli/main.cpp
   cli/cmd_accuracy.cpp
   cli/work_precision_scene.cpp
   cli/cmd_bench.cpp
   cli/cmd_hard_cases.cpp
-  cli/cmd_render.cpp
+  cli/cmd_render_video.cpp
   cli/cmd_compare.cpp
-  cli/cmd_chaos.cpp
-  cli/cmd_explain.cpp)
-target_link_libraries(kyvadlo-full PRIVATE kyvadlo_cli_sim kyvadlo_scene kyvadlo_compare Threads::Threads kyvadlo_options)
+  cli/cmd_chaos.cpp)
+target_link_libraries(kyvadlo-full PRIVATE kyvadlo_cli_figure kyvadlo_scene_video kyvadlo_compare Threads::Threads kyvadlo_options)
 target_compile_definitions(kyvadlo-full PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `kyvadlo` hands render, gallery, list and explain here; a command line that needs the encoding
+# stage is handed on to kyvadlo-full, unchanged, before anything is written.
+add_executable(kyvadlo-figure cli/main_figure.cpp)
+target_link_libraries(kyvadlo-figure PRIVATE kyvadlo_cli_figure kyvadlo_options)
 
 add_executable(kyvadlo cli/main_lean.cpp)
 target_link_libraries(kyvadlo PRIVATE kyvadlo_cli_sim kyvadlo_options)
@@ -171,4 +185,4 @@ if(fmt_VERSION VERSION_GREATER_EQUAL 9 AND fmt_VERSION VERSION_LESS 10 AND NOT K
   target_sources(kyvadlo PRIVATE cli/fmt_compiled.cpp)
   target_link_options(kyvadlo PRIVATE -static-libstdc++ -static-libgcc -Wl,--as-needed)
 endif()
-add_dependencies(kyvadlo kyvadlo-full)
+add_dependencies(kyvadlo kyvadlo-full kyvadlo-figure)

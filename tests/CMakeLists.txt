@@ -67,7 +67,7 @@ add_executable(kyvadlo_scene_tests
   scene/test_page_text_parse.cpp
   scene/test_chaos_axes.cpp
   scene/test_error_contexts.cpp)
-target_link_libraries(kyvadlo_scene_tests PRIVATE kyvadlo_scene doctest::doctest kyvadlo_options)
+target_link_libraries(kyvadlo_scene_tests PRIVATE kyvadlo_scene_video doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_scene_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_scene_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
 
@@ -117,6 +117,11 @@ add_test(NAME files COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadl
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_files.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# Which libraries each command loads: the figure commands none of libav, librsvg or poppler.
+add_test(NAME startup COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_startup.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME signals COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_signals.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -125,7 +130,7 @@ add_test(NAME signals COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyva
 # (their tests live with the scene stage they test, in tests/scene/).
 add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_pipeline.cpp
   scene/test_animation.cpp scene/test_video_timing.cpp scene/test_frame_layout.cpp)
-target_link_libraries(kyvadlo_video_tests PRIVATE kyvadlo_scene kyvadlo_compare kyvadlo_video PkgConfig::LIBAV doctest::doctest kyvadlo_options)
+target_link_libraries(kyvadlo_video_tests PRIVATE kyvadlo_scene_video kyvadlo_compare kyvadlo_video PkgConfig::LIBAV doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_video_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_video_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
 

@@ -1,13 +1,14 @@
-// kyvadlo render | gallery | list: scenes to figures.
+// kyvadlo render | gallery | list: scenes to figures. Animations and shards go through the
+// video_part (render_args.hpp), so that this file links no encoding stage.
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
+#include "cli/render_args.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/quote.hpp"
-#include "scene/animate.hpp"
-#include "scene/shards.hpp"
 #include "scene/render_scene.hpp"
 #include "scene/scene.hpp"
+#include "scene/shard_id.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -21,15 +22,12 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 namespace kyvadlo::cli {
-
-namespace {
-
-namespace fs = std::filesystem;
 
 std::vector<render::format> parse_formats(const std::string& list) {
     std::vector<render::format> out;
@@ -47,18 +45,11 @@ std::vector<render::format> parse_formats(const std::string& list) {
     return out;
 }
 
-struct render_args {
-    std::vector<std::string> scenes;
-    std::string out = "output", formats, style, lang = "cs", gallery, quality;
-    bool quiet = false;
-    int threads = 0;  // 0: one per core
-    double dpi = 0;   // 0: the scene's
-    scene::limits limits;
-    std::string shard;  // I/N: animations by frames, galleries by scenes
-    std::string data_root;  // data panels' files may lie below this folder
-};
+namespace {
 
-void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir) {
+namespace fs = std::filesystem;
+
+void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir, const video_part& video) {
     scene::parse_options po;
     po.lang = a.lang;
     po.style_override = a.style;
@@ -72,12 +63,23 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         throw value_error("--quality", fmt::format("'{}'", a.quality), "draft, final");
     // Parse every scene first: a bad file stops the run before anything is written.
     std::vector<scene::scene> scenes, animations;
-    for (const auto& f : files) {
-        auto sc = scene::parse_scene_file(f, po);
-        for (const auto& p : sc.panels)
-            for (const auto& w : p.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
-        (sc.animation ? animations : scenes).push_back(std::move(sc));
+    std::vector<std::string> warnings;  // printed once the executable that renders is known
+    auto print_warnings = [&] {
+        for (const auto& w : warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
+    };
+    try {
+        for (const auto& f : files) {
+            auto sc = scene::parse_scene_file(f, po);
+            for (const auto& p : sc.panels) warnings.insert(warnings.end(), p.warnings.begin(), p.warnings.end());
+            (sc.animation ? animations : scenes).push_back(std::move(sc));
+        }
+    } catch (...) {
+        print_warnings();  // the scenes before the bad one, as they were read
+        throw;
     }
+    const bool needs_video = !animations.empty() || !a.shard.empty();
+    if (needs_video && video.hand_over) video.hand_over();
+    print_warnings();
     // Outputs are named by the scene's name: two scenes of one name would write the same files,
     // one of them lost, which one depending on timing.
     std::map<std::string, std::string> owner;
@@ -95,35 +97,9 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     if (!scenes.empty() && video_format && !png)
         throw value_error("--format", fmt::format("'{}'", a.formats), std::string(render::format_names) + " for a figure");
     if (!video_format || png) req.formats = parse_formats(a.formats);
-    const auto shard = a.shard.empty() ? std::optional<scene::shard_id>{} : scene::parse_shard(a.shard);
-    if (shard) {
-        // Figures with flip maps: bands of rows (render_figure_shard refuses any other figure).
-        for (const auto& sc : scenes) {
-            const auto path = scene::render_figure_shard(sc, out_dir, *shard, {a.quality, a.formats, a.style, a.lang});
-            if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", terminal_safe(path), shard->index, shard->count,
-                                  terminal_safe(sc.file), terminal_safe(out_dir));
-        }
-        scenes.clear();
-    }
-    for (const auto& sc : animations) {
-        scene::animate_request ar;
-        ar.out_dir = out_dir;
-        ar.workers = a.threads;
-        ar.format = video_format ? a.formats : "";
-        ar.quality = a.quality;
-        ar.progress = !a.quiet && ::isatty(2);
-        if (shard) {
-            const auto path = scene::render_animation_shard(sc, ar, *shard, {a.quality, ar.format, a.style, a.lang});
-            if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", terminal_safe(path), shard->index, shard->count,
-                                  terminal_safe(sc.file), terminal_safe(out_dir));
-            continue;
-        }
-        const auto rep = scene::render_animation(sc, ar);
-        for (const auto& w : rep.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
-        if (!a.quiet)
-            fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s, {} drawing thread{})\n", terminal_safe(rep.path),
-                       rep.frames, rep.bytes, 1e3 * rep.sim_seconds, rep.seconds, double(rep.frames) / rep.seconds, rep.workers,
-                       rep.workers == 1 ? "" : "s");
+    if (needs_video) {
+        if (!video.render) throw std::logic_error("render: no encoding stage for animations and shards");
+        video.render(scenes, animations, a, out_dir);
     }
     if (scenes.empty()) return;
     // Scenes run on the worker threads, and each scene's formats on the threads left; the
@@ -221,19 +197,19 @@ void add_render_options(CLI::App& sub, render_args& a) {
 
 }  // namespace
 
-void add_render_commands(CLI::App& app) {
+void add_render_commands(CLI::App& app, const video_part& video) {
     auto a = std::make_shared<render_args>();
     auto* render = app.add_subcommand("render", "Render scene files (TOML) to SVG, PDF, PNG, PS or EPS");
     render->add_option("scenes", a->scenes, "Scene files")->required();
     add_render_options(*render, *a);
-    render->callback([a] { render_all(a->scenes, *a, a->out); });
+    render->callback([a, video] { render_all(a->scenes, *a, a->out, video); });
 
     auto g = std::make_shared<render_args>();
     auto* gallery = app.add_subcommand("gallery", "Render a ready set of scenes (scenes/NAME/) into output/NAME/");
     gallery->add_option("name", g->gallery, "Gallery name (see kyvadlo list)")->required();
     add_render_options(*gallery, *g);
     g->out.clear();
-    gallery->callback([g] {
+    gallery->callback([g, video] {
         const auto names = gallery_names();
         if (std::find(names.begin(), names.end(), g->gallery) == names.end())
             throw value_error("gallery", fmt::format("'{}'", g->gallery), fmt::format("{}", fmt::join(names, ", ")));
@@ -248,59 +224,10 @@ void add_render_commands(CLI::App& app) {
             whole.shard.clear();
             if (files.empty()) return;
         }
-        render_all(files, whole, g->out.empty() ? (fs::path("output") / g->gallery).string() : g->out);
+        render_all(files, whole, g->out.empty() ? (fs::path("output") / g->gallery).string() : g->out, video);
     });
 
-    auto m = std::make_shared<render_args>();
-    m->lang.clear();  // the shards'
-    auto* merge = app.add_subcommand("merge", "Join the shards of an animation or a flip map (render --shard I/N) into what one render gives; "
-                                              "the options come from the shards' manifests");
-    merge->add_option("scene", m->gallery, "The scene file")->required();
-    merge->add_option("-o,--output", m->out, "The folder holding the shards; the video is written there")->capture_default_str();
-    const char* as_rendered = "Default: the shards' (from their manifests); when given, it must be what they were rendered with";
-    merge->add_option("--format", m->formats, as_rendered);
-    merge->add_option("--style", m->style, as_rendered);
-    merge->add_option("--lang", m->lang, as_rendered);
-    merge->add_option("--quality", m->quality, as_rendered);
-    merge->add_flag("--quiet", m->quiet, "Print nothing but errors");
-    merge->callback([m] {
-        const scene::shard_options given{m->quality, m->formats, m->style, m->lang};
-        scene::parse_options po;
-        po.lang = given.lang.empty() ? "cs" : given.lang;
-        po.style_override = given.style;
-        po.style_dirs = {(data_dir() / "styles").string()};
-        scene::scene sc = scene::parse_scene_file(m->gallery, po);
-        // The scene's name finds its manifests; their options decide how the scene is read.
-        const auto o = scene::shard_options_of(m->out, sc.name, given);
-        // A manifest is input like a scene: a style file it names is read only when merge's own
-        // command line names it too (a named style comes from the installed styles).
-        if (given.style.empty() && o.style.ends_with(".toml"))
-            throw usage_error(fmt::format("{}: the shards of '{}' were rendered with --style '{}', a style file; merge reads a style file "
-                                          "only when its command line names it: give merge --style with that path",
-                                          m->out, sc.name, quote_input(o.style)));
-        if ((!o.lang.empty() && o.lang != po.lang) || o.style != po.style_override) {
-            po.lang = o.lang.empty() ? "cs" : o.lang;
-            po.style_override = o.style;
-            sc = scene::parse_scene_file(m->gallery, po);
-        }
-        const auto t0 = std::chrono::steady_clock::now();
-        if (!sc.animation) {
-            scene::render_request rr;
-            rr.out_dir = m->out;
-            rr.formats = parse_formats(o.format);
-            const auto rep = scene::merge_figure(sc, rr, o);
-            if (!m->quiet)
-                for (const auto& f : rep.files) fmt::print("{}  ({} bytes)\n", terminal_safe(f.path), f.bytes);
-            return;
-        }
-        scene::animate_request ar;
-        ar.out_dir = m->out;
-        ar.format = o.format;
-        ar.quality = o.quality;
-        const auto path = scene::merge_animation(sc, ar, o);
-        if (!m->quiet)
-            fmt::print("{}  (merged in {:.2f} s)\n", terminal_safe(path), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    });
+    if (video.add_merge) video.add_merge(app);
 
     auto* list = app.add_subcommand("list", "List the ready galleries, their scenes, and the styles");
     list->callback([] {

@@ -12,7 +12,7 @@ void add_stability_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_accuracy_bench(CLI::App& bench);  // under `bench`
 void add_hard_cases_bench(CLI::App& bench);  // under `bench`
-void add_render_commands(CLI::App& app);
+// add_render_commands: render_args.hpp
 void add_compare_command(CLI::App& app);
 void add_chaos_commands(CLI::App& app);
 void add_explain_command(CLI::App& app);

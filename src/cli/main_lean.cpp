@@ -3,25 +3,19 @@
 // computation with status 1.
 //
 // This executable links only the simulation stage: `period`, `simulate`, `spectrum` and
-// `stability` run here and start in a few milliseconds (the whole renderer links ~150 shared libraries, Cairo,
-// Pango and libav* among them, which take far longer to load before main). Every other command line
-// is handed, unchanged, to kyvadlo-full beside this executable.
+// `stability` run here and start in a few milliseconds. `render`, `gallery`, `list` and
+// `explain` are handed, unchanged, to kyvadlo-figure beside this executable (the scene and
+// drawing stages: Cairo, Pango, libpng), every other command line to kyvadlo-full (also libav*,
+// librsvg and poppler, ~150 shared libraries that take far longer to load before main).
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "core/interrupt.hpp"
 
-#include <unistd.h>
-
-#include <cerrno>
-#include <climits>
-#include <cstdio>
-#include <cstring>
-#include <string>
 #include <string_view>
 
 int main(int argc, char** argv) {
     // Held from the first instruction to the handlers of whichever executable does the work
-    // (run_cli installs them, here or in kyvadlo-full after exec): a signal in between waits.
+    // (run_cli installs them, here or in the executable exec'd): a signal in between waits.
     kyvadlo::block_interrupts_for_exec();
     const std::string_view cmd = argc > 1 ? argv[1] : "";
     if (cmd == "period" || cmd == "simulate" || cmd == "spectrum" || cmd == "stability")
@@ -31,11 +25,7 @@ int main(int argc, char** argv) {
             kyvadlo::cli::add_spectrum_command(app);
             kyvadlo::cli::add_stability_command(app);
         });
-    char self[PATH_MAX] = {0};
-    const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-    std::string full = n > 0 ? std::string(self, std::size_t(n)) : std::string(argv[0]);
-    full = full.substr(0, full.rfind('/') + 1) + "kyvadlo-full";
-    ::execv(full.c_str(), argv);
-    std::fprintf(stderr, "kyvadlo: internal error: cannot run %s: %s\n", full.c_str(), std::strerror(errno));
+    const bool figure = cmd == "render" || cmd == "gallery" || cmd == "list" || cmd == "explain";
+    kyvadlo::cli::exec_beside(figure ? "kyvadlo-figure" : "kyvadlo-full", argv);
     return 1;
 }

@@ -5,11 +5,15 @@
 #include "core/interrupt.hpp"
 #include "core/quote.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <new>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -59,6 +63,16 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
         return 1;
     }
     return exit_status;
+}
+
+void exec_beside(const char* name, char** argv) {
+    block_interrupts_for_exec();
+    char self[PATH_MAX] = {0};
+    const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+    std::string path = n > 0 ? std::string(self, std::size_t(n)) : std::string(argv[0]);
+    path = path.substr(0, path.rfind('/') + 1) + name;
+    ::execv(path.c_str(), argv);
+    std::fprintf(stderr, "kyvadlo: internal error: cannot run %s: %s\n", path.c_str(), std::strerror(errno));
 }
 
 }  // namespace kyvadlo::cli

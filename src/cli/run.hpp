@@ -10,4 +10,9 @@ namespace kyvadlo::cli {
 
 int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_commands);
 
+// Runs the executable `name` beside this one with the same argv, SIGINT and SIGTERM blocked
+// until its run_cli installs its handlers (a signal in between waits for them). Returns only if
+// exec fails, after printing why: the caller exits 1.
+void exec_beside(const char* name, char** argv);
+
 }  // namespace kyvadlo::cli

@@ -11,21 +11,12 @@
 #include "scene/animate.hpp"
 #include "scene/render_scene.hpp"
 #include "scene/scene.hpp"
+#include "scene/shard_id.hpp"
 
 #include <string>
 #include <utility>
 
 namespace kyvadlo::scene {
-
-struct shard_id {
-    int index = 1, count = 1;  // 1-based: shard `index` of `count`
-};
-
-// "I/N" with 1 <= I <= N <= 100000; usage_error otherwise.
-shard_id parse_shard(const std::string& text);
-
-// The frames [first, end) of shard `s` of an animation of `frames` frames.
-std::pair<long long, long long> shard_frames(long long frames, shard_id s);
 
 // The options a shard was rendered with, which change its output; its manifest records them
 // (with the kyvadlo version) and the merge takes them from there. Empty: not given.

@@ -18,7 +18,7 @@ unset KYVADLO_DATA FONTCONFIG_FILE
 prefix=$tmp/prefix
 cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; bad "cmake --install"; }
 k=$prefix/bin/kyvadlo
-for f in bin/kyvadlo bin/kyvadlo-full share/kyvadlo/styles/thesis.toml share/kyvadlo/styles/test.toml \
+for f in bin/kyvadlo bin/kyvadlo-figure bin/kyvadlo-full share/kyvadlo/styles/thesis.toml share/kyvadlo/styles/test.toml \
          share/kyvadlo/scenes/thesis/fig-4-1.toml share/kyvadlo/scenes/teaching/01-large-amplitude.toml \
          share/kyvadlo/fonts.conf share/man/man1/kyvadlo.1 share/bash-completion/completions/kyvadlo \
          lib/cmake/kyvadlo/kyvadloConfig.cmake lib/cmake/kyvadlo/kyvadloConfigVersion.cmake; do
@@ -105,7 +105,7 @@ if command -v dpkg-deb >/dev/null && command -v dpkg-shlibdeps >/dev/null; then
     deb=$(ls "$tmp"/deb/kyvadlo_*.deb 2>/dev/null | head -1)
     if [ -n "$deb" ]; then
         dpkg-deb -c "$deb" | awk '{print $6}' >"$tmp/contents"
-        for f in ./usr/bin/kyvadlo ./usr/bin/kyvadlo-full ./usr/share/kyvadlo/styles/thesis.toml ./usr/share/kyvadlo/scenes/thesis/fig-4-1.toml \
+        for f in ./usr/bin/kyvadlo ./usr/bin/kyvadlo-figure ./usr/bin/kyvadlo-full ./usr/share/kyvadlo/styles/thesis.toml ./usr/share/kyvadlo/scenes/thesis/fig-4-1.toml \
                  ./usr/share/kyvadlo/fonts.conf ./usr/share/man/man1/kyvadlo.1 ./usr/share/bash-completion/completions/kyvadlo \
                  ./usr/lib/cmake/kyvadlo/kyvadloConfig.cmake; do
             grep -qx -- "$f" "$tmp/contents" && ok || bad "the .deb lacks $f"

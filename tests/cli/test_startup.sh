@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Start-up: a figure command loads no library it does not use. `kyvadlo` hands render, gallery,
+# list and explain to kyvadlo-figure, which links no libav*, librsvg or poppler; an animation (or
+# merge) is handed on to kyvadlo-full, which loads them. The loaded libraries are read from the
+# dynamic loader's own log (LD_DEBUG=libs, across every exec), so a link that pulls libav back
+# into the figure path fails here; the animation shows that the log does see libav when it loads.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+here=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$here" || exit 1
+unused='libavcodec|libavformat|libavutil|librsvg|libpoppler'
+
+# loaded CMD...: the shared libraries CMD and the executables it execs initialised.
+loaded() { LD_DEBUG=libs "$@" 2>&1 >/dev/null | sed -n 's/.*calling init: //p' | sort -u; }
+
+figure=$(dirname "$k")/kyvadlo-figure
+[ -x "$figure" ] && ok || bad "no kyvadlo-figure beside $k"
+libs=$(ldd "$figure")
+grep -Eq "$unused" <<<"$libs" && bad "kyvadlo-figure links: $(grep -E "$unused" <<<"$libs" | tr '\n' ' ')" || ok
+
+printf '[scene]\nstyle = "test"\nsize = ["4cm", "3cm"]\nformats = ["svg"]\n[model]\nkind = "simple"\n[[panel]]\nkind = "phase-portrait"\n' >"$tmp/fig.toml"
+printf '[scene]\nstyle = "test"\n[video]\nsize = [64, 48]\nfps = 10\nduration = "0.5s"\n[model]\nkind = "simple"\n[[panel]]\nkind = "pendulum"\nstarts = [["60deg", 0]]\n' >"$tmp/anim.toml"
+for cmd in "list" "explain phase-portrait" "render $tmp/fig.toml -o $tmp/a --quiet" "render scenes/thesis/fig-4-1.toml --format svg -o $tmp/b --quiet"; do
+    read -ra argv <<<"$cmd"
+    libs=$(loaded "$k" "${argv[@]}")
+    grep -q 'libcairo' <<<"$libs" || [ "${argv[0]}" = explain ] || [ "${argv[0]}" = list ] || bad "kyvadlo $cmd: no libcairo in the loader's log (is LD_DEBUG read?)"
+    grep -Eq "$unused" <<<"$libs" && bad "kyvadlo $cmd loads: $(grep -E "$unused" <<<"$libs" | tr '\n' ' ')" || ok
+done
+# The figure is the one kyvadlo-full draws.
+"$(dirname "$k")/kyvadlo-full" render "$tmp/fig.toml" -o "$tmp/full" --quiet && cmp -s "$tmp/a/fig.svg" "$tmp/full/fig.svg" && ok ||
+    bad "kyvadlo-figure's SVG differs from kyvadlo-full's"
+
+# What needs the encoding stage reaches kyvadlo-full: a figure and an animation in one render
+# (both written), and merge.
+libs=$(loaded "$k" render "$tmp/fig.toml" "$tmp/anim.toml" -o "$tmp/c" --quiet)
+grep -q 'libavcodec' <<<"$libs" && [ -s "$tmp/c/anim.mp4" ] && [ -s "$tmp/c/fig.svg" ] && ok ||
+    bad "a render with an animation: $(ls -A "$tmp/c" 2>&1 | tr '\n' ' '), libavcodec $(grep -c libavcodec <<<"$libs") times in the log"
+"$k" merge "$tmp/anim.toml" -o "$tmp/none" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "no shards of 'anim'" "$tmp/err" && ok || bad "merge through the front: $(cat "$tmp/err")"
+
+finish "startup"
