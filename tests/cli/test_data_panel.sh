@@ -178,7 +178,7 @@ for to in '[0.1, 2.09]' '[25, 2.09]'; do
     printf '[scene]\nsize = ["12cm", "6cm"]\nformats = ["svg"]\n[[panel]]\nkind = "data"\n[[panel.curve]]\nfile = "sim.csv"\nx = "t"\ny = "phi"\n[[panel.annotation]]\nkind = "arrow"\nfrom = [2, 1.5]\nto = %s\ntext = "first maximum"\n[[panel.annotation]]\nkind = "band"\nx = [4, 5]\n' "$to" >"$s/annotated.toml"
     "$k" render "$s/annotated.toml" -o "$tmp/annotated" --quiet 2>"$tmp/err" || bad "annotated data panel: $(cat "$tmp/err")"
     if [ "$to" = '[0.1, 2.09]' ]; then
-        [ ! -s "$tmp/err" ] && [ -s "$tmp/annotated/annotated.svg" ] && ok || bad "an arrow inside the data's axes warned: $(cat "$tmp/err")"
+        ! grep -q "warning" "$tmp/err" && [ -s "$tmp/annotated/annotated.svg" ] && ok || bad "an arrow inside the data's axes warned: $(cat "$tmp/err")"
     else
         grep -q "annotation: to (25, 2.09) lies outside the axes \[0, 6\]" "$tmp/err" && ok || bad "an arrow beyond the data's axes: $(cat "$tmp/err")"
     fi

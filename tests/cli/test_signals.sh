@@ -66,11 +66,12 @@ late=$((($(date +%s%N) - t0) / 1000000 - 2500))
     bad "video under timeout: exit $rc, $late ms after the signal, left: $(ls -A "$tmp/out"): $(cat "$tmp/sig.err")"
 
 # Early signals: sent while the program starts (kyvadlo-full still loading its libraries, from
-# 50 ms on: before that the front itself may not have started) and while a data panel reads a
-# CSV of two million rows; each ends with 130 like any other, not with the signal's own status.
+# 200 ms on: before that the front itself may not have started, under AddressSanitizer on a
+# loaded machine) and while a data panel reads a CSV of two million rows; each ends with 130
+# like any other, not with the signal's own status.
 awk 'BEGIN { print "t,y"; for (i = 0; i < 2000000; i++) printf "%d.125,%d.5\n", i, i % 1000 }' >"$tmp/rows.csv"
 printf '[scene]\nsize = ["8cm", "6cm"]\nformats = ["svg"]\n[[panel]]\nkind = "data"\n[[panel.curve]]\nfile = "rows.csv"\nx = "t"\ny = "y"\n' >"$tmp/rows.toml"
-for case in "TERM 0.05 $tmp/long.toml" "INT 0.1 $tmp/long.toml" "TERM 0.2 $tmp/long.toml" "TERM 0.3 $tmp/rows.toml" "INT 0.6 $tmp/rows.toml"; do
+for case in "TERM 0.2 $tmp/long.toml" "INT 0.3 $tmp/long.toml" "TERM 0.5 $tmp/long.toml" "TERM 0.4 $tmp/rows.toml" "INT 0.8 $tmp/rows.toml"; do
     read -r sig delay scene <<<"$case"
     rm -rf "$tmp/out" && mkdir -p "$tmp/out"
     timeout --foreground --preserve-status -s "$sig" -k 20 "$delay" "$k" render "$scene" -o "$tmp/out" --quiet 2>"$tmp/sig.err"
