@@ -78,7 +78,14 @@ expect2 "100 000 starts" "at most 1000" "$k" render "$tmp/starts.toml" -o "$tmp/
 py=$(dirname "${BASH_SOURCE[0]}")/hostile_images.py
 python3 "$py" png-big "$tmp/big.png"
 expect2 "a 12 000² PNG of 100 KB" "12000 x 12000 pixels; at most 1e+08" "$k" compare "$tmp/big.png" "$tmp/big.png"
-(ulimit -v 400000; expect2 "out of memory is an error" "out of memory" "$k" compare "$tmp/big.png" "$tmp/big.png" --max-image-pixels 1e9)
+# Memory limits (ulimit -v) leave no room for AddressSanitizer's shadow memory, so the sanitized
+# suite (which sets ASAN_OPTIONS) skips them. The limit is set in a subshell; the check is here.
+if [ -z "${ASAN_OPTIONS:-}" ]; then
+    (ulimit -v 400000; exec "$k" compare "$tmp/big.png" "$tmp/big.png" --max-image-pixels 1e9) >/dev/null 2>"$tmp/err"
+    rc=$?
+    [ "$rc" -eq 2 ] && grep -q "out of memory" "$tmp/err" && ! grep -q "internal error" "$tmp/err" && ok ||
+        bad "out of memory decoding an image: exit $rc: $(head -c 300 "$tmp/err")"
+fi
 printf '<svg xmlns="http://www.w3.org/2000/svg" width="30000" height="30000"/>' >"$tmp/big.svg"
 expect2 "a 30 000² SVG" "30000 x 30000 pixels" "$k" compare "$tmp/big.svg" "$tmp/big.svg"
 cat >"$tmp/lol.svg" <<'SVG'
@@ -103,9 +110,11 @@ mkfifo "$tmp/fifo.png"
 expect2 "a FIFO as an image" "not a regular file" "$k" compare "$tmp/fifo.png" "$tmp/fifo.png"
 expect2 "a missing image" "missing.png" "$k" compare "$tmp/missing.png" "$tmp/big.png"
 # Memory that runs out is a failure of the run that says so (exit 1), not an internal error.
-(ulimit -v 300000; "$k" simulate --t-end 1 --samples 20000000 -o /dev/null) >/dev/null 2>"$tmp/err"
-rc=$?
-[ "$rc" -eq 1 ] && grep -q "kyvadlo: failed: out of memory" "$tmp/err" && ok || bad "out of memory: exit $rc: $(head -c 300 "$tmp/err")"
+if [ -z "${ASAN_OPTIONS:-}" ]; then
+    (ulimit -v 300000; exec "$k" simulate --t-end 1 --samples 20000000 -o /dev/null) >/dev/null 2>"$tmp/err"
+    rc=$?
+    [ "$rc" -eq 1 ] && grep -q "kyvadlo: failed: out of memory" "$tmp/err" && ok || bad "out of memory: exit $rc: $(head -c 300 "$tmp/err")"
+fi
 # Damaged files say what the reader found, in kyvadlo's one line (no library's chatter).
 python3 "$py" png-crc "$tmp/crc.png"
 python3 "$py" png-truncated "$tmp/cut.png"
