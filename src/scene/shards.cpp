@@ -272,10 +272,11 @@ std::string merge_animation(const scene& sc, const animate_request& req, const s
     const std::string out = (dir / fmt::format("{}.{}", sc.name, format)).string();
     video::encoder enc(out, eo);
     for (const auto& [index, p] : parts) {
-        const long long got = video::read_frames(p.data.string(), [&](video::yuv_frame& f) {
+        const std::string part = p.data.string();  // a lambda cannot capture a structured binding (clang, C++20)
+        const long long got = video::read_frames(part, [&](video::yuv_frame& f) {
             throw_if_interrupted();
             if (f.width != eo.width || f.height != eo.height)
-                throw usage_error(fmt::format("{}: its frames are {}x{}, the scene's {}x{}", quote_input(p.data.string(), 4096), f.width,
+                throw usage_error(fmt::format("{}: its frames are {}x{}, the scene's {}x{}", quote_input(part, 4096), f.width,
                                               f.height, eo.width, eo.height));
             enc.write(f);
         });

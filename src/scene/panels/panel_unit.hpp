@@ -112,8 +112,10 @@ namespace detail {
 // The options of a panel of this kind: its parse (through make_unit) created them as exactly O,
 // so the type is checked once for what it is, not searched for.
 template <class O> const O& own(const panel_spec& p) {
-    if (!p.own || typeid(*p.own) != typeid(O)) throw std::logic_error("panel options of another kind");
-    return static_cast<const O&>(*p.own);
+    if (!p.own) throw std::logic_error("panel options of another kind");
+    const auto& o = *p.own;  // named first: typeid of a dereference is evaluated, which clang warns of
+    if (typeid(o) != typeid(O)) throw std::logic_error("panel options of another kind");
+    return static_cast<const O&>(o);
 }
 }  // namespace detail
 
