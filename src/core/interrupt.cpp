@@ -36,6 +36,14 @@ extern "C" void on_signal(int sig) {
     std::signal(sig, SIG_DFL);
     std::raise(sig);
 }
+// SIG_BLOCK or SIG_UNBLOCK of SIGINT and SIGTERM together.
+void mask_interrupts(int how) {
+    sigset_t both;
+    sigemptyset(&both);
+    sigaddset(&both, SIGINT);
+    sigaddset(&both, SIGTERM);
+    ::pthread_sigmask(how, &both, nullptr);
+}
 }  // namespace
 
 void install_interrupt_handlers() {
@@ -46,19 +54,11 @@ void install_interrupt_handlers() {
     std::signal(SIGXFSZ, SIG_IGN);
     // The front executable blocks both before it hands over (block_interrupts_for_exec), so a
     // signal sent while this process loaded its libraries waits, and arrives here, now.
-    sigset_t both;
-    sigemptyset(&both);
-    sigaddset(&both, SIGINT);
-    sigaddset(&both, SIGTERM);
-    ::pthread_sigmask(SIG_UNBLOCK, &both, nullptr);
+    mask_interrupts(SIG_UNBLOCK);
 }
 
 void block_interrupts_for_exec() {
-    sigset_t both;
-    sigemptyset(&both);
-    sigaddset(&both, SIGINT);
-    sigaddset(&both, SIGTERM);
-    ::pthread_sigmask(SIG_BLOCK, &both, nullptr);
+    mask_interrupts(SIG_BLOCK);
 }
 
 bool interrupt_requested() { return flag.load(std::memory_order_relaxed); }
