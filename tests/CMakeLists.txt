@@ -5,9 +5,35 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(KYVADLO_FONT_CACHE ${CMAKE_CURRENT_BINARY_DIR}/fontconfig-cache)
 configure_file(fonts/fonts.conf.in ${CMAKE_CURRENT_BINARY_DIR}/fonts.conf @ONLY)
 set(KYVADLO_TEST_ENV "FONTCONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/fonts.conf")
+# The suite built with the sanitizers runs the long enumerations on every second case (each
+# sanitized process starts slowly); the plain build runs every case.
+if(KYVADLO_SANITIZE)
+  list(APPEND KYVADLO_TEST_ENV "KYVADLO_TEST_SANITIZED=1")
+endif()
+
+# doctest's main, compiled once for the four test executables.
+add_library(kyvadlo_test_main OBJECT main.cpp)
+target_link_libraries(kyvadlo_test_main PRIVATE doctest::doctest kyvadlo_options)
+
+# kyvadlo_script_test(NAME SCRIPT [COST SECONDS]): a bash or Python script of tests/, run from
+# the source tree with $KYVADLO and the pinned fonts. COST, the script's usual seconds, lets
+# ctest start the long scripts first so that they do not end the run alone on one core.
+function(kyvadlo_script_test name script)
+  cmake_parse_arguments(arg "" "COST" "" ${ARGN})
+  set(run bash)
+  if(script MATCHES "[.]py$")
+    set(run ${Python3_EXECUTABLE})
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+           ${run} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(arg_COST)
+    set_tests_properties(${name} PROPERTIES COST ${arg_COST})
+  endif()
+endfunction()
 
 add_executable(kyvadlo_sim_tests
-  main.cpp
+  $<TARGET_OBJECTS:kyvadlo_test_main>
   core/test_units.cpp
   sim/test_linear.cpp
   sim/test_simple_exact.cpp
@@ -39,7 +65,7 @@ include(doctest)
 doctest_discover_tests(kyvadlo_sim_tests)
 
 add_executable(kyvadlo_render_tests
-  main.cpp
+  $<TARGET_OBJECTS:kyvadlo_test_main>
   render/test_contour.cpp
   render/test_raster_squares.cpp
   render/test_tile_damage.cpp
@@ -54,7 +80,7 @@ doctest_discover_tests(kyvadlo_render_tests PROPERTIES ENVIRONMENT ${KYVADLO_TES
 
 # The scene stage: the parser and the key declarations it reads.
 add_executable(kyvadlo_scene_tests
-  main.cpp
+  $<TARGET_OBJECTS:kyvadlo_test_main>
   scene/test_scene_parse.cpp
   scene/test_scene_keys.cpp
   scene/test_declared_defaults.cpp
@@ -72,63 +98,42 @@ target_compile_definitions(kyvadlo_scene_tests PRIVATE KYVADLO_SOURCE_DIR="${PRO
 doctest_discover_tests(kyvadlo_scene_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
 
 # The command line, end to end: exit codes, formats, messages.
-add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(cli cli/test_cli.sh COST 16)
 
 # A figure's decimal separator by language (test_decimal.sh), warnings about starts off the axes
 # (test_warnings.sh), the numbers of spectrum, period and lyapunov (test_numbers.sh), and
 # extreme parameters refused or computed (test_ranges.sh).
-foreach(name decimal warnings numbers ranges)
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_${name}.sh
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+foreach(name decimal warnings numbers)
+  kyvadlo_script_test(${name} cli/test_${name}.sh)
 endforeach()
+kyvadlo_script_test(ranges cli/test_ranges.sh COST 10)
 
-add_test(NAME faults COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(faults cli/test_faults.sh COST 13)
 
-add_test(NAME simulate-output COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_simulate_output.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(simulate-output cli/test_simulate_output.sh)
 
-add_test(NAME data-panel COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_data_panel.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(data-panel cli/test_data_panel.sh)
 
 # kyvadlo bench accuracy's work-precision diagram as a scene, rendered again by kyvadlo render.
-add_test(NAME work-precision COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_work_precision.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(work-precision cli/test_work_precision.sh)
 
 # Every numeric option of the computing commands at a double's extremes: a result, a refusal or
 # a failure that says why, and never nan, inf or an internal error.
-add_test(NAME numeric-extremes COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_numeric_extremes.py
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(numeric-extremes cli/test_numeric_extremes.py COST 35)
 
-add_test(NAME shards COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_shards.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(shards cli/test_shards.sh COST 9)
 
 # Where outputs land (links, devices, FIFOs, PID namespaces, full disks) and how signals end a run.
-add_test(NAME files COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_files.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(files cli/test_files.sh)
 
 # Which libraries each command loads: the figure commands none of libav, librsvg or poppler.
-add_test(NAME startup COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_startup.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(startup cli/test_startup.sh)
 
-add_test(NAME signals COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_signals.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(signals cli/test_signals.sh COST 32)
 
 # The encoder, yuv and pipeline, and the scene's animations, which are read back through libav
 # (their tests live with the scene stage they test, in tests/scene/).
-add_executable(kyvadlo_video_tests main.cpp video/test_encoder.cpp video/test_yuv.cpp video/test_pipeline.cpp
+add_executable(kyvadlo_video_tests $<TARGET_OBJECTS:kyvadlo_test_main> video/test_encoder.cpp video/test_yuv.cpp video/test_pipeline.cpp
   scene/test_animation.cpp scene/test_video_timing.cpp scene/test_frame_layout.cpp)
 target_link_libraries(kyvadlo_video_tests PRIVATE kyvadlo_scene_video kyvadlo_compare kyvadlo_video PkgConfig::LIBAV doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_video_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -149,15 +154,12 @@ foreach(scene ${KYVADLO_SCENES})
 endforeach()
 
 # The suite notices a deliberate change, and every scene gives the same bytes across runs and
-# thread counts.
-add_test(NAME reference-catches-a-change
-         COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-                 bash ${CMAKE_CURRENT_SOURCE_DIR}/references/test_catches_change.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-add_test(NAME determinism
-         COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-                 bash ${CMAKE_CURRENT_SOURCE_DIR}/references/test_determinism.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# thread counts. Bytes are the plain build's to compare: under the sanitizers the reference tests
+# above already render every scene on every core.
+kyvadlo_script_test(reference-catches-a-change references/test_catches_change.sh)
+if(NOT KYVADLO_SANITIZE)
+  kyvadlo_script_test(determinism references/test_determinism.sh COST 46)
+endif()
 
 # raster_squares builds without SSE2 (aarch64 and others), its small squares then on the
 # portable path (test_raster_squares compares the two paths' bytes).
@@ -169,10 +171,7 @@ add_test(NAME raster-squares-without-sse2
 
 # The documentation: links and images resolve, the README's commands are CI's, and docs/cli.md
 # is what scripts/cli_docs.py writes from the CLI's own help (regenerate it after changing an option).
-add_test(NAME docs
-         COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-                 bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(docs docs/test_docs.sh COST 6)
 add_test(NAME docs-cli
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cli_docs.py $<TARGET_FILE:kyvadlo> --markdown docs/cli.md --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -181,18 +180,15 @@ add_test(NAME docs-scene-keys
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/scene-keys-doc.sh --check $<TARGET_FILE:kyvadlo>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-add_test(NAME hostile COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+kyvadlo_script_test(hostile cli/test_hostile.sh COST 9)
 # A scene's style path confined like its data files (test_hostile_styles.sh); no control byte
 # of hostile input in any output (test_hostile_escapes.sh).
 foreach(name styles escapes)
-  add_test(NAME hostile-${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
-           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile_${name}.sh
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  kyvadlo_script_test(hostile-${name} cli/test_hostile_${name}.sh)
 endforeach()
 
 # The hard cases' table: every estimate at least two thirds of its true error (or the error
 # below 1e-12 rad), against the stored and long-double references.
 add_test(NAME bench-hard-cases COMMAND $<TARGET_FILE:kyvadlo> bench hard-cases --check
          --data ${CMAKE_CURRENT_SOURCE_DIR}/sim/data)
+set_tests_properties(bench-hard-cases PROPERTIES COST 13)

@@ -20,6 +20,8 @@ check() {
 }
 
 values="1e-300 1e-200 1e-6 9.8 1e6 1e200 1e300"
+# Under the sanitizers (slow to start each process) the ends and the middle of the ladder only.
+[ -n "${KYVADLO_TEST_SANITIZED:-}" ] && values="1e-300 1e-6 9.8 1e200 1e300"
 for g in $values; do
     for l in $values; do
         check "g|l" stability --model simple --g "$g" --l "$l"
