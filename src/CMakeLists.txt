@@ -86,6 +86,8 @@ add_library(kyvadlo_scene STATIC
   scene/panel_warnings.cpp
   scene/panel_letters.cpp
   scene/render_scene.cpp
+  scene/render_batch.cpp
+  scene/work_precision_scene.cpp
   scene/scene_parse.cpp
   scene/model_reader.cpp
   scene/shard_id.cpp
@@ -140,6 +142,10 @@ add_library(kyvadlo_compare STATIC
   compare/metrics.cpp)
 target_link_libraries(kyvadlo_compare PUBLIC kyvadlo_render PRIVATE PkgConfig::RSVG PkgConfig::POPPLER PkgConfig::LIBPNG kyvadlo_options)
 
+# check: scenes against reference images, and the HTML report of a check (compare --scenes).
+add_library(kyvadlo_check STATIC check/scene_references.cpp check/html_report.cpp)
+target_link_libraries(kyvadlo_check PUBLIC kyvadlo_scene_video kyvadlo_compare PRIVATE kyvadlo_options)
+
 # The command line: the simulation commands and the shared running code, used by both
 # executables; `kyvadlo` (those commands only, the simulation stage only: it starts in a few
 # ms) hands every other command to `kyvadlo-full` (all of them) beside it.
@@ -156,19 +162,18 @@ target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT
 
 # The figure commands (render, gallery, list, explain), without libav, librsvg or poppler; what
 # needs the encoding stage (animations, shards) goes through render_video_stage (render_args.hpp).
-add_library(kyvadlo_cli_figure STATIC cli/cmd_render.cpp cli/cmd_explain.cpp)
+add_library(kyvadlo_cli_figure STATIC cli/cmd_render.cpp cli/cmd_explain.cpp cli/scene_options.cpp)
 target_link_libraries(kyvadlo_cli_figure PUBLIC kyvadlo_cli_sim kyvadlo_scene PRIVATE kyvadlo_options)
 
 add_executable(kyvadlo-full
   cli/main.cpp
   cli/cmd_accuracy.cpp
-  cli/work_precision_scene.cpp
   cli/cmd_bench.cpp
   cli/cmd_hard_cases.cpp
   cli/cmd_render_video.cpp
   cli/cmd_compare.cpp
   cli/cmd_chaos.cpp)
-target_link_libraries(kyvadlo-full PRIVATE kyvadlo_cli_figure kyvadlo_scene_video kyvadlo_compare Threads::Threads kyvadlo_options)
+target_link_libraries(kyvadlo-full PRIVATE kyvadlo_cli_figure kyvadlo_check Threads::Threads kyvadlo_options)
 target_compile_definitions(kyvadlo-full PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # `kyvadlo` hands render, gallery, list and explain here; a command line that needs the encoding

@@ -3,7 +3,8 @@
 // from a peer CSV.
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
-#include "cli/work_precision_scene.hpp"
+#include "cli/scene_options.hpp"
+#include "scene/work_precision_scene.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/quote.hpp"
@@ -177,13 +178,12 @@ std::string closed_form_table() {
 // render` renders it (the same parse and drawing), so that it can be restyled and rendered again.
 void draw_diagram(const std::vector<sim::accuracy_case>& cases, const std::vector<row>& rows, const std::string& style,
                   const render::style& st, const fs::path& out) {
-    std::vector<wp_case> panels;
+    std::vector<scene::wp_case> panels;
     for (const auto& c : cases) panels.push_back({c.name, c.energy ? "relative energy error" : "largest angle error [rad]"});
-    std::vector<wp_point> points;
+    std::vector<scene::wp_point> points;
     for (const auto& r : rows) points.push_back({r.tool, r.case_name, r.method, r.error, r.ms});
-    const fs::path file = write_work_precision_scene(panels, points, style, st, out);
-    scene::parse_options po;
-    po.style_dirs = {(data_dir() / "styles").string()};
+    const fs::path file = scene::write_work_precision_scene(panels, points, style, st, out);
+    const scene::parse_options po = scene_options("cs", "");
     const scene::scene sc = scene::parse_scene_file(file.string(), po);
     scene::render_request req;
     req.out_dir = out.string();
@@ -280,8 +280,7 @@ void run_scenes_report(const scenes_args& a) {
             files.push_back(r);
         }
     }
-    scene::parse_options po;
-    po.style_dirs = {(data_dir() / "styles").string()};
+    const scene::parse_options po = scene_options("cs", "");
     fmt::print("kyvadlo bench scenes: what each scene computes (every trajectory with its error estimate on); this machine: {} cores\n\n",
                std::thread::hardware_concurrency());
     fmt::print("| scene | output | methods (tolerance or step) | trajectories, samples | largest estimated error [rad] | [px] | computing [ms] |\n");

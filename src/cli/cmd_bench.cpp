@@ -2,6 +2,7 @@
 // (or the long-double reference) and the time per trajectory. A benchmark, not a test.
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
+#include "cli/scene_options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "scene/animate.hpp"
@@ -162,8 +163,7 @@ double cpu_seconds() {
 // One scene: the pipeline (final and draft) and the encoder-only ceiling, each `repeat` times in
 // turn (the machine drifts; interleaving keeps the ratio honest), medians printed.
 void video_bench_scene(const std::string& file, const video_bench_args& a, const std::filesystem::path& dir) {
-    scene::parse_options po;
-    po.style_dirs = {(data_dir() / "styles").string()};
+    const scene::parse_options po = scene_options("cs", "");
     scene::scene sc = scene::parse_scene_file(file, po);
     if (!sc.animation) throw usage_error(fmt::format("{}: not an animation (no [video] table)", file));
     sc.video.width = a.width;

@@ -5,12 +5,12 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/quote.hpp"
-#include "render/draw.hpp"
-#include "render/surface.hpp"
-#include "render/ticks.hpp"
-#include "scene/build_figure.hpp"
-#include "scene/scene.hpp"
+#include "cli/scene_options.hpp"
 #include "scene/limits.hpp"
+#include "scene/panels/panel_unit.hpp"
+#include "scene/render_batch.hpp"
+#include "scene/scene.hpp"
+#include "scene/toml_reader.hpp"
 #include "sim/flip_map.hpp"
 #include "sim/lyapunov.hpp"
 
@@ -101,70 +101,81 @@ struct flipmap_args {
     std::string t_max = "", tol = "1e-8", out, lang = "cs", style;
 };
 
+// A number of the command line within the flip-map kind's declared range for `key`.
+double declared_option(const std::string& option, const std::string& text, std::string_view key) {
+    const scene::key_decl& k = scene::declared_panel_key("flip-map", key);
+    const double v = parse_option(option, text, k.value->q);
+    if (!(v >= k.value->lo && v <= k.value->hi)) throw value_error(option, text, k.allowed);
+    return v;
+}
+
+// The picture is a one-panel scene of the flip-map kind, rendered as `kyvadlo render` renders
+// (styles, languages, notes), into the file -o names; made before the map is computed, so that
+// a bad style fails at once.
 scene::scene flipmap_scene(const flipmap_args& a, const sim::model& m, double t_max, double tol) {
+    namespace fs = std::filesystem;
+    const std::string t = fmt::format("{:.3g}", t_max);
+    std::string t_cs = t;  // the Czech title's decimal comma
+    std::replace(t_cs.begin(), t_cs.end(), '.', ',');
     const std::string text = fmt::format(
-        "[scene]\nname = \"flipmap\"\nsize = [\"15cm\", \"12cm\"]\ndpi = 200\n\n[model]\nkind = \"double\"\n\n"
+        "[scene]\nname = {}\nsize = [\"15cm\", \"12cm\"]\ndpi = 200\n\n[model]\nkind = \"double\"\nl1 = {}\nl2 = {}\nm1 = {}\nm2 = {}\ng = {}\n\n"
         "[[panel]]\nkind = \"flip-map\"\nsize = {}\nt_max = {}\ntol = {}\n"
         "title = {{ cs = \"čas do převrácení, {}×{}, <i>t</i> ≤ {} s\", en = \"flip time, {}×{}, <i>t</i> ≤ {} s\" }}\n",
-        a.size, t_max, tol, a.size, a.size, render::figure_number(fmt::format("{:.3g}", t_max), ','), a.size, a.size,
-        render::figure_number(fmt::format("{:.3g}", t_max), '.'));
-    scene::parse_options po;
-    po.lang = a.lang;
-    po.style_override = a.style;
-    po.style_dirs = {(data_dir() / "styles").string()};
+        scene::toml_quote(fs::path(a.out).stem().string()), m.l1, m.l2, m.m1, m.m2, m.g, a.size, t_max, tol, a.size, a.size,
+        t_cs, a.size, a.size, t);
+    scene::parse_options po = scene_options(a.lang, a.style);
     po.limits.max_steps = a.max_steps;
-    scene::scene sc = scene::parse_scene_text(text, "kyvadlo flipmap", po);
-    sc.model = m;  // the command line's lengths, masses and g
-    return sc;
+    return scene::parse_scene_text(text, "kyvadlo flipmap", po);
 }
 
 void run_flipmap(const flipmap_args& a) {
     sim::model m = to_model(a.model);
     m.kind = sim::model_kind::double_pendulum;
     sim::validate(m);
-    const double scale = std::sqrt(m.l1 / m.g);  // time unit sqrt(l/g)
-    const double t_max = a.t_max.empty() ? 100 * scale : parse_option("--t-max", a.t_max, quantity::time);
-    const double tol = parse_option("--tol", a.tol, quantity::plain);
-    if (!(t_max > 0 && t_max <= 1e6)) throw value_error("--t-max", a.t_max, "a duration from 0 to 1e6 s");
-    if (!(tol >= 1e-14 && tol <= 1e-3)) throw value_error("--tol", a.tol, "a tolerance in [1e-14, 1e-3]");
+    const double t_max = a.t_max.empty() ? sim::default_flip_t_max(m) : declared_option("--t-max", a.t_max, "t_max");
+    if (!(t_max > 0)) throw value_error("--t-max", a.t_max, "a duration from 0 to 1e6 s (0 excluded: leave --t-max out for the default)");
+    const double tol = declared_option("--tol", a.tol, "tol");
     const double cells = double(a.size) * a.size;
     if (cells > scene::max_grid_cells)
         throw value_error("--size", fmt::format("{}", a.size), fmt::format("at most {:g} starts in all ({} per side)", scene::max_grid_cells,
                                                                            int(std::sqrt(scene::max_grid_cells))));
-    scene::check_steps(scene::trajectory_steps(1 / scale, 0, cells, t_max, tol), a.max_steps, "flipmap", "--max-steps");
+    scene::check_steps(scene::trajectory_steps(std::sqrt(m.g / m.l1), 0, cells, t_max, tol), a.max_steps, "flipmap", "--max-steps");
     if (a.out.empty()) throw value_error("-o", "''", "a file name ending in .csv, .png, .svg or .pdf");
     const std::string ext = std::filesystem::path(a.out).extension().string();
-    if (ext != ".csv" && !render::parse_format(ext.empty() ? "" : ext.substr(1)))
-        throw value_error("-o", a.out, "a file name ending in .csv, .png, .svg, .pdf, .ps or .eps");
-    if (ext != ".csv" && a.size > 4000)
-        throw value_error("--size", fmt::format("{}", a.size), "at most 4000 for a picture (CSV output takes up to 20000)");
-    // A picture is a one-panel scene, drawn like every other figure (styles, languages, notes);
-    // made before the map is computed, so that a bad style fails at once.
+    const bool csv = ext == ".csv";
     std::optional<scene::scene> picture;
-    if (ext != ".csv") picture = flipmap_scene(a, m, t_max, tol);
+    if (!csv) {
+        if (ext.empty() || !scene::is_figure_format(ext.substr(1))) throw value_error("-o", a.out, "a file name ending in .csv, .png, .svg, .pdf, .ps or .eps");
+        const scene::key_decl& size = scene::declared_panel_key("flip-map", "size");
+        if (a.size > size.value->hi)
+            throw value_error("--size", fmt::format("{}", a.size), fmt::format("at most {:g} for a picture (CSV output takes up to 20000)", size.value->hi));
+        picture = flipmap_scene(a, m, t_max, tol);
+    }
     const auto fm = sim::compute_flip_map(m, a.size, t_max, tol, a.threads);
     fmt::print("flip map {}x{}: {} of {} starts integrated, {} more taken from (-phi0, -gamma0) by the symmetry, the rest "
                "cannot flip by energy; {:.2f} s on {} thread(s)\n",
                a.size, a.size, fm.integrated, std::size_t(a.size) * a.size, fm.mirrored, fm.seconds, fm.threads);
-    if (ext == ".csv") {
-        std::string csv = "phi0,gamma0,t_flip\n";
+    if (csv) {
+        std::string text = "phi0,gamma0,t_flip\n";
         for (int j = 0; j < a.size; ++j)
             for (int i = 0; i < a.size; ++i) {
                 const double t = fm.t_flip[std::size_t(j) * a.size + i];
-                csv += t >= 0 ? fmt::format("{},{},{}\n", sim::flip_map_angle(a.size, i), sim::flip_map_angle(a.size, j), t)
-                              : fmt::format("{},{},\n", sim::flip_map_angle(a.size, i), sim::flip_map_angle(a.size, j));
+                text += t >= 0 ? fmt::format("{},{},{}\n", sim::flip_map_angle(a.size, i), sim::flip_map_angle(a.size, j), t)
+                               : fmt::format("{},{},\n", sim::flip_map_angle(a.size, i), sim::flip_map_angle(a.size, j));
             }
-        write_file_atomic(a.out, csv);
-    } else {
-        scene::scene& sc = *picture;
-        sc.panels.front().joined_rows = std::make_shared<const std::vector<double>>(fm.t_flip);
-        const render::figure fig = scene::build_figure(sc);
-        for (const auto& note : fig.notes) fmt::print("note: {}\n", note);
-        const std::string bytes = render::render_to_bytes(*render::parse_format(ext.substr(1)), {sc.width_pt, sc.height_pt, sc.dpi, "flip map"},
-                                                          [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
-        write_file_atomic(a.out, bytes);
+        write_file_atomic(a.out, text);
+        fmt::print("{}\n", terminal_safe(a.out));
+        return;
     }
-    fmt::print("{}\n", terminal_safe(a.out));
+    scene::scene& sc = *picture;
+    sc.panels.front().joined_rows = std::make_shared<const std::vector<double>>(fm.t_flip);  // computed above, drawn as it is
+    const std::string dir = std::filesystem::path(a.out).parent_path().string();
+    scene::render_request req;
+    req.out_dir = dir.empty() ? "." : dir;
+    req.formats = scene::parse_format_list(ext.substr(1));
+    const auto rep = scene::render_scene(sc, req);
+    for (const auto& note : rep.notes) fmt::print("note: {}\n", terminal_safe(note));
+    fmt::print("{}\n", terminal_safe(rep.files.front().path));
 }
 
 }  // namespace
@@ -197,7 +208,7 @@ void add_chaos_commands(CLI::App& app) {
         ->check(in_range(1, scene::max_steps_ceiling))
         ->capture_default_str();
     fl->add_option("--lang", f->lang, "Label language of the figure: cs or en")->capture_default_str();
-    fl->add_option("--style", f->style, "The figure's style: a name from the styles folder or a .toml file (default: default)");
+    fl->add_option("--style", f->style, "The figure's style: a name from the styles folder or a .toml file (default: thesis)");
     fl->add_option("-o,--output", f->out, "FILE.csv (phi0,gamma0,t_flip; empty t_flip: no flip) or FILE.png/.svg/.pdf")->required();
     fl->callback([f] { run_flipmap(*f); });
 }

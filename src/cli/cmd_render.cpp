@@ -3,25 +3,16 @@
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_args.hpp"
+#include "cli/scene_options.hpp"
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
 #include "core/quote.hpp"
-#include "scene/render_scene.hpp"
+#include "scene/render_batch.hpp"
 #include "scene/scene.hpp"
 #include "scene/shard_id.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <thread>
-
-#include <unistd.h>
-#include <chrono>
-#include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -29,123 +20,57 @@
 
 namespace kyvadlo::cli {
 
-std::vector<render::format> parse_formats(const std::string& list) {
-    std::vector<render::format> out;
-    if (list.empty()) return out;
-    std::size_t start = 0;
-    while (start <= list.size()) {
-        const auto comma = list.find(',', start);
-        const std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        const auto f = render::parse_format(item);
-        if (!f) throw value_error("--format", fmt::format("'{}'", item), std::string(render::format_names) + " (comma-separated)");
-        out.push_back(*f);
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    return out;
-}
-
 namespace {
 
 namespace fs = std::filesystem;
 
+void print_warnings(const std::vector<std::string>& warnings) {
+    for (const auto& w : warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
+}
+
 void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir, const video_part& video) {
-    scene::parse_options po;
-    po.lang = a.lang;
-    po.style_override = a.style;
-    po.style_dirs = {(data_dir() / "styles").string()};
+    scene::parse_options po = scene_options(a.lang, a.style);
     po.dpi = a.dpi;
     po.limits = a.limits;
     po.data_root = a.data_root;
-    scene::render_request req;
-    req.out_dir = out_dir;
     if (!a.quality.empty() && a.quality != "draft" && a.quality != "final")
         throw value_error("--quality", fmt::format("'{}'", a.quality), "draft, final");
-    // Parse every scene first: a bad file stops the run before anything is written.
-    std::vector<scene::scene> scenes, animations;
-    std::vector<std::string> warnings;  // printed once the executable that renders is known
-    auto print_warnings = [&] {
-        for (const auto& w : warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
-    };
+    // Warnings are printed once the executable that renders is known (a hand-over runs this again).
+    std::vector<std::string> warnings;
+    scene::batch b;
     try {
-        for (const auto& f : files) {
-            auto sc = scene::parse_scene_file(f, po);
-            for (const auto& p : sc.panels) warnings.insert(warnings.end(), p.warnings.begin(), p.warnings.end());
-            (sc.animation ? animations : scenes).push_back(std::move(sc));
-        }
+        b = scene::parse_batch(files, po, warnings);
     } catch (...) {
-        print_warnings();  // the scenes before the bad one, as they were read
+        print_warnings(warnings);  // the scenes before the bad one, as they were read
         throw;
     }
-    const bool needs_video = !animations.empty() || !a.shard.empty();
+    const bool needs_video = !b.animations.empty() || !a.shard.empty();
     if (needs_video && video.hand_over) video.hand_over();
-    print_warnings();
-    // Outputs are named by the scene's name: two scenes of one name would write the same files,
-    // one of them lost, which one depending on timing.
-    std::map<std::string, std::string> owner;
-    for (const auto* list : {&scenes, &animations})
-        for (const auto& sc : *list)
-            if (const auto [it, fresh] = owner.emplace(sc.name, sc.file); !fresh)
-                throw usage_error(fmt::format("{} and {} both name their output '{}' in {}: allowed: one scene of a name in one render "
-                                              "(rename one with [scene] name, or render them into different folders)",
-                                              it->second, sc.file, sc.name, out_dir));
-    // png is both: a figure's PNG and an animation's numbered frames (a gallery may hold both).
-    const bool png = a.formats == "png";
-    const bool video_format = a.formats == "mp4" || a.formats == "webm" || png;
-    if (!animations.empty() && !a.formats.empty() && !video_format)
-        throw value_error("--format", fmt::format("'{}'", a.formats), "mp4, webm or png for an animation");
-    if (!scenes.empty() && video_format && !png)
-        throw value_error("--format", fmt::format("'{}'", a.formats), std::string(render::format_names) + " for a figure");
-    if (!video_format || png) req.formats = parse_formats(a.formats);
+    print_warnings(warnings);
+    scene::check_output_names(b, out_dir);
+    const auto formats = scene::select_formats(b, a.formats);
     if (needs_video) {
         if (!video.render) throw std::logic_error("render: no encoding stage for animations and shards");
-        video.render(scenes, animations, a, out_dir);
+        video.render(b.figures, b.animations, a, out_dir);
     }
-    if (scenes.empty()) return;
-    // Scenes run on the worker threads, and each scene's formats on the threads left; the
-    // bytes do not depend on the order or the thread anything runs in.
-    struct job {
-        scene::render_report report;
-        std::exception_ptr failure;
-    };
-    std::vector<job> jobs(scenes.size());
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t n_threads = a.threads > 0 ? std::size_t(a.threads) : hw;
-    const std::size_t scene_threads = std::min(n_threads, scenes.size());
-    req.threads = int(std::max<std::size_t>(1, n_threads / scene_threads));
-    const auto t0 = std::chrono::steady_clock::now();
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-        for (std::size_t k = next++; k < scenes.size(); k = next++) {
-            if (interrupt_requested()) break;  // the scenes not started yet are not started
-            try {
-                jobs[k].report = scene::render_scene(scenes[k], req);
-            } catch (...) {
-                jobs[k].failure = std::current_exception();
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < scene_threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    for (const auto& j : jobs)
-        if (j.failure) std::rethrow_exception(j.failure);
-    throw_if_interrupted();
-    for (const auto& j : jobs) {
-        for (const auto& w : j.report.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
-        for (const auto& n : j.report.notes) fmt::print(stderr, "note: {}\n", terminal_safe(n));
+    if (b.figures.empty()) return;
+    scene::render_request req;
+    req.out_dir = out_dir;
+    req.formats = formats.figures;
+    const auto done = scene::render_figures(b.figures, req, a.threads);
+    for (const auto& r : done.reports) {
+        print_warnings(r.warnings);
+        for (const auto& n : r.notes) fmt::print(stderr, "note: {}\n", terminal_safe(n));
     }
     if (a.quiet) return;
     std::size_t n_files = 0;
-    for (const auto& j : jobs)
-        for (const auto& f : j.report.files) {
+    for (const auto& r : done.reports)
+        for (const auto& f : r.files) {
             ++n_files;
             fmt::print("{}  ({} bytes; computed in {:.1f} ms, drawn and encoded in {:.1f} ms for all formats)\n", terminal_safe(f.path), f.bytes,
-                       1e3 * j.report.build_seconds, 1e3 * j.report.draw_seconds);
+                       1e3 * r.build_seconds, 1e3 * r.draw_seconds);
         }
-    fmt::print("{} scene(s), {} file(s) in {:.2f} s on {} thread(s)\n", scenes.size(), n_files,
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), n_threads);
+    fmt::print("{} scene(s), {} file(s) in {:.2f} s on {} thread(s)\n", b.figures.size(), n_files, done.seconds, done.threads);
 }
 
 std::vector<std::string> scenes_of(const fs::path& dir) {
@@ -218,9 +143,7 @@ void add_render_commands(CLI::App& app, const video_part& video) {
         if (!g->shard.empty()) {
             // A gallery's shard: a contiguous share of its scenes, each rendered whole.
             const auto s = scene::parse_shard(g->shard);
-            const std::size_t n = files.size(), i0 = n * std::size_t(s.index - 1) / std::size_t(s.count),
-                              i1 = n * std::size_t(s.index) / std::size_t(s.count);
-            files = std::vector<std::string>(files.begin() + long(i0), files.begin() + long(i1));
+            files = scene::shard_of_files(files, s.index, s.count);
             whole.shard.clear();
             if (files.empty()) return;
         }

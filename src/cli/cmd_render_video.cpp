@@ -6,7 +6,8 @@
 #include "core/error.hpp"
 #include "core/quote.hpp"
 #include "scene/animate.hpp"
-#include "scene/render_scene.hpp"
+#include "cli/scene_options.hpp"
+#include "scene/render_batch.hpp"
 #include "scene/shards.hpp"
 
 #include <unistd.h>
@@ -71,10 +72,7 @@ void add_merge_command(CLI::App& app) {
     merge->add_flag("--quiet", m->quiet, "Print nothing but errors");
     merge->callback([m] {
         const scene::shard_options given{m->quality, m->formats, m->style, m->lang};
-        scene::parse_options po;
-        po.lang = given.lang.empty() ? "cs" : given.lang;
-        po.style_override = given.style;
-        po.style_dirs = {(data_dir() / "styles").string()};
+        scene::parse_options po = scene_options(given.lang.empty() ? "cs" : given.lang, given.style);
         scene::scene sc = scene::parse_scene_file(m->gallery, po);
         // The scene's name finds its manifests; their options decide how the scene is read.
         const auto o = scene::shard_options_of(m->out, sc.name, given);
@@ -93,7 +91,7 @@ void add_merge_command(CLI::App& app) {
         if (!sc.animation) {
             scene::render_request rr;
             rr.out_dir = m->out;
-            rr.formats = parse_formats(o.format);
+            rr.formats = scene::parse_format_list(o.format);
             const auto rep = scene::merge_figure(sc, rr, o);
             if (!m->quiet)
                 for (const auto& f : rep.files) fmt::print("{}  ({} bytes)\n", terminal_safe(f.path), f.bytes);

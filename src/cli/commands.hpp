@@ -5,6 +5,10 @@
 
 namespace kyvadlo::cli {
 
+// The groups each executable registers (command_table.hpp says which runs where).
+// period, simulate, spectrum, stability: every executable.
+void add_simulation_commands(CLI::App& app);
+
 void add_period_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_spectrum_command(CLI::App& app);

@@ -7,10 +7,7 @@
 
 int main(int argc, char** argv) {
     return kyvadlo::cli::run_cli(argc, argv, [](CLI::App& app) {
-        kyvadlo::cli::add_period_command(app);
-        kyvadlo::cli::add_simulate_command(app);
-        kyvadlo::cli::add_spectrum_command(app);
-        kyvadlo::cli::add_stability_command(app);
+        kyvadlo::cli::add_simulation_commands(app);
         kyvadlo::cli::add_bench_command(app);
         kyvadlo::cli::add_render_commands(app, kyvadlo::cli::full_video_part());
         kyvadlo::cli::add_compare_command(app);

@@ -7,25 +7,18 @@
 // `explain` are handed, unchanged, to kyvadlo-figure beside this executable (the scene and
 // drawing stages: Cairo, Pango, libpng), every other command line to kyvadlo-full (also libav*,
 // librsvg and poppler, ~150 shared libraries that take far longer to load before main).
+#include "cli/command_table.hpp"
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "core/interrupt.hpp"
 
-#include <string_view>
 
 int main(int argc, char** argv) {
     // Held from the first instruction to the handlers of whichever executable does the work
     // (run_cli installs them, here or in the executable exec'd): a signal in between waits.
     kyvadlo::block_interrupts_for_exec();
-    const std::string_view cmd = argc > 1 ? argv[1] : "";
-    if (cmd == "period" || cmd == "simulate" || cmd == "spectrum" || cmd == "stability")
-        return kyvadlo::cli::run_cli(argc, argv, [](CLI::App& app) {
-            kyvadlo::cli::add_period_command(app);
-            kyvadlo::cli::add_simulate_command(app);
-            kyvadlo::cli::add_spectrum_command(app);
-            kyvadlo::cli::add_stability_command(app);
-        });
-    const bool figure = cmd == "render" || cmd == "gallery" || cmd == "list" || cmd == "explain";
-    kyvadlo::cli::exec_beside(figure ? "kyvadlo-figure" : "kyvadlo-full", argv);
+    const auto home = kyvadlo::cli::home_of(argc > 1 ? argv[1] : "");
+    if (home == kyvadlo::cli::executable::front) return kyvadlo::cli::run_cli(argc, argv, kyvadlo::cli::add_simulation_commands);
+    kyvadlo::cli::exec_beside(home == kyvadlo::cli::executable::figure ? "kyvadlo-figure" : "kyvadlo-full", argv);
     return 1;
 }

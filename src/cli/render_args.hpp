@@ -3,7 +3,6 @@
 // (cmd_render_video.cpp: animations, shards and merge, linked only by kyvadlo-full).
 #pragma once
 
-#include "render/surface.hpp"
 #include "scene/limits.hpp"
 #include "scene/scene.hpp"
 
@@ -24,9 +23,6 @@ struct render_args {
     std::string shard;  // I/N: animations by frames, galleries by scenes
     std::string data_root;  // data panels' files may lie below this folder
 };
-
-// "svg,pdf" into formats; value_error naming --format otherwise.
-std::vector<render::format> parse_formats(const std::string& list);
 
 // How the figure commands reach the encoding stage, which kyvadlo-figure does not link: a
 // render whose scenes include an animation, or any --shard of render (both written by

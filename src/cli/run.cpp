@@ -65,6 +65,13 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
     return exit_status;
 }
 
+void add_simulation_commands(CLI::App& app) {
+    add_period_command(app);
+    add_simulate_command(app);
+    add_spectrum_command(app);
+    add_stability_command(app);
+}
+
 void exec_beside(const char* name, char** argv) {
     block_interrupts_for_exec();
     char self[PATH_MAX] = {0};

@@ -71,18 +71,6 @@ std::string scene_hash(const scene& sc) {
     return h.text();
 }
 
-// A TOML basic string: the names written come from scene files and may hold any character.
-std::string toml_quote(std::string_view s) {
-    std::string o = "\"";
-    for (const char c : s) {
-        const auto u = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') o += {'\\', c};
-        else if (u < 0x20 || u == 0x7f) o += fmt::format("\\u{:04x}", unsigned(u));
-        else o += c;
-    }
-    return o + '"';
-}
-
 // The manifests of the scene named `name` in `dir`, in name order.
 std::vector<fs::path> manifests_of(const fs::path& dir, const std::string& name) {
     const std::string prefix = name + ".shard-";

@@ -87,6 +87,17 @@ void check_toml_shape(std::string_view s, const std::string& path) {
 
 }  // namespace
 
+std::string toml_quote(std::string_view s) {
+    std::string o = "\"";
+    for (const char c : s) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') o += {'\\', c};
+        else if (u < 0x20 || u == 0x7f) o += fmt::format("\\u{:04x}", unsigned(u));
+        else o += c;
+    }
+    return o + '"';
+}
+
 toml::table parse_toml_text(std::string_view text, const std::string& path) {
     if (text.size() > max_toml_bytes)
         throw usage_error(fmt::format("{}: {} bytes; a TOML file here is at most {} bytes (1 MiB)", path, text.size(), max_toml_bytes));

@@ -30,6 +30,10 @@ inline constexpr std::size_t max_scene_text_chars = 20000, max_scene_text_lines 
 // Parses a TOML file (a regular file of at most 1 MiB); a syntax error becomes a usage_error
 // naming file:line:column. Keys of more than 64 dotted parts and arrays or tables nested more
 // than 64 deep are refused before toml++ sees them (its parser recurses on both).
+// A TOML basic string of any text (names written into manifests and generated scenes come from
+// the user and may hold any character).
+std::string toml_quote(std::string_view s);
+
 toml::table parse_toml_file(const std::string& path);
 // The same for text in memory; `path` names it in messages.
 toml::table parse_toml_text(std::string_view text, const std::string& path);

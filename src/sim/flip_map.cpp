@@ -51,6 +51,8 @@ double flip_time(const model& m, double phi0, double gamma0, double t_max, doubl
     });
 }
 
+double default_flip_t_max(const model& m) { return 100 * std::sqrt(m.l1 / m.g); }
+
 double flip_map_angle(int size, int index) {
     // (2 index + 1 - size) is an exact integer, so the cell across the centre has exactly the
     // opposite angle: the map's symmetry holds bit for bit.

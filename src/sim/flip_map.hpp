@@ -29,6 +29,9 @@ struct flip_map {
 
 double flip_map_angle(int size, int index);  // the cell centre (2 index + 1 - size) pi / size
 
+// How long a start is followed unless asked otherwise: 100 time units sqrt(l1/g).
+double default_flip_t_max(const model& m);
+
 // Computes the map on `threads` threads (0: one per core); the result does not depend on it.
 // Rows [row0, row1) of the map only (row1 < 0: to the last); the other rows stay -1 (for
 // shards: a cell's value does not depend on the band, so a band equals the same rows of the

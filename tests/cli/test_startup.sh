@@ -37,4 +37,11 @@ grep -q 'libavcodec' <<<"$libs" && [ -s "$tmp/c/anim.mp4" ] && [ -s "$tmp/c/fig.
 "$k" merge "$tmp/anim.toml" -o "$tmp/none" >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "no shards of 'anim'" "$tmp/err" && ok || bad "merge through the front: $(cat "$tmp/err")"
 
+# Every command reaches an executable that knows it (cli/command_table.hpp sends each to one).
+commands=$("$(dirname "$k")/kyvadlo-full" --help | sed -n '/^Subcommands:/,$s/^  \([a-z]\+\) .*/\1/p')
+[ "$(wc -w <<<"$commands")" -ge 13 ] && ok || bad "kyvadlo-full --help lists: $commands"
+for cmd in $commands; do
+    "$k" "$cmd" --help >/dev/null 2>"$tmp/err" && ok || bad "kyvadlo $cmd --help: $(cat "$tmp/err")"
+done
+
 finish "startup"

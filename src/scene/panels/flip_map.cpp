@@ -74,7 +74,7 @@ void parse(const table_reader& r, panel_spec& p, flip_map_options& own, const si
     own.tol = read_chaos_tol(r, m);
     own.size = int(r.integer(size_key));
     own.t_max = r.quantity(t_max_key, 0.0);
-    if (own.t_max == 0) own.t_max = 100 * std::sqrt(m.l1 / m.g);  // not given (or 0): 100 time units
+    if (own.t_max == 0) own.t_max = sim::default_flip_t_max(m);  // not given (or 0)
     if (!r.has("x")) p.x = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>φ</i><sub>0</sub>"};
     if (!r.has("y")) p.y = {-3.14159265358979, 3.14159265358979, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i><sub>0</sub>"};
     p.x.q = p.y.q = quantity::angle;  // annotations are written in the axes' units

@@ -166,6 +166,10 @@ const std::vector<const panel_unit*>& panel_units();
 // The unit of a kind written in a scene file, or nullptr.
 const panel_unit* find_panel_unit(std::string_view name);
 
+// A kind's declared key, for a command that takes the same value on its command line (the range
+// and default are the declaration's); std::logic_error when the kind has no such key.
+const key_decl& declared_panel_key(std::string_view kind, std::string_view key);
+
 // Keys every panel has (kind, position, title), read by the scene parser before the kind's own.
 const std::vector<key_decl>& common_panel_keys();
 

@@ -7,6 +7,8 @@
 
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace kyvadlo::scene::panels {
 // Each kind's unit, defined in its own file in this folder (KIND.cpp).
 const panel_unit& phase_portrait_unit();
@@ -64,6 +66,12 @@ const panel_unit* find_panel_unit(std::string_view name) {
     for (const auto* u : panel_units())
         if (u->decl.name == name) return u;
     return nullptr;
+}
+
+const key_decl& declared_panel_key(std::string_view kind, std::string_view key) {
+    if (const auto* u = find_panel_unit(kind))
+        if (const auto* k = find_key(u->decl.keys, key)) return *k;
+    throw std::logic_error(fmt::format("no key {} declared by the kind {}", key, kind));
 }
 
 std::vector<key_decl> axes_keys() { return {panels::legend_key(), panels::annotation_key()}; }

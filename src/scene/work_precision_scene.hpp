@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace kyvadlo::cli {
+namespace kyvadlo::scene {
 
 // One measured point, kyvadlo's or a peer's.
 struct wp_point {
@@ -32,4 +32,4 @@ struct wp_case {
 std::filesystem::path write_work_precision_scene(const std::vector<wp_case>& cases, const std::vector<wp_point>& points,
                                                  const std::string& style, const render::style& st, const std::filesystem::path& out);
 
-}  // namespace kyvadlo::cli
+}  // namespace kyvadlo::scene

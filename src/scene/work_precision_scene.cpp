@@ -1,4 +1,4 @@
-#include "cli/work_precision_scene.hpp"
+#include "scene/work_precision_scene.hpp"
 
 #include "core/atomic_file.hpp"
 
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-namespace kyvadlo::cli {
+namespace kyvadlo::scene {
 
 namespace {
 
@@ -128,4 +128,4 @@ fs::path write_work_precision_scene(const std::vector<wp_case>& cases, const std
     return scene;
 }
 
-}  // namespace kyvadlo::cli
+}  // namespace kyvadlo::scene
