@@ -124,6 +124,7 @@ add_library(kyvadlo_scene STATIC
   scene/panels/phase_portrait.cpp
   scene/panels/poincare.cpp
   scene/panels/rig_double.cpp
+  scene/panels/rig_fit.cpp
   scene/panels/rig_simple.cpp
   scene/panels/spectrum.cpp)
 target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)

@@ -12,7 +12,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -21,6 +23,33 @@
 namespace kyvadlo::cli {
 
 namespace {
+
+void progress_line(long long done, long long total, double seconds) {
+    const double fps = double(done) / std::max(1e-9, seconds);
+    const int width = 30, filled = int(width * done / std::max(1LL, total));
+    std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld frames, %.0f fps, %.0f s left ", filled, "##############################",
+                 width - filled, "", done, total, fps, double(total - done) / std::max(1e-9, fps));
+    std::fflush(stderr);
+}
+
+// Runs `render` with a progress line on a terminal (not with --quiet), ended by a newline when
+// the render ends, however it ends.
+template <class F>
+auto with_progress(const render_args& a, scene::animate_request& ar, F render) {
+    bool shown = false;
+    if (!a.quiet && ::isatty(2))
+        ar.progress = [&shown](long long done, long long total, double seconds) {
+            progress_line(done, total, seconds);
+            shown = true;
+        };
+    const struct end_line {
+        const bool& shown;
+        ~end_line() {
+            if (shown) std::fputs("\n", stderr);
+        }
+    } end{shown};
+    return render();
+}
 
 void render_video(std::vector<scene::scene>& scenes, const std::vector<scene::scene>& animations, const render_args& a, const std::string& out_dir) {
     // png is both: a figure's PNG and an animation's numbered frames (render_all checked the pair).
@@ -41,14 +70,13 @@ void render_video(std::vector<scene::scene>& scenes, const std::vector<scene::sc
         ar.workers = a.threads;
         ar.format = video_format ? a.formats : "";
         ar.quality = a.quality;
-        ar.progress = !a.quiet && ::isatty(2);
         if (shard) {
-            const auto path = scene::render_animation_shard(sc, ar, *shard, {a.quality, ar.format, a.style, a.lang});
+            const auto path = with_progress(a, ar, [&] { return scene::render_animation_shard(sc, ar, *shard, {a.quality, ar.format, a.style, a.lang}); });
             if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", terminal_safe(path), shard->index, shard->count,
                                   terminal_safe(sc.file), terminal_safe(out_dir));
             continue;
         }
-        const auto rep = scene::render_animation(sc, ar);
+        const auto rep = with_progress(a, ar, [&] { return scene::render_animation(sc, ar); });
         for (const auto& w : rep.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
         if (!a.quiet)
             fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s, {} drawing thread{})\n", terminal_safe(rep.path),

@@ -17,6 +17,11 @@ namespace kyvadlo::render {
 frame_canvas::frame_canvas(int width, int height) : surface(frame_surface(width, height)) {}
 frame_canvas::~frame_canvas() { cairo_surface_destroy(surface); }
 
+frame_canvas::bgra frame_canvas::pixels() const {
+    return {cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface), cairo_image_surface_get_width(surface),
+            cairo_image_surface_get_height(surface)};
+}
+
 cached_background::cached_background(int width, int height, const figure& fixed, const style& st)
     : surface_(frame_surface(width, height)) {
     // Drawing throws when interrupted: the context and the surface are released on every path.

@@ -10,6 +10,7 @@
 
 #include <cairo.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace kyvadlo::render {
@@ -22,6 +23,12 @@ struct frame_canvas {
 
     frame_canvas(int width, int height);
     ~frame_canvas();
+    // The canvas's BGRA pixels (premultiplied, as Cairo keeps them), for the conversion to yuv.
+    struct bgra {
+        const std::uint8_t* data;
+        int stride, width, height;
+    };
+    bgra pixels() const;
     frame_canvas(const frame_canvas&) = delete;
     frame_canvas& operator=(const frame_canvas&) = delete;
 };

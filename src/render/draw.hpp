@@ -3,15 +3,19 @@
 
 #include "render/figure.hpp"
 #include "render/style.hpp"
+#include "render/surface.hpp"
 #include "render/tile_damage.hpp"
 
 #include <cairo.h>
 
+#include <string>
 #include <vector>
 
 namespace kyvadlo::render {
 
 void draw_figure(cairo_t* cr, const figure& fig, const style& st);
+// The figure drawn as a file of format f on page p (surface.hpp).
+std::string figure_bytes(format f, const page& p, const figure& fig, const style& st);
 
 // A rectangle on the page.
 struct rect {

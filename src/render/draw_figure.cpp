@@ -433,4 +433,8 @@ void draw_figure(cairo_t* cr, const figure& fig, const style& st) {
     draw_moving(cr, fig, st, draw_fixed(cr, fig, st));
 }
 
+std::string figure_bytes(format f, const page& p, const figure& fig, const style& st) {
+    return render_to_bytes(f, p, [&](cairo_t* cr) { draw_figure(cr, fig, st); });
+}
+
 }  // namespace kyvadlo::render

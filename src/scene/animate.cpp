@@ -20,7 +20,6 @@
 #include "video/encoder.hpp"
 #include "video/pipeline.hpp"
 
-#include <cairo.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -110,38 +109,17 @@ private:
     void fit_rigs(const std::vector<motion>& motions, const sim::integrate_options& o, int threads);
 };
 
-// Each rig panel's drawing area, and the box its bobs reach over the whole video: its motions
-// computed once through before the frames (as the frames will have them), so that one scale,
-// fixed for the video, fits what the motion attains.
+// The rig panels (kinds with fit and reach): each one's drawing area, and the box its bobs
+// reach over the whole video, its motions computed once through before the frames (as the
+// frames will have them), so that one scale, fixed for the video, fits what the motion attains.
 void animation::fit_rigs(const std::vector<motion>& motions, const sim::integrate_options& o, int threads) {
     std::vector<motion> rig_motions;
     std::vector<std::size_t> offset(plans.size());
     for (std::size_t i = 0; i < plans.size(); ++i) {
         auto& pp = plans[i];
-        if (!panels::is_rig(*pp.spec)) continue;
-        render::figure fig;
-        fig.width_pt = sc.width_pt;
-        fig.height_pt = sc.height_pt;
-        render::panel one;
-        const auto& pos = pp.spec->position;
-        one.left = pos[0], one.top = pos[1], one.width = pos[2], one.height = pos[3];
-        one.title = pp.note.empty() ? pp.spec->title : pp.spec->title + "\n" + pp.note;
-        one.frame = false;
-        fig.panels.push_back(one);
-        const render::rect area = render::lay_out_figure(fig, sc.style).plots.at(0);
-        pp.area_w_pt = area.w;
-        pp.area_h_pt = area.h;
-        if (panels::has_overlay(pp)) {
-            // Measured at the start's energy, with room for a digit more.
-            const motion& mo = motions[pp.first_motion];
-            const auto lines = panels::overlay_lines(pp.m, sim::energy(pp.m, mo.at_frame ? mo.at_frame(0) : mo.start));
-            cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-            cairo_t* cr = cairo_create(surface);
-            const render::font f{sc.style.font_family, sc.style.tick_font_size_pt};
-            pp.overlay_w_pt = std::max(render::measure_text(cr, lines[0], f).width, render::measure_text(cr, lines[1], f).width + f.size_pt);
-            cairo_destroy(cr);
-            cairo_surface_destroy(surface);
-        }
+        const auto& unit = *pp.spec->unit;
+        if (!unit.reach) continue;
+        unit.fit(sc, pp, motions);
         offset[i] = rig_motions.size();
         rig_motions.insert(rig_motions.end(), motions.begin() + long(pp.first_motion), motions.begin() + long(pp.first_motion + pp.motion_count));
     }
@@ -152,13 +130,8 @@ void animation::fit_rigs(const std::vector<motion>& motions, const sim::integrat
         const auto now = through.get(k, k).at(k);
         for (std::size_t i = 0; i < plans.size(); ++i) {
             const auto& pp = plans[i];
-            if (!panels::is_rig(*pp.spec)) continue;
-            auto& b = box[i];
-            for (std::size_t m = 0; m < pp.motion_count; ++m) {
-                const sim::state4 x = now(offset[i] + m);
-                for (const auto q : {panels::bob1(pp.m, x), pp.m.is_double() ? panels::bob2(pp.m, x) : panels::bob1(pp.m, x)})
-                    b = {std::min(b[0], q.x), std::max(b[1], q.x), std::min(b[2], q.y), std::max(b[3], q.y)};
-            }
+            if (!pp.spec->unit->reach) continue;
+            for (std::size_t m = 0; m < pp.motion_count; ++m) pp.spec->unit->reach(pp, now(offset[i] + m), box[i]);
         }
     }
     for (std::size_t i = 0; i < plans.size(); ++i) plans[i].box = box[i];
@@ -272,9 +245,7 @@ public:
     // The canvas's frame into `f`: whole when its picture is new, else only where its own
     // earlier frame or this one differ from the background.
     static void convert(const frame_canvas& c, video::reused_frame& f) {
-        const int w = cairo_image_surface_get_width(c.surface), h = cairo_image_surface_get_height(c.surface);
-        const std::uint8_t* data = cairo_image_surface_get_data(c.surface);
-        const int stride = cairo_image_surface_get_stride(c.surface);
+        const auto [data, stride, w, h] = c.pixels();
         video::yuv_frame& pic = f.picture;
         if (pic.width != w || pic.height != h || pic.y.size() != std::size_t(w) * std::size_t(h)) {
             video::bgra_to_yuv420(data, stride, w, h, pic);
@@ -300,14 +271,6 @@ private:
 
     render::cached_background cached_;
 };
-
-void progress_line(long long done, long long total, double seconds) {
-    const double fps = double(done) / std::max(1e-9, seconds);
-    const int width = 30, filled = int(width * done / std::max(1LL, total));
-    std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld frames, %.0f fps, %.0f s left ", filled, "##############################",
-                 width - filled, "", done, total, fps, double(total - done) / std::max(1e-9, fps));
-    std::fflush(stderr);
-}
 
 }  // namespace
 
@@ -345,8 +308,7 @@ std::vector<std::string> render_animation_frames(const scene& sc, const std::vec
     std::vector<std::string> out(ks.size());
     for (std::size_t i : order) {
         const render::figure fig = frame(an, ks[i]);
-        out[i] = render::render_to_bytes(render::format::png, {sc.width_pt, sc.height_pt, 72.0 * scale, sc.title},
-                                         [&](cairo_t* cr) { render::draw_figure(cr, fig, an.sc.style); });
+        out[i] = render::figure_bytes(render::format::png, {sc.width_pt, sc.height_pt, 72.0 * scale, sc.title}, fig, an.sc.style);
     }
     return out;
 }
@@ -420,7 +382,7 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     po.first_workers = req.workers > 0 || png ? workers : 1;
     if (req.progress)
         po.progress = [&](long long done, long long total) {
-            if (done % 10 == 0 || done == total) progress_line(done, total, std::chrono::duration<double>(clock_type::now() - t0).count());
+            if (done % 10 == 0 || done == total) req.progress(done, total, std::chrono::duration<double>(clock_type::now() - t0).count());
         };
     // A worker's own canvas, drawn over the background; a PNG frame is written by the worker.
     const auto make_worker = [&]() -> video::draw_frame {
@@ -433,16 +395,10 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
                 fixed_background::convert(*c, f);
         };
     };
-    int used = 0;
-    try {
-        used = video::run_pipeline(po, make_worker, [&](video::yuv_frame& f) {
-            if (enc) enc->write(f);
-        });
-    } catch (...) {
-        if (req.progress) std::fprintf(stderr, "\n");
-        throw;  // the encoder's (or folder's) destructor removes the temporary output
-    }
-    if (req.progress) std::fprintf(stderr, "\n");
+    // On a failure the encoder's (or folder's) destructor removes the temporary output.
+    const int used = video::run_pipeline(po, make_worker, [&](video::yuv_frame& f) {
+        if (enc) enc->write(f);
+    });
     throw_if_interrupted();                         // a signal after the last frame still discards the output
     if (enc) {
         enc->finish();

@@ -5,9 +5,9 @@
 #include "scene/scene.hpp"
 #include "video/encoder.hpp"
 
-#include <vector>
-
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace kyvadlo::scene {
 
@@ -16,7 +16,9 @@ struct animate_request {
     int workers = 0;            // rendering threads; 0: as many as help, up to one per core
     std::string format;         // mp4 | webm | png; empty: the scene's
     std::string quality;        // draft | final; empty: the scene's crf and preset
-    bool progress = false;      // a progress line on standard error
+    // Called from the encoding thread every 10 frames and at the last: frames done, of total,
+    // seconds since the render began; empty: none.
+    std::function<void(long long done, long long total, double seconds)> progress;
     // A shard: only frames [first_frame, end_frame) (end_frame < 0: to the last), encoded
     // losslessly (x264 at CRF 0) when `lossless`, into `file_name` (empty: NAME.FORMAT).
     long long first_frame = 0, end_frame = -1;

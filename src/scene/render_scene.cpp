@@ -36,7 +36,7 @@ render_report render_scene(const scene& sc, const render_request& req) {
         for (std::size_t k = next++; k < formats.size(); k = next++) {
             if (interrupt_requested()) break;  // a big page's background alone takes a second
             try {
-                bytes[k] = render::render_to_bytes(formats[k], pg, [&](cairo_t* cr) { render::draw_figure(cr, fig, sc.style); });
+                bytes[k] = render::figure_bytes(formats[k], pg, fig, sc.style);
             } catch (...) {
                 failures[k] = std::current_exception();
             }

@@ -39,8 +39,6 @@ void add_motions(const panel_plan& pp, const std::vector<std::array<double, 4>>&
 
 bool always(const panel_spec&, const panel_options&) { return true; }
 
-bool is_rig(const panel_spec& p) { return p.options<motion_options>().rig; }
-
 render::point bob1(const sim::model& m, const sim::state4& x) {
     const double l = m.is_double() ? m.l1 : m.l;
     return {l * std::sin(x[0]), -l * std::cos(x[0])};

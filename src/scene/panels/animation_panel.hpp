@@ -26,7 +26,6 @@ struct motion_options : panel_options {
     int cloud_count = 0;                       // ... of this many points (0: no cloud)
     int fan_count = 0;                         // double pendulum: copies of the first start ...
     double fan_spread = 0;                     // ... whose phi0 differ by this, rad, coloured by index
-    bool rig = false;                          // drawn by draw_pendulums, fitted to the motion's box
 };
 
 // An animation panel planned.
@@ -64,8 +63,6 @@ void add_trail(render::panel& out, const std::vector<render::point>& pts, render
 // The panel's pendulums (single or double) at a fixed scale, with trails, rods, bobs and an
 // overlay of the model's parameters and the first motion's energy.
 void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_options& own, render::panel& out);
-// Whether the panel draws with draw_pendulums (and is fitted to its motion's box).
-bool is_rig(const panel_spec& p);
 // The bobs' positions in the panel (m, pivot at the origin, y up): the upper (or only) one and,
 // for the double pendulum, the lower one.
 render::point bob1(const sim::model& m, const sim::state4& x);

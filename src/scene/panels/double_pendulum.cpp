@@ -1,4 +1,5 @@
 #include "scene/panels/panel_unit.hpp"
+#include "scene/panels/rig_fit.hpp"
 
 #include "render/ticks.hpp"
 #include "scene/panels/common.hpp"
@@ -39,7 +40,6 @@ void parse(const table_reader& r, panel_spec&, double_pendulum_options& own, con
     }
     own.motions = read_motions(r, true, r.has("mode"));
     own.trail = r.quantity(trail_key());
-    own.rig = true;
     if (auto fan = r.table("fan", key_names(fan_key().keys))) {
         if (own.motions.empty()) r.fail("fan", "a fan needs a first start in starts");
         own.fan_count = int(fan->integer("count", 100, 2, 5000));
@@ -83,7 +83,7 @@ const panel_unit& double_pendulum_unit() {
          "starts = [[\"120deg\", 0, \"120deg\", 0]]\ntrail = \"0.5s\"\nfan = { count = 10, spread = 1e-6 }\n\n"
          "[[panel]]\nkind = \"double-pendulum\"\nposition = [0.5, 0, 0.5, 1]\nmode = { shape = \"anti-phase\", amplitude = \"5deg\" }\n",
          "../tests/references/05-chaos-fan.frame-000300.png"},
-        .parse = parse, .steps = motion_steps, .pixels_per_radian = bob_pixels_per_radian, .plan = plan, .draw_frame = draw_pendulums, .keeps_trail = always});
+        .parse = parse, .steps = motion_steps, .pixels_per_radian = bob_pixels_per_radian, .plan = plan, .draw_frame = draw_pendulums, .keeps_trail = always, .fit = fit_rig_area, .reach = widen_rig_box});
     return u;
 }
 

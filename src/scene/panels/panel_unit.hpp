@@ -55,6 +55,8 @@ struct panel_unit {
     std::function<void(panel_plan& pp)> prepare;
     std::function<void(const frame_view& f, const panel_plan& pp, render::panel& out)> draw_frame;
     std::function<bool(const panel_spec& p)> keeps_trail;
+    std::function<void(const scene& sc, panel_plan& pp, const std::vector<sim::motion>& motions)> fit;
+    std::function<void(const panel_plan& pp, const sim::state4& x, std::array<double, 4>& box)> reach;
     std::function<double(const panel_spec& p)> curves;
     std::function<double(const panel_spec& p)> grid_cells;
     std::function<std::vector<curve_report>(const scene& sc, const panel_spec& p)> curve_reports;
@@ -91,6 +93,12 @@ struct kind {
     std::function<void(const frame_view& f, const panel_plan& pp, const O& own, render::panel& out)> draw_frame = {};
     // Whether a trail is drawn, which keeps that many frames of states alive.
     std::function<bool(const panel_spec& p, const O& own)> keeps_trail = {};
+    // Rig panels, drawn at one scale for the whole video: `fit` measures the panel's drawing
+    // area (and what it draws beside the motion) before the frames, and `reach` widens the box
+    // [x0, x1, y0, y1] (m) to what state x puts on the panel; the scene stage computes the
+    // motions through once before the frames for the box.
+    std::function<void(const scene& sc, panel_plan& pp, const O& own, const std::vector<sim::motion>& motions)> fit = {};
+    std::function<void(const panel_plan& pp, const O& own, const sim::state4& x, std::array<double, 4>& box)> reach = {};
     // Curves the panel strokes (level curves, trajectories), for the scene's limit; empty: few.
     std::function<double(const panel_spec& p, const O& own)> curves = {};
     // Cells of a grid of integrated starts, for the scene's limit.
@@ -148,6 +156,11 @@ panel_unit make_unit(kind<O> k) {
             if (axes) out.legend = pp.spec->legend;  // a figure's panels take it in frame_of
         };
     if (auto f = std::move(k.keeps_trail)) u.keeps_trail = [f](const panel_spec& p) { return f(p, own<O>(p)); };
+    if (bool(k.fit) != bool(k.reach)) throw std::logic_error("a rig kind has both fit and reach");
+    if (auto f = std::move(k.fit))
+        u.fit = [f](const scene& sc, panel_plan& pp, const std::vector<sim::motion>& motions) { f(sc, pp, own<O>(*pp.spec), motions); };
+    if (auto f = std::move(k.reach))
+        u.reach = [f](const panel_plan& pp, const sim::state4& x, std::array<double, 4>& box) { f(pp, own<O>(*pp.spec), x, box); };
     if (auto f = std::move(k.curves)) u.curves = [f](const panel_spec& p) { return f(p, own<O>(p)); };
     if (auto f = std::move(k.grid_cells)) u.grid_cells = [f](const panel_spec& p) { return f(p, own<O>(p)); };
     if (auto f = std::move(k.curve_reports))

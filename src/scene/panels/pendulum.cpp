@@ -1,4 +1,5 @@
 #include "scene/panels/panel_unit.hpp"
+#include "scene/panels/rig_fit.hpp"
 
 #include "scene/panels/common.hpp"
 #include "sim/exact_simple.hpp"
@@ -20,7 +21,6 @@ void parse(const table_reader& r, panel_spec&, pendulum_options& own, const sim:
     }
     own.motions = read_motions(r, false, r.has("sweep"));
     own.trail = r.quantity(trail_key());
-    own.rig = true;
     own.model_kind = read_panel_model(r, m);
     read_bob_colors(r, own);
 }
@@ -56,7 +56,7 @@ const panel_unit& pendulum_unit() {
          "[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"pendulum\"\nstarts = [[\"160deg\", 0], [\"30deg\", 0]]\n"
          "trail = \"0.5s\"\nmodel = \"simple\"\n",
          "img/01-large-amplitude.png"},
-        .parse = parse, .steps = motion_steps, .pixels_per_radian = bob_pixels_per_radian, .plan = plan, .draw_frame = draw_pendulums, .keeps_trail = always});
+        .parse = parse, .steps = motion_steps, .pixels_per_radian = bob_pixels_per_radian, .plan = plan, .draw_frame = draw_pendulums, .keeps_trail = always, .fit = fit_rig_area, .reach = widen_rig_box});
     return u;
 }
 
