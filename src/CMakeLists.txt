@@ -86,6 +86,8 @@ add_library(kyvadlo_scene STATIC
   scene/panel_warnings.cpp
   scene/panel_letters.cpp
   scene/render_scene.cpp
+  scene/overrides.cpp
+  scene/plan.cpp
   scene/scene_parse.cpp
   scene/model_reader.cpp
   scene/shard_id.cpp

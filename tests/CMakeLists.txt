@@ -56,6 +56,8 @@ doctest_discover_tests(kyvadlo_render_tests PROPERTIES ENVIRONMENT ${KYVADLO_TES
 add_executable(kyvadlo_scene_tests
   main.cpp
   scene/test_scene_parse.cpp
+  scene/test_overrides.cpp
+  scene/test_plan.cpp
   scene/test_scene_keys.cpp
   scene/test_declared_defaults.cpp
   scene/test_axes_capability.cpp
@@ -106,6 +108,16 @@ add_test(NAME work-precision COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FI
 # a failure that says why, and never nan, inf or an internal error.
 add_test(NAME numeric-extremes COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
          python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_numeric_extremes.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# --set KEY=VALUE on every command that reads scenes, shards and merge included.
+add_test(NAME set COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_set.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# render --plan: the timeline and the estimate, nothing drawn.
+add_test(NAME plan COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plan.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_test(NAME shards COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}

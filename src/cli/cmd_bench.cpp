@@ -2,6 +2,7 @@
 // (or the long-double reference) and the time per trajectory. A benchmark, not a test.
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
+#include "cli/render_args.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "scene/animate.hpp"
@@ -144,6 +145,7 @@ struct video_bench_args {
     int width = 1920, height = 1080, fps = 60;
     double seconds = 3;
     int repeat = 3;
+    std::vector<std::string> sets;  // --set KEY=VALUE
 };
 
 double median(std::vector<double> v) {
@@ -164,8 +166,17 @@ double cpu_seconds() {
 void video_bench_scene(const std::string& file, const video_bench_args& a, const std::filesystem::path& dir) {
     scene::parse_options po;
     po.style_dirs = {(data_dir() / "styles").string()};
+    const scene::scene as_written = scene::parse_scene_file(file, po);
+    po.sets = a.sets;
     scene::scene sc = scene::parse_scene_file(file, po);
     if (!sc.animation) throw usage_error(fmt::format("{}: not an animation (no [video] table)", file));
+    // The measured size, rate and length are the bench's own options: a --set of them would be
+    // accepted and then replaced.
+    const auto& w = as_written.video;
+    if (sc.video.width != w.width || sc.video.height != w.height || sc.video.fps_num != w.fps_num || sc.video.fps_den != w.fps_den ||
+        sc.video.frames != w.frames)
+        throw usage_error(fmt::format("{}: --set changes video.size, video.fps or video.duration, which bench video takes from --width, "
+                                      "--height, --fps and --seconds: give those instead", file));
     sc.video.width = a.width;
     sc.video.height = a.height;
     sc.width_pt = a.width;
@@ -273,6 +284,7 @@ void add_bench_command(CLI::App& app) {
     video_cmd->add_option("--height", v->height, "Frame height, px (even)")->check(CLI::Range(16, 4320) & even)->capture_default_str();
     video_cmd->add_option("--fps", v->fps, "Frames per second")->check(CLI::Range(1, 240))->capture_default_str();
     video_cmd->add_option("--seconds", v->seconds, "Length rendered")->check(in_range(0.1, 600))->capture_default_str();
+    add_set_option(*video_cmd, v->sets);
     video_cmd->callback([v] { run_video_bench(*v); });
     add_accuracy_bench(*bench);
     add_hard_cases_bench(*bench);

@@ -2,6 +2,7 @@
 // a folder of reference PNGs. Exit status 0: within tolerance, 1: different, 2: error.
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
+#include "cli/render_args.hpp"
 #include "compare/image.hpp"
 #include "compare/metrics.hpp"
 #include "core/atomic_file.hpp"
@@ -39,6 +40,7 @@ struct compare_args {
     compare::tolerance tol;
     double max_rms = -1;
     bool update = false;
+    std::vector<std::string> sets;  // --set KEY=VALUE, for every scene of --scenes
 };
 
 void compare_pair(const compare_args& a) {
@@ -117,6 +119,7 @@ void compare_batch(const compare_args& a) {
     po.style_dirs = {(data_dir() / "styles").string()};
     po.dpi = a.dpi;
     po.data_root = a.data_root;
+    po.sets = a.sets;
     std::vector<scene::scene> scenes;
     for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, po));
     create_output_folder(a.work);
@@ -227,6 +230,7 @@ void add_compare_command(CLI::App& app) {
     sub->add_option("--lang", a->lang, "Batch: language of the labels")->capture_default_str();
     sub->add_option("--data-root", a->data_root, "Batch: data panels' CSV files and a scene's style file may lie anywhere below this "
                                                   "folder (default: only in the scene file's folder or below)");
+    add_set_option(*sub, a->sets, "Batch: KEY=VALUE, a scene key set in every scene (as render --set); any number of times");
     sub->add_flag("--update-references", a->update,
                   "Batch: rewrite the references from this rendering (the run still fails; also KYVADLO_UPDATE_REFERENCES=1)");
     sub->add_option("--max-image-pixels", a->max_image_pixels,
@@ -238,6 +242,7 @@ void add_compare_command(CLI::App& app) {
         // Exit status 1 means "different" and nothing else: every failure to compare, a file
         // that cannot be written or memory that runs out included, is an error (2).
         try {
+            if (!a->sets.empty() && a->scenes.empty()) throw usage_error("compare --set: only with --scenes (it sets keys of the scenes rendered)");
             if (!a->scenes.empty()) compare_batch(*a);
             else compare_pair(*a);
         } catch (const usage_error&) {

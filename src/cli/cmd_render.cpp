@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/quote.hpp"
+#include "scene/plan.hpp"
 #include "scene/render_scene.hpp"
 #include "scene/scene.hpp"
 #include "scene/shard_id.hpp"
@@ -45,9 +46,31 @@ std::vector<render::format> parse_formats(const std::string& list) {
     return out;
 }
 
+void add_set_option(CLI::App& sub, std::vector<std::string>& sets, const std::string& help) {
+    sub.add_option("--set", sets,
+                   !help.empty() ? help
+                                 : "KEY=VALUE: set a scene key (video.size=[1280,720], 'scene.title=\"Fan\"', panel.2.title=..., "
+                                   "an array of tables indexed from 1), checked as in the file and located as --set N; any number of times")
+        ->type_size(1)
+        ->allow_extra_args(false);
+}
+
 namespace {
 
 namespace fs = std::filesystem;
+
+// --plan: the timeline of each animation and the estimate of its render; nothing is drawn or
+// written (the figure executable prints it: no encoding stage is needed).
+void print_plans(const std::vector<scene::scene>& figures, const std::vector<scene::scene>& animations, const render_args& a) {
+    if (!a.shard.empty()) throw usage_error("--plan prints the whole video's plan: give it without --shard");
+    for (const auto& sc : figures)
+        fmt::print("{}: a figure ({:.0f} x {:.0f} pt at {:g} dpi): no timeline to plan\n", terminal_safe(sc.file), sc.width_pt, sc.height_pt, sc.dpi);
+    for (const auto& sc : animations) {
+        const auto p = scene::plan_of(sc, a.quality);
+        fmt::print("{}", terminal_safe(scene::format_plan(sc, p)));
+        for (const auto& w : p.warnings) fmt::print("warning: {}\n", terminal_safe(w));
+    }
+}
 
 void render_all(const std::vector<std::string>& files, const render_args& a, const std::string& out_dir, const video_part& video) {
     scene::parse_options po;
@@ -57,6 +80,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     po.dpi = a.dpi;
     po.limits = a.limits;
     po.data_root = a.data_root;
+    po.sets = a.sets;
     scene::render_request req;
     req.out_dir = out_dir;
     if (!a.quality.empty() && a.quality != "draft" && a.quality != "final")
@@ -76,6 +100,11 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     } catch (...) {
         print_warnings();  // the scenes before the bad one, as they were read
         throw;
+    }
+    if (a.plan) {
+        print_warnings();
+        print_plans(scenes, animations, a);
+        return;
     }
     const bool needs_video = !animations.empty() || !a.shard.empty();
     if (needs_video && video.hand_over) video.hand_over();
@@ -173,6 +202,8 @@ void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("--style", a.style, "Style name (styles/NAME.toml) or the path of any .toml file, instead of the scene's");
     sub.add_option("--lang", a.lang, "Language of the labels: cs or en")->capture_default_str();
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
+    sub.add_flag("--plan", a.plan, "Animations: print the video-time map (title card, segments, texts), the frame count and an estimate of "
+                                   "the render's time and peak memory; draw and write nothing");
     sub.add_option("--quality", a.quality, "Animations: draft (fast, crf 28, ultrafast) or final (the scene's crf and preset)");
     sub.add_option("--dpi", a.dpi, "PNG resolution instead of the scene's")->check(in_range(10, 2400));
     sub.add_option("--max-pixels", a.limits.max_pixels, "Refuse figures whose PNG would have more pixels")
@@ -191,6 +222,7 @@ void add_render_options(CLI::App& sub, render_args& a) {
                                "I/N"));
     sub.add_option("--data-root", a.data_root, "Data panels' CSV files and the scene's style file may lie anywhere below this "
                                                "folder (default: only in the scene file's folder or below)");
+    add_set_option(sub, a.sets);
     sub.add_option("--threads", a.threads, "Worker threads (default: one per core); the output is the same for any count")
         ->check(CLI::Range(1, 256));
 }

@@ -28,7 +28,7 @@ void render_video(std::vector<scene::scene>& scenes, const std::vector<scene::sc
     if (shard) {
         // Figures with flip maps: bands of rows (render_figure_shard refuses any other figure).
         for (const auto& sc : scenes) {
-            const auto path = scene::render_figure_shard(sc, out_dir, *shard, {a.quality, a.formats, a.style, a.lang});
+            const auto path = scene::render_figure_shard(sc, out_dir, *shard, {a.quality, a.formats, a.style, a.lang, a.sets});
             if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", terminal_safe(path), shard->index, shard->count,
                                   terminal_safe(sc.file), terminal_safe(out_dir));
         }
@@ -42,7 +42,7 @@ void render_video(std::vector<scene::scene>& scenes, const std::vector<scene::sc
         ar.quality = a.quality;
         ar.progress = !a.quiet && ::isatty(2);
         if (shard) {
-            const auto path = scene::render_animation_shard(sc, ar, *shard, {a.quality, ar.format, a.style, a.lang});
+            const auto path = scene::render_animation_shard(sc, ar, *shard, {a.quality, ar.format, a.style, a.lang, a.sets});
             if (!a.quiet) fmt::print("{}  (shard {} of {}; join with: kyvadlo merge {} -o {})\n", terminal_safe(path), shard->index, shard->count,
                                   terminal_safe(sc.file), terminal_safe(out_dir));
             continue;
@@ -68,12 +68,15 @@ void add_merge_command(CLI::App& app) {
     merge->add_option("--style", m->style, as_rendered);
     merge->add_option("--lang", m->lang, as_rendered);
     merge->add_option("--quality", m->quality, as_rendered);
+    add_set_option(*merge, m->sets, "KEY=VALUE, any number of times. Default: the shards'; when given, every --set the shards were rendered with, "
+                                    "in order (needed only to find shards whose --set gave [scene] name)");
     merge->add_flag("--quiet", m->quiet, "Print nothing but errors");
     merge->callback([m] {
-        const scene::shard_options given{m->quality, m->formats, m->style, m->lang};
+        const scene::shard_options given{m->quality, m->formats, m->style, m->lang, m->sets};
         scene::parse_options po;
         po.lang = given.lang.empty() ? "cs" : given.lang;
         po.style_override = given.style;
+        po.sets = given.sets;
         po.style_dirs = {(data_dir() / "styles").string()};
         scene::scene sc = scene::parse_scene_file(m->gallery, po);
         // The scene's name finds its manifests; their options decide how the scene is read.
@@ -84,9 +87,10 @@ void add_merge_command(CLI::App& app) {
             throw usage_error(fmt::format("{}: the shards of '{}' were rendered with --style '{}', a style file; merge reads a style file "
                                           "only when its command line names it: give merge --style with that path",
                                           m->out, sc.name, quote_input(o.style)));
-        if ((!o.lang.empty() && o.lang != po.lang) || o.style != po.style_override) {
+        if ((!o.lang.empty() && o.lang != po.lang) || o.style != po.style_override || o.sets != po.sets) {
             po.lang = o.lang.empty() ? "cs" : o.lang;
             po.style_override = o.style;
+            po.sets = o.sets;
             sc = scene::parse_scene_file(m->gallery, po);
         }
         const auto t0 = std::chrono::steady_clock::now();

@@ -18,12 +18,18 @@ struct render_args {
     std::vector<std::string> scenes;
     std::string out = "output", formats, style, lang = "cs", gallery, quality;
     bool quiet = false;
+    bool plan = false;  // --plan: print each animation's timeline and estimate, draw nothing
     int threads = 0;  // 0: one per core
     double dpi = 0;   // 0: the scene's
     scene::limits limits;
     std::string shard;  // I/N: animations by frames, galleries by scenes
     std::string data_root;  // data panels' files may lie below this folder
+    std::vector<std::string> sets;  // --set KEY=VALUE, in order
 };
+
+// Adds --set KEY=VALUE (any number of times) to a command that reads scenes; `help` is its
+// help text (the default: what render says).
+void add_set_option(CLI::App& sub, std::vector<std::string>& sets, const std::string& help = "");
 
 // "svg,pdf" into formats; value_error naming --format otherwise.
 std::vector<render::format> parse_formats(const std::string& list);

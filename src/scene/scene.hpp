@@ -125,6 +125,7 @@ struct parse_options {
     double dpi = 0;                          // > 0: replaces the scene's PNG resolution
     kyvadlo::scene::limits limits;           // what a scene may ask for
     std::string data_root;                   // data panels and the scene's style file may be read below this folder; "": the scene's folder
+    std::vector<std::string> sets;           // --set KEY=VALUE, in order, applied to the file's keys (overrides.hpp)
 };
 
 // Parses and validates a scene file; throws usage_error naming file:line:column.

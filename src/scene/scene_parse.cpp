@@ -3,6 +3,7 @@
 #include "render/text.hpp"
 #include "scene/keys.hpp"
 #include "scene/model_reader.hpp"
+#include "scene/overrides.hpp"
 #include "scene/page_text.hpp"
 #include "scene/panel_warnings.hpp"
 #include "scene/panels/common.hpp"
@@ -60,7 +61,7 @@ panel_spec read_panel(const toml::table& t, const table_reader& top, int index, 
         for (const auto* u : panel_units())
             if (find_key(u->decl.keys, key)) takers.push_back(u->decl.name);
         if (takers.empty()) break;  // the reader says it is unknown, with a suggestion
-        const file_loc loc{file, int(k.source().begin.line), int(k.source().begin.column)};
+        const file_loc loc = location_of_key(file, k);
         throw usage_error(fmt::format("{}: {}: '{}' is not a key of a {} panel; {} panels take it ('kyvadlo explain {}' lists its keys)",
                                       loc.str(), context, key, kind, fmt::join(takers, ", "), kind));
     }
@@ -104,13 +105,17 @@ scene parse_scene_file(const std::string& path, const parse_options& opt) {
         throw value_error("--lang", opt.lang, "cs, en");
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw usage_error(fmt::format("{}: no such scene file{}", path, ec ? ": " + ec.message() : ""));
-    return parse_scene_root(parse_toml_file(path), path, opt);
+    auto root = parse_toml_file(path);
+    apply_overrides(root, opt.sets);
+    return parse_scene_root(root, path, opt);
 }
 
 scene parse_scene_text(std::string_view text, const std::string& path, const parse_options& opt) {
     if (opt.lang != "cs" && opt.lang != "en")
         throw value_error("--lang", opt.lang, "cs, en");
-    return parse_scene_root(parse_toml_text(text, path), path, opt);
+    auto root = parse_toml_text(text, path);
+    apply_overrides(root, opt.sets);
+    return parse_scene_root(root, path, opt);
 }
 
 namespace {

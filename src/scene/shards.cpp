@@ -83,6 +83,12 @@ std::string toml_quote(std::string_view s) {
     return o + '"';
 }
 
+std::string toml_array(const std::vector<std::string>& v) {
+    std::string o = "[";
+    for (const auto& s : v) o += (o.size() > 1 ? ", " : "") + toml_quote(s);
+    return o + "]";
+}
+
 // The manifests of the scene named `name` in `dir`, in name order.
 std::vector<fs::path> manifests_of(const fs::path& dir, const std::string& name) {
     const std::string prefix = name + ".shard-";
@@ -112,10 +118,20 @@ shard_options options_in(const toml::table& t) {
     o.format = t["options"]["format"].value_or(std::string());
     o.style = t["options"]["style"].value_or(std::string());
     o.lang = t["options"]["lang"].value_or(std::string());
+    if (const auto* sets = t["options"]["set"].as_array())
+        for (const auto& e : *sets) o.sets.push_back(e.value_or(std::string()));
     return o;
 }
 
 std::string shown(const std::string& v) { return v.empty() ? "(not given)" : "'" + quote_input(v, 40) + "'"; }
+
+// The --set options as one text, for messages and comparisons: "(not given)" when there are none.
+std::string shown(const std::vector<std::string>& sets) {
+    std::string o;
+    for (const auto& s : sets) o += fmt::format("{}--set '{}'", o.empty() ? "" : " ", quote_input(s, 80));
+    return o.empty() ? "(not given)" : o;
+}
+
 
 struct shard_part {
     fs::path manifest, data;
@@ -191,12 +207,12 @@ std::map<int, shard_part> collect_shards(const scene& sc, const fs::path& dir, c
 std::string manifest_text(const scene& sc, const shard_options& o, shard_id s, const char* kind, const fs::path& part, const std::string& ranges) {
     return fmt::format("# kyvadlo shard manifest\nkyvadlo = {}\nkind = {}\nscene = {}\nscene_file = {}\nscene_hash = {}\nfingerprint = {}\n"
                        "shard = {}\nof = {}\n{}part = {}\npart_hash = {}\n\n"
-                       "[options]\nquality = {}\nformat = {}\nstyle = {}\nlang = {}\n",
+                       "[options]\nquality = {}\nformat = {}\nstyle = {}\nlang = {}\nset = {}\n",
                        toml_quote(version), toml_quote(kind), toml_quote(sc.name), toml_quote(fs::path(sc.file).filename().string()),
                        toml_quote(scene_hash(sc)), toml_quote(shard_fingerprint(sc, o)), s.index, s.count, ranges,
                        toml_quote(part.filename().string()),
                        toml_quote(fs::is_regular_file(part) ? hash_of_file(part) : std::string()), toml_quote(o.quality), toml_quote(o.format),
-                       toml_quote(o.style), toml_quote(o.lang));
+                       toml_quote(o.style), toml_quote(o.lang), toml_array(o.sets));
 }
 
 }  // namespace
@@ -205,6 +221,8 @@ std::string shard_fingerprint(const scene& sc, const shard_options& o) {
     fnv1a64 h;
     h.add(read_file(sc.file));
     h.add(fmt::format("|lang={}|style={}|quality={}|format={}|version={}", o.lang, o.style, o.quality, o.format, version));
+    // Each --set with its length first, so that no two lists read as the same text.
+    for (const auto& s : o.sets) h.add(fmt::format("|set={}:{}", s.size(), s));
     return h.text();
 }
 
@@ -224,6 +242,9 @@ shard_options shard_options_of(const std::string& dir, const std::string& scene_
             if (a != b)
                 throw usage_error(fmt::format("{}: rendered with {} {}, {} with {}: shards of different renders", path.string(), name, shown(b),
                                               first.string(), shown(a)));
+        if (found->sets != o.sets)
+            throw usage_error(fmt::format("{}: rendered with {}, {} with {}: shards of different renders", path.string(), shown(o.sets),
+                                          first.string(), shown(found->sets)));
     }
     if (!found) return given;  // collect_shards says that there are none
     for (const auto& [name, want, have] : {std::tuple{"--quality", given.quality, found->quality}, std::tuple{"--format", given.format, found->format},
@@ -231,6 +252,9 @@ shard_options shard_options_of(const std::string& dir, const std::string& scene_
         if (!want.empty() && want != have)
             throw usage_error(fmt::format("merge {} '{}' contradicts the shards, rendered with {} {} ({}); leave {} out: merge takes it from the shards",
                                           name, quote_input(want, 40), name, shown(have), first.string(), name));
+    if (!given.sets.empty() && given.sets != found->sets)
+        throw usage_error(fmt::format("merge {} contradicts the shards, rendered with {} ({}); leave --set out: merge takes it from the shards",
+                                      shown(given.sets), shown(found->sets), first.string()));
     return *found;
 }
 

@@ -15,6 +15,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace kyvadlo::scene {
 
@@ -22,6 +23,7 @@ namespace kyvadlo::scene {
 // (with the kyvadlo version) and the merge takes them from there. Empty: not given.
 struct shard_options {
     std::string quality, format, style, lang;
+    std::vector<std::string> sets;  // --set KEY=VALUE, in order
 };
 
 // What must agree between the shards and the merge: the scene file's bytes, the options and the

@@ -2,6 +2,7 @@
 
 #include "core/input_file.hpp"
 #include "core/quote.hpp"
+#include "scene/overrides.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -103,10 +104,17 @@ toml::table parse_toml_file(const std::string& path) {
     return parse_toml_text(read_input_file(path, max_toml_bytes, "TOML file"), path);
 }
 
-file_loc location_of(const std::string& file, const toml::node& n) {
-    const auto& b = n.source().begin;
-    return {file, int(b.line), int(b.column)};
+namespace {
+// A node or key set by --set N is located as "--set N" (its source's name), not in the file.
+file_loc located(const std::string& file, const toml::source_region& r) {
+    if (r.path && r.path->starts_with(override_source_prefix)) return {*r.path, 0, 0};
+    return {file, int(r.begin.line), int(r.begin.column)};
 }
+}  // namespace
+
+file_loc location_of(const std::string& file, const toml::node& n) { return located(file, n.source()); }
+
+file_loc location_of_key(const std::string& file, const toml::key& k) { return located(file, k.source()); }
 
 namespace {
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -157,7 +165,7 @@ table_reader::table_reader(const toml::table& t, std::string file, std::string c
                     return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
                 }))
                 hint = known;
-        const file_loc loc{file_, int(k.source().begin.line), int(k.source().begin.column)};
+        const file_loc loc = location_of_key(file_, k);
         throw usage_error(fmt::format("{}: {}: unknown key '{}'{}; allowed: {}", loc.str(), context_, quote_input(key),
                                       hint ? fmt::format(" (did you mean '{}'?)", *hint) : "",
                                       fmt::join(keys_, ", ")));

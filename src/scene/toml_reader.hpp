@@ -35,8 +35,9 @@ toml::table parse_toml_file(const std::string& path);
 toml::table parse_toml_text(std::string_view text, const std::string& path);
 
 
-// "file:line:column" of a TOML node.
+// "file:line:column" of a TOML node or key; "--set N" for one set from the command line.
 file_loc location_of(const std::string& file, const toml::node& n);
+file_loc location_of_key(const std::string& file, const toml::key& k);
 
 // The closest of `candidates` to `word` by edit distance, if it is close enough to suggest.
 std::optional<std::string> did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
