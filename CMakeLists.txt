@@ -74,6 +74,9 @@ if(NOT KYVADLO_FUZZ)
   set(KYVADLO_FONT_CACHE "~/.cache/kyvadlo-fontconfig")
   configure_file(tests/fonts/fonts.conf.in ${CMAKE_BINARY_DIR}/install/fonts.conf @ONLY)
   install(FILES ${CMAKE_BINARY_DIR}/install/fonts.conf DESTINATION ${KYVADLO_DATA_INSTALL_DIR})
+  # The cluster recipes (docs/cluster.md), run from where they are installed.
+  install(PROGRAMS recipes/parallel.sh recipes/slurm.sbatch recipes/slurm-submit.sh recipes/slurm-one-node.sh
+          DESTINATION ${KYVADLO_DATA_INSTALL_DIR}/recipes)
 
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   set(man_page ${CMAKE_BINARY_DIR}/install/kyvadlo.1)

@@ -151,6 +151,17 @@ def main():
         ".SH FILES",
         ".TP", ".I PREFIX/share/kyvadlo/styles/", "The styles a scene names (\\fBstyle = \"thesis\"\\fR).",
         ".TP", ".I PREFIX/share/kyvadlo/scenes/", "The ready galleries of \\fBkyvadlo gallery\\fR.",
+        ".TP", ".I PREFIX/share/kyvadlo/recipes/parallel.sh",
+        "Renders a scene in N shards as local processes (GNU Parallel) and merges them: "
+        "\\fBbash parallel.sh SCENE N OUT\\fR.",
+        ".TP", ".I PREFIX/share/kyvadlo/recipes/slurm.sbatch",
+        "The Slurm recipe: an array job of shards, then the merge job depending on it.",
+        ".TP", ".I PREFIX/share/kyvadlo/recipes/slurm-submit.sh",
+        "Submits \\fIslurm.sbatch\\fR for an animation, the shards and the merge, each job asking for "
+        "the memory \\fBkyvadlo render --plan\\fR estimates: \\fBbash slurm-submit.sh SCENE N OUT\\fR.",
+        ".TP", ".I PREFIX/share/kyvadlo/recipes/slurm-one-node.sh",
+        "Starts a one-node Slurm of this machine in a temporary folder, runs a command in it "
+        "(default: a shell) and stops it, for trying the Slurm recipe.",
         ".TP", ".I PREFIX/lib/cmake/kyvadlo/",
         "The CMake package: \\fBfind_package(kyvadlo)\\fR gives \\fBkyvadlo::kyvadlo\\fR and "
         "\\fBkyvadlo_add_figure_test()\\fR.",

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -179,7 +180,8 @@ void compare_batch(const compare_args& a) {
                     status = "DIFFERENT";
                     ++failures;
                     diff_file = (fs::path(a.work) / (name + ".diff.png")).string();
-                    compare::save_png(compare::side_by_side(e, x, a.tol.threshold), diff_file);
+                    // Drawn at 100 dpi at least: a figure's labels are read there, not at 50 dpi.
+                    compare::save_png(compare::side_by_side(e, x, a.tol.threshold, int(std::ceil(100 / a.dpi - 1e-9))), diff_file);
                 }
             }
             ++total;

@@ -80,7 +80,21 @@ result compare_images(const image& e, const image& a, const tolerance& tol) {
     return r;
 }
 
-image side_by_side(const image& e, const image& a, int threshold) {
+namespace {
+image enlarged(const image& in, int k) {
+    if (k <= 1) return in;
+    image out;
+    out.width = in.width * k;
+    out.height = in.height * k;
+    out.rgb.resize(std::size_t(out.width) * std::size_t(out.height) * 3);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            for (int c = 0; c < 3; ++c) out.rgb[(std::size_t(y) * std::size_t(out.width) + std::size_t(x)) * 3 + std::size_t(c)] = in.at(x / k, y / k, c);
+    return out;
+}
+}  // namespace
+
+image side_by_side(const image& e, const image& a, int threshold, int scale) {
     const int w = std::max(e.width, a.width), h = std::max(e.height, a.height), gap = 4;
     image out;
     out.width = 3 * w + 2 * gap;
@@ -108,7 +122,7 @@ image side_by_side(const image& e, const image& a, int threshold) {
                 put(w + gap + x, y, v, v, v);
             }
         }
-    return out;
+    return enlarged(out, scale);
 }
 
 }  // namespace kyvadlo::compare

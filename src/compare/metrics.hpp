@@ -27,6 +27,8 @@ result compare_images(const image& expected, const image& actual, const toleranc
 
 // expected | difference | actual, side by side; the difference shows pixels over the threshold
 // in red and smaller differences as grey, amplified.
-image side_by_side(const image& expected, const image& actual, int threshold);
+// Each pixel drawn as scale x scale (nearest neighbour), so that a figure rasterised at a low
+// resolution can be read (at 50 dpi its labels are 5 px high).
+image side_by_side(const image& expected, const image& actual, int threshold, int scale = 1);
 
 }  // namespace kyvadlo::compare

@@ -68,4 +68,11 @@ TEST_CASE("compare: the side-by-side image is expected | difference | actual") {
     CHECK(s.at(10 + 4 + 3, 2, 0) == 230);  // red in the difference panel
     CHECK(s.at(10 + 4 + 3, 2, 1) == 0);
     CHECK(s.at(2 * (10 + 4) + 3, 2, 0) == 0);  // the actual's pixel
+    // Enlarged twice: each pixel a 2 x 2 block, the same picture.
+    const auto s2 = side_by_side(a, b, 1, 2);
+    CHECK(s2.width == 2 * s.width);
+    CHECK(s2.height == 2 * s.height);
+    for (int y = 0; y < s2.height; ++y)
+        for (int x = 0; x < s2.width; ++x)
+            for (int c = 0; c < 3; ++c) REQUIRE(s2.at(x, y, c) == s.at(x / 2, y / 2, c));
 }

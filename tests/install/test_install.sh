@@ -24,6 +24,9 @@ for f in bin/kyvadlo bin/kyvadlo-figure bin/kyvadlo-full share/kyvadlo/styles/th
          lib/cmake/kyvadlo/kyvadloConfig.cmake lib/cmake/kyvadlo/kyvadloConfigVersion.cmake; do
     [ -s "$prefix/$f" ] && ok || bad "not installed: $f"
 done
+for f in parallel.sh slurm.sbatch slurm-submit.sh slurm-one-node.sh; do
+    [ -x "$prefix/share/kyvadlo/recipes/$f" ] && cmp -s "$prefix/share/kyvadlo/recipes/$f" "$src/recipes/$f" && ok || bad "recipe not installed: $f"
+done
 
 # From a folder that has nothing of the source tree: the data comes from PREFIX/share/kyvadlo
 # (a gallery only the prefix has shows it), not from the source tree the build knows.
@@ -57,6 +60,10 @@ fi
 mkdir -p "$tmp/data/styles" "$tmp/data/scenes/mine" && cp "$src/styles/test.toml" "$tmp/data/styles/only.toml"
 KYVADLO_DATA=$tmp/data "$k" list >"$tmp/list" 2>&1
 grep -q "^gallery mine:" "$tmp/list" && grep -q "^styles: only$" "$tmp/list" && ok || bad "KYVADLO_DATA ignored: $(cat "$tmp/list")"
+# The installed GNU Parallel recipe runs the kyvadlo installed beside it (no KYVADLO, nothing on PATH).
+printf '[scene]\nstyle = "test"\n[video]\nsize = [64, 48]\nfps = 10\nduration = "1s"\n[model]\nkind = "simple"\n[[panel]]\nkind = "pendulum"\nstarts = [["60deg", 0]]\n' >tiny.toml
+"$k" render tiny.toml -o tiny-single --quiet && (unset KYVADLO; bash "$prefix/share/kyvadlo/recipes/parallel.sh" tiny.toml 2 tiny-parts >"$tmp/par" 2>&1) \
+    && cmp -s tiny-single/tiny.mp4 tiny-parts/tiny.mp4 && ok || bad "the installed parallel.sh: $(cat "$tmp/par")"
 # The simulation commands run in the lean executable, installed beside the full one.
 "$k" period --phi0 1 >/dev/null && ok || bad "installed period"
 
@@ -68,6 +75,9 @@ if command -v man >/dev/null; then
         grep -q "^   kyvadlo $c$" "$tmp/man" && ok || bad "man page has no section for kyvadlo $c"
     done
     grep -q -- "--max-pixels" "$tmp/man" && grep -q KYVADLO_DATA "$tmp/man" && ok || bad "man page lacks options or ENVIRONMENT"
+    for f in parallel.sh slurm.sbatch slurm-submit.sh slurm-one-node.sh; do
+        grep -q "PREFIX/share/kyvadlo/recipes/$f" "$tmp/man" && ok || bad "the man page does not name the installed $f"
+    done
 fi
 # The completion: commands, a command's options, gallery names from the installed data.
 complete_words() {  # WORDS... -> the completions of the last word
@@ -91,8 +101,35 @@ if cmake -S "$tmp/example" -B "$tmp/example/build" -DCMAKE_PREFIX_PATH="$prefix"
     ctest --test-dir "$tmp/example/build" --output-on-failure >"$tmp/ctest" 2>&1
     [ $? -ne 0 ] && grep -q "phase-portrait: DIFFERENT" "$tmp/ctest" && grep -q "expected | difference | actual" "$tmp/ctest" \
         && ok || bad "the changed figure passed its test: $(cat "$tmp/ctest")"
+    # The difference image is drawn at 100 dpi: the 50 dpi comparison's pixels as 2 x 2 blocks.
+    png_size() { python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print(*struct.unpack('>II',d[16:24]))" "$1"; }
+    read -r rw rh < <(png_size "$tmp/example/references/phase-portrait.png")
+    diff_png=$(find "$tmp/example/build" -name 'phase-portrait.diff.png' | head -1)
+    [ -n "$diff_png" ] && [ "$(png_size "$diff_png")" = "$((2 * (3 * rw + 8))) $((2 * rh))" ] && ok \
+        || bad "the difference image is $(png_size "$diff_png" 2>&1), wanted twice $((3 * rw + 8)) x $rh"
+    # The update the documentation gives: through the test, by its name; then it passes.
+    KYVADLO_UPDATE_REFERENCES=1 ctest --test-dir "$tmp/example/build" -R '^figure/phase-portrait$' --output-on-failure >"$tmp/ctest" 2>&1
+    grep -q "phase-portrait: reference rewritten" "$tmp/ctest" && ! cmp -s "$tmp/example/references/phase-portrait.png" "$src/examples/figure-test/references/phase-portrait.png" \
+        && ctest --test-dir "$tmp/example/build" >"$tmp/ctest" 2>&1 && ok \
+        || bad "KYVADLO_UPDATE_REFERENCES=1 ctest -R NAME did not refresh the reference: $(cat "$tmp/ctest")"
 else
     bad "example project: $(cat "$tmp/cfg")"
+fi
+# The reference is the file named, never another file of its folder: a test whose REFERENCE
+# does not exist fails even though the folder holds the scene's own name; once it exists, it
+# is the file compared.
+mkdir -p "$tmp/named/figures" "$tmp/named/references"
+cp "$src/examples/figure-test/figures/phase-portrait.toml" "$tmp/named/figures/"
+cp "$src/examples/figure-test/references/phase-portrait.png" "$tmp/named/references/"
+printf 'cmake_minimum_required(VERSION 3.25)\nproject(n NONE)\nfind_package(kyvadlo REQUIRED)\nenable_testing()\nkyvadlo_add_figure_test(portrait SCENE figures/phase-portrait.toml REFERENCE references/portrait.png)\n' >"$tmp/named/CMakeLists.txt"
+if cmake -S "$tmp/named" -B "$tmp/named/build" -DCMAKE_PREFIX_PATH="$prefix" >"$tmp/cfg" 2>&1; then
+    ctest --test-dir "$tmp/named/build" --output-on-failure >"$tmp/ctest" 2>&1
+    [ $? -ne 0 ] && grep -q "portrait: no reference" "$tmp/ctest" && ok || bad "a test passed against another file than its REFERENCE: $(cat "$tmp/ctest")"
+    cp "$tmp/named/references/phase-portrait.png" "$tmp/named/references/portrait.png"
+    ctest --test-dir "$tmp/named/build" -V >"$tmp/ctest" 2>&1 && grep -q "portrait: ok" "$tmp/ctest" && ok \
+        || bad "a test with its REFERENCE under another name: $(cat "$tmp/ctest")"
+else
+    bad "the project with a renamed reference: $(cat "$tmp/cfg")"
 fi
 # A misused function is a configure error that says what is allowed.
 mkdir -p "$tmp/misuse" && printf 'cmake_minimum_required(VERSION 3.25)\nproject(m NONE)\nfind_package(kyvadlo REQUIRED)\nenable_testing()\nkyvadlo_add_figure_test(t SCENE missing.toml REFERENCE r.png)\n' >"$tmp/misuse/CMakeLists.txt"
@@ -107,7 +144,8 @@ if command -v dpkg-deb >/dev/null && command -v dpkg-shlibdeps >/dev/null; then
         dpkg-deb -c "$deb" | awk '{print $6}' >"$tmp/contents"
         for f in ./usr/bin/kyvadlo ./usr/bin/kyvadlo-figure ./usr/bin/kyvadlo-full ./usr/share/kyvadlo/styles/thesis.toml ./usr/share/kyvadlo/scenes/thesis/fig-4-1.toml \
                  ./usr/share/kyvadlo/fonts.conf ./usr/share/man/man1/kyvadlo.1 ./usr/share/bash-completion/completions/kyvadlo \
-                 ./usr/lib/cmake/kyvadlo/kyvadloConfig.cmake; do
+                 ./usr/lib/cmake/kyvadlo/kyvadloConfig.cmake ./usr/share/kyvadlo/recipes/parallel.sh ./usr/share/kyvadlo/recipes/slurm.sbatch ./usr/share/kyvadlo/recipes/slurm-submit.sh \
+                 ./usr/share/kyvadlo/recipes/slurm-one-node.sh; do
             grep -qx -- "$f" "$tmp/contents" && ok || bad "the .deb lacks $f"
         done
         depends=$(dpkg-deb -f "$deb" Depends)

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# recipes/slurm.sbatch under a real Slurm: a one-node cluster of this machine (munged,
-# slurmctld, slurmd from Debian's packages) configured and run in a temporary folder, stopped on
-# exit whatever happens. Submits a small animation and a small flip-map figure as job arrays of
-# shards, each with its dependent merge job, waits (bounded), and checks that the merged outputs
-# have the bytes of single renders.
+# recipes/slurm.sbatch under a real Slurm: the one-node cluster of this machine that
+# recipes/slurm-one-node.sh starts (munged, slurmctld, slurmd from Debian's packages, in a
+# temporary folder, stopped on exit whatever happens). Submits a small animation and a small
+# flip-map figure as job arrays of shards, each with its dependent merge job, waits (bounded),
+# and checks that the merged outputs have the bytes of single renders.
 # Usage: KYVADLO=build/ci/src/kyvadlo bash tests/slurm/test_slurm.sh
 set -u
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -13,83 +13,16 @@ pass=0 fail=0
 ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
-for c in munged mungekey slurmctld slurmd sbatch scontrol; do
-    command -v "$c" >/dev/null || { echo "FAIL: $c is not installed (scripts/setup.sh installs munge, slurmctld, slurmd, slurm-client)"; exit 1; }
-done
-
-tmp=$(mktemp -d /tmp/kyvadlo-slurm.XXXXXX)
-chmod 755 "$tmp"
-stop() {
-    # Each daemon by the pid its own pid file names; then the folder.
-    local f
-    for f in "$tmp/slurmd.pid" "$tmp/slurmctld.pid" "$tmp/munge/munged.pid"; do
-        [ -s "$f" ] && kill "$(cat "$f")" 2>/dev/null
-    done
-    sleep 1
-    for f in "$tmp/slurmd.pid" "$tmp/slurmctld.pid" "$tmp/munge/munged.pid"; do
-        [ -s "$f" ] && kill -9 "$(cat "$f")" 2>/dev/null
-    done
-    rm -rf "$tmp"
-}
-trap stop EXIT
-trap 'exit 1' INT TERM
-
-# munge: a fresh key, its socket and files in the temporary folder.
-mkdir -p "$tmp/munge" && chmod 700 "$tmp/munge"
-mungekey --create --keyfile="$tmp/munge/munge.key" --bits=1024 >/dev/null 2>&1 || { echo "FAIL: mungekey"; exit 1; }
-chmod 400 "$tmp/munge/munge.key"
-munged --force --socket="$tmp/munge/munge.socket" --key-file="$tmp/munge/munge.key" --pid-file="$tmp/munge/munged.pid" \
-       --log-file="$tmp/munge/munged.log" --seed-file="$tmp/munge/munged.seed" 2>"$tmp/munged.err" \
-    || { echo "FAIL: munged did not start: $(cat "$tmp/munged.err" "$tmp/munge/munged.log" 2>/dev/null)"; exit 1; }
-
-# Slurm: this machine alone (reached at 127.0.0.1, so its name need not resolve), no cgroups, no
-# accounting; ports picked at random so that a second run on the same machine does not collide.
-host=$(hostname -s)
-user=$(id -un)
-port=$((20000 + RANDOM % 20000))
-mkdir -p "$tmp/state" "$tmp/spool" "$tmp/logs"
-cat >"$tmp/slurm.conf" <<EOF
-ClusterName=kyvadlo-test
-SlurmctldHost=$host(127.0.0.1)
-SlurmctldPort=$port
-SlurmdPort=$((port + 1))
-SlurmUser=$user
-SlurmdUser=$user
-AuthType=auth/munge
-AuthInfo=socket=$tmp/munge/munge.socket
-CredType=cred/munge
-StateSaveLocation=$tmp/state
-SlurmdSpoolDir=$tmp/spool
-SlurmctldPidFile=$tmp/slurmctld.pid
-SlurmdPidFile=$tmp/slurmd.pid
-SlurmctldLogFile=$tmp/slurmctld.log
-SlurmdLogFile=$tmp/slurmd.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
-JobCompType=jobcomp/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-SchedulerType=sched/backfill
-MpiDefault=none
-ReturnToService=2
-MinJobAge=600
-$(slurmd -C | head -1) NodeAddr=127.0.0.1 State=UNKNOWN
-PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
-EOF
-export SLURM_CONF=$tmp/slurm.conf
-slurmctld -i 2>"$tmp/slurmctld.err" || { echo "FAIL: slurmctld did not start: $(cat "$tmp/slurmctld.err" "$tmp/slurmctld.log")"; exit 1; }
-slurmd 2>"$tmp/slurmd.err" || { echo "FAIL: slurmd did not start: $(cat "$tmp/slurmd.err" "$tmp/slurmd.log")"; exit 1; }
-deadline=$((SECONDS + 30))
-until sinfo -h -N -o %t 2>/dev/null | grep -Eq '^(idle|mix|alloc)'; do
-    if [ $SECONDS -ge $deadline ]; then
-        echo "FAIL: the node did not come up: $(sinfo -N 2>&1; tail -n 5 "$tmp/slurmctld.log" "$tmp/slurmd.log")"
-        exit 1
-    fi
-    sleep 0.5
-done
-ok
+# The cluster is the installed recipe's (recipes/slurm-one-node.sh), which runs this script
+# again inside it.
+if [ "${1:-}" != --inside ]; then
+    command -v scontrol >/dev/null || { echo "FAIL: scontrol is not installed (scripts/setup.sh installs slurm-client)"; exit 1; }
+    exec bash "$src/recipes/slurm-one-node.sh" bash "${BASH_SOURCE[0]}" --inside
+fi
+tmp=$(mktemp -d /tmp/kyvadlo-slurm-test.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$tmp/logs"
+ok  # the node came up
 
 # The scenes, and their single renders to compare with.
 work=$tmp/work
@@ -109,7 +42,13 @@ submit() {  # SCENE N -> the two job ids
     m=$(sbatch --parsable --dependency=afterok:"$a" --cpus-per-task=1 --mem=100M -o "$tmp/logs/%x-%j.out" "$src/recipes/slurm.sbatch" "$1" "$2" "$work/shared") || return 1
     echo "$a $m"
 }
-jobs_anim=$(submit "$work/small.toml" 3) && ok || bad "sbatch of the animation: $jobs_anim"
+# The animation through slurm-submit.sh: its jobs ask for the --plan estimate and a quarter more.
+jobs_anim=$(bash "$src/recipes/slurm-submit.sh" "$work/small.toml" 3 "$work/shared") && ok || bad "slurm-submit.sh of the animation: $jobs_anim"
+plan_mb=$("$k" render --plan "$work/small.toml" | sed -n 's/.*peak memory about \([0-9]*\) MB.*/\1/p')
+for j in $jobs_anim; do
+    scontrol show job "$j" | grep -q "MinMemoryNode=$(((plan_mb * 5 + 3) / 4))M" && ok \
+        || bad "job $j does not ask for the plan's $plan_mb MB and a quarter: $(scontrol show job "$j" | grep -o 'MinMemory[A-Za-z]*=[^ ]*')"
+done
 jobs_map=$(submit "$work/map.toml" 2) && ok || bad "sbatch of the flip map: $jobs_map"
 
 # Wait until every job has ended, at most $limit seconds.
@@ -141,7 +80,7 @@ done
 [ "$(ls "$work/shared"/small.shard-*-of-3.toml 2>/dev/null | wc -l)" -eq 3 ] && ok || bad "not 3 animation shards: $(ls "$work/shared")"
 if [ $fail -ne 0 ]; then
     for f in "$tmp"/logs/*; do echo "--- $f"; cat "$f"; done
-    tail -n 20 "$tmp/slurmctld.log" "$tmp/slurmd.log"
+    tail -n 20 "$KYVADLO_SLURM_LOGS/slurmctld.log" "$KYVADLO_SLURM_LOGS/slurmd.log"
 fi
 echo "slurm: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
