@@ -88,6 +88,8 @@ add_library(kyvadlo_scene STATIC
   scene/render_scene.cpp
   scene/render_batch.cpp
   scene/work_precision_scene.cpp
+  scene/overrides.cpp
+  scene/plan.cpp
   scene/scene_parse.cpp
   scene/model_reader.cpp
   scene/shard_id.cpp

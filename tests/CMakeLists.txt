@@ -82,6 +82,8 @@ doctest_discover_tests(kyvadlo_render_tests PROPERTIES ENVIRONMENT ${KYVADLO_TES
 add_executable(kyvadlo_scene_tests
   $<TARGET_OBJECTS:kyvadlo_test_main>
   scene/test_scene_parse.cpp
+  scene/test_overrides.cpp
+  scene/test_plan.cpp
   scene/test_scene_keys.cpp
   scene/test_declared_defaults.cpp
   scene/test_axes_capability.cpp
@@ -120,6 +122,12 @@ kyvadlo_script_test(work-precision cli/test_work_precision.sh)
 # Every numeric option of the computing commands at a double's extremes: a result, a refusal or
 # a failure that says why, and never nan, inf or an internal error.
 kyvadlo_script_test(numeric-extremes cli/test_numeric_extremes.py COST 35)
+
+# --set KEY=VALUE on every command that reads scenes, shards and merge included.
+kyvadlo_script_test(set cli/test_set.sh)
+
+# render --plan: the timeline and the estimate, nothing drawn.
+kyvadlo_script_test(plan cli/test_plan.sh)
 
 kyvadlo_script_test(shards cli/test_shards.sh COST 9)
 

@@ -7,6 +7,7 @@
 #include "scene/render_scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -93,7 +94,8 @@ reference_case judge(const std::string& name, const std::string& actual, const r
     }
     c.status = "DIFFERENT";
     c.diff_file = (fs::path(req.work) / (name + ".diff.png")).string();
-    compare::save_png(compare::side_by_side(e, x, req.tol.threshold), c.diff_file);
+    // Drawn at 100 dpi at least: a figure's labels are read there, not at 50 dpi.
+    compare::save_png(compare::side_by_side(e, x, req.tol.threshold, int(std::ceil(100 / req.dpi - 1e-9))), c.diff_file);
     return c;
 }
 

@@ -5,6 +5,7 @@
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
 #include "cli/scene_options.hpp"
+#include "cli/render_args.hpp"
 #include "compare/image.hpp"
 #include "compare/metrics.hpp"
 #include "core/atomic_file.hpp"
@@ -35,6 +36,7 @@ struct compare_args {
     compare::tolerance tol;
     double max_rms = -1;
     bool update = false;
+    std::vector<std::string> sets;  // --set KEY=VALUE, for every scene of --scenes
 };
 
 void compare_pair(const compare_args& a) {
@@ -71,6 +73,7 @@ void compare_batch(const compare_args& a) {
     req.parse = scene_options(a.lang, a.style);
     req.parse.dpi = a.dpi;
     req.parse.data_root = a.data_root;
+    req.parse.sets = a.sets;
     req.dpi = a.dpi;
     req.max_image_pixels = a.max_image_pixels;
     req.tol = a.tol;
@@ -80,6 +83,7 @@ void compare_batch(const compare_args& a) {
         fmt::print("{}: {}{}{}\n", terminal_safe(c.name), c.status, c.detail.empty() ? "" : " — " + terminal_safe(c.detail),
                    c.diff_file.empty() ? "" : fmt::format("\n  expected | difference | actual: {}", terminal_safe(c.diff_file)));
     });
+#include "cli/render_args.hpp"
     if (!a.report.empty()) {
         if (const auto dir = fs::path(a.report).parent_path(); !dir.empty()) create_output_folder(dir.string());
         write_file_atomic(a.report, check::html_report(run, a.tol, a.report));
@@ -112,6 +116,7 @@ void add_compare_command(CLI::App& app) {
     sub->add_option("--lang", a->lang, "Batch: language of the labels")->capture_default_str();
     sub->add_option("--data-root", a->data_root, "Batch: data panels' CSV files and a scene's style file may lie anywhere below this "
                                                   "folder (default: only in the scene file's folder or below)");
+    add_set_option(*sub, a->sets, "Batch: KEY=VALUE, a scene key set in every scene (as render --set); any number of times");
     sub->add_flag("--update-references", a->update,
                   "Batch: rewrite the references from this rendering (the run still fails; also KYVADLO_UPDATE_REFERENCES=1)");
     sub->add_option("--max-image-pixels", a->max_image_pixels,
@@ -123,6 +128,7 @@ void add_compare_command(CLI::App& app) {
         // Exit status 1 means "different" and nothing else: every failure to compare, a file
         // that cannot be written or memory that runs out included, is an error (2).
         try {
+            if (!a->sets.empty() && a->scenes.empty()) throw usage_error("compare --set: only with --scenes (it sets keys of the scenes rendered)");
             if (!a->scenes.empty()) compare_batch(*a);
             else compare_pair(*a);
         } catch (const usage_error&) {
