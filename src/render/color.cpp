@@ -69,4 +69,29 @@ bool parse_colormap(std::string_view name, colormap& out) {
     return true;
 }
 
+double relative_luminance(color c) {
+    const auto linear = [](double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
+    return 0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b);
+}
+
+double contrast_ratio(color a, color b) {
+    const double la = relative_luminance(a), lb = relative_luminance(b);
+    return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+color with_contrast(color c, color bg, double alpha, double ratio) {
+    const auto mixed = [](color a, color b, double t) {
+        return color{a.r + t * (b.r - a.r), a.g + t * (b.g - a.g), a.b + t * (b.b - a.b), a.a};
+    };
+    const auto shown = [&](color x) { return mixed(bg, x, alpha); };
+    if (contrast_ratio(shown(c), bg) >= ratio) return c;
+    const color away = relative_luminance(bg) > 0.18 ? color{0, 0, 0, c.a} : color{1, 1, 1, c.a};
+    double lo = 0, hi = 1;  // the least mix towards `away` that reaches the ratio, to 1/1024
+    for (int i = 0; i < 10; ++i) {
+        const double t = 0.5 * (lo + hi);
+        (contrast_ratio(shown(mixed(c, away, t)), bg) >= ratio ? hi : lo) = t;
+    }
+    return mixed(c, away, hi);
+}
+
 }  // namespace kyvadlo::render

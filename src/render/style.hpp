@@ -23,6 +23,12 @@ struct style {
     // fraction of the frame's height; all text sizes are scaled up together to reach it, so a
     // frame stays readable when projected.
     double video_text_height = 0.025;
+    // Animations: the height of the overlays' digits (time, speed, parameters, energy) as a
+    // fraction of the frame's height, apart from captions and labels, so that they can be read
+    // on a projector from the back of a room; and the font size that gives it on a frame (set
+    // when the frames are laid out).
+    double overlay_text_height = 0.025;
+    double overlay_font_size_pt = 9.0;
     // Colours
     color background{1, 1, 1, 1};           // page background
     color foreground{0, 0, 0, 1};           // axes, ticks, text

@@ -130,6 +130,19 @@ text_box measure_text(cairo_t* cr, std::string_view markup, const font& f) {
     return b;
 }
 
+double digit_height(const std::string& family, double size_pt) {
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t* cr = cairo_create(surface);
+    PangoRectangle ink;
+    {
+        const layout_ptr layout = make_layout(cr, "0123456789", {family, size_pt});
+        pango_layout_get_extents(layout.get(), &ink, nullptr);
+    }
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    return double(ink.height) / PANGO_SCALE;
+}
+
 void draw_text(cairo_t* cr, std::string_view markup, const font& f, color fg, double x, double y,
                double anchor_x, double anchor_y, double angle, color background) {
     const layout_ptr layout = make_layout(cr, markup, f);

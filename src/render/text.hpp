@@ -25,6 +25,9 @@ void check_markup(std::string_view markup);
 
 text_box measure_text(cairo_t* cr, std::string_view markup, const font& f);
 
+// The inked height of the digits 0-9 in `family` at `size_pt` (about 0.65-0.73 of the size).
+double digit_height(const std::string& family, double size_pt);
+
 // Draws markup so that the point (anchor_x, anchor_y) of its box (0..1 each, from the top
 // left) lands at (x, y), rotated by angle (radians, counter-clockwise). With a background
 // colour whose alpha > 0 a padded box is filled behind the text.

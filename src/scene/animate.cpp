@@ -26,6 +26,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -82,8 +83,11 @@ scene for_video(const scene& s, double& strip) {
     // A line of tick-font text, with the room a frame-less panel leaves above and below its
     // plot (0.85 of the tick font) and half the gap to the panels below.
     const double inner = v.height_pt - 2 * st.margin_pt;
+    // The overlays' text: overlay_text_height is the height of its digits on the frame.
+    st.overlay_font_size_pt = st.overlay_text_height * v.height_pt / render::digit_height(st.font_family, 1.0);
     // At most a fifth of the frame: on a frame too small for its text the time is left out.
-    strip = std::min(0.2, (2.15 * st.tick_font_size_pt + 0.5 * st.panel_gap_pt) / inner);
+    const bool time_shown = v.video.show_time || v.video.show_speed;
+    strip = time_shown ? std::min(0.2, (2.15 * st.overlay_font_size_pt + 0.5 * st.panel_gap_pt) / inner) : 0.0;
     for (auto& p : v.panels) {
         p.position[1] = strip + (1 - strip) * p.position[1];
         p.position[3] *= 1 - strip;
@@ -139,6 +143,7 @@ void animation::fit_rigs(const std::vector<motion>& motions, const sim::integrat
 
 animation::animation(const scene& s, long long lag, int threads) : sc(for_video(s, time_strip)), times(frame_times(s.video)) {
     std::vector<motion> motions;
+    std::map<std::array<double, 10>, std::size_t> colour_of;  // palette colours by model and start
     for (const auto& p : sc.panels) {
         const auto& unit = *p.unit;
         panel_plan pp;
@@ -154,10 +159,21 @@ animation::animation(const scene& s, long long lag, int threads) : sc(for_video(
             pp.m.kind = *mo.model_kind;
             if (!pp.m.is_damped()) pp.m.c = 0;
         }
+        pp.show_parameters = sc.video.show_parameters;
+        pp.show_energy = sc.video.show_energy;
+        pp.lang = sc.lang;
         if (unit.plan) unit.plan(sc, times, pp, motions);
         pp.first_motion = plans.empty() ? 0 : plans.back().first_motion + plans.back().motion_count;
         pp.motion_count = motions.size() - pp.first_motion;
         pp.reach = pp.m.is_double() ? pp.m.l1 + pp.m.l2 : pp.m.l;
+        if (mo.fan_count == 0 && mo.cloud_count == 0)
+            for (std::size_t i = pp.first_motion; i < motions.size(); ++i) {
+                const auto& x = motions[i];
+                // A sweep (at_frame) is a motion of its own.
+                const std::array<double, 10> key{double(x.m.kind), x.m.l, x.m.g, x.m.c, x.m.l1, x.m.l2, x.start[0], x.start[1], x.start[2],
+                                                 x.at_frame ? double(i) + 0.5 : x.start[3]};
+                pp.colours.push_back(colour_of.emplace(key, colour_of.size()).first->second);
+            }
         plans.push_back(std::move(pp));
     }
     // Only as accurate as a frame can show: a local tolerance of a thousandth of a pixel on the
@@ -179,6 +195,28 @@ animation::animation(const scene& s, long long lag, int threads) : sc(for_video(
 // rest from the cached background); or all for the fixed ones' sake (the background's), the
 // moving ones from the motions' starts instead of their states, which need not be computed yet.
 enum class frame_part { whole, moving, fixed };
+
+// The strip across the top of frame k: the simulation time and, when asked, the speed.
+render::panel time_strip(const animation& an, long long k) {
+    const scene& sc = an.sc;
+    render::panel strip;
+    strip.height = an.time_strip;
+    strip.frame = false;
+    strip.x = {0, 1, render::axis_scale::linear, render::tick_kind::automatic, ""};
+    strip.y = {0, 1, render::axis_scale::linear, render::tick_kind::automatic, ""};
+    strip.fixed_layers = 0;
+    render::text_layer t;
+    t.at = {0, 0.5};
+    t.anchor_x = 0;
+    t.anchor_y = 0.5;
+    t.size_pt = sc.style.overlay_font_size_pt;
+    std::vector<std::string> parts;
+    if (sc.video.show_time) parts.push_back(fmt::format("<i>t</i> = {:.2f} s", an.times[std::size_t(k)]));
+    if (sc.video.show_speed) parts.push_back(fmt::format("×{:.3g}", speed_at(sc.video.clock, video_time(sc.video, k))));
+    t.markup = render::figure_number(fmt::format("{}", fmt::join(parts, "   ")), render::decimal_of(sc.style));
+    strip.layers.emplace_back(std::move(t));
+    return strip;
+}
 
 // Frame k described. Each panel's layers that stay the same in every frame come first
 // (panel::fixed_layers).
@@ -205,23 +243,9 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
         if (fixed) panels::add_annotations(p, out, fig);  // still: drawn with the background
         fig.panels.push_back(std::move(out));
     }
-    // The time, at the left of its strip across the top.
-    render::panel strip;
-    strip.height = an.time_strip;
-    strip.frame = false;
-    strip.x = {0, 1, render::axis_scale::linear, render::tick_kind::automatic, ""};
-    strip.y = {0, 1, render::axis_scale::linear, render::tick_kind::automatic, ""};
-    strip.fixed_layers = 0;
-    render::text_layer t;
-    t.at = {0, 0.5};
-    t.anchor_x = 0;
-    t.anchor_y = 0.5;
-    t.size_pt = sc.style.tick_font_size_pt;
-    t.markup = fmt::format("<i>t</i> = {:.2f} s", times[std::size_t(k)]);
-    if (sc.video.show_speed) t.markup += fmt::format("   ×{:.3g}", speed_at(sc.video.clock, video_time(sc.video, k)));
-    t.markup = render::figure_number(t.markup, render::decimal_of(sc.style));
-    strip.layers.emplace_back(std::move(t));
-    fig.panels.push_back(std::move(strip));
+    // The time (and the speed), at the left of its strip across the top.
+    if (an.time_strip > 0) fig.panels.push_back(time_strip(an, k));
+    // Page texts: the still ones with the background, the timed ones (and the title card) per frame.
     // Page texts: the still ones with the background, the timed ones (and the title card) per frame.
     if (part == frame_part::moving) fig.fixed_texts = 0;
     else add_fixed_page(sc, fig);

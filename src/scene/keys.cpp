@@ -143,7 +143,10 @@ const table_decl& video_table() {
           {{"until", "time", "s", "required unless hold", "after the previous segment's end", "the simulation time at which the segment ends"},
            {"speed", "number", "", "[video] speed", "more than 0, at most 1000", "simulation seconds per video second in the segment"},
            {"hold", "time", "s", "none", "more than 0; not with until or speed", "a still of this many video seconds at the simulation time reached"}}},
-         {"show_speed", "boolean", "", "false", "", "the speed (×0.25) beside the time"},
+         {"overlay", "array of strings", "", "[\"time\", \"parameters\", \"energy\"]", "any of time, speed, parameters, energy; [] for none",
+          "what the frames show over the picture: the time across the top, the speed (×0.25) beside it, and on pendulum panels the "
+          "model's parameters and the energy (with the model it belongs to)"},
+         {"show_speed", "boolean", "", "false", "not with overlay", "the speed beside the time: overlay's \"speed\" for scenes without overlay"},
          {"title_card", "time", "s", "none", "more than 0, at most the duration; needs [scene] title",
           "the title shown large over the first seconds, fading into the scene"},
          {"subtitle", "text", "", "\"\"", "Pango markup; needs title_card", "a line under the title card's title"}}};
@@ -180,6 +183,9 @@ const table_decl& style_table() {
          width("title_font_size", "2 to 200 pt", "panel titles"),
          {"video_text_height", "number", "", "0.025", "0.005 to 0.2",
           "animations: the smallest text's font size as a fraction of the frame's height (all text scaled up together to reach it)"},
+         {"overlay_text_height", "number", "", "0.025", "0.005 to 0.2",
+          "animations: the height of the overlays' digits (the time, the speed, the parameters and the energy) as a fraction of the "
+          "frame's height; 0.025 is 27 px at 1080p, 13.5 px seen at half size"},
          colour("background", "the page"),
          colour("foreground", "axes and text"),
          colour("grid_color", "grid lines"),

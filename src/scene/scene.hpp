@@ -38,7 +38,9 @@ struct video_spec {
     std::string preset = "veryfast";
     std::string format = "mp4";      // mp4 | webm | png (a numbered PNG sequence)
     timeline clock;                  // video time -> simulation time (speed, segments, holds)
-    bool show_speed = false;         // the speed beside the time label
+    // What the frames overlay ([video] overlay): the time across the top, the speed beside it,
+    // and on pendulum panels the model's parameters and the energy.
+    bool show_time = true, show_speed = false, show_parameters = true, show_energy = true;
     double title_card = 0;           // s of video showing the title large (0: none)
     std::string subtitle;            // markup under the title card's title
 };

@@ -38,6 +38,7 @@ void apply_style(const table_reader& r, render::style& st) {
     st.tick_font_size_pt = r.quantity("tick_font_size", pt, st.tick_font_size_pt, 2, 200);
     st.title_font_size_pt = r.quantity("title_font_size", pt, st.title_font_size_pt, 2, 200);
     st.video_text_height = r.quantity("video_text_height", quantity::plain, st.video_text_height, 0.005, 0.2);
+    st.overlay_text_height = r.quantity("overlay_text_height", quantity::plain, st.overlay_text_height, 0.005, 0.2);
     for (auto [key, field] : {std::pair{"background", &st.background}, std::pair{"foreground", &st.foreground},
                               std::pair{"grid_color", &st.grid_color}, std::pair{"highlight", &st.highlight}})
         if (const auto* n = r.node(key)) *field = read_color(r, *n, key);

@@ -5,6 +5,10 @@
 #include "scene/keys.hpp"
 #include "scene/panels/common.hpp"
 
+#include "core/quote.hpp"
+
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace kyvadlo::scene {
@@ -61,6 +65,26 @@ void read_video_timing(const table_reader& v, scene& sc) {
         }
     }
     vs.show_speed = v.boolean("show_speed", false);
+    if (const auto* n = v.node("overlay")) {
+        if (v.has("show_speed")) v.fail("show_speed", "give the speed in overlay (\"speed\"), not show_speed beside it");
+        const auto* arr = n->as_array();
+        if (!arr) v.fail("overlay", "expected an array of names: any of time, speed, parameters, energy ([] for none)");
+        vs.show_time = vs.show_speed = vs.show_parameters = vs.show_energy = false;
+        const std::vector<std::string> names{"time", "speed", "parameters", "energy"};
+        bool* flags[] = {&vs.show_time, &vs.show_speed, &vs.show_parameters, &vs.show_energy};
+        for (const auto& e : *arr) {
+            const auto* name = e.as_string();
+            const auto it = name ? std::find(names.begin(), names.end(), name->get()) : names.end();
+            if (it == names.end()) {
+                const auto hint = name ? did_you_mean(name->get(), names) : std::nullopt;
+                v.fail_at(e, "overlay", fmt::format("{}allowed: time, speed, parameters, energy{}", name ? fmt::format("'{}': ", quote_input(name->get())) : "",
+                                                    hint ? fmt::format(" (did you mean '{}'?)", *hint) : ""));
+            }
+            bool& flag = *flags[it - names.begin()];
+            if (flag) v.fail_at(e, "overlay", fmt::format("'{}' is listed twice", *it));
+            flag = true;
+        }
+    }
     vs.title_card = v.quantity("title_card", quantity::time, 0, -1e300, 1e300);
     if (v.has("title_card")) {
         if (!(vs.title_card > 0) || vs.title_card > duration + 1e-9)

@@ -3,6 +3,7 @@
 // the motion between frames.
 #include "render/draw.hpp"
 #include "render/text.hpp"
+#include "render/color.hpp"
 #include "scene/animate.hpp"
 #include "scene/scene.hpp"
 #include "sim/exact_simple.hpp"
@@ -221,11 +222,20 @@ TEST_CASE("animation layout: each bob has its trail's colour, a double pendulum'
     REQUIRE(t2.size() == 2);
     CHECK(same(b2[0], {1, 0, 0, 1}));
     CHECK(same(b2[1], {0, 1, 0, 1}));
+    // A trail takes its bob's colour, darkened as far as its newest part needs to stand 3:1
+    // against the background: #00ff00 on white needs it, #ff0000 does not.
+    const render::color bg = custom.style.background;
     CHECK(same(t2[0], b2[0]));
-    CHECK(same(t2[1], b2[1]));
-    const auto single = colours(scene::describe_frame(swing("[\"60deg\", 0]", "bob_colors = [\"#123456\"]\n"), 20).figure.panels.at(0));
+    CHECK_FALSE(same(t2[1], b2[1]));
+    CHECK(same(t2[1], render::with_contrast(b2[1], bg, 0.85, 3)));
+    for (const auto& t : t2) {
+        const render::color shown{bg.r + 0.85 * (t.r - bg.r), bg.g + 0.85 * (t.g - bg.g), bg.b + 0.85 * (t.b - bg.b), 1};
+        CHECK(render::contrast_ratio(shown, bg) >= 3);
+    }
+    const scene::scene dark = swing("[\"60deg\", 0]", "bob_colors = [\"#123456\"]\n");
+    const auto single = colours(scene::describe_frame(dark, 20).figure.panels.at(0));
     REQUIRE(single.second.size() == 1);
-    CHECK(same(single.second[0], single.first.at(0)));
+    CHECK(same(single.first.at(0), render::with_contrast(single.second[0], dark.style.background, 0.85, 3)));
     CHECK(same(single.second[0], {0x12 / 255.0, 0x34 / 255.0, 0x56 / 255.0, 1}));
 }
 
@@ -255,4 +265,42 @@ TEST_CASE("animation layout: a trail stays within a pixel of the exact motion be
     MESSAGE("largest distance from the exact motion: ", worst, " px (chords between frames alone: ", worst_frames_only, " px)");
     CHECK(worst < 1.0);
     CHECK(worst_frames_only > 1.0);  // so that the test would see chords
+}
+
+TEST_CASE("animation layout: every teaching scene's overlays read at half of 1080p, and [video] overlay chooses them") {
+    // The time and each pendulum panel's parameters and energy: digits at least 13 px high when
+    // a 1080p frame is seen at half its size (overlay_text_height 0.025 of the frame's height).
+    namespace fs = std::filesystem;
+    int scenes = 0;
+    for (const auto& e : fs::directory_iterator(std::string(KYVADLO_SOURCE_DIR) + "/scenes/teaching")) {
+        CAPTURE(e.path().string());
+        scene::parse_options o = options();
+        o.sets = {"video.size=[1920,1080]"};
+        const scene::scene sc = scene::parse_scene_file(e.path().string(), o);
+        const auto d = scene::describe_frame(sc, sc.video.frames - 1);
+        int overlays = 0;
+        for (const auto& p : d.figure.panels)
+            for (const auto* t : texts(p)) {
+                if (t->markup.find("<i>t</i> = ") == std::string::npos && t->markup.find("1/s²") == std::string::npos &&
+                    t->markup.find(" J") == std::string::npos && t->markup.find(" m") == std::string::npos)
+                    continue;
+                CAPTURE(t->markup);
+                CHECK(render::digit_height(d.style.font_family, t->size_pt) / 2 >= 13);
+                ++overlays;
+            }
+        CHECK(overlays >= 1);
+        ++scenes;
+    }
+    CHECK(scenes == 8);
+
+    // Only what overlay lists: no time strip, only the energy on the pendulum.
+    const auto only = parse_text("only", "[video]\nsize = [1280, 720]\nduration = \"1s\"\noverlay = [\"energy\"]\n[[panel]]\nkind = \"pendulum\"\n"
+                                         "starts = [[\"60deg\", 0]]\n");
+    const auto d = scene::describe_frame(only, 10);
+    std::vector<std::string> shown;
+    for (const auto& p : d.figure.panels)
+        for (const auto* t : texts(p)) shown.push_back(t->markup);
+    REQUIRE(shown.size() == 1);
+    CHECK(shown[0].find("<i>H</i> = ") == 0);
+    CHECK(shown[0].find("(nelineární)") != std::string::npos);  // whose energy, in the scene's language
 }

@@ -16,11 +16,19 @@ render::color with_alpha(render::color c, double a) {
     return c;
 }
 
+double trail_width(const frame_view& f, const motion_options& own, double usual) {
+    if (own.trail_width > 0) return own.trail_width;
+    const double line = usual * f.sc.style.line_width_pt;
+    return own.fan_count > 0 ? line : std::max(line, 0.0025 * f.sc.height_pt);
+}
+
 // Cairo's cost grows with the number of paths stroked, so a trail is 16 paths, not a path a segment.
-void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width) {
+void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width, const render::style& st) {
     const int bins = 16;
     const std::size_t n = pts.size();
     if (n < 2) return;
+    // Its newest part (alpha 0.85) at least 3:1 against the background.
+    c = render::with_contrast(c, st.background, 0.85, 3.0);
     for (int b = 0; b < bins; ++b) {
         const std::size_t i0 = n * b / bins, i1 = std::min(n - 1, n * (b + 1) / bins);
         if (i1 <= i0) continue;
@@ -48,7 +56,8 @@ render::point bob2(const sim::model& m, const sim::state4& x) {
     return {b.x + m.l2 * std::sin(x[2]), b.y - m.l2 * std::cos(x[2])};
 }
 
-std::array<render::color, 2> bob_colors(const panel_spec& p, bool two, const render::style& st, std::size_t index, std::size_t count) {
+std::array<render::color, 2> bob_colors(const panel_spec& p, bool two, const render::style& st, std::size_t index, std::size_t count,
+                                       std::size_t colour) {
     const auto& own = p.options<motion_options>();
     if (own.fan_count > 0) {
         const render::color c = render::sample(st.map, double(index) / double(std::max<std::size_t>(1, count - 1)));
@@ -60,8 +69,9 @@ std::array<render::color, 2> bob_colors(const panel_spec& p, bool two, const ren
                    : std::array{bc[index % bc.size()], bc[index % bc.size()]};
     }
     const auto& pal = st.palette;
-    return two ? std::array{pal[(index + 2) % pal.size()], pal[(index + 1) % pal.size()]}
-               : std::array{pal[(index + 1) % pal.size()], pal[(index + 1) % pal.size()]};
+    // A double pendulum takes two colours a motion, so that the next motion's do not repeat them.
+    return two ? std::array{pal[(2 * colour + 2) % pal.size()], pal[(2 * colour + 1) % pal.size()]}
+               : std::array{pal[(colour + 1) % pal.size()], pal[(colour + 1) % pal.size()]};
 }
 
 namespace {
@@ -70,25 +80,48 @@ double bob_size_pt(const panel_plan& pp) { return 0.075 * std::min(pp.area_w_pt,
 
 }  // namespace
 
-bool has_overlay(const panel_plan& pp) { return pp.motion_count > 0 && pp.spec->options<motion_options>().fan_count == 0; }
+bool has_overlay(const panel_plan& pp) {
+    return pp.motion_count > 0 && pp.spec->options<motion_options>().fan_count == 0 && (pp.show_parameters || pp.show_energy);
+}
 
-std::array<std::string, 2> overlay_lines(const sim::model& m, double e) {
-    if (m.is_double())
-        return {fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, <i>l</i><sub>2</sub> = {:g} m",
-                            m.m1, m.m2, m.l1, m.l2),
-                fmt::format("<i>E</i> = {:.4f} J", e)};
+std::vector<std::string> overlay_lines(const panel_plan& pp, double e) {
+    const sim::model& m = pp.m;
+    const bool cs = pp.lang == "cs";
+    // Whose energy: the linear and the nonlinear model give one start different energies.
+    const char* model = nullptr;
+    switch (m.kind) {
+    case sim::model_kind::linear: model = cs ? "lineární" : "linear"; break;
+    case sim::model_kind::linear_damped: model = cs ? "lineární, tlumené" : "linear, damped"; break;
+    case sim::model_kind::simple: model = cs ? "nelineární" : "nonlinear"; break;
+    case sim::model_kind::damped: model = cs ? "tlumené" : "damped"; break;
+    default: model = cs ? "dvojité" : "double"; break;
+    }
+    std::vector<std::string> out;
     // The damping only where the model has one: "c = 0 1/s" on an undamped swing says nothing.
     const bool damped = m.kind == sim::model_kind::damped || m.kind == sim::model_kind::linear_damped;
-    return {damped ? fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s", m.l, m.g, m.c)
-                   : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s²", m.l, m.g),
-            fmt::format("<i>H</i> = {:.4f} 1/s²", e)};
+    if (pp.show_parameters)
+        out.push_back(m.is_double() ? fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, "
+                                                  "<i>l</i><sub>2</sub> = {:g} m",
+                                                  m.m1, m.m2, m.l1, m.l2)
+                      : damped ? fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s", m.l, m.g, m.c)
+                               : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s²", m.l, m.g));
+    if (pp.show_energy) {
+        const std::string energy = m.is_double() ? fmt::format("<i>E</i> = {:.4g} J", e) : fmt::format("<i>H</i> = {:.4g} 1/s²", e);
+        if (pp.model_apart) {
+            out.push_back(energy);
+            out.push_back(fmt::format("({})", model));
+        } else {
+            out.push_back(fmt::format("{} ({})", energy, model));
+        }
+    }
+    return out;
 }
 
 // One scale for the whole video: the box the motion reaches, with room for the bobs, fills the
 // area and is centred in it. The overlay goes beside the motion, in the lower left corner, where
 // the area is wider than the motion needs; else in a strip below it, whichever leaves the
 // motion larger.
-rig_fit fit_rig(const panel_plan& pp, const render::style& st) {
+rig_fit fit_rig(const panel_plan& pp) {
     const double w = std::max(1.0, pp.area_w_pt), h = std::max(1.0, pp.area_h_pt);
     const double pad = 0.6 * bob_size_pt(pp) + 0.02 * std::min(w, h);
     double x0 = pp.box[0], x1 = pp.box[1], y0 = pp.box[2], y1 = pp.box[3];
@@ -104,7 +137,8 @@ rig_fit fit_rig(const panel_plan& pp, const render::style& st) {
     // An overlay that would leave the motion less than half its size (text too large for the
     // panel) is left out.
     if (has_overlay(pp)) {
-        const double strip = 2.6 * st.tick_font_size_pt, beside = pp.overlay_w_pt + 0.6 * st.tick_font_size_pt;
+        const int lines = int(pp.show_parameters) + int(pp.show_energy) * (pp.model_apart ? 2 : 1);
+        const double strip = (0.2 + 1.2 * lines) * pp.overlay_pt, beside = pp.overlay_w_pt + 0.6 * pp.overlay_pt;
         const double below = scale(w, h - strip), aside = scale(w - 2 * beside, h);
         if (std::max(aside, below) >= 0.5 * s) {
             fit.overlay = true;
@@ -124,7 +158,7 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_opti
     const render::style& st = f.sc.style;
     const auto& xs = f.xs;
     const long long k = f.k;
-    const rig_fit fit = fit_rig(pp, st);
+    const rig_fit fit = fit_rig(pp);
     out.x = {fit.lo.x, fit.hi.x, render::axis_scale::linear, render::tick_kind::automatic, ""};
     out.y = {fit.lo.y, fit.hi.y, render::axis_scale::linear, render::tick_kind::automatic, ""};
     out.equal_aspect = true;
@@ -145,14 +179,14 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_opti
     const auto rates = [&](const sim::state4& x) { return angle_rates(pp.m, x); };
     for (std::size_t m = 0; m < pp.motion_count; ++m) {
         const std::size_t id = pp.first_motion + m;
-        const auto colors = bob_colors(p, two, st, m, pp.motion_count);
-        const double trail_w = (fan ? 0.5 : 1.2) * st.line_width_pt;
+        const auto colors = bob_colors(p, two, st, m, pp.motion_count, fan ? 0 : pp.colours[m]);
+        const double trail_w = trail_width(f, own, fan ? 0.5 : 1.2);
         if (two && !fan)
             add_trail(out, trail_points(xs, id, f.first, k, f.times, rates, [&](const sim::state4& x) { return bob1(pp.m, x); }, px_per_m),
-                      colors[0], trail_w);
+                      colors[0], trail_w, st);
         add_trail(out, trail_points(xs, id, f.first, k, f.times, rates,
                                     [&](const sim::state4& x) { return two ? bob2(pp.m, x) : bob1(pp.m, x); }, px_per_m),
-                  colors[1], trail_w);
+                  colors[1], trail_w, st);
         const auto& x = xs(id, k);
         render::line_layer rod;
         rod.lines.push_back(two ? render::polyline{{0, 0}, bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{{0, 0}, bob1(pp.m, x)});
@@ -176,17 +210,19 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_opti
     }
     // Overlay, in the strip below the motion: the model's parameters and the first motion's energy.
     if (fit.overlay) {
-        const auto [params, energy] = overlay_lines(pp.m, sim::energy(pp.m, xs(pp.first_motion, k)));
-        // Two lines, each its own layer so that both start at the left.
-        const double pad = 0.3 * st.tick_font_size_pt / fit.pt_per_m, line = 1.2 * st.tick_font_size_pt / fit.pt_per_m;
-        for (const auto& [markup, y] : {std::pair{params, fit.lo.y + pad + line}, std::pair{energy, fit.lo.y + pad}}) {
+        const auto lines = overlay_lines(pp, sim::energy(pp.m, xs(pp.first_motion, k)));
+        // One layer a line, so that each starts at the left; the last at the bottom.
+        const double pad = 0.3 * pp.overlay_pt / fit.pt_per_m, step = 1.2 * pp.overlay_pt / fit.pt_per_m;
+        double y = fit.lo.y + pad;
+        for (auto line = lines.rbegin(); line != lines.rend(); ++line) {
             render::text_layer info;
             info.at = {fit.lo.x + pad, y};
             info.anchor_x = 0;
             info.anchor_y = 1;
-            info.markup = render::figure_number(markup, render::decimal_of(st));
-            info.size_pt = st.tick_font_size_pt;
+            info.markup = render::figure_number(*line, render::decimal_of(st));
+            info.size_pt = pp.overlay_pt;
             out.layers.emplace_back(std::move(info));
+            y += step;
         }
     }
     render::line_layer pivot;

@@ -20,6 +20,7 @@ struct motion_options : panel_options {
     // the start (phi0, dphi0) or (phi0, dphi0, gamma0, dgamma0) of each shown motion
     std::vector<std::array<double, 4>> motions;
     double trail = 0;                          // s of fading trail (trail_key's default unless given)
+    double trail_width = 0;                    // pt (pixels of a frame); 0: trail_width_key's default
     std::vector<render::color> bob_colors;     // rigs: the bobs' colours, cycled (empty: each its trail's)
     std::optional<sim::model_kind> model_kind; // this panel's model instead of the scene's
     std::array<double, 4> cloud{0, 0, 0, 0};   // phase point: phi range and v range of a cloud of starts
@@ -42,6 +43,15 @@ struct panel_plan {
     std::array<double, 4> box{0, 0, 0, 0};
     double area_w_pt = 0, area_h_pt = 0;
     double overlay_w_pt = 0;  // the overlay's width, pt (measured at the start's energy, with room to spare)
+    // The overlay's lines ([video] overlay: the parameters, the energy) and their font size, pt.
+    bool show_parameters = true, show_energy = true;
+    double overlay_pt = 9;
+    bool model_apart = false;  // the energy's model on a line of its own (a narrow panel)
+    std::string lang = "cs";
+    // Each motion's palette colour (not a fan's or a cloud's): one a distinct model and start
+    // across the scene's panels, so that a pendulum and its phase point share one and panels
+    // side by side showing other motions take the palette's next ones.
+    std::vector<std::size_t> colours;
     std::string note;                                // shown under the panel's title (a mode's period)
 };
 
@@ -58,8 +68,12 @@ struct frame_view {
 namespace panels {
 
 render::color with_alpha(render::color c, double a);
-// A fading trail: the last positions split into alpha bins, one path per bin.
-void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width);
+// A fading trail: the last positions split into alpha bins, one path per bin; its colour made to
+// stand out from the background (render::with_contrast).
+void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width, const render::style& st);
+// A trail's width, pt: the panel's trail_width, else `usual` line widths or a quarter of a
+// percent of the frame's height, whichever is wider (a fan's many trails: `usual` line widths).
+double trail_width(const frame_view& f, const motion_options& own, double usual);
 // The panel's pendulums (single or double) at a fixed scale, with trails, rods, bobs and an
 // overlay of the model's parameters and the first motion's energy.
 void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_options& own, render::panel& out);
@@ -68,8 +82,10 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_opti
 render::point bob1(const sim::model& m, const sim::state4& x);
 render::point bob2(const sim::model& m, const sim::state4& x);
 // Each bob's colour for motion `index` of a panel (upper, lower): bob_colors cycled, else the
-// colour of the bob's trail from the palette (a fan: the colour map by index, both alike).
-std::array<render::color, 2> bob_colors(const panel_spec& p, bool two, const render::style& st, std::size_t index, std::size_t count);
+// palette from the motion's `colour` (panel_plan::colours; a fan: the colour map by index, both
+// alike).
+std::array<render::color, 2> bob_colors(const panel_spec& p, bool two, const render::style& st, std::size_t index, std::size_t count,
+                                        std::size_t colour);
 // How many page points a metre of the panel is, and the panel's data ranges, for the box and area.
 struct rig_fit {
     double pt_per_m = 1;
@@ -78,11 +94,13 @@ struct rig_fit {
     bool overlay = false;         // the overlay shown
     bool overlay_beside = false;  // beside the motion, not below it
 };
-rig_fit fit_rig(const panel_plan& pp, const render::style& st);
+rig_fit fit_rig(const panel_plan& pp);
 // Whether a rig panel has an overlay of parameters and energy (not over a fan; fit_rig leaves
 // out one that does not fit), and its two lines for energy `e`.
 bool has_overlay(const panel_plan& pp);
-std::array<std::string, 2> overlay_lines(const sim::model& m, double e);
+// The lines shown, top to bottom: the parameters and the energy naming its model (on a line of
+// its own with model_apart), in the panel's language, as [video] overlay asks.
+std::vector<std::string> overlay_lines(const panel_plan& pp, double e);
 // One integrated motion of the panel's model from each start.
 void add_motions(const panel_plan& pp, const std::vector<std::array<double, 4>>& starts, std::vector<sim::motion>& motions);
 bool always(const panel_spec&, const panel_options&);

@@ -142,6 +142,10 @@ void read_bob_colors(const table_reader& r, motion_options& p) {
 }
 
 key_decl trail_key() { return number_key("trail", "time", quantity::time, 1.0, 0, 60, "the length of the fading trail"); }
+key_decl trail_width_key() {
+    return number_key("trail_width", "length", quantity::page_length, "0.25 % of the frame's height, at least 1.2 line widths (a phase point's 1.6; a fan's 0.5 line widths)",
+                      0.1, 100, "the trail's width (pt: a pixel of the frame)");
+}
 
 key_decl panel_model_key() {
     // Read only when given: its default is the scene's model, not one of the choices.

@@ -55,6 +55,7 @@ key_decl tol_key();
 double read_chaos_tol(const table_reader& r, const sim::model& m);
 
 key_decl trail_key();
+key_decl trail_width_key();
 // Animation rigs: `bob_colors`, the bobs' colours cycled (a double pendulum's upper, lower, ...).
 key_decl bob_colors_key();
 void read_bob_colors(const table_reader& r, motion_options& p);

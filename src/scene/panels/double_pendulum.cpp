@@ -40,6 +40,7 @@ void parse(const table_reader& r, panel_spec&, double_pendulum_options& own, con
     }
     own.motions = read_motions(r, true, r.has("mode"));
     own.trail = r.quantity(trail_key());
+    own.trail_width = r.quantity(trail_width_key(), 0.0);
     if (auto fan = r.table("fan", key_names(fan_key().keys))) {
         if (own.motions.empty()) r.fail("fan", "a fan needs a first start in starts");
         own.fan_count = int(fan->integer("count", 100, 2, 5000));
@@ -78,7 +79,7 @@ const panel_unit& double_pendulum_unit() {
         .animated = true,
         .decl = {"double-pendulum", "Animation: double pendulums swinging, with fading trails of both bobs.",
          {{"starts", "array of [φ0, φ̇0, γ0, γ̇0]", "rad, rad/s", "required unless mode", "", "one double pendulum per start"},
-          trail_key(), fan_key(), mode_key(), bob_colors_key()},
+          trail_key(), trail_width_key(), fan_key(), mode_key(), bob_colors_key()},
          "[model]\nkind = \"double\"\n\n[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"double-pendulum\"\n"
          "starts = [[\"120deg\", 0, \"120deg\", 0]]\ntrail = \"0.5s\"\nfan = { count = 10, spread = 1e-6 }\n\n"
          "[[panel]]\nkind = \"double-pendulum\"\nposition = [0.5, 0, 0.5, 1]\nmode = { shape = \"anti-phase\", amplitude = \"5deg\" }\n",

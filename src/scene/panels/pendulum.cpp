@@ -21,6 +21,7 @@ void parse(const table_reader& r, panel_spec&, pendulum_options& own, const sim:
     }
     own.motions = read_motions(r, false, r.has("sweep"));
     own.trail = r.quantity(trail_key());
+    own.trail_width = r.quantity(trail_width_key(), 0.0);
     own.model_kind = read_panel_model(r, m);
     read_bob_colors(r, own);
 }
@@ -49,7 +50,7 @@ const panel_unit& pendulum_unit() {
     static const panel_unit u = make_unit(kind<pendulum_options>{
         .animated = true,
         .decl = {"pendulum", "Animation: single pendulums swinging at a fixed scale, each with a fading trail of its bob.",
-         {{"starts", "array of [φ0, v0]", "rad, rad/s", "required unless sweep", "", "one pendulum per start"}, trail_key(),
+         {{"starts", "array of [φ0, v0]", "rad, rad/s", "required unless sweep", "", "one pendulum per start"}, trail_key(), trail_width_key(),
           panel_model_key(), bob_colors_key(),
           sweep_key("none", "0 < from < to < 180°; simple model",
                     "the amplitude swept over the video (the pendulum swings at the current amplitude)")},

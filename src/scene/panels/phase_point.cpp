@@ -42,6 +42,7 @@ void parse(const table_reader& r, panel_spec& p, phase_point_options& own, const
     own.motions = read_motions(r, false, own.cloud_count > 0);
     warn_starts_off_axes(r, p);
     own.trail = r.quantity(trail_key());
+    own.trail_width = r.quantity(trail_width_key(), 0.0);
     own.model_kind = read_panel_model(r, m);
     own.separatrix = r.boolean(separatrix_key, own.model_kind.value_or(m.kind) == sim::model_kind::simple);
 }
@@ -125,8 +126,8 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const phase_point_opt
         const std::vector<render::point> trail = trail_points(
             xs, id, f.first, k, f.times, [&](const sim::state4& x) { return phase_rates(pp.m, x); },
             [](const sim::state4& x) { return render::point{x[0], x[1]}; }, px);
-        const render::color c = st.palette[(m + 1) % st.palette.size()];
-        add_trail(out, trail, c, 1.6 * st.line_width_pt);
+        const render::color c = st.palette[(pp.colours[m] + 1) % st.palette.size()];
+        add_trail(out, trail, c, trail_width(f, own, 1.6), st);
         render::line_layer pt;
         pt.line = false;
         pt.marker = render::marker_kind::circle;
@@ -148,7 +149,7 @@ const panel_unit& phase_point_unit() {
         .animated = true,
         .axes = true,
         .decl = {"phase-point", "Animation: states moving along their level curves of H in the phase plane, with trails.",
-         {x_phase_key(), y_phase_key(), {"starts", "array of [φ0, v0]", "rad, rad/s", "required unless cloud", "", "one moving point per start"}, trail_key(),
+         {x_phase_key(), y_phase_key(), {"starts", "array of [φ0, v0]", "rad, rad/s", "required unless cloud", "", "one moving point per start"}, trail_key(), trail_width_key(),
           separatrix_key, panel_model_key(),
           cloud_key()},
          "[video]\nsize = [320, 240]\nduration = \"1s\"\n\n[[panel]]\nkind = \"phase-point\"\nstarts = [[\"160deg\", 0]]\n"

@@ -23,13 +23,31 @@ void fit_rig_area(const scene& sc, panel_plan& pp, const motion_options&, const 
     const render::rect area = render::lay_out_figure(fig, sc.style).plots.at(0);
     pp.area_w_pt = area.w;
     pp.area_h_pt = area.h;
+    pp.overlay_pt = sc.style.overlay_font_size_pt;
     if (!has_overlay(pp)) return;
     const sim::motion& mo = motions[pp.first_motion];
-    const auto lines = overlay_lines(pp.m, sim::energy(pp.m, mo.at_frame ? mo.at_frame(0) : mo.start));
+    const double e = sim::energy(pp.m, mo.at_frame ? mo.at_frame(0) : mo.start);
     cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
     cairo_t* cr = cairo_create(surface);
-    const render::font f{sc.style.font_family, sc.style.tick_font_size_pt};
-    pp.overlay_w_pt = std::max(render::measure_text(cr, lines[0], f).width, render::measure_text(cr, lines[1], f).width + f.size_pt);
+    // The widest line, with room for a digit more.
+    const auto widest = [&](double size) {
+        const render::font f{sc.style.font_family, size};
+        double w = 0;
+        for (const auto& line : overlay_lines(pp, e)) w = std::max(w, render::measure_text(cr, line, f).width + size);
+        return w;
+    };
+    // On a panel narrower than the lines, the energy's model goes on a line of its own, and only
+    // where that is not enough does the text get smaller.
+    const double room = 0.92 * pp.area_w_pt;
+    pp.overlay_w_pt = widest(pp.overlay_pt);
+    if (pp.overlay_w_pt > room && pp.show_energy) {
+        pp.model_apart = true;
+        pp.overlay_w_pt = widest(pp.overlay_pt);
+    }
+    if (pp.overlay_w_pt > room) {
+        pp.overlay_pt *= room / pp.overlay_w_pt;
+        pp.overlay_w_pt = widest(pp.overlay_pt);
+    }
     cairo_destroy(cr);
     cairo_surface_destroy(surface);
 }
