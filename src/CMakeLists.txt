@@ -58,6 +58,7 @@ add_library(kyvadlo_render STATIC
   render/draw_strokes.cpp
   render/raster_squares.cpp
   render/rig.cpp
+  render/series_cycle.cpp
   render/surface.cpp
   render/surface3d.cpp
   render/text.cpp

@@ -63,6 +63,7 @@ add_executable(kyvadlo_scene_tests
   scene/test_series_panels.cpp
   scene/test_figure_styles.cpp
   scene/test_spectrum_panel.cpp
+  scene/test_series_cycle.cpp
   scene/test_timeline.cpp
   scene/test_page_text_parse.cpp
   scene/test_chaos_axes.cpp

@@ -2,6 +2,7 @@
 // style, polylines, arrow heads and markers.
 #include "core/interrupt.hpp"
 #include "render/draw_parts.hpp"
+#include "render/series_cycle.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,14 +31,7 @@ void set_color(cairo_t* cr, const color& c) { cairo_set_source_rgba(cr, c.r, c.g
 
 color stroke_color(const stroke& s, const style& st) {
     if (s.c) return *s.c;
-    return st.palette.empty() ? st.foreground : st.palette[std::size_t(s.series) % st.palette.size()];
-}
-
-// Past the palette's length the dash cycle shifts by one, so that no two series of a figure
-// share both colour and dash.
-std::size_t dash_index(int series, const style& st) {
-    const std::size_t n = std::size_t(series), np = std::max<std::size_t>(1, st.palette.size());
-    return (n + n / np) % st.dashes.size();
+    return series_color(st, s.series);
 }
 
 void apply_stroke(cairo_t* cr, const stroke& s, const style& st) {
@@ -166,8 +160,12 @@ void marker_path(cairo_t* cr, marker_kind m, point c, double size) {
 
 }  // namespace detail
 
+color series_color(const style& st, int series) {
+    return st.palette.empty() ? st.foreground : st.palette[series_slot_of(st.palette.size(), st.dashes.size(), series).color];
+}
+
 std::vector<double> series_dash(const style& st, int series) {
-    return st.dashes.empty() ? std::vector<double>{} : st.dashes[detail::dash_index(series, st)];
+    return st.dashes.empty() ? std::vector<double>{} : st.dashes[series_slot_of(st.palette.size(), st.dashes.size(), series).dash];
 }
 
 }  // namespace kyvadlo::render

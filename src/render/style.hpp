@@ -29,8 +29,8 @@ struct style {
     color grid_color{0.82, 0.82, 0.82, 1};  // grid lines
     std::vector<color> palette{{0, 0, 0, 1}, {0.0, 0.27, 0.68, 1}, {0.75, 0.1, 0.1, 1},
                                {0.0, 0.5, 0.2, 1}, {0.55, 0.3, 0.0, 1}, {0.45, 0.1, 0.55, 1}};
-    // Dash pattern per series, pt ({} = solid); cycled with the palette, so curves stay
-    // apart in black and white.
+    // Dash pattern per series, pt ({} = solid); cycled with the palette (series_cycle.hpp), so
+    // curves stay apart in black and white.
     std::vector<std::vector<double>> dashes{{}, {5, 2.5}, {1.2, 1.8}, {6, 2, 1.2, 2}, {3, 1.5}, {8, 3}};
     color highlight{0.75, 0.0, 0.0, 1};     // a highlighted curve (the separatrix)
     colormap map = colormap::viridis;       // heat maps and surfaces
@@ -47,7 +47,9 @@ struct style {
     double panel_gap_pt = 14.0;             // space between panels, pt
 };
 
-// The dash pattern (pt; {} solid) of a curve of series index `series` that sets none itself.
+// The colour and the dash pattern (pt; {} solid) of a curve of series index `series` that sets
+// none itself (render/series_cycle.hpp).
+color series_color(const style& st, int series);
 std::vector<double> series_dash(const style& st, int series);
 
 // The decimal separator that style `st` writes: its own, '.' where none is resolved.

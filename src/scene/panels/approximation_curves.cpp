@@ -1,5 +1,6 @@
 #include "scene/panels/approximation_curves.hpp"
 
+#include "render/series_cycle.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/toml_reader.hpp"
 #include "sim/period.hpp"
@@ -13,17 +14,18 @@ approximation_look look_of(const std::string& name, const render::style& st) {
     approximation_look look;
     for (std::size_t i = 0; i < all.size(); ++i)
         if (all[i].name == name) look.index = int(i);
-    // The style's colours and dashes but its first (the exact period's): i and i + nc share a
-    // colour but not a dash while i < nc * nd (25 with the thesis style).
-    const std::size_t i = std::size_t(look.index), np = st.palette.size(), nd_all = st.dashes.size();
+    // The style's colours and dashes but its first (the exact period's), cycled as a panel's
+    // series are: the first nc * nd approximations (25 with the thesis style) differ.
+    const std::size_t np = st.palette.size(), nd_all = st.dashes.size();
     const std::size_t nc = std::max<std::size_t>(1, np - (np > 0)), nd = std::max<std::size_t>(1, nd_all - (nd_all > 0));
-    const std::size_t colour = np > 1 ? 1 + i % nc : 0, dash = nd_all > 1 ? 1 + (i % nd + i / nc) % nd : 0;
+    const render::series_slot slot = render::series_slot_of(nc, nd, look.index);
+    const std::size_t colour = np > 1 ? 1 + slot.color : 0, dash = nd_all > 1 ? 1 + slot.dash : 0;
     look.s.series = int(colour);
     if (np > 0) look.s.c = st.palette[colour];
     if (nd_all > 0) look.s.dash_pt = st.dashes[dash];
     static constexpr render::marker_kind kinds[] = {render::marker_kind::circle, render::marker_kind::square,
                                                     render::marker_kind::triangle, render::marker_kind::diamond};
-    look.marker = kinds[i % 4];
+    look.marker = kinds[look.index % 4];
     return look;
 }
 
