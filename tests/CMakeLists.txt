@@ -10,6 +10,7 @@ add_executable(kyvadlo_sim_tests
   main.cpp
   core/test_units.cpp
   sim/test_linear.cpp
+  sim/test_energy_above_minimum.cpp
   sim/test_simple_exact.cpp
   sim/test_exact_multiprecision.cpp
   sim/test_closed_form_hard.cpp

@@ -6,10 +6,10 @@
 #include "core/npy.hpp"
 #include "sim/simulate.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <iterator>
-#include <span>
 #include <thread>
 #include <string_view>
 #include <memory>
@@ -25,19 +25,48 @@ namespace {
 
 struct simulate_args {
     model_options model;
-    std::string t_end, method = "auto", tol = "1e-10", step = "0", out;
+    std::string t_end, method = "auto", tol = "1e-10", step = "0", out, columns;
     long long samples = 0;
     long long max_steps = 100'000'000;
     bool no_error_estimate = false;
     int threads = 0;  // 0: one per core
 };
 
-constexpr std::array<std::string_view, 4> single_columns{"t", "phi", "dphi", "energy"};
-constexpr std::array<std::string_view, 6> double_columns{"t", "phi", "dphi", "gamma", "dgamma", "energy"};
+// The columns a run can write, in their default order; gamma and dgamma only for the double model.
+constexpr std::array<std::string_view, 7> all_columns{"t", "phi", "dphi", "gamma", "dgamma", "energy", "energy-above-minimum"};
+constexpr std::string_view default_columns = "t,phi,dphi,energy", default_double_columns = "t,phi,dphi,gamma,dgamma,energy";
 
-std::span<const std::string_view> columns(bool two) {
-    if (two) return double_columns;
-    return single_columns;
+// Indices into all_columns of `list` (comma-separated names; "" the model's default).
+std::vector<std::size_t> parse_columns(const std::string& list, bool two) {
+    const std::string_view l = list.empty() ? (two ? default_double_columns : default_columns) : std::string_view(list);
+    std::vector<std::size_t> out;
+    for (std::size_t a = 0; a <= l.size();) {
+        const std::size_t b = std::min(l.find(',', a), l.size());
+        const std::string_view name = l.substr(a, b - a);
+        const auto it = std::find(all_columns.begin(), all_columns.end(), name);
+        if (it == all_columns.end() || (!two && (name == "gamma" || name == "dgamma")))
+            throw value_error("--columns", fmt::format("'{}'", list),
+                              two ? "comma-separated names of t, phi, dphi, gamma, dgamma, energy, energy-above-minimum"
+                                  : "comma-separated names of t, phi, dphi, energy, energy-above-minimum (gamma and dgamma: the double model)");
+        if (std::find(out.begin(), out.end(), std::size_t(it - all_columns.begin())) != out.end())
+            throw value_error("--columns", fmt::format("'{}'", list), fmt::format("each column once ('{}' twice)", name));
+        out.push_back(std::size_t(it - all_columns.begin()));
+        a = b + 1;
+    }
+    return out;
+}
+
+// Column `c` (an index into all_columns) of sample i.
+double column_value(const sim::trajectory& tr, std::size_t i, std::size_t c) {
+    if (c == 0) return tr.t[i];
+    if (c <= 4) return tr.x[i][c - 1];
+    return c == 5 ? sim::energy(tr.m, tr.x[i]) : sim::energy_above_minimum(tr.m, tr.x[i]);
+}
+
+std::vector<std::string_view> names_of(const std::vector<std::size_t>& cols) {
+    std::vector<std::string_view> names;
+    for (std::size_t c : cols) names.push_back(all_columns[c]);
+    return names;
 }
 
 // Rows are formatted with compiled format strings (parsed once, at compile time). The longest
@@ -45,43 +74,32 @@ std::span<const std::string_view> columns(bool two) {
 // buffer reserved for that many never grows while the rows are formatted into it.
 constexpr std::size_t max_number_chars = 25;
 
-std::string to_csv(const sim::trajectory& tr) {
-    const bool two = tr.m.is_double();
-    const auto cols = columns(two);
+std::string to_csv(const sim::trajectory& tr, const std::vector<std::size_t>& cols) {
     std::string s;
     s.reserve((tr.t.size() + 1) * cols.size() * max_number_chars);
     auto out = std::back_inserter(s);
-    fmt::format_to(out, "{}\n", fmt::join(cols, ","));
-    for (std::size_t i = 0; i < tr.t.size(); ++i) {
-        const auto& x = tr.x[i];
-        const double e = sim::energy(tr.m, x);
-        if (two)
-            fmt::format_to(out, FMT_COMPILE("{},{},{},{},{},{}\n"), tr.t[i], x[0], x[1], x[2], x[3], e);
-        else
-            fmt::format_to(out, FMT_COMPILE("{},{},{},{}\n"), tr.t[i], x[0], x[1], e);
-    }
+    fmt::format_to(out, "{}\n", fmt::join(names_of(cols), ","));
+    for (std::size_t i = 0; i < tr.t.size(); ++i)
+        for (std::size_t k = 0; k < cols.size(); ++k) {
+            fmt::format_to(out, FMT_COMPILE("{}"), column_value(tr, i, cols[k]));
+            s.push_back(k + 1 < cols.size() ? ',' : '\n');
+        }
     return s;
 }
 
 // The CSV's columns as a NumPy structured array (numpy.load(FILE)["phi"]).
-std::string to_npy(const sim::trajectory& tr) {
-    const bool two = tr.m.is_double();
-    const auto cols = columns(two);
+std::string to_npy(const sim::trajectory& tr, const std::vector<std::size_t>& cols) {
     std::vector<double> v;
     v.reserve(tr.t.size() * cols.size());
-    for (std::size_t i = 0; i < tr.t.size(); ++i) {
-        const auto& x = tr.x[i];
-        v.push_back(tr.t[i]);
-        v.insert(v.end(), x.begin(), x.begin() + (two ? 4 : 2));
-        v.push_back(sim::energy(tr.m, x));
-    }
-    return encode_npy(cols, v);
+    for (std::size_t i = 0; i < tr.t.size(); ++i)
+        for (std::size_t c : cols) v.push_back(column_value(tr, i, c));
+    return encode_npy(names_of(cols), v);
 }
 
-std::string to_json(const sim::trajectory& tr, double seconds) {
+std::string to_json(const sim::trajectory& tr, const std::vector<std::size_t>& cols, double seconds) {
     const bool two = tr.m.is_double();
     json_writer j;
-    j.reserve((tr.t.size() + 1) * (columns(two).size() * max_number_chars + 4) + 1024);
+    j.reserve((tr.t.size() + 1) * (cols.size() * max_number_chars + 4) + 1024);
     j.begin_object().field("model", sim::to_string(tr.m.kind));
     j.key("parameters").begin_object();
     if (two)
@@ -105,13 +123,12 @@ std::string to_json(const sim::trajectory& tr, double seconds) {
     }
     j.field("rhs_evaluations", tr.rhs_evals).field("steps", tr.steps).field("seconds", seconds);
     j.key("columns").begin_array();
-    for (const auto c : columns(two)) j.value(c);
+    for (const auto c : names_of(cols)) j.value(c);
     j.end_array().key("samples").begin_array();
     for (std::size_t i = 0; i < tr.t.size(); ++i) {
-        const auto& x = tr.x[i];
-        j.begin_array().value(tr.t[i]).value(x[0]).value(x[1]);
-        if (two) j.value(x[2]).value(x[3]);
-        j.value(sim::energy(tr.m, x)).end_array();
+        j.begin_array();
+        for (std::size_t c : cols) j.value(column_value(tr, i, c));
+        j.end_array();
     }
     j.end_array().end_object();
     return j.str() + "\n";
@@ -120,6 +137,7 @@ std::string to_json(const sim::trajectory& tr, double seconds) {
 void run_simulate(const simulate_args& a) {
     const sim::model m = to_model(a.model);
     const sim::initial_state s = to_state(a.model);
+    const std::vector<std::size_t> cols = parse_columns(a.columns, m.is_double());
     const double t_end = parse_option("--t-end", a.t_end, quantity::time);
     if (!(t_end > 0.0))
         throw value_error("--t-end", a.t_end, "a duration > 0 s");
@@ -140,9 +158,9 @@ void run_simulate(const simulate_args& a) {
     const auto t0 = std::chrono::steady_clock::now();
     const sim::trajectory tr = sim::simulate(m, s, times, opt);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (a.out.ends_with(".json")) emit(a.out, to_json(tr, seconds));
-    else if (a.out.ends_with(".npy")) emit(a.out, to_npy(tr));
-    else emit(a.out, to_csv(tr));
+    if (a.out.ends_with(".json")) emit(a.out, to_json(tr, cols, seconds));
+    else if (a.out.ends_with(".npy")) emit(a.out, to_npy(tr, cols));
+    else emit(a.out, to_csv(tr, cols));
 }
 
 }  // namespace
@@ -172,6 +190,10 @@ void add_simulate_command(CLI::App& app) {
                   "Skip the companion run that estimates the global error (about half the time)");
     sub->add_option("--threads", a->threads, "Threads (default: one per core): with two, the error estimate's companion run goes beside the main one; the output is the same for any count")
         ->check(CLI::Range(1, 256));
+    sub->add_option("--columns", a->columns,
+                    "Comma-separated columns to write, in this order, of t, phi, dphi, gamma, dgamma (double model), energy and "
+                    "energy-above-minimum (the energy less its value at rest at the bottom, >= 0: for a log axis); default "
+                    "t,phi,dphi,energy (double: t,phi,dphi,gamma,dgamma,energy)");
     sub->add_option("-o,--output", a->out, "Output file (.json for JSON, .npy for NumPy, else CSV); standard output (CSV) if absent");
     sub->callback([a] { run_simulate(*a); });
 }

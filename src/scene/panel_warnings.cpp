@@ -58,4 +58,33 @@ void warn_panel_table(const toml::table& t, const std::string& file, const std::
     warn_radian_range(t, file, context, "y", p.y, p);
 }
 
+void warn_curve_loss(const file_loc& where, const std::string& name, const render::polyline& raw, const render::panel& out,
+                     std::vector<std::string>& warnings) {
+    const bool log_x = out.x.scale == render::axis_scale::log, log_y = out.y.scale == render::axis_scale::log;
+    // A sample on the range's end to a rounding error is inside.
+    const auto beyond = [](double v, const render::axis& a) {
+        const double slack = 1e-9 * (a.max - a.min);
+        return v < a.min - slack || v > a.max + slack;
+    };
+    std::size_t total = 0, unshowable = 0, outside = 0;
+    for (const auto& pt : raw) {
+        if (!std::isfinite(pt.x) || !std::isfinite(pt.y)) continue;
+        ++total;
+        if ((log_x && !(pt.x > 0)) || (log_y && !(pt.y > 0))) ++unshowable;
+        else if (beyond(pt.x, out.x)) --total;  // the x range is the window the scene shows: not a loss
+        else if (beyond(pt.y, out.y)) ++outside;
+    }
+    if (total == 0) return;
+    const auto percent = [&](std::size_t n) { return 100.0 * double(n) / double(total); };
+    if (unshowable > 0)
+        warnings.push_back(fmt::format("{}: {}: {} of its {} samples ({:.3g} %) are 0 or below, which the log {} axis cannot show, so the "
+                                       "curve has gaps there; draw a positive quantity (such as quantity = \"energy-above-minimum\") or a "
+                                       "linear axis",
+                                       where.str(), name, unshowable, total, percent(unshowable), log_y ? "y" : "x"));
+    if (double(outside) > curve_outside_share * double(total))
+        warnings.push_back(fmt::format("{}: {}: {} of its {} samples ({:.3g} %) within the x range lie beyond the y range ({:g} to {:g}) and "
+                                       "are cut off; widen the range, or leave it out to fit it to the curves",
+                                       where.str(), name, outside, total, percent(outside), out.y.min, out.y.max));
+}
+
 }  // namespace kyvadlo::scene

@@ -114,5 +114,10 @@ inline double_rhs make_double_rhs(const model& m) {
 //   second-order Taylor form of H, so both agree near the bottom; in 1/s^2.
 // - double: the mechanical energy E = T + V in joules, V = -(m1+m2) g l1 cos phi - m2 g l2 cos gamma.
 double energy(const model& m, const state4& x);
+// energy(m, x) − energy(m, rest at the bottom), its smallest value (φ = γ = 0, at rest): zero
+// there and positive elsewhere, so a decaying energy can be drawn on a log axis. Written with
+// 1 − cos φ = 2 sin²(φ/2), so that it keeps its relative precision near the bottom where the
+// difference of the two energies would be rounding.
+double energy_above_minimum(const model& m, const state4& x);
 
 }  // namespace kyvadlo::sim

@@ -53,4 +53,15 @@ for args in "--model simple --phi0 163deg --t-end 64 --samples 3001 --method dop
     cmp -s "$tmp/t1.est" "$tmp/t2.est" && ok || bad "simulate $args: the JSON differs between --threads 1 and 2"
     grep -q "\"error_estimates\".*\"samples\":\[\[" "$tmp/t2.est" && ok || bad "simulate $args: no error estimate"
 done
+# --columns: the chosen columns in their order; energy-above-minimum is energy + g/l (the simple
+# pendulum's minimum -g/l) for the simple pendulum, and >= 0 for the double one.
+"$k" simulate --model damped --c 0.3 --phi0 2 --t-end 10 --samples 101 --columns energy-above-minimum,t,energy >"$tmp/c.csv" && ok || bad "simulate --columns"
+[ "$(head -1 "$tmp/c.csv")" = "energy-above-minimum,t,energy" ] && ok || bad "--columns header: $(head -1 "$tmp/c.csv")"
+awk -F, 'NR > 1 { d = $1 - ($3 + 9.8); if (d < 0) d = -d; if (d > 1e-12) bad = 1 } END { exit bad }' "$tmp/c.csv" && ok || bad "energy-above-minimum is not energy + g/l"
+"$k" simulate --model double --phi0 0.1 --gamma0 -0.1 --t-end 3 --samples 31 --columns t,gamma,energy-above-minimum -o "$tmp/c.json" && grep -q '"columns":\["t","gamma","energy-above-minimum"\]' "$tmp/c.json" && ok || bad "--columns in JSON"
+"$k" simulate --model double --phi0 0.1 --gamma0 -0.1 --t-end 3 --samples 31 --columns t,energy-above-minimum | awk -F, 'NR > 1 && !($2 > 0) { exit 1 }' && ok || bad "double: energy-above-minimum not > 0"
+"$k" simulate --model simple --phi0 1 --t-end 1 --samples 3 --columns t,gamma 2>"$tmp/c.err"
+[ $? -eq 2 ] && grep -qF "gamma and dgamma: the double model" "$tmp/c.err" && ok || bad "--columns t,gamma for the simple model: $(cat "$tmp/c.err")"
+"$k" simulate --model simple --phi0 1 --t-end 1 --samples 3 --columns t,t 2>"$tmp/c.err"
+[ $? -eq 2 ] && grep -qF "each column once ('t' twice)" "$tmp/c.err" && ok || bad "--columns t,t: $(cat "$tmp/c.err")"
 finish simulate-output

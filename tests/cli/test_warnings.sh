@@ -46,4 +46,27 @@ grep -qxF "kyvadlo: warning: $tmp/deg.toml:3:15: [[panel]] 1: x.range: a bare nu
 printf '[[panel]]\nkind = "phase-portrait"\nx = { range = ["-120deg", "120deg"], ticks = "degrees" }\n[[panel]]\nkind = "phase-portrait"\nx = { range = [-3, 3], ticks = "degrees" }\n' >"$tmp/deg2.toml"
 "$k" render "$tmp/deg2.toml" -o "$tmp/out9" --quiet --format svg 2>"$tmp/err9"
 ! grep -q "warning" "$tmp/err9" && ok || bad "a degree range with units warns: $(cat "$tmp/err9")"
+# A curve that loses samples: the energy of a damped swing below 0 on a log axis (named, with
+# how much), a data curve's points at or below 0 on a log axis, a range cutting off the peaks;
+# the energy above its minimum on the same axis and a fitted range lose nothing.
+printf '[model]\nkind = "damped"\nc = "0.3/s"\n[[panel]]\nkind = "time-series"\nlegend = "top-right"\nx = { range = ["0s", "20s"] }\ny = { scale = "log" }\n[[panel.curve]]\nquantity = "energy"\nstart = ["120deg", 0]\nlabel = "H"\n[[panel.curve]]\nquantity = "energy-above-minimum"\nstart = ["120deg", 0]\nlabel = "H - Hmin"\n' >"$tmp/log.toml"
+"$k" render "$tmp/log.toml" -o "$tmp/out-log" --quiet --format svg 2>"$tmp/err-log"
+[ $? -eq 0 ] && [ -s "$tmp/out-log/log.svg" ] && ok || bad "a curve losing samples to a log axis is not rendered"
+grep -qE "^kyvadlo: warning: $tmp/log.toml:9:1: \[\[panel\]\] 1, \[\[panel.curve\]\] 1 \(label \"H\"\): [0-9]+ of its [0-9]+ samples \(9[0-9.]+ %\) are 0 or below, which the log y axis cannot show" "$tmp/err-log" &&
+  ok || bad "energy on a log axis: $(cat "$tmp/err-log")"
+[ "$(grep -c warning "$tmp/err-log")" -eq 1 ] && ok || bad "energy-above-minimum on a log axis warns: $(cat "$tmp/err-log")"
+printf 't,y\n0,-1\n1,0\n2,1\n3,10\n' >"$tmp/neg.csv"
+printf '[[panel]]\nkind = "data"\ny = { scale = "log" }\n[[panel.curve]]\nfile = "neg.csv"\nx = "t"\ny = "y"\n' >"$tmp/neg.toml"
+"$k" render "$tmp/neg.toml" -o "$tmp/out-neg" --quiet --format svg 2>"$tmp/err-neg"
+grep -qxF "kyvadlo: warning: $tmp/neg.toml:4:1: [[panel]] 1, [[panel.curve]] 1: 2 of its 4 samples (50 %) are 0 or below, which the log y axis cannot show, so the curve has gaps there; draw a positive quantity (such as quantity = \"energy-above-minimum\") or a linear axis" "$tmp/err-neg" &&
+  ok || bad "data on a log axis: $(cat "$tmp/err-neg")"
+printf '[[panel]]\nkind = "time-series"\nx = { range = ["0s", "4s"] }\ny = { range = [-1, 1] }\n[[panel.curve]]\nstart = ["120deg", 0]\n' >"$tmp/cut.toml"
+"$k" render "$tmp/cut.toml" -o "$tmp/out-cut" --quiet --format svg 2>"$tmp/err-cut"
+grep -qE "^kyvadlo: warning: $tmp/cut.toml:5:1: \[\[panel\]\] 1, \[\[panel.curve\]\] 1: [0-9]+ of its [0-9]+ samples \([0-9.]+ %\) within the x range lie beyond the y range \(-1 to 1\) and are cut off" "$tmp/err-cut" &&
+  ok || bad "a range cutting off the peaks: $(cat "$tmp/err-cut")"
+# A data window narrower than the file (x range) is the scene's choice: no warning.
+printf 't,y\n0,1\n1,2\n2,3\n3,4\n' >"$tmp/win.csv"
+printf '[[panel]]\nkind = "data"\nx = { range = [0, 1] }\ny = { range = [0, 5] }\n[[panel.curve]]\nfile = "win.csv"\nx = "t"\ny = "y"\n' >"$tmp/win.toml"
+"$k" render "$tmp/win.toml" -o "$tmp/out-win" --quiet --format svg 2>"$tmp/err-win"
+! grep -q warning "$tmp/err-win" && ok || bad "an x window warns: $(cat "$tmp/err-win")"
 finish test_warnings

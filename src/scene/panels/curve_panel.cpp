@@ -1,10 +1,12 @@
 #include "scene/panels/curve_panel.hpp"
 
+#include "scene/panel_warnings.hpp"
 #include "scene/panels/curve_style.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -34,6 +36,7 @@ std::vector<table_reader> curve_tables(const table_reader& r, const key_decl& de
 void read_curve_look(const table_reader& t, curve_spec& c, int series) {
     const curve_style cs = read_curve_style(t);
     c.label = cs.label;
+    c.name = t.context() + (cs.label.empty() ? "" : fmt::format(" (label \"{}\")", cs.label));
     c.stroke = stroke_of(cs, series);
 }
 
@@ -60,8 +63,12 @@ bool axis_has_range(const table_reader& r, const char* key) {
 }
 
 namespace {
-// [lo, hi] widened to whole steps of 1, 2 or 5 x 10^k, about six of them across.
-void round_out(double& lo, double& hi, bool log) {
+// [lo, hi] widened to whole steps: decades on a log axis; the scene's tick step where it gives
+// one; on an axis of degree or π ticks, the
+// smallest step of those ticks (1° to 90°; π/4 to 2^k π) with at most six across, so that the
+// axis ends on a labelled tick; else 1, 2 or 5 x 10^k, about six across.
+void round_out(double& lo, double& hi, bool log, const render::axis& a) {
+    const render::tick_kind ticks = a.ticks;
     if (log) {
         lo = std::pow(10.0, std::floor(std::log10(lo) + 1e-9));
         hi = std::pow(10.0, std::ceil(std::log10(hi) - 1e-9));
@@ -74,13 +81,30 @@ void round_out(double& lo, double& hi, bool log) {
         hi += d;
     }
     const double raw = (hi - lo) / 6;
-    const double p = std::pow(10.0, std::floor(std::log10(raw)));
-    double step = 10 * p;
-    for (double m : {1.0, 2.0, 5.0})
-        if (m * p >= raw) {
-            step = m * p;
-            break;
-        }
+    double step = 0;
+    if (a.rule.step > 0) {
+        step = a.rule.step;  // the scene's own step: the axis ends on its ticks
+    } else if (ticks == render::tick_kind::degrees) {
+        step = std::numbers::pi / 2;
+        for (double d : {1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 45.0, 60.0, 90.0})
+            if (d * std::numbers::pi / 180 >= raw) {
+                step = d * std::numbers::pi / 180;
+                break;
+            }
+        // Beyond a quarter turn a step: whole quarter turns.
+        if (step < raw) step = std::numbers::pi / 2 * std::ceil(raw / (std::numbers::pi / 2));
+    } else if (ticks == render::tick_kind::pi) {
+        step = std::numbers::pi / 4;
+        while (step < raw) step *= 2;
+    } else {
+        const double p = std::pow(10.0, std::floor(std::log10(raw)));
+        step = 10 * p;
+        for (double m : {1.0, 2.0, 5.0})
+            if (m * p >= raw) {
+                step = m * p;
+                break;
+            }
+    }
     // A range that already ends on a step keeps it (to a rounding error), not one more step.
     lo = step * std::floor(lo / step + 1e-9);
     hi = step * std::ceil(hi / step - 1e-9);
@@ -104,10 +128,25 @@ void fit_ranges(bool fit_x, bool fit_y, render::panel& out) {
                         hi = std::max(hi, v);
                     }
         if (!(lo <= hi)) continue;  // nothing drawable: the axis keeps its default
-        round_out(lo, hi, log);
+        round_out(lo, hi, log, *axes[k]);
         axes[k]->min = lo;
         axes[k]->max = hi;
     }
+}
+
+void add_curve_layers(const curve_panel_options& own, std::vector<render::polyline> samples, render::panel& out, render::figure& fig) {
+    const bool log_x = out.x.scale == render::axis_scale::log, log_y = out.y.scale == render::axis_scale::log;
+    for (std::size_t i = 0; i < own.curves.size(); ++i) {
+        render::line_layer l = layer_of(own.curves[i]);
+        render::polyline pl = samples[i];
+        // A log axis cannot show 0 or below: a gap there.
+        for (auto& pt : pl)
+            if ((log_x && !(pt.x > 0)) || (log_y && !(pt.y > 0))) pt.y = std::numeric_limits<double>::quiet_NaN();
+        l.lines.push_back(std::move(pl));
+        out.layers.emplace_back(std::move(l));
+    }
+    fit_ranges(own.x_auto, own.y_auto, out);
+    for (std::size_t i = 0; i < own.curves.size(); ++i) warn_curve_loss(own.curves[i].loc, own.curves[i].name, samples[i], out, fig.warnings);
 }
 
 }  // namespace kyvadlo::scene::panels

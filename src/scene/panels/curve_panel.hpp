@@ -16,6 +16,7 @@ namespace kyvadlo::scene::panels {
 // One [[panel.curve]] of a time-series or data panel.
 struct curve_spec {
     file_loc loc;                       // the curve's table
+    std::string name;                   // the curve as messages name it: its table, and its label
     std::string label;                  // markup; empty: not in the legend
     render::stroke stroke;              // colour, dash and width as given, else the style's by series
     // time-series
@@ -58,5 +59,10 @@ bool axis_has_range(const table_reader& r, const char* key);
 // Sets out's x (with fit_x) and y (with fit_y) ranges to the finite points of its line
 // layers, widened to whole steps of 1, 2 or 5 times a power of ten (whole decades on a log axis).
 void fit_ranges(bool fit_x, bool fit_y, render::panel& out);
+// Adds a line layer of each curve of `own` with its samples (samples[i] those of curve i, as
+// computed or read), with a gap at each sample a log axis cannot show, fits the ranges `own`
+// leaves to the curves, and warns in `fig` of each curve whose samples the axes lose
+// (warn_curve_loss).
+void add_curve_layers(const curve_panel_options& own, std::vector<render::polyline> samples, render::panel& out, render::figure& fig);
 
 }  // namespace kyvadlo::scene::panels

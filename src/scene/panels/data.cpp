@@ -129,21 +129,10 @@ void parse(const table_reader& r, panel_spec& p, curve_panel_options& own, const
     p.y = axis("y", ys);
 }
 
-void build(const scene&, const panel_spec& p, const curve_panel_options& own, render::panel& out, render::figure&) {
-    const bool log_x = p.x.scale == render::axis_scale::log, log_y = p.y.scale == render::axis_scale::log;
-    for (const auto& c : own.curves) {
-        render::line_layer l = layer_of(c);
-        render::polyline pl;
-        pl.reserve(c.points.size());
-        // A log axis cannot show 0 or below: a gap there.
-        for (auto pt : c.points) {
-            if ((log_x && !(pt.x > 0)) || (log_y && !(pt.y > 0))) pt.y = std::numeric_limits<double>::quiet_NaN();
-            pl.push_back(pt);
-        }
-        l.lines.push_back(std::move(pl));
-        out.layers.emplace_back(std::move(l));
-    }
-    fit_ranges(own.x_auto, own.y_auto, out);
+void build(const scene&, const panel_spec&, const curve_panel_options& own, render::panel& out, render::figure& fig) {
+    std::vector<render::polyline> samples;
+    for (const auto& c : own.curves) samples.push_back(c.points);
+    add_curve_layers(own, std::move(samples), out, fig);
 }
 
 }  // namespace

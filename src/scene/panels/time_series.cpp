@@ -18,7 +18,7 @@ namespace kyvadlo::scene::panels {
 
 namespace {
 
-const std::vector<std::string> quantities{"phi", "dphi", "gamma", "dgamma", "energy", "energy-error"};
+const std::vector<std::string> quantities{"phi", "dphi", "gamma", "dgamma", "energy", "energy-above-minimum", "energy-error"};
 
 std::vector<std::string> method_list() {
     std::vector<std::string> names;
@@ -32,8 +32,9 @@ std::vector<std::string> method_list() {
 }
 
 key_decl quantity_key() {
-    return with_allowed(choice_key("quantity", "phi", quantities, "what is drawn against time; energy-error is |E(t) − E(0)| / |E(0)|"),
-                        "phi, dphi, gamma, dgamma (double model), energy, energy-error (undamped models)");
+    return with_allowed(choice_key("quantity", "phi", quantities, "what is drawn against time; energy-above-minimum is E − E_min (zero at rest at the bottom), "
+                                    "energy-error is |E(t) − E(0)| / |E(0)|"),
+                        "phi, dphi, gamma, dgamma (double model), energy, energy-above-minimum, energy-error (undamped models)");
 }
 key_decl method_key() {
     return with_allowed(choice_key("method", "auto", method_list(), "the integration method (numerics.md)"),
@@ -75,6 +76,7 @@ std::string y_label(const std::string& q, bool double_model) {
     if (q == "gamma") return "<i>γ</i> [rad]";
     if (q == "dgamma") return "<i>γ̇</i> [rad/s]";
     if (q == "energy") return double_model ? "<i>E</i> [J]" : "<i>H</i> [1/s²]";
+    if (q == "energy-above-minimum") return double_model ? "<i>E</i> − <i>E</i><sub>min</sub> [J]" : "<i>H</i> − <i>H</i><sub>min</sub> [1/s²]";
     return "|<i>E</i>(<i>t</i>) − <i>E</i>(0)| / |<i>E</i>(0)|";  // the same in both languages
 }
 
@@ -94,7 +96,7 @@ void parse_curve(const table_reader& t, curve_spec& c, const sim::model& scene_m
     c.quantity = t.choice(quantity_key());
     if ((c.quantity == "gamma" || c.quantity == "dgamma") && !m.is_double())
         t.fail("quantity", fmt::format("'{}' is the lower arm's, which only the double model has; allowed for the {} model: phi, dphi, "
-                                       "energy{}",
+                                       "energy, energy-above-minimum{}",
                                        c.quantity, sim::to_string(m.kind), m.c > 0 ? "" : ", energy-error"));
     if (c.quantity == "energy-error" && m.c > 0)
         t.fail("quantity", fmt::format("the {} model loses energy by its damping (c = {:g} 1/s), so |E(t) − E(0)| / |E(0)| measures the "
@@ -202,24 +204,23 @@ computed_curve compute(const scene& sc, const panel_spec& p, const curve_spec& c
         else if (c.quantity == "gamma") v = x[2];
         else if (c.quantity == "dgamma") v = x[3];
         else if (c.quantity == "energy") v = sim::energy(c.model, x);
+        else if (c.quantity == "energy-above-minimum") v = sim::energy_above_minimum(c.model, x);
         else v = std::fabs(sim::energy(c.model, x) - e0) / std::fabs(e0);
-        // A log axis cannot show 0 or below (the error at t = 0): a gap there.
-        if (log_y && !(v > 0)) v = std::numeric_limits<double>::quiet_NaN();
+        // The error is 0 at t = 0 by its definition: a gap on a log axis, and no loss to warn of.
+        if (c.quantity == "energy-error" && times[i] == 0 && log_y) v = std::numeric_limits<double>::quiet_NaN();
         out.line.push_back({times[i], v});
     }
     const auto& ce = out.tr.component_error;
     const std::size_t k = std::find(quantities.begin(), quantities.end(), c.quantity) - quantities.begin();
-    out.error = k < 4 ? ce[k] : k == 4 ? out.tr.energy_error : out.tr.energy_error / std::fabs(e0);
+    // energy-above-minimum is the energy less a constant: the energy's error.
+    out.error = k < 4 ? ce[k] : k < 6 ? out.tr.energy_error : out.tr.energy_error / std::fabs(e0);
     return out;
 }
 
-void build(const scene& sc, const panel_spec& p, const curve_panel_options& own, render::panel& out, render::figure&) {
-    for (const auto& c : own.curves) {
-        render::line_layer l = layer_of(c);
-        l.lines.push_back(compute(sc, p, c, own.curves.size(), false).line);
-        out.layers.emplace_back(std::move(l));
-    }
-    fit_ranges(own.x_auto, own.y_auto, out);
+void build(const scene& sc, const panel_spec& p, const curve_panel_options& own, render::panel& out, render::figure& fig) {
+    std::vector<render::polyline> samples;
+    for (const auto& c : own.curves) samples.push_back(compute(sc, p, c, own.curves.size(), false).line);
+    add_curve_layers(own, std::move(samples), out, fig);
 }
 
 double steps(const scene&, const panel_spec& p, const curve_panel_options& own) {
@@ -242,7 +243,7 @@ double steps(const scene&, const panel_spec& p, const curve_panel_options& own) 
 std::string unit_of_quantity(const std::string& q, bool double_model) {
     if (q == "phi" || q == "gamma") return "rad";
     if (q == "dphi" || q == "dgamma") return "rad/s";
-    if (q == "energy") return double_model ? "J" : "1/s²";
+    if (q == "energy" || q == "energy-above-minimum") return double_model ? "J" : "1/s²";
     return "relative";
 }
 
