@@ -64,7 +64,7 @@ void draw_heatmap(cairo_t* cr, const transform& tr, const heatmap_layer& h, cons
 double colorbar_width(cairo_t* cr, const heatmap_layer& h, const style& st) {
     axis a{h.v_min, h.v_max, axis_scale::linear, tick_kind::automatic, ""};
     double w = 0;
-    for (const auto& t : make_ticks(a, 5, decimal_of(st))) w = std::max(w, measure_text(cr, t.label, tick_font(st)).width);
+    for (const auto& t : make_ticks(a, 5, decimal_of(st), st.tick_decimals)) w = std::max(w, measure_text(cr, t.label, tick_font(st)).width);
     const double label_h = h.bar_label.empty() ? 0 : measure_text(cr, h.bar_label, body_font(st)).height;
     return 0.8 * st.font_size_pt + 1.2 * st.font_size_pt + 0.4 * st.font_size_pt + w + 0.5 * st.font_size_pt + label_h;
 }
@@ -88,7 +88,7 @@ void draw_colorbar(cairo_t* cr, const rect& plot, const heatmap_layer& h, const 
     cairo_stroke(cr);
     axis a{h.v_min, h.v_max, axis_scale::linear, tick_kind::automatic, ""};
     double label_w = 0;
-    for (const auto& t : make_ticks(a, 5, decimal_of(st))) {
+    for (const auto& t : make_ticks(a, 5, decimal_of(st), st.tick_decimals)) {
         const double y = plot.y + plot.h * (1.0 - (t.value - h.v_min) / (h.v_max - h.v_min));
         cairo_move_to(cr, x + w, y);
         cairo_line_to(cr, x + w - 0.6 * st.tick_length_pt, y);

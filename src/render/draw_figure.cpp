@@ -236,8 +236,8 @@ axes_layout lay_out_axes(cairo_t* cr, const panel& p, const rect& outer, const s
     // fewer ticks instead of overlapping labels.
     const int x_target = std::clamp(int(outer.w / (5.0 * st.tick_font_size_pt)), 2, 8);
     const int y_target = std::clamp(int(outer.h / (4.0 * st.tick_font_size_pt)), 2, 8);
-    const auto xt = p.frame ? make_ticks(p.x, x_target, decimal_of(st)) : std::vector<tick>{};
-    const auto yt = p.frame ? make_ticks(p.y, y_target, decimal_of(st)) : std::vector<tick>{};
+    const auto xt = p.frame ? make_ticks(p.x, x_target, decimal_of(st), st.tick_decimals) : std::vector<tick>{};
+    const auto yt = p.frame ? make_ticks(p.y, y_target, decimal_of(st), st.tick_decimals) : std::vector<tick>{};
     const font tf = tick_font(st), bf = body_font(st);
     double ytick_w = 0, xtick_h = 0;
     for (const auto& t : yt)

@@ -22,11 +22,20 @@ using polyline = std::vector<point>;
 enum class axis_scale { linear, log };
 enum class tick_kind { automatic, pi, degrees };
 
+// Major ticks a scene sets itself (an axis's ticks = { step, values, minor }), labelled as the
+// axis's tick_kind says; unset, they are chosen for the range.
+struct tick_rule {
+    double step = 0;             // > 0: major ticks at the multiples of step
+    std::vector<double> values;  // not empty: major ticks at these values only
+    int minor = 0;               // minor ticks between two major ones
+};
+
 struct axis {
     double min = 0.0, max = 1.0;
     axis_scale scale = axis_scale::linear;
     tick_kind ticks = tick_kind::automatic;
     std::string label;  // Pango markup
+    tick_rule rule{};
 };
 
 // How a curve is stroked; unset members come from the style's palette by series index.

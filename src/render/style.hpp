@@ -19,6 +19,8 @@ struct style {
     // The decimal separator of the numbers a figure writes, '.' or ','; 0 in a style that leaves
     // it to the scene's language (a scene always resolves it: Czech writes 1,5).
     char decimal = 0;
+    // Decimals of every number tick label; -1: as few as each label needs (10, 12.5, 15).
+    int tick_decimals = -1;
     // Animations: the smallest text (the font size of tick labels, overlays, the time) as a
     // fraction of the frame's height; all text sizes are scaled up together to reach it, so a
     // frame stays readable when projected.

@@ -1,5 +1,6 @@
 #include "render/ticks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -21,16 +22,77 @@ double nice_step(double range, int target) {
     return 10 * mag;
 }
 
-std::vector<tick> linear_ticks(double lo, double hi, int target, char decimal) {
+// The fewest decimals (at most `most`) that write v to a millionth of `step`: 12.5 one, 15 none.
+int needed_decimals(double v, double step, int most) {
+    for (int d = 0; d < most; ++d) {
+        const double p = std::pow(10.0, d);
+        if (std::fabs(v * p - std::round(v * p)) / p <= 1e-6 * step) return d;
+    }
+    return most;
+}
+
+// A number label: as few decimals as it needs up to those of the step, or `fixed` (>= 0).
+std::string number_label(double v, double step, int fixed, char decimal) {
+    const double e = std::floor(std::log10(step) + 1e-9);
+    const int most = std::clamp(int(-e) + 3, 0, 15);
+    return format_tick_number(v, fixed >= 0 ? fixed : needed_decimals(v, step, most), decimal);
+}
+
+std::vector<tick> linear_ticks(double lo, double hi, int target, char decimal, int fixed) {
     std::vector<tick> t;
     const double step = nice_step(hi - lo, target);
-    const double e = std::floor(std::log10(step) + 1e-9);
-    const bool two_and_half = std::fabs(step / std::pow(10.0, e) - 2.5) < 1e-9;
-    const int decimals = std::max(0, int(-e) + (two_and_half ? 1 : 0));
     const long first = long(std::ceil(lo / step - 1e-9)), last = long(std::floor(hi / step + 1e-9));
     for (long k = first; k <= last; ++k) {
         const double v = double(k) * step;
-        t.push_back({v, format_tick_number(v, decimals, decimal), true});
+        t.push_back({v, number_label(v, step, fixed, decimal), true});
+    }
+    return t;
+}
+
+// v as k π / d with d up to 12, for a π label; false when it is none of them.
+bool as_pi_fraction(double v, long& k, long& d) {
+    for (d = 1; d <= 12; ++d) {
+        const double q = v * double(d) / pi;
+        k = std::lround(q);
+        if (std::fabs(q - double(k)) < 1e-6) return true;
+    }
+    return false;
+}
+
+// The label of a tick the scene placed itself, in the axis's kind of labels.
+// (`fixed` decimals apply to plain numbers only.)
+std::string rule_label(double v, double step, tick_kind kind, int fixed, char decimal) {
+    if (kind == tick_kind::degrees) {
+        const double deg = v * 180.0 / pi;
+        return fmt::format("{}°", number_label(deg, step > 0 ? step * 180.0 / pi : 1.0, -1, decimal));
+    }
+    long k = 0, d = 1;
+    if (kind == tick_kind::pi && as_pi_fraction(v, k, d)) return pi_label(k, d);
+    return number_label(v, step > 0 ? step : std::max(std::fabs(v), 1e-300), fixed, decimal);
+}
+
+// The ticks of a scene's rule: its values or its step's multiples in [lo, hi], labelled, and its
+// minor ticks between each two.
+std::vector<tick> rule_ticks(const axis& a, double lo, double hi, char decimal, int fixed) {
+    std::vector<double> at;
+    if (!a.rule.values.empty()) {
+        for (double v : a.rule.values)
+            if (v >= lo - 1e-9 * (hi - lo) && v <= hi + 1e-9 * (hi - lo)) at.push_back(v);
+        std::sort(at.begin(), at.end());
+    } else {
+        // At most 500 major ticks, whatever the range fitted to the curves.
+        double step = a.rule.step;
+        while ((hi - lo) / step > 500) step *= 10;
+        const long first = long(std::ceil(lo / step - 1e-9)), last = long(std::floor(hi / step + 1e-9));
+        for (long k = first; k <= last; ++k) at.push_back(double(k) * step);
+    }
+    std::vector<tick> t;
+    for (std::size_t i = 0; i < at.size(); ++i) {
+        const double gap = i + 1 < at.size() ? at[i + 1] - at[i] : i > 0 ? at[i] - at[i - 1] : 0;
+        const double step = a.rule.step > 0 ? a.rule.step : gap;
+        t.push_back({at[i], rule_label(at[i], step, a.ticks, fixed, decimal), true});
+        if (i + 1 < at.size() && a.scale == axis_scale::linear)
+            for (int m = 1; m <= a.rule.minor; ++m) t.push_back({at[i] + gap * m / (a.rule.minor + 1), "", false});
     }
     return t;
 }
@@ -120,15 +182,16 @@ std::string pi_label(long num, long den) {
     return fmt::format("{}{}π{}", num < 0 ? minus : "", factor, below);
 }
 
-std::vector<tick> make_ticks(const axis& a, int target, char decimal) {
+std::vector<tick> make_ticks(const axis& a, int target, char decimal, int decimals) {
     const double lo = std::fmin(a.min, a.max), hi = std::fmax(a.min, a.max);
+    if (!a.rule.values.empty() || a.rule.step > 0) return rule_ticks(a, lo, hi, decimal, decimals);
     if (a.scale == axis_scale::log) return log_ticks(lo, hi, target);
     switch (a.ticks) {
     case tick_kind::pi: return pi_ticks(lo, hi, target);
     case tick_kind::degrees: return degree_ticks(lo, hi, target);
     case tick_kind::automatic: break;
     }
-    return linear_ticks(lo, hi, target, decimal);
+    return linear_ticks(lo, hi, target, decimal, decimals);
 }
 
 }  // namespace kyvadlo::render

@@ -15,9 +15,10 @@ struct tick {
     bool major = true;
 };
 
-// Ticks for [lo, hi] of the axis kind; about `target` major ticks; `decimal` separates the
-// labels' fractions ('.' or ',').
-std::vector<tick> make_ticks(const axis& a, int target = 6, char decimal = '.');
+// Ticks for [lo, hi] of the axis kind, or those its rule sets; about `target` major ticks;
+// `decimal` separates the labels' fractions ('.' or ','). A number label has as few decimals as
+// it needs (10, 12.5, 15), or exactly `decimals` when that is 0 or more.
+std::vector<tick> make_ticks(const axis& a, int target = 6, char decimal = '.', int decimals = -1);
 
 // A number as a tick label with `decimals` digits after the separator `decimal` and a true
 // minus sign (U+2212); -0 is written 0.

@@ -15,14 +15,16 @@ namespace kyvadlo::scene {
 
 namespace detail {
 
+render::axis drawn_axis(const axis_spec& a) { return {a.min, a.max, a.scale, a.ticks, a.label, a.rule}; }
+
 render::panel frame_of(const panel_spec& p) {
     render::panel out;
     out.left = p.position[0];
     out.top = p.position[1];
     out.width = p.position[2];
     out.height = p.position[3];
-    out.x = {p.x.min, p.x.max, p.x.scale, p.x.ticks, p.x.label};
-    out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
+    out.x = drawn_axis(p.x);
+    out.y = drawn_axis(p.y);
     out.title = p.title;
     out.legend = p.legend;
     return out;

@@ -197,6 +197,8 @@ const table_decl& style_table() {
          {"grid", "boolean", "", "the style's", "", "grid lines at the major ticks"},
          {"decimal", "string", "", "the scene's language (cs: comma, en: point)", "comma, point",
           "the decimal separator of the numbers a figure writes; [scene] decimal overrides it"},
+         {"tick_decimals", "integer", "", "as few as each label needs (10, 12,5, 15)", "0 to 12",
+          "the decimals of every number tick label (not degrees, π or decades)"},
          width("margin", "0 to 500 pt", "space around the figure"),
          width("panel_gap", "0 to 500 pt", "space between panels")}};
     return t;

@@ -57,6 +57,7 @@ struct axis_spec {
     render::tick_kind ticks = render::tick_kind::automatic;
     std::string label;
     kyvadlo::quantity q = kyvadlo::quantity::plain;  // the units its values are written in
+    render::tick_rule rule{};                        // ticks = { step, values, minor }
 };
 
 // A panel kind's own keys, resolved. Each unit (scene/panels/<kind>.cpp) derives its struct

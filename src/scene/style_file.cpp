@@ -67,6 +67,7 @@ void apply_style(const table_reader& r, render::style& st) {
         const std::string m = r.choice("colormap", "viridis", {"viridis", "cividis", "grey"});
         render::parse_colormap(m, st.map);
     }
+    if (r.has("tick_decimals")) st.tick_decimals = int(r.integer("tick_decimals", 0, 0, 12));
     st.line_width_pt = r.quantity("line_width", pt, st.line_width_pt, 0.05, 50);
     st.highlight_width_pt = r.quantity("highlight_width", pt, st.highlight_width_pt, 0.05, 50);
     st.axis_width_pt = r.quantity("axis_width", pt, st.axis_width_pt, 0.05, 50);

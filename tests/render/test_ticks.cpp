@@ -2,7 +2,10 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 using namespace kyvadlo::render;
 
@@ -55,4 +58,46 @@ TEST_CASE("ticks: the decimal comma, and numbers written into figures") {
     CHECK(figure_number("<i>t</i> = 3.50 s", '.') == "<i>t</i> = 3.50 s");
     CHECK(figure_number("<i>t</i> = 3.50 s", ',') == "<i>t</i> = 3,50 s");
     CHECK(figure_number("x-y. 7", ',') == "x-y. 7");  // only a point between digits, a minus before one
+}
+
+namespace {
+std::vector<std::string> labels_of(const std::vector<tick>& t, bool major = true) {
+    std::vector<std::string> out;
+    for (const auto& x : t)
+        if (x.major == major) out.push_back(x.label);
+    return out;
+}
+}  // namespace
+
+TEST_CASE("ticks: no trailing zero the label does not need, or the style's fixed decimals") {
+    // A step of 2.5 needs a decimal on the odd multiples only.
+    CHECK(labels_of(make_ticks(axis{10, 20, axis_scale::linear, tick_kind::automatic, ""}, 4, ',')) ==
+          std::vector<std::string>{"10", "12,5", "15", "17,5", "20"});
+    CHECK(labels_of(make_ticks(axis{0, 1, axis_scale::linear, tick_kind::automatic, ""}, 5)) ==
+          std::vector<std::string>{"0", "0.2", "0.4", "0.6", "0.8", "1"});
+    // Fixed decimals: every label alike.
+    CHECK(labels_of(make_ticks(axis{10, 20, axis_scale::linear, tick_kind::automatic, ""}, 4, ',', 1)) ==
+          std::vector<std::string>{"10,0", "12,5", "15,0", "17,5", "20,0"});
+}
+
+TEST_CASE("ticks: a rule's step, values and minor ticks, labelled as the axis's kind") {
+    const double pi = std::numbers::pi;
+    axis deg{-pi, pi, axis_scale::linear, tick_kind::degrees, ""};
+    deg.rule.step = pi / 6;  // 30°
+    deg.rule.minor = 2;
+    const auto d = make_ticks(deg);
+    CHECK(labels_of(d) == std::vector<std::string>{"\u2212180°", "\u2212150°", "\u2212120°", "\u221290°", "\u221260°", "\u221230°", "0°",
+                                                   "30°", "60°", "90°", "120°", "150°", "180°"});
+    CHECK(labels_of(d, false).size() == 24);  // two between each two of the 13
+    for (const auto& x : d)
+        if (!x.major) CHECK(std::fabs(std::remainder(x.value, pi / 18)) < 1e-12);  // every 10°
+    axis at{-1, 4, axis_scale::linear, tick_kind::pi, ""};
+    at.rule.values = {pi, 0, pi / 2, 5};  // 5 lies outside: not drawn; sorted
+    CHECK(labels_of(make_ticks(at)) == std::vector<std::string>{"0", "π/2", "π"});
+    axis plain{0, 10, axis_scale::linear, tick_kind::automatic, ""};
+    plain.rule.step = 2.5;
+    CHECK(labels_of(make_ticks(plain)) == std::vector<std::string>{"0", "2.5", "5", "7.5", "10"});
+    axis logv{1e-3, 10, axis_scale::log, tick_kind::automatic, ""};
+    logv.rule.values = {0.01, 1};
+    CHECK(labels_of(make_ticks(logv)) == std::vector<std::string>{"0.01", "1"});
 }

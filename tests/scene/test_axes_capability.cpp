@@ -119,3 +119,50 @@ TEST_CASE("axes capability: legend takes every placement on a kind that had no l
         CHECK(fig.warnings.empty());  // the line's label is an entry
     }
 }
+
+// The example with its first panel's x axis given ticks = { values = [...] } (and minor ticks on
+// a linear axis) at three places inside the range it draws, in place of its own ticks.
+std::string with_tick_values(const std::string& example, const render::panel& p, std::vector<double>& values) {
+    values = {along(p.x, 0.2), along(p.x, 0.5), along(p.x, 0.8)};
+    const std::string ticks = fmt::format("ticks = {{ values = [{:.17g}, {:.17g}, {:.17g}]{} }}", values[0], values[1], values[2],
+                                          p.x.scale == render::axis_scale::linear ? ", minor = 1" : "");
+    std::string s = example;
+    const std::size_t x = s.find("\nx = { ");
+    if (x == std::string::npos) {
+        const std::size_t kind = s.find("\n", s.find("kind = "));
+        return s.insert(kind + 1, "x = { " + ticks + " }\n");
+    }
+    const std::size_t end = s.find('\n', x + 1);
+    std::string line = s.substr(x + 1, end - x - 1);
+    for (const std::string own : {"ticks = \"pi\", ", ", ticks = \"pi\"", "ticks = \"degrees\", ", ", ticks = \"degrees\""})
+        if (const std::size_t at = line.find(own); at != std::string::npos) line.erase(at, own.size());
+    line.insert(std::string("x = { ").size(), ticks + ", ");
+    return s.replace(x + 1, end - x - 1, line);
+}
+
+TEST_CASE("axes capability: every kind with axes takes ticks = { values, minor } on its axes and draws them there") {
+    int kinds = 0;
+    for (const auto* u : scene::panel_units()) {
+        if (!u->axes) continue;
+        INFO(u->decl.name);
+        // Declared once, in the axes' keys: the same sub-keys on x and y of every kind.
+        for (const char* axis : {"x", "y"}) {
+            const auto* a = scene::find_key(u->decl.keys, axis);
+            REQUIRE(a != nullptr);
+            const auto* t = scene::find_key(a->keys, "ticks");
+            REQUIRE(t != nullptr);
+            for (const char* k : {"step", "values", "minor", "labels"}) CHECK(scene::find_key(t->keys, k) != nullptr);
+        }
+        const auto plain = parsed(u->decl.example, *u);
+        std::vector<double> values;
+        const std::string text = with_tick_values(u->decl.example, drawn_panel(plain), values);
+        INFO(text);
+        const auto sc = parsed(text, *u);
+        const render::panel p = drawn_panel(sc);
+        REQUIRE(p.x.rule.values.size() == 3);
+        for (int i = 0; i < 3; ++i) CHECK(p.x.rule.values[std::size_t(i)] == doctest::Approx(values[std::size_t(i)]).epsilon(1e-12));
+        CHECK(!picture(sc).empty());
+        ++kinds;
+    }
+    CHECK(kinds >= 10);
+}

@@ -43,7 +43,10 @@ std::string example_path(const scene::panel_unit& u) {
 using key_sets = std::map<std::string, std::set<std::string>>;
 
 std::string pooled(const std::string& table) {
-    return table.ends_with(".annotation") ? std::string("annotation") : table;
+    if (table.ends_with(".annotation")) return "annotation";
+    // An axis's ticks table is read by one function for every axis of every kind.
+    if (table.ends_with(".x.ticks") || table.ends_with(".y.ticks")) return "axis.ticks";
+    return table;
 }
 
 void declare(key_sets& d, const std::string& table, const std::vector<scene::key_decl>& keys) {

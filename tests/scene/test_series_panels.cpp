@@ -227,6 +227,6 @@ where = { case = "Simple 90 deg" }
 x = "error"
 y = "rhs_evals"
 )", beside_data),
-                         doctest::Contains("data-test.toml:5:9: [[panel]] 1.curve: where: data/work-precision-simple.csv: no row has case = \"Simple 90 deg\""),
+                         doctest::Contains("data-test.toml:5:9: [[panel]] 1, [[panel.curve]] 1: where: data/work-precision-simple.csv: no row has case = \"Simple 90 deg\""),
                          usage_error);
 }

@@ -19,7 +19,66 @@
 namespace kyvadlo::scene::panels {
 
 namespace {
-key_decl ticks_key() { return choice_key("ticks", "auto", {"auto", "pi", "degrees"}, "tick labels: plain numbers, multiples of π, or degrees"); }
+key_decl tick_kind_key() { return choice_key("ticks", "auto", {"auto", "pi", "degrees"}, "tick labels: plain numbers, multiples of π, or degrees"); }
+key_decl minor_key() { return integer_key("minor", 0, 0, 9, "minor ticks between two major ones (a linear axis)"); }
+key_decl tick_labels_key() {
+    return {"labels", "string", "", "degrees where step or values are written in deg, pi where written with pi, else auto",
+            "auto, pi, degrees", "how the major ticks are labelled"};
+}
+key_decl ticks_key() {
+    key_decl k = with_allowed(tick_kind_key(), "auto, pi, degrees, or a table { step, values, minor, labels }");
+    k.type = "string or table";
+    k.meaning = "tick labels: plain numbers, multiples of π, or degrees; or a table placing the major ticks";
+    k.keys = {
+        {"step", "number", "the axis's", "none", "> 0, at most 500 ticks across the range; not on a log axis; \"30deg\", \"pi/4\"",
+         "major ticks at the multiples of step"},
+        {"values", "array of numbers", "the axis's", "none", "1 to 100 values; [\"0\", \"pi/2\", \"pi\"]; not with step",
+         "major ticks at exactly these values"},
+        minor_key(),
+        tick_labels_key(),
+    };
+    return k;
+}
+
+// Whether the node is a string written with `what` in it ("30deg", "pi/2").
+bool written_with(const toml::node& n, std::string_view what) {
+    return n.is_string() && n.as_string()->get().find(what) != std::string::npos;
+}
+
+// ticks = { step, values, minor, labels } of axis `a` (its range and quantity already read).
+void read_tick_rule(const table_reader& axis, axis_spec& a) {
+    static const auto keys = key_names(ticks_key().keys);
+    const auto t = axis.table("ticks", keys);
+    bool deg = false, with_pi = false;
+    const auto note = [&](const toml::node& n) {
+        deg = deg || written_with(n, "deg");
+        with_pi = with_pi || written_with(n, "pi");
+    };
+    if (t->has("step") && t->has("values")) t->fail("values", "give step or values, not both");
+    if (const auto* n = t->node("step")) {
+        if (a.scale == render::axis_scale::log) t->fail("step", "a log axis has its ticks at decades; give values = [...] instead");
+        a.rule.step = t->quantity_of(*n, "step", a.q);
+        if (!(a.rule.step > 0)) t->fail("step", "expected a step > 0");
+        // A fitted range is known only once the curves are: the drawing caps that one.
+        if (axis.has("range") && (a.max - a.min) / a.rule.step > 500)
+            t->fail("step", fmt::format("{:g} ticks across the range; at most 500 (a larger step)", (a.max - a.min) / a.rule.step));
+        note(*n);
+    }
+    if (const auto* n = t->node("values")) {
+        const auto* arr = n->as_array();
+        if (!arr || arr->empty() || arr->size() > 100) t->fail("values", "expected an array of 1 to 100 values");
+        for (const auto& e : *arr) {
+            a.rule.values.push_back(t->quantity_of(e, "values", a.q));
+            if (a.scale == render::axis_scale::log && !(a.rule.values.back() > 0)) t->fail_at(e, "values", "a log axis shows values > 0 only");
+            note(e);
+        }
+    }
+    if (!t->has("step") && !t->has("values")) t->fail("ticks", "a ticks table needs step = ... or values = [...]");
+    a.rule.minor = int(t->integer(minor_key()));
+    if (a.rule.minor > 0 && a.scale == render::axis_scale::log) t->fail("minor", "a log axis draws its own minor ticks (2 to 9 in each decade)");
+    const std::string labels = t->choice("labels", deg ? "degrees" : with_pi ? "pi" : "auto", {"auto", "pi", "degrees"});
+    a.ticks = labels == "pi" ? render::tick_kind::pi : labels == "degrees" ? render::tick_kind::degrees : render::tick_kind::automatic;
+}
 key_decl scale_key() { return choice_key("scale", "linear", {"linear", "log"}, "the axis's scale"); }
 }  // namespace
 
@@ -292,10 +351,14 @@ axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q,
         a.min = r[0];
         a.max = r[1];
     }
-    const std::string ticks = t->choice(ticks_key());
-    a.ticks = ticks == "pi" ? render::tick_kind::pi : ticks == "degrees" ? render::tick_kind::degrees : render::tick_kind::automatic;
     a.scale = t->choice(scale_key()) == "log" ? render::axis_scale::log : render::axis_scale::linear;
     if (a.scale == render::axis_scale::log && !(a.min > 0)) t->fail("range", "a log axis needs min > 0");
+    if (const auto* n = t->node("ticks"); n && n->is_table()) {
+        read_tick_rule(*t, a);
+    } else {
+        const std::string ticks = t->choice(tick_kind_key());
+        a.ticks = ticks == "pi" ? render::tick_kind::pi : ticks == "degrees" ? render::tick_kind::degrees : render::tick_kind::automatic;
+    }
     a.label = t->text("label", a.label);
     check_markup_at(*t, "label", a.label);
     return a;

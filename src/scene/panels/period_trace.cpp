@@ -1,5 +1,6 @@
 #include "scene/panels/panel_unit.hpp"
 
+#include "scene/build_figure.hpp"
 #include "scene/panels/approximation_curves.hpp"
 #include "scene/panels/common.hpp"
 #include "sim/period.hpp"
@@ -26,8 +27,9 @@ void parse(const table_reader& r, panel_spec& p, period_trace_options& own, cons
 void draw_frame(const frame_view& f, const panel_plan& pp, const period_trace_options& own, render::panel& out) {
     const panel_spec& p = *pp.spec;
     const render::style& st = f.sc.style;
-    out.x = {p.x.min, p.x.max, p.x.scale, render::tick_kind::degrees, p.x.label};
-    out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
+    out.x = detail::drawn_axis(p.x);
+    if (p.x.rule.values.empty() && p.x.rule.step == 0) out.x.ticks = render::tick_kind::degrees;
+    out.y = detail::drawn_axis(p.y);
     out.fixed_layers = 0;
     const double n = double(std::max<std::size_t>(1, f.times.size() - 1));
     const double a_now = own.sweep[0] + (own.sweep[1] - own.sweep[0]) * double(f.k) / n;

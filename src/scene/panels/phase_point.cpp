@@ -1,5 +1,6 @@
 #include "scene/panels/panel_unit.hpp"
 
+#include "scene/build_figure.hpp"
 #include "render/contour.hpp"
 #include "scene/panels/common.hpp"
 #include "scene/panels/trail_samples.hpp"
@@ -79,8 +80,8 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const phase_point_opt
     const render::style& st = f.sc.style;
     const auto& xs = f.xs;
     const long long k = f.k;
-    out.x = {p.x.min, p.x.max, p.x.scale, p.x.ticks, p.x.label};
-    out.y = {p.y.min, p.y.max, p.y.scale, p.y.ticks, p.y.label};
+    out.x = detail::drawn_axis(p.x);
+    out.y = detail::drawn_axis(p.y);
     if (f.fixed) {
         render::line_layer orbit;
         orbit.lines = pp.static_curves;
