@@ -36,23 +36,23 @@ std::string_view unquoted(std::string_view c) {
 
 // The cells of a line into `cells`, at most `most` + 1 of them: a row of a million commas is
 // refused for having more than `most` without being split (or held) whole.
-void split(std::string_view line, std::size_t most, std::vector<std::string_view>& cells) {
+void split(std::string_view line, std::size_t most, char delimiter, std::vector<std::string_view>& cells) {
     cells.clear();
     for (std::size_t a = 0;;) {
-        const std::size_t b = line.find(',', a);
+        const std::size_t b = line.find(delimiter, a);
         cells.push_back(trim(line.substr(a, b == std::string_view::npos ? std::string_view::npos : b - a)));
         if (b == std::string_view::npos || cells.size() > most) break;
         a = b + 1;
     }
 }
 
-// The number of cells in a line (its commas and one).
-std::size_t cell_count(std::string_view line) { return std::size_t(std::count(line.begin(), line.end(), ',')) + 1; }
+// The number of cells in a line (its delimiters and one).
+std::size_t cell_count(std::string_view line, char delimiter) { return std::size_t(std::count(line.begin(), line.end(), delimiter)) + 1; }
 
 }  // namespace
 
 csv_columns read_data_csv(const std::string& scene_file, const std::string& name, const std::string& data_root,
-                          const std::vector<std::string>& wanted, const std::vector<row_filter>& where) {
+                          const std::vector<std::string>& wanted, const std::vector<row_filter>& where, csv_format format) {
     const std::string text = read_input_fd(open_confined(scene_file, name, data_root, "data file"), quote_input(name), max_data_bytes, "data file");
 
     csv_columns t;
@@ -70,6 +70,7 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
     if (all.substr(0, 3) == "\xEF\xBB\xBF") all.remove_prefix(3);
     bool header = true;
     std::vector<std::string_view> cells;
+    std::string number;  // a cell with its decimal comma made a point
     while (pos < all.size()) {
         std::size_t end = all.find('\n', pos);
         if (end == std::string_view::npos) end = all.size();
@@ -82,10 +83,10 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
             if (all.find_first_not_of(" \t\r\n", pos) == std::string_view::npos) break;
             throw usage_error(fmt::format("{}:{}: an empty line among the rows", t.path, line_no));
         }
-        split(line, header ? max_data_columns : t.names.size(), cells);
+        split(line, header ? max_data_columns : t.names.size(), format.delimiter, cells);
         if (header) {
             if (cells.size() > max_data_columns)
-                throw usage_error(fmt::format("{}:{}: {} columns; at most {}", t.path, line_no, cell_count(line), max_data_columns));
+                throw usage_error(fmt::format("{}:{}: {} columns; at most {}", t.path, line_no, cell_count(line, format.delimiter), max_data_columns));
             for (auto c : cells) t.names.emplace_back(unquoted(c));
             const auto column = [&](const std::string& col, std::size_t which) {
                 std::size_t k = 0;
@@ -94,7 +95,12 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
                     std::string list;
                     for (std::size_t j = 0; j < t.names.size() && j < 50; ++j) list += (j ? ", " : "") + quote_input(t.names[j], 40);
                     if (t.names.size() > 50) list += fmt::format(" and {} more", t.names.size() - 50);
-                    throw missing_column(which, fmt::format("{}: no column '{}'; the header has: {}", t.path, quote_input(col, 40), list));
+                    // A spreadsheet's semicolon-separated file read as comma-separated is one column.
+                    const std::string hint = format.delimiter != ';' && line.find(';') != std::string_view::npos
+                                                 ? "; the header holds ';', so the file looks semicolon-separated: give delimiter = \";\" "
+                                                   "(and decimal = \",\" for numbers written 1,5)"
+                                                 : "";
+                    throw missing_column(which, fmt::format("{}: no column '{}'; the header has: {}{}", t.path, quote_input(col, 40), list, hint));
                 }
                 return k;
             };
@@ -105,7 +111,7 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
             continue;
         }
         if (cells.size() != t.names.size())
-            throw usage_error(fmt::format("{}:{}: {} cells where the header has {} columns", t.path, line_no, cell_count(line), t.names.size()));
+            throw usage_error(fmt::format("{}:{}: {} cells where the header has {} columns", t.path, line_no, cell_count(line, format.delimiter), t.names.size()));
         if (++rows > max_data_rows)
             throw usage_error(fmt::format("{}: more than {} rows; a data file may have at most {}", t.path, max_data_rows, max_data_rows));
         bool keep = true;
@@ -120,12 +126,24 @@ csv_columns read_data_csv(const std::string& scene_file, const std::string& name
         ++kept;
         for (std::size_t w = 0; w < wanted.size(); ++w) {
             // A quoted number is a number, as a quoted name is a name.
-            const auto c = unquoted(cells[index[w]]);
+            const auto cell = unquoted(cells[index[w]]);
+            // A decimal comma is read as the point it stands for; a point in such a file is no number.
+            std::string_view c = cell;
+            if (format.decimal != '.') {
+                number.assign(cell);
+                for (char& ch : number)
+                    if (ch == '.') ch = 'x';
+                    else if (ch == format.decimal) ch = '.';
+                c = number;
+            }
             double v = 0;
             const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
             if (c.empty() || ec != std::errc{} || ptr != c.data() + c.size() || !std::isfinite(v))
-                throw usage_error(fmt::format("{}:{}: column '{}': '{}' is not a finite number", t.path, line_no,
-                                              quote_input(t.names[index[w]], 24), quote_input(c, 24)));
+                throw usage_error(fmt::format("{}:{}: column '{}': '{}' is not a finite number{}", t.path, line_no,
+                                              quote_input(t.names[index[w]], 24), quote_input(cell, 24),
+                                              format.decimal == '.' && cell.find(',') != std::string_view::npos
+                                                  ? "; for numbers written with a decimal comma give decimal = \",\""
+                                                  : ""));
             t.columns[w].push_back(v);
         }
     }

@@ -29,6 +29,13 @@ struct row_filter {
     std::string column, value;
 };
 
+// How a file separates its cells and writes its numbers: a spreadsheet in Czech writes
+// "1,5;2,25" (delimiter ';', decimal ',').
+struct csv_format {
+    char delimiter = ',';  // ',', ';' or '\t'
+    char decimal = '.';    // '.' or ','; ',' needs another delimiter
+};
+
 // A wanted or filter column the header does not have; the message lists those it has.
 // which(): the index in `wanted`, or wanted.size() + the index in the filters.
 class missing_column : public usage_error {
@@ -47,11 +54,13 @@ public:
 };
 
 // Opens `name` as a scene writes it (relative to the scene file's folder) and reads the columns
-// `wanted` of it as CSV: a header row of names, then rows of as many comma-separated cells.
+// `wanted` of it as CSV: a header row of names, then rows of as many cells, separated and
+// written as `format` says.
 // The file is found as open_confined finds it (confined_file.hpp). With `where`, only the rows all its filters
 // keep are read, and only their wanted cells must be numbers. Errors are usage_errors without
 // a scene place.
 csv_columns read_data_csv(const std::string& scene_file, const std::string& name, const std::string& data_root,
-                          const std::vector<std::string>& wanted, const std::vector<row_filter>& where = {});
+                          const std::vector<std::string>& wanted, const std::vector<row_filter>& where = {},
+                          csv_format format = {});
 
 }  // namespace kyvadlo::scene

@@ -184,4 +184,20 @@ for to in '[0.1, 2.09]' '[25, 2.09]'; do
     fi
 done
 
+# --- a Czech spreadsheet's file: delimiter = ";" and decimal = "," read the numbers a plain CSV
+# holds, so the picture is the same bytes; without them the messages say what to give.
+printf 't,phi\n0,1.5\n1,2.25\n2,-0.5\n' >"$s/plain.csv"
+printf 't;phi\r\n0;1,5\r\n1;2,25\r\n2;-0,5\r\n' >"$s/cz.csv"
+printf '[[panel]]\nkind = "data"\n[[panel.curve]]\nfile = "plain.csv"\nx = "t"\ny = "phi"\n' >"$s/plain.toml"
+printf '[[panel]]\nkind = "data"\n[[panel.curve]]\nfile = "cz.csv"\nx = "t"\ny = "phi"\ndelimiter = ";"\ndecimal = ","\n' >"$s/cz.toml"
+"$k" render "$s/plain.toml" "$s/cz.toml" --format svg -o "$tmp/cz" --quiet && cmp -s "$tmp/cz/plain.svg" "$tmp/cz/cz.svg" && ok || bad "the ;-separated file with decimal commas differs from the plain CSV"
+printf '[[panel]]\nkind = "data"\n[[panel.curve]]\nfile = "cz.csv"\nx = "t"\ny = "phi"\n' >"$s/cz-bare.toml"
+"$k" render "$s/cz-bare.toml" --format svg -o "$tmp/cz2" --quiet 2>"$tmp/cz.err"
+[ $? -eq 2 ] && grep -qF "cz-bare.toml:5:5: [[panel]] 1, [[panel.curve]] 1: x: cz.csv: no column 't'; the header has: t;phi; the header holds ';', so the file looks semicolon-separated: give delimiter = \";\"" "$tmp/cz.err" && ok || bad "a ;-separated file read as CSV: $(cat "$tmp/cz.err")"
+printf '[[panel]]\nkind = "data"\n[[panel.curve]]\nfile = "cz.csv"\nx = "t"\ny = "phi"\ndelimiter = ";"\n' >"$s/cz-dec.toml"
+"$k" render "$s/cz-dec.toml" --format svg -o "$tmp/cz3" --quiet 2>"$tmp/cz.err"
+[ $? -eq 2 ] && grep -qF "column 'phi': '1,5' is not a finite number; for numbers written with a decimal comma give decimal = \",\"" "$tmp/cz.err" && ok || bad "decimal commas without decimal: $(cat "$tmp/cz.err")"
+printf '[[panel]]\nkind = "data"\n[[panel.curve]]\nfile = "plain.csv"\nx = "t"\ny = "phi"\ndecimal = ","\n' >"$s/cz-both.toml"
+"$k" render "$s/cz-both.toml" --format svg -o "$tmp/cz4" --quiet 2>"$tmp/cz.err"
+[ $? -eq 2 ] && grep -qF "cz-both.toml:7:11: [[panel]] 1, [[panel.curve]] 1: decimal: a decimal comma needs cells separated otherwise" "$tmp/cz.err" && ok || bad "decimal comma with comma delimiter: $(cat "$tmp/cz.err")"
 finish data-panel

@@ -19,6 +19,14 @@ constexpr std::size_t max_panel_points = 8'000'000;
 // Columns one curve's `where` may compare.
 constexpr std::size_t max_filters = 16;
 
+key_decl delimiter_key() {
+    return choice_key("delimiter", ",", {",", ";", "tab"}, "what separates the file's cells (tab: a tab character)");
+}
+key_decl decimal_key() {
+    return with_allowed(choice_key("decimal", ".", {".", ","}, "the decimal separator of the file's numbers"),
+                        "., or , with delimiter = \";\" or \"tab\"");
+}
+
 key_decl data_curve_key() {
     std::vector<key_decl> own{{"file", "string", "", "required",
           fmt::format("a CSV file in the scene file's folder or below (or below --data-root); at most {} MiB and {} rows",
@@ -29,8 +37,21 @@ key_decl data_curve_key() {
          {"where", "table of strings", "", "every row", fmt::format("1 to {} column = \"text\" pairs, columns of the header", max_filters),
           "only the rows whose cells in these columns are exactly these texts (spaces and one pair of quotes around a cell "
           "removed, case kept); other rows' x and y cells may hold anything"}};
+    own.push_back(delimiter_key());
+    own.push_back(decimal_key());
     for (auto& k : point_mark_keys()) own.push_back(std::move(k));
     return curve_key(std::move(own), "the curves, each two columns of a file");
+}
+
+// The file's format: a spreadsheet in Czech writes 1,5;2,25.
+csv_format read_format(const table_reader& t) {
+    csv_format f;
+    const std::string d = t.choice(delimiter_key()), dec = t.choice(decimal_key());
+    f.delimiter = d == "tab" ? '\t' : d.front();
+    f.decimal = dec.front();
+    if (f.decimal == ',' && f.delimiter == ',')
+        t.fail("decimal", "a decimal comma needs cells separated otherwise; give delimiter = \";\" (or \"tab\") too");
+    return f;
 }
 
 // `where = { column = "text", ... }`: the column names are the file's, so they are not keys of
@@ -92,9 +113,10 @@ void parse(const table_reader& r, panel_spec& p, curve_panel_options& own, const
         const std::string file = required_string(t, "file");
         const std::vector<std::string> cols{required_string(t, "x"), required_string(t, "y")};
         const std::vector<row_filter> where = read_where(t);
+        const csv_format format = read_format(t);
         csv_columns data;
         try {
-            data = read_data_csv(r.file(), file, p.data_root, cols, where);
+            data = read_data_csv(r.file(), file, p.data_root, cols, where, format);
         } catch (const missing_column& e) {
             if (e.which() >= cols.size()) t.fail_at(where_entry(t, where[e.which() - cols.size()].column), "where", e.what());
             t.fail(e.which() == 0 ? "x" : "y", e.what());
