@@ -147,6 +147,7 @@ target_link_libraries(kyvadlo_compare PUBLIC kyvadlo_render PRIVATE PkgConfig::R
 add_library(kyvadlo_cli_sim STATIC
   cli/run.cpp
   cli/cli_values.cpp
+  cli/warnings.cpp
   cli/cmd_period.cpp
   cli/cmd_simulate.cpp
   cli/cmd_spectrum.cpp

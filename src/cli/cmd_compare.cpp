@@ -2,6 +2,7 @@
 // a folder of reference PNGs. Exit status 0: within tolerance, 1: different, 2: error.
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
+#include "cli/warnings.hpp"
 #include "compare/image.hpp"
 #include "compare/metrics.hpp"
 #include "core/atomic_file.hpp"
@@ -39,6 +40,7 @@ struct compare_args {
     compare::tolerance tol;
     double max_rms = -1;
     bool update = false;
+    bool strict = false;  // warnings end the batch with exit status 1
 };
 
 void compare_pair(const compare_args& a) {
@@ -118,7 +120,11 @@ void compare_batch(const compare_args& a) {
     po.dpi = a.dpi;
     po.data_root = a.data_root;
     std::vector<scene::scene> scenes;
-    for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, po));
+    for (const auto& f : files) {
+        scenes.push_back(scene::parse_scene_file(f, po));
+        for (const auto& p : scenes.back().panels)
+            for (const auto& w : p.warnings) print_warning(w);
+    }
     create_output_folder(a.work);
     if (update) create_output_folder(a.references);
     int failures = 0, total = 0;
@@ -147,7 +153,9 @@ void compare_batch(const compare_args& a) {
             scene::render_request req;
             req.out_dir = a.work;
             req.formats = {render::format::png};
-            cases.emplace_back(sc.name, scene::render_scene(sc, req).files.front().path);
+            const auto rep = scene::render_scene(sc, req);
+            for (const auto& w : rep.warnings) print_warning(w);
+            cases.emplace_back(sc.name, rep.files.front().path);
         }
         for (const auto& [name, actual] : cases) {
             const std::string ref = (fs::path(a.references) / (name + ".png")).string();
@@ -202,6 +210,7 @@ void compare_batch(const compare_args& a) {
     }
     fmt::print("{} passed, {} failed\n", total - failures, failures);
     exit_status = failures == 0 ? 0 : 1;
+    finish_strict(a.strict);
 }
 
 }  // namespace
@@ -227,6 +236,7 @@ void add_compare_command(CLI::App& app) {
     sub->add_option("--lang", a->lang, "Batch: language of the labels")->capture_default_str();
     sub->add_option("--data-root", a->data_root, "Batch: data panels' CSV files and a scene's style file may lie anywhere below this "
                                                   "folder (default: only in the scene file's folder or below)");
+    sub->add_flag("--strict", a->strict, "Batch: exit with status 1 when a scene printed a warning (for CI)");
     sub->add_flag("--update-references", a->update,
                   "Batch: rewrite the references from this rendering (the run still fails; also KYVADLO_UPDATE_REFERENCES=1)");
     sub->add_option("--max-image-pixels", a->max_image_pixels,

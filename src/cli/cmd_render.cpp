@@ -3,6 +3,7 @@
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_args.hpp"
+#include "cli/warnings.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/quote.hpp"
@@ -65,7 +66,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     std::vector<scene::scene> scenes, animations;
     std::vector<std::string> warnings;  // printed once the executable that renders is known
     auto print_warnings = [&] {
-        for (const auto& w : warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
+        for (const auto& w : warnings) print_warning(w);
     };
     try {
         for (const auto& f : files) {
@@ -133,7 +134,7 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
         if (j.failure) std::rethrow_exception(j.failure);
     throw_if_interrupted();
     for (const auto& j : jobs) {
-        for (const auto& w : j.report.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
+        for (const auto& w : j.report.warnings) print_warning(w);
         for (const auto& n : j.report.notes) fmt::print(stderr, "note: {}\n", terminal_safe(n));
     }
     if (a.quiet) return;
@@ -173,6 +174,7 @@ void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("--style", a.style, "Style name (styles/NAME.toml) or the path of any .toml file, instead of the scene's");
     sub.add_option("--lang", a.lang, "Language of the labels: cs or en")->capture_default_str();
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
+    sub.add_flag("--strict", a.strict, "Exit with status 1 when a warning was printed (for CI); the outputs are still written");
     sub.add_option("--quality", a.quality, "Animations: draft (fast, crf 28, ultrafast) or final (the scene's crf and preset)");
     sub.add_option("--dpi", a.dpi, "PNG resolution instead of the scene's")->check(in_range(10, 2400));
     sub.add_option("--max-pixels", a.limits.max_pixels, "Refuse figures whose PNG would have more pixels")
@@ -202,7 +204,10 @@ void add_render_commands(CLI::App& app, const video_part& video) {
     auto* render = app.add_subcommand("render", "Render scene files (TOML) to SVG, PDF, PNG, PS or EPS");
     render->add_option("scenes", a->scenes, "Scene files")->required();
     add_render_options(*render, *a);
-    render->callback([a, video] { render_all(a->scenes, *a, a->out, video); });
+    render->callback([a, video] {
+        render_all(a->scenes, *a, a->out, video);
+        finish_strict(a->strict);
+    });
 
     auto g = std::make_shared<render_args>();
     auto* gallery = app.add_subcommand("gallery", "Render a ready set of scenes (scenes/NAME/) into output/NAME/");
@@ -225,6 +230,7 @@ void add_render_commands(CLI::App& app, const video_part& video) {
             if (files.empty()) return;
         }
         render_all(files, whole, g->out.empty() ? (fs::path("output") / g->gallery).string() : g->out, video);
+        finish_strict(g->strict);
     });
 
     if (video.add_merge) video.add_merge(app);

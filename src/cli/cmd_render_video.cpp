@@ -3,6 +3,7 @@
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_args.hpp"
+#include "cli/warnings.hpp"
 #include "core/error.hpp"
 #include "core/quote.hpp"
 #include "scene/animate.hpp"
@@ -48,7 +49,7 @@ void render_video(std::vector<scene::scene>& scenes, const std::vector<scene::sc
             continue;
         }
         const auto rep = scene::render_animation(sc, ar);
-        for (const auto& w : rep.warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
+        for (const auto& w : rep.warnings) print_warning(w);
         if (!a.quiet)
             fmt::print("{}  ({} frames, {} bytes; trajectories in {:.1f} ms; {:.2f} s, {:.0f} frames/s, {} drawing thread{})\n", terminal_safe(rep.path),
                        rep.frames, rep.bytes, 1e3 * rep.sim_seconds, rep.seconds, double(rep.frames) / rep.seconds, rep.workers,

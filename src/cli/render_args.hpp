@@ -18,6 +18,7 @@ struct render_args {
     std::vector<std::string> scenes;
     std::string out = "output", formats, style, lang = "cs", gallery, quality;
     bool quiet = false;
+    bool strict = false;  // warnings end the run with exit status 1
     int threads = 0;  // 0: one per core
     double dpi = 0;   // 0: the scene's
     scene::limits limits;

@@ -69,4 +69,13 @@ printf 't,y\n0,1\n1,2\n2,3\n3,4\n' >"$tmp/win.csv"
 printf '[[panel]]\nkind = "data"\nx = { range = [0, 1] }\ny = { range = [0, 5] }\n[[panel.curve]]\nfile = "win.csv"\nx = "t"\ny = "y"\n' >"$tmp/win.toml"
 "$k" render "$tmp/win.toml" -o "$tmp/out-win" --quiet --format svg 2>"$tmp/err-win"
 ! grep -q warning "$tmp/err-win" && ok || bad "an x window warns: $(cat "$tmp/err-win")"
+# --strict: warnings end render, gallery and a batch compare with exit status 1, the outputs
+# written; without warnings it changes nothing.
+"$k" render "$tmp/cut.toml" -o "$tmp/out-strict" --quiet --format svg --strict 2>"$tmp/err-strict"
+[ $? -eq 1 ] && [ -s "$tmp/out-strict/cut.svg" ] && grep -qF "kyvadlo: --strict: 1 warning, so exit status 1" "$tmp/err-strict" && ok || bad "render --strict with a warning: $(cat "$tmp/err-strict")"
+"$k" render "$tmp/in.toml" -o "$tmp/out-strict2" --quiet --format svg --strict 2>"$tmp/err-strict2" && ok || bad "render --strict without warnings: $(cat "$tmp/err-strict2")"
+"$k" compare --scenes "$tmp/cut.toml" --references "$tmp/out-strict3-ref" -o "$tmp/out-strict3" --update-references >/dev/null 2>&1
+"$k" compare --scenes "$tmp/cut.toml" --references "$tmp/out-strict3-ref" -o "$tmp/out-strict3" >/dev/null 2>&1 && ok || bad "compare without --strict fails on a warning"
+"$k" compare --scenes "$tmp/cut.toml" --references "$tmp/out-strict3-ref" -o "$tmp/out-strict3" --strict >/dev/null 2>"$tmp/err-strict3"
+[ $? -eq 1 ] && grep -qF "within the x range lie beyond the y range" "$tmp/err-strict3" && ok || bad "compare --strict with a warning: $(cat "$tmp/err-strict3")"
 finish test_warnings
