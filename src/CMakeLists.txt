@@ -58,6 +58,7 @@ add_library(kyvadlo_render STATIC
   render/draw_strokes.cpp
   render/raster_squares.cpp
   render/rig.cpp
+  render/series_cycle.cpp
   render/surface.cpp
   render/surface3d.cpp
   render/text.cpp
@@ -155,6 +156,7 @@ target_link_libraries(kyvadlo_check PUBLIC kyvadlo_scene_video kyvadlo_compare P
 add_library(kyvadlo_cli_sim STATIC
   cli/run.cpp
   cli/cli_values.cpp
+  cli/warnings.cpp
   cli/cmd_period.cpp
   cli/cmd_simulate.cpp
   cli/cmd_spectrum.cpp

@@ -36,6 +36,7 @@ add_executable(kyvadlo_sim_tests
   $<TARGET_OBJECTS:kyvadlo_test_main>
   core/test_units.cpp
   sim/test_linear.cpp
+  sim/test_energy_above_minimum.cpp
   sim/test_simple_exact.cpp
   sim/test_exact_multiprecision.cpp
   sim/test_closed_form_hard.cpp
@@ -91,6 +92,7 @@ add_executable(kyvadlo_scene_tests
   scene/test_series_panels.cpp
   scene/test_figure_styles.cpp
   scene/test_spectrum_panel.cpp
+  scene/test_series_cycle.cpp
   scene/test_timeline.cpp
   scene/test_page_text_parse.cpp
   scene/test_chaos_axes.cpp

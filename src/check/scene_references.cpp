@@ -36,13 +36,16 @@ std::vector<std::string> scene_files(const std::vector<std::string>& given) {
 }
 
 // The images a scene is compared by: name and rendered file.
-std::vector<std::pair<std::string, std::string>> render_cases(const scene::scene& sc, const reference_request& req) {
+std::vector<std::pair<std::string, std::string>> render_cases(const scene::scene& sc, const reference_request& req,
+                                                              const std::function<void(const std::string&)>& on_warning) {
     std::vector<std::pair<std::string, std::string>> cases;
     if (!sc.animation) {
         scene::render_request rr;
         rr.out_dir = req.work;
         rr.formats = {render::format::png};
-        cases.emplace_back(sc.name, scene::render_scene(sc, rr).files.front().path);
+        const auto rep = scene::render_scene(sc, rr);
+        for (const auto& w : rep.warnings) on_warning(w);
+        cases.emplace_back(sc.name, rep.files.front().path);
         return cases;
     }
     const long long n = sc.video.frames;
@@ -101,17 +104,22 @@ reference_case judge(const std::string& name, const std::string& actual, const r
 
 }  // namespace
 
-reference_run check_references(const reference_request& req, const std::function<void(const reference_case&)>& on_case) {
+reference_run check_references(const reference_request& req, const std::function<void(const reference_case&)>& on_case,
+                               const std::function<void(const std::string&)>& on_warning) {
     if (req.references.empty()) throw usage_error("compare --scenes needs --references DIR");
     const auto files = scene_files(req.scenes);
     if (files.empty()) throw usage_error("compare --scenes: no scene files found");
     std::vector<scene::scene> scenes;
-    for (const auto& f : files) scenes.push_back(scene::parse_scene_file(f, req.parse));
+    for (const auto& f : files) {
+        scenes.push_back(scene::parse_scene_file(f, req.parse));
+        for (const auto& p : scenes.back().panels)
+            for (const auto& w : p.warnings) on_warning(w);
+    }
     create_output_folder(req.work);
     if (req.update) create_output_folder(req.references);
     reference_run run;
     for (const auto& sc : scenes)
-        for (const auto& [name, actual] : render_cases(sc, req)) {
+        for (const auto& [name, actual] : render_cases(sc, req, on_warning)) {
             run.cases.push_back(judge(name, actual, req));
             if (!run.cases.back().passed) ++run.failures;
             on_case(run.cases.back());

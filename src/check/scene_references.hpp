@@ -38,7 +38,9 @@ struct reference_run {
 };
 
 // Every scene is parsed before any is rendered (a bad file stops the run before anything is
-// written); `on_case` sees each case as it is decided.
-reference_run check_references(const reference_request& req, const std::function<void(const reference_case&)>& on_case);
+// written); `on_case` sees each case as it is decided, `on_warning` each warning of a scene (its
+// panels', as it is read, then its figure's, as it is rendered).
+reference_run check_references(const reference_request& req, const std::function<void(const reference_case&)>& on_case,
+                               const std::function<void(const std::string&)>& on_warning);
 
 }  // namespace kyvadlo::check

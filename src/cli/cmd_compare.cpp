@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/scene_options.hpp"
 #include "cli/render_args.hpp"
+#include "cli/warnings.hpp"
 #include "compare/image.hpp"
 #include "compare/metrics.hpp"
 #include "core/atomic_file.hpp"
@@ -37,6 +38,7 @@ struct compare_args {
     double max_rms = -1;
     bool update = false;
     std::vector<std::string> sets;  // --set KEY=VALUE, for every scene of --scenes
+    bool strict = false;  // warnings end the batch with exit status 1
 };
 
 void compare_pair(const compare_args& a) {
@@ -79,10 +81,13 @@ void compare_batch(const compare_args& a) {
     req.tol = a.tol;
     const char* env = std::getenv("KYVADLO_UPDATE_REFERENCES");
     req.update = a.update || (env && std::string(env) == "1");
-    const auto run = check::check_references(req, [](const check::reference_case& c) {
-        fmt::print("{}: {}{}{}\n", terminal_safe(c.name), c.status, c.detail.empty() ? "" : " — " + terminal_safe(c.detail),
-                   c.diff_file.empty() ? "" : fmt::format("\n  expected | difference | actual: {}", terminal_safe(c.diff_file)));
-    });
+    const auto run = check::check_references(
+        req,
+        [](const check::reference_case& c) {
+            fmt::print("{}: {}{}{}\n", terminal_safe(c.name), c.status, c.detail.empty() ? "" : " — " + terminal_safe(c.detail),
+                       c.diff_file.empty() ? "" : fmt::format("\n  expected | difference | actual: {}", terminal_safe(c.diff_file)));
+        },
+        print_warning);
 #include "cli/render_args.hpp"
     if (!a.report.empty()) {
         if (const auto dir = fs::path(a.report).parent_path(); !dir.empty()) create_output_folder(dir.string());
@@ -91,6 +96,7 @@ void compare_batch(const compare_args& a) {
     }
     fmt::print("{} passed, {} failed\n", run.cases.size() - std::size_t(run.failures), run.failures);
     exit_status = run.failures == 0 ? 0 : 1;
+    finish_strict(a.strict);
 }
 
 }  // namespace
@@ -117,6 +123,7 @@ void add_compare_command(CLI::App& app) {
     sub->add_option("--data-root", a->data_root, "Batch: data panels' CSV files and a scene's style file may lie anywhere below this "
                                                   "folder (default: only in the scene file's folder or below)");
     add_set_option(*sub, a->sets, "Batch: KEY=VALUE, a scene key set in every scene (as render --set); any number of times");
+    sub->add_flag("--strict", a->strict, "Batch: exit with status 1 when a scene printed a warning (for CI)");
     sub->add_flag("--update-references", a->update,
                   "Batch: rewrite the references from this rendering (the run still fails; also KYVADLO_UPDATE_REFERENCES=1)");
     sub->add_option("--max-image-pixels", a->max_image_pixels,

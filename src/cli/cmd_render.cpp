@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/render_args.hpp"
 #include "cli/scene_options.hpp"
+#include "cli/warnings.hpp"
 #include "core/error.hpp"
 #include "core/quote.hpp"
 #include "scene/plan.hpp"
@@ -35,7 +36,7 @@ namespace {
 namespace fs = std::filesystem;
 
 void print_warnings(const std::vector<std::string>& warnings) {
-    for (const auto& w : warnings) fmt::print(stderr, "kyvadlo: warning: {}\n", terminal_safe(w));
+    for (const auto& w : warnings) print_warning(w);
 }
 
 // --plan: the timeline of each animation and the estimate of its render; nothing is drawn or
@@ -129,6 +130,7 @@ void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");
     sub.add_flag("--plan", a.plan, "Animations: print the video-time map (title card, segments, texts), the frame count and an estimate of "
                                    "the render's time and peak memory; draw and write nothing");
+    sub.add_flag("--strict", a.strict, "Exit with status 1 when a warning was printed (for CI); the outputs are still written");
     sub.add_option("--quality", a.quality, "Animations: draft (fast, crf 28, ultrafast) or final (the scene's crf and preset)");
     sub.add_option("--dpi", a.dpi, "PNG resolution instead of the scene's")->check(in_range(10, 2400));
     sub.add_option("--max-pixels", a.limits.max_pixels, "Refuse figures whose PNG would have more pixels")
@@ -159,7 +161,10 @@ void add_render_commands(CLI::App& app, const video_part& video) {
     auto* render = app.add_subcommand("render", "Render scene files (TOML) to SVG, PDF, PNG, PS or EPS");
     render->add_option("scenes", a->scenes, "Scene files")->required();
     add_render_options(*render, *a);
-    render->callback([a, video] { render_all(a->scenes, *a, a->out, video); });
+    render->callback([a, video] {
+        render_all(a->scenes, *a, a->out, video);
+        finish_strict(a->strict);
+    });
 
     auto g = std::make_shared<render_args>();
     auto* gallery = app.add_subcommand("gallery", "Render a ready set of scenes (scenes/NAME/) into output/NAME/");
@@ -180,6 +185,7 @@ void add_render_commands(CLI::App& app, const video_part& video) {
             if (files.empty()) return;
         }
         render_all(files, whole, g->out.empty() ? (fs::path("output") / g->gallery).string() : g->out, video);
+        finish_strict(g->strict);
     });
 
     if (video.add_merge) video.add_merge(app);

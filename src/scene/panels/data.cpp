@@ -19,6 +19,14 @@ constexpr std::size_t max_panel_points = 8'000'000;
 // Columns one curve's `where` may compare.
 constexpr std::size_t max_filters = 16;
 
+key_decl delimiter_key() {
+    return choice_key("delimiter", ",", {",", ";", "tab"}, "what separates the file's cells (tab: a tab character)");
+}
+key_decl decimal_key() {
+    return with_allowed(choice_key("decimal", ".", {".", ","}, "the decimal separator of the file's numbers"),
+                        "., or , with delimiter = \";\" or \"tab\"");
+}
+
 key_decl data_curve_key() {
     std::vector<key_decl> own{{"file", "string", "", "required",
           fmt::format("a CSV file in the scene file's folder or below (or below --data-root); at most {} MiB and {} rows",
@@ -29,8 +37,21 @@ key_decl data_curve_key() {
          {"where", "table of strings", "", "every row", fmt::format("1 to {} column = \"text\" pairs, columns of the header", max_filters),
           "only the rows whose cells in these columns are exactly these texts (spaces and one pair of quotes around a cell "
           "removed, case kept); other rows' x and y cells may hold anything"}};
+    own.push_back(delimiter_key());
+    own.push_back(decimal_key());
     for (auto& k : point_mark_keys()) own.push_back(std::move(k));
     return curve_key(std::move(own), "the curves, each two columns of a file");
+}
+
+// The file's format: a spreadsheet in Czech writes 1,5;2,25.
+csv_format read_format(const table_reader& t) {
+    csv_format f;
+    const std::string d = t.choice(delimiter_key()), dec = t.choice(decimal_key());
+    f.delimiter = d == "tab" ? '\t' : d.front();
+    f.decimal = dec.front();
+    if (f.decimal == ',' && f.delimiter == ',')
+        t.fail("decimal", "a decimal comma needs cells separated otherwise; give delimiter = \";\" (or \"tab\") too");
+    return f;
 }
 
 // `where = { column = "text", ... }`: the column names are the file's, so they are not keys of
@@ -92,9 +113,10 @@ void parse(const table_reader& r, panel_spec& p, curve_panel_options& own, const
         const std::string file = required_string(t, "file");
         const std::vector<std::string> cols{required_string(t, "x"), required_string(t, "y")};
         const std::vector<row_filter> where = read_where(t);
+        const csv_format format = read_format(t);
         csv_columns data;
         try {
-            data = read_data_csv(r.file(), file, p.data_root, cols, where);
+            data = read_data_csv(r.file(), file, p.data_root, cols, where, format);
         } catch (const missing_column& e) {
             if (e.which() >= cols.size()) t.fail_at(where_entry(t, where[e.which() - cols.size()].column), "where", e.what());
             t.fail(e.which() == 0 ? "x" : "y", e.what());
@@ -129,21 +151,10 @@ void parse(const table_reader& r, panel_spec& p, curve_panel_options& own, const
     p.y = axis("y", ys);
 }
 
-void build(const scene&, const panel_spec& p, const curve_panel_options& own, render::panel& out, render::figure&) {
-    const bool log_x = p.x.scale == render::axis_scale::log, log_y = p.y.scale == render::axis_scale::log;
-    for (const auto& c : own.curves) {
-        render::line_layer l = layer_of(c);
-        render::polyline pl;
-        pl.reserve(c.points.size());
-        // A log axis cannot show 0 or below: a gap there.
-        for (auto pt : c.points) {
-            if ((log_x && !(pt.x > 0)) || (log_y && !(pt.y > 0))) pt.y = std::numeric_limits<double>::quiet_NaN();
-            pl.push_back(pt);
-        }
-        l.lines.push_back(std::move(pl));
-        out.layers.emplace_back(std::move(l));
-    }
-    fit_ranges(own.x_auto, own.y_auto, out);
+void build(const scene&, const panel_spec&, const curve_panel_options& own, render::panel& out, render::figure& fig) {
+    std::vector<render::polyline> samples;
+    for (const auto& c : own.curves) samples.push_back(c.points);
+    add_curve_layers(own, std::move(samples), out, fig);
 }
 
 }  // namespace
