@@ -9,7 +9,7 @@ packages=(
   libcairo2-dev libpango1.0-dev libtomlplusplus-dev libpng-dev
   fonts-cmu fonts-dejavu-core
   poppler-utils librsvg2-bin librsvg2-dev libpoppler-glib-dev
-  libavcodec-dev libavformat-dev libavutil-dev ffmpeg
+  libavcodec-dev libavformat-dev libavutil-dev ffmpeg libwebp-dev zlib1g-dev
   python3 python3-numpy bc time
   clang libclang-rt-14-dev valgrind parallel
   munge slurmctld slurmd slurm-client

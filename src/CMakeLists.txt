@@ -67,8 +67,12 @@ target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgCon
 
 # video: libavformat/libavcodec encoding of frames given as bytes; never includes Cairo.
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
-add_library(kyvadlo_video STATIC video/decoder.cpp video/encoder.cpp video/pipeline.cpp video/yuv.cpp)
-target_link_libraries(kyvadlo_video PUBLIC kyvadlo_core PRIVATE PkgConfig::LIBAV kyvadlo_options)
+# GIF and animated WebP: libwebp's animation encoder, zlib for the GIF's frames held until its palette is known.
+pkg_check_modules(LIBWEBP REQUIRED IMPORTED_TARGET GLOBAL libwebpmux libwebpdemux libwebp)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET GLOBAL zlib)
+add_library(kyvadlo_video STATIC video/decoder.cpp video/encoder.cpp video/pipeline.cpp video/yuv.cpp video/webp_writer.cpp video/gif_writer.cpp
+  video/gif_palette.cpp video/webp_reader.cpp)
+target_link_libraries(kyvadlo_video PUBLIC kyvadlo_core PRIVATE PkgConfig::LIBAV PkgConfig::LIBWEBP PkgConfig::ZLIB kyvadlo_options)
 
 # scene: TOML scenes and styles into resolved plain data, and the figures they describe.
 find_package(tomlplusplus QUIET)

@@ -130,6 +130,8 @@ kyvadlo_script_test(set cli/test_set.sh)
 kyvadlo_script_test(plan cli/test_plan.sh)
 
 kyvadlo_script_test(shards cli/test_shards.sh COST 9)
+# GIF and animated WebP: render, threads, shards and merge, refusals.
+kyvadlo_script_test(cli-image-animations cli/test_image_animations.sh COST 8)
 
 # Where outputs land (links, devices, FIFOs, PID namespaces, full disks) and how signals end a run.
 kyvadlo_script_test(files cli/test_files.sh)
@@ -141,9 +143,9 @@ kyvadlo_script_test(signals cli/test_signals.sh COST 32)
 
 # The encoder, yuv and pipeline, and the scene's animations, which are read back through libav
 # (their tests live with the scene stage they test, in tests/scene/).
-add_executable(kyvadlo_video_tests $<TARGET_OBJECTS:kyvadlo_test_main> video/test_encoder.cpp video/test_yuv.cpp video/test_pipeline.cpp
+add_executable(kyvadlo_video_tests $<TARGET_OBJECTS:kyvadlo_test_main> video/test_encoder.cpp video/test_yuv.cpp video/test_pipeline.cpp video/test_image_animation.cpp
   scene/test_animation.cpp scene/test_video_timing.cpp scene/test_frame_layout.cpp)
-target_link_libraries(kyvadlo_video_tests PRIVATE kyvadlo_scene_video kyvadlo_compare kyvadlo_video PkgConfig::LIBAV doctest::doctest kyvadlo_options)
+target_link_libraries(kyvadlo_video_tests PRIVATE kyvadlo_scene_video kyvadlo_compare kyvadlo_video PkgConfig::LIBAV PkgConfig::LIBWEBP doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_video_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_video_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
 

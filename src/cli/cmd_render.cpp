@@ -123,7 +123,7 @@ std::vector<std::string> gallery_names() {
 
 void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("-o,--output", a.out, "Output folder (created if missing)")->capture_default_str();
-    sub.add_option("--format", a.formats, "Figures: svg,pdf,png,ps,eps (comma-separated); animations: mp4, webm or png (frames). Default: the scene's");
+    sub.add_option("--format", a.formats, "Figures: svg,pdf,png,ps,eps (comma-separated); animations: mp4, webm, gif, webp or png (frames). Default: the scene's");
     sub.add_option("--style", a.style, "Style name (styles/NAME.toml) or the path of any .toml file, instead of the scene's");
     sub.add_option("--lang", a.lang, "Language of the labels: cs or en")->capture_default_str();
     sub.add_flag("--quiet", a.quiet, "Print nothing but errors");

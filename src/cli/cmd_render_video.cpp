@@ -53,7 +53,7 @@ auto with_progress(const render_args& a, scene::animate_request& ar, F render) {
 
 void render_video(std::vector<scene::scene>& scenes, const std::vector<scene::scene>& animations, const render_args& a, const std::string& out_dir) {
     // png is both: a figure's PNG and an animation's numbered frames (render_all checked the pair).
-    const bool video_format = a.formats == "mp4" || a.formats == "webm" || a.formats == "png";
+    const bool video_format = scene::is_animation_format(a.formats);
     const auto shard = a.shard.empty() ? std::optional<scene::shard_id>{} : scene::parse_shard(a.shard);
     if (shard) {
         // Figures with flip maps: bands of rows (render_figure_shard refuses any other figure).

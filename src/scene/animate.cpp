@@ -19,6 +19,7 @@
 #include "sim/simulate.hpp"
 #include "video/encoder.hpp"
 #include "video/pipeline.hpp"
+#include "video/rgba_writer.hpp"
 
 #include <unistd.h>
 
@@ -272,6 +273,23 @@ private:
     render::cached_background cached_;
 };
 
+// The canvas's pixels (Cairo's ARGB32: B, G, R, A bytes on little-endian; opaque, so not
+// premultiplied in effect) as tightly packed RGBA.
+void to_rgba(const frame_canvas& c, std::vector<std::uint8_t>& out) {
+    const auto [data, stride, w, h] = c.pixels();
+    out.resize(std::size_t(w) * std::size_t(h) * 4);
+    for (int y = 0; y < h; ++y) {
+        const std::uint8_t* src = data + std::size_t(y) * std::size_t(stride);
+        std::uint8_t* dst = out.data() + std::size_t(y) * std::size_t(w) * 4;
+        for (int x = 0; x < w; ++x, src += 4, dst += 4) {
+            dst[0] = src[2];
+            dst[1] = src[1];
+            dst[2] = src[0];
+            dst[3] = 255;
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<video::yuv_frame> render_frames(const scene& sc, long long count) {
@@ -342,6 +360,24 @@ video::encoder_options encoder_settings(const scene& sc, const animate_request& 
     return eo;
 }
 
+bool is_image_animation(const std::string& format) { return format == "gif" || format == "webp"; }
+
+video::rgba_options image_animation_settings(const scene& sc, const animate_request& req, const std::string& format) {
+    const auto& vs = sc.video;
+    video::rgba_options o;
+    o.width = vs.width;
+    o.height = vs.height;
+    o.fps_num = vs.fps_num;
+    o.fps_den = vs.fps_den;
+    // A shard's part is lossless WebP, whatever the output: the merge decodes exactly the drawn pixels.
+    o.format = req.lossless              ? video::image_animation::webp_lossless
+               : format == "gif"         ? video::image_animation::gif
+               : vs.webp == "lossy"      ? video::image_animation::webp_lossy
+                                         : video::image_animation::webp_lossless;
+    o.webp_quality = req.quality == "draft" ? 75.f : 90.f;
+    return o;
+}
+
 animate_report render_animation(const scene& sc, const animate_request& req) {
     const auto t0 = clock_type::now();
     animate_report rep;
@@ -364,13 +400,20 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
 
     std::string format;
     const video::encoder_options eo = encoder_settings(sc, req, format);
+    if (req.lossless && is_image_animation(req.format.empty() ? vs.format : req.format)) format = "webp";
     create_output_folder(req.out_dir);
     const bool png = format == "png";
     rep.path = (fs::path(req.out_dir) / (!req.file_name.empty() ? req.file_name : png ? sc.name : fmt::format("{}.{}", sc.name, format))).string();
     std::unique_ptr<video::encoder> enc;
+    std::unique_ptr<video::rgba_writer> image;  // GIF or WebP: takes the drawn pixels
     std::unique_ptr<staged_folder> frames;  // a PNG sequence appears whole or not at all
+    const bool rgba = is_image_animation(format);
     if (png) frames = std::make_unique<staged_folder>(rep.path);
-    else enc = std::make_unique<video::encoder>(rep.path, eo);
+    else if (rgba) {
+        const auto io = image_animation_settings(sc, req, format);
+        image = io.format == video::image_animation::gif ? video::make_gif_writer(rep.path, io) : video::make_webp_writer(rep.path, io);
+    } else
+        enc = std::make_unique<video::encoder>(rep.path, eo);
 
     // libx264 uses both cores of a small machine, and a frame often costs less to draw than to
     // encode: start with one worker (all of them when asked for a number, or for PNG frames);
@@ -391,18 +434,25 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
             background.draw(*c, an, k);
             if (png)
                 frames->write(fmt::format("frame-{:06d}.png", k), render::encode_png(c->surface));
+            else if (rgba)
+                to_rgba(*c, f.rgba);
             else
                 fixed_background::convert(*c, f);
         };
     };
     // On a failure the encoder's (or folder's) destructor removes the temporary output.
-    const int used = video::run_pipeline(po, make_worker, [&](video::yuv_frame& f) {
-        if (enc) enc->write(f);
+    const int used = video::run_pipeline(po, make_worker, [&](video::reused_frame& f) {
+        if (enc) enc->write(f.picture);
+        if (image) image->write(f.rgba.data());
     });
     throw_if_interrupted();                         // a signal after the last frame still discards the output
     if (enc) {
         enc->finish();
         rep.bytes = enc->bytes_written();
+    }
+    if (image) {
+        image->finish();
+        rep.bytes = std::size_t(image->bytes_written());
     }
     if (frames) frames->commit();
     rep.frames = n;

@@ -4,6 +4,7 @@
 
 #include "scene/scene.hpp"
 #include "video/encoder.hpp"
+#include "video/rgba_writer.hpp"
 
 #include <functional>
 #include <string>
@@ -14,7 +15,7 @@ namespace kyvadlo::scene {
 struct animate_request {
     std::string out_dir = "output";
     int workers = 0;            // rendering threads; 0: as many as help, up to one per core
-    std::string format;         // mp4 | webm | png; empty: the scene's
+    std::string format;         // mp4 | webm | gif | webp | png; empty: the scene's
     std::string quality;        // draft | final; empty: the scene's crf and preset
     // Called from the encoding thread every 10 frames and at the last: frames done, of total,
     // seconds since the render began; empty: none.
@@ -40,6 +41,10 @@ animate_report render_animation(const scene& sc, const animate_request& req);
 
 // The encoder's settings for a request (scene, quality, lossless), and the output format.
 video::encoder_options encoder_settings(const scene& sc, const animate_request& req, std::string& format);
+
+// GIF and animated WebP, written from the drawn pixels (video/rgba_writer.hpp), not through libav.
+bool is_image_animation(const std::string& format);
+video::rgba_options image_animation_settings(const scene& sc, const animate_request& req, const std::string& format);
 
 // The first `count` frames, rendered and converted (for the encoder-only benchmark).
 std::vector<video::yuv_frame> render_frames(const scene& sc, long long count);

@@ -32,6 +32,8 @@ std::vector<render::format> parse_format_list(const std::string& list) {
 
 bool is_figure_format(std::string_view name) { return render::parse_format(name).has_value(); }
 
+bool is_animation_format(std::string_view name) { return name == "mp4" || name == "webm" || name == "gif" || name == "webp" || name == "png"; }
+
 batch parse_batch(const std::vector<std::string>& files, const parse_options& po, std::vector<std::string>& warnings) {
     batch b;
     for (const auto& f : files) {
@@ -54,9 +56,9 @@ void check_output_names(const batch& b, const std::string& out_dir) {
 
 batch_formats select_formats(const batch& b, const std::string& list) {
     const bool png = list == "png";
-    const bool video_format = list == "mp4" || list == "webm" || png;
+    const bool video_format = is_animation_format(list);
     if (!b.animations.empty() && !list.empty() && !video_format)
-        throw value_error("--format", fmt::format("'{}'", list), "mp4, webm or png for an animation");
+        throw value_error("--format", fmt::format("'{}'", list), "mp4, webm, gif, webp or png for an animation");
     if (!b.figures.empty() && video_format && !png)
         throw value_error("--format", fmt::format("'{}'", list), std::string(render::format_names) + " for a figure");
     batch_formats out;

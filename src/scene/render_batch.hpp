@@ -17,6 +17,8 @@ namespace kyvadlo::scene {
 std::vector<render::format> parse_format_list(const std::string& list);
 // Whether `name` ("png", "pdf", ...) is a figure's format.
 bool is_figure_format(std::string_view name);
+// Whether `name` is an animation's format: mp4, webm, gif, webp, or png (numbered frames).
+bool is_animation_format(std::string_view name);
 
 struct batch {
     std::vector<scene> figures, animations;  // in the order of the files

@@ -36,7 +36,8 @@ struct video_spec {
     long long frames = 0;            // duration * fps, rounded
     int crf = 20;
     std::string preset = "veryfast";
-    std::string format = "mp4";      // mp4 | webm | png (a numbered PNG sequence)
+    std::string format = "mp4";      // mp4 | webm | gif | webp | png (a numbered PNG sequence)
+    std::string webp = "lossless";   // an animated WebP's compression: lossless | lossy
     timeline clock;                  // video time -> simulation time (speed, segments, holds)
     bool show_speed = false;         // the speed beside the time label
     double title_card = 0;           // s of video showing the title large (0: none)

@@ -204,7 +204,8 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         vs.frames = static_cast<long long>(frames);
         vs.crf = int(v->integer("crf", 20, 0, 51));
         vs.preset = v->choice("preset", "veryfast", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});
-        vs.format = v->choice("format", "mp4", {"mp4", "webm", "png"});
+        vs.format = v->choice("format", "mp4", {"mp4", "webm", "gif", "webp", "png"});
+        vs.webp = v->choice("webp", "lossless", {"lossless", "lossy"});
         read_video_timing(*v, sc);
         // A frame is drawn at 1 pt = 1 pixel.
         sc.width_pt = vs.width;

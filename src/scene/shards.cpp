@@ -255,7 +255,8 @@ std::string render_animation_shard(const scene& sc, const animate_request& req, 
     r.first_frame = first;
     r.end_frame = end;
     r.lossless = true;
-    r.file_name = part_name(sc, s, "mp4");
+    // GIF and WebP come from the drawn pixels: their parts are lossless WebP, exact RGBA.
+    r.file_name = part_name(sc, s, is_image_animation(req.format.empty() ? sc.video.format : req.format) ? "webp" : "mp4");
     const auto rep = render_animation(sc, r);
     // The manifest last: a part without one is an unfinished shard.
     write_file_atomic((fs::path(req.out_dir) / part_name(sc, s, "toml")).string(),
@@ -264,6 +265,30 @@ std::string render_animation_shard(const scene& sc, const animate_request& req, 
     return rep.path;
 }
 
+
+namespace {
+
+// The parts' frames, decoded exactly, into the GIF or WebP one render writes: the same bytes.
+template <class Parts>
+std::string merge_image_animation(const scene& sc, const animate_request& req, const std::string& format, const Parts& parts,
+                                  const std::string& out) {
+    const auto io = image_animation_settings(sc, req, format);
+    const auto writer = io.format == video::image_animation::gif ? video::make_gif_writer(out, io) : video::make_webp_writer(out, io);
+    for (const auto& [index, p] : parts) {
+        const std::string part = p.data.string();
+        const long long got = video::read_webp_frames(part, [&](const std::uint8_t* rgba, int w, int h) {
+            if (w != io.width || h != io.height)
+                throw usage_error(fmt::format("{}: its frames are {}x{}, the scene's {}x{}", quote_input(part, 4096), w, h, io.width, io.height));
+            writer->write(rgba);
+        });
+        const long long want = p.t["end_frame"].value_or(0LL) - p.t["first_frame"].value_or(0LL);
+        if (got != want) throw usage_error(fmt::format("{}: {} frames decoded, its manifest says {}", quote_input(part, 4096), got, want));
+    }
+    writer->finish();
+    return out;
+}
+
+}  // namespace
 
 std::string merge_animation(const scene& sc, const animate_request& req, const shard_options& o) {
     const fs::path dir(req.out_dir);
@@ -282,6 +307,7 @@ std::string merge_animation(const scene& sc, const animate_request& req, const s
     if (format == "png")  // the scene's own format
         throw usage_error(fmt::format("{}: PNG frames need no merge: each shard wrote its own", sc.file));
     const std::string out = (dir / fmt::format("{}.{}", sc.name, format)).string();
+    if (is_image_animation(format)) return merge_image_animation(sc, final_req, format, parts, out);
     video::encoder enc(out, eo);
     for (const auto& [index, p] : parts) {
         const std::string part = p.data.string();  // a lambda cannot capture a structured binding (clang, C++20)

@@ -13,7 +13,7 @@
 namespace kyvadlo::video {
 
 int run_pipeline(const pipeline_options& opt, const std::function<draw_frame()>& make_worker,
-                 const std::function<void(yuv_frame& f)>& consume) {
+                 const std::function<void(reused_frame& f)>& consume) {
     using clock_type = std::chrono::steady_clock;
     const long long first = opt.first, end = opt.end, n = end - first;
     frame_queue queue(opt.first_workers);
@@ -67,7 +67,7 @@ int run_pipeline(const pipeline_options& opt, const std::function<draw_frame()>&
                 waited = 0;
                 interval = clock_type::now();
             }
-            consume(f.picture);
+            consume(f);
             queue.recycle(std::move(f));
             if (opt.progress) opt.progress(k + 1, n);
         }

@@ -24,10 +24,10 @@ struct pipeline_options {
 
 // Runs the pipeline: `make_worker` is called on each worker's thread for its own drawing
 // function (its canvas), `consume` gets frame first + i's picture as i = 0, 1, ... on the
-// calling thread (it may take the picture's planes).
+// calling thread (it may take the picture's planes, or read its rgba).
 // SIGINT and SIGTERM end it (core/interrupt.hpp); the first exception of a worker or of the
 // consumer cancels the rest and is rethrown. Returns how many workers ran.
 int run_pipeline(const pipeline_options& opt, const std::function<draw_frame()>& make_worker,
-                 const std::function<void(yuv_frame& f)>& consume);
+                 const std::function<void(reused_frame& f)>& consume);
 
 }  // namespace kyvadlo::video

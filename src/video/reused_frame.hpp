@@ -6,6 +6,7 @@
 #include "core/pixel_box.hpp"
 #include "video/yuv.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace kyvadlo::video {
@@ -17,6 +18,8 @@ struct reused_frame {
     // Meaningless when the picture is not of the frame's size (new, or its planes kept by the
     // encoder): that frame is converted whole.
     std::vector<pixel_box> painted;
+    // For an image animation (rgba_writer.hpp) the frame as drawn instead: RGBA, tightly packed.
+    std::vector<std::uint8_t> rgba;
 };
 
 }  // namespace kyvadlo::video

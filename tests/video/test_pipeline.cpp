@@ -35,7 +35,8 @@ TEST_CASE("pipeline: frames in order, and reused buffers come back with their ow
             };
         };
         std::vector<int> got;
-        const int ran = video::run_pipeline(po, make_worker, [&](video::yuv_frame& f) {
+        const int ran = video::run_pipeline(po, make_worker, [&](video::reused_frame& r) {
+            auto& f = r.picture;
             got.push_back(f.y.at(0));
             // As the encoder does when libav keeps a frame: the planes go, the buffers start afresh.
             if (got.size() % 7 == 0) f.y = decltype(f.y)();
