@@ -25,7 +25,7 @@ w=$(ffprobe -v error -show_entries stream=width -of csv=p=0 "$tmp/one-gif/small.
 printf '[scene]\nstyle = "test"\nsize = ["6cm", "4cm"]\n[[panel]]\nkind = "phase-portrait"\n' >"$tmp/fig.toml"
 for f in gif webp; do
     "$k" render "$tmp/fig.toml" -o "$tmp/fig" --format $f 2>"$tmp/err" >/dev/null
-    [ $? -eq 2 ] && grep -q -- "--format: '$f'" "$tmp/err" && grep -q "for a figure" "$tmp/err" && ok || bad "figure --format $f: $(cat "$tmp/err")"
+    [ $? -eq 2 ] && grep -q -- "--format '$f': allowed: svg, pdf, png, ps, eps for a figure" "$tmp/err" && ok || bad "figure --format $f: $(cat "$tmp/err")"
 done
 "$k" render "$tmp/small.toml" -o "$tmp/fast" --format gif --set video.fps=60 2>"$tmp/err" >/dev/null
 [ $? -eq 2 ] && grep -q "at most 50 frames/s in a GIF" "$tmp/err" && [ ! -e "$tmp/fast/small.gif" ] && ok || bad "gif at 60 fps: $(cat "$tmp/err")"
