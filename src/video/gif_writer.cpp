@@ -1,5 +1,5 @@
 // GIF89a: one palette for the whole video (gif_palette.hpp), known only once every frame is
-// drawn, so the frames wait, deflated, until finish(); then each is dithered (Floyd–Steinberg),
+// drawn, so the frames wait, deflated as differences from the frame before, until finish(); then each is dithered (Floyd–Steinberg),
 // only its changed rectangle stored (unchanged pixels transparent over the frame before), and
 // LZW-coded as the GIF89a specification (W3C, 1990) lays out.
 #include "video/gif_palette.hpp"
@@ -12,7 +12,6 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <cstring>
 
 #include <fmt/format.h>
 
@@ -112,8 +111,14 @@ public:
     void write(const std::uint8_t* rgba) override {
         const std::size_t n = std::size_t(o_.width) * std::size_t(o_.height);
         counts_.add(rgba, n);
+        // Held as the difference from the frame before (mostly zeros: most pixels stay), deflated.
         std::vector<std::uint8_t> rgb(3 * n);
-        for (std::size_t i = 0; i < n; ++i) std::memcpy(&rgb[3 * i], rgba + 4 * i, 3);
+        last_.resize(3 * n, 0);
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t c = 0; c < 3; ++c) {
+                rgb[3 * i + c] = std::uint8_t(rgba[4 * i + c] ^ last_[3 * i + c]);
+                last_[3 * i + c] = rgba[4 * i + c];
+            }
         uLongf size = compressBound(uLong(rgb.size()));
         std::string z(size, '\0');
         if (compress2(reinterpret_cast<Bytef*>(z.data()), &size, rgb.data(), uLong(rgb.size()), 1) != Z_OK) throw error("gif: out of memory");
@@ -135,14 +140,16 @@ public:
         out += std::string("\x21\xff\x0bNETSCAPE2.0\x03\x01\x00\x00\x00", 19);
         const int w = o_.width, h = o_.height;
         const std::size_t n = std::size_t(w) * std::size_t(h);
-        std::vector<std::uint8_t> rgb(3 * n), idx(n), shown(n), part;
+        std::vector<std::uint8_t> rgb(3 * n, 0), delta(3 * n), idx(n), shown(n), part;
+        std::vector<std::uint8_t>().swap(last_);
         lzw coder(out);
         for (std::size_t f = 0; f < frames_.size(); ++f) {
             throw_if_interrupted();
-            uLongf size = uLongf(rgb.size());
-            if (uncompress(rgb.data(), &size, reinterpret_cast<const Bytef*>(frames_[f].data()), uLong(frames_[f].size())) != Z_OK)
+            uLongf size = uLongf(delta.size());
+            if (uncompress(delta.data(), &size, reinterpret_cast<const Bytef*>(frames_[f].data()), uLong(frames_[f].size())) != Z_OK)
                 throw error("gif: a held frame did not inflate");
             std::string().swap(frames_[f]);
+            for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] ^= delta[i];
             dither(rgb, idx, nearest);
             // The rectangle that changed, the rest of it transparent over the frame shown.
             int x0 = w, y0 = h, x1 = -1, y1 = -1;
@@ -207,7 +214,8 @@ private:
     std::string path_;
     rgba_options o_;
     colour_counts counts_;
-    std::vector<std::string> frames_;  // deflated RGB
+    std::vector<std::string> frames_;  // deflated RGB, each XOR the frame before
+    std::vector<std::uint8_t> last_;   // the last frame written, RGB
     long long size_ = 0;
 };
 
