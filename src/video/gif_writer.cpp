@@ -122,8 +122,7 @@ public:
         uLongf size = compressBound(uLong(rgb.size()));
         std::string z(size, '\0');
         if (compress2(reinterpret_cast<Bytef*>(z.data()), &size, rgb.data(), uLong(rgb.size()), 1) != Z_OK) throw error("gif: out of memory");
-        z.resize(size);
-        frames_.push_back(std::move(z));
+        frames_.emplace_back(z.data(), size);  // a copy of its own size: resize() would keep compressBound's capacity
     }
 
     void finish() override {
