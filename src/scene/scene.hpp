@@ -36,7 +36,8 @@ struct video_spec {
     long long frames = 0;            // duration * fps, rounded
     int crf = 20;
     std::string preset = "veryfast";
-    std::string format = "mp4";      // mp4 | webm | png (a numbered PNG sequence)
+    std::string format = "mp4";      // mp4 | webm | gif | webp | png (a numbered PNG sequence)
+    std::string webp = "lossless";   // an animated WebP's compression: lossless | lossy
     timeline clock;                  // video time -> simulation time (speed, segments, holds)
     // What the frames overlay ([video] overlay): the time across the top, the speed beside it,
     // and on pendulum panels the model's parameters and the energy.
