@@ -35,6 +35,7 @@ add_library(kyvadlo_sim STATIC
   sim/lyapunov.cpp
   sim/flip_map.cpp
   sim/poincare.cpp
+  sim/driven.cpp
   sim/sim_log.cpp
   sim/work_precision.cpp
   sim/motion_states.cpp)
@@ -121,6 +122,9 @@ add_library(kyvadlo_scene STATIC
   scene/panels/phase_point.cpp
   scene/panels/phase_portrait.cpp
   scene/panels/poincare.cpp
+  scene/panels/stroboscope.cpp
+  scene/panels/bifurcation.cpp
+  scene/panels/driven_panels.cpp
   scene/panels/rig_double.cpp
   scene/panels/rig_simple.cpp
   scene/panels/spectrum.cpp)
@@ -167,7 +171,8 @@ add_executable(kyvadlo-full
   cli/cmd_hard_cases.cpp
   cli/cmd_render_video.cpp
   cli/cmd_compare.cpp
-  cli/cmd_chaos.cpp)
+  cli/cmd_chaos.cpp
+  cli/cmd_bifurcation.cpp)
 target_link_libraries(kyvadlo-full PRIVATE kyvadlo_cli_figure kyvadlo_scene_video kyvadlo_compare Threads::Threads kyvadlo_options)
 target_compile_definitions(kyvadlo-full PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

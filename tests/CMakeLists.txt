@@ -28,6 +28,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_stability_range.cpp
   sim/test_ranges.cpp
   sim/test_chaos.cpp
+  sim/test_driven.cpp
   core/test_npy.cpp
   core/test_atomic_file.cpp
   sim/test_motion_states.cpp)
@@ -78,8 +79,8 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo>
 
 # A figure's decimal separator by language (test_decimal.sh), warnings about starts off the axes
 # (test_warnings.sh), the numbers of spectrum, period and lyapunov (test_numbers.sh), and
-# extreme parameters refused or computed (test_ranges.sh).
-foreach(name decimal warnings numbers ranges)
+# extreme parameters refused or computed (test_ranges.sh), the driven pendulum (test_driven.sh).
+foreach(name decimal warnings numbers ranges driven)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env KYVADLO=$<TARGET_FILE:kyvadlo> ${KYVADLO_TEST_ENV}
            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_${name}.sh
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -28,9 +28,15 @@ struct model_options {
     std::string l = "1", g = "9.8", c = "0";
     std::string m1 = "1", m2 = "1", l1 = "1", l2 = "1";
     std::string phi0 = "0", dphi0 = "0", gamma0 = "0", dgamma0 = "0";
+    // The driven model's torque A cos(W t + psi), and whether the command takes that model.
+    std::string drive = "0", omega_drive = "1", drive_phase = "0";
+    bool driven_allowed = false;
 };
 
 void add_model_options(CLI::App& app, model_options& o, bool with_state);
+// After add_model_options, for the commands that take the driven model: --drive,
+// --omega-drive, --drive-phase, and `driven` among --model's values.
+void add_drive_options(CLI::App& app, model_options& o);
 sim::model to_model(const model_options& o);
 sim::initial_state to_state(const model_options& o);
 

@@ -12,6 +12,7 @@
 #include "scene/scene.hpp"
 #include "scene/limits.hpp"
 #include "sim/flip_map.hpp"
+#include "sim/driven.hpp"
 #include "sim/lyapunov.hpp"
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <optional>
 
 #include <fmt/format.h>
@@ -32,11 +34,47 @@ struct lyapunov_args {
     std::string t_end = "100", tol = "1e-10", renorm = "0.5", method = "variational", limit = "0.01";
     double max_steps = scene::limits{}.max_steps;
     bool json = false;
+    int transient = -1;  // drive periods; -1: not given (300 for the driven model)
 };
+
+// The driven pendulum's exponent: renormalised once a drive period (sim/driven.hpp), over the
+// drive periods that --t-end spans after --transient of them.
+void run_driven_lyapunov(const lyapunov_args& a, const sim::model& m, const sim::initial_state& s) {
+    const lyapunov_args defaults;
+    if (a.renorm != defaults.renorm)
+        throw value_error("--renormalise", a.renorm, "the default: the driven model is renormalised once a drive period");
+    if (a.method != "variational") throw value_error("--method", fmt::format("'{}'", a.method), "variational (the driven model's one method)");
+    const double t_end = parse_option("--t-end", a.t_end, quantity::time), tol = parse_option("--tol", a.tol, quantity::plain);
+    const double period = 2.0 * std::numbers::pi / m.omega_drive;
+    if (!(t_end >= 2.0 * period && t_end / period <= 1e6))
+        throw value_error("--t-end", a.t_end, fmt::format("a duration of 2 to 1e6 drive periods ({:.6g} s each)", period));
+    if (!(tol >= 1e-15 && tol <= 1e-3)) throw value_error("--tol", a.tol, "a tolerance in [1e-15, 1e-3]");
+    const int transient = a.transient < 0 ? 300 : a.transient;
+    const int periods = int(std::lround(t_end / period));
+    const auto r = sim::driven_lyapunov(m, s, transient, periods, tol);
+    // The two halves' difference says how far the average has settled.
+    const double spread = std::fabs(r.first_half - r.second_half);
+    if (a.json) {
+        json_writer j;
+        j.begin_object().field("lambda_max", r.lambda).field("first_half", r.first_half).field("second_half", r.second_half);
+        j.field("transient_periods", double(transient)).field("periods", double(periods)).field("drive_period", period).field("tol", tol);
+        j.end_object();
+        fmt::print("{}\n", j.str());
+        return;
+    }
+    fmt::print("largest Lyapunov exponent: {:.6g} 1/s (variational, {} drive periods of {:.6g} s after {}, tolerance {:g})\n",
+               r.lambda, periods, period, transient, tol);
+    fmt::print("convergence: {:.6g} 1/s over the first half, {:.6g} 1/s over the second\n", r.first_half, r.second_half);
+    fmt::print("{}\n", r.lambda > 2.0 * spread ? "chaotic: the exponent is positive, clear of its halves' spread"
+                        : r.lambda < -2.0 * spread ? "regular: the orbit is attracted to a periodic one"
+                                                   : "undecided: the exponent is not clear of zero by twice its halves' spread");
+}
 
 void run_lyapunov(const lyapunov_args& a) {
     sim::model m = to_model(a.model);
-    if (!m.is_double()) throw value_error("--model", fmt::format("'{}'", a.model.model), "double (the exponent is for the double pendulum)");
+    if (m.is_driven()) return run_driven_lyapunov(a, m, to_state(a.model));
+    if (a.transient >= 0) throw value_error("--transient", fmt::format("{}", a.transient), "only with --model driven");
+    if (!m.is_double()) throw value_error("--model", fmt::format("'{}'", a.model.model), "double or driven (the exponent is for the double and the driven pendulum)");
     const sim::initial_state s = to_state(a.model);
     sim::validate(m, s);  // the ranges simulate's inputs have: no speed, mass or length overflows the energy
     sim::lyapunov_options o;
@@ -172,8 +210,10 @@ void run_flipmap(const flipmap_args& a) {
 void add_chaos_commands(CLI::App& app) {
     auto l = std::make_shared<lyapunov_args>();
     l->model.model = "double";
-    auto* ly = app.add_subcommand("lyapunov", "The double pendulum's largest Lyapunov exponent (1/s), its convergence, and the predictability horizon");
+    auto* ly = app.add_subcommand("lyapunov", "The double or driven pendulum's largest Lyapunov exponent (1/s), its convergence, and (double) the predictability horizon");
     add_model_options(*ly, l->model, true);
+    add_drive_options(*ly, l->model);
+    ly->add_option("--transient", l->transient, "Driven model: drive periods left out before the average (default 300)")->check(CLI::Range(0, 1000000));
     ly->add_option("--t-end", l->t_end, "Duration, s")->capture_default_str();
     ly->add_option("--tol", l->tol, "Local error tolerance per step of dop853, absolute (rad, rad/s)")->capture_default_str();
     ly->add_option("--renormalise", l->renorm, "Interval between renormalisations, s")->capture_default_str();

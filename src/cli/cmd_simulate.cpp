@@ -34,10 +34,23 @@ struct simulate_args {
 
 constexpr std::array<std::string_view, 4> single_columns{"t", "phi", "dphi", "energy"};
 constexpr std::array<std::string_view, 6> double_columns{"t", "phi", "dphi", "gamma", "dgamma", "energy"};
+// The driven model's energy is not conserved: beside it, the work the drive has done and the
+// energy the damping has taken since t = 0 (per m l^2), so energy - energy(0) = drive_work -
+// damping_loss checks the integration.
+constexpr std::array<std::string_view, 6> driven_columns{"t", "phi", "dphi", "energy", "drive_work", "damping_loss"};
 
-std::span<const std::string_view> columns(bool two) {
-    if (two) return double_columns;
+std::span<const std::string_view> columns(const sim::model& m) {
+    if (m.is_double()) return double_columns;
+    if (m.is_driven()) return driven_columns;
     return single_columns;
+}
+
+// A sample's values after t, in the columns' order.
+std::vector<double> row(const sim::model& m, const sim::state4& x) {
+    const double e = sim::energy(m, x);
+    if (m.is_double()) return {x[0], x[1], x[2], x[3], e};
+    if (m.is_driven()) return {x[0], x[1], e, x[2], x[3]};
+    return {x[0], x[1], e};
 }
 
 // Rows are formatted with compiled format strings (parsed once, at compile time). The longest
@@ -47,7 +60,7 @@ constexpr std::size_t max_number_chars = 25;
 
 std::string to_csv(const sim::trajectory& tr) {
     const bool two = tr.m.is_double();
-    const auto cols = columns(two);
+    const auto cols = columns(tr.m);
     std::string s;
     s.reserve((tr.t.size() + 1) * cols.size() * max_number_chars);
     auto out = std::back_inserter(s);
@@ -55,7 +68,9 @@ std::string to_csv(const sim::trajectory& tr) {
     for (std::size_t i = 0; i < tr.t.size(); ++i) {
         const auto& x = tr.x[i];
         const double e = sim::energy(tr.m, x);
-        if (two)
+        if (tr.m.is_driven())
+            fmt::format_to(out, FMT_COMPILE("{},{},{},{},{},{}\n"), tr.t[i], x[0], x[1], e, x[2], x[3]);
+        else if (two)
             fmt::format_to(out, FMT_COMPILE("{},{},{},{},{},{}\n"), tr.t[i], x[0], x[1], x[2], x[3], e);
         else
             fmt::format_to(out, FMT_COMPILE("{},{},{},{}\n"), tr.t[i], x[0], x[1], e);
@@ -65,15 +80,13 @@ std::string to_csv(const sim::trajectory& tr) {
 
 // The CSV's columns as a NumPy structured array (numpy.load(FILE)["phi"]).
 std::string to_npy(const sim::trajectory& tr) {
-    const bool two = tr.m.is_double();
-    const auto cols = columns(two);
+    const auto cols = columns(tr.m);
     std::vector<double> v;
     v.reserve(tr.t.size() * cols.size());
     for (std::size_t i = 0; i < tr.t.size(); ++i) {
-        const auto& x = tr.x[i];
         v.push_back(tr.t[i]);
-        v.insert(v.end(), x.begin(), x.begin() + (two ? 4 : 2));
-        v.push_back(sim::energy(tr.m, x));
+        const auto r = row(tr.m, tr.x[i]);
+        v.insert(v.end(), r.begin(), r.end());
     }
     return encode_npy(cols, v);
 }
@@ -81,13 +94,15 @@ std::string to_npy(const sim::trajectory& tr) {
 std::string to_json(const sim::trajectory& tr, double seconds) {
     const bool two = tr.m.is_double();
     json_writer j;
-    j.reserve((tr.t.size() + 1) * (columns(two).size() * max_number_chars + 4) + 1024);
+    j.reserve((tr.t.size() + 1) * (columns(tr.m).size() * max_number_chars + 4) + 1024);
     j.begin_object().field("model", sim::to_string(tr.m.kind));
     j.key("parameters").begin_object();
     if (two)
         j.field("m1", tr.m.m1).field("m2", tr.m.m2).field("l1", tr.m.l1).field("l2", tr.m.l2);
     else
         j.field("l", tr.m.l).field("c", tr.m.c);
+    if (tr.m.is_driven())
+        j.field("drive", tr.m.drive).field("omega_drive", tr.m.omega_drive).field("drive_phase", tr.m.drive_phase);
     j.field("g", tr.m.g).end_object();
     j.field("method", sim::to_string(tr.used));
     if (tr.tol > 0) j.field("tol", tr.tol);
@@ -101,17 +116,18 @@ std::string to_json(const sim::trajectory& tr, double seconds) {
     if (tr.error_basis != "not estimated") {
         j.key("error_estimates").begin_object().field("phi", tr.component_error[0]).field("dphi", tr.component_error[1]);
         if (two) j.field("gamma", tr.component_error[2]).field("dgamma", tr.component_error[3]);
-        j.field("energy", tr.energy_error).end_object();
+        j.field("energy", tr.energy_error);
+        if (tr.m.is_driven()) j.field("drive_work", tr.component_error[2]).field("damping_loss", tr.component_error[3]);
+        j.end_object();
     }
     j.field("rhs_evaluations", tr.rhs_evals).field("steps", tr.steps).field("seconds", seconds);
     j.key("columns").begin_array();
-    for (const auto c : columns(two)) j.value(c);
+    for (const auto c : columns(tr.m)) j.value(c);
     j.end_array().key("samples").begin_array();
     for (std::size_t i = 0; i < tr.t.size(); ++i) {
-        const auto& x = tr.x[i];
-        j.begin_array().value(tr.t[i]).value(x[0]).value(x[1]);
-        if (two) j.value(x[2]).value(x[3]);
-        j.value(sim::energy(tr.m, x)).end_array();
+        j.begin_array().value(tr.t[i]);
+        for (const double v : row(tr.m, tr.x[i])) j.value(v);
+        j.end_array();
     }
     j.end_array().end_object();
     return j.str() + "\n";
@@ -151,16 +167,19 @@ void add_simulate_command(CLI::App& app) {
     auto a = std::make_shared<simulate_args>();
     auto* sub = app.add_subcommand(
         "simulate", "Trajectory at N equally spaced times over [0, T] (both ends), as CSV "
-                    "(t,phi,dphi,energy; double: t,phi,dphi,gamma,dgamma,energy), JSON (-o "
+                    "(t,phi,dphi,energy; double: t,phi,dphi,gamma,dgamma,energy; driven: t,phi,dphi,energy,drive_work,damping_loss, "
+                    "where energy - energy(0) = drive_work - damping_loss), JSON (-o "
                     "FILE.json, with the method and the error estimate) or NumPy (-o FILE.npy: a structured "
                     "array with the CSV's columns as float64). Output is SI.");
     add_model_options(*sub, a->model, true);
+    add_drive_options(*sub, a->model);
     sub->add_option("--t-end", a->t_end, "End time T, s")->required();
     sub->add_option("--samples", a->samples, "Number of samples N >= 2, both ends included")->required();
     sub->add_option("--method", a->method,
                     "auto | exact | dopri5 | dop853 | rosenbrock4 | rkf78 | bulirsch-stoer | symplectic | rk4; auto: the "
                     "closed form where one exists, else dop853 (double pendulum); for the damped pendulum "
-                    "rosenbrock4 (c >= 10 w max(1, (1e-8/tol)^(1/4))), dop853 (c < 10 w, tol <= 1e-9) or dopri5")
+                    "rosenbrock4 (c >= 10 w max(1, (1e-8/tol)^(1/4))), dop853 (c < 10 w, tol <= 1e-9) or dopri5; "
+                    "for the driven one dop853 (tol <= 1e-9) or dopri5 (it takes neither exact, rosenbrock4 nor symplectic)")
         ->capture_default_str();
     sub->add_option("--tol", a->tol, "Local error tolerance per step of the adaptive methods, absolute (rad, rad/s); the resulting global error is estimated and reported in JSON")
         ->capture_default_str();

@@ -15,6 +15,7 @@ void add_hard_cases_bench(CLI::App& bench);  // under `bench`
 // add_render_commands: render_args.hpp
 void add_compare_command(CLI::App& app);
 void add_chaos_commands(CLI::App& app);
+void add_bifurcation_command(CLI::App& app);  // the driven pendulum
 void add_explain_command(CLI::App& app);
 
 // Set by a command whose outcome is not an error but not success either (compare: 1).

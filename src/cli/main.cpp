@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
         kyvadlo::cli::add_render_commands(app, kyvadlo::cli::full_video_part());
         kyvadlo::cli::add_compare_command(app);
         kyvadlo::cli::add_chaos_commands(app);
+        kyvadlo::cli::add_bifurcation_command(app);
         kyvadlo::cli::add_explain_command(app);
     });
 }

@@ -9,6 +9,8 @@ namespace kyvadlo::scene {
 
 // Reads kind, l, g, c, m1, m2, l1, l2 of `m` (the keys of model_table()); an absent key keeps
 // `base`'s value, except c, which is 0 unless the kind is damped.
-sim::model read_model(const table_reader& m, const sim::model& base);
+// kind = "driven" (and its keys drive, omega_drive, drive_phase) only where `driven_allowed`:
+// the scene's [model], whose panels then all take the driven model.
+sim::model read_model(const table_reader& m, const sim::model& base, bool driven_allowed = false);
 
 }  // namespace kyvadlo::scene

@@ -66,6 +66,15 @@ panel_spec read_panel(const toml::table& t, const table_reader& top, int index, 
     }
     table_reader r(t, file, context, keys, lang);
     r.share_text_tally(top);
+    // The driven model's kinds take it alone, and no other kind takes it.
+    if (unit->driven && !m.is_driven()) r.fail("kind", fmt::format("a {} panel needs the driven model ([model] kind = \"driven\")", kind));
+    if (!unit->driven && m.is_driven()) {
+        std::vector<std::string> takers;
+        for (const auto* u : panel_units())
+            if (u->driven) takers.push_back(u->decl.name);
+        r.fail("kind", fmt::format("a {} panel does not take the driven model ([model] kind = \"driven\"); panels that do: {}", kind,
+                                   fmt::join(takers, ", ")));
+    }
 
     panel_spec p;
     p.unit = unit;
@@ -232,7 +241,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         sc.style.decimal = sc.lang == "cs" ? ',' : '.';
     read_texts(top, sc);
 
-    if (auto m = top.table("model", key_names(model_table().keys))) sc.model = read_model(*m, sim::model{});
+    if (auto m = top.table("model", key_names(model_table().keys))) sc.model = read_model(*m, sim::model{}, true);
     const auto* panels = top.node("panel");
     if (!panels) top.fail("panel", "a scene needs at least one [[panel]]");
     const auto* arr = panels->as_array();

@@ -38,6 +38,8 @@ std::vector<input> inputs_of(problem& p) {
     } else {
         v.push_back({&p.m.g, 1.5 * input_rounding});
         if (p.m.is_damped()) v.push_back({&p.m.c, input_rounding});
+        if (p.m.is_driven())
+            for (double* f : {&p.m.drive, &p.m.omega_drive}) v.push_back({f, input_rounding});
     }
     return v;
 }
@@ -159,6 +161,8 @@ input_spread integrated_spread(const model& m, const initial_state& s, std::span
     case model_kind::simple:
     case model_kind::damped: return variational_spread<2>(p, times, make_pendulum_rhs);
     case model_kind::double_pendulum: return variational_spread<4>(p, times, make_double_rhs);
+    // phi and dphi's spread (the two-component equations); the work's and loss's are not propagated.
+    case model_kind::driven: return variational_spread<2>(p, times, make_driven_rhs);
     }
     return {};
 }

@@ -220,11 +220,11 @@ run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double
             drive_dense<dop853_dense>(sys, tol, x0, times, guard, res.x);
             break;
         case method::rosenbrock4:
-            if constexpr (std::is_same_v<State, state2>) {
+            if constexpr (std::is_same_v<State, state2> && requires(const Sys& f, const State& x) { f.jacobian(x); }) {
                 drive_dense<rosenbrock4_dense>(sys, tol, x0, times, guard, res.x);
                 break;
             } else {
-                throw std::logic_error("integrate: rosenbrock4 for the double pendulum (require_applicable refuses it)");
+                throw std::logic_error("integrate: rosenbrock4 for the double or driven pendulum (require_applicable refuses it)");
             }
         case method::bulirsch_stoer:
             drive_controlled(odeint::bulirsch_stoer<State>(tol, 0.0), sys, x0, times, dt0, guard,
@@ -239,12 +239,12 @@ run_result<State> integrate_any(Sys sys, const State& x0, std::span<const double
             drive_fixed(odeint::runge_kutta4<State>(), sys, x0, times, step, guard, res.x);
             break;
         case method::symplectic:
-            if constexpr (std::is_same_v<State, state2>) {
+            if constexpr (std::is_same_v<State, state2> && !std::is_same_v<decltype(make_force(nullptr)), int>) {
                 auto adapter = make_force(&res.rhs_evals);
                 drive_fixed(adapter, sys, x0, times, step, guard, res.x);
                 break;
             } else {
-                throw std::logic_error("integrate: symplectic for the double pendulum (require_applicable refuses it)");
+                throw std::logic_error("integrate: symplectic for the double or driven pendulum (require_applicable refuses it)");
             }
         case method::automatic:
         case method::exact:
@@ -282,6 +282,20 @@ run_result<state2> integrate(const pendulum_rhs& sys, const state2& x0,
         return symplectic_adapter<pendulum_force>{{}, pendulum_force{sys.w2, rhs_counter{count}}};
     };
     return integrate_any(sys, x0, times, how, tol, step, max_steps, make_force);
+}
+
+run_result<state2> integrate(const driven_rhs& sys, const state2& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps) {
+    require_applicable_driven(how, {false, sys.c != 0.0, false});
+    return integrate_any(sys, x0, times, how, tol, step, max_steps, no_force{});
+}
+
+run_result<state4> integrate(const driven_rhs& sys, const state4& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps) {
+    require_applicable_driven(how, {false, sys.c != 0.0, false});
+    return integrate_any(sys, x0, times, how, tol, step, max_steps, no_force{});
 }
 
 run_result<state4> integrate(const double_rhs& sys, const state4& x0,
@@ -339,6 +353,8 @@ std::unique_ptr<dense_run::impl> make_dense_single(method how, const model& m, c
 
 template <template <std::size_t, class> class Stepper>
 std::unique_ptr<dense_run::impl> make_dense(method how, const model& m, const state4& x0, double tol, std::size_t max_steps) {
+    // The driven model's four components: phi, dphi, the drive's work and the damping's loss.
+    if (m.is_driven()) return std::make_unique<dense_impl<Stepper<4, driven_rhs>>>(how, make_driven_rhs(m), x0, tol, max_steps);
     if (!m.is_double()) return make_dense_single<Stepper>(how, m, x0, tol, max_steps);
     return std::make_unique<dense_impl<Stepper<4, double_rhs>>>(how, make_double_rhs(m), x0, tol, max_steps);
 }
@@ -350,7 +366,7 @@ dense_run::dense_run(const model& m, method how, const state4& x0, double tol, s
     case method::dopri5: p_ = make_dense<dopri5_dense>(how, m, x0, tol, max_steps); break;
     case method::dop853: p_ = make_dense<dop853_dense>(how, m, x0, tol, max_steps); break;
     case method::rosenbrock4:
-        if (m.is_double()) throw std::logic_error("dense_run: rosenbrock4 is for the single pendulum");
+        if (m.is_double() || m.is_driven()) throw std::logic_error("dense_run: rosenbrock4 is for the autonomous single pendulum");
         p_ = make_dense_single<rosenbrock4_dense>(how, m, x0, tol, max_steps);
         break;
     default:
@@ -396,6 +412,7 @@ std::vector<state4> integrate_reference(const model& m, const state4& x0,
     case model_kind::simple:
     case model_kind::damped: return reference_run<2>(make_pendulum_rhs(m), x0, times, tol);
     case model_kind::double_pendulum: return reference_run<4>(make_double_rhs(m), x0, times, tol);
+    case model_kind::driven: return reference_run<4>(make_driven_rhs(m), x0, times, tol);
     }
     return {};
 }

@@ -56,6 +56,9 @@ struct method_target {
 };
 // Throws value_error("method", ...) listing the methods that apply when `how` does not.
 void require_applicable(method how, const method_target& t);
+// The same for an equation that depends on t (the driven model): only the methods whose
+// table entry takes a non-autonomous equation.
+void require_applicable_driven(method how, const method_target& t);
 
 struct integrate_options {
     method how = method::automatic;
@@ -86,6 +89,14 @@ run_result<state2> integrate(const linear_rhs& sys, const state2& x0,
                              std::span<const double> times, method how, double tol, double step,
                              std::size_t max_steps);
 run_result<state2> integrate(const pendulum_rhs& sys, const state2& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps);
+// The driven model: {phi, dphi} alone, or with the drive's work and the damping's loss
+// ({phi, dphi, W_d, D}, driven_rhs).
+run_result<state2> integrate(const driven_rhs& sys, const state2& x0,
+                             std::span<const double> times, method how, double tol, double step,
+                             std::size_t max_steps);
+run_result<state4> integrate(const driven_rhs& sys, const state4& x0,
                              std::span<const double> times, method how, double tol, double step,
                              std::size_t max_steps);
 run_result<state4> integrate(const double_rhs& sys, const state4& x0,

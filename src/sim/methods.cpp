@@ -23,22 +23,27 @@ struct method_facts {
     bool double_pendulum;    // applies to the double pendulum
     bool damped;             // applies to c > 0
     std::string_view limit;  // where it applies, said when it is asked for elsewhere
+    bool time_dependent;     // takes an equation that depends on t (the driven model)
+    std::string_view driven_limit;  // why not, said when it is asked for the driven model
 };
 
 constexpr std::array<method_facts, 9> table{{
-    {method::automatic, "auto", 0, false, false, true, true, ""},
+    {method::automatic, "auto", 0, false, false, true, true, "", true, ""},
     {method::exact, "exact", 0, false, false, false, true,
-     "this model has no closed form; exact applies to the linear, linear-damped and simple models"},
-    {method::dopri5, "dopri5", 5, false, true, true, true, ""},
-    {method::dop853, "dop853", 8, false, true, true, true, ""},
+     "this model has no closed form; exact applies to the linear, linear-damped and simple models", false,
+     "the driven pendulum has no closed form"},
+    {method::dopri5, "dopri5", 5, false, true, true, true, "", true, ""},
+    {method::dop853, "dop853", 8, false, true, true, true, "", true, ""},
     {method::rosenbrock4, "rosenbrock4", 4, false, true, false, true,
-     "rosenbrock4 is written for the single pendulum, whose Jacobian it uses"},
-    {method::rkf78, "rkf78", 8, false, false, true, true, ""},
-    {method::bulirsch_stoer, "bulirsch-stoer", 0, false, false, true, true, ""},
+     "rosenbrock4 is written for the single pendulum, whose Jacobian it uses", false,
+     "rosenbrock4's stages are written for autonomous equations: they leave out the drive's time derivative"},
+    {method::rkf78, "rkf78", 8, false, false, true, true, "", true, ""},
+    {method::bulirsch_stoer, "bulirsch-stoer", 0, false, false, true, true, "", true, ""},
     {method::symplectic, "symplectic", 4, true, false, false, false,
      "symplectic needs an undamped single pendulum: the double pendulum's Hamiltonian is not separable, and a damped "
-     "model has no symplectic structure"},
-    {method::rk4, "rk4", 4, true, false, true, true, ""},
+     "model has no symplectic structure", false,
+     "symplectic needs a conserved, separable Hamiltonian: the driven pendulum is damped and its drive feeds energy in"},
+    {method::rk4, "rk4", 4, true, false, true, true, "", true, ""},
 }};
 
 const method_facts& facts(method m) {
@@ -51,6 +56,8 @@ bool applies(const method_facts& f, const method_target& t) {
     if (f.m == method::exact && !t.closed_form) return false;
     return (f.double_pendulum || !t.double_pendulum) && (f.damped || !t.damped);
 }
+
+bool applies_driven(const method_facts& f, const method_target& t) { return f.time_dependent && applies(f, t); }
 
 }  // namespace
 
@@ -72,13 +79,24 @@ int nominal_order(method m) { return facts(m).order; }
 bool is_fixed_step(method m) { return facts(m).fixed_step; }
 bool has_dense_output(method m) { return facts(m).dense_output; }
 
-void require_applicable(method how, const method_target& t) {
+namespace {
+// value_error listing the methods `ok` takes, with the reason `why` gives for `how`.
+template <class Ok, class Why> void require(method how, const method_target& t, Ok ok, Why why) {
     const method_facts& f = facts(how);
-    if (applies(f, t)) return;
+    if (ok(f, t)) return;
     std::string allowed;
     for (const auto& g : table)
-        if (applies(g, t)) allowed += (allowed.empty() ? "" : ", ") + std::string(g.name);
-    throw value_error("method", std::string(f.name), fmt::format("{} ({})", allowed, f.limit));
+        if (ok(g, t)) allowed += (allowed.empty() ? "" : ", ") + std::string(g.name);
+    throw value_error("method", std::string(f.name), fmt::format("{} ({})", allowed, why(f)));
+}
+}  // namespace
+
+void require_applicable(method how, const method_target& t) {
+    require(how, t, applies, [](const method_facts& f) { return f.limit; });
+}
+
+void require_applicable_driven(method how, const method_target& t) {
+    require(how, t, applies_driven, [](const method_facts& f) { return f.time_dependent ? f.limit : f.driven_limit; });
 }
 
 }  // namespace kyvadlo::sim

@@ -11,7 +11,8 @@ double energy(const model& m, const state4& x) {
         return 0.5 * v * v + 0.5 * w2 * phi * phi - w2;
     }
     case model_kind::simple:
-    case model_kind::damped: return 0.5 * v * v - (m.g / m.l) * std::cos(phi);
+    case model_kind::damped:
+    case model_kind::driven: return 0.5 * v * v - (m.g / m.l) * std::cos(phi);
     case model_kind::double_pendulum: {
         const double gam = x[2], w = x[3];
         const double kinetic = 0.5 * (m.m1 + m.m2) * m.l1 * m.l1 * v * v +

@@ -50,6 +50,27 @@ struct pendulum_rhs : rhs_counter {
     std::array<double, 4> jacobian(const state2& x) const { return {0.0, 1.0, -w2 * std::cos(x[0]), -c}; }
 };
 
+// phi'' = -w^2 sin phi - c phi' + A cos(W t + psi)   (the driven damped pendulum). With four
+// components the state also carries the drive's work W_d' = A cos(W t + psi) phi' and the
+// energy the damping took, D' = c phi'^2 (per m l^2), so that E(t) - E(0) = W_d - D checks the
+// integration; with two, only phi and phi'.
+struct driven_rhs : rhs_counter {
+    double w2 = 1.0, c = 0.0, a = 0.0, wd = 1.0, psi = 0.0;
+    template <class S, class T> void operator()(const S& x, S& dx, T t) const {
+        using V = typename S::value_type;
+        using std::cos;
+        using std::sin;
+        tick();
+        const V force = V(a) * cos(V(wd) * V(t) + V(psi));
+        dx[0] = x[1];
+        dx[1] = -V(w2) * sin(x[0]) - V(c) * x[1] + force;
+        if constexpr (std::tuple_size_v<S> == 4) {
+            dx[2] = force * x[1];
+            dx[3] = V(c) * x[1] * x[1];
+        }
+    }
+};
+
 // The double pendulum, equations (5.17) of the thesis (y axis down, angles from the
 // downward vertical), with D = 2 m1 + m2 - m2 cos(2 gamma - 2 phi).
 struct double_rhs : rhs_counter {
@@ -92,6 +113,15 @@ inline pendulum_rhs make_pendulum_rhs(const model& m) {
     r.c = m.c;
     return r;
 }
+inline driven_rhs make_driven_rhs(const model& m) {
+    driven_rhs r;
+    r.w2 = m.g / m.l;
+    r.c = m.c;
+    r.a = m.drive;
+    r.wd = m.omega_drive;
+    r.psi = m.drive_phase;
+    return r;
+}
 inline double_rhs make_double_rhs(const model& m) {
     double_rhs r;
     // The accelerations depend on the masses' ratio and on g and the lengths through their
@@ -112,6 +142,8 @@ inline double_rhs make_double_rhs(const model& m) {
 //   (energy per m l^2).
 // - linear, linear-damped: its quadratic counterpart v^2/2 + w^2 phi^2/2 - w^2, the
 //   second-order Taylor form of H, so both agree near the bottom; in 1/s^2.
+// - driven: H as for damped, v^2/2 - w^2 cos phi; not conserved: its change is the drive's
+//   work less the damping's loss (driven_rhs).
 // - double: the mechanical energy E = T + V in joules, V = -(m1+m2) g l1 cos phi - m2 g l2 cos gamma.
 double energy(const model& m, const state4& x);
 

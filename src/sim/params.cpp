@@ -17,13 +17,14 @@ std::string_view to_string(model_kind k) {
     case model_kind::simple: return "simple";
     case model_kind::damped: return "damped";
     case model_kind::double_pendulum: return "double";
+    case model_kind::driven: return "driven";
     }
     return "?";
 }
 
 std::optional<model_kind> parse_model_kind(std::string_view name) {
     for (auto k : {model_kind::linear, model_kind::linear_damped, model_kind::simple,
-                   model_kind::damped, model_kind::double_pendulum})
+                   model_kind::damped, model_kind::double_pendulum, model_kind::driven})
         if (to_string(k) == name) return k;
     return std::nullopt;
 }
@@ -176,6 +177,23 @@ void require_motion_scale(const model& m, const initial_state& s) {
                                   rate2_max));
 }
 
+// The drive's amplitude, frequency and phase: only the driven model has one. The amplitude is
+// an angular acceleration like g/l, so it shares that range; its frequency is a rate.
+void validate_drive(const model& m) {
+    if (!m.is_driven()) {
+        if (m.drive != 0.0)
+            throw value_error("drive", fmt::format("{}", m.drive),
+                              fmt::format("0 for the {} model; a drive needs the driven model", to_string(m.kind)));
+        return;
+    }
+    if (!(std::isfinite(m.drive) && m.drive >= 0.0 && m.drive <= rate2_max))
+        throw value_error("drive", fmt::format("{}", m.drive), fmt::format("a number from 0 to {:.3g} 1/s^2", rate2_max));
+    if (!(std::isfinite(m.omega_drive) && m.omega_drive >= std::sqrt(rate2_min) && m.omega_drive <= rate_max))
+        throw value_error("omega-drive", fmt::format("{}", m.omega_drive),
+                          fmt::format("a rate from {:.3g} to {:.3g} rad/s", std::sqrt(rate2_min), rate_max));
+    require_angle("drive-phase", m.drive_phase);
+}
+
 }  // namespace
 
 void validate(const model& m) {
@@ -198,6 +216,7 @@ void validate(const model& m) {
         throw value_error("c", fmt::format("{}", m.c),
                           fmt::format("0 for the {} model; damping needs linear-damped or damped",
                                       to_string(m.kind)));
+    validate_drive(m);
     // At rest the rate reaches 2 w (over the top) or w (linear, from phi0 = 1).
     if (m.is_damped()) require_damping(m, 2.0 * m.omega(), "a rate up to 2 sqrt(g/l) =");
 }

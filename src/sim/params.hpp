@@ -13,12 +13,15 @@ enum class model_kind {
     linear_damped,  // phi'' + c phi' + w^2 phi = 0             (thesis 3.6), any c >= 0
     simple,         // phi'' + (g/l) sin phi = 0                (thesis 2.4)
     damped,         // phi'' + c phi' + (g/l) sin phi = 0       (thesis 2.13), any c >= 0
-    double_pendulum // the thesis's equations (5.17)
+    double_pendulum, // the thesis's equations (5.17)
+    driven          // phi'' + c phi' + (g/l) sin phi = A cos(W t + psi), a periodic torque (sim/driven.hpp)
 };
 
 std::string_view to_string(model_kind k);
 std::optional<model_kind> parse_model_kind(std::string_view name);
 inline constexpr std::string_view model_kind_names = "linear, linear-damped, simple, damped, double";
+// With the driven model, for the commands that take it (simulate, lyapunov, bifurcation).
+inline constexpr std::string_view driven_model_kind_names = "linear, linear-damped, simple, damped, double, driven";
 
 // Every model's parameters. Single-pendulum models read l, g, c; the double pendulum reads
 // m1, m2, l1, l2, g.
@@ -31,10 +34,17 @@ struct model {
     double m2 = 1.0;  // lower bob mass, kg (> 0)
     double l1 = 1.0;  // upper rod length, m (> 0)
     double l2 = 1.0;  // lower rod length, m (> 0)
+    // The driven model's torque per m l^2, A cos(W t + psi): only kind == driven reads them.
+    double drive = 0.0;              // A, 1/s^2 (>= 0)
+    double omega_drive = 1.0;        // W, rad/s (> 0)
+    double drive_phase = 0.0;        // psi, rad
 
     bool is_double() const { return kind == model_kind::double_pendulum; }
-    bool is_damped() const { return kind == model_kind::linear_damped || kind == model_kind::damped; }
-    bool has_closed_form() const { return kind != model_kind::damped && !is_double(); }
+    bool is_damped() const { return kind == model_kind::linear_damped || kind == model_kind::damped || is_driven(); }
+    bool is_driven() const { return kind == model_kind::driven; }
+    bool has_closed_form() const {
+        return kind == model_kind::linear || kind == model_kind::linear_damped || kind == model_kind::simple;
+    }
     // Angular frequency of small oscillations, w = sqrt(g/l), 1/s (single pendulum models).
     double omega() const;
     // A time scale of the motion, s: 2 pi / w, or for the double pendulum 2 pi sqrt(min(l1,l2)/g).

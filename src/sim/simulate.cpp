@@ -39,7 +39,10 @@ namespace {
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 void validate_options(const model& m, const integrate_options& o, std::span<const double> times, const initial_state& s = {}) {
-    require_applicable(o.how, {m.is_double(), m.c > 0.0, m.has_closed_form()});
+    if (m.is_driven())
+        require_applicable_driven(o.how, {false, m.c > 0.0, false});
+    else
+        require_applicable(o.how, {m.is_double(), m.c > 0.0, m.has_closed_form()});
     if (!(std::isfinite(o.tol) && o.tol >= 1e-15 && o.tol <= 1e-1))
         throw value_error("tol", fmt::format("{}", o.tol), "a tolerance in [1e-15, 0.1]");
     if (!(std::isfinite(o.step) && o.step >= 0.0))
@@ -265,6 +268,8 @@ method resolved_method(const model& m, method how, double tol) {
     // as tol^(-1/4): hence rosenbrock4 from c = 10 w (1e-8 / tol)^(1/4), dopri5 between 10 w and
     // that bound, and under lighter damping dop853 at tight tolerances, dopri5 at looser ones.
     if (m.is_double()) return method::dop853;
+    // rosenbrock4 takes no equation that depends on t.
+    if (m.is_driven()) return tol <= 1e-9 ? method::dop853 : method::dopri5;
     const double stiff = 10.0 * std::fmax(1.0, std::pow(1e-8 / tol, 0.25));
     if (m.c >= stiff * m.omega()) return method::rosenbrock4;
     if (m.c >= 10.0 * m.omega()) return method::dopri5;
@@ -321,6 +326,9 @@ static trajectory simulate_unlogged(const model& m, const initial_state& s, std:
     case model_kind::double_pendulum:
         run_integration(tr, make_double_rhs(m), state4{s.phi0, s.dphi0, s.gamma0, s.dgamma0},
                         times, o, s);
+        break;
+    case model_kind::driven:  // with the drive's work and the damping's loss, from 0
+        run_integration(tr, make_driven_rhs(m), state4{s.phi0, s.dphi0, 0.0, 0.0}, times, o, s);
         break;
     }
     return tr;

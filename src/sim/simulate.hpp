@@ -16,7 +16,9 @@ namespace kyvadlo::sim {
 struct trajectory {
     model m;
     std::vector<double> t;   // the requested times, s
-    std::vector<state4> x;   // {phi, dphi, gamma, dgamma}; gamma, dgamma are 0 for one pendulum
+    // {phi, dphi, gamma, dgamma}; gamma, dgamma are 0 for one pendulum; the driven model's
+    // {phi, dphi, drive's work, damping's loss} (driven_rhs), the last two from 0 at t = 0.
+    std::vector<state4> x;
     method used = method::exact;
     double tol = 0.0;        // tolerance of the adaptive method (0 for exact and fixed step)
     double step = 0.0;       // fixed step, s (0 for exact and adaptive)

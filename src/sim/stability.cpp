@@ -1,5 +1,7 @@
 #include "sim/stability.hpp"
 
+#include "core/error.hpp"
+
 #include "sim/dual.hpp"
 #include "sim/eigen2.hpp"
 #include "sim/models.hpp"
@@ -151,6 +153,8 @@ std::vector<equilibrium> equilibria(const model& m) {
         return {spatial(m, sys, "down-down (0, 0)", 0.0, 0.0), spatial(m, sys, "down-up (0, pi)", 0.0, pi),
                 spatial(m, sys, "up-down (pi, 0)", pi, 0.0), spatial(m, sys, "up-up (pi, pi)", pi, pi)};
     }
+    case model_kind::driven:
+        throw value_error("model", "driven", "a model without a drive: the driven pendulum's equation depends on t, so it has no fixed points");
     }
     return {};
 }

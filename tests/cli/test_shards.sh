@@ -19,6 +19,13 @@ printf '[scene]\nstyle = "test"\nsize = ["6cm", "5cm"]\ndpi = 60\n[model]\nkind 
 "$k" render "$tmp/map.toml" -o "$tmp/map-single" --quiet 2>/dev/null || bad "single flip-map render"
 KYVADLO=$k bash recipes/parallel.sh "$tmp/map.toml" 2 "$tmp/map-parts" --quiet >/dev/null 2>&1 || bad "flip map through the recipe"
 for f in map.svg map.pdf map.png; do cmp -s "$tmp/map-single/$f" "$tmp/map-parts/$f" && ok || bad "merged flip map $f differs"; done
+# A bifurcation diagram in bands of columns (parameter values), the flip map's machinery: the
+# merged figure has the single render's bytes.
+printf '[scene]\nstyle = "test"\nsize = ["6cm", "5cm"]\ndpi = 60\n[model]\nkind = "driven"\nl = 9.8\nc = 0.5\nomega_drive = 0.6666666666666666\n[[panel]]\nkind = "bifurcation"\nfrom = 1.0\nto = 1.5\nsteps = 30\ntransient = 50\npoints = 8\ntol = 1e-8\n' >"$tmp/bif.toml"
+"$k" render "$tmp/bif.toml" -o "$tmp/bif-single" --quiet 2>/dev/null || bad "single bifurcation render"
+for i in 1 2 3; do "$k" render "$tmp/bif.toml" -o "$tmp/bif-parts" --shard $i/3 --quiet || bad "bifurcation shard $i"; done
+"$k" merge "$tmp/bif.toml" -o "$tmp/bif-parts" --quiet 2>"$tmp/err" || bad "bifurcation merge: $(cat "$tmp/err")"
+for f in bif.svg bif.pdf bif.png; do cmp -s "$tmp/bif-single/$f" "$tmp/bif-parts/$f" && ok || bad "merged bifurcation $f differs"; done
 # Flip-map shards in English and PNG only merge so with no option repeated; a garbage part is refused.
 "$k" render "$tmp/map.toml" -o "$tmp/map-en-single" --lang en --format png --quiet 2>/dev/null || bad "single English flip map"
 for i in 1 2; do "$k" render "$tmp/map.toml" -o "$tmp/map-en" --shard $i/2 --lang en --format png --quiet || bad "English map shard $i"; done

@@ -46,6 +46,7 @@ struct curve_report {
 struct panel_unit {
     bool animated = false;  // draws the frames of an animation (a scene with [video]), not a figure
     bool axes = false;      // has x and y axes, and with them the axes' keys (axes_keys)
+    bool driven = false;    // takes the driven model (and only it); the other kinds refuse it
     table_decl decl;        // decl.name is the kind as a scene file writes it; keys beyond the common ones
     std::function<void(const table_reader& r, panel_spec& p, const sim::model& m)> parse;
     std::function<void(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig)> build;
@@ -71,6 +72,9 @@ struct kind {
     // in): the kind then takes the axes' keys, `legend` and [[panel.annotation]], which the scene
     // parser reads and the figure and every frame draw, with no code of the kind's own.
     bool axes = false;
+    // Shows the driven pendulum: the scene parser gives these kinds only the driven model and
+    // the others never it, so that no other kind's code meets an equation that depends on t.
+    bool driven = false;
     table_decl decl;        // decl.name is the kind as a scene file writes it; keys beyond the common ones
     // Reads the kind's own keys (its axes and legend among them) into p and own; `m` is the
     // scene's model.
@@ -125,6 +129,7 @@ panel_unit make_unit(kind<O> k) {
     panel_unit u;
     u.animated = k.animated;
     u.axes = k.axes;
+    u.driven = k.driven;
     u.decl = std::move(k.decl);
     if (k.axes)
         for (auto& key : axes_keys()) {

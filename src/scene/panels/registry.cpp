@@ -29,6 +29,8 @@ const panel_unit& pendulum_unit();
 const panel_unit& phase_point_unit();
 const panel_unit& double_pendulum_unit();
 const panel_unit& period_trace_unit();
+const panel_unit& stroboscope_unit();
+const panel_unit& bifurcation_unit();
 }  // namespace kyvadlo::scene::panels
 
 namespace kyvadlo::scene {
@@ -56,6 +58,8 @@ const std::vector<const panel_unit*>& panel_units() {
         &phase_point_unit(),
         &double_pendulum_unit(),
         &period_trace_unit(),
+        &stroboscope_unit(),
+        &bifurcation_unit(),
     };
     return units;
 }
