@@ -124,6 +124,7 @@ add_library(kyvadlo_scene STATIC
   scene/panels/poincare.cpp
   scene/panels/stroboscope.cpp
   scene/panels/bifurcation.cpp
+  scene/panels/basins.cpp
   scene/panels/driven_panels.cpp
   scene/panels/rig_double.cpp
   scene/panels/rig_simple.cpp

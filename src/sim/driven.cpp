@@ -57,7 +57,9 @@ double wrap_angle(double phi) {
     return w;
 }
 
-std::vector<state2> stroboscope(const model& m, const initial_state& s, const stroboscope_options& o) {
+namespace {
+// The stroboscope's states, phi not wrapped.
+std::vector<state2> unwrapped_stroboscope(const model& m, const initial_state& s, const stroboscope_options& o) {
     require_driven(m);
     validate(m, s);
     require_count("transient", o.transient, 0, 1'000'000);
@@ -66,9 +68,43 @@ std::vector<state2> stroboscope(const model& m, const initial_state& s, const st
     std::vector<double> times(std::size_t(o.points));
     for (std::size_t k = 0; k < times.size(); ++k) times[k] = double(o.transient + int(k)) * period;
     const double step = o.step > 0.0 ? o.step : period / 256.0;
-    auto res = integrate(make_driven_rhs(m), state2{s.phi0, s.dphi0}, times, o.how, o.tol, step, o.max_steps);
-    for (auto& x : res.x) x[0] = wrap_angle(x[0]);
-    return std::move(res.x);
+    return integrate(make_driven_rhs(m), state2{s.phi0, s.dphi0}, times, o.how, o.tol, step, o.max_steps).x;
+}
+}  // namespace
+
+std::vector<state2> stroboscope(const model& m, const initial_state& s, const stroboscope_options& o) {
+    auto x = unwrapped_stroboscope(m, s, o);
+    for (auto& p : x) p[0] = wrap_angle(p[0]);
+    return x;
+}
+
+double drift(const model& m, const initial_state& s, const stroboscope_options& o) {
+    require_count("points", o.points, 2, 1'000'000);
+    const auto x = unwrapped_stroboscope(m, s, o);
+    return (x.back()[0] - x.front()[0]) / (two_pi * double(x.size() - 1));
+}
+
+void for_each_index(std::size_t n, int threads, const std::function<void(std::size_t)>& f) {
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failed;
+    std::mutex failed_lock;
+    auto work = [&] {
+        for (std::size_t i; (i = next++) < n;) {
+            try {
+                f(i);
+            } catch (...) {
+                const std::lock_guard lock(failed_lock);
+                if (!failed) failed = std::current_exception();
+                next = n;
+            }
+        }
+    };
+    {
+        std::vector<std::jthread> pool;
+        for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+        work();
+    }
+    if (failed) std::rethrow_exception(failed);
 }
 
 double return_distance(std::span<const state2> points, int q) {
@@ -156,26 +192,7 @@ std::vector<double> parameter_values(double from, double to, std::size_t n) {
 std::vector<std::vector<state2>> bifurcation_columns(const model& m, drive_parameter p, std::span<const double> values,
                                                      const initial_state& s, const stroboscope_options& o, int threads) {
     std::vector<std::vector<state2>> out(values.size());
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failed;
-    std::mutex failed_lock;
-    auto work = [&] {
-        for (std::size_t i; (i = next++) < values.size();) {
-            try {
-                out[i] = stroboscope(with_parameter(m, p, values[i]), s, o);
-            } catch (...) {
-                const std::lock_guard lock(failed_lock);
-                if (!failed) failed = std::current_exception();
-                next = values.size();
-            }
-        }
-    };
-    {
-        std::vector<std::jthread> pool;
-        for (int k = 1; k < threads; ++k) pool.emplace_back(work);
-        work();
-    }
-    if (failed) std::rethrow_exception(failed);
+    for_each_index(values.size(), threads, [&](std::size_t i) { out[i] = stroboscope(with_parameter(m, p, values[i]), s, o); });
     return out;
 }
 

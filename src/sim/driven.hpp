@@ -6,6 +6,7 @@
 #include "sim/integrate.hpp"
 #include "sim/params.hpp"
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -28,6 +29,17 @@ struct stroboscope_options {
 // The states at t_n = 2 pi n / W for n = transient, ..., transient + points - 1, phi wrapped to
 // [-pi, pi). The model must be driven; value_error for a bad model, start or option.
 std::vector<state2> stroboscope(const model& m, const initial_state& s, const stroboscope_options& o);
+
+// The motion's drift on its attractor: phi's mean advance per drive period over the kept points
+// (unwrapped), in turns, (phi_last - phi_first) / (2 pi (points - 1)). A rotating attractor
+// locked to the drive turns a whole number of times a period, either way; an oscillating one
+// 0; so it tells attractors apart that differ in rotation (not those that differ otherwise).
+// Needs points >= 2.
+double drift(const model& m, const initial_state& s, const stroboscope_options& o);
+
+// f(i) for i in [0, n) on `threads` workers (the calling thread among them), each index once;
+// the first exception is rethrown once all have stopped.
+void for_each_index(std::size_t n, int threads, const std::function<void(std::size_t)>& f);
 
 // The smallest q in 1..max_period with every point within `tol` of the point q later (phi's
 // difference wrapped, rad; dphi's, rad/s), over all the pairs the points hold; 0 when there is

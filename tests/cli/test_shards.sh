@@ -26,6 +26,12 @@ printf '[scene]\nstyle = "test"\nsize = ["6cm", "5cm"]\ndpi = 60\n[model]\nkind 
 for i in 1 2 3; do "$k" render "$tmp/bif.toml" -o "$tmp/bif-parts" --shard $i/3 --quiet || bad "bifurcation shard $i"; done
 "$k" merge "$tmp/bif.toml" -o "$tmp/bif-parts" --quiet 2>"$tmp/err" || bad "bifurcation merge: $(cat "$tmp/err")"
 for f in bif.svg bif.pdf bif.png; do cmp -s "$tmp/bif-single/$f" "$tmp/bif-parts/$f" && ok || bad "merged bifurcation $f differs"; done
+# The driven pendulum's basins in row bands, likewise.
+printf '[scene]\nstyle = "test"\nsize = ["6cm", "5cm"]\ndpi = 60\n[model]\nkind = "driven"\nl = 9.8\nc = 0.5\ndrive = 1.35\nomega_drive = 0.6666666666666666\n[[panel]]\nkind = "basins"\nsize = 10\ntransient = 20\ntol = 1e-8\n' >"$tmp/basins.toml"
+"$k" render "$tmp/basins.toml" -o "$tmp/basins-single" --format png --quiet 2>/dev/null || bad "single basins render"
+for i in 1 2; do "$k" render "$tmp/basins.toml" -o "$tmp/basins-parts" --format png --shard $i/2 --quiet || bad "basins shard $i"; done
+"$k" merge "$tmp/basins.toml" -o "$tmp/basins-parts" --quiet 2>"$tmp/err" || bad "basins merge: $(cat "$tmp/err")"
+cmp -s "$tmp/basins-single/basins.png" "$tmp/basins-parts/basins.png" && ok || bad "merged basins differ"
 # Flip-map shards in English and PNG only merge so with no option repeated; a garbage part is refused.
 "$k" render "$tmp/map.toml" -o "$tmp/map-en-single" --lang en --format png --quiet 2>/dev/null || bad "single English flip map"
 for i in 1 2; do "$k" render "$tmp/map.toml" -o "$tmp/map-en" --shard $i/2 --lang en --format png --quiet || bad "English map shard $i"; done

@@ -216,3 +216,24 @@ TEST_CASE("driven: the period doublings approach Feigenbaum's ratio") {
     CHECK(late == doctest::Approx(4.669201609).epsilon(0.06));
     CHECK(std::fabs(late - 4.669201609) < std::fabs(early - 4.669201609));
 }
+
+// Two attractors coexist at A = 1.35: rotations locked to the drive, a turn a drive period
+// either way; at A = 0.9 the one attractor oscillates. The drift, which colours the basins,
+// tells them apart to within the settling of 100 drive periods.
+TEST_CASE("driven: the drift is a whole number of turns on the rotating attractors, 0 on an oscillating one") {
+    sim::stroboscope_options o;
+    o.transient = 100;
+    o.points = 9;
+    int up = 0, down = 0;
+    for (const double v0 : {-2.5, -1.5, -0.5, 0.5, 1.5, 2.5}) {
+        const double d = sim::drift(baker_gollub(1.35), {0.0, v0}, o);
+        CAPTURE(v0);
+        CHECK(std::fabs(std::fabs(d) - 1.0) < 1e-9);
+        (d > 0 ? up : down) += 1;
+    }
+    CHECK(up > 0);
+    CHECK(down > 0);
+    CHECK(std::fabs(sim::drift(baker_gollub(0.9), {1.0, 0.0}, o)) < 1e-9);
+    o.points = 1;
+    CHECK_THROWS_AS(sim::drift(baker_gollub(0.9), {}, o), value_error);
+}

@@ -31,6 +31,7 @@ const panel_unit& double_pendulum_unit();
 const panel_unit& period_trace_unit();
 const panel_unit& stroboscope_unit();
 const panel_unit& bifurcation_unit();
+const panel_unit& basins_unit();
 }  // namespace kyvadlo::scene::panels
 
 namespace kyvadlo::scene {
@@ -60,6 +61,7 @@ const std::vector<const panel_unit*>& panel_units() {
         &period_trace_unit(),
         &stroboscope_unit(),
         &bifurcation_unit(),
+        &basins_unit(),
     };
     return units;
 }
