@@ -301,8 +301,8 @@ std::vector<std::size_t> sharded_panels(const scene& sc) {
 std::string render_figure_shard(const scene& sc, const std::string& out_dir, shard_id s, const shard_options& o) {
     const auto panels = sharded_panels(sc);
     if (panels.empty())
-        throw usage_error(fmt::format("{}: --shard: this figure is one piece: only grids of starts (flip maps) split by rows "
-                                      "(shard animations by frames, galleries by scenes)", sc.file));
+        throw usage_error(fmt::format("{}: --shard: this figure is one piece: only flip maps, bifurcation diagrams and basins "
+                                      "split by rows (shard animations by frames, galleries by scenes)", sc.file));
     std::string data, ranges = "rows = [";
     for (std::size_t k = 0; k < panels.size(); ++k) {
         const panel_spec& p = sc.panels[panels[k]];
@@ -323,7 +323,7 @@ std::string render_figure_shard(const scene& sc, const std::string& out_dir, sha
 render_report merge_figure(const scene& sc_in, const render_request& req, const shard_options& o) {
     scene sc = sc_in;
     const auto panels = sharded_panels(sc);
-    if (panels.empty()) throw usage_error(fmt::format("{}: no panel of this figure is sharded (a flip map is): nothing to merge", sc.file));
+    if (panels.empty()) throw usage_error(fmt::format("{}: no panel of this figure is sharded (a flip map, a bifurcation diagram or basins are): nothing to merge", sc.file));
     auto rows_of = [&](std::size_t k) { return sc.panels[panels[k]].unit->shards->rows(sc.panels[panels[k]]); };
     auto columns_of = [&](std::size_t k) { return sc.panels[panels[k]].unit->shards->columns(sc.panels[panels[k]]); };
     const auto parts = collect_shards(sc, req.out_dir, o, "panel-rows", [&](const shard_part& p, shard_id s) {
