@@ -36,6 +36,7 @@ add_library(kyvadlo_sim STATIC
   sim/flip_map.cpp
   sim/poincare.cpp
   sim/driven.cpp
+  sim/linear_driven.cpp
   sim/sim_log.cpp
   sim/work_precision.cpp
   sim/motion_states.cpp)

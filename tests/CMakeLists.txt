@@ -29,6 +29,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_ranges.cpp
   sim/test_chaos.cpp
   sim/test_driven.cpp
+  sim/test_linear_driven.cpp
   core/test_npy.cpp
   core/test_atomic_file.cpp
   sim/test_motion_states.cpp)

@@ -82,7 +82,7 @@ void add_model_options(CLI::App& app, model_options& o, bool with_state) {
 
 void add_drive_options(CLI::App& app, model_options& o) {
     o.driven_allowed = true;
-    app.get_option("--model")->description("Model: linear, linear-damped, simple, damped, double, driven");
+    app.get_option("--model")->description("Model: linear, linear-damped, simple, damped, double, driven, linear-driven");
     app.add_option("--drive", o.drive, "Driven model: the drive's amplitude A in phi'' + c phi' + (g/l) sin phi = A cos(W t + psi), 1/s^2")
         ->capture_default_str();
     app.add_option("--omega-drive", o.omega_drive, "Driven model: the drive's angular frequency W, rad/s")
@@ -94,7 +94,7 @@ void add_drive_options(CLI::App& app, model_options& o) {
 sim::model to_model(const model_options& o) {
     sim::model m;
     const auto kind = sim::parse_model_kind(o.model);
-    if (!kind || (*kind == sim::model_kind::driven && !o.driven_allowed))
+    if (!kind || ((*kind == sim::model_kind::driven || *kind == sim::model_kind::linear_driven) && !o.driven_allowed))
         throw value_error("--model", fmt::format("'{}'", o.model),
                           std::string(o.driven_allowed ? sim::driven_model_kind_names : sim::model_kind_names));
     m.kind = *kind;
@@ -102,10 +102,10 @@ sim::model to_model(const model_options& o) {
         m.drive = parse_option("--drive", o.drive, quantity::plain);
         m.omega_drive = parse_option("--omega-drive", o.omega_drive, quantity::angular_velocity);
         m.drive_phase = parse_option("--drive-phase", o.drive_phase, quantity::angle);
-        // Accepted options do something: the drive's frequency and phase only drive the driven model.
-        if (m.kind != sim::model_kind::driven) {
-            if (m.omega_drive != 1.0) throw value_error("--omega-drive", o.omega_drive, "only with --model driven");
-            if (m.drive_phase != 0.0) throw value_error("--drive-phase", o.drive_phase, "only with --model driven");
+        // Accepted options do something: the drive's frequency and phase only drive the driven models.
+        if (!m.is_driven()) {
+            if (m.omega_drive != 1.0) throw value_error("--omega-drive", o.omega_drive, "only with --model driven or linear-driven");
+            if (m.drive_phase != 0.0) throw value_error("--drive-phase", o.drive_phase, "only with --model driven or linear-driven");
         }
     }
     m.l = parse_option("--l", o.l, quantity::length);

@@ -153,17 +153,17 @@ const table_decl& video_table() {
 const table_decl& model_table() {
     static const table_decl t{
         "model", "The pendulum: the equations and their parameters (default: the simple pendulum, l = 1 m, g = 9.8 m/s²).",
-        {{"kind", "string", "", "\"simple\"", "linear, linear-damped, simple, damped, double, driven", "the equations"},
+        {{"kind", "string", "", "\"simple\"", "linear, linear-damped, simple, damped, double, driven, linear-driven", "the equations"},
          {"l", "length", "m", "1 m", "1e-6 to 1e6 m", "the single pendulum's length"},
          {"g", "acceleration", "m/s²", "9.8 m/s²", "1e-6 to 1e6 m/s²", "gravity"},
-         {"c", "rate", "1/s", "0", "0 to 1e6 1/s; only with linear-damped, damped or driven", "damping: φ̈ + cφ̇ + ..."},
+         {"c", "rate", "1/s", "0", "0 to 1e6 1/s; only with linear-damped, damped, driven or linear-driven", "damping: φ̈ + cφ̇ + ..."},
          {"m1", "mass", "kg", "1 kg", "1e-9 to 1e9 kg", "the double pendulum's upper bob"},
          {"m2", "mass", "kg", "1 kg", "1e-9 to 1e9 kg", "the double pendulum's lower bob"},
          {"l1", "length", "m", "1 m", "1e-6 to 1e6 m", "the double pendulum's upper arm"},
          {"l2", "length", "m", "1 m", "1e-6 to 1e6 m", "the double pendulum's lower arm"},
-         {"drive", "number", "1/s²", "0", "0 to 1e6 1/s²; only with driven", "the drive's amplitude A: φ̈ + cφ̇ + (g/l) sin φ = A cos(Ωt + ψ)"},
-         {"omega_drive", "angular velocity", "rad/s", "1 rad/s", "1e-6 to 1e6 rad/s; only with driven", "the drive's angular frequency Ω"},
-         {"drive_phase", "angle", "rad", "0", "-1e6 to 1e6 rad; only with driven", "the drive's phase ψ at t = 0"}}};
+         {"drive", "number", "1/s²", "0", "0 to 1e6 1/s²; only with driven or linear-driven", "the drive's amplitude A: φ̈ + cφ̇ + (g/l) sin φ = A cos(Ωt + ψ) (linear-driven: (g/l) φ)"},
+         {"omega_drive", "angular velocity", "rad/s", "1 rad/s", "1e-6 to 1e6 rad/s; only with driven or linear-driven", "the drive's angular frequency Ω"},
+         {"drive_phase", "angle", "rad", "0", "-1e6 to 1e6 rad; only with driven or linear-driven", "the drive's phase ψ at t = 0"}}};
     return t;
 }
 

@@ -66,13 +66,13 @@ panel_spec read_panel(const toml::table& t, const table_reader& top, int index, 
     }
     table_reader r(t, file, context, keys, lang);
     r.share_text_tally(top);
-    // The driven model's kinds take it alone, and no other kind takes it.
-    if (unit->driven && !m.is_driven()) r.fail("kind", fmt::format("a {} panel needs the driven model ([model] kind = \"driven\")", kind));
+    // The driven models' kinds take them alone, and no other kind takes them.
+    if (unit->driven && !m.is_driven()) r.fail("kind", fmt::format("a {} panel needs a driven model ([model] kind = \"driven\" or \"linear-driven\")", kind));
     if (!unit->driven && m.is_driven()) {
         std::vector<std::string> takers;
         for (const auto* u : panel_units())
             if (u->driven) takers.push_back(u->decl.name);
-        r.fail("kind", fmt::format("a {} panel does not take the driven model ([model] kind = \"driven\"); panels that do: {}", kind,
+        r.fail("kind", fmt::format("a {} panel does not take a driven model ([model] kind = \"driven\" or \"linear-driven\"); panels that do: {}", kind,
                                    fmt::join(takers, ", ")));
     }
 

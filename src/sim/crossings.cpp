@@ -66,7 +66,8 @@ std::vector<double> upward_crossings(const model& m, const initial_state& s, dou
         return crossings_of(m, make_double_rhs(m), state4{s.phi0, s.dphi0, s.gamma0, s.dgamma0},
                             t_end, index, level, tol);
     case model_kind::driven:
-        throw value_error("model", "driven", "a model without a drive: a driven motion's crossings follow the drive, not a period of its own");
+    case model_kind::linear_driven:
+        throw value_error("model", std::string(to_string(m.kind)), "a model without a drive: a driven motion's crossings follow the drive, not a period of its own");
     }
     return {};
 }

@@ -162,7 +162,8 @@ input_spread integrated_spread(const model& m, const initial_state& s, std::span
     case model_kind::damped: return variational_spread<2>(p, times, make_pendulum_rhs);
     case model_kind::double_pendulum: return variational_spread<4>(p, times, make_double_rhs);
     // phi and dphi's spread (the two-component equations); the work's and loss's are not propagated.
-    case model_kind::driven: return variational_spread<2>(p, times, make_driven_rhs);
+    case model_kind::driven:
+    case model_kind::linear_driven: return variational_spread<2>(p, times, make_driven_rhs);
     }
     return {};
 }

@@ -412,7 +412,8 @@ std::vector<state4> integrate_reference(const model& m, const state4& x0,
     case model_kind::simple:
     case model_kind::damped: return reference_run<2>(make_pendulum_rhs(m), x0, times, tol);
     case model_kind::double_pendulum: return reference_run<4>(make_double_rhs(m), x0, times, tol);
-    case model_kind::driven: return reference_run<4>(make_driven_rhs(m), x0, times, tol);
+    case model_kind::driven:
+    case model_kind::linear_driven: return reference_run<4>(make_driven_rhs(m), x0, times, tol);
     }
     return {};
 }

@@ -31,7 +31,7 @@ constexpr std::array<method_facts, 9> table{{
     {method::automatic, "auto", 0, false, false, true, true, "", true, ""},
     {method::exact, "exact", 0, false, false, false, true,
      "this model has no closed form; exact applies to the linear, linear-damped and simple models", false,
-     "the driven pendulum has no closed form"},
+     "the driven pendulum has no closed form; exact applies to the linear-driven model"},
     {method::dopri5, "dopri5", 5, false, true, true, true, "", true, ""},
     {method::dop853, "dop853", 8, false, true, true, true, "", true, ""},
     {method::rosenbrock4, "rosenbrock4", 4, false, true, false, true,
@@ -57,7 +57,10 @@ bool applies(const method_facts& f, const method_target& t) {
     return (f.double_pendulum || !t.double_pendulum) && (f.damped || !t.damped);
 }
 
-bool applies_driven(const method_facts& f, const method_target& t) { return f.time_dependent && applies(f, t); }
+// The closed form takes t as it comes: exact for a driven model that has one (linear-driven).
+bool applies_driven(const method_facts& f, const method_target& t) {
+    return (f.time_dependent || (f.m == method::exact && t.closed_form)) && applies(f, t);
+}
 
 }  // namespace
 

@@ -6,7 +6,8 @@ double energy(const model& m, const state4& x) {
     const double phi = x[0], v = x[1];
     switch (m.kind) {
     case model_kind::linear:
-    case model_kind::linear_damped: {
+    case model_kind::linear_damped:
+    case model_kind::linear_driven: {
         const double w2 = m.g / m.l;
         return 0.5 * v * v + 0.5 * w2 * phi * phi - w2;
     }

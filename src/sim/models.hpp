@@ -56,6 +56,7 @@ struct pendulum_rhs : rhs_counter {
 // integration; with two, only phi and phi'.
 struct driven_rhs : rhs_counter {
     double w2 = 1.0, c = 0.0, a = 0.0, wd = 1.0, psi = 0.0;
+    bool linear = false;  // w^2 phi for w^2 sin phi: the linear-driven model
     template <class S, class T> void operator()(const S& x, S& dx, T t) const {
         using V = typename S::value_type;
         using std::cos;
@@ -63,7 +64,7 @@ struct driven_rhs : rhs_counter {
         tick();
         const V force = V(a) * cos(V(wd) * V(t) + V(psi));
         dx[0] = x[1];
-        dx[1] = -V(w2) * sin(x[0]) - V(c) * x[1] + force;
+        dx[1] = -V(w2) * (linear ? V(x[0]) : V(sin(x[0]))) - V(c) * x[1] + force;
         if constexpr (std::tuple_size_v<S> == 4) {
             dx[2] = force * x[1];
             dx[3] = V(c) * x[1] * x[1];
@@ -120,6 +121,7 @@ inline driven_rhs make_driven_rhs(const model& m) {
     r.a = m.drive;
     r.wd = m.omega_drive;
     r.psi = m.drive_phase;
+    r.linear = m.kind == model_kind::linear_driven;
     return r;
 }
 inline double_rhs make_double_rhs(const model& m) {
@@ -142,6 +144,7 @@ inline double_rhs make_double_rhs(const model& m) {
 //   (energy per m l^2).
 // - linear, linear-damped: its quadratic counterpart v^2/2 + w^2 phi^2/2 - w^2, the
 //   second-order Taylor form of H, so both agree near the bottom; in 1/s^2.
+// - linear-driven: as for the linear models; the same balance as driven.
 // - driven: H as for damped, v^2/2 - w^2 cos phi; not conserved: its change is the drive's
 //   work less the damping's loss (driven_rhs).
 // - double: the mechanical energy E = T + V in joules, V = -(m1+m2) g l1 cos phi - m2 g l2 cos gamma.

@@ -18,13 +18,14 @@ std::string_view to_string(model_kind k) {
     case model_kind::damped: return "damped";
     case model_kind::double_pendulum: return "double";
     case model_kind::driven: return "driven";
+    case model_kind::linear_driven: return "linear-driven";
     }
     return "?";
 }
 
 std::optional<model_kind> parse_model_kind(std::string_view name) {
     for (auto k : {model_kind::linear, model_kind::linear_damped, model_kind::simple,
-                   model_kind::damped, model_kind::double_pendulum, model_kind::driven})
+                   model_kind::damped, model_kind::double_pendulum, model_kind::driven, model_kind::linear_driven})
         if (to_string(k) == name) return k;
     return std::nullopt;
 }
@@ -183,7 +184,7 @@ void validate_drive(const model& m) {
     if (!m.is_driven()) {
         if (m.drive != 0.0)
             throw value_error("drive", fmt::format("{}", m.drive),
-                              fmt::format("0 for the {} model; a drive needs the driven model", to_string(m.kind)));
+                              fmt::format("0 for the {} model; a drive needs the driven or linear-driven model", to_string(m.kind)));
         return;
     }
     if (!(std::isfinite(m.drive) && m.drive >= 0.0 && m.drive <= rate2_max))

@@ -14,14 +14,15 @@ enum class model_kind {
     simple,         // phi'' + (g/l) sin phi = 0                (thesis 2.4)
     damped,         // phi'' + c phi' + (g/l) sin phi = 0       (thesis 2.13), any c >= 0
     double_pendulum, // the thesis's equations (5.17)
-    driven          // phi'' + c phi' + (g/l) sin phi = A cos(W t + psi), a periodic torque (sim/driven.hpp)
+    driven,         // phi'' + c phi' + (g/l) sin phi = A cos(W t + psi), a periodic torque (sim/driven.hpp)
+    linear_driven   // phi'' + c phi' + w^2 phi = A cos(W t + psi), in closed form (sim/linear_driven.hpp)
 };
 
 std::string_view to_string(model_kind k);
 std::optional<model_kind> parse_model_kind(std::string_view name);
 inline constexpr std::string_view model_kind_names = "linear, linear-damped, simple, damped, double";
-// With the driven model, for the commands that take it (simulate, lyapunov, bifurcation).
-inline constexpr std::string_view driven_model_kind_names = "linear, linear-damped, simple, damped, double, driven";
+// With the driven models, for the commands that take it (simulate, lyapunov, bifurcation).
+inline constexpr std::string_view driven_model_kind_names = "linear, linear-damped, simple, damped, double, driven, linear-driven";
 
 // Every model's parameters. Single-pendulum models read l, g, c; the double pendulum reads
 // m1, m2, l1, l2, g.
@@ -34,16 +35,18 @@ struct model {
     double m2 = 1.0;  // lower bob mass, kg (> 0)
     double l1 = 1.0;  // upper rod length, m (> 0)
     double l2 = 1.0;  // lower rod length, m (> 0)
-    // The driven model's torque per m l^2, A cos(W t + psi): only kind == driven reads them.
+    // The driven models' torque per m l^2, A cos(W t + psi): only they read them.
     double drive = 0.0;              // A, 1/s^2 (>= 0)
     double omega_drive = 1.0;        // W, rad/s (> 0)
     double drive_phase = 0.0;        // psi, rad
 
     bool is_double() const { return kind == model_kind::double_pendulum; }
     bool is_damped() const { return kind == model_kind::linear_damped || kind == model_kind::damped || is_driven(); }
-    bool is_driven() const { return kind == model_kind::driven; }
+    // Driven by a periodic torque: the nonlinear driven model or its linear counterpart.
+    bool is_driven() const { return kind == model_kind::driven || kind == model_kind::linear_driven; }
     bool has_closed_form() const {
-        return kind == model_kind::linear || kind == model_kind::linear_damped || kind == model_kind::simple;
+        return kind == model_kind::linear || kind == model_kind::linear_damped || kind == model_kind::simple ||
+               kind == model_kind::linear_driven;
     }
     // Angular frequency of small oscillations, w = sqrt(g/l), 1/s (single pendulum models).
     double omega() const;

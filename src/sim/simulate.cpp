@@ -6,6 +6,7 @@
 #include "sim/exact_linear.hpp"
 #include "sim/exact_simple.hpp"
 #include "sim/input_rounding.hpp"
+#include "sim/linear_driven.hpp"
 #include "sim/models.hpp"
 
 #include <algorithm>
@@ -40,7 +41,7 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 
 void validate_options(const model& m, const integrate_options& o, std::span<const double> times, const initial_state& s = {}) {
     if (m.is_driven())
-        require_applicable_driven(o.how, {false, m.c > 0.0, false});
+        require_applicable_driven(o.how, {false, m.c > 0.0, m.has_closed_form()});
     else
         require_applicable(o.how, {m.is_double(), m.c > 0.0, m.has_closed_form()});
     if (!(std::isfinite(o.tol) && o.tol >= 1e-15 && o.tol <= 1e-1))
@@ -282,6 +283,10 @@ void closed_form_fill(const model& m, const initial_state& s, std::span<const do
         simple_exact(w2, s.phi0, s.dphi0).fill(times, out);
         return;
     }
+    if (m.kind == model_kind::linear_driven) {
+        linear_driven_fill(make_linear_drive(m), s.phi0, s.dphi0, times, out);
+        return;
+    }
     if (!m.has_closed_form()) throw std::logic_error("closed_form_fill: the model has no closed form");
     const double c = m.kind == model_kind::linear ? 0.0 : m.c;
     for (std::size_t i = 0; i < times.size(); ++i) {
@@ -328,6 +333,7 @@ static trajectory simulate_unlogged(const model& m, const initial_state& s, std:
                         times, o, s);
         break;
     case model_kind::driven:  // with the drive's work and the damping's loss, from 0
+    case model_kind::linear_driven:
         run_integration(tr, make_driven_rhs(m), state4{s.phi0, s.dphi0, 0.0, 0.0}, times, o, s);
         break;
     }

@@ -154,7 +154,8 @@ std::vector<equilibrium> equilibria(const model& m) {
                 spatial(m, sys, "up-down (pi, 0)", pi, 0.0), spatial(m, sys, "up-up (pi, pi)", pi, pi)};
     }
     case model_kind::driven:
-        throw value_error("model", "driven", "a model without a drive: the driven pendulum's equation depends on t, so it has no fixed points");
+    case model_kind::linear_driven:
+        throw value_error("model", std::string(to_string(m.kind)), "a model without a drive: the driven pendulum's equation depends on t, so it has no fixed points");
     }
     return {};
 }

@@ -34,7 +34,7 @@ expect2 "--method symplectic: allowed: auto, dopri5, dop853, rkf78, bulirsch-sto
 expect2 "--method rosenbrock4: allowed: .*autonomous" simulate "${bg[@]}" --drive 1 --method rosenbrock4 --t-end 1 --samples 2
 expect2 "--method exact: allowed: .*no closed form" simulate "${bg[@]}" --drive 1 --method exact --t-end 1 --samples 2
 expect2 "--drive 1: allowed: 0 for the damped model" simulate --model damped --c 0.5 --drive 1 --t-end 1 --samples 2
-expect2 "--omega-drive 2: allowed: only with --model driven" simulate --omega-drive 2 --t-end 1 --samples 2
+expect2 "--omega-drive 2: allowed: only with --model driven or linear-driven" simulate --omega-drive 2 --t-end 1 --samples 2
 expect2 "--model 'driven': allowed: linear, linear-damped, simple, damped, double$" stability --model driven
 # The undriven models' output does not change with the new options present.
 "$k" simulate --model damped --c 0.3 --phi0 1 --t-end 5 --samples 6 | head -1 | grep -qx "t,phi,dphi,energy" && ok || bad "damped columns"
