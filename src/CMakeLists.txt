@@ -37,6 +37,7 @@ add_library(kyvadlo_sim STATIC
   sim/poincare.cpp
   sim/driven.cpp
   sim/linear_driven.cpp
+  sim/resonance.cpp
   sim/sim_log.cpp
   sim/work_precision.cpp
   sim/motion_states.cpp)
@@ -124,6 +125,7 @@ add_library(kyvadlo_scene STATIC
   scene/panels/phase_portrait.cpp
   scene/panels/poincare.cpp
   scene/panels/stroboscope.cpp
+  scene/panels/resonance.cpp
   scene/panels/bifurcation.cpp
   scene/panels/basins.cpp
   scene/panels/driven_panels.cpp

@@ -1,6 +1,7 @@
 // The linear driven oscillator's closed form against its long-double integration, against the
 // exact resonance and steady-state formulas, in every damping regime and at resonance.
 #include "sim/linear_driven.hpp"
+#include "sim/resonance.hpp"
 #include "sim/simulate.hpp"
 
 #include <doctest/doctest.h>
@@ -120,4 +121,25 @@ TEST_CASE("linear-driven: exact is its automatic method; rosenbrock4 and symplec
     auto nonlinear = m;
     nonlinear.kind = sim::model_kind::driven;
     CHECK_THROWS(sim::simulate(nonlinear, {0.1, 0.0}, times, {.how = sim::method::exact}));
+}
+
+TEST_CASE("resonance: the pendulum's measured amplitude tends to the linear steady state as the drive weakens, and its peak bends below w") {
+    auto m = linear_driven(0.1, 1e-3, 1.0, 0.0);
+    m.kind = sim::model_kind::driven;
+    // At the swing a (1e-2 rad at most) the sine's cubic term lowers the natural frequency by
+    // about a^2/16 (5e-6), which moves the amplitude by that times the curve's slope
+    // |d ln amp / d ln W| (at most about 9 here): a relative 5e-5 at most (4.4e-5 at W = 0.97).
+    // The transient (e^{-0.05 t}) is below e^-60 after 200 drive periods at these frequencies.
+    for (const double w : {0.8, 0.97, 1.0, 1.1}) {
+        CAPTURE(w);
+        const double lin = sim::linear_steady_amplitude(m, w);
+        CHECK(std::fabs(sim::measured_amplitude(m, w, 200, 10, 1e-12) - lin) < 1e-4 * lin);
+    }
+    // The exact formula at resonance: A / (c w).
+    CHECK(std::fabs(sim::linear_steady_amplitude(m, 1.0) - 1e-2) < 1e-17);
+    // At A = 0.06 the swing near resonance is about 0.6 rad: the pendulum responds more at
+    // W = 0.975 than at w, the linear oscillator less.
+    m.drive = 0.06;
+    CHECK(sim::measured_amplitude(m, 0.975, 200, 20, 1e-10) > sim::measured_amplitude(m, 1.0, 200, 20, 1e-10));
+    CHECK(sim::linear_steady_amplitude(m, 0.975) < sim::linear_steady_amplitude(m, 1.0));
 }

@@ -32,6 +32,7 @@ const panel_unit& period_trace_unit();
 const panel_unit& stroboscope_unit();
 const panel_unit& bifurcation_unit();
 const panel_unit& basins_unit();
+const panel_unit& resonance_unit();
 }  // namespace kyvadlo::scene::panels
 
 namespace kyvadlo::scene {
@@ -62,6 +63,7 @@ const std::vector<const panel_unit*>& panel_units() {
         &stroboscope_unit(),
         &bifurcation_unit(),
         &basins_unit(),
+        &resonance_unit(),
     };
     return units;
 }
