@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The driven pendulum on the command line: simulate's energy balance columns, the methods it
-# refuses, `kyvadlo bifurcation`'s numbers and errors, and `kyvadlo lyapunov --model driven`.
+# refuses, `kyvadlo bifurcation`'s numbers and errors, and `kyvadlo lyapunov --model driven`, and linear-driven's closed form.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 expect2() {  # expect2 PATTERN ARGS...: exit status 2, one line naming what is wrong
@@ -77,5 +77,19 @@ assert a["transient_periods"] == 300 and a["periods"] == round(2000 / (3 * 3.141
 PY
 expect2 "--transient 5: allowed: only with --model driven" lyapunov --transient 5
 expect2 "--renormalise 1: allowed: the default" lyapunov "${bg[@]}" --drive 1 --renormalise 1
+
+# --- linear-driven: its closed form is the automatic method; at resonance from rest
+# phi = A t sin(t) / 2 (w = 1), 1 rad at t = 200 s
+"$k" simulate --model linear-driven --l 9.8 --g 9.8 --drive 0.01 --t-end 200 --samples 401 -o "$tmp/r.json" &&
+"$k" simulate --model linear-driven --l 9.8 --g 9.8 --drive 0.01 --t-end 200 --samples 401 -o "$tmp/r.csv" || bad "simulate linear-driven ran"
+python3 - "$tmp/r.json" "$tmp/r.csv" <<'PY' && ok || bad "linear-driven at resonance"
+import csv, json, math, sys
+d = json.load(open(sys.argv[1]))
+assert d["model"] == "linear-driven" and d["method"] == "exact", (d["model"], d["method"])
+rows = list(csv.DictReader(open(sys.argv[2])))
+worst = max(abs(float(r["phi"]) - 0.005 * float(r["t"]) * math.sin(float(r["t"]))) for r in rows)
+assert worst < 1e-13, worst
+PY
+expect2 "--method rosenbrock4: allowed: auto, exact, dopri5" simulate --model linear-driven --drive 1 --method rosenbrock4 --t-end 1 --samples 2
 
 finish driven
