@@ -55,6 +55,8 @@ add_executable(kyvadlo_sim_tests
   sim/test_stability_range.cpp
   sim/test_ranges.cpp
   sim/test_chaos.cpp
+  sim/test_driven.cpp
+  sim/test_linear_driven.cpp
   core/test_npy.cpp
   core/test_atomic_file.cpp
   sim/test_motion_states.cpp)
@@ -106,8 +108,8 @@ kyvadlo_script_test(cli cli/test_cli.sh COST 16)
 
 # A figure's decimal separator by language (test_decimal.sh), warnings about starts off the axes
 # (test_warnings.sh), the numbers of spectrum, period and lyapunov (test_numbers.sh), and
-# extreme parameters refused or computed (test_ranges.sh).
-foreach(name decimal warnings numbers)
+# extreme parameters refused or computed (test_ranges.sh), the driven pendulum (test_driven.sh).
+foreach(name decimal warnings numbers driven)
   kyvadlo_script_test(${name} cli/test_${name}.sh)
 endforeach()
 kyvadlo_script_test(ranges cli/test_ranges.sh COST 10)

@@ -33,21 +33,31 @@ struct simulate_args {
 };
 
 // The columns a run can write, in their default order; gamma and dgamma only for the double model.
-constexpr std::array<std::string_view, 7> all_columns{"t", "phi", "dphi", "gamma", "dgamma", "energy", "energy-above-minimum"};
-constexpr std::string_view default_columns = "t,phi,dphi,energy", default_double_columns = "t,phi,dphi,gamma,dgamma,energy";
+// The driven model's energy is not conserved: beside it, the work the drive has done and the
+// energy the damping has taken since t = 0 (per m l^2, kept in the state's last two components),
+// so energy - energy(0) = drive_work - damping_loss checks the integration.
+constexpr std::array<std::string_view, 9> all_columns{"t",      "phi",    "dphi", "gamma", "dgamma", "energy", "energy-above-minimum",
+                                                      "drive_work", "damping_loss"};
+constexpr std::string_view default_columns = "t,phi,dphi,energy", default_double_columns = "t,phi,dphi,gamma,dgamma,energy",
+                           default_driven_columns = "t,phi,dphi,energy,drive_work,damping_loss";
 
 // Indices into all_columns of `list` (comma-separated names; "" the model's default).
-std::vector<std::size_t> parse_columns(const std::string& list, bool two) {
-    const std::string_view l = list.empty() ? (two ? default_double_columns : default_columns) : std::string_view(list);
+std::vector<std::size_t> parse_columns(const std::string& list, const sim::model& m) {
+    const bool two = m.is_double(), driven = m.is_driven();
+    const std::string_view l =
+        list.empty() ? (two ? default_double_columns : driven ? default_driven_columns : default_columns) : std::string_view(list);
     std::vector<std::size_t> out;
     for (std::size_t a = 0; a <= l.size();) {
         const std::size_t b = std::min(l.find(',', a), l.size());
         const std::string_view name = l.substr(a, b - a);
         const auto it = std::find(all_columns.begin(), all_columns.end(), name);
-        if (it == all_columns.end() || (!two && (name == "gamma" || name == "dgamma")))
+        const bool of_double = name == "gamma" || name == "dgamma", of_driven = name == "drive_work" || name == "damping_loss";
+        if (it == all_columns.end() || (!two && of_double) || (!driven && of_driven))
             throw value_error("--columns", fmt::format("'{}'", list),
-                              two ? "comma-separated names of t, phi, dphi, gamma, dgamma, energy, energy-above-minimum"
-                                  : "comma-separated names of t, phi, dphi, energy, energy-above-minimum (gamma and dgamma: the double model)");
+                              two      ? "comma-separated names of t, phi, dphi, gamma, dgamma, energy, energy-above-minimum"
+                              : driven ? "comma-separated names of t, phi, dphi, energy, energy-above-minimum, drive_work, damping_loss"
+                                       : "comma-separated names of t, phi, dphi, energy, energy-above-minimum (gamma and dgamma: the "
+                                         "double model; drive_work and damping_loss: the driven one)");
         if (std::find(out.begin(), out.end(), std::size_t(it - all_columns.begin())) != out.end())
             throw value_error("--columns", fmt::format("'{}'", list), fmt::format("each column once ('{}' twice)", name));
         out.push_back(std::size_t(it - all_columns.begin()));
@@ -60,7 +70,9 @@ std::vector<std::size_t> parse_columns(const std::string& list, bool two) {
 double column_value(const sim::trajectory& tr, std::size_t i, std::size_t c) {
     if (c == 0) return tr.t[i];
     if (c <= 4) return tr.x[i][c - 1];
-    return c == 5 ? sim::energy(tr.m, tr.x[i]) : sim::energy_above_minimum(tr.m, tr.x[i]);
+    if (c == 5) return sim::energy(tr.m, tr.x[i]);
+    if (c == 6) return sim::energy_above_minimum(tr.m, tr.x[i]);
+    return tr.x[i][c - 5];  // drive_work, damping_loss: the driven model's x[2], x[3]
 }
 
 std::vector<std::string_view> names_of(const std::vector<std::size_t>& cols) {
@@ -68,6 +80,7 @@ std::vector<std::string_view> names_of(const std::vector<std::size_t>& cols) {
     for (std::size_t c : cols) names.push_back(all_columns[c]);
     return names;
 }
+
 
 // Rows are formatted with compiled format strings (parsed once, at compile time). The longest
 // shortest-round-trip double ("-2.2250738585072014e-308") and its separator: a
@@ -106,6 +119,8 @@ std::string to_json(const sim::trajectory& tr, const std::vector<std::size_t>& c
         j.field("m1", tr.m.m1).field("m2", tr.m.m2).field("l1", tr.m.l1).field("l2", tr.m.l2);
     else
         j.field("l", tr.m.l).field("c", tr.m.c);
+    if (tr.m.is_driven())
+        j.field("drive", tr.m.drive).field("omega_drive", tr.m.omega_drive).field("drive_phase", tr.m.drive_phase);
     j.field("g", tr.m.g).end_object();
     j.field("method", sim::to_string(tr.used));
     if (tr.tol > 0) j.field("tol", tr.tol);
@@ -119,7 +134,9 @@ std::string to_json(const sim::trajectory& tr, const std::vector<std::size_t>& c
     if (tr.error_basis != "not estimated") {
         j.key("error_estimates").begin_object().field("phi", tr.component_error[0]).field("dphi", tr.component_error[1]);
         if (two) j.field("gamma", tr.component_error[2]).field("dgamma", tr.component_error[3]);
-        j.field("energy", tr.energy_error).end_object();
+        j.field("energy", tr.energy_error);
+        if (tr.m.is_driven()) j.field("drive_work", tr.component_error[2]).field("damping_loss", tr.component_error[3]);
+        j.end_object();
     }
     j.field("rhs_evaluations", tr.rhs_evals).field("steps", tr.steps).field("seconds", seconds);
     j.key("columns").begin_array();
@@ -137,7 +154,7 @@ std::string to_json(const sim::trajectory& tr, const std::vector<std::size_t>& c
 void run_simulate(const simulate_args& a) {
     const sim::model m = to_model(a.model);
     const sim::initial_state s = to_state(a.model);
-    const std::vector<std::size_t> cols = parse_columns(a.columns, m.is_double());
+    const std::vector<std::size_t> cols = parse_columns(a.columns, m);
     const double t_end = parse_option("--t-end", a.t_end, quantity::time);
     if (!(t_end > 0.0))
         throw value_error("--t-end", a.t_end, "a duration > 0 s");
@@ -169,16 +186,19 @@ void add_simulate_command(CLI::App& app) {
     auto a = std::make_shared<simulate_args>();
     auto* sub = app.add_subcommand(
         "simulate", "Trajectory at N equally spaced times over [0, T] (both ends), as CSV "
-                    "(t,phi,dphi,energy; double: t,phi,dphi,gamma,dgamma,energy), JSON (-o "
+                    "(t,phi,dphi,energy; double: t,phi,dphi,gamma,dgamma,energy; driven: t,phi,dphi,energy,drive_work,damping_loss, "
+                    "where energy - energy(0) = drive_work - damping_loss), JSON (-o "
                     "FILE.json, with the method and the error estimate) or NumPy (-o FILE.npy: a structured "
                     "array with the CSV's columns as float64). Output is SI.");
     add_model_options(*sub, a->model, true);
+    add_drive_options(*sub, a->model);
     sub->add_option("--t-end", a->t_end, "End time T, s")->required();
     sub->add_option("--samples", a->samples, "Number of samples N >= 2, both ends included")->required();
     sub->add_option("--method", a->method,
                     "auto | exact | dopri5 | dop853 | rosenbrock4 | rkf78 | bulirsch-stoer | symplectic | rk4; auto: the "
                     "closed form where one exists, else dop853 (double pendulum); for the damped pendulum "
-                    "rosenbrock4 (c >= 10 w max(1, (1e-8/tol)^(1/4))), dop853 (c < 10 w, tol <= 1e-9) or dopri5")
+                    "rosenbrock4 (c >= 10 w max(1, (1e-8/tol)^(1/4))), dop853 (c < 10 w, tol <= 1e-9) or dopri5; "
+                    "for the driven one dop853 (tol <= 1e-9) or dopri5 (it takes neither exact, rosenbrock4 nor symplectic)")
         ->capture_default_str();
     sub->add_option("--tol", a->tol, "Local error tolerance per step of the adaptive methods, absolute (rad, rad/s); the resulting global error is estimated and reported in JSON")
         ->capture_default_str();

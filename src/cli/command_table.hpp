@@ -23,7 +23,7 @@ inline constexpr command_home command_homes[] = {
     {"stability", executable::front}, {"render", executable::figure}, {"gallery", executable::figure},
     {"list", executable::figure},    {"explain", executable::figure}, {"merge", executable::full},
     {"compare", executable::full},   {"lyapunov", executable::full},  {"flipmap", executable::full},
-    {"bench", executable::full},
+    {"bifurcation", executable::full}, {"bench", executable::full},
 };
 
 // A command line's executable by its first word; anything else (--help, a mistyped command)
