@@ -84,28 +84,35 @@ if(NOT TARGET tomlplusplus::tomlplusplus)
   pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
   add_library(tomlplusplus::tomlplusplus ALIAS PkgConfig::TOMLPP)
 endif()
-# Figures only: links no libav (kyvadlo-figure renders figures with it; kyvadlo_scene_video adds
-# animations and shards).
-add_library(kyvadlo_scene STATIC
-  scene/build_figure.cpp
-  scene/explain.cpp
+# The scene stage is four libraries, one above the other; a new file in src/scene goes into the
+# one whose stage it belongs to (docs/architecture.md, "The scene stage's libraries").
+#
+# language: TOML read with positions, the declared keys, --set overrides, the model table,
+# files a scene names (confined, and the data panel's CSV) and an animation's clock. Includes
+# nothing of render/ or of the rest of scene/; links no Cairo, Pango or libav.
+add_library(kyvadlo_scene_language STATIC
+  scene/toml_reader.cpp
   scene/keys.cpp
+  scene/overrides.cpp
+  scene/model_reader.cpp
+  scene/confined_file.cpp
+  scene/data_file.cpp
+  scene/timeline.cpp)
+target_link_libraries(kyvadlo_scene_language PUBLIC kyvadlo_sim tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
+
+# composition: the whole scene parsed through the panel kinds (each kind's unit parses its keys
+# and builds its panel, so the parser and the kinds are one library), styles, limits, page texts,
+# and scenes into render::figure. Links the drawing stage (Cairo, Pango), no libav.
+add_library(kyvadlo_scene_composition STATIC
+  scene/scene_parse.cpp
+  scene/style_file.cpp
   scene/limits.cpp
+  scene/explain.cpp
+  scene/page_text.cpp
+  scene/video_timing.cpp
   scene/panel_warnings.cpp
   scene/panel_letters.cpp
-  scene/render_scene.cpp
-  scene/render_batch.cpp
-  scene/work_precision_scene.cpp
-  scene/overrides.cpp
-  scene/plan.cpp
-  scene/scene_parse.cpp
-  scene/model_reader.cpp
-  scene/shard_id.cpp
-  scene/style_file.cpp
-  scene/page_text.cpp
-  scene/timeline.cpp
-  scene/video_timing.cpp
-  scene/toml_reader.cpp
+  scene/build_figure.cpp
   scene/panels/animation_panel.cpp
   scene/panels/approximation_curves.cpp
   scene/panels/annotations.cpp
@@ -116,8 +123,6 @@ add_library(kyvadlo_scene STATIC
   scene/panels/data.cpp
   scene/panels/legend.cpp
   scene/panels/time_series.cpp
-  scene/data_file.cpp
-  scene/confined_file.cpp
   scene/panels/registry.cpp
   scene/panels/double_pendulum.cpp
   scene/panels/energy_surface.cpp
@@ -142,11 +147,23 @@ add_library(kyvadlo_scene STATIC
   scene/panels/rig_fit.cpp
   scene/panels/rig_simple.cpp
   scene/panels/spectrum.cpp)
-target_link_libraries(kyvadlo_scene PUBLIC kyvadlo_sim kyvadlo_render tomlplusplus::tomlplusplus PRIVATE kyvadlo_options)
+target_link_libraries(kyvadlo_scene_composition PUBLIC kyvadlo_scene_language kyvadlo_sim kyvadlo_render PRIVATE kyvadlo_options)
 
-# Animations, shards and merge: the scene stage with the encoding stage (libav).
-add_library(kyvadlo_scene_video STATIC scene/animate.cpp scene/shards.cpp)
-target_link_libraries(kyvadlo_scene_video PUBLIC kyvadlo_scene kyvadlo_video PRIVATE kyvadlo_options)
+# pipeline, figures: scenes to files, batches of scene files, render --plan, shard names and
+# bench accuracy's scene. No libav: kyvadlo-figure renders figures with it.
+add_library(kyvadlo_scene_pipeline STATIC
+  scene/render_scene.cpp
+  scene/render_batch.cpp
+  scene/plan.cpp
+  scene/shard_id.cpp
+  scene/work_precision_scene.cpp)
+target_link_libraries(kyvadlo_scene_pipeline PUBLIC kyvadlo_scene_composition PRIVATE kyvadlo_options)
+
+# pipeline, videos: animations, shards and merge, with the encoding stage (libav).
+add_library(kyvadlo_scene_video STATIC
+  scene/animate.cpp
+  scene/shards.cpp)
+target_link_libraries(kyvadlo_scene_video PUBLIC kyvadlo_scene_pipeline kyvadlo_video PRIVATE kyvadlo_options)
 # Shard manifests carry the version: shards of another kyvadlo are refused.
 set_source_files_properties(scene/shards.cpp PROPERTIES COMPILE_DEFINITIONS KYVADLO_VERSION="${PROJECT_VERSION}")
 
@@ -180,7 +197,7 @@ target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT
 # The figure commands (render, gallery, list, explain), without libav, librsvg or poppler; what
 # needs the encoding stage (animations, shards) goes through render_video_stage (render_args.hpp).
 add_library(kyvadlo_cli_figure STATIC cli/cmd_render.cpp cli/cmd_explain.cpp cli/scene_options.cpp)
-target_link_libraries(kyvadlo_cli_figure PUBLIC kyvadlo_cli_sim kyvadlo_scene PRIVATE kyvadlo_options)
+target_link_libraries(kyvadlo_cli_figure PUBLIC kyvadlo_cli_sim kyvadlo_scene_pipeline PRIVATE kyvadlo_options)
 
 add_executable(kyvadlo-full
   cli/main.cpp
