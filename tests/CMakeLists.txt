@@ -176,12 +176,15 @@ if(NOT KYVADLO_SANITIZE)
 endif()
 
 # raster_squares builds without SSE2 (aarch64 and others), its small squares then on the
-# portable path (test_raster_squares compares the two paths' bytes).
-add_test(NAME raster-squares-without-sse2
-         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -O2 -mno-sse2 -c -o /dev/null
-                 "-I$<JOIN:$<TARGET_PROPERTY:kyvadlo_render,INCLUDE_DIRECTORIES>,;-I>"
-                 ${PROJECT_SOURCE_DIR}/src/render/raster_squares.cpp
-         COMMAND_EXPAND_LISTS)
+# portable path (test_raster_squares compares the two paths' bytes). A compile by the plain
+# compiler, without the sanitizers: the plain build's to run.
+if(NOT KYVADLO_SANITIZE)
+  add_test(NAME raster-squares-without-sse2
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -O2 -mno-sse2 -c -o /dev/null
+                   "-I$<JOIN:$<TARGET_PROPERTY:kyvadlo_render,INCLUDE_DIRECTORIES>,;-I>"
+                   ${PROJECT_SOURCE_DIR}/src/render/raster_squares.cpp
+           COMMAND_EXPAND_LISTS)
+endif()
 
 # The documentation: links and images resolve, the README's commands are CI's, and docs/cli.md
 # is what scripts/cli_docs.py writes from the CLI's own help (regenerate it after changing an option).
