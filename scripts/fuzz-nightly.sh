@@ -21,16 +21,17 @@ jobs=${3:-2}
 seconds=$(awk -v h="$hours" 'BEGIN { s = int(h * 3600 / 4); print (s < 1 ? 1 : s) }')
 bash scripts/setup.sh
 cmake --preset fuzz >/dev/null
-cmake --build build/fuzz --target fuzz_scene fuzz_render fuzz_images
+cmake --build build/fuzz --target fuzz_scene fuzz_render fuzz_images fuzz_scene_dict
 mkdir -p "$dir/findings" "$dir/seeds-toml" "$dir/seeds-images"
 cp tests/fuzz/corpus/*.toml scenes/*/*.toml tests/bad-scenes/*.toml "$dir/seeds-toml/"
 cp tests/fuzz/corpus-images/* "$dir/seeds-images/"
+ASAN_OPTIONS=detect_leaks=0 build/fuzz/tests/fuzz/fuzz_scene_dict >"$dir/scene.dict"
 for target in fuzz_scene fuzz_render fuzz_images; do
     mkdir -p "$dir/corpus-$target"
     if [ "$target" = fuzz_images ]; then
         seeds=$dir/seeds-images opts=(-max_len=65536)
     else
-        seeds=$dir/seeds-toml opts=(-max_len=65536 -dict=tests/fuzz/scene.dict)
+        seeds=$dir/seeds-toml opts=(-max_len=65536 -dict="$dir/scene.dict")
     fi
     echo "$target: $seconds s on $jobs worker(s)"
     # -fork keeps going after a finding (each is saved), so one night reports all it met.

@@ -89,6 +89,7 @@ endif()
 add_library(kyvadlo_scene STATIC
   scene/build_figure.cpp
   scene/explain.cpp
+  scene/fuzz_dictionary.cpp
   scene/keys.cpp
   scene/limits.cpp
   scene/panel_warnings.cpp

@@ -89,6 +89,7 @@ add_executable(kyvadlo_scene_tests
   scene/test_plan.cpp
   scene/test_scene_keys.cpp
   scene/test_declared_defaults.cpp
+  scene/test_fuzz_dictionary.cpp
   scene/test_axes_capability.cpp
   scene/test_bounded_input.cpp
   scene/test_series_panels.cpp

@@ -88,6 +88,12 @@ std::string allowed_units(quantity q) {
     return out;
 }
 
+std::vector<std::string> unit_names(quantity q) {
+    std::vector<std::string> out;
+    for (const auto& u : units_of(q)) out.emplace_back(u.name);
+    return out;
+}
+
 std::string_view bare_unit(quantity q) {
     const auto u = units_of(q);
     return u.empty() ? std::string_view{} : u.front().name;

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace kyvadlo {
 
@@ -22,6 +23,8 @@ enum class quantity {
 
 // The units accepted for a quantity, for error messages: "rad, deg, °, pi".
 std::string allowed_units(quantity q);
+// Their names alone: "rad", "deg", "°" (angles are also written as multiples of "pi").
+std::vector<std::string> unit_names(quantity q);
 // What a bare number means, for error messages: "a bare number is pt" ("" for plain numbers).
 std::string bare_number_meaning(quantity q);
 // The unit a bare number is in: "rad", "pt"; "" for plain numbers.

@@ -38,7 +38,7 @@ struct frame_canvas {
 // (tested), for much less work.
 class cached_background {
 public:
-    // `fixed`: a frame whose fixed layers (panel::fixed_layers) are the background's, and whose
+    // `fixed`: a frame whose still layers (layer::moving false) are the background's, and whose
     // cover, if it has one, is every frame's cover but for its alpha (an animation's title
     // card): drawn once too.
     cached_background(int width, int height, const figure& fixed, const style& st);

@@ -22,8 +22,8 @@ struct rect {
     double x = 0, y = 0, w = 0, h = 0;  // pt, top left origin
 };
 
-// Where each panel's data area lies on the page (from draw_fixed, for draw_moving); empty for a
-// panel without axes.
+// Where each panel's contents lie on the page (from draw_fixed, for draw_moving): the plot of a
+// panel with axes, the area below its title for a diagram.
 struct figure_layout {
     std::vector<rect> plots;
 };
@@ -32,7 +32,7 @@ struct figure_layout {
 figure_layout lay_out_figure(const figure& fig, const style& st);
 
 // draw_figure in two parts, for animations: draw_fixed paints the background and everything of
-// every panel but its moving layers (panel::fixed_layers); draw_moving draws the moving layers
+// every panel but its moving layers (layer::moving); draw_moving draws the moving layers
 // (and the legend of a panel that has them) over what draw_fixed drew, from the same layout.
 // A figure whose fixed parts stay the same can be drawn fixed once and moving per frame over a
 // copy of it, with the same bytes as draw_figure.

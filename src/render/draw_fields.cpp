@@ -109,7 +109,7 @@ void draw_streamlines(cairo_t* cr, const transform& tr, const streamline_layer& 
     const double sx = tr.plot.w / (tr.xa.max - tr.xa.min), sy = tr.plot.h / (tr.ya.max - tr.ya.min);
     auto dir = [&](point page) {
         const point data{tr.xa.min + (page.x - tr.plot.x) / sx, tr.ya.min + (tr.plot.y + tr.plot.h - page.y) / sy};
-        const point f = s.field(data);
+        const point f = s.field.at(data);
         const point d{f.x * sx, -f.y * sy};
         const double n = std::hypot(d.x, d.y);
         return n > 0 && std::isfinite(n) ? point{d.x / n, d.y / n} : point{0, 0};

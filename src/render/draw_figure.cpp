@@ -99,7 +99,7 @@ void draw_layer(cairo_t* cr, const transform& tr, const contour_layer& c, const 
         // Orient each curve along the motion: compare its tangent with the field at its middle.
         if (pl.size() < 3) continue;
         const std::size_t m = pl.size() / 2;
-        const point d = c.direction(pl[m]);
+        const point d = c.direction->at(pl[m]);
         const double dot = d.x * (pl[m + 1].x - pl[m - 1].x) + d.y * (pl[m + 1].y - pl[m - 1].y);
         std::vector<point> page = to_page(tr, pl);
         if (dot < 0) std::reverse(page.begin(), page.end());
@@ -153,11 +153,13 @@ void draw_layer(cairo_t* cr, const transform& tr, const text_layer& t, const sty
               t.boxed ? st.background : color{0, 0, 0, 0});
 }
 
-bool has_moving_layers(const panel& p) { return p.fixed_layers < p.layers.size(); }
+bool has_moving_layers(const panel& p) {
+    return std::any_of(p.layers.begin(), p.layers.end(), [](const layer& l) { return l.moving; });
+}
 
 // A layer of markers alone (a cloud of points): its damage is a box for each marker, not one
 // round them all.
-bool markers_only(const layer& item) {
+bool markers_only(const layer_content& item) {
     const auto* l = std::get_if<line_layer>(&item);
     return l && !l->line && l->marker != marker_kind::none && l->arrows_per_line == 0;
 }
@@ -170,7 +172,7 @@ rect hull(const rect& r, const rect& s) {
 }
 
 // A rectangle holding every mark one moving layer makes (before the plot's clip).
-rect layer_bounds(cairo_t* cr, const transform& tr, const layer& item, const style& st) {
+rect layer_bounds(cairo_t* cr, const transform& tr, const layer_content& item, const style& st) {
     if (const auto* l = std::get_if<line_layer>(&item)) {
         const double reach = mark_reach(*l, st);
         rect r;
@@ -194,31 +196,39 @@ rect layer_bounds(cairo_t* cr, const transform& tr, const layer& item, const sty
     return tr.plot;  // anything else: the whole plot
 }
 
-// A panel's layers in [first, last), clipped to its plot area; with `damage`, what each draws
-// is marked in it.
-void draw_layers(cairo_t* cr, const panel& p, const transform& tr, std::size_t first, std::size_t last, const style& st,
+// The one visitor of a panel's contents: data layers in the plot's coordinates (tr), a
+// surface or a rig across the panel's area (tr.plot as well: the area below a diagram's title).
+void draw_content(cairo_t* cr, const transform& tr, const layer_content& item, const style& st) {
+    std::visit([&](const auto& l) {
+        using T = std::decay_t<decltype(l)>;
+        if constexpr (std::is_same_v<T, surface_layer>) draw_surface3d(cr, l, tr.plot, st);
+        else if constexpr (std::is_same_v<T, rig_layer>) draw_rig(cr, l, tr.plot, st);
+        else draw_layer(cr, tr, l, st);
+    }, item);
+}
+
+// A panel's still or moving layers, in its order; a panel with axes clips them to its plot.
+// With `damage`, what each draws is marked in it.
+void draw_layers(cairo_t* cr, const panel& p, const transform& tr, bool moving, const style& st,
                  tile_damage* damage = nullptr) {
     // A plot squeezed to nothing (text larger than its panel) shows nothing: Cairo would take
     // a negative height as a positive one.
-    if (first >= last || !(tr.plot.w > 0 && tr.plot.h > 0)) return;
+    const bool any = std::any_of(p.layers.begin(), p.layers.end(), [&](const layer& l) { return l.moving == moving; });
+    if (!any || !(tr.plot.w > 0 && tr.plot.h > 0)) return;
     cairo_save(cr);
-    cairo_rectangle(cr, tr.plot.x, tr.plot.y, tr.plot.w, tr.plot.h);
-    cairo_clip(cr);
-    for (std::size_t i = first; i < last; ++i) {
+    if (p.axes_shown) {
+        cairo_rectangle(cr, tr.plot.x, tr.plot.y, tr.plot.w, tr.plot.h);
+        cairo_clip(cr);
+    }
+    for (const layer& l : p.layers) {
+        if (l.moving != moving) continue;
         throw_if_interrupted();
-        if (damage && markers_only(p.layers[i])) {
-            draw_layer(cr, tr, std::get<line_layer>(p.layers[i]), st, damage);
+        if (damage && markers_only(l.content)) {
+            draw_layer(cr, tr, std::get<line_layer>(l.content), st, damage);
             continue;
         }
-        std::visit([&](const auto& layer) {
-            using T = std::decay_t<decltype(layer)>;
-            if constexpr (std::is_same_v<T, surface_layer> || std::is_same_v<T, rig_layer>) {
-                (void)layer;
-            } else {
-                draw_layer(cr, tr, layer, st);
-            }
-        }, p.layers[i]);
-        if (damage) mark_page(cr, *damage, intersect(layer_bounds(cr, tr, p.layers[i], st), tr.plot));
+        draw_content(cr, tr, l.content, st);
+        if (damage) mark_page(cr, *damage, intersect(layer_bounds(cr, tr, l.content, st), tr.plot));
     }
     cairo_restore(cr);
 }
@@ -258,7 +268,7 @@ axes_layout lay_out_axes(cairo_t* cr, const panel& p, const rect& outer, const s
     plot.w = outer.x + outer.w - right_pad - plot.x;
     const heatmap_layer* heat = nullptr;
     for (const auto& l : p.layers)
-        if (const auto* h = std::get_if<heatmap_layer>(&l)) heat = h;
+        if (const auto* h = std::get_if<heatmap_layer>(&l.content)) heat = h;
     if (heat) plot.w -= colorbar_width(cr, *heat, st);
     if (p.legend == panel::legend_pos::outside_right) {
         const auto entries = legend_entries(p);
@@ -300,8 +310,8 @@ rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
             }
         cairo_stroke(cr);
     }
-    // The fixed layers, clipped to the plot area.
-    draw_layers(cr, p, tr, 0, std::min(p.fixed_layers, p.layers.size()), st);
+    // The still layers, clipped to the plot area.
+    draw_layers(cr, p, tr, false, st);
     // Frame, inward ticks, labels.
     set_color(cr, st.foreground);
     cairo_set_dash(cr, nullptr, 0, 0);
@@ -365,6 +375,20 @@ rect outer_rect(const rect& inner, const panel& p, const style& st) {
             p.height * inner.h - gy - gy2};
 }
 
+// A panel without axes (a diagram): its letter and title at the top, drawn when `draw`; returns
+// the area below them, which its contents fill.
+rect diagram_area(cairo_t* cr, const panel& p, const rect& outer, const style& st, bool draw) {
+    rect area = outer;
+    if (draw && !p.letter.empty()) draw_text(cr, p.letter, title_font(st), st.foreground, outer.x, outer.y, 0.0, 0.0);
+    if (!p.title.empty() || !p.letter.empty()) {
+        if (draw && !p.title.empty()) draw_text(cr, p.title, title_font(st), st.foreground, outer.x + 0.5 * outer.w, outer.y, 0.5, 0.0);
+        const double th = measure_text(cr, p.title.empty() ? p.letter : p.title, title_font(st)).height + 0.5 * st.font_size_pt;
+        area.y += th;
+        area.h -= th;
+    }
+    return area;
+}
+
 }  // namespace
 
 figure_layout lay_out_figure(const figure& fig, const style& st) {
@@ -373,8 +397,10 @@ figure_layout lay_out_figure(const figure& fig, const style& st) {
     cairo_t* cr = cairo_create(s);
     figure_layout layout;
     const rect inner = page_inner(cr, fig, st);  // the title drawn on the scratch surface, measured
-    for (const auto& p : fig.panels)
-        layout.plots.push_back(p.axes_shown ? lay_out_axes(cr, p, outer_rect(inner, p, st), st).plot : rect{});
+    for (const auto& p : fig.panels) {
+        const rect outer = outer_rect(inner, p, st);
+        layout.plots.push_back(p.axes_shown ? lay_out_axes(cr, p, outer, st).plot : diagram_area(cr, p, outer, st, false));
+    }
     cairo_destroy(cr);
     cairo_surface_destroy(s);
     return layout;
@@ -388,25 +414,14 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
     for (const auto& p : fig.panels) {
         const rect outer = outer_rect(inner, p, st);
         if (p.axes_shown) {
-            const rect plot = draw_axes_panel(cr, p, outer, st);
-            layout.plots.push_back(plot);
+            layout.plots.push_back(draw_axes_panel(cr, p, outer, st));
             continue;
         }
-        layout.plots.push_back({});
-        rect area = outer;
-        if (!p.letter.empty()) draw_text(cr, p.letter, title_font(st), st.foreground, outer.x, outer.y, 0.0, 0.0);
-        if (!p.title.empty() || !p.letter.empty()) {
-            if (!p.title.empty()) draw_text(cr, p.title, title_font(st), st.foreground, outer.x + 0.5 * outer.w, outer.y, 0.5, 0.0);
-            const double th = measure_text(cr, p.title.empty() ? p.letter : p.title, title_font(st)).height + 0.5 * st.font_size_pt;
-            area.y += th;
-            area.h -= th;
-        }
-        for (const auto& l : p.layers) {
-            if (const auto* s = std::get_if<surface_layer>(&l)) draw_surface3d(cr, *s, area, st);
-            if (const auto* r = std::get_if<rig_layer>(&l)) draw_rig(cr, *r, area, st);
-        }
+        const rect area = diagram_area(cr, p, outer, st, true);
+        layout.plots.push_back(area);
+        draw_layers(cr, p, transform{p.x, p.y, area}, false, st);
     }
-    draw_page_texts(cr, fig, 0, std::min(fig.fixed_texts, fig.texts.size()), st);
+    draw_page_texts(cr, fig, false, st);
     return layout;
 }
 
@@ -414,8 +429,9 @@ void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_l
     if (layout.plots.size() != fig.panels.size()) throw std::logic_error("draw_moving: the layout is of another figure");
     for (std::size_t i = 0; i < fig.panels.size(); ++i) {
         const panel& p = fig.panels[i];
-        if (!p.axes_shown || !has_moving_layers(p)) continue;
-        draw_layers(cr, p, transform{p.x, p.y, layout.plots[i]}, p.fixed_layers, p.layers.size(), st, damage);
+        if (!has_moving_layers(p)) continue;
+        draw_layers(cr, p, transform{p.x, p.y, layout.plots[i]}, true, st, damage);
+        if (!p.axes_shown) continue;
         draw_legend(cr, p, layout.plots[i], st);
         if (!damage || p.legend == panel::legend_pos::none) continue;
         if (const auto entries = legend_entries(p); !entries.empty()) {
@@ -424,7 +440,7 @@ void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_l
             mark_page(cr, *damage, {b.x - w, b.y - w, b.w + 2 * w, b.h + 2 * w});
         }
     }
-    draw_page_texts(cr, fig, fig.fixed_texts, fig.texts.size(), st, damage);
+    draw_page_texts(cr, fig, true, st, damage);
     draw_page_cover(cr, fig, st, damage, cover);
 }
 

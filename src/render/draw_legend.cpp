@@ -8,10 +8,10 @@ namespace kyvadlo::render::detail {
 std::vector<legend_entry> legend_entries(const panel& p) {
     std::vector<legend_entry> entries;
     for (const auto& l : p.layers) {
-        if (const auto* ll = std::get_if<line_layer>(&l); ll && !ll->legend.empty())
+        if (const auto* ll = std::get_if<line_layer>(&l.content); ll && !ll->legend.empty())
             entries.push_back({ll->s, ll->legend, ll->marker, ll->marker_size_pt, ll->line});
-        if (const auto* cl = std::get_if<contour_layer>(&l); cl && !cl->legend.empty()) entries.push_back({cl->s, cl->legend});
-        if (const auto* sl = std::get_if<span_layer>(&l); sl && !sl->legend.empty()) entries.push_back({sl->s, sl->legend});
+        if (const auto* cl = std::get_if<contour_layer>(&l.content); cl && !cl->legend.empty()) entries.push_back({cl->s, cl->legend});
+        if (const auto* sl = std::get_if<span_layer>(&l.content); sl && !sl->legend.empty()) entries.push_back({sl->s, sl->legend});
     }
     return entries;
 }

@@ -57,10 +57,11 @@ double draw_page_title(cairo_t* cr, const figure& fig, const rect& inner, const 
     return measure_text(cr, markup, f).height + 0.6 * st.font_size_pt;
 }
 
-void draw_page_texts(cairo_t* cr, const figure& fig, std::size_t first, std::size_t last, const style& st, tile_damage* damage) {
-    for (std::size_t i = first; i < std::min(last, fig.texts.size()); ++i) {
-        draw_one(cr, fig, fig.texts[i], st);
-        if (damage && fig.texts[i].alpha > 0) mark_page(cr, *damage, text_bounds(cr, fig, fig.texts[i], st));
+void draw_page_texts(cairo_t* cr, const figure& fig, bool moving, const style& st, tile_damage* damage) {
+    for (const page_text& t : fig.texts) {
+        if (t.moving != moving) continue;
+        draw_one(cr, fig, t, st);
+        if (damage && t.alpha > 0) mark_page(cr, *damage, text_bounds(cr, fig, t, st));
     }
 }
 

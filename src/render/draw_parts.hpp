@@ -74,9 +74,8 @@ void mark_page(cairo_t* cr, tile_damage& damage, const rect& r);
 
 // The figure's title at the top of `inner`; returns the height it takes (0 without a title).
 double draw_page_title(cairo_t* cr, const figure& fig, const rect& inner, const style& st);
-// The figure's page texts [first, last); with `damage`, what each draws is marked in it.
-void draw_page_texts(cairo_t* cr, const figure& fig, std::size_t first, std::size_t last, const style& st,
-                     tile_damage* damage = nullptr);
+// The figure's still or moving page texts, in order; with `damage`, what each draws is marked in it.
+void draw_page_texts(cairo_t* cr, const figure& fig, bool moving, const style& st, tile_damage* damage = nullptr);
 // The figure's cover, if any, over the whole page (marked in `damage`): drawn afresh, or
 // `drawn`, its contents as draw_cover_contents drew them onto a clear surface of the page's size.
 void draw_page_cover(cairo_t* cr, const figure& fig, const style& st, tile_damage* damage = nullptr, cairo_surface_t* drawn = nullptr);

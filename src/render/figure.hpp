@@ -5,10 +5,12 @@
 #include "render/color.hpp"
 
 #include <array>
-#include <functional>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -62,6 +64,14 @@ struct line_layer {
     bool line = true;            // false: markers only
 };
 
+// The phase plane's field of a damped oscillator, x' = y, y' = -k s(x) - c y, with s(x) = sin x
+// (the pendulum) or x (linear): given by its coefficients, so that the figure stays data.
+struct oscillator_field {
+    double k = 1, c = 0;
+    bool linear = false;
+    point at(point q) const { return {q.y, -k * (linear ? q.x : std::sin(q.x)) - c * q.y}; }
+};
+
 // Level curves of a function sampled on a regular grid, by marching squares.
 struct grid2d {
     double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
@@ -73,8 +83,8 @@ struct contour_layer {
     std::vector<double> levels;
     stroke s;
     std::string legend;
-    // Direction of motion at a point, for arrows along the curves; none: no arrows.
-    std::function<point(point)> direction;
+    // The direction of motion along the curves, for their arrows; none: no arrows.
+    std::optional<oscillator_field> direction;
     int arrows_per_curve = 0;
     bool inline_labels = false;  // the level's value on each curve, on a cut-out background
 };
@@ -97,7 +107,7 @@ struct heatmap_layer {
 // Streamlines of a vector field, seeded on a regular grid and traced both ways, with an arrow
 // at the middle of each.
 struct streamline_layer {
-    std::function<point(point)> field;
+    oscillator_field field;
     int seeds_x = 12, seeds_y = 8;
     stroke s;
 };
@@ -163,8 +173,21 @@ struct rig_layer {
     std::map<std::string, std::string> labels;
 };
 
-using layer = std::variant<line_layer, contour_layer, quiver_layer, fill_layer, text_layer,
-                           heatmap_layer, streamline_layer, surface_layer, rig_layer, arrow_layer, span_layer>;
+// What a panel holds. Data layers are drawn in the plot's coordinates; a surface or a rig fills
+// the panel's area (a panel of them alone shows no axes).
+using layer_content = std::variant<line_layer, contour_layer, quiver_layer, fill_layer, text_layer,
+                                   heatmap_layer, streamline_layer, surface_layer, rig_layer, arrow_layer, span_layer>;
+
+// One item of a panel, and whether it changes from frame to frame (animations): still layers
+// are drawn under the frame, ticks, labels and title, with the background, and the moving ones
+// over them in every frame (draw_fixed / draw_moving), each pass in the panel's order.
+struct layer {
+    layer_content content;
+    bool moving = false;
+    template <class T>
+        requires std::is_constructible_v<layer_content, T&&>
+    layer(T&& c, bool moves = false) : content(std::forward<T>(c)), moving(moves) {}
+};
 
 struct panel {
     // Position within the figure as fractions of its inner area: x, y from the top left.
@@ -177,10 +200,6 @@ struct panel {
     std::string letter;         // "(a)", ... at the panel's top left; empty: none
     enum class legend_pos { none, top_left, top_right, bottom_left, bottom_right, outside_right } legend = legend_pos::none;
     std::vector<layer> layers;
-    // Animations: the layers from this index on move from frame to frame. They are drawn after
-    // the frame, ticks, labels and title (and before the legend, if one of them has an entry),
-    // so that everything else can be drawn once and reused (draw_fixed / draw_moving).
-    std::size_t fixed_layers = static_cast<std::size_t>(-1);
 };
 
 // Text placed on the page rather than in a panel: (x, y) are fractions of the page from its top
@@ -193,6 +212,7 @@ struct page_text {
     std::optional<color> c;      // unset: the style's foreground
     color box{0, 0, 0, 0};       // alpha > 0: a padded box behind the text
     double alpha = 1;            // the whole item's opacity (fading in and out)
+    bool moving = false;         // animations: changes from frame to frame (drawn by draw_moving)
 };
 
 // The page covered by a colour with text over it, all at `alpha` (an animation's title card).
@@ -207,10 +227,9 @@ struct figure {
     std::string title;                       // markup; not empty: drawn above the panels
     double title_size_pt = 0;                // 0: 1.25 times the style's title_font_size
     std::vector<panel> panels;
-    // Drawn over the panels. Animations: the texts from this index on change from frame to frame
-    // and are drawn by draw_moving, the others with the background.
+    // Drawn over the panels; animations draw the moving ones by draw_moving, the others with the
+    // background.
     std::vector<page_text> texts;
-    std::size_t fixed_texts = static_cast<std::size_t>(-1);
     std::optional<page_cover> cover;  // drawn last, by draw_moving
     // Not drawn: what the builder has to say about the figure (a chaotic motion's
     // predictability horizon, ...), printed by the command line.

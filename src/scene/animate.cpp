@@ -205,7 +205,6 @@ render::panel time_strip(const animation& an, long long k) {
     strip.frame = false;
     strip.x = {0, 1, render::axis_scale::linear, render::tick_kind::automatic, ""};
     strip.y = {0, 1, render::axis_scale::linear, render::tick_kind::automatic, ""};
-    strip.fixed_layers = 0;
     render::text_layer t;
     t.at = {0, 0.5};
     t.anchor_x = 0;
@@ -215,12 +214,11 @@ render::panel time_strip(const animation& an, long long k) {
     if (sc.video.show_time) parts.push_back(fmt::format("<i>t</i> = {:.2f} s", an.times[std::size_t(k)]));
     if (sc.video.show_speed) parts.push_back(fmt::format("×{:.3g}", speed_at(sc.video.clock, video_time(sc.video, k))));
     t.markup = render::figure_number(fmt::format("{}", fmt::join(parts, "   ")), render::decimal_of(sc.style));
-    strip.layers.emplace_back(std::move(t));
+    strip.layers.emplace_back(std::move(t), true);
     return strip;
 }
 
-// Frame k described. Each panel's layers that stay the same in every frame come first
-// (panel::fixed_layers).
+// Frame k described: each panel's still layers and its moving ones (render::layer::moving).
 render::figure frame(const animation& an, long long k, frame_part part = frame_part::whole) {
     const scene& sc = an.sc;
     const auto& times = an.times;
@@ -247,9 +245,7 @@ render::figure frame(const animation& an, long long k, frame_part part = frame_p
     // The time (and the speed), at the left of its strip across the top.
     if (an.time_strip > 0) fig.panels.push_back(time_strip(an, k));
     // Page texts: the still ones with the background, the timed ones (and the title card) per frame.
-    // Page texts: the still ones with the background, the timed ones (and the title card) per frame.
-    if (part == frame_part::moving) fig.fixed_texts = 0;
-    else add_fixed_page(sc, fig);
+    if (part != frame_part::moving) add_fixed_page(sc, fig);
     if (part != frame_part::fixed) add_timed_page(sc, video_time(sc.video, k), fig);
     return fig;
 }

@@ -36,9 +36,9 @@ int samples_for(const scene& sc, const panel_spec& p) {
 
 bool has_legend_entry(const render::panel& out) {
     for (const auto& l : out.layers) {
-        if (const auto* ll = std::get_if<render::line_layer>(&l); ll && !ll->legend.empty()) return true;
-        if (const auto* cl = std::get_if<render::contour_layer>(&l); cl && !cl->legend.empty()) return true;
-        if (const auto* sl = std::get_if<render::span_layer>(&l); sl && !sl->legend.empty()) return true;
+        if (const auto* ll = std::get_if<render::line_layer>(&l.content); ll && !ll->legend.empty()) return true;
+        if (const auto* cl = std::get_if<render::contour_layer>(&l.content); cl && !cl->legend.empty()) return true;
+        if (const auto* sl = std::get_if<render::span_layer>(&l.content); sl && !sl->legend.empty()) return true;
     }
     return false;
 }

@@ -1,7 +1,11 @@
 // The top-level tables' keys; the panel kinds declare theirs in panels/.
 #include "scene/keys.hpp"
 
+#include "render/style.hpp"
+#include "sim/params.hpp"
+
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -18,6 +22,11 @@ const key_decl* find_key(const std::vector<key_decl>& keys, std::string_view nam
     for (const auto& k : keys)
         if (k.name == name) return &k;
     return nullptr;
+}
+
+const key_decl& key_of(const table_decl& t, std::string_view name) {
+    if (const auto* k = find_key(t.keys, name)) return *k;
+    throw std::logic_error("[" + t.name + "] declares no key '" + std::string(name) + "'");
 }
 
 std::string short_number(double x) {
@@ -73,6 +82,13 @@ key_decl integer_key(std::string name, long long def, long long lo, long long hi
     return k;
 }
 
+key_decl integer_key(std::string name, std::string def_text, long long lo, long long hi, std::string meaning) {
+    key_decl k = integer_key(std::move(name), 0, lo, hi, std::move(meaning));
+    k.def = std::move(def_text);
+    k.value->def.reset();
+    return k;
+}
+
 key_decl boolean_key(std::string name, bool def, std::string meaning) {
     key_decl k = computed_boolean_key(std::move(name), def ? "true" : "false", std::move(meaning));
     k.value->def = def ? 1 : 0;
@@ -90,6 +106,12 @@ key_decl choice_key(std::string name, std::string def, std::vector<std::string> 
     k.value = key_decl::value_decl{.kind = key_decl::value_decl::of::choice};
     k.value->choices = std::move(choices);
     k.value->choice_def = std::move(def);
+    return k;
+}
+
+key_decl computed_choice_key(std::string name, std::string def_text, std::vector<std::string> choices, std::string meaning) {
+    key_decl k = choice_key(std::move(name), "", std::move(choices), std::move(meaning));
+    k.def = std::move(def_text);
     return k;
 }
 
@@ -112,16 +134,16 @@ const table_decl& scene_table() {
           "the look; --style replaces it"},
          {"size", "[width, height] of page lengths", "pt", "[425.2, 255.1] pt (15 × 9 cm)", "each 36 pt to 14400 pt",
           "the page size of a figure (an animation's page is its video frame)"},
-         {"dpi", "resolution", "dpi", "300", "10 to 2400", "the PNG's resolution; --dpi replaces it"},
+         number_key("dpi", "resolution", quantity::resolution, 300, 10, 2400, "the PNG's resolution; --dpi replaces it"),
          {"formats", "array of strings", "", "[\"svg\", \"pdf\", \"png\"]", "svg, pdf, png, ps, eps",
           "what render writes; --format replaces it"},
-         {"panel_letters", "boolean", "", "false", "figures only",
-          "(a), (b), ... at each panel's top left, in reading order (by top, then left)"},
+         with_allowed(boolean_key("panel_letters", false, "(a), (b), ... at each panel's top left, in reading order (by top, then left)"),
+                      "figures only"),
 
-         {"decimal", "string", "", "the style's, else the language's (cs: comma, en: point)", "comma, point",
-          "the decimal separator of the numbers the figure writes (ticks, labels, legends); files of data keep the point"},
+         computed_choice_key("decimal", "the style's, else the language's (cs: comma, en: point)", {"comma", "point"},
+                             "the decimal separator of the numbers the figure writes (ticks, labels, legends); files of data keep the point"),
 
-         {"show_title", "boolean", "", "false", "", "draws the title above the panels (off: a thesis captions its figures itself)"}}};
+         boolean_key("show_title", false, "draws the title above the panels (off: a thesis captions its figures itself)")}};
     return t;
 }
 
@@ -131,16 +153,18 @@ const table_decl& video_table() {
         {{"size", "[width, height] of integers", "pixels", "[1280, 720]", "even, 16 to 7680 × 4320", "the frame size"},
          {"fps", "integer, or [numerator, denominator]", "frames/s", "30", "1 to 240 frames/s; numerator and denominator 1 to 1000000, e.g. [30000, 1001] for 29.97",
           "the frame rate, kept exact"},
-         {"duration", "time", "s", "5 s", "at least one frame; at most --max-frames frames",
-          "the video's length; frames = duration × fps, rounded"},
-         {"crf", "integer", "", "20", "0 to 51", "the encoder's constant rate factor: lower is better and larger"},
-         {"preset", "string", "", "\"veryfast\"", "ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, veryslow",
-          "the encoder's speed against size"},
-         {"format", "string", "", "\"mp4\"", "mp4, webm, gif, webp, png",
-          "H.264 in MP4, VP9 in WebM, a GIF (one dithered palette), an animated WebP, or a numbered PNG sequence; --format replaces it"},
-         {"webp", "string", "", "\"lossless\"", "lossless, lossy",
-          "an animated WebP's compression: lossless (the drawn pixels exactly) or lossy (quality 90; 75 with --quality draft)"},
-         {"speed", "number", "", "1", "more than 0, at most 1000", "simulation seconds per video second (0.25: four times slower), after the last segment"},
+         with_allowed(number_key("duration", "time", quantity::time, 5, 0.01, 1e9, "the video's length; frames = duration × fps, rounded"),
+                      "at least one frame; at most --max-frames frames"),
+         integer_key("crf", 20, 0, 51, "the encoder's constant rate factor: lower is better and larger"),
+         choice_key("preset", "veryfast", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"},
+                    "the encoder's speed against size"),
+         choice_key("format", "mp4", {"mp4", "webm", "gif", "webp", "png"},
+                    "H.264 in MP4, VP9 in WebM, a GIF (one dithered palette), an animated WebP, or a numbered PNG sequence; --format replaces it"),
+         choice_key("webp", "lossless", {"lossless", "lossy"},
+                    "an animated WebP's compression: lossless (the drawn pixels exactly) or lossy (quality 90; 75 with --quality draft)"),
+         with_allowed(number_key("speed", "number", quantity::plain, 1, 0, 1000,
+                                 "simulation seconds per video second (0.25: four times slower), after the last segment"),
+                      "more than 0, at most 1000"),
          {"segment", "array of tables", "", "none", "in order; each starts before the video ends",
           "parts of the video at their own speed, or stills",
           {{"until", "time", "s", "required unless hold", "after the previous segment's end", "the simulation time at which the segment ends"},
@@ -149,7 +173,7 @@ const table_decl& video_table() {
          {"overlay", "array of strings", "", "[\"time\", \"parameters\", \"energy\"]", "any of time, speed, parameters, energy; [] for none",
           "what the frames show over the picture: the time across the top, the speed (×0.25) beside it, and on pendulum panels the "
           "model's parameters and the energy (with the model it belongs to)"},
-         {"show_speed", "boolean", "", "false", "not with overlay", "the speed beside the time: overlay's \"speed\" for scenes without overlay"},
+         with_allowed(boolean_key("show_speed", false, "the speed beside the time: overlay's \"speed\" for scenes without overlay"), "not with overlay"),
          {"title_card", "time", "s", "none", "more than 0, at most the duration; needs [scene] title",
           "the title shown large over the first seconds, fading into the scene"},
          {"subtitle", "text", "", "\"\"", "Pango markup; needs title_card", "a line under the title card's title"}}};
@@ -157,25 +181,42 @@ const table_decl& video_table() {
 }
 
 const table_decl& model_table() {
+    // The defaults are sim::model's own.
+    const sim::model d{};
+    const auto only_with = [](key_decl k, const char* kinds) { return with_allowed(k, k.allowed + "; only with " + kinds); };
     static const table_decl t{
         "model", "The pendulum: the equations and their parameters (default: the simple pendulum, l = 1 m, g = 9.8 m/s²).",
-        {{"kind", "string", "", "\"simple\"", "linear, linear-damped, simple, damped, double, driven, linear-driven", "the equations"},
-         {"l", "length", "m", "1 m", "1e-6 to 1e6 m", "the single pendulum's length"},
-         {"g", "acceleration", "m/s²", "9.8 m/s²", "1e-6 to 1e6 m/s²", "gravity"},
-         {"c", "rate", "1/s", "0", "0 to 1e6 1/s; only with linear-damped, damped, driven or linear-driven", "damping: φ̈ + cφ̇ + ..."},
-         {"m1", "mass", "kg", "1 kg", "1e-9 to 1e9 kg", "the double pendulum's upper bob"},
-         {"m2", "mass", "kg", "1 kg", "1e-9 to 1e9 kg", "the double pendulum's lower bob"},
-         {"l1", "length", "m", "1 m", "1e-6 to 1e6 m", "the double pendulum's upper arm"},
-         {"l2", "length", "m", "1 m", "1e-6 to 1e6 m", "the double pendulum's lower arm"},
-         {"drive", "number", "1/s²", "0", "0 to 1e6 1/s²; only with driven or linear-driven", "the drive's amplitude A: φ̈ + cφ̇ + (g/l) sin φ = A cos(Ωt + ψ) (linear-driven: (g/l) φ)"},
-         {"omega_drive", "angular velocity", "rad/s", "1 rad/s", "1e-6 to 1e6 rad/s; only with driven or linear-driven", "the drive's angular frequency Ω"},
-         {"drive_phase", "angle", "rad", "0", "-1e6 to 1e6 rad; only with driven or linear-driven", "the drive's phase ψ at t = 0"}}};
+        {choice_key("kind", std::string(sim::to_string(d.kind)), {"linear", "linear-damped", "simple", "damped", "double", "driven", "linear-driven"},
+                    "the equations"),
+         number_key("l", "length", quantity::length, d.l, 1e-6, 1e6, "the single pendulum's length"),
+         number_key("g", "acceleration", quantity::acceleration, d.g, 1e-6, 1e6, "gravity"),
+         only_with(number_key("c", "rate", quantity::rate, d.c, 0, 1e6, "damping: φ̈ + cφ̇ + ..."),
+                   "linear-damped, damped, driven or linear-driven"),
+         number_key("m1", "mass", quantity::mass, d.m1, 1e-9, 1e9, "the double pendulum's upper bob"),
+         number_key("m2", "mass", quantity::mass, d.m2, 1e-9, 1e9, "the double pendulum's lower bob"),
+         number_key("l1", "length", quantity::length, d.l1, 1e-6, 1e6, "the double pendulum's upper arm"),
+         number_key("l2", "length", quantity::length, d.l2, 1e-6, 1e6, "the double pendulum's lower arm"),
+         // A bare number in 1/s² (an angular acceleration): no unit is read for it.
+         with_unit(with_allowed(number_key("drive", "number", quantity::plain, d.drive, 0, 1e6,
+                                           "the drive's amplitude A: φ̈ + cφ̇ + (g/l) sin φ = A cos(Ωt + ψ) (linear-driven: (g/l) φ)"),
+                                "0 to 1e6 1/s²; only with driven or linear-driven"),
+                   "1/s²"),
+         only_with(number_key("omega_drive", "angular velocity", quantity::angular_velocity, d.omega_drive, 1e-6, 1e6,
+                              "the drive's angular frequency Ω"),
+                   "driven or linear-driven"),
+         only_with(number_key("drive_phase", "angle", quantity::angle, d.drive_phase, -1e6, 1e6, "the drive's phase ψ at t = 0"),
+                   "driven or linear-driven")}};
     return t;
 }
 
 const table_decl& style_table() {
-    const auto width = [](std::string name, std::string lo, std::string meaning) {
-        return key_decl{std::move(name), "page length", "pt", "the style's", std::move(lo), std::move(meaning)};
+    // The defaults are the named style's (styles/*.toml, over render::style's own).
+    const auto width = [](std::string name, double lo, double hi, std::string meaning) {
+        return number_key(std::move(name), "page length", quantity::page_length, "the style's", lo, hi, std::move(meaning));
+    };
+    const auto fraction = [](std::string name, double usual, std::string meaning) {
+        return number_key(std::move(name), "number", quantity::plain, "the style's (" + short_number(usual) + " in every style of styles/)",
+                          0.005, 0.2, std::move(meaning));
     };
     const auto colour = [](std::string name, std::string meaning) {
         return key_decl{std::move(name), "colour", "", "the style's", "\"#rrggbb\" or \"#rrggbbaa\"", std::move(meaning)};
@@ -184,14 +225,14 @@ const table_decl& style_table() {
         "style", "Fields that override the scene's named style (styles/*.toml hold the same keys).",
         {{"name", "string", "", "the style's", "", "the style's name"},
          {"font_family", "string", "", "the style's", "a Pango font family with Greek", "the text's font"},
-         width("font_size", "2 to 200 pt", "axis labels and legends"),
-         width("tick_font_size", "2 to 200 pt", "tick labels"),
-         width("title_font_size", "2 to 200 pt", "panel titles"),
-         {"video_text_height", "number", "", "0.025", "0.005 to 0.2",
-          "animations: the smallest text's font size as a fraction of the frame's height (all text scaled up together to reach it)"},
-         {"overlay_text_height", "number", "", "0.025", "0.005 to 0.2",
-          "animations: the height of the overlays' digits (the time, the speed, the parameters and the energy) as a fraction of the "
-          "frame's height; 0.025 is 27 px at 1080p, 13.5 px seen at half size"},
+         width("font_size", 2, 200, "axis labels and legends"),
+         width("tick_font_size", 2, 200, "tick labels"),
+         width("title_font_size", 2, 200, "panel titles"),
+         fraction("video_text_height", render::style{}.video_text_height,
+                  "animations: the smallest text's font size as a fraction of the frame's height (all text scaled up together to reach it)"),
+         fraction("overlay_text_height", render::style{}.overlay_text_height,
+                  "animations: the height of the overlays' digits (the time, the speed, the parameters and the energy) as a fraction of the "
+                  "frame's height; 0.025 is 27 px at 1080p, 13.5 px seen at half size"),
          colour("background", "the page"),
          colour("foreground", "axes and text"),
          colour("grid_color", "grid lines"),
@@ -199,20 +240,20 @@ const table_decl& style_table() {
          {"dashes", "array of dash arrays", "pt", "the style's", "dash lengths > 0 pt; [] for solid",
           "the series' dash patterns, cycled with the palette"},
          colour("highlight", "highlighted curves (the separatrix)"),
-         {"colormap", "string", "", "the style's", "viridis, cividis, grey", "heat maps, colour bars and surfaces"},
-         width("line_width", "0.05 to 50 pt", "curves"),
-         width("highlight_width", "0.05 to 50 pt", "highlighted curves"),
-         width("axis_width", "0.05 to 50 pt", "axes"),
-         width("grid_width", "0.05 to 50 pt", "grid lines"),
-         width("tick_length", "0 to 50 pt", "major ticks (drawn inward)"),
-         width("arrow_size", "0.5 to 100 pt", "arrow heads along curves"),
-         {"grid", "boolean", "", "the style's", "", "grid lines at the major ticks"},
-         {"decimal", "string", "", "the scene's language (cs: comma, en: point)", "comma, point",
-          "the decimal separator of the numbers a figure writes; [scene] decimal overrides it"},
-         {"tick_decimals", "integer", "", "as few as each label needs (10, 12,5, 15)", "0 to 12",
-          "the decimals of every number tick label (not degrees, π or decades)"},
-         width("margin", "0 to 500 pt", "space around the figure"),
-         width("panel_gap", "0 to 500 pt", "space between panels")}};
+         computed_choice_key("colormap", "the style's", {"viridis", "cividis", "grey"}, "heat maps, colour bars and surfaces"),
+         width("line_width", 0.05, 50, "curves"),
+         width("highlight_width", 0.05, 50, "highlighted curves"),
+         width("axis_width", 0.05, 50, "axes"),
+         width("grid_width", 0.05, 50, "grid lines"),
+         width("tick_length", 0, 50, "major ticks (drawn inward)"),
+         width("arrow_size", 0.5, 100, "arrow heads along curves"),
+         computed_boolean_key("grid", "the style's", "grid lines at the major ticks"),
+         computed_choice_key("decimal", "the scene's language (cs: comma, en: point)", {"comma", "point"},
+                             "the decimal separator of the numbers a figure writes; [scene] decimal overrides it"),
+         integer_key("tick_decimals", "as few as each label needs (10, 12,5, 15)", 0, 12,
+                     "the decimals of every number tick label (not degrees, π or decades)"),
+         width("margin", 0, 500, "space around the figure"),
+         width("panel_gap", 0, 500, "space between panels")}};
     return t;
 }
 
@@ -221,9 +262,10 @@ const table_decl& text_table() {
         "text", "Text placed on the page ([[text]], any number): a caption or a note; in animations for a time.",
         {{"text", "text", "", "required", "Pango markup", "what is written"},
          {"position", "[x, y] of numbers", "", "required", "each 0 to 1", "where, as fractions of the page from its top left corner"},
-         {"anchor", "string", "", "\"center\"", "top-left, top, top-right, left, center, right, bottom-left, bottom, bottom-right",
-          "which point of the text lies at position"},
-         {"size", "page length", "pt", "the style's font_size; in animations at least 1/30 of the frame's height", "2 to 500 pt", "the font size"},
+         choice_key("anchor", "center", {"top-left", "top", "top-right", "left", "center", "right", "bottom-left", "bottom", "bottom-right"},
+                    "which point of the text lies at position"),
+         number_key("size", "page length", quantity::page_length, "the style's font_size; in animations at least 1/30 of the frame's height",
+                    2, 500, "the font size"),
          {"color", "string", "", "the style's foreground", "#rrggbb, #rrggbbaa or a colour name (as a curve's color)", "the text's colour"},
          {"box", "boolean or colour", "", "false", "true (the style's background at 80 %) or #rrggbbaa", "a translucent box behind the text"},
          {"at", "time", "s", "0 s", "animations; before the video's end", "video time at which the text appears"},

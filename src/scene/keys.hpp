@@ -43,11 +43,15 @@ key_decl number_key(std::string name, std::string type, kyvadlo::quantity q, dou
 key_decl number_key(std::string name, std::string type, kyvadlo::quantity q, std::string def_text, double lo, double hi,
                     std::string meaning);
 key_decl integer_key(std::string name, long long def, long long lo, long long hi, std::string meaning);
+// The same without one default: `def_text` says what it is.
+key_decl integer_key(std::string name, std::string def_text, long long lo, long long hi, std::string meaning);
 key_decl boolean_key(std::string name, bool def, std::string meaning);
 // A boolean whose default depends on the panel (the model): `def_text` says how. (Its own name:
 // a string literal would convert to bool before std::string.)
 key_decl computed_boolean_key(std::string name, std::string def_text, std::string meaning);
 key_decl choice_key(std::string name, std::string def, std::vector<std::string> choices, std::string meaning);
+// A choice whose default depends on the scene (the style's): `def_text` says how.
+key_decl computed_choice_key(std::string name, std::string def_text, std::vector<std::string> choices, std::string meaning);
 // The key with its allowed values, or its unit, said otherwise than the builders say them (a
 // condition on other keys, degrees as a plain number).
 key_decl with_allowed(key_decl k, std::string allowed);
@@ -62,6 +66,9 @@ struct table_decl {
     std::string example{};  // panels: a small scene file that uses the kind
     std::string picture{};  // panels: its rendered picture, relative to docs/
 };
+
+// The key called `name` of the table, which declares it (else std::logic_error: a bug).
+const key_decl& key_of(const table_decl& t, std::string_view name);
 
 // The names of `keys`, in order.
 std::vector<std::string> key_names(const std::vector<key_decl>& keys);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -42,15 +43,15 @@ text_spec read_text(const table_reader& r, const scene& sc) {
         r.fail("position", "the text must lie on the page: [x, y] with each from 0 to 1 (fractions of the page from its top left corner)");
     item.x = pos[0];
     item.y = pos[1];
-    std::vector<std::string> names;
-    for (const auto& a : anchors) names.emplace_back(a.name);
-    const std::string anchor = r.choice("anchor", "center", names);
-    for (const auto& a : anchors)
-        if (a.name == anchor) item.anchor_x = a.x, item.anchor_y = a.y;
+    const std::string anchor = r.choice(key_of(text_table(), "anchor"));
+    const auto* a = std::find_if(anchors.begin(), anchors.end(), [&](const anchor_name& n) { return n.name == anchor; });
+    if (a == anchors.end()) throw std::logic_error("[[text]] anchor '" + anchor + "' is declared but has no place");
+    item.anchor_x = a->x;
+    item.anchor_y = a->y;
     // Readable by default: the style's body text, and in a video at least 1/30 of the frame's
     // height (24 px at 720p), which a viewer reads at a glance.
     const double readable = sc.animation ? std::max(sc.style.font_size_pt, sc.height_pt / 30) : sc.style.font_size_pt;
-    item.size_pt = r.quantity("size", quantity::page_length, readable, 2, 500);
+    item.size_pt = r.quantity(key_of(text_table(), "size"), readable);
     item.c = panels::read_color(r, "color");
     if (const auto* b = r.node("box")) {
         if (b->is_boolean()) {
@@ -116,7 +117,6 @@ void add_fixed_page(const scene& sc, render::figure& fig) {
     if (sc.animation) fig.title_size_pt = std::max(1.25 * sc.style.title_font_size_pt, sc.height_pt / 24);
     for (const auto& t : sc.texts)
         if (!t.timed) fig.texts.push_back(t.item);
-    fig.fixed_texts = fig.texts.size();
 }
 
 void add_timed_page(const scene& sc, double v, render::figure& fig) {
@@ -125,6 +125,7 @@ void add_timed_page(const scene& sc, double v, render::figure& fig) {
         if (!t.timed || !(a > 0)) continue;
         fig.texts.push_back(t.item);
         fig.texts.back().alpha = a;
+        fig.texts.back().moving = true;
     }
     const auto& vs = sc.video;
     if (vs.title_card > 0 && v < vs.title_card) {

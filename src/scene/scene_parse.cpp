@@ -151,9 +151,9 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         sc.name = s->string("name", sc.name);
         if (!plain_name(sc.name)) s->fail("name", plain_name_rule);
         sc.title = s->text("title", "");
-        sc.panel_letters = s->boolean("panel_letters", false);
+        sc.panel_letters = s->boolean(key_of(scene_table(), "panel_letters"));
         if (sc.panel_letters) letters_loc = s->where("panel_letters");
-        sc.show_title = s->boolean("show_title", false);
+        sc.show_title = s->boolean(key_of(scene_table(), "show_title"));
         if (sc.show_title && sc.title.empty()) s->fail("show_title", "there is no title to show: give title");
         if (sc.show_title) panels::check_markup_at(*s, "title", sc.title);
         style_name = s->string("style", style_name);
@@ -165,7 +165,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
             sc.width_pt = size[0];
             sc.height_pt = size[1];
         }
-        sc.dpi = s->quantity("dpi", quantity::resolution, sc.dpi, 10, 2400);
+        sc.dpi = s->quantity(key_of(scene_table(), "dpi"));
         if (s->has("formats")) {
             sc.formats.clear();
             const auto* arr = s->node("formats")->as_array();
@@ -202,7 +202,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
                 v->fail("fps", "an integer, or [numerator, denominator] such as [30000, 1001]");
             }
         }
-        const double duration = v->quantity("duration", quantity::time, 5.0, 0.01, 1e9);
+        const double duration = v->quantity(key_of(video_table(), "duration"));
         const double frames = std::round(duration * vs.fps_num / vs.fps_den);
         if (frames < 1) v->fail("duration", "at least one frame");
         if (frames > double(opt.limits.max_frames))
@@ -211,10 +211,10 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
                                             double(opt.limits.max_frames) < max_frames_ceiling ? "a shorter duration, or raise --max-frames"
                                                                                               : "a shorter duration or a lower fps: no more can be rendered"));
         vs.frames = static_cast<long long>(frames);
-        vs.crf = int(v->integer("crf", 20, 0, 51));
-        vs.preset = v->choice("preset", "veryfast", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});
-        vs.format = v->choice("format", "mp4", {"mp4", "webm", "gif", "webp", "png"});
-        vs.webp = v->choice("webp", "lossless", {"lossless", "lossy"});
+        vs.crf = int(v->integer(key_of(video_table(), "crf")));
+        vs.preset = v->choice(key_of(video_table(), "preset"));
+        vs.format = v->choice(key_of(video_table(), "format"));
+        vs.webp = v->choice(key_of(video_table(), "webp"));
         read_video_timing(*v, sc);
         // A frame is drawn at 1 pt = 1 pixel.
         sc.width_pt = vs.width;
@@ -242,7 +242,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
     if (auto s = top.table("style", style_keys())) apply_style(*s, sc.style);
     // The decimal separator: [scene] decimal, else the style's, else the language's (Czech: 1,5).
     if (auto s = top.table("scene", key_names(scene_table().keys)); s && s->has("decimal"))
-        sc.style.decimal = s->choice("decimal", "point", {"comma", "point"}) == "comma" ? ',' : '.';
+        sc.style.decimal = s->choice(key_of(scene_table(), "decimal")) == "comma" ? ',' : '.';
     else if (sc.style.decimal == 0)
         sc.style.decimal = sc.lang == "cs" ? ',' : '.';
     read_texts(top, sc);

@@ -34,11 +34,13 @@ void apply_style(const table_reader& r, render::style& st) {
     st.name = r.string("name", st.name);
     st.font_family = r.string("font_family", st.font_family);
     const auto pt = quantity::page_length;
-    st.font_size_pt = r.quantity("font_size", pt, st.font_size_pt, 2, 200);
-    st.tick_font_size_pt = r.quantity("tick_font_size", pt, st.tick_font_size_pt, 2, 200);
-    st.title_font_size_pt = r.quantity("title_font_size", pt, st.title_font_size_pt, 2, 200);
-    st.video_text_height = r.quantity("video_text_height", quantity::plain, st.video_text_height, 0.005, 0.2);
-    st.overlay_text_height = r.quantity("overlay_text_height", quantity::plain, st.overlay_text_height, 0.005, 0.2);
+    // Each number through its declaration ([style]); unset, the field keeps the style's value.
+    const auto number = [&](const char* key, double& field) { field = r.quantity(key_of(style_table(), key), field); };
+    number("font_size", st.font_size_pt);
+    number("tick_font_size", st.tick_font_size_pt);
+    number("title_font_size", st.title_font_size_pt);
+    number("video_text_height", st.video_text_height);
+    number("overlay_text_height", st.overlay_text_height);
     for (auto [key, field] : {std::pair{"background", &st.background}, std::pair{"foreground", &st.foreground},
                               std::pair{"grid_color", &st.grid_color}, std::pair{"highlight", &st.highlight}})
         if (const auto* n = r.node(key)) *field = read_color(r, *n, key);
@@ -64,21 +66,18 @@ void apply_style(const table_reader& r, render::style& st) {
             st.dashes.push_back(dash);
         }
     }
-    if (r.has("colormap")) {
-        const std::string m = r.choice("colormap", "viridis", {"viridis", "cividis", "grey"});
-        render::parse_colormap(m, st.map);
-    }
-    if (r.has("tick_decimals")) st.tick_decimals = int(r.integer("tick_decimals", 0, 0, 12));
-    st.line_width_pt = r.quantity("line_width", pt, st.line_width_pt, 0.05, 50);
-    st.highlight_width_pt = r.quantity("highlight_width", pt, st.highlight_width_pt, 0.05, 50);
-    st.axis_width_pt = r.quantity("axis_width", pt, st.axis_width_pt, 0.05, 50);
-    st.grid_width_pt = r.quantity("grid_width", pt, st.grid_width_pt, 0.05, 50);
-    st.tick_length_pt = r.quantity("tick_length", pt, st.tick_length_pt, 0, 50);
-    st.arrow_size_pt = r.quantity("arrow_size", pt, st.arrow_size_pt, 0.5, 100);
-    st.grid = r.boolean("grid", st.grid);
-    if (r.has("decimal")) st.decimal = r.choice("decimal", "point", {"comma", "point"}) == "comma" ? ',' : '.';
-    st.margin_pt = r.quantity("margin", pt, st.margin_pt, 0, 500);
-    st.panel_gap_pt = r.quantity("panel_gap", pt, st.panel_gap_pt, 0, 500);
+    if (r.has("colormap")) render::parse_colormap(r.choice(key_of(style_table(), "colormap")), st.map);
+    if (r.has("tick_decimals")) st.tick_decimals = int(r.integer(key_of(style_table(), "tick_decimals")));
+    number("line_width", st.line_width_pt);
+    number("highlight_width", st.highlight_width_pt);
+    number("axis_width", st.axis_width_pt);
+    number("grid_width", st.grid_width_pt);
+    number("tick_length", st.tick_length_pt);
+    number("arrow_size", st.arrow_size_pt);
+    st.grid = r.boolean(key_of(style_table(), "grid"), st.grid);
+    if (r.has("decimal")) st.decimal = r.choice(key_of(style_table(), "decimal")) == "comma" ? ',' : '.';
+    number("margin", st.margin_pt);
+    number("panel_gap", st.panel_gap_pt);
 }
 
 namespace {

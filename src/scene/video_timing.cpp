@@ -31,7 +31,8 @@ double video_seconds(const video_spec& vs) { return double(vs.frames) * vs.fps_d
 void read_video_timing(const table_reader& v, scene& sc) {
     auto& vs = sc.video;
     const double duration = video_seconds(vs);
-    vs.clock.speed = read_speed(v, 1.0);
+    // The declared default; the range is checked here, with a hint for stills.
+    vs.clock.speed = read_speed(v, *key_of(video_table(), "speed").value->def);
     if (const auto* segs = v.node("segment")) {
         const auto* arr = segs->as_array();
         if (!arr || !arr->is_array_of_tables()) v.fail("segment", "expected [[video.segment]] tables");
@@ -64,7 +65,7 @@ void read_video_timing(const table_reader& v, scene& sc) {
             vs.clock.segments.push_back(seg);
         }
     }
-    vs.show_speed = v.boolean("show_speed", false);
+    vs.show_speed = v.boolean(key_of(video_table(), "show_speed"));
     if (const auto* n = v.node("overlay")) {
         if (v.has("show_speed")) v.fail("show_speed", "give the speed in overlay (\"speed\"), not show_speed beside it");
         const auto* arr = n->as_array();

@@ -50,7 +50,7 @@ render::panel drawn_panel(const scene::scene& sc) {
 
 int count_of(const std::vector<render::layer>& layers, std::size_t index) {
     int n = 0;
-    for (const auto& l : layers) n += l.index() == index;
+    for (const auto& l : layers) n += l.content.index() == index;
     return n;
 }
 
@@ -90,7 +90,7 @@ TEST_CASE("axes capability: every kind with axes takes legend and [[panel.annota
 
         const auto before = layers_of(plain), after = layers_of(marked);
         CHECK(after.size() == before.size() + 4);
-        const render::layer text_l = render::text_layer{}, arrow_l = render::arrow_layer{}, span_l = render::span_layer{};
+        const render::layer_content text_l = render::text_layer{}, arrow_l = render::arrow_layer{}, span_l = render::span_layer{};
         CHECK(count_of(after, text_l.index()) == count_of(before, text_l.index()) + 1);
         CHECK(count_of(after, arrow_l.index()) == count_of(before, arrow_l.index()) + 1);
         CHECK(count_of(after, span_l.index()) == count_of(before, span_l.index()) + 2);  // the line and the band

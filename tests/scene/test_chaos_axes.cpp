@@ -37,7 +37,7 @@ TEST_CASE("chaos axes: the Lyapunov panels default to their own quantities, the 
     const auto& out = fig.panels.at(0);
     int points = 0;
     for (const auto& layer : out.layers)
-        if (const auto* l = std::get_if<render::line_layer>(&layer))
+        if (const auto* l = std::get_if<render::line_layer>(&layer.content))
             for (const auto& pl : l->lines)
                 for (const auto& q : pl) {
                     CHECK(q.y >= out.y.min);

@@ -11,6 +11,7 @@
 #include "scene/toml_reader.hpp"
 
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <map>
 #include <sstream>
@@ -132,4 +133,69 @@ TEST_CASE("declared defaults: a key's default as TOML reads back as the declared
     CHECK(scene::boolean_key("b", false, "").value->toml() == "false");
     CHECK(scene::choice_key("c", "none", {"none", "x"}, "").value->toml() == "\"none\"");
     CHECK(scene::number_key("e", "number", quantity::plain, "required", 0, 1, "").value->toml().empty());
+}
+
+namespace {
+
+// The example of the kind called `name`.
+std::string example_of(std::string_view name) {
+    for (const auto* u : scene::panel_units())
+        if (u->decl.name == name) return u->decl.example;
+    FAIL("no kind " << name);
+    return "";
+}
+
+// `base` with the top-level table `table` ([[text]]: the first) holding `key = value`, or
+// without `key`; the table is made where `base` has none.
+std::string with_top_key(const std::string& base, const std::string& table, const std::string& key, const std::string* value) {
+    toml::table root = toml::parse(base);
+    toml::table* t = nullptr;
+    if (table == "text") {
+        auto* texts = root["text"].as_array();
+        REQUIRE(texts);
+        t = texts->get(0) ? texts->get(0)->as_table() : nullptr;
+    } else {
+        if (!root.contains(table)) root.insert(table, toml::table{});
+        t = root[table].as_table();
+    }
+    REQUIRE(t);
+    t->erase(key);
+    if (value) t->insert_or_assign(key, *toml::parse("v = " + *value).get("v"));
+    return text_of(root);
+}
+
+}  // namespace
+
+TEST_CASE("declared defaults: the top-level tables' keys render the same left out and set to their declared default") {
+    const std::string figure = example_of("time-series") + "\n[[text]]\ntext = \"a note\"\nposition = [0.5, 0.1]\n";
+    const std::string driven = example_of("stroboscope");
+    const std::string animation = example_of("pendulum");
+    int compared = 0;
+    for (const auto* t : {&scene::scene_table(), &scene::video_table(), &scene::model_table(), &scene::style_table(), &scene::text_table()}) {
+        for (const auto& k : t->keys) {
+            if (!k.value || k.value->toml().empty()) continue;
+            const std::string value = k.value->toml();
+            // A drive's keys are refused on the other models; [video] makes an animation.
+            const std::string& base = t->name == "video" ? animation : k.allowed.find("only with driven") != std::string::npos ? driven : figure;
+            const std::string name = t->name == "video" ? "pendulum" : &base == &driven ? "stroboscope" : "time-series";
+            INFO("[" << t->name << "] " << k.name << " = " << value);
+            CHECK(outcome(with_top_key(base, t->name, k.name, nullptr), name) == outcome(with_top_key(base, t->name, k.name, &value), name));
+            ++compared;
+        }
+    }
+    CHECK(compared >= 20);
+}
+
+TEST_CASE("declared defaults: the structures' own defaults are the declared ones") {
+    const auto def = [](const scene::table_decl& t, const char* key) { return scene::key_of(t, key).value->toml(); };
+    const scene::scene sc{};
+    CHECK(def(scene::scene_table(), "dpi") == fmt::format("{}.0", sc.dpi));
+    CHECK(def(scene::scene_table(), "panel_letters") == (sc.panel_letters ? "true" : "false"));
+    CHECK(def(scene::scene_table(), "show_title") == (sc.show_title ? "true" : "false"));
+    CHECK(def(scene::video_table(), "crf") == fmt::format("{}", sc.video.crf));
+    CHECK(def(scene::video_table(), "preset") == "\"" + sc.video.preset + "\"");
+    CHECK(def(scene::video_table(), "format") == "\"" + sc.video.format + "\"");
+    CHECK(def(scene::video_table(), "webp") == "\"" + sc.video.webp + "\"");
+    CHECK(def(scene::video_table(), "show_speed") == (sc.video.show_speed ? "true" : "false"));
+    CHECK(def(scene::video_table(), "speed") == fmt::format("{}.0", sc.video.clock.speed));
 }

@@ -33,7 +33,7 @@ template <class L>
 std::vector<const L*> layers_of(const render::panel& p) {
     std::vector<const L*> out;
     for (const auto& l : p.layers)
-        if (const auto* x = std::get_if<L>(&l)) out.push_back(x);
+        if (const auto* x = std::get_if<L>(&l.content)) out.push_back(x);
     return out;
 }
 
@@ -131,28 +131,28 @@ TEST_CASE("styles: annotations become text, arrow and span layers in the axes' u
     const auto& p = fig.panels[0];
     REQUIRE(p.layers.size() == 5);
     // The band first, under the trajectory.
-    const auto* band = std::get_if<render::span_layer>(&p.layers[0]);
+    const auto* band = std::get_if<render::span_layer>(&p.layers[0].content);
     REQUIRE(band);
     CHECK(band->vertical);
     CHECK(band->lo == doctest::Approx(-std::numbers::pi / 6));
     CHECK(band->hi == doctest::Approx(std::numbers::pi / 6));
     CHECK(band->fill.a == doctest::Approx(32.0 / 255.0));
     CHECK(band->markup == "d");
-    CHECK(std::holds_alternative<render::line_layer>(p.layers[1]));
-    const auto* text = std::get_if<render::text_layer>(&p.layers[2]);
+    CHECK(std::holds_alternative<render::line_layer>(p.layers[1].content));
+    const auto* text = std::get_if<render::text_layer>(&p.layers[2].content);
     REQUIRE(text);
     CHECK(text->at.x == doctest::Approx(std::numbers::pi / 6));
     CHECK(text->at.y == doctest::Approx(2.0));
     CHECK(text->anchor_x == 0.0);
     CHECK(text->anchor_y == 1.0);
     CHECK(text->c);
-    const auto* arrow = std::get_if<render::arrow_layer>(&p.layers[3]);
+    const auto* arrow = std::get_if<render::arrow_layer>(&p.layers[3].content);
     REQUIRE(arrow);
     CHECK(arrow->from.y == doctest::Approx(7.0));
     CHECK(arrow->to.x == doctest::Approx(std::numbers::pi / 2));
     CHECK(arrow->markup == "b");
     CHECK(!arrow->anchor);
-    const auto* line = std::get_if<render::span_layer>(&p.layers[4]);
+    const auto* line = std::get_if<render::span_layer>(&p.layers[4].content);
     REQUIRE(line);
     CHECK(!line->vertical);
     CHECK(line->lo == line->hi);
@@ -237,20 +237,22 @@ TEST_CASE("styles: in an animation frame the annotations join the still layers, 
     render::line_layer still, moving;
     still.legend = "still";
     moving.legend = "moving";
-    out.layers = {still, moving};
-    out.fixed_layers = 1;
+    out.layers = {render::layer{still}, render::layer{moving, true}};
     render::figure fig;
     scene::panels::add_annotations(sc.panels[0], out, fig);
     REQUIRE(out.layers.size() == 4);
-    CHECK(out.fixed_layers == 3);
-    const auto* band = std::get_if<render::span_layer>(&out.layers[0]);
+    CHECK(!out.layers[0].moving);
+    CHECK(!out.layers[1].moving);
+    CHECK(!out.layers[2].moving);
+    CHECK(out.layers[3].moving);
+    const auto* band = std::get_if<render::span_layer>(&out.layers[0].content);
     REQUIRE(band);
     CHECK(band->hi > band->lo);
-    CHECK(std::get<render::line_layer>(out.layers[1]).legend == "still");
-    const auto* line = std::get_if<render::span_layer>(&out.layers[2]);
+    CHECK(std::get<render::line_layer>(out.layers[1].content).legend == "still");
+    const auto* line = std::get_if<render::span_layer>(&out.layers[2].content);
     REQUIRE(line);
     CHECK(line->vertical);
-    CHECK(std::get<render::line_layer>(out.layers[3]).legend == "moving");
+    CHECK(std::get<render::line_layer>(out.layers[3].content).legend == "moving");
 }
 
 TEST_CASE("styles: lyapunov-convergence styles each method's curve by its own table") {

@@ -67,7 +67,7 @@ render::rect text_rect(const render::panel& p, const render::rect& plot, const r
 std::vector<const render::text_layer*> texts(const render::panel& p) {
     std::vector<const render::text_layer*> out;
     for (const auto& l : p.layers)
-        if (const auto* t = std::get_if<render::text_layer>(&l)) out.push_back(t);
+        if (const auto* t = std::get_if<render::text_layer>(&l.content)) out.push_back(t);
     return out;
 }
 
@@ -87,7 +87,7 @@ double distance(render::point q, const std::vector<render::point>& pl) {
 std::vector<render::point> trail_of(const render::panel& p) {
     std::vector<render::point> out;
     for (const auto& l : p.layers)
-        if (const auto* ll = std::get_if<render::line_layer>(&l); ll && ll->line && ll->marker == render::marker_kind::none)
+        if (const auto* ll = std::get_if<render::line_layer>(&l.content); ll && ll->line && ll->marker == render::marker_kind::none)
             for (const auto& pl : ll->lines)
                 if (pl.size() > 1 && !(pl.size() <= 3 && pl.front().x == 0 && pl.front().y == 0))
                     for (const auto& q : pl)
@@ -194,7 +194,7 @@ TEST_CASE("animation layout: each bob has its trail's colour, a double pendulum'
     const auto colours = [](const render::panel& p) {
         std::vector<render::color> trails, bobs;
         for (const auto& l : p.layers)
-            if (const auto* ll = std::get_if<render::line_layer>(&l)) {
+            if (const auto* ll = std::get_if<render::line_layer>(&l.content)) {
                 if (!ll->s.c) continue;
                 if (ll->marker == render::marker_kind::circle) bobs.push_back(*ll->s.c);
                 else if (ll->line && ll->s.c->a < 1) {

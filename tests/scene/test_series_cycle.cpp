@@ -103,6 +103,6 @@ TEST_CASE("series cycle: five trajectories with a black palette take five dash p
     const auto fig = scene::build_figure(sc);
     std::set<std::vector<double>> dashes;
     for (const auto& l : fig.panels[0].layers)
-        if (const auto* line = std::get_if<render::line_layer>(&l)) dashes.insert(render::series_dash(sc.style, line->s.series));
+        if (const auto* line = std::get_if<render::line_layer>(&l.content)) dashes.insert(render::series_dash(sc.style, line->s.series));
     CHECK(dashes.size() == 5);
 }

@@ -22,7 +22,7 @@ scene::scene parse(const std::string& text) { return test::parse_english(text, "
 const std::string beside_data = std::string(KYVADLO_SOURCE_DIR) + "/scenes/examples/data-test.toml";
 
 const render::polyline& curve(const render::figure& f, std::size_t k) {
-    return std::get<render::line_layer>(f.panels.at(0).layers.at(k)).lines.at(0);
+    return std::get<render::line_layer>(f.panels.at(0).layers.at(k).content).lines.at(0);
 }
 
 std::string error_of(const std::string& text) {
@@ -206,14 +206,14 @@ line = false
         CHECK(pts[i].y == evals[i]);
     }
     const auto fig = scene::build_figure(sc);
-    const auto& l = std::get<render::line_layer>(fig.panels.at(0).layers.at(0));
+    const auto& l = std::get<render::line_layer>(fig.panels.at(0).layers.at(0).content);
     CHECK(l.marker == render::marker_kind::square);
     CHECK(!l.line);
     const auto& key = fig.panels.at(1);
     CHECK(!key.frame);
     CHECK(key.legend == render::panel::legend_pos::top_left);
     REQUIRE(key.layers.size() == 1);
-    const auto& entry = std::get<render::line_layer>(key.layers[0]);
+    const auto& entry = std::get<render::line_layer>(key.layers[0].content);
     CHECK(entry.legend == "dop853");
     CHECK(entry.marker == render::marker_kind::square);
     CHECK(!entry.line);

@@ -21,7 +21,7 @@ scene::scene parse(const std::string& text) { return test::parse_english(text, "
 std::vector<render::line_layer> lines_of(const render::panel& p) {
     std::vector<render::line_layer> out;
     for (const auto& l : p.layers)
-        if (const auto* ll = std::get_if<render::line_layer>(&l)) out.push_back(*ll);
+        if (const auto* ll = std::get_if<render::line_layer>(&l.content)) out.push_back(*ll);
     return out;
 }
 constexpr double pi = std::numbers::pi;

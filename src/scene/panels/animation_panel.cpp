@@ -1,6 +1,7 @@
 #include "scene/panels/animation_panel.hpp"
 
 #include "render/ticks.hpp"
+#include "scene/panels/common.hpp"
 #include "scene/panels/trail_samples.hpp"
 #include "sim/models.hpp"
 
@@ -171,7 +172,7 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_opti
         vertical.s.width_pt = st.axis_width_pt;
         out.layers.emplace_back(std::move(vertical));
     }
-    out.fixed_layers = out.layers.size();
+    const std::size_t still = out.layers.size();
     const double bob_pt = bob_size_pt(pp);
     const double px = fit.pt_per_m * f.sc.video.height / f.sc.height_pt;
     const render::point px_per_m{px, px};
@@ -232,6 +233,7 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_opti
     pivot.s.c = st.foreground;
     pivot.lines.push_back({{0, 0}});
     out.layers.emplace_back(std::move(pivot));
+    mark_moving(out, still);
 }
 
 }  // namespace kyvadlo::scene::panels

@@ -169,16 +169,16 @@ std::vector<annotation> read_annotations(const table_reader& panel, const panel_
 void add_annotations(const panel_spec& p, render::panel& out, render::figure& fig) {
     // Bands go under the curves (after a heat map, which would hide them), the rest over the
     // still layers: in an animation they stay with the cached background, under what moves.
+    // They go before the first moving layer, so that the legend lists them in the same order
+    // in every frame.
     std::size_t under = 0;
-    while (under < out.layers.size() && std::holds_alternative<render::heatmap_layer>(out.layers[under])) ++under;
-    const bool animated = out.fixed_layers <= out.layers.size();  // a figure's are all still (npos)
-    std::size_t over = std::min(out.fixed_layers, out.layers.size());
-    under = std::min(under, over);
+    while (under < out.layers.size() && !out.layers[under].moving && std::holds_alternative<render::heatmap_layer>(out.layers[under].content)) ++under;
+    std::size_t over = under;
+    while (over < out.layers.size() && !out.layers[over].moving) ++over;
     const auto put = [&](std::size_t& at, render::layer l) {
         out.layers.insert(out.layers.begin() + long(at), std::move(l));
         if (&at == &under) ++over;
         ++at;
-        if (animated) ++out.fixed_layers;
     };
     for (const auto& a : p.annotations) {
         render::stroke s = stroke_of(a.style, 0);

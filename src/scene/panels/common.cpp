@@ -286,22 +286,14 @@ render::stroke solid(int series) {
 
 // The model's vector field (phi', v') at a point of the phase plane, from the same equations
 // that are integrated.
-std::function<render::point(render::point)> vector_field(const sim::model& m) {
+void mark_moving(render::panel& out, std::size_t first) {
+    for (std::size_t i = first; i < out.layers.size(); ++i) out.layers[i].moving = true;
+}
+
+render::oscillator_field vector_field(const sim::model& m) {
     const bool linear = m.kind == sim::model_kind::linear || m.kind == sim::model_kind::linear_damped;
-    if (linear) {
-        const auto rhs = sim::make_linear_rhs(m);
-        return [rhs](render::point q) {
-            sim::state2 x{q.x, q.y}, dx{};
-            rhs(x, dx, 0.0);
-            return render::point{dx[0], dx[1]};
-        };
-    }
-    const auto rhs = sim::make_pendulum_rhs(m);
-    return [rhs](render::point q) {
-        sim::state2 x{q.x, q.y}, dx{};
-        rhs(x, dx, 0.0);
-        return render::point{dx[0], dx[1]};
-    };
+    const auto rhs = sim::make_pendulum_rhs(m);  // the same w^2 and c as make_linear_rhs
+    return {rhs.w2, rhs.c, linear};
 }
 
 render::grid2d energy_grid(const sim::model& m, const panel_spec& p, int nx, int ny) {

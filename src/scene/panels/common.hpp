@@ -82,9 +82,11 @@ render::grid2d energy_grid(const sim::model& m, const panel_spec& p, int nx, int
 // The highlight stroke of the scene's style (the separatrix), and a solid stroke of a series.
 render::stroke highlight(const scene& sc);
 render::stroke solid(int series = 0);
-// The model's vector field (phi', v') at a point of the phase plane, from the same equations
-// that are integrated.
-std::function<render::point(render::point)> vector_field(const sim::model& m);
+// Marks a panel's layers from index `first` on as moving (an animation frame's parts that change).
+void mark_moving(render::panel& out, std::size_t first);
+// The model's vector field (phi', v') on the phase plane, with the coefficients of the equations
+// that are integrated (the simple, damped and linear models).
+render::oscillator_field vector_field(const sim::model& m);
 std::vector<render::polyline> separatrix_curves(double w, double x_min, double x_max, int n);
 
 // A bare number for an angle beyond a full turn (120 meaning degrees is 120 rad, 19 turns): a

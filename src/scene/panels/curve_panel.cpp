@@ -119,7 +119,7 @@ void fit_ranges(bool fit_x, bool fit_y, render::panel& out) {
         const bool log = axes[k]->scale == render::axis_scale::log;
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (const auto& layer : out.layers)
-            if (const auto* l = std::get_if<render::line_layer>(&layer))
+            if (const auto* l = std::get_if<render::line_layer>(&layer.content))
                 for (const auto& pl : l->lines)
                     for (const auto& pt : pl) {
                         const double v = k == 0 ? pt.x : pt.y;

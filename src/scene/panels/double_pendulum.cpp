@@ -18,33 +18,31 @@ struct double_pendulum_options : motion_options {
 
 const key_decl& fan_key() {
     static const key_decl fan{"fan", "table", "", "none", "", "copies of the first start whose φ0 differ by spread each, coloured by index",
-        {{"count", "integer", "", "100", "2 to 5000", "the copies"},
-                {"spread", "angle", "rad", "1e-6 rad", "1e-15 to 1 rad", "the difference of neighbouring copies' φ0"}}};
+        {integer_key("count", 100, 2, 5000, "the copies"),
+         number_key("spread", "angle", quantity::angle, 1e-6, 1e-15, 1, "the difference of neighbouring copies' φ0")}};
     return fan;
 }
 
 const key_decl& mode_key() {
     static const key_decl mode{"mode", "table", "", "none", "", "start along a normal mode instead of from starts",
-        {{"shape", "string", "", "\"in-phase\"", "in-phase, anti-phase", "which normal mode"},
-                 {"amplitude", "angle", "rad", "0.1 rad", "1e-6 to 0.5 rad", "the upper arm's amplitude"}}};
+        {choice_key("shape", "in-phase", {"in-phase", "anti-phase"}, "which normal mode"),
+         number_key("amplitude", "angle", quantity::angle, 0.1, 1e-6, 0.5, "the upper arm's amplitude")}};
     return mode;
 }
 
 void parse(const table_reader& r, panel_spec&, double_pendulum_options& own, const sim::model& m) {
     if (!m.is_double()) r.fail("kind", "double-pendulum panels need the double model");
     if (auto md = r.table("mode", key_names(mode_key().keys))) {
-        const std::string shape = md->choice("shape", "in-phase", {"in-phase", "anti-phase"});
-        const double a = md->quantity("amplitude", quantity::angle, 0.1, 1e-6, 0.5);
-        own.mode = shape;
-        own.phi = a;
+        own.mode = md->choice(*find_key(mode_key().keys, "shape"));
+        own.phi = md->quantity(*find_key(mode_key().keys, "amplitude"));
     }
     own.motions = read_motions(r, true, r.has("mode"));
     own.trail = r.quantity(trail_key());
     own.trail_width = r.quantity(trail_width_key(), 0.0);
     if (auto fan = r.table("fan", key_names(fan_key().keys))) {
         if (own.motions.empty()) r.fail("fan", "a fan needs a first start in starts");
-        own.fan_count = int(fan->integer("count", 100, 2, 5000));
-        own.fan_spread = fan->quantity("spread", quantity::angle, 1e-6, 1e-15, 1.0);
+        own.fan_count = int(fan->integer(*find_key(fan_key().keys, "count")));
+        own.fan_spread = fan->quantity(*find_key(fan_key().keys, "spread"));
     }
     read_bob_colors(r, own);
 }

@@ -93,7 +93,7 @@ struct kind {
     std::function<void(const scene& sc, const std::vector<double>& times, panel_plan& pp, const O& own, std::vector<sim::motion>& motions)> plan = {};
     // What does not move, computed while the motions integrate.
     std::function<void(panel_plan& pp, const O& own)> prepare = {};
-    // The panel in one frame: its axes and layers, the still ones first (panel::fixed_layers).
+    // The panel in one frame: its axes and layers, the still ones first (render::layer::moving).
     std::function<void(const frame_view& f, const panel_plan& pp, const O& own, render::panel& out)> draw_frame = {};
     // Whether a trail is drawn, which keeps that many frames of states alive.
     std::function<bool(const panel_spec& p, const O& own)> keeps_trail = {};

@@ -30,7 +30,6 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const period_trace_op
     out.x = detail::drawn_axis(p.x);
     if (p.x.rule.values.empty() && p.x.rule.step == 0) out.x.ticks = render::tick_kind::degrees;
     out.y = detail::drawn_axis(p.y);
-    out.fixed_layers = 0;
     const double n = double(std::max<std::size_t>(1, f.times.size() - 1));
     const double a_now = own.sweep[0] + (own.sweep[1] - own.sweep[0]) * double(f.k) / n;
     auto trace = [&](auto ratio, const render::stroke& s, const std::string& legend) {
@@ -56,6 +55,7 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const period_trace_op
     // Each approximation with the look it has in the period figures.
     for (const auto& name : own.approximations)
         trace(find_approximation(name).ratio, look_of(name, st).s, approximation_legend(name, f.sc.lang));
+    mark_moving(out, 0);  // the traces grow with the amplitude
 }
 
 }  // namespace

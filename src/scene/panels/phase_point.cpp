@@ -97,7 +97,7 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const phase_point_opt
             out.layers.emplace_back(std::move(sep));
         }
     }
-    out.fixed_layers = out.layers.size();
+    const std::size_t still = out.layers.size();
     if (own.cloud_count > 0) {
         // The cloud: one marker per point, coloured by where it started.
         const std::size_t n = pp.motion_count;
@@ -137,6 +137,7 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const phase_point_opt
         pt.lines.push_back({trail.back()});
         out.layers.emplace_back(std::move(pt));
     }
+    mark_moving(out, still);
 }
 
 // A cloud draws one marker a point and no trail: 1 s kept for 20 000 points would hold 60 frames

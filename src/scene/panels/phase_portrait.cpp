@@ -32,7 +32,8 @@ key_decl trajectory_key() {
     key_decl k{"trajectory", "array of tables", "", "none", "[[panel.trajectory]] tables; with curves = \"trajectories\"",
                "a trajectory each, after those of starts, with its own look and legend entry"};
     k.keys = {{"start", "[φ0, v0]", "rad, rad/s", "required", "", "where the trajectory starts"},
-              {"duration", "time", "s", "the panel's duration", "1e-6 to 1e6 s", "the trajectory's length; a closed orbit at most one period"}};
+              number_key("duration", "time", quantity::time, "the panel's duration", 1e-6, 1e6,
+                         "the trajectory's length; a closed orbit at most one period")};
     for (auto& c : curve_style_keys()) k.keys.push_back(std::move(c));
     return k;
 }
@@ -66,7 +67,8 @@ void read_trajectories(const table_reader& r, panel_spec& p, phase_portrait_opti
             if (!s) t.fail("start", "a trajectory needs start = [phi0, dphi0]");
             own.starts.push_back(read_start(t, *s, "start"));
             if (const auto* a = s->as_array(); a && !a->empty()) warn_bare_turns(t, *a->get(0), "start", p.warnings);
-            own.durations.push_back(t.quantity("duration", quantity::time, own.duration, 1e-6, 1e6));
+            static const key_decl trajectory_duration = *find_key(trajectory_key().keys, "duration");
+            own.durations.push_back(t.quantity(trajectory_duration, own.duration));
             p.curve_styles.push_back(read_curve_style(t));
         }
     }
@@ -136,7 +138,7 @@ void build(const scene& sc, const panel_spec& p, const phase_portrait_options& o
             for (int i = 0; i < nx; ++i) {
                 const render::point at{p.x.min + (p.x.max - p.x.min) * (i + 0.5) / nx, p.y.min + (p.y.max - p.y.min) * (j + 0.5) / ny};
                 q.at.push_back(at);
-                q.vec.push_back(f(at));
+                q.vec.push_back(f.at(at));
             }
         out.layers.emplace_back(std::move(q));
     } else if (own.field == "streamlines") {
