@@ -108,6 +108,7 @@ add_library(kyvadlo_scene_composition STATIC
   scene/style_file.cpp
   scene/limits.cpp
   scene/explain.cpp
+  scene/fuzz_dictionary.cpp
   scene/page_text.cpp
   scene/video_timing.cpp
   scene/panel_warnings.cpp
