@@ -36,6 +36,7 @@ add_library(kyvadlo_sim STATIC
   sim/flip_map.cpp
   sim/poincare.cpp
   sim/driven.cpp
+  sim/drive_steps.cpp
   sim/linear_driven.cpp
   sim/resonance.cpp
   sim/sim_log.cpp
@@ -135,6 +136,7 @@ add_library(kyvadlo_scene STATIC
   scene/panels/poincare.cpp
   scene/panels/stroboscope.cpp
   scene/panels/resonance.cpp
+  scene/panels/stroboscope_trace.cpp
   scene/panels/bifurcation.cpp
   scene/panels/basins.cpp
   scene/panels/driven_panels.cpp

@@ -57,6 +57,7 @@ add_executable(kyvadlo_sim_tests
   sim/test_chaos.cpp
   sim/test_driven.cpp
   sim/test_linear_driven.cpp
+  sim/test_drive_steps.cpp
   core/test_npy.cpp
   core/test_atomic_file.cpp
   sim/test_motion_states.cpp)
@@ -98,7 +99,8 @@ add_executable(kyvadlo_scene_tests
   scene/test_timeline.cpp
   scene/test_page_text_parse.cpp
   scene/test_chaos_axes.cpp
-  scene/test_error_contexts.cpp)
+  scene/test_error_contexts.cpp
+  scene/test_route_to_chaos.cpp)
 target_link_libraries(kyvadlo_scene_tests PRIVATE kyvadlo_scene_video doctest::doctest kyvadlo_options)
 target_compile_definitions(kyvadlo_scene_tests PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(kyvadlo_scene_tests PROPERTIES ENVIRONMENT ${KYVADLO_TEST_ENV})
@@ -117,6 +119,9 @@ kyvadlo_script_test(ranges cli/test_ranges.sh COST 10)
 kyvadlo_script_test(faults cli/test_faults.sh COST 13)
 
 kyvadlo_script_test(simulate-output cli/test_simulate_output.sh)
+
+# Teaching scene 9 rendered whole and read back (test_route_to_chaos.sh).
+kyvadlo_script_test(route-to-chaos cli/test_route_to_chaos.sh)
 
 kyvadlo_script_test(data-panel cli/test_data_panel.sh)
 

@@ -169,7 +169,11 @@ const table_decl& model_table() {
          {"l2", "length", "m", "1 m", "1e-6 to 1e6 m", "the double pendulum's lower arm"},
          {"drive", "number", "1/s²", "0", "0 to 1e6 1/s²; only with driven or linear-driven", "the drive's amplitude A: φ̈ + cφ̇ + (g/l) sin φ = A cos(Ωt + ψ) (linear-driven: (g/l) φ)"},
          {"omega_drive", "angular velocity", "rad/s", "1 rad/s", "1e-6 to 1e6 rad/s; only with driven or linear-driven", "the drive's angular frequency Ω"},
-         {"drive_phase", "angle", "rad", "0", "-1e6 to 1e6 rad; only with driven or linear-driven", "the drive's phase ψ at t = 0"}}};
+         {"drive_phase", "angle", "rad", "0", "-1e6 to 1e6 rad; only with driven or linear-driven", "the drive's phase ψ at t = 0"},
+         {"drive_steps", "array of [n, A]", "drive periods, 1/s²", "none",
+          "n whole, ascending, from 1; A 0 to 1e6 1/s²; only with driven or linear-driven, in an animation",
+          "the drive's amplitude turned in steps: from drive period n (t = 2πn/Ω) on it is A (before the first step: drive), the "
+          "motion carrying its state across each step"}}};
     return t;
 }
 

@@ -37,4 +37,30 @@ sim::model read_model(const table_reader& m, const sim::model& base, bool driven
     return out;
 }
 
+std::vector<sim::drive_step> read_drive_steps(const table_reader& m, const sim::model& model, bool animation) {
+    std::vector<sim::drive_step> out;
+    const auto* n = m.node("drive_steps");
+    if (!n) return out;
+    if (!model.is_driven()) m.fail("drive_steps", "a drive needs kind = \"driven\" or \"linear-driven\"");
+    // A figure's panels each show one drive: the steps are a motion's, shown as it goes.
+    if (!animation) m.fail("drive_steps", "steps of the drive are shown by an animation (a scene with [video])");
+    const auto* arr = n->as_array();
+    if (!arr || arr->empty() || arr->size() > 1000) m.fail("drive_steps", "expected 1 to 1000 [drive period, amplitude] pairs, e.g. [[60, 1.45]]");
+    for (const auto& e : *arr) {
+        const auto* pair = e.as_array();
+        const toml::node* first = pair && pair->size() == 2 ? pair->get(0) : nullptr;
+        const toml::node* second = pair && pair->size() == 2 ? pair->get(1) : nullptr;
+        const auto* period = first ? first->as_integer() : nullptr;
+        if (!period || !second) m.fail_at(e, "drive_steps", "expected [drive period, amplitude], the period a whole number, e.g. [60, 1.45]");
+        sim::drive_step s{long(period->get()), m.quantity_of(*second, "drive_steps", quantity::plain)};
+        out.push_back(s);
+        try {
+            sim::validate_drive_steps(model, out);
+        } catch (const value_error& err) {
+            m.fail_at(e, "drive_steps", "allowed: " + err.allowed());
+        }
+    }
+    return out;
+}
+
 }  // namespace kyvadlo::scene

@@ -13,6 +13,7 @@
 #include "sim/integrate.hpp"
 #include "scene/panels/annotations.hpp"
 #include "scene/panels/curve_style.hpp"
+#include "sim/drive_steps.hpp"
 #include "sim/params.hpp"
 
 #include <array>
@@ -114,6 +115,7 @@ struct scene {
     double dpi = 300;
     std::vector<render::format> formats{render::format::svg, render::format::pdf, render::format::png};
     sim::model model;
+    std::vector<sim::drive_step> drive_steps;  // [model] drive_steps: the driven model's amplitude in steps
     std::vector<panel_spec> panels;
     bool panel_letters = false;  // (a), (b), ... at each panel's top left, in reading order
     bool animation = false;  // a [video] table makes the scene an animation

@@ -67,12 +67,13 @@ panel_spec read_panel(const toml::table& t, const table_reader& top, int index, 
     }
     table_reader r(t, file, context, keys, lang);
     r.share_text_tally(top);
-    // The driven models' kinds take them alone, and no other kind takes them.
+    // The driven models' kinds take them alone; the kinds that show any single pendulum's motion
+    // take them too; no other kind takes them.
     if (unit->driven && !m.is_driven()) r.fail("kind", fmt::format("a {} panel needs a driven model ([model] kind = \"driven\" or \"linear-driven\")", kind));
-    if (!unit->driven && m.is_driven()) {
+    if (!unit->driven && !unit->also_driven && m.is_driven()) {
         std::vector<std::string> takers;
         for (const auto* u : panel_units())
-            if (u->driven) takers.push_back(u->decl.name);
+            if (u->driven || u->also_driven) takers.push_back(u->decl.name);
         r.fail("kind", fmt::format("a {} panel does not take a driven model ([model] kind = \"driven\" or \"linear-driven\"); panels that do: {}", kind,
                                    fmt::join(takers, ", ")));
     }
@@ -247,7 +248,10 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
         sc.style.decimal = sc.lang == "cs" ? ',' : '.';
     read_texts(top, sc);
 
-    if (auto m = top.table("model", key_names(model_table().keys))) sc.model = read_model(*m, sim::model{}, true);
+    if (auto m = top.table("model", key_names(model_table().keys))) {
+        sc.model = read_model(*m, sim::model{}, true);
+        sc.drive_steps = read_drive_steps(*m, sc.model, sc.animation);
+    }
     const auto* panels = top.node("panel");
     if (!panels) top.fail("panel", "a scene needs at least one [[panel]]");
     const auto* arr = panels->as_array();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <chrono>
 #include <exception>
+#include <numbers>
 #include <stdexcept>
 #include <thread>
 
@@ -168,7 +169,7 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
     auto out = std::make_shared<chunk>();
     out->first = c * chunk_frames_;
     const long long end = std::min(n, out->first + chunk_frames_);
-    // The chunk's times from the previous chunk's last frame (the models do not depend on t).
+    // The chunk's times from the previous chunk's last frame.
     const double t_prev = c == 0 ? 0.0 : times_[std::size_t(out->first - 1)];
     std::vector<double> local;
     for (long long k = out->first; k < end; ++k) local.push_back(times_[std::size_t(k)] - t_prev);
@@ -187,7 +188,10 @@ std::shared_ptr<const motion_states::chunk> motion_states::compute(long long c) 
             } else if (mo.at_frame) {
                 for (long long k = out->first; k < end; ++k) piece[std::size_t(k - out->first)] = mo.at_frame(k);
             } else {
-                const auto tr = sim::simulate(mo.m, {last_[i][0], last_[i][1], last_[i][2], last_[i][3]}, local, opt_);
+                // The chunk's clock starts at t_prev: a driven model's drive goes on from its phase there.
+                sim::model m = mo.m;
+                if (m.is_driven()) m.drive_phase = std::remainder(m.drive_phase + m.omega_drive * t_prev, 2.0 * std::numbers::pi);
+                const auto tr = sim::simulate(m, {last_[i][0], last_[i][1], last_[i][2], last_[i][3]}, local, opt_);
                 std::copy(tr.x.begin(), tr.x.end(), piece.begin());
             }
             for (std::size_t k = 0; k < out->frames; ++k) out->put(i, k, piece[k]);

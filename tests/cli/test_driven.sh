@@ -76,6 +76,7 @@ assert b["lambda_max"] > 0.05, b
 assert a["transient_periods"] == 300 and a["periods"] == round(2000 / (3 * 3.141592653589793)), a
 PY
 expect2 "--transient 5: allowed: only with --model driven" lyapunov --transient 5
+expect2 "--transient 5: allowed: only with --model driven" lyapunov --model double --transient 5
 expect2 "--renormalise 1: allowed: the default" lyapunov "${bg[@]}" --drive 1 --renormalise 1
 
 # --- linear-driven: its closed form is the automatic method; at resonance from rest

@@ -145,7 +145,8 @@ TEST_CASE("animation: frames drawn over the cached background, restored and conv
     // The phase flow also at its own size, where its cloud spans many 32-pixel tiles.
     const std::pair<const char*, int> cases[] = {{"01-large-amplitude", 320}, {"02-linear-vs-nonlinear", 320}, {"03-damped", 320},
                                                  {"04-double-trails", 320},   {"05-chaos-fan", 320},           {"06-phase-flow", 320},
-                                                 {"06-phase-flow", 1280},     {"07-period-error", 320},        {"08-normal-modes", 320}};
+                                                 {"06-phase-flow", 1280},     {"07-period-error", 320},        {"08-normal-modes", 320},
+                                                 {"09-route-to-chaos", 320}};
     for (const auto& [name, width] : cases) {
         CAPTURE(name);
         CAPTURE(width);

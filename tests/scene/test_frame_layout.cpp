@@ -134,7 +134,7 @@ TEST_CASE("animation layout: a swing below the pivot fills its panel, a rotation
 
 TEST_CASE("animation layout: every text of a teaching scene's frame is at least 2.5 % of the frame's height") {
     for (const char* name : {"01-large-amplitude", "02-linear-vs-nonlinear", "03-damped", "04-double-trails", "05-chaos-fan",
-                             "06-phase-flow", "07-period-error", "08-normal-modes"})
+                             "06-phase-flow", "07-period-error", "08-normal-modes", "09-route-to-chaos"})
         for (const int h : {720, 1080}) {
             CAPTURE(std::string(name));
             CAPTURE(h);
@@ -291,7 +291,7 @@ TEST_CASE("animation layout: every teaching scene's overlays read at half of 108
         CHECK(overlays >= 1);
         ++scenes;
     }
-    CHECK(scenes == 8);
+    CHECK(scenes == 9);
 
     // Only what overlay lists: no time strip, only the energy on the pendulum.
     const auto only = parse_text("only", "[video]\nsize = [1280, 720]\nduration = \"1s\"\noverlay = [\"energy\"]\n[[panel]]\nkind = \"pendulum\"\n"

@@ -2,10 +2,12 @@
 
 #include "render/ticks.hpp"
 #include "scene/panels/trail_samples.hpp"
+#include "sim/drive_steps.hpp"
 #include "sim/models.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -43,6 +45,24 @@ void add_trail(render::panel& out, const std::vector<render::point>& pts, render
 
 void add_motions(const panel_plan& pp, const std::vector<std::array<double, 4>>& starts, std::vector<sim::motion>& motions) {
     for (const auto& m0 : starts) motions.push_back({pp.m, {m0[0], m0[1], m0[2], m0[3]}, {}});
+}
+
+void add_motions(const scene& sc, const std::vector<double>& times, const panel_plan& pp, const std::vector<std::array<double, 4>>& starts,
+                 std::vector<sim::motion>& motions) {
+    if (!pp.m.is_driven()) return add_motions(pp, starts, motions);
+    // Each driven motion's states at every frame time, computed once (16 bytes a frame), piece by
+    // piece across the drive's steps, at the tolerance and by the integration that the
+    // stroboscope-trace's points use: in chaos a looser one would part from them.
+    for (const auto& m0 : starts) {
+        const auto xs = std::make_shared<const std::vector<sim::state2>>(
+            sim::stepped_drive_states(pp.m, sc.drive_steps, {m0[0], m0[1]}, times, stepped_drive_tol));
+        sim::motion mo{pp.m, {m0[0], m0[1], 0, 0}, {}};
+        mo.at_frame = [xs](long long k) {
+            const auto& x = (*xs)[std::size_t(k)];
+            return sim::state4{x[0], x[1], 0, 0};
+        };
+        motions.push_back(std::move(mo));
+    }
 }
 
 bool always(const panel_spec&, const panel_options&) { return true; }
@@ -84,7 +104,7 @@ bool has_overlay(const panel_plan& pp) {
     return pp.motion_count > 0 && pp.spec->options<motion_options>().fan_count == 0 && (pp.show_parameters || pp.show_energy);
 }
 
-std::vector<std::string> overlay_lines(const panel_plan& pp, double e) {
+std::vector<std::string> overlay_lines(const panel_plan& pp, double e, std::optional<double> drive) {
     const sim::model& m = pp.m;
     const bool cs = pp.lang == "cs";
     // Whose energy: the linear and the nonlinear model give one start different energies.
@@ -94,6 +114,8 @@ std::vector<std::string> overlay_lines(const panel_plan& pp, double e) {
     case sim::model_kind::linear_damped: model = cs ? "lineární, tlumené" : "linear, damped"; break;
     case sim::model_kind::simple: model = cs ? "nelineární" : "nonlinear"; break;
     case sim::model_kind::damped: model = cs ? "tlumené" : "damped"; break;
+    case sim::model_kind::driven: model = cs ? "buzené" : "driven"; break;
+    case sim::model_kind::linear_driven: model = cs ? "lineární, buzené" : "linear, driven"; break;
     default: model = cs ? "dvojité" : "double"; break;
     }
     std::vector<std::string> out;
@@ -103,6 +125,9 @@ std::vector<std::string> overlay_lines(const panel_plan& pp, double e) {
         out.push_back(m.is_double() ? fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, "
                                                   "<i>l</i><sub>2</sub> = {:g} m",
                                                   m.m1, m.m2, m.l1, m.l2)
+                      : m.is_driven() ? fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s, <i>A</i> = {:g} 1/s², "
+                                                    "<i>Ω</i> = {:.4g} rad/s",
+                                                    m.l, m.g, m.c, drive.value_or(m.drive), m.omega_drive)
                       : damped ? fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s", m.l, m.g, m.c)
                                : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s²", m.l, m.g));
     if (pp.show_energy) {
@@ -210,7 +235,11 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_opti
     }
     // Overlay, in the strip below the motion: the model's parameters and the first motion's energy.
     if (fit.overlay) {
-        const auto lines = overlay_lines(pp, sim::energy(pp.m, xs(pp.first_motion, k)));
+        // A drive turned in steps: the amplitude of the frame's drive period.
+        const auto drive = pp.m.is_driven()
+                               ? std::optional<double>(sim::drive_in_period(pp.m, f.sc.drive_steps, sim::drive_period_at(pp.m, f.times[std::size_t(k)])))
+                               : std::nullopt;
+        const auto lines = overlay_lines(pp, sim::energy(pp.m, xs(pp.first_motion, k)), drive);
         // One layer a line, so that each starts at the left; the last at the bottom.
         const double pad = 0.3 * pp.overlay_pt / fit.pt_per_m, step = 1.2 * pp.overlay_pt / fit.pt_per_m;
         double y = fit.lo.y + pad;

@@ -36,6 +36,7 @@ struct panel_plan {
     std::size_t first_motion = 0, motion_count = 0;  // its motions in the animation's motion_states
     std::vector<render::polyline> static_curves;     // level curves (phase point)
     std::vector<render::polyline> separatrix;
+    std::vector<render::polyline> step_points;       // stroboscope-trace: each drive step's points after its transient
     double reach = 1;                                // largest distance of a bob from the pivot, m
     // Rig panels: the box the bobs reach over the whole video (m, the pivot at the origin, y up,
     // the pivot inside: x0, x1, y0, y1), and the panel's drawing area (pt), so that one scale
@@ -100,9 +101,16 @@ rig_fit fit_rig(const panel_plan& pp);
 bool has_overlay(const panel_plan& pp);
 // The lines shown, top to bottom: the parameters and the energy naming its model (on a line of
 // its own with model_apart), in the panel's language, as [video] overlay asks.
-std::vector<std::string> overlay_lines(const panel_plan& pp, double e);
+// `drive`: a driven model's amplitude shown (the model's unless given: a drive in steps).
+std::vector<std::string> overlay_lines(const panel_plan& pp, double e, std::optional<double> drive = std::nullopt);
 // One integrated motion of the panel's model from each start.
 void add_motions(const panel_plan& pp, const std::vector<std::array<double, 4>>& starts, std::vector<sim::motion>& motions);
+// The same for a panel that shows the driven model too: a driven motion at the frame `times`
+// by sim::stepped_drive_states, carried across the scene's [model] drive_steps.
+void add_motions(const scene& sc, const std::vector<double>& times, const panel_plan& pp, const std::vector<std::array<double, 4>>& starts,
+                 std::vector<sim::motion>& motions);
+// The tolerance of a motion with its drive in steps (absolute, per step): the stroboscope's.
+inline constexpr double stepped_drive_tol = 1e-10;
 bool always(const panel_spec&, const panel_options&);
 
 }  // namespace panels

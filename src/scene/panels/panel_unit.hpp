@@ -47,6 +47,7 @@ struct panel_unit {
     bool animated = false;  // draws the frames of an animation (a scene with [video]), not a figure
     bool axes = false;      // has x and y axes, and with them the axes' keys (axes_keys)
     bool driven = false;    // takes the driven model (and only it); the other kinds refuse it
+    bool also_driven = false;  // takes the driven model beside the others
     table_decl decl;        // decl.name is the kind as a scene file writes it; keys beyond the common ones
     std::function<void(const table_reader& r, panel_spec& p, const sim::model& m)> parse;
     std::function<void(const scene& sc, const panel_spec& p, render::panel& out, render::figure& fig)> build;
@@ -77,6 +78,9 @@ struct kind {
     // Shows the driven pendulum: the scene parser gives these kinds only the driven model and
     // the others never it, so that no other kind's code meets an equation that depends on t.
     bool driven = false;
+    // Shows any single pendulum's motion, the driven one's too (with [model] drive_steps): the
+    // scene parser gives these kinds the driven models beside the others.
+    bool also_driven = false;
     table_decl decl;        // decl.name is the kind as a scene file writes it; keys beyond the common ones
     // Reads the kind's own keys (its axes and legend among them) into p and own; `m` is the
     // scene's model.
@@ -138,6 +142,7 @@ panel_unit make_unit(kind<O> k) {
     u.animated = k.animated;
     u.axes = k.axes;
     u.driven = k.driven;
+    u.also_driven = k.also_driven;
     u.decl = std::move(k.decl);
     if (k.axes)
         for (auto& key : axes_keys()) {

@@ -28,7 +28,7 @@ void parse(const table_reader& r, panel_spec&, pendulum_options& own, const sim:
 
 // With a sweep, the amplitude sweeps over the video: at frame k the exact solution released from
 // rest at a_k, at time t_k (not one trajectory: a sequence of swings, one a frame).
-void plan(const scene&, const std::vector<double>& times, panel_plan& pp, const pendulum_options& own, std::vector<sim::motion>& motions) {
+void plan(const scene& sc, const std::vector<double>& times, panel_plan& pp, const pendulum_options& own, std::vector<sim::motion>& motions) {
     if (own.sweep[1] > 0) {
         const double n = double(std::max<std::size_t>(1, times.size() - 1));
         const double w2 = pp.m.g / pp.m.l, a0 = own.sweep[0], a1 = own.sweep[1];
@@ -41,7 +41,7 @@ void plan(const scene&, const std::vector<double>& times, panel_plan& pp, const 
         };
         motions.push_back(std::move(mo));
     }
-    add_motions(pp, own.motions, motions);
+    add_motions(sc, times, pp, own.motions, motions);
 }
 
 }  // namespace
@@ -49,6 +49,7 @@ void plan(const scene&, const std::vector<double>& times, panel_plan& pp, const 
 const panel_unit& pendulum_unit() {
     static const panel_unit u = make_unit(kind<pendulum_options>{
         .animated = true,
+        .also_driven = true,
         .decl = {"pendulum", "Animation: single pendulums swinging at a fixed scale, each with a fading trail of its bob.",
          {{"starts", "array of [φ0, v0]", "rad, rad/s", "required unless sweep", "", "one pendulum per start"}, trail_key(), trail_width_key(),
           panel_model_key(), bob_colors_key(),

@@ -49,7 +49,7 @@ void parse(const table_reader& r, panel_spec& p, phase_point_options& own, const
 }
 
 // The motions from the starts, and a cloud of starts on a grid over the given rectangle.
-void plan(const scene&, const std::vector<double>&, panel_plan& pp, const phase_point_options& own, std::vector<sim::motion>& motions) {
+void plan(const scene& sc, const std::vector<double>& times, panel_plan& pp, const phase_point_options& own, std::vector<sim::motion>& motions) {
     std::vector<std::array<double, 4>> starts = own.motions;
     if (own.cloud_count > 0) {
         const int side = int(std::ceil(std::sqrt(double(own.cloud_count))));
@@ -58,7 +58,7 @@ void plan(const scene&, const std::vector<double>&, panel_plan& pp, const phase_
                 starts.push_back({own.cloud[0] + (own.cloud[1] - own.cloud[0]) * (i + 0.5) / side,
                                   own.cloud[2] + (own.cloud[3] - own.cloud[2]) * (j + 0.5) / side, 0, 0});
     }
-    add_motions(pp, starts, motions);
+    add_motions(sc, times, pp, starts, motions);
 }
 
 // The level curve of each motion's start (its whole orbit when undamped), or 12 levels under a
@@ -70,7 +70,7 @@ void prepare(panel_plan& pp, const phase_point_options& own) {
         const auto [lo, hi] = std::minmax_element(g.values.begin(), g.values.end());
         for (int k = 1; k <= 12; ++k)
             for (auto& c : render::contour_lines(g, *lo + (*hi - *lo) * k / 13.0)) pp.static_curves.push_back(std::move(c));
-    } else if (!pp.m.is_damped() || pp.m.c == 0)
+    } else if (!pp.m.is_damped() || (pp.m.c == 0 && !pp.m.is_driven()))  // a driven motion leaves its level curve
         for (const auto& m0 : own.motions)
             for (auto& c : render::contour_lines(g, sim::energy(pp.m, {m0[0], m0[1], 0, 0}))) pp.static_curves.push_back(std::move(c));
     if (own.separatrix && pp.m.kind == sim::model_kind::simple) pp.separatrix = separatrix_curves(pp.m.omega(), p.x.min, p.x.max, 800);
@@ -149,6 +149,7 @@ const panel_unit& phase_point_unit() {
     static const panel_unit u = make_unit(kind<phase_point_options>{
         .animated = true,
         .axes = true,
+        .also_driven = true,
         .decl = {"phase-point", "Animation: states moving along their level curves of H in the phase plane, with trails.",
          {x_phase_key(), y_phase_key(), {"starts", "array of [φ0, v0]", "rad, rad/s", "required unless cloud", "", "one moving point per start"}, trail_key(), trail_width_key(),
           separatrix_key, panel_model_key(),

@@ -35,6 +35,7 @@ const panel_unit& stroboscope_unit();
 const panel_unit& bifurcation_unit();
 const panel_unit& basins_unit();
 const panel_unit& resonance_unit();
+const panel_unit& stroboscope_trace_unit();
 }  // namespace kyvadlo::scene::panels
 
 namespace kyvadlo::scene {
@@ -66,6 +67,7 @@ const std::vector<const panel_unit*>& panel_units() {
         &bifurcation_unit(),
         &basins_unit(),
         &resonance_unit(),
+        &stroboscope_trace_unit(),
     };
     return units;
 }

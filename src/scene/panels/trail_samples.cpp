@@ -48,6 +48,8 @@ sim::state4 angle_rates(const sim::model& m, const sim::state4& x) {
 }
 
 sim::state4 phase_rates(const sim::model& m, const sim::state4& x) {
+    // A driven motion's v' depends on t too, which a state does not hold: v is interpolated linearly.
+    if (m.is_driven()) return angle_rates(m, x);
     sim::state2 s{x[0], x[1]}, d{};
     if (m.kind == sim::model_kind::linear || m.kind == sim::model_kind::linear_damped) sim::make_linear_rhs(m)(s, d, 0.0);
     else sim::make_pendulum_rhs(m)(s, d, 0.0);

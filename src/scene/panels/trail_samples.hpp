@@ -26,7 +26,8 @@ std::vector<render::point> trail_points(const sim::motion_states::window& xs, st
 
 // The rates of a state of `m` that the interpolant of its angles needs: the angular velocities
 // for the angles (the rest of the state is left to linear interpolation), and for a single
-// pendulum's phase point (φ, v) also v's rate from the equation of motion.
+// pendulum's phase point (φ, v) also v's rate from the equation of motion (not a driven one's,
+// whose rate depends on t).
 sim::state4 angle_rates(const sim::model& m, const sim::state4& x);
 sim::state4 phase_rates(const sim::model& m, const sim::state4& x);
 
