@@ -25,7 +25,7 @@ sim::model read_model(const table_reader& m, const sim::model& base, bool driven
         out.omega_drive = m.quantity("omega_drive", quantity::angular_velocity, base.omega_drive, 1e-6, 1e6);
         out.drive_phase = m.quantity("drive_phase", quantity::angle, base.drive_phase, -1e6, 1e6);
     } else {
-        for (const char* key : {"drive", "omega_drive", "drive_phase"})
+        for (const char* key : {"drive", "omega_drive", "drive_phase", "drive_steps"})
             if (m.has(key)) m.fail(key, "a drive needs kind = \"driven\" or \"linear-driven\"");
     }
     // The combinations (g with l, c with g/l, ...) as the command line checks them, said at the key.
@@ -41,7 +41,6 @@ std::vector<sim::drive_step> read_drive_steps(const table_reader& m, const sim::
     std::vector<sim::drive_step> out;
     const auto* n = m.node("drive_steps");
     if (!n) return out;
-    if (!model.is_driven()) m.fail("drive_steps", "a drive needs kind = \"driven\" or \"linear-driven\"");
     // A figure's panels each show one drive: the steps are a motion's, shown as it goes.
     if (!animation) m.fail("drive_steps", "steps of the drive are shown by an animation (a scene with [video])");
     const auto* arr = n->as_array();

@@ -12,6 +12,18 @@
 
 namespace kyvadlo::test {
 
+// Baker and Gollub, Chaotic Dynamics (2nd ed., 1996), ch. 3: w = 1 (l = g), damping q = 2
+// (c = 1/q), drive frequency w_D = 2/3; the drive's amplitude `a`.
+inline sim::model baker_gollub(double a) {
+    sim::model m;
+    m.kind = sim::model_kind::driven;
+    m.l = m.g = 9.8;
+    m.c = 0.5;
+    m.omega_drive = 2.0 / 3.0;
+    m.drive = a;
+    return m;
+}
+
 // The largest difference of the angle between equally spaced samples stepped from one to the
 // next and each evaluated by itself, and the largest angle (at least 1), over `ts`.
 struct stepped_difference {

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "sim/drive_steps.hpp"
 #include "sim/driven.hpp"
+#include "helpers.hpp"
 
 #include <doctest/doctest.h>
 
@@ -15,16 +16,8 @@
 using namespace kyvadlo;
 
 namespace {
-// Baker and Gollub's parameters (w = 1, c = 0.5, W = 2/3), as in test_driven.cpp.
-sim::model driven(double a) {
-    sim::model m;
-    m.kind = sim::model_kind::driven;
-    m.l = m.g = 9.8;
-    m.c = 0.5;
-    m.omega_drive = 2.0 / 3.0;
-    m.drive = a;
-    return m;
-}
+// Baker and Gollub's parameters (w = 1, c = 0.5, W = 2/3).
+sim::model driven(double a) { return test::baker_gollub(a); }
 constexpr double tol = 1e-10;
 double distance(const sim::state2& a, const sim::state2& b) { return std::max(std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1])); }
 }  // namespace

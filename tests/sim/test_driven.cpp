@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "sim/driven.hpp"
 #include "sim/simulate.hpp"
+#include "helpers.hpp"
 
 #include <doctest/doctest.h>
 
@@ -14,17 +15,7 @@ using namespace kyvadlo;
 
 namespace {
 
-// Baker and Gollub, Chaotic Dynamics (2nd ed., 1996), ch. 3: w = 1 (l = g), damping q = 2
-// (c = 1/q), drive frequency w_D = 2/3.
-sim::model baker_gollub(double a) {
-    sim::model m;
-    m.kind = sim::model_kind::driven;
-    m.l = m.g = 9.8;
-    m.c = 0.5;
-    m.omega_drive = 2.0 / 3.0;
-    m.drive = a;
-    return m;
-}
+using test::baker_gollub;  // Baker and Gollub's parameters (helpers.hpp)
 
 // Points closer than this repeat (rad, rad/s): the integration's error after 364 drive periods
 // on a periodic attractor is far smaller (the attractor contracts errors), while the closest

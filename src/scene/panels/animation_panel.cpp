@@ -125,9 +125,9 @@ std::vector<std::string> overlay_lines(const panel_plan& pp, double e, std::opti
         out.push_back(m.is_double() ? fmt::format("<i>m</i><sub>1</sub> = {:g} kg, <i>m</i><sub>2</sub> = {:g} kg, <i>l</i><sub>1</sub> = {:g} m, "
                                                   "<i>l</i><sub>2</sub> = {:g} m",
                                                   m.m1, m.m2, m.l1, m.l2)
-                      : m.is_driven() ? fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s, <i>A</i> = {:g} 1/s², "
-                                                    "<i>Ω</i> = {:.4g} rad/s",
-                                                    m.l, m.g, m.c, drive.value_or(m.drive), m.omega_drive)
+                      // The drive's: what a driven pendulum's teacher turns and reads (ω = √(g/l) with the axes).
+                      : m.is_driven() ? fmt::format("<i>c</i> = {:g} 1/s, <i>A</i> = {:g} 1/s², <i>Ω</i> = {:.4g} rad/s", m.c,
+                                                    drive.value_or(m.drive), m.omega_drive)
                       : damped ? fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s², <i>c</i> = {:g} 1/s", m.l, m.g, m.c)
                                : fmt::format("<i>l</i> = {:g} m, <i>g</i> = {:g} m/s²", m.l, m.g));
     if (pp.show_energy) {
