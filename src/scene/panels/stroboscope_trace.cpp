@@ -1,5 +1,5 @@
 // Animation: the driven pendulum's stroboscopic points appearing at t = 2 pi n / W as the video
-// passes them, beside its moving phase point; with [model] drive_steps, each step's points after
+// passes them, over its moving phase point; with [model] drive_steps, each step's points after
 // that step's transient, so that the picture follows the attractor as the drive is turned.
 #include "scene/panels/stroboscope_trace.hpp"
 
@@ -68,7 +68,16 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const stroboscope_tra
     const long now = sim::drive_period_at(pp.m, f.times[std::size_t(f.k)]);
     const std::size_t step = sim::step_in_period(f.sc.drive_steps, now);
     const long first = first_shown_period(f.sc, own.transient, step);
-    const render::color c = st.palette[(pp.colours[0] + 1) % st.palette.size()];
+    // The state now, under the points: the stroboscope samples it once a drive period, so on a
+    // periodic orbit it passes through each point as the point appears.
+    const sim::state4 x = f.xs(pp.first_motion, f.k);
+    render::line_layer pt;
+    pt.line = false;
+    pt.marker = render::marker_kind::circle;
+    pt.marker_size_pt = 3.4 * st.line_width_pt;
+    pt.s.c = with_alpha(st.palette[(pp.colours[0] + 1) % st.palette.size()], 0.85);
+    pt.lines.push_back({{sim::wrap_angle(x[0]), x[1]}});
+    out.layers.emplace_back(std::move(pt));
     if (now >= first && step < pp.step_points.size()) {
         const auto& all = pp.step_points[step];
         const std::size_t n = std::min(all.size(), std::size_t(now - first + 1));
@@ -80,15 +89,6 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const stroboscope_tra
         pts.lines.push_back(render::polyline(all.begin(), all.begin() + long(n)));
         out.layers.emplace_back(std::move(pts));
     }
-    // The state now, faint: the stroboscope samples it once a drive period.
-    const sim::state4 x = f.xs(pp.first_motion, f.k);
-    render::line_layer pt;
-    pt.line = false;
-    pt.marker = render::marker_kind::circle;
-    pt.marker_size_pt = 2.2 * st.line_width_pt;
-    pt.s.c = with_alpha(c, 0.6);
-    pt.lines.push_back({{sim::wrap_angle(x[0]), x[1]}});
-    out.layers.emplace_back(std::move(pt));
 }
 
 double steps(const scene& sc, const panel_spec&, const stroboscope_trace_options&) {
@@ -109,7 +109,7 @@ const panel_unit& stroboscope_trace_unit() {
         .driven = true,
         .decl = {"stroboscope-trace",
                  "Animation: the driven pendulum's stroboscopic points (φ wrapped to [−π, π), φ̇) appearing at t = 2πn/Ω as the video "
-                 "passes them, after a transient, beside its faint moving phase point; with [model] drive_steps, the points of "
+                 "passes them, after a transient, over its moving phase point; with [model] drive_steps, the points of "
                  "the step in force, after that step's transient.",
                  {axis_key("x", "angle φ", "rad", "range [-π, π], π ticks, label φ"), y_phase_key(), start_key(), step_transient_key()},
                  "[video]\nsize = [320, 240]\nduration = \"2s\"\nspeed = 200\n\n"
