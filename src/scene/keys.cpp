@@ -204,7 +204,11 @@ const table_decl& model_table() {
                               "the drive's angular frequency Ω"),
                    "driven or linear-driven"),
          only_with(number_key("drive_phase", "angle", quantity::angle, d.drive_phase, -1e6, 1e6, "the drive's phase ψ at t = 0"),
-                   "driven or linear-driven")}};
+                   "driven or linear-driven"),
+         {"drive_steps", "array of [n, A]", "drive periods, 1/s²", "none",
+          "n whole, ascending, from 1; A 0 to 1e6 1/s²; only with driven or linear-driven, in an animation",
+          "the drive's amplitude turned in steps: from drive period n (t = 2πn/Ω) on it is A (before the first step: drive), the "
+          "motion carrying its state across each step"}}};
     return t;
 }
 
