@@ -59,14 +59,18 @@ void cached_background::draw(frame_canvas& c, const figure& moving, const style&
     cairo_surface_flush(c.surface);
     if (covered && moving.cover->alpha >= 1 && cover_opaque_) {
         // Nothing under an opaque cover shows: the frame is the cover's pixels, as painting it
-        // over anything would leave them.
-        const int cover_stride = cairo_image_surface_get_stride(cover_);
-        const std::uint8_t* from = cairo_image_surface_get_data(cover_);
-        std::uint8_t* to = cairo_image_surface_get_data(c.surface);
-        for (int j = 0; j < h; ++j)
-            std::memcpy(to + std::size_t(j) * std::size_t(stride), from + std::size_t(j) * std::size_t(cover_stride), std::size_t(4 * w));
-        cairo_surface_mark_dirty(c.surface);
+        // over anything would leave them (and as the canvas's last frame left them, when that
+        // was under the cover too: the card's seconds cost no copy).
+        if (!c.cover_only) {
+            const int cover_stride = cairo_image_surface_get_stride(cover_);
+            const std::uint8_t* from = cairo_image_surface_get_data(cover_);
+            std::uint8_t* to = cairo_image_surface_get_data(c.surface);
+            for (int j = 0; j < h; ++j)
+                std::memcpy(to + std::size_t(j) * std::size_t(stride), from + std::size_t(j) * std::size_t(cover_stride), std::size_t(4 * w));
+            cairo_surface_mark_dirty(c.surface);
+        }
         c.fresh = false;
+        c.cover_only = true;
         // Marked as draw_page_cover marks it.
         const std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(c.surface), cairo_destroy);
         tile_damage tiles(w, h);
@@ -88,6 +92,7 @@ void cached_background::draw(frame_canvas& c, const figure& moving, const style&
         }
     }
     c.fresh = false;
+    c.cover_only = false;
     const std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(c.surface), cairo_destroy);  // drawing may throw
     tile_damage tiles(w, h);
     draw_moving(cr.get(), moving, st, layout_, &tiles, cover_);

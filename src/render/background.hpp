@@ -20,6 +20,9 @@ struct frame_canvas {
     cairo_surface_t* surface;
     std::vector<pixel_box> drawn;  // where it differs from the background
     bool fresh = true;             // never drawn: nothing of the background in it yet
+    // Its pixels are the opaque cover's (an animation's title card), as the frame before
+    // left them: the next frame under the card is already drawn.
+    bool cover_only = false;
 
     frame_canvas(int width, int height);
     ~frame_canvas();

@@ -267,13 +267,16 @@ public:
     // Frame k onto the canvas (of the video's size); its `drawn` boxes become frame k's.
     void draw(frame_canvas& c, const animation& an, long long k) const { cached_.draw(c, frame(an, k, frame_part::moving), an.sc.style, k); }
 
-    // The canvas's frame into `f`: whole when its picture is new, else only where its own
-    // earlier frame or this one differ from the background.
+    // The canvas's frame into `f`: whole when its picture is new, not at all when both are of
+    // the opaque title card, else only where its own earlier frame or this one differ from the
+    // background.
     static void convert(const frame_canvas& c, video::reused_frame& f) {
         const auto [data, stride, w, h] = c.pixels();
         video::yuv_frame& pic = f.picture;
         if (pic.width != w || pic.height != h || pic.y.size() != std::size_t(w) * std::size_t(h)) {
             video::bgra_to_yuv420(data, stride, w, h, pic);
+        } else if (c.cover_only && f.cover_only) {
+            // The same pixels as the picture's: nothing to convert.
         } else {
             render::tile_damage tiles(w, h);
             for (const auto& b : f.painted) tiles.mark(b);
@@ -281,6 +284,7 @@ public:
             video::bgra_to_yuv420_boxes(data, stride, w, h, tiles.runs(), pic);
         }
         f.painted = c.drawn;
+        f.cover_only = c.cover_only;
     }
 
 private:

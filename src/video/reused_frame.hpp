@@ -18,6 +18,9 @@ struct reused_frame {
     // Meaningless when the picture is not of the frame's size (new, or its planes kept by the
     // encoder): that frame is converted whole.
     std::vector<pixel_box> painted;
+    // The picture is of a frame wholly under an opaque cover (an animation's title card): a
+    // later frame under it needs no conversion at all.
+    bool cover_only = false;
     // For an image animation (rgba_writer.hpp) the frame as drawn instead: RGBA, tightly packed.
     std::vector<std::uint8_t> rgba;
 };
