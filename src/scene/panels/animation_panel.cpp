@@ -22,9 +22,8 @@ double trail_width(const frame_view& f, const motion_options& own, double usual)
     return own.fan_count > 0 ? line : std::max(line, 0.0025 * f.sc.height_pt);
 }
 
-// Cairo's cost grows with the number of paths stroked, so a trail is 16 paths, not a path a segment.
-void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width, const render::style& st) {
-    const int bins = 16;
+// Cairo's cost grows with the number of paths stroked, so a trail is `bins` paths, not a path a segment.
+void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width, const render::style& st, int bins) {
     const std::size_t n = pts.size();
     if (n < 2) return;
     // Its newest part (alpha 0.85) at least 3:1 against the background.
@@ -181,12 +180,15 @@ void draw_pendulums(const frame_view& f, const panel_plan& pp, const motion_opti
         const std::size_t id = pp.first_motion + m;
         const auto colors = bob_colors(p, two, st, m, pp.motion_count, fan ? 0 : pp.colours[m]);
         const double trail_w = trail_width(f, own, fan ? 0.5 : 1.2);
+        // A fan's trails are many and half a line wide: alpha steps of 0.11 show no more on them
+        // than steps of 0.05, and the frame strokes half as many paths.
+        const int bins = fan ? fan_trail_bins : trail_bins;
         if (two && !fan)
             add_trail(out, trail_points(xs, id, f.first, k, f.times, rates, [&](const sim::state4& x) { return bob1(pp.m, x); }, px_per_m),
-                      colors[0], trail_w, st);
+                      colors[0], trail_w, st, bins);
         add_trail(out, trail_points(xs, id, f.first, k, f.times, rates,
                                     [&](const sim::state4& x) { return two ? bob2(pp.m, x) : bob1(pp.m, x); }, px_per_m),
-                  colors[1], trail_w, st);
+                  colors[1], trail_w, st, bins);
         const auto& x = xs(id, k);
         render::line_layer rod;
         rod.lines.push_back(two ? render::polyline{{0, 0}, bob1(pp.m, x), bob2(pp.m, x)} : render::polyline{{0, 0}, bob1(pp.m, x)});

@@ -68,9 +68,11 @@ struct frame_view {
 namespace panels {
 
 render::color with_alpha(render::color c, double a);
-// A fading trail: the last positions split into alpha bins, one path per bin; its colour made to
-// stand out from the background (render::with_contrast).
-void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width, const render::style& st);
+// A fading trail: the last positions split into `bins` alpha bins, one path per bin; its colour
+// made to stand out from the background (render::with_contrast).
+inline constexpr int trail_bins = 16, fan_trail_bins = 8;
+void add_trail(render::panel& out, const std::vector<render::point>& pts, render::color c, double width, const render::style& st,
+               int bins = trail_bins);
 // A trail's width, pt: the panel's trail_width, else `usual` line widths or a quarter of a
 // percent of the frame's height, whichever is wider (a fan's many trails: `usual` line widths).
 double trail_width(const frame_view& f, const motion_options& own, double usual);
