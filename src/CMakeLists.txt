@@ -172,12 +172,14 @@ add_library(kyvadlo_cli_sim STATIC
   cli/cmd_period.cpp
   cli/cmd_simulate.cpp
   cli/cmd_spectrum.cpp
-  cli/cmd_stability.cpp)
+  cli/cmd_stability.cpp
+  cli/cmd_list.cpp
+  cli/ready_scenes.cpp)
 target_link_libraries(kyvadlo_cli_sim PUBLIC kyvadlo_sim CLI11::CLI11 PRIVATE kyvadlo_options)
 # Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
 target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The figure commands (render, gallery, list, explain), without libav, librsvg or poppler; what
+# The figure commands (render, gallery, explain), without libav, librsvg or poppler; what
 # needs the encoding stage (animations, shards) goes through render_video_stage (render_args.hpp).
 add_library(kyvadlo_cli_figure STATIC cli/cmd_render.cpp cli/cmd_explain.cpp cli/scene_options.cpp)
 target_link_libraries(kyvadlo_cli_figure PUBLIC kyvadlo_cli_sim kyvadlo_scene PRIVATE kyvadlo_options)
@@ -194,7 +196,7 @@ add_executable(kyvadlo-full
 target_link_libraries(kyvadlo-full PRIVATE kyvadlo_cli_figure kyvadlo_check Threads::Threads kyvadlo_options)
 target_compile_definitions(kyvadlo-full PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# `kyvadlo` hands render, gallery, list and explain here; a command line that needs the encoding
+# `kyvadlo` hands render, gallery and explain here; a command line that needs the encoding
 # stage is handed on to kyvadlo-full, unchanged, before anything is written.
 add_executable(kyvadlo-figure cli/main_figure.cpp)
 target_link_libraries(kyvadlo-figure PRIVATE kyvadlo_cli_figure kyvadlo_options)

@@ -1,7 +1,8 @@
-// kyvadlo render | gallery | list: scenes to figures. Animations and shards go through the
+// kyvadlo render | gallery: scenes to figures. Animations and shards go through the
 // video_part (render_args.hpp), so that this file links no encoding stage.
 #include "cli/cli_values.hpp"
 #include "cli/commands.hpp"
+#include "cli/ready_scenes.hpp"
 #include "cli/render_args.hpp"
 #include "cli/scene_options.hpp"
 #include "cli/warnings.hpp"
@@ -103,25 +104,6 @@ void render_all(const std::vector<std::string>& files, const render_args& a, con
     fmt::print("{} scene(s), {} file(s) in {:.2f} s on {} thread(s)\n", b.figures.size(), n_files, done.seconds, done.threads);
 }
 
-std::vector<std::string> scenes_of(const fs::path& dir) {
-    std::vector<std::string> files;
-    if (fs::is_directory(dir))
-        for (const auto& e : fs::directory_iterator(dir))
-            if (e.path().extension() == ".toml") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
-std::vector<std::string> gallery_names() {
-    std::vector<std::string> names;
-    const fs::path dir = data_dir() / "scenes";
-    if (fs::is_directory(dir))
-        for (const auto& e : fs::directory_iterator(dir))
-            if (e.is_directory()) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
 void add_render_options(CLI::App& sub, render_args& a) {
     sub.add_option("-o,--output", a.out, "Output folder (created if missing)")->capture_default_str();
     sub.add_option("--format", a.formats, "Figures: svg,pdf,png,ps,eps (comma-separated); animations: mp4, webm, gif, webp or png (frames). Default: the scene's");
@@ -189,18 +171,6 @@ void add_render_commands(CLI::App& app, const video_part& video) {
     });
 
     if (video.add_merge) video.add_merge(app);
-
-    auto* list = app.add_subcommand("list", "List the ready galleries, their scenes, and the styles");
-    list->callback([] {
-        for (const auto& name : gallery_names()) {
-            fmt::print("gallery {}:\n", name);
-            for (const auto& f : scenes_of(data_dir() / "scenes" / name)) fmt::print("  {}\n", fs::path(f).stem().string());
-        }
-        fmt::print("styles:");
-        std::vector<std::string> styles;
-        for (const auto& f : scenes_of(data_dir() / "styles")) styles.push_back(fs::path(f).stem().string());
-        fmt::print(" {}\n", fmt::join(styles, ", "));
-    });
 }
 
 }  // namespace kyvadlo::cli

@@ -8,7 +8,7 @@
 namespace kyvadlo::cli {
 
 enum class executable {
-    front,   // kyvadlo: the simulation stage only
+    front,   // kyvadlo: the simulation stage only (and list, which reads folder names)
     figure,  // kyvadlo-figure: the scene and drawing stages (no libav*, librsvg, poppler)
     full,    // kyvadlo-full: every stage
 };
@@ -21,7 +21,7 @@ struct command_home {
 inline constexpr command_home command_homes[] = {
     {"period", executable::front},   {"simulate", executable::front}, {"spectrum", executable::front},
     {"stability", executable::front}, {"render", executable::figure}, {"gallery", executable::figure},
-    {"list", executable::figure},    {"explain", executable::figure}, {"merge", executable::full},
+    {"list", executable::front},    {"explain", executable::figure}, {"merge", executable::full},
     {"compare", executable::full},   {"lyapunov", executable::full},  {"flipmap", executable::full},
     {"bifurcation", executable::full}, {"bench", executable::full},
 };

@@ -21,6 +21,7 @@ void add_compare_command(CLI::App& app);
 void add_chaos_commands(CLI::App& app);
 void add_bifurcation_command(CLI::App& app);  // the driven pendulum
 void add_explain_command(CLI::App& app);
+void add_list_command(CLI::App& app);  // reads folder names only: `kyvadlo` runs it
 
 // Set by a command whose outcome is not an error but not success either (compare: 1).
 extern int exit_status;

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
         kyvadlo::cli::add_simulation_commands(app);
         kyvadlo::cli::add_bench_command(app);
         kyvadlo::cli::add_render_commands(app, kyvadlo::cli::full_video_part());
+        kyvadlo::cli::add_list_command(app);
         kyvadlo::cli::add_compare_command(app);
         kyvadlo::cli::add_chaos_commands(app);
         kyvadlo::cli::add_bifurcation_command(app);

@@ -1,4 +1,4 @@
-// kyvadlo-figure: render, gallery, list and explain without the encoding stage or the image
+// kyvadlo-figure: render, gallery and explain without the encoding stage or the image
 // comparison (no libav*, librsvg or poppler to load). `kyvadlo` hands those commands here; a
 // render that needs the encoding stage (an animation among its scenes, or --shard) is handed on
 // to kyvadlo-full with the same command line, after its scenes are parsed and before anything

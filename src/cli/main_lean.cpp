@@ -2,8 +2,8 @@
 // stage libraries; errors in what the user asked for exit with status 2, failures of a
 // computation with status 1.
 //
-// This executable links only the simulation stage: `period`, `simulate`, `spectrum` and
-// `stability` run here and start in a few milliseconds. `render`, `gallery`, `list` and
+// This executable links only the simulation stage: `period`, `simulate`, `spectrum`,
+// `stability` and `list` run here and start in a few milliseconds. `render`, `gallery` and
 // `explain` are handed, unchanged, to kyvadlo-figure beside this executable (the scene and
 // drawing stages: Cairo, Pango, libpng), every other command line to kyvadlo-full (also libav*,
 // librsvg and poppler, ~150 shared libraries that take far longer to load before main).
@@ -18,7 +18,11 @@ int main(int argc, char** argv) {
     // (run_cli installs them, here or in the executable exec'd): a signal in between waits.
     kyvadlo::block_interrupts_for_exec();
     const auto home = kyvadlo::cli::home_of(argc > 1 ? argv[1] : "");
-    if (home == kyvadlo::cli::executable::front) return kyvadlo::cli::run_cli(argc, argv, kyvadlo::cli::add_simulation_commands);
+    if (home == kyvadlo::cli::executable::front)
+        return kyvadlo::cli::run_cli(argc, argv, [](CLI::App& app) {
+            kyvadlo::cli::add_simulation_commands(app);
+            kyvadlo::cli::add_list_command(app);
+        });
     kyvadlo::cli::exec_beside(home == kyvadlo::cli::executable::figure ? "kyvadlo-figure" : "kyvadlo-full", argv);
     return 1;
 }

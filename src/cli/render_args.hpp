@@ -41,7 +41,7 @@ struct video_part {
     // sharded them).
     void (*render)(std::vector<scene::scene>& figures, const std::vector<scene::scene>& animations, const render_args& a,
                    const std::string& out_dir) = nullptr;
-    // kyvadlo-full: adds `merge` (registered between gallery and list, the order --help shows).
+    // kyvadlo-full: adds `merge` (registered after gallery, the order --help shows).
     void (*add_merge)(CLI::App& app) = nullptr;
 };
 
