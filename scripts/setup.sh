@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libboost-dev libfmt-dev libcli11-dev doctest-dev
-  libcairo2-dev libpango1.0-dev libtomlplusplus-dev libpng-dev
+  libcairo2-dev libpango1.0-dev libtomlplusplus-dev libpng-dev libfontconfig-dev
   fonts-cmu fonts-dejavu-core
   poppler-utils librsvg2-bin librsvg2-dev libpoppler-glib-dev
   libavcodec-dev libavformat-dev libavutil-dev ffmpeg libwebp-dev zlib1g-dev

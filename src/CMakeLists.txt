@@ -49,6 +49,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 add_library(kyvadlo_render STATIC
   render/background.cpp
   render/color.cpp
@@ -59,6 +60,7 @@ add_library(kyvadlo_render STATIC
   render/draw_page.cpp
   render/draw_legend.cpp
   render/draw_strokes.cpp
+  render/font_config.cpp
   render/raster_squares.cpp
   render/rig.cpp
   render/series_cycle.cpp
@@ -67,7 +69,7 @@ add_library(kyvadlo_render STATIC
   render/text.cpp
   render/ticks.cpp
   render/tile_damage.cpp)
-target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgConfig::PANGOCAIRO PRIVATE PkgConfig::LIBPNG kyvadlo_options)
+target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgConfig::PANGOCAIRO PRIVATE PkgConfig::LIBPNG PkgConfig::FONTCONFIG kyvadlo_options)
 
 # video: libavformat/libavcodec encoding of frames given as bytes; never includes Cairo.
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/quote.hpp"
+#include "render/font_config.hpp"
 
 #include <pango/pangocairo.h>
 
@@ -40,6 +41,7 @@ std::string expand_scripts(std::string_view markup, double size_pt) {
 // One layout per call, with the same font options on every surface so that PNG, SVG and PDF
 // lay text out identically: no hinting, no hinted metrics, 72 dpi (1 pt = 1 unit).
 layout_ptr make_layout(cairo_t* cr, std::string_view markup, const font& f) {
+    load_font_config();
     layout_ptr layout(pango_cairo_create_layout(cr));
     PangoContext* ctx = pango_layout_get_context(layout.get());
     pango_cairo_context_set_resolution(ctx, 72.0);
