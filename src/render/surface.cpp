@@ -50,8 +50,10 @@ void check(cairo_status_t st, std::string_view what) {
 }  // namespace
 
 // PNG through libpng rather than cairo_surface_write_to_png_stream: opaque images are written
-// as RGB (no alpha channel), with compression level 2 and the Up filter, about twice as fast
-// as Cairo's writer for 300 dpi figures at 5-30 % larger files.
+// as RGB (no alpha channel), with compression level 2 and no filter, over twice as fast as
+// Cairo's writer for 300 dpi figures. Figures are long runs of one colour, which deflate's
+// matches take whole: over the thesis gallery no filter takes a fifth fewer instructions than
+// the Up filter and gives 7 % smaller files; levels 3 to 6 cost more for 2-13 % less.
 std::string encode_png(cairo_surface_t* img) {
     const int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
     const int stride = cairo_image_surface_get_stride(img);
@@ -81,7 +83,7 @@ std::string encode_png(cairo_surface_t* img) {
     png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_compression_level(png, 2);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
     png_write_info(png, info);
     for (int y = 0; y < h; ++y) {
         // Cairo's ARGB32 is native-endian premultiplied: bytes B, G, R, A on little-endian.
