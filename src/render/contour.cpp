@@ -137,4 +137,11 @@ std::vector<polyline> contour_lines(const grid2d& g, double level) {
     return out;
 }
 
+std::vector<std::vector<polyline>> trace_levels(const grid2d& g, const std::vector<double>& levels) {
+    std::vector<std::vector<polyline>> out;
+    out.reserve(levels.size());
+    for (double lv : levels) out.push_back(contour_lines(g, lv));
+    return out;
+}
+
 }  // namespace kyvadlo::render

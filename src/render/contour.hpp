@@ -12,4 +12,7 @@ namespace kyvadlo::render {
 // value at the cell centre (the mean of the corners).
 std::vector<polyline> contour_lines(const grid2d& g, double level);
 
+// contour_lines of each of `levels`, in their order.
+std::vector<std::vector<polyline>> trace_levels(const grid2d& g, const std::vector<double>& levels);
+
 }  // namespace kyvadlo::render

@@ -74,15 +74,16 @@ void draw_layer(cairo_t* cr, const transform& tr, const line_layer& l, const sty
 
 void draw_layer(cairo_t* cr, const transform& tr, const contour_layer& c, const style& st) {
     apply_stroke(cr, c.s, st);
-    std::vector<polyline> all;
-    for (double lv : c.levels)
-        for (auto& pl : contour_lines(c.grid, lv)) all.push_back(std::move(pl));
-    for (const auto& pl : all) stroke_polyline(cr, tr, pl);
+    std::vector<std::vector<polyline>> traced_here;
+    const auto& per_level = c.lines.size() == c.levels.size() ? c.lines : (traced_here = trace_levels(c.grid, c.levels));
+    for (const auto& level : per_level)
+        for (const auto& pl : level) stroke_polyline(cr, tr, pl);
     if (c.inline_labels) {
         // The level's value at the middle of each curve long enough to carry it, on a
         // background-coloured box that cuts the curve.
-        for (double lv : c.levels)
-            for (const auto& pl : contour_lines(c.grid, lv)) {
+        for (std::size_t k = 0; k < c.levels.size(); ++k)
+            for (const auto& pl : per_level[k]) {
+                const double lv = c.levels[k];
                 const auto page = to_page(tr, pl);
                 double len = 0;
                 for (std::size_t i = 1; i < page.size(); ++i) len += std::hypot(page[i].x - page[i - 1].x, page[i].y - page[i - 1].y);
@@ -95,16 +96,17 @@ void draw_layer(cairo_t* cr, const transform& tr, const contour_layer& c, const 
     }
     if (!c.direction || c.arrows_per_curve <= 0) return;
     set_color(cr, stroke_color(c.s, st));
-    for (const auto& pl : all) {
-        // Orient each curve along the motion: compare its tangent with the field at its middle.
-        if (pl.size() < 3) continue;
-        const std::size_t m = pl.size() / 2;
-        const point d = c.direction(pl[m]);
-        const double dot = d.x * (pl[m + 1].x - pl[m - 1].x) + d.y * (pl[m + 1].y - pl[m - 1].y);
-        std::vector<point> page = to_page(tr, pl);
-        if (dot < 0) std::reverse(page.begin(), page.end());
-        arrows_along(cr, page, c.arrows_per_curve, st.arrow_size_pt);
-    }
+    for (const auto& level : per_level)
+        for (const auto& pl : level) {
+            // Orient each curve along the motion: compare its tangent with the field at its middle.
+            if (pl.size() < 3) continue;
+            const std::size_t m = pl.size() / 2;
+            const point d = c.direction(pl[m]);
+            const double dot = d.x * (pl[m + 1].x - pl[m - 1].x) + d.y * (pl[m + 1].y - pl[m - 1].y);
+            std::vector<point> page = to_page(tr, pl);
+            if (dot < 0) std::reverse(page.begin(), page.end());
+            arrows_along(cr, page, c.arrows_per_curve, st.arrow_size_pt);
+        }
 }
 
 void draw_layer(cairo_t* cr, const transform& tr, const quiver_layer& q, const style& st) {

@@ -77,6 +77,9 @@ struct contour_layer {
     std::function<point(point)> direction;
     int arrows_per_curve = 0;
     bool inline_labels = false;  // the level's value on each curve, on a cut-out background
+    // The curves of each level (contour.hpp's trace_levels), traced once when the layer is
+    // built, for every format to draw; empty: traced when drawn.
+    std::vector<std::vector<polyline>> lines;
 };
 
 // Arrows of a vector field at grid points, scaled to fit the cell.

@@ -1,5 +1,6 @@
 #include "scene/panels/phase_portrait.hpp"
 
+#include "render/contour.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/limits.hpp"
 #include "scene/panels/annotations.hpp"
@@ -181,6 +182,7 @@ void build(const scene& sc, const panel_spec& p, const phase_portrait_options& o
         c.arrows_per_curve = own.arrows;
         c.direction = vector_field(m);
         c.inline_labels = own.level_labels;
+        c.lines = render::trace_levels(c.grid, c.levels);
         out.layers.emplace_back(std::move(c));
     }
     if (own.separatrix) {
