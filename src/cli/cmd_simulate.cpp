@@ -83,20 +83,20 @@ std::vector<std::string_view> names_of(const std::vector<std::size_t>& cols) {
 
 
 // Rows are formatted with compiled format strings (parsed once, at compile time). The longest
-// shortest-round-trip double ("-2.2250738585072014e-308") and its separator: a
-// buffer reserved for that many never grows while the rows are formatted into it.
+// shortest-round-trip double ("-2.2250738585072014e-308") and its separator, or a column's name
+// and its comma: a buffer of that many a value holds any output, so the numbers are written
+// straight into it through a plain pointer (a back_inserter checks the room at every write).
 constexpr std::size_t max_number_chars = 25;
 
 std::string to_csv(const sim::trajectory& tr, const std::vector<std::size_t>& cols) {
-    std::string s;
-    s.reserve((tr.t.size() + 1) * cols.size() * max_number_chars);
-    auto out = std::back_inserter(s);
-    fmt::format_to(out, "{}\n", fmt::join(names_of(cols), ","));
+    std::string s((tr.t.size() + 1) * cols.size() * max_number_chars, '\0');
+    char* out = fmt::format_to(s.data(), "{}\n", fmt::join(names_of(cols), ","));
     for (std::size_t i = 0; i < tr.t.size(); ++i)
         for (std::size_t k = 0; k < cols.size(); ++k) {
-            fmt::format_to(out, FMT_COMPILE("{}"), column_value(tr, i, cols[k]));
-            s.push_back(k + 1 < cols.size() ? ',' : '\n');
+            out = fmt::format_to(out, FMT_COMPILE("{}"), column_value(tr, i, cols[k]));
+            *out++ = k + 1 < cols.size() ? ',' : '\n';
         }
+    s.resize(std::size_t(out - s.data()));
     return s;
 }
 

@@ -173,6 +173,8 @@ input_spread closed_form_spread(const model& m, const initial_state& s, std::spa
     input_spread total;
     const problem base{m, s};
     std::vector<state4> y(times.size());
+    std::vector<double> energy_x(times.size());  // the same for every input: computed once
+    for (std::size_t j = 0; j < x.size(); ++j) energy_x[j] = energy(m, x[j]);
     problem probe = base;
     const std::size_t n = inputs_of(probe).size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -186,7 +188,7 @@ input_spread closed_form_spread(const model& m, const initial_state& s, std::spa
             for (std::size_t j = 0; j < y.size(); ++j) {
                 for (std::size_t k = 0; k < 4; ++k)
                     worst.component[k] = std::fmax(worst.component[k], std::fabs(y[j][k] - x[j][k]));
-                worst.energy = std::fmax(worst.energy, std::fabs(energy(p.m, y[j]) - energy(m, x[j])));
+                worst.energy = std::fmax(worst.energy, std::fabs(energy(p.m, y[j]) - energy_x[j]));
             }
         }
         add(total, worst);
