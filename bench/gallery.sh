@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repeat=${1:-5}
-k=build/release/src/kyvadlo
+k=${KYVADLO:-build/release/src/kyvadlo}
 [ -x "$k" ] || { echo "build first: cmake --preset release && cmake --build --preset release" >&2; exit 2; }
 py=/usr/bin/python3
 have_mpl=0

@@ -1,0 +1,41 @@
+#!/usr/bin/python3
+"""scipy's side of bench/simulate.sh: the simple pendulum (g = 9.8, l = 1) from PHI0 rad at
+rest to T_END, SAMPLES equally spaced samples, solve_ivp DOP853 at atol TOL (rtol at its floor,
+so that the absolute tolerance governs as kyvadlo's does), and the samples written as CSV with
+numpy.savetxt. In-process: Python's start and imports are not counted. Prints the median of
+REPEAT runs of the solve and of the writing, in seconds, one per line.
+
+  /usr/bin/python3 bench/scipy_simulate.py PHI0 T_END SAMPLES TOL OUT.csv [REPEAT]
+"""
+import math
+import statistics
+import sys
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+
+def main():
+    phi0, t_end, samples, tol, out = float(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4]), sys.argv[5]
+    repeat = int(sys.argv[6]) if len(sys.argv) > 6 else 5
+    w2 = 9.8 / 1.0
+
+    def f(t, x):
+        return [x[1], -w2 * math.sin(x[0])]
+
+    times = np.linspace(0.0, t_end, samples)
+    solve, write = [], []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        sol = solve_ivp(f, (0.0, t_end), [phi0, 0.0], method="DOP853", t_eval=times, rtol=2.3e-14, atol=tol)
+        t1 = time.perf_counter()
+        np.savetxt(out, np.column_stack([sol.t, sol.y[0], sol.y[1]]), delimiter=",", header="t,phi,omega", comments="")
+        t2 = time.perf_counter()
+        solve.append(t1 - t0)
+        write.append(t2 - t1)
+    print(f"{statistics.median(solve):.4f}")
+    print(f"{statistics.median(write):.4f}")
+
+
+main()
