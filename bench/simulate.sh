@@ -30,10 +30,12 @@ printf '| kyvadlo simulate, whole process, wall | %.4f |\n' "$kw"
 printf '| kyvadlo simulate, whole process, CPU (user + system, all threads) | %.4f |\n' "$kc"
 if /usr/bin/python3 -c "import scipy" 2>/dev/null; then
     mapfile -t s < <(/usr/bin/python3 bench/scipy_simulate.py "$phi0" "$t_end" "$samples" "$tol" "$tmp/s.csv" "$repeat")
-    printf '| scipy DOP853, in-process: solve_ivp | %.4f |\n' "${s[0]}"
-    printf '| scipy: numpy.savetxt | %.4f |\n' "${s[1]}"
-    both=$(echo "${s[0]} + ${s[1]}" | bc -l)
-    printf '\nscipy (solve and CSV) / kyvadlo: %.0f× by wall, %.0f× by CPU\n' "$(echo "$both / $kw" | bc -l)" "$(echo "$both / $kc" | bc -l)"
+    printf '| scipy DOP853, in-process: solve_ivp, wall | %.4f |\n' "${s[0]}"
+    printf '| scipy: numpy.savetxt, wall | %.4f |\n' "${s[1]}"
+    printf '| scipy DOP853, in-process: solve_ivp, CPU | %.4f |\n' "${s[2]}"
+    printf '| scipy: numpy.savetxt, CPU | %.4f |\n' "${s[3]}"
+    wall=$(echo "${s[0]} + ${s[1]}" | bc -l) cpu=$(echo "${s[2]} + ${s[3]}" | bc -l)
+    printf '\nscipy (solve and CSV) / kyvadlo: %.0f× by wall, %.0f× by CPU\n' "$(echo "$wall / $kw" | bc -l)" "$(echo "$cpu / $kc" | bc -l)"
 else
     echo "(no python3-scipy: apt-get install python3-scipy for the peer)"
 fi
