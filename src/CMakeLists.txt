@@ -50,6 +50,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 add_library(kyvadlo_render STATIC
   render/background.cpp
   render/color.cpp
@@ -60,6 +61,7 @@ add_library(kyvadlo_render STATIC
   render/draw_page.cpp
   render/draw_legend.cpp
   render/draw_strokes.cpp
+  render/font_config.cpp
   render/raster_squares.cpp
   render/rig.cpp
   render/series_cycle.cpp
@@ -68,7 +70,7 @@ add_library(kyvadlo_render STATIC
   render/text.cpp
   render/ticks.cpp
   render/tile_damage.cpp)
-target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgConfig::PANGOCAIRO PRIVATE PkgConfig::LIBPNG kyvadlo_options)
+target_link_libraries(kyvadlo_render PUBLIC kyvadlo_core PkgConfig::CAIRO PkgConfig::PANGOCAIRO PRIVATE PkgConfig::LIBPNG PkgConfig::FONTCONFIG kyvadlo_options)
 
 # video: libavformat/libavcodec encoding of frames given as bytes; never includes Cairo.
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
@@ -192,12 +194,14 @@ add_library(kyvadlo_cli_sim STATIC
   cli/cmd_period.cpp
   cli/cmd_simulate.cpp
   cli/cmd_spectrum.cpp
-  cli/cmd_stability.cpp)
+  cli/cmd_stability.cpp
+  cli/cmd_list.cpp
+  cli/ready_scenes.cpp)
 target_link_libraries(kyvadlo_cli_sim PUBLIC kyvadlo_sim CLI11::CLI11 PRIVATE kyvadlo_options)
 # Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
 target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The figure commands (render, gallery, list, explain), without libav, librsvg or poppler; what
+# The figure commands (render, gallery, explain), without libav, librsvg or poppler; what
 # needs the encoding stage (animations, shards) goes through render_video_stage (render_args.hpp).
 add_library(kyvadlo_cli_figure STATIC cli/cmd_render.cpp cli/cmd_explain.cpp cli/scene_options.cpp)
 target_link_libraries(kyvadlo_cli_figure PUBLIC kyvadlo_cli_sim kyvadlo_scene_pipeline PRIVATE kyvadlo_options)
@@ -214,7 +218,7 @@ add_executable(kyvadlo-full
 target_link_libraries(kyvadlo-full PRIVATE kyvadlo_cli_figure kyvadlo_check Threads::Threads kyvadlo_options)
 target_compile_definitions(kyvadlo-full PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# `kyvadlo` hands render, gallery, list and explain here; a command line that needs the encoding
+# `kyvadlo` hands render, gallery and explain here; a command line that needs the encoding
 # stage is handed on to kyvadlo-full, unchanged, before anything is written.
 add_executable(kyvadlo-figure cli/main_figure.cpp)
 target_link_libraries(kyvadlo-figure PRIVATE kyvadlo_cli_figure kyvadlo_options)
