@@ -58,6 +58,9 @@ add_library(kyvadlo_render STATIC
   render/draw_annotations.cpp
   render/draw_page.cpp
   render/draw_legend.cpp
+  render/coverage.cpp
+  render/legend_place.cpp
+  render/overlaps.cpp
   render/draw_strokes.cpp
   render/raster_squares.cpp
   render/rig.cpp
@@ -102,6 +105,8 @@ add_library(kyvadlo_scene STATIC
   scene/model_reader.cpp
   scene/shard_id.cpp
   scene/style_file.cpp
+  scene/overlap_warnings.cpp
+  scene/unit_label.cpp
   scene/page_text.cpp
   scene/timeline.cpp
   scene/video_timing.cpp
@@ -113,6 +118,7 @@ add_library(kyvadlo_scene STATIC
   scene/panels/common.cpp
   scene/panels/curve_style.cpp
   scene/panels/curve_panel.cpp
+  scene/panels/computed_curves.cpp
   scene/panels/data.cpp
   scene/panels/legend.cpp
   scene/panels/time_series.cpp

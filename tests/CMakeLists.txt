@@ -74,6 +74,7 @@ add_executable(kyvadlo_render_tests
   render/test_tile_damage.cpp
   render/test_surface.cpp
   render/test_ticks.cpp
+  render/test_coverage.cpp
   core/test_huge_pages.cpp
   core/test_quote.cpp
   compare/test_metrics.cpp)
@@ -92,6 +93,7 @@ add_executable(kyvadlo_scene_tests
   scene/test_axes_capability.cpp
   scene/test_bounded_input.cpp
   scene/test_series_panels.cpp
+  scene/test_axis_units.cpp
   scene/test_figure_styles.cpp
   scene/test_spectrum_panel.cpp
   scene/test_series_cycle.cpp
@@ -119,6 +121,9 @@ kyvadlo_script_test(faults cli/test_faults.sh COST 13)
 kyvadlo_script_test(simulate-output cli/test_simulate_output.sh)
 
 kyvadlo_script_test(data-panel cli/test_data_panel.sh)
+
+# Legends and page texts that cover what is drawn (warnings, --strict), units of data columns.
+kyvadlo_script_test(overlaps cli/test_overlaps.sh)
 
 # kyvadlo bench accuracy's work-precision diagram as a scene, rendered again by kyvadlo render.
 kyvadlo_script_test(work-precision cli/test_work_precision.sh)

@@ -179,7 +179,7 @@ std::string closed_form_table() {
 void draw_diagram(const std::vector<sim::accuracy_case>& cases, const std::vector<row>& rows, const std::string& style,
                   const render::style& st, const fs::path& out) {
     std::vector<scene::wp_case> panels;
-    for (const auto& c : cases) panels.push_back({c.name, c.energy ? "relative energy error" : "largest angle error [rad]"});
+    for (const auto& c : cases) panels.push_back({c.name, c.energy ? "relative energy error" : "largest angle error", c.energy ? "" : "rad"});
     std::vector<scene::wp_point> points;
     for (const auto& r : rows) points.push_back({r.tool, r.case_name, r.method, r.error, r.ms});
     const fs::path file = scene::write_work_precision_scene(panels, points, style, st, out);

@@ -77,6 +77,23 @@ std::size_t read_number(std::string_view s, double& value) {
 
 }  // namespace
 
+constexpr std::array physical{quantity::time, quantity::angle, quantity::angular_velocity, quantity::length,
+                               quantity::mass, quantity::acceleration, quantity::rate};
+
+std::optional<named_unit> find_unit(std::string_view name) {
+    for (quantity q : physical)
+        for (const auto& u : units_of(q))
+            if (u.name == name) return named_unit{q, u.factor};
+    return std::nullopt;
+}
+
+std::string physical_unit_names() {
+    std::string out;
+    for (quantity q : physical)
+        for (const auto& u : units_of(q)) out += (out.empty() ? "" : ", ") + std::string(u.name);
+    return out;
+}
+
 std::string allowed_units(quantity q) {
     std::string out;
     for (const auto& u : units_of(q)) {

@@ -2,6 +2,7 @@
 // Every value is returned in SI: radians, rad/s, metres, seconds, kilograms, m/s^2, 1/s.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -26,6 +27,16 @@ std::string allowed_units(quantity q);
 std::string bare_number_meaning(quantity q);
 // The unit a bare number is in: "rad", "pt"; "" for plain numbers.
 std::string_view bare_unit(quantity q);
+
+// A unit by its name ("s", "deg", "rad/s"): its quantity and its factor to SI. Physical
+// quantities only (not page lengths or resolutions); nullopt for a name none of them has.
+struct named_unit {
+    quantity q;
+    double factor;
+};
+std::optional<named_unit> find_unit(std::string_view name);
+// The names find_unit knows, for messages: "rad, deg, °, rad/s, ...".
+std::string physical_unit_names();
 
 // Parses text as a quantity of kind q and returns its SI value. A bare number is SI.
 // Throws usage_error("...") naming the text and the allowed units; the caller adds where.

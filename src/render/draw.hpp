@@ -24,8 +24,16 @@ struct rect {
 
 // Where each panel's data area lies on the page (from draw_fixed, for draw_moving); empty for a
 // panel without axes.
+// Where a panel's legend is drawn: its box (w = 0: none), its entries' columns, and whether an
+// outside-right legend went above the plot (legend_place.cpp).
+struct legend_layout {
+    rect box;
+    int columns = 1;
+    bool above = false;
+};
 struct figure_layout {
     std::vector<rect> plots;
+    std::vector<legend_layout> legends;  // each panel's
 };
 
 // The layout draw_fixed would draw, computed without drawing.

@@ -2,6 +2,7 @@
 #include "render/contour.hpp"
 #include "render/draw.hpp"
 #include "render/draw_parts.hpp"
+#include "render/legend_place.hpp"
 #include "render/raster_squares.hpp"
 #include "render/ticks.hpp"
 
@@ -229,6 +230,7 @@ struct axes_layout {
     std::vector<tick> xt, yt;
     double gap = 0, xtick_h = 0;
     const heatmap_layer* heat = nullptr;
+    legend_layout legend;
 };
 
 axes_layout lay_out_axes(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
@@ -260,11 +262,10 @@ axes_layout lay_out_axes(cairo_t* cr, const panel& p, const rect& outer, const s
     for (const auto& l : p.layers)
         if (const auto* h = std::get_if<heatmap_layer>(&l)) heat = h;
     if (heat) plot.w -= colorbar_width(cr, *heat, st);
-    if (p.legend == panel::legend_pos::outside_right) {
-        const auto entries = legend_entries(p);
-        if (!entries.empty()) plot.w -= legend_size(cr, entries, st).first + 0.6 * st.font_size_pt;
-    }
     plot.h = outer.y + outer.h - xlabel_h - xtick_h - gap - plot.y;
+    legend_layout room;
+    if (p.legend == panel::legend_pos::outside_right)
+        if (const auto entries = legend_entries(p); !entries.empty()) room = outside_legend_room(cr, entries, plot, st);
     if (p.equal_aspect) {
         const double sx = plot.w / (p.x.max - p.x.min), sy = plot.h / (p.y.max - p.y.min);
         const double s = std::min(sx, sy);
@@ -274,12 +275,13 @@ axes_layout lay_out_axes(cairo_t* cr, const panel& p, const rect& outer, const s
         plot.w = w;
         plot.h = h;
     }
-    return {plot, xt, yt, gap, xtick_h, heat};
+    return {plot, xt, yt, gap, xtick_h, heat, place_legend(cr, p, plot, room, st)};
 }
 
 // Everything of a panel with axes but its moving layers; returns the plot area.
-rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
-    const auto [plot, xt, yt, gap, xtick_h, heat] = lay_out_axes(cr, p, outer, st);
+axes_layout draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style& st) {
+    const axes_layout layout = lay_out_axes(cr, p, outer, st);
+    const auto& [plot, xt, yt, gap, xtick_h, heat, legend] = layout;
     const font tf = tick_font(st), bf = body_font(st);
     const transform tr{p.x, p.y, plot};
 
@@ -341,8 +343,8 @@ rect draw_axes_panel(cairo_t* cr, const panel& p, const rect& outer, const style
         draw_text(cr, p.title, title_font(st), st.foreground, plot.x + 0.5 * plot.w, outer.y, 0.5, 0.0);
     if (!p.letter.empty()) draw_text(cr, p.letter, title_font(st), st.foreground, outer.x, outer.y, 0.0, 0.0);
     if (heat) draw_colorbar(cr, plot, *heat, st);
-    if (!has_moving_layers(p)) draw_legend(cr, p, plot, st);
-    return plot;
+    if (!has_moving_layers(p)) draw_legend(cr, p, legend, st);
+    return layout;
 }
 
 // A panel's share of the page: its position within the margins, less half a gap to each
@@ -373,8 +375,11 @@ figure_layout lay_out_figure(const figure& fig, const style& st) {
     cairo_t* cr = cairo_create(s);
     figure_layout layout;
     const rect inner = page_inner(cr, fig, st);  // the title drawn on the scratch surface, measured
-    for (const auto& p : fig.panels)
-        layout.plots.push_back(p.axes_shown ? lay_out_axes(cr, p, outer_rect(inner, p, st), st).plot : rect{});
+    for (const auto& p : fig.panels) {
+        const axes_layout a = p.axes_shown ? lay_out_axes(cr, p, outer_rect(inner, p, st), st) : axes_layout{};
+        layout.plots.push_back(a.plot);
+        layout.legends.push_back(a.legend);
+    }
     cairo_destroy(cr);
     cairo_surface_destroy(s);
     return layout;
@@ -388,11 +393,13 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
     for (const auto& p : fig.panels) {
         const rect outer = outer_rect(inner, p, st);
         if (p.axes_shown) {
-            const rect plot = draw_axes_panel(cr, p, outer, st);
-            layout.plots.push_back(plot);
+            const axes_layout a = draw_axes_panel(cr, p, outer, st);
+            layout.plots.push_back(a.plot);
+            layout.legends.push_back(a.legend);
             continue;
         }
         layout.plots.push_back({});
+        layout.legends.push_back({});
         rect area = outer;
         if (!p.letter.empty()) draw_text(cr, p.letter, title_font(st), st.foreground, outer.x, outer.y, 0.0, 0.0);
         if (!p.title.empty() || !p.letter.empty()) {
@@ -411,15 +418,13 @@ figure_layout draw_fixed(cairo_t* cr, const figure& fig, const style& st) {
 }
 
 void draw_moving(cairo_t* cr, const figure& fig, const style& st, const figure_layout& layout, tile_damage* damage, cairo_surface_t* cover) {
-    if (layout.plots.size() != fig.panels.size()) throw std::logic_error("draw_moving: the layout is of another figure");
+    if (layout.plots.size() != fig.panels.size() || layout.legends.size() != fig.panels.size()) throw std::logic_error("draw_moving: the layout is of another figure");
     for (std::size_t i = 0; i < fig.panels.size(); ++i) {
         const panel& p = fig.panels[i];
         if (!p.axes_shown || !has_moving_layers(p)) continue;
         draw_layers(cr, p, transform{p.x, p.y, layout.plots[i]}, p.fixed_layers, p.layers.size(), st, damage);
-        draw_legend(cr, p, layout.plots[i], st);
-        if (!damage || p.legend == panel::legend_pos::none) continue;
-        if (const auto entries = legend_entries(p); !entries.empty()) {
-            const rect b = legend_box(cr, p, entries, layout.plots[i], st);
+        draw_legend(cr, p, layout.legends[i], st);
+        if (const rect& b = layout.legends[i].box; damage && b.w > 0) {
             const double w = st.axis_width_pt;  // its frame's stroke
             mark_page(cr, *damage, {b.x - w, b.y - w, b.w + 2 * w, b.h + 2 * w});
         }

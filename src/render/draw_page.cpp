@@ -1,5 +1,6 @@
 // What a figure draws on the page outside its panels: its title, placed texts and a cover.
 #include "render/draw_parts.hpp"
+#include "render/legend_place.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,15 +13,6 @@ font page_font(const page_text& t, const style& st) {
     font f = body_font(st);
     if (t.size_pt > 0) f.size_pt = t.size_pt;
     return f;
-}
-
-// The page box a text covers: its logical box, widened for ink past it (italic overhang, sub-
-// and superscripts) and for the padded background box.
-rect text_bounds(cairo_t* cr, const figure& fig, const page_text& t, const style& st) {
-    const font f = page_font(t, st);
-    const text_box b = measure_text(cr, t.markup, f);
-    const double x = t.x * fig.width_pt, y = t.y * fig.height_pt, pad = 0.5 * f.size_pt;
-    return {x - t.anchor_x * b.width - pad, y - t.anchor_y * b.height - pad, b.width + 2 * pad, b.height + 2 * pad};
 }
 
 void draw_one(cairo_t* cr, const figure& fig, const page_text& t, const style& st) {
@@ -37,6 +29,15 @@ void draw_one(cairo_t* cr, const figure& fig, const page_text& t, const style& s
 }
 
 }  // namespace
+
+// The page box a text covers: its logical box, widened for ink past it (italic overhang, sub-
+// and superscripts) and for the padded background box.
+rect page_text_bounds(cairo_t* cr, const figure& fig, const page_text& t, const style& st) {
+    const font f = page_font(t, st);
+    const text_box b = measure_text(cr, t.markup, f);
+    const double x = t.x * fig.width_pt, y = t.y * fig.height_pt, pad = 0.5 * f.size_pt;
+    return {x - t.anchor_x * b.width - pad, y - t.anchor_y * b.height - pad, b.width + 2 * pad, b.height + 2 * pad};
+}
 
 void mark_page(cairo_t* cr, tile_damage& damage, const rect& r) {
     if (!(r.w > 0 && r.h > 0)) return;
@@ -60,7 +61,7 @@ double draw_page_title(cairo_t* cr, const figure& fig, const rect& inner, const 
 void draw_page_texts(cairo_t* cr, const figure& fig, std::size_t first, std::size_t last, const style& st, tile_damage* damage) {
     for (std::size_t i = first; i < std::min(last, fig.texts.size()); ++i) {
         draw_one(cr, fig, fig.texts[i], st);
-        if (damage && fig.texts[i].alpha > 0) mark_page(cr, *damage, text_bounds(cr, fig, fig.texts[i], st));
+        if (damage && fig.texts[i].alpha > 0) mark_page(cr, *damage, page_text_bounds(cr, fig, fig.texts[i], st));
     }
 }
 

@@ -54,10 +54,13 @@ struct legend_entry {
 };
 std::vector<legend_entry> legend_entries(const panel& p);
 // Width and height of the legend box, pt.
-std::pair<double, double> legend_size(cairo_t* cr, const std::vector<legend_entry>& entries, const style& st);
-// Where a panel's legend box lies on the page.
+// Width and height of the legend box, pt, its entries in `columns` columns (row by row).
+std::pair<double, double> legend_size(cairo_t* cr, const std::vector<legend_entry>& entries, const style& st, int columns = 1);
+// Where a panel's legend box lies on the page, in one column, inside the plot (best: where it
+// covers the least) or beside it.
 rect legend_box(cairo_t* cr, const panel& p, const std::vector<legend_entry>& entries, const rect& plot, const style& st);
-void draw_legend(cairo_t* cr, const panel& p, const rect& plot, const style& st);
+// The legend of panel p as `where` lays it out (nothing for a box of no width).
+void draw_legend(cairo_t* cr, const panel& p, const legend_layout& where, const style& st);
 
 void draw_heatmap(cairo_t* cr, const transform& tr, const heatmap_layer& h, const style& st);
 // The colour bar of a heat map in the strip right of the plot; returns nothing.

@@ -175,7 +175,8 @@ struct panel {
     bool frame = true;          // false: data coordinates without frame, ticks, grid or labels
     std::string title;          // markup
     std::string letter;         // "(a)", ... at the panel's top left; empty: none
-    enum class legend_pos { none, top_left, top_right, bottom_left, bottom_right, outside_right } legend = legend_pos::none;
+    // best: inside the plot where it covers the least (legend_place.cpp)
+    enum class legend_pos { none, top_left, top_right, bottom_left, bottom_right, outside_right, best } legend = legend_pos::none;
     std::vector<layer> layers;
     // Animations: the layers from this index on move from frame to frame. They are drawn after
     // the frame, ticks, labels and title (and before the legend, if one of them has an entry),

@@ -9,6 +9,9 @@
 
 namespace kyvadlo::render {
 
+// How default axis labels write their unit: "t [s]" (ISO 80000-1) or "t (s)".
+enum class unit_brackets { square, round };
+
 struct style {
     std::string name = "default";
     // Text
@@ -21,6 +24,7 @@ struct style {
     char decimal = 0;
     // Decimals of every number tick label; -1: as few as each label needs (10, 12.5, 15).
     int tick_decimals = -1;
+    unit_brackets brackets = unit_brackets::square;  // of the units in default axis labels
     // Animations: the smallest text (the font size of tick labels, overlays, the time) as a
     // fraction of the frame's height; all text sizes are scaled up together to reach it, so a
     // frame stays readable when projected.

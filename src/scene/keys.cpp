@@ -211,6 +211,8 @@ const table_decl& style_table() {
           "the decimal separator of the numbers a figure writes; [scene] decimal overrides it"},
          {"tick_decimals", "integer", "", "as few as each label needs (10, 12,5, 15)", "0 to 12",
           "the decimals of every number tick label (not degrees, π or decades)"},
+         {"unit_brackets", "string", "", "square", "square, round",
+          "how every kind's default axis labels write a unit: square t [s], round t (s); a label the scene gives is kept as written"},
          width("margin", "0 to 500 pt", "space around the figure"),
          width("panel_gap", "0 to 500 pt", "space between panels")}};
     return t;

@@ -98,6 +98,7 @@ void read_texts(const table_reader& top, scene& sc) {
     for (const auto& e : *arr) {
         const table_reader r = top.element("text", *e.as_table(), ++index, key_names(text_table().keys));
         sc.texts.push_back(read_text(r, sc));
+        sc.texts.back().loc = location_of(top.file(), e);
     }
 }
 

@@ -49,6 +49,7 @@ struct video_spec {
 // A [[text]]: the item as drawn, and when (video seconds) in an animation.
 struct text_spec {
     render::page_text item;
+    file_loc loc;                    // its [[text]] table, for warnings
     bool timed = false;              // false: on every frame, drawn with the background
     double at = 0, until = 0;        // s of video time, until > at (timed only)
     double fade_in = 0, fade_out = 0;
@@ -59,7 +60,13 @@ struct axis_spec {
     render::axis_scale scale = render::axis_scale::linear;
     render::tick_kind ticks = render::tick_kind::automatic;
     std::string label;
+    // The default label's unit, put in the style's brackets once the kind's parse is done
+    // (unit_label.hpp); empty when the scene gives its own label.
+    std::string unit{};
     kyvadlo::quantity q = kyvadlo::quantity::plain;  // the units its values are written in
+    // On an axis of plain numbers: why it has no unit and how it gets one, said when a value on
+    // it is written with a unit (a data panel's column without one); empty: the usual message.
+    std::string unitless_note{};
     render::tick_rule rule{};                        // ticks = { step, values, minor }
 };
 

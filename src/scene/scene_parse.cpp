@@ -11,6 +11,7 @@
 #include "scene/scene.hpp"
 #include "scene/style_reader.hpp"
 #include "scene/toml_reader.hpp"
+#include "scene/unit_label.hpp"
 #include "scene/video_timing.hpp"
 
 #include <algorithm>
@@ -33,7 +34,8 @@ std::vector<std::string> kind_names() {
     return n;
 }
 
-panel_spec read_panel(const toml::table& t, const table_reader& top, int index, const parse_options& opt, const sim::model& m) {
+panel_spec read_panel(const toml::table& t, const table_reader& top, int index, const parse_options& opt, const sim::model& m,
+                      const render::style& st) {
     const std::string& file = top.file();
     const std::string& lang = opt.lang;
     const std::string context = fmt::format("[[panel]] {}", index);
@@ -93,6 +95,10 @@ panel_spec read_panel(const toml::table& t, const table_reader& top, int index, 
     p.x = panels::default_x(m);
     p.y = panels::default_y(m);
     unit->parse(r, p, m);
+    for (axis_spec* a : {&p.x, &p.y}) {
+        a->label = unit_label(a->label, a->unit, st);
+        a->unit.clear();
+    }
     // The axes' keys are read here for every kind with axes, annotations in its axes' units.
     if (unit->axes) {
         p.legend = panels::read_legend(r);
@@ -254,7 +260,7 @@ scene parse_scene_root(const toml::table& root, const std::string& path, const p
     if (!arr || !arr->is_array_of_tables()) top.fail("panel", "expected [[panel]] tables");
     int index = 0;
     for (const auto& e : *arr) {
-        sc.panels.push_back(read_panel(*e.as_table(), top, ++index, opt, sc.model));
+        sc.panels.push_back(read_panel(*e.as_table(), top, ++index, opt, sc.model, sc.style));
         const bool animated = sc.panels.back().unit->animated;
         if (animated != sc.animation)
             throw usage_error(fmt::format("{}: [[panel]] {}: kind: {}", sc.panels.back().loc.str(), index,

@@ -68,6 +68,8 @@ void apply_style(const table_reader& r, render::style& st) {
         const std::string m = r.choice("colormap", "viridis", {"viridis", "cividis", "grey"});
         render::parse_colormap(m, st.map);
     }
+    if (r.has("unit_brackets"))
+        st.brackets = r.choice("unit_brackets", "square", {"square", "round"}) == "round" ? render::unit_brackets::round : render::unit_brackets::square;
     if (r.has("tick_decimals")) st.tick_decimals = int(r.integer("tick_decimals", 0, 0, 12));
     st.line_width_pt = r.quantity("line_width", pt, st.line_width_pt, 0.05, 50);
     st.highlight_width_pt = r.quantity("highlight_width", pt, st.highlight_width_pt, 0.05, 50);

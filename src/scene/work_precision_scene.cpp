@@ -1,6 +1,7 @@
 #include "scene/work_precision_scene.hpp"
 
 #include "core/atomic_file.hpp"
+#include "scene/unit_label.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -114,8 +115,9 @@ fs::path write_work_precision_scene(const std::vector<wp_case>& cases, const std
                 markers[s % std::size(markers)], marker_size);
         }
         toml += fmt::format("\n[[panel]]\nkind = \"data\"\nposition = {}\ntitle = \"{}\"\nx = {{ scale = \"log\", label = \"{}\" }}\n"
-                            "y = {{ scale = \"log\", label = \"time [ms]\" }}\n{}",
-                            cell_position(&c - cases.data(), rows), toml_escaped(markup_escaped(name)), toml_escaped(c.x_label), curves);
+                            "y = {{ scale = \"log\", label = \"{}\" }}\n{}",
+                            cell_position(&c - cases.data(), rows), toml_escaped(markup_escaped(name)),
+                            toml_escaped(unit_label(c.x_label, c.x_unit, st)), toml_escaped(unit_label("time", "ms", st)), curves);
     }
     toml += fmt::format("\n[[panel]]\nkind = \"legend\"\nposition = {}\n", cell_position(cases.size(), rows));
     for (std::size_t s = 0; s < all.size(); ++s)

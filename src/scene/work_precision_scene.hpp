@@ -17,9 +17,9 @@ struct wp_point {
     double error = 0, ms = 0;
 };
 
-// One panel: a case and its x axis's label.
+// One panel: a case and its x axis's label (a name and its unit, put in the style's brackets).
 struct wp_case {
-    std::string name, x_label;
+    std::string name, x_label, x_unit;
 };
 
 // Writes work-precision.csv (the points a log-log diagram can show: finite errors in (0, 10)

@@ -36,6 +36,9 @@ struct panel_plan {
     std::size_t first_motion = 0, motion_count = 0;  // its motions in the animation's motion_states
     std::vector<render::polyline> static_curves;     // level curves (phase point)
     std::vector<render::polyline> separatrix;
+    // The panel's page scale (pt per unit of x and of y, about: the panel's share of the frame)
+    // and the gap under which a level curve beside the separatrix is left out (phase point).
+    double pt_x = 0, pt_y = 0, separatrix_gap_pt = 0;
     double reach = 1;                                // largest distance of a bob from the pivot, m
     // Rig panels: the box the bobs reach over the whole video (m, the pivot at the origin, y up,
     // the pivot inside: x0, x1, y0, y1), and the panel's drawing area (pt), so that one scale

@@ -49,7 +49,7 @@ render::point read_point(const table_reader& t, std::string_view key, const pane
     const auto* n = t.node(key);
     const auto* a = n ? n->as_array() : nullptr;
     if (!a || a->size() != 2) t.fail(key, "expected [x, y] in the units of the panel's axes");
-    const render::point q{t.quantity_of(*a->get(0), key, p.x.q), t.quantity_of(*a->get(1), key, p.y.q)};
+    const render::point q{axis_value(t, *a->get(0), key, p.x), axis_value(t, *a->get(1), key, p.y)};
     if (p.x.scale == render::axis_scale::log && !(q.x > 0)) t.fail_at(*a->get(0), key, "the x axis is logarithmic: x must be > 0");
     if (p.y.scale == render::axis_scale::log && !(q.y > 0)) t.fail_at(*a->get(1), key, "the y axis is logarithmic: y must be > 0");
     return q;
@@ -97,7 +97,7 @@ annotation read_one(const table_reader& t, const panel_spec& p) {
         const std::string key = a.vertical ? "x" : "y";
         const axis_spec& ax = a.vertical ? p.x : p.y;
         if (band) {
-            const auto v = t.quantities(key, ax.q);
+            const auto v = axis_values(t, key, ax);
             if (v.size() != 2) t.fail(key, fmt::format("expected [a, b] with a < b, in the {} axis's units", key));
             if (!(v[0] < v[1])) t.fail(key, fmt::format("expected [a, b] with a < b; got a = {:g}, b = {:g}", v[0], v[1]));
             a.lo = v[0];
@@ -105,7 +105,7 @@ annotation read_one(const table_reader& t, const panel_spec& p) {
         } else {
             const auto* n = t.node(key);
             if (n->is_array()) t.fail(key, fmt::format("a line is at one value ({} = ...); a band takes [a, b]", key));
-            a.lo = a.hi = t.quantity_of(*n, key, ax.q);
+            a.lo = a.hi = axis_value(t, *n, key, ax);
         }
         if (ax.scale == render::axis_scale::log && !(a.lo > 0)) t.fail(key, fmt::format("the {} axis is logarithmic: values must be > 0", key));
         break;

@@ -5,6 +5,7 @@
 
 #include "scene/panels/common.hpp"
 #include "scene/panels/driven_panels.hpp"
+#include "scene/unit_label.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,7 +62,7 @@ void build(const scene& sc, const panel_spec& p, const basins_options& own, rend
     for (const double v : h.grid.values) top = std::fmax(top, std::ceil(std::fabs(v) - 1e-6));
     h.v_min = -top;
     h.v_max = top;
-    h.bar_label = "drift [turns / drive period]";
+    h.bar_label = unit_label("drift", "turns / drive period", sc.style);
     out.layers.emplace_back(std::move(h));
 }
 

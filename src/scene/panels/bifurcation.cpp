@@ -49,8 +49,9 @@ void parse(const table_reader& r, panel_spec& p, bifurcation_options& own, const
     }
     own.steps = int(r.integer(steps_key));
     if (const auto* n = r.node("start")) own.start = read_driven_start(r, *n, "start");
-    const char* label = own.param == sim::drive_parameter::c ? "<i>c</i> [1/s]" : own.param == sim::drive_parameter::omega_drive ? "<i>Ω</i> [rad/s]" : "<i>A</i> [1/s²]";
-    p.x = read_axis(r, "x", quantity::plain, {own.from, own.to, render::axis_scale::linear, render::tick_kind::automatic, label});
+    const bool c = own.param == sim::drive_parameter::c, w = own.param == sim::drive_parameter::omega_drive;
+    p.x = read_axis(r, "x", quantity::plain, {own.from, own.to, render::axis_scale::linear, render::tick_kind::automatic,
+                                              c ? "<i>c</i>" : w ? "<i>Ω</i>" : "<i>A</i>", c ? "1/s" : w ? "rad/s" : "1/s²"});
     p.y = read_axis(r, "y", quantity::angle, {-pi, pi, render::axis_scale::linear, render::tick_kind::pi, "<i>φ</i>"});
 }
 

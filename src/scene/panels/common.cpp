@@ -1,5 +1,8 @@
 #include "scene/panels/common.hpp"
 
+#include "core/error.hpp"
+#include "core/quote.hpp"
+#include "core/units.hpp"
 #include "render/text.hpp"
 #include "scene/build_figure.hpp"
 #include "scene/localized.hpp"
@@ -57,7 +60,7 @@ void read_tick_rule(const table_reader& axis, axis_spec& a) {
     if (t->has("step") && t->has("values")) t->fail("values", "give step or values, not both");
     if (const auto* n = t->node("step")) {
         if (a.scale == render::axis_scale::log) t->fail("step", "a log axis has its ticks at decades; give values = [...] instead");
-        a.rule.step = t->quantity_of(*n, "step", a.q);
+        a.rule.step = axis_value(*t, *n, "step", a);
         if (!(a.rule.step > 0)) t->fail("step", "expected a step > 0");
         // A fitted range is known only once the curves are: the drawing caps that one.
         if (axis.has("range") && (a.max - a.min) / a.rule.step > 500)
@@ -68,7 +71,7 @@ void read_tick_rule(const table_reader& axis, axis_spec& a) {
         const auto* arr = n->as_array();
         if (!arr || arr->empty() || arr->size() > 100) t->fail("values", "expected an array of 1 to 100 values");
         for (const auto& e : *arr) {
-            a.rule.values.push_back(t->quantity_of(e, "values", a.q));
+            a.rule.values.push_back(axis_value(*t, e, "values", a));
             if (a.scale == render::axis_scale::log && !(a.rule.values.back() > 0)) t->fail_at(e, "values", "a log axis shows values > 0 only");
             note(e);
         }
@@ -81,6 +84,27 @@ void read_tick_rule(const table_reader& axis, axis_spec& a) {
 }
 key_decl scale_key() { return choice_key("scale", "linear", {"linear", "log"}, "the axis's scale"); }
 }  // namespace
+
+double axis_value(const table_reader& t, const toml::node& n, std::string_view key, const axis_spec& a) {
+    if (a.q == quantity::plain && !a.unitless_note.empty() && n.is_string()) {
+        try {
+            return parse_quantity(n.as_string()->get(), quantity::plain);
+        } catch (const usage_error&) {
+            t.fail_at(n, key, fmt::format("'{}' is not a plain number: {}", quote_input(n.as_string()->get(), 40), a.unitless_note));
+        }
+    }
+    return t.quantity_of(n, key, a.q);
+}
+
+std::vector<double> axis_values(const table_reader& t, std::string_view key, const axis_spec& a) {
+    const auto* n = t.node(key);
+    if (!n) return {};
+    const auto* arr = n->as_array();
+    if (!arr) return {t.quantity_of(*n, key, a.q)};  // the reader's own message for a non-array
+    std::vector<double> out;
+    for (const auto& e : *arr) out.push_back(axis_value(t, e, key, a));
+    return out;
+}
 
 key_decl axis_key(std::string name, std::string quantity, std::string unit, std::string def) {
     key_decl k{std::move(name), "table", "", std::move(def), "",
@@ -100,8 +124,9 @@ key_decl y_phase_key() {
 }
 
 key_decl legend_key() {
-    return choice_key("legend", "none", {"none", "top-left", "top-right", "bottom-left", "bottom-right", "outside-right"},
-                      "where the legend is drawn");
+    return choice_key("legend", "none", {"none", "top-left", "top-right", "bottom-left", "bottom-right", "outside-right", "best"},
+                      "where the legend is drawn; best: the corner or side inside the plot that covers the fewest texts, then the "
+                      "fewest curve samples (the first of top-right, top-left, bottom-left, bottom-right, right, left, bottom, top)");
 }
 
 axis_spec default_x(const sim::model&) {
@@ -332,6 +357,17 @@ std::vector<render::polyline> separatrix_curves(double w, double x_min, double x
     return lines;
 }
 
+bool hugs_separatrix(double h, double w, double pt_x, double pt_v, double gap_pt) {
+    if (!(h + w * w >= 0)) return false;  // below the bottom of the well: no curve
+    // At φ = 0 the curves lie √(2(h + ω²)) and 2ω high; towards the saddle the vertical gap grows
+    // as 1/cos(φ/2) while the separatrix tilts, and the page distance across is least where
+    // cos²(φ/2) = (1 + k²)/(2k²) with k = ω pt_v / pt_x the slope's page scale (when k > 1):
+    // 2k/(1 + k²) of the gap at φ = 0.
+    const double at_top = std::fabs(std::sqrt(2 * (h + w * w)) - 2 * w) * pt_v;
+    const double k = w * pt_v / pt_x;
+    return at_top * (k > 1 ? 2 * k / (1 + k * k) : 1.0) < gap_pt;
+}
+
 void check_markup_at(const table_reader& r, std::string_view key, const std::string& markup) {
     try {
         render::check_markup(markup);
@@ -347,7 +383,7 @@ axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q,
     if (!t) return def;
     axis_spec a = def;
     if (t->has("range")) {
-        const auto r = t->quantities("range", q);
+        const auto r = axis_values(*t, "range", a);
         // Ticks and mapping need a finite span that a double resolves.
         if (r.size() != 2 || !(r[1] > r[0]) || !(std::fabs(r[0]) <= 1e12 && std::fabs(r[1]) <= 1e12) ||
             !(r[1] - r[0] >= 1e-9 * std::max({1e-300, std::fabs(r[0]), std::fabs(r[1])})))
@@ -363,6 +399,7 @@ axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q,
         const std::string ticks = t->choice(tick_kind_key());
         a.ticks = ticks == "pi" ? render::tick_kind::pi : ticks == "degrees" ? render::tick_kind::degrees : render::tick_kind::automatic;
     }
+    if (t->has("label")) a.unit.clear();  // the scene's label is kept as written
     a.label = t->text("label", a.label);
     check_markup_at(*t, "label", a.label);
     return a;
@@ -376,6 +413,7 @@ render::panel::legend_pos read_legend(const table_reader& r) {
     if (v == "bottom-left") return lp::bottom_left;
     if (v == "bottom-right") return lp::bottom_right;
     if (v == "outside-right") return lp::outside_right;
+    if (v == "best") return lp::best;
     return lp::none;
 }
 

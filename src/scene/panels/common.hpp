@@ -30,6 +30,11 @@ key_decl legend_key();
 axis_spec default_x(const sim::model& m);
 axis_spec default_y(const sim::model& m);
 axis_spec read_axis(const table_reader& panel, std::string_view key, quantity q, axis_spec def);
+// A value on axis a (node n of key `key` of t), in a's units; a value with a unit on an axis of
+// plain numbers is refused with the axis's unitless_note.
+double axis_value(const table_reader& t, const toml::node& n, std::string_view key, const axis_spec& a);
+// An array of values on axis a.
+std::vector<double> axis_values(const table_reader& t, std::string_view key, const axis_spec& a);
 render::panel::legend_pos read_legend(const table_reader& r);
 
 // Period panels: x the amplitude over [0, 90 deg] with degree ticks, y over [0, 1] unlabelled.
@@ -86,6 +91,14 @@ render::stroke solid(int series = 0);
 // that are integrated.
 std::function<render::point(render::point)> vector_field(const sim::model& m);
 std::vector<render::polyline> separatrix_curves(double w, double x_min, double x_max, int n);
+// Whether the simple pendulum's level curve H = h (ω = w, H = v²/2 − ω² cos φ) comes within
+// `gap_pt` of the separatrix H = ω² on a page of `pt_x` pt per radian and `pt_v` pt per rad/s,
+// to first order in h − ω²: such a curve reads as a doubled separatrix (numerics.md,
+// "Level curves beside the separatrix").
+bool hugs_separatrix(double h, double w, double pt_x, double pt_v, double gap_pt);
+// The gap, pt, under which a level curve of width `level_pt` beside a separatrix of width
+// `separatrix_pt` reads as a doubled separatrix: the strokes closer than a line width.
+inline double separatrix_gap_pt(double level_pt, double separatrix_pt) { return 0.5 * (level_pt + separatrix_pt) + level_pt; }
 
 // A bare number for an angle beyond a full turn (120 meaning degrees is 120 rad, 19 turns): a
 // warning into `warnings` that names file:line:column and suggests the degrees.

@@ -37,6 +37,7 @@ struct curve_spec {
 struct curve_panel_options : panel_options {
     std::vector<curve_spec> curves;
     bool x_auto = false, y_auto = false;  // the axis's range from the curves (none given)
+    double t0 = 0, t1 = 0;                // a data panel's computed curves run over [t0, t1], s
 };
 
 // The most curves one panel may have.

@@ -26,9 +26,9 @@ const key_decl duration_key = number_key("duration", "time", quantity::time, 60.
 void parse(const table_reader& r, panel_spec& p, lyapunov_convergence_options& own, const sim::model& m) {
     own.tol = read_chaos_tol(r, m);
     own.duration = r.quantity(duration_key);
-    p.x = read_axis(r, "x", quantity::time, {0, own.duration, render::axis_scale::linear, render::tick_kind::automatic, "<i>t</i> [s]"});
+    p.x = read_axis(r, "x", quantity::time, {0, own.duration, render::axis_scale::linear, render::tick_kind::automatic, "<i>t</i>", "s"});
     own.y_auto = !axis_has_range(r, "y");
-    p.y = read_axis(r, "y", quantity::plain, {0, 1, render::axis_scale::linear, render::tick_kind::automatic, "<i>λ</i> [1/s]"});
+    p.y = read_axis(r, "y", quantity::plain, {0, 1, render::axis_scale::linear, render::tick_kind::automatic, "<i>λ</i>", "1/s"});
     own.phi = r.quantity(phi_key);
     own.gamma = r.quantity(gamma_key);
     p.curve_styles = {read_curve_table(r, "variational"), read_curve_table(r, "two_trajectories")};

@@ -31,9 +31,9 @@ void parse(const table_reader& r, panel_spec& p, lyapunov_energy_options& own, c
     if (own.energies.size() != 2 || !(own.energies[1] > own.energies[0]) || !(std::fabs(own.energies[0]) <= 1e12 && std::fabs(own.energies[1]) <= 1e12))
         r.fail("energies", "expected [min, max] energies in J, min < max, each within ±1e12");
     p.x = read_axis(r, "x", quantity::plain,
-                    {own.energies[0], own.energies[1], render::axis_scale::linear, render::tick_kind::automatic, "<i>E</i> [J]"});
+                    {own.energies[0], own.energies[1], render::axis_scale::linear, render::tick_kind::automatic, "<i>E</i>", "J"});
     own.y_auto = !axis_has_range(r, "y");
-    p.y = read_axis(r, "y", quantity::plain, {0, 1, render::axis_scale::linear, render::tick_kind::automatic, "<i>λ</i><sub>max</sub> [1/s]"});
+    p.y = read_axis(r, "y", quantity::plain, {0, 1, render::axis_scale::linear, render::tick_kind::automatic, "<i>λ</i><sub>max</sub>", "1/s"});
 }
 
 void build(const scene& sc, const panel_spec&, const lyapunov_energy_options& own, render::panel& out, render::figure&) {

@@ -49,7 +49,11 @@ void parse(const table_reader& r, panel_spec& p, phase_point_options& own, const
 }
 
 // The motions from the starts, and a cloud of starts on a grid over the given rectangle.
-void plan(const scene&, const std::vector<double>&, panel_plan& pp, const phase_point_options& own, std::vector<sim::motion>& motions) {
+void plan(const scene& sc, const std::vector<double>&, panel_plan& pp, const phase_point_options& own, std::vector<sim::motion>& motions) {
+    const panel_spec& p = *pp.spec;
+    pp.pt_x = sc.width_pt * p.position[2] / (p.x.max - p.x.min);
+    pp.pt_y = sc.height_pt * p.position[3] / (p.y.max - p.y.min);
+    pp.separatrix_gap_pt = separatrix_gap_pt(sc.style.line_width_pt, sc.style.line_width_pt);
     std::vector<std::array<double, 4>> starts = own.motions;
     if (own.cloud_count > 0) {
         const int side = int(std::ceil(std::sqrt(double(own.cloud_count))));
@@ -62,18 +66,22 @@ void plan(const scene&, const std::vector<double>&, panel_plan& pp, const phase_
 }
 
 // The level curve of each motion's start (its whole orbit when undamped), or 12 levels under a
-// cloud, and the separatrix.
+// cloud (less those that would read as a doubled separatrix), and the separatrix.
 void prepare(panel_plan& pp, const phase_point_options& own) {
     const panel_spec& p = *pp.spec;
     const render::grid2d g = energy_grid(pp.m, p, 500, 300);
+    const bool sep = own.separatrix && pp.m.kind == sim::model_kind::simple;
     if (own.cloud_count > 0) {
         const auto [lo, hi] = std::minmax_element(g.values.begin(), g.values.end());
-        for (int k = 1; k <= 12; ++k)
-            for (auto& c : render::contour_lines(g, *lo + (*hi - *lo) * k / 13.0)) pp.static_curves.push_back(std::move(c));
+        for (int k = 1; k <= 12; ++k) {
+            const double h = *lo + (*hi - *lo) * k / 13.0;
+            if (sep && hugs_separatrix(h, pp.m.omega(), pp.pt_x, pp.pt_y, pp.separatrix_gap_pt)) continue;
+            for (auto& c : render::contour_lines(g, h)) pp.static_curves.push_back(std::move(c));
+        }
     } else if (!pp.m.is_damped() || pp.m.c == 0)
         for (const auto& m0 : own.motions)
             for (auto& c : render::contour_lines(g, sim::energy(pp.m, {m0[0], m0[1], 0, 0}))) pp.static_curves.push_back(std::move(c));
-    if (own.separatrix && pp.m.kind == sim::model_kind::simple) pp.separatrix = separatrix_curves(pp.m.omega(), p.x.min, p.x.max, 800);
+    if (sep) pp.separatrix = separatrix_curves(pp.m.omega(), p.x.min, p.x.max, 800);
 }
 
 void draw_frame(const frame_view& f, const panel_plan& pp, const phase_point_options& own, render::panel& out) {

@@ -177,6 +177,12 @@ void build(const scene& sc, const panel_spec& p, const phase_portrait_options& o
         c.levels = own.levels;
         if (c.levels.empty())
             for (int k = 0; k < own.level_count; ++k) c.levels.push_back(*lo + (*hi - *lo) * (k + 0.5) / own.level_count);
+        // A level beside the highlighted separatrix would read as a doubled one.
+        if (own.separatrix) {
+            const double pt_x = sc.width_pt * p.position[2] / (p.x.max - p.x.min), pt_v = sc.height_pt * p.position[3] / (p.y.max - p.y.min);
+            const double gap = separatrix_gap_pt(sc.style.line_width_pt, sc.style.highlight_width_pt);
+            std::erase_if(c.levels, [&](double h) { return hugs_separatrix(h, std::sqrt(w2), pt_x, pt_v, gap); });
+        }
         c.s = solid();
         c.arrows_per_curve = own.arrows;
         c.direction = vector_field(m);

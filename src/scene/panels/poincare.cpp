@@ -43,7 +43,7 @@ void parse(const table_reader& r, panel_spec& p, poincare_options& own, const si
     const double top = std::sqrt(2 * (own.energy - least) * (m.m1 + m.m2) / (m.m1 * m.m2 * m.l2 * m.l2));
     p.x = read_axis(r, "x", quantity::angle, {-std::numbers::pi, std::numbers::pi, render::axis_scale::linear, render::tick_kind::pi, "<i>γ</i>"});
     p.y = read_axis(r, "y", quantity::angular_velocity,
-                    {-1.05 * top, 1.05 * top, render::axis_scale::linear, render::tick_kind::automatic, "<i>γ̇</i> [rad/s]"});
+                    {-1.05 * top, 1.05 * top, render::axis_scale::linear, render::tick_kind::automatic, "<i>γ̇</i>", "rad/s"});
 }
 
 // One series a start, evenly spread in gamma over (-pi, pi) at the given energy.

@@ -40,12 +40,12 @@ void parse(const table_reader& r, panel_spec& p, resonance_options& own, const s
     own.periods = int(r.integer(periods_key));
     own.tol = r.quantity(driven_tol_key());
     const double w = m.omega();
-    p.x = read_axis(r, "x", quantity::angular_velocity, {0.5 * w, 1.5 * w, render::axis_scale::linear, render::tick_kind::automatic, "<i>Ω</i> [rad/s]"});
+    p.x = read_axis(r, "x", quantity::angular_velocity, {0.5 * w, 1.5 * w, render::axis_scale::linear, render::tick_kind::automatic, "<i>Ω</i>", "rad/s"});
     if (!(p.x.min > 0.0)) r.fail("x", fmt::format("a range of drive frequencies above 0 rad/s (from {:g})", p.x.min));
     // The exact curve's largest value over the range, for the default y range.
     double top = 0.0;
     for (const double v : frequencies(p.x.min, p.x.max, own.samples)) top = std::max(top, sim::linear_steady_amplitude(m, v));
-    p.y = read_axis(r, "y", quantity::angle, {0.0, top > 0.0 ? 1.1 * top : 1.0, render::axis_scale::linear, render::tick_kind::automatic, "|<i>φ</i>|<sub>max</sub> [rad]"});
+    p.y = read_axis(r, "y", quantity::angle, {0.0, top > 0.0 ? 1.1 * top : 1.0, render::axis_scale::linear, render::tick_kind::automatic, "|<i>φ</i>|<sub>max</sub>", "rad"});
 }
 
 void build(const scene& sc, const panel_spec& p, const resonance_options& own, render::panel& out, render::figure&) {

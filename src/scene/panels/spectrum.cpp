@@ -42,9 +42,9 @@ void parse(const table_reader& r, panel_spec& p, spectrum_options& own, const si
     own.model_kind = read_panel_model(r, scene_model);
     sim::model m = scene_model;
     if (own.model_kind) m.kind = *own.model_kind;
-    p.x = read_axis(r, "x", quantity::plain, {0, sim::spectrum_default_top_hz(m), render::axis_scale::linear, render::tick_kind::automatic, "<i>f</i> (Hz)"});
+    p.x = read_axis(r, "x", quantity::plain, {0, sim::spectrum_default_top_hz(m), render::axis_scale::linear, render::tick_kind::automatic, "<i>f</i>", "Hz"});
     p.y = read_axis(r, "y", quantity::angle,
-                    {1e-8, 10, render::axis_scale::log, render::tick_kind::automatic, localized{"amplituda (rad)", "amplitude (rad)"}(r.lang())});
+                    {1e-8, 10, render::axis_scale::log, render::tick_kind::automatic, localized{"amplituda", "amplitude"}(r.lang()), "rad"});
     if (p.x.min < 0) r.fail("x", "frequencies start at 0 Hz or above");
     if (p.y.scale == render::axis_scale::linear && p.y.min > 0) r.fail("y", "a linear amplitude axis starts at 0 or below");
     own.starts = read_motions(r, m.is_double(), false);
