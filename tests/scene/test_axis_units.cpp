@@ -105,6 +105,8 @@ TEST_CASE("data: a computed curve beside a file's, over the file's times") {
     CHECK(std::fabs(at - points[1].y) < 1e-4);  // the file's 4 decimals, and the samples' spacing
     CHECK(error_of("[[panel]]\nkind = \"data\"\n[[panel.curve]]\nfile = \"data/simple-120deg.csv\"\nx = \"t\"\ny = \"phi\"\nstart = [1, 0]\n")
               .find("a curve is either a file's columns") != std::string::npos);
+    CHECK(error_of("[[panel]]\nkind = \"data\"\n[[panel.curve]]\nfile = \"data/simple-120deg.csv\"\nx = \"t\"\ny = \"phi\"\nmethod = \"rk4\"\n")
+              .find("method: a key of a computed curve, which needs start") != std::string::npos);
 }
 
 TEST_CASE("level curves beside the separatrix: left out within the gap, to first order") {

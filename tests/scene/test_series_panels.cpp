@@ -173,7 +173,7 @@ y = "energy"
     CHECK(fig.panels[0].x.max == doctest::Approx(3.0));  // steps of 0.5
     CHECK(fig.panels[0].y.min == doctest::Approx(1.0));  // the decade holding 4.9
     CHECK(fig.panels[0].y.max == doctest::Approx(10.0));
-    CHECK(fig.panels[0].x.label == "t");
+    CHECK(fig.panels[0].x.label == "t [s]");  // simulate's t is in seconds
     CHECK(fig.panels[0].y.label == "energy");
 }
 

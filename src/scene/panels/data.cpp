@@ -56,6 +56,8 @@ key_decl data_curve_key() {
     // A computed curve beside the files' (lab points on the exact curve): time-series's keys.
     for (auto& k : computed_curve_keys()) {
         k.meaning = "a computed curve (against time, as in time-series): " + k.meaning;
+        // Its default holds for a computed curve only: a file's curve refuses the key.
+        k.value.reset();
         own.push_back(std::move(k));
     }
     return curve_key(std::move(own), "the curves: two columns of a file (file, x, y), or a quantity of a motion against time "
@@ -210,6 +212,10 @@ void parse(const table_reader& r, panel_spec& p, curve_panel_options& own, const
             uy = {label.first, axis_quantity(c.quantity)};
             uy.computed = true;
         } else {
+            for (const auto& k : computed_curve_keys())
+                if (t.has(k.name))
+                    t.fail(k.name, "a key of a computed curve, which needs start = [phi0, dphi0] (and no file); a file's curve "
+                                   "draws its columns");
             parse_file_curve(r, t, p, c, ux, uy, points);
         }
         read_curve_look(t, c, int(i));
