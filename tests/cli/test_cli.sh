@@ -126,7 +126,7 @@ echo "earlier good output" >"$tmp/keep.csv"
 [ "$(ls "$tmp/gal" | wc -l)" -eq 36 ] && ok || bad "gallery: $(ls "$tmp/gal" | wc -l) files, wanted 36 (12 figures x svg, pdf, png)"
 for f in "$tmp"/gal/*; do [ -s "$f" ] || bad "empty output $f"; done
 "$k" list | grep -q "fig-4-1" && "$k" list | grep -q "thesis" && ok || bad "list lacks the thesis scenes"
-"$k" gallery examples -o "$tmp/ex" --quiet --threads 1 && [ "$(ls "$tmp/ex" | wc -l)" -eq 43 ] && ok || bad "gallery examples"
+"$k" gallery examples -o "$tmp/ex" --quiet --threads 1 && [ "$(ls "$tmp/ex" | wc -l)" -eq 49 ] && ok || bad "gallery examples"
 "$k" render scenes/thesis/fig-4-3.toml -o "$tmp/en" --lang en --format png,svg --quiet && ok || bad "render --lang en"
 [ "$(ls "$tmp/en")" = "$(printf 'fig-4-3.png\nfig-4-3.svg')" ] && ok || bad "--format png,svg wrote: $(ls "$tmp/en")"
 "$k" render scenes/thesis/fig-4-1.toml -o "$tmp/again" --quiet

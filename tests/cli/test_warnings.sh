@@ -34,7 +34,7 @@ printf '[[panel]]\nkind = "time-series"\nx = { range = ["0s", "4s"] }\n[[panel.c
 "$k" render "$tmp/lab.toml" -o "$tmp/out6" --quiet --format svg 2>"$tmp/err6"
 grep -qxF "kyvadlo: warning: $tmp/lab.toml:7:9: [[panel]] 1: curve: the curve has a label but the panel has no legend, so the label is drawn nowhere; add legend = \"top-right\" (or top-left, bottom-left, bottom-right, outside-right)" "$tmp/err6" &&
   [ -s "$tmp/out6/lab.svg" ] && ok || bad "label without legend: $(cat "$tmp/err6")"
-printf '[[panel]]\nkind = "time-series"\nlegend = "top-left"\nx = { range = ["0s", "4s"] }\n[[panel.curve]]\nquantity = "phi"\nstart = ["30deg", 0]\nlabel = "small"\n' >"$tmp/lab2.toml"
+printf '[[panel]]\nkind = "time-series"\nlegend = "best"\nx = { range = ["0s", "4s"] }\n[[panel.curve]]\nquantity = "phi"\nstart = ["30deg", 0]\nlabel = "small"\n' >"$tmp/lab2.toml"
 "$k" render "$tmp/lab2.toml" -o "$tmp/out7" --quiet --format svg 2>"$tmp/err7"
 ! grep -q "warning" "$tmp/err7" && ok || bad "label with a legend warns: $(cat "$tmp/err7")"
 # Bare numbers beyond a turn on a degree axis are radians: warned with the degrees suggested; a
