@@ -60,6 +60,9 @@ add_library(kyvadlo_render STATIC
   render/draw_annotations.cpp
   render/draw_page.cpp
   render/draw_legend.cpp
+  render/coverage.cpp
+  render/legend_place.cpp
+  render/overlaps.cpp
   render/draw_strokes.cpp
   render/font_config.cpp
   render/raster_squares.cpp
@@ -117,6 +120,8 @@ add_library(kyvadlo_scene_composition STATIC
   scene/panel_warnings.cpp
   scene/panel_letters.cpp
   scene/build_figure.cpp
+  scene/overlap_warnings.cpp
+  scene/unit_label.cpp
   scene/panels/animation_panel.cpp
   scene/panels/approximation_curves.cpp
   scene/panels/annotations.cpp
@@ -124,6 +129,7 @@ add_library(kyvadlo_scene_composition STATIC
   scene/panels/common.cpp
   scene/panels/curve_style.cpp
   scene/panels/curve_panel.cpp
+  scene/panels/computed_curves.cpp
   scene/panels/data.cpp
   scene/panels/legend.cpp
   scene/panels/time_series.cpp

@@ -22,10 +22,18 @@ struct rect {
     double x = 0, y = 0, w = 0, h = 0;  // pt, top left origin
 };
 
+// Where a panel's legend is drawn: its box (w = 0: none), its entries' columns, and whether an
+// outside-right legend went above the plot (legend_place.cpp).
+struct legend_layout {
+    rect box;
+    int columns = 1;
+    bool above = false;
+};
 // Where each panel's contents lie on the page (from draw_fixed, for draw_moving): the plot of a
-// panel with axes, the area below its title for a diagram.
+// panel with axes, the area below its title for a diagram; and where its legend is.
 struct figure_layout {
     std::vector<rect> plots;
+    std::vector<legend_layout> legends;  // each panel's
 };
 
 // The layout draw_fixed would draw, computed without drawing.

@@ -201,7 +201,8 @@ struct panel {
     bool frame = true;          // false: data coordinates without frame, ticks, grid or labels
     std::string title;          // markup
     std::string letter;         // "(a)", ... at the panel's top left; empty: none
-    enum class legend_pos { none, top_left, top_right, bottom_left, bottom_right, outside_right } legend = legend_pos::none;
+    // best: inside the plot where it covers the least (legend_place.cpp)
+    enum class legend_pos { none, top_left, top_right, bottom_left, bottom_right, outside_right, best } legend = legend_pos::none;
     std::vector<layer> layers;
 };
 

@@ -254,6 +254,8 @@ const table_decl& style_table() {
                              "the decimal separator of the numbers a figure writes; [scene] decimal overrides it"),
          integer_key("tick_decimals", "as few as each label needs (10, 12,5, 15)", 0, 12,
                      "the decimals of every number tick label (not degrees, π or decades)"),
+         computed_choice_key("unit_brackets", "the style's (square in every style of styles/)", {"square", "round"},
+                             "how every kind's default axis labels write a unit: square t [s], round t (s); a label the scene gives is kept as written"),
          width("margin", 0, 500, "space around the figure"),
          width("panel_gap", 0, 500, "space between panels")}};
     return t;

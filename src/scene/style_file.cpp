@@ -67,6 +67,8 @@ void apply_style(const table_reader& r, render::style& st) {
         }
     }
     if (r.has("colormap")) render::parse_colormap(r.choice(key_of(style_table(), "colormap")), st.map);
+    if (r.has("unit_brackets"))
+        st.brackets = r.choice(key_of(style_table(), "unit_brackets")) == "round" ? render::unit_brackets::round : render::unit_brackets::square;
     if (r.has("tick_decimals")) st.tick_decimals = int(r.integer(key_of(style_table(), "tick_decimals")));
     number("line_width", st.line_width_pt);
     number("highlight_width", st.highlight_width_pt);

@@ -63,7 +63,6 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const stroboscope_tra
     const render::style& st = f.sc.style;
     out.x = detail::drawn_axis(p.x);
     out.y = detail::drawn_axis(p.y);
-    out.fixed_layers = 0;
     // The drive period the frame is in: a point at t_n shows from the frame at t_n on.
     const long now = sim::drive_period_at(pp.m, f.times[std::size_t(f.k)]);
     const std::size_t step = sim::step_in_period(f.sc.drive_steps, now);
@@ -89,6 +88,7 @@ void draw_frame(const frame_view& f, const panel_plan& pp, const stroboscope_tra
         pts.lines.push_back(render::polyline(all.begin(), all.begin() + long(n)));
         out.layers.emplace_back(std::move(pts));
     }
+    mark_moving(out, 0);  // the state and the points grow with the video
 }
 
 double steps(const scene& sc, const panel_spec&, const stroboscope_trace_options&) {
