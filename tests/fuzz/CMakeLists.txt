@@ -10,4 +10,4 @@ target_link_libraries(fuzz_render PRIVATE kyvadlo_scene_video kyvadlo_options)
 target_link_libraries(fuzz_images PRIVATE kyvadlo_compare kyvadlo_options)
 # The dictionary of scene-file words, written from the declarations at each run.
 add_executable(fuzz_scene_dict scene_dict.cpp)
-target_link_libraries(fuzz_scene_dict PRIVATE kyvadlo_scene kyvadlo_options)
+target_link_libraries(fuzz_scene_dict PRIVATE kyvadlo_scene_composition kyvadlo_options)
