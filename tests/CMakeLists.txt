@@ -155,6 +155,13 @@ kyvadlo_script_test(files cli/test_files.sh)
 kyvadlo_script_test(startup cli/test_startup.sh)
 
 kyvadlo_script_test(signals cli/test_signals.sh COST 32)
+if(KYVADLO_SANITIZE)
+  # An interrupted run exits from the middle of its work, fontconfig's caches half built, which
+  # LeakSanitizer reports through frames it does not match to tests/lsan.supp. What this test
+  # checks is the exit and the outputs; leaks are checked on every complete run of the suite
+  # and under valgrind.
+  set_tests_properties(signals PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 
 # The encoder, yuv and pipeline, and the scene's animations, which are read back through libav
 # (their tests live with the scene stage they test, in tests/scene/).
