@@ -65,6 +65,7 @@ add_library(kyvadlo_render STATIC
   render/overlaps.cpp
   render/draw_strokes.cpp
   render/font_config.cpp
+  render/raster_lines.cpp
   render/raster_squares.cpp
   render/rig.cpp
   render/series_cycle.cpp

@@ -71,6 +71,7 @@ doctest_discover_tests(kyvadlo_sim_tests)
 add_executable(kyvadlo_render_tests
   $<TARGET_OBJECTS:kyvadlo_test_main>
   render/test_contour.cpp
+  render/test_raster_lines.cpp
   render/test_raster_squares.cpp
   render/test_tile_damage.cpp
   render/test_surface.cpp

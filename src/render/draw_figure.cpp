@@ -3,6 +3,7 @@
 #include "render/draw.hpp"
 #include "render/draw_parts.hpp"
 #include "render/legend_place.hpp"
+#include "render/raster_lines.hpp"
 #include "render/raster_squares.hpp"
 #include "render/ticks.hpp"
 
@@ -36,14 +37,24 @@ double mark_reach(const line_layer& l, const style& st) {
     return reach;
 }
 
+rect layer_bounds(cairo_t* cr, const transform& tr, const layer_content& item, const style& st);
+
 rect intersect(const rect& r, const rect& s) {
     const double x0 = std::max(r.x, s.x), y0 = std::max(r.y, s.y);
     const double x1 = std::min(r.x + r.w, s.x + s.w), y1 = std::min(r.y + r.h, s.y + s.h);
     return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
 }
 
-// With `damage`, each marker's pixels are marked in it (clipped to the plot).
-void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage) {
+rect clip_of(cairo_t* cr) {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    cairo_clip_extents(cr, &x0, &y0, &x1, &y1);
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// With `damage`, each marker's pixels are marked in it (clipped to the plot). With `direct` (a
+// moving layer), circles on an image surface go straight into its pixels, as discs: a line of
+// one point, as wide as the marker.
+void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage, bool direct) {
     if (l.marker == marker_kind::none) return;
     std::vector<point> centres;
     for (const auto& pl : l.lines)
@@ -52,6 +63,12 @@ void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const s
     // Squares on an image surface straight into its pixels (clipped to the plot, as
     // draw_layers clips); everything else, vector output included, as a path.
     if (l.marker == marker_kind::square && raster_squares(cr, centres, l.marker_size_pt, stroke_color(l.s, st), tr.plot, damage)) return;
+    if (direct && l.marker == marker_kind::circle) {
+        std::vector<std::vector<point>> discs;
+        for (const point& q : centres)
+            if (std::isfinite(q.x) && std::isfinite(q.y)) discs.push_back({q});
+        if (raster_lines(cr, discs, l.marker_size_pt, stroke_color(l.s, st), clip_of(cr), damage)) return;
+    }
     set_color(cr, stroke_color(l.s, st));
     const double reach = mark_reach(l, st);
     for (const point& q : centres)
@@ -62,11 +79,51 @@ void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const s
     cairo_fill(cr);
 }
 
-void draw_layer(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage = nullptr) {
+// A layer's lines on an image surface straight into its pixels, each polyline (its runs between
+// non-finite points) one stroke, clipped as Cairo's clip is; false where that does not apply (a
+// vector surface).
+bool raster_layer_lines(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage) {
+    const std::vector<double> dash = l.s.dash_pt ? *l.s.dash_pt : series_dash(st, l.s.series);
+    const rect clip = clip_of(cr);
+    const double width = l.s.width_pt.value_or(st.line_width_pt);
+    const color c = stroke_color(l.s, st);
+    std::vector<std::vector<point>> runs;
+    for (const auto& pl : l.lines) {
+        runs.assign(1, {});
+        for (const auto& p : pl) {
+            const point q = tr(p);
+            if (std::isfinite(q.x) && std::isfinite(q.y)) runs.back().push_back(q);
+            else if (!runs.back().empty()) runs.emplace_back();
+        }
+        // A stroke draws nothing for a run of one point.
+        runs.erase(std::remove_if(runs.begin(), runs.end(), [](const auto& r) { return r.size() < 2; }), runs.end());
+        if (!dash.empty()) {
+            // Dashes as apply_stroke sets them: restarted at each run, their ends butt.
+            std::vector<std::vector<point>> pieces;
+            for (const auto& run : runs)
+                for (auto& piece : dash_pieces(run, dash)) pieces.push_back(std::move(piece));
+            if (!raster_lines(cr, pieces, width, c, clip, damage, line_end::butt)) return false;
+            continue;
+        }
+        if (!raster_lines(cr, runs, width, c, clip, damage)) return false;
+    }
+    return true;
+}
+
+// With `direct` (a moving layer: a video frame's), lines, solid or dashed, go straight into an image
+// surface's pixels, marking what they change in `damage`; lines Cairo strokes mark the layer's box.
+void draw_layer(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage = nullptr,
+                bool direct = false) {
     apply_stroke(cr, l.s, st);
-    if (l.line)
+    if (l.line && !(direct && raster_layer_lines(cr, tr, l, st, damage))) {
         for (const auto& pl : l.lines) stroke_polyline(cr, tr, pl);
-    draw_markers(cr, tr, l, st, damage);
+        if (damage) {
+            line_layer lines_alone = l;
+            lines_alone.marker = marker_kind::none;
+            mark_page(cr, *damage, intersect(layer_bounds(cr, tr, lines_alone, st), tr.plot));
+        }
+    }
+    draw_markers(cr, tr, l, st, damage, direct);
     if (l.arrows_per_line > 0) {
         set_color(cr, stroke_color(l.s, st));
         for (const auto& pl : l.lines) arrows_along(cr, to_page(tr, pl), l.arrows_per_line, st.arrow_size_pt);
@@ -160,11 +217,11 @@ bool has_moving_layers(const panel& p) {
     return std::any_of(p.layers.begin(), p.layers.end(), [](const layer& l) { return l.moving; });
 }
 
-// A layer of markers alone (a cloud of points): its damage is a box for each marker, not one
-// round them all.
-bool markers_only(const layer_content& item) {
+// A line layer that marks each mark's damage itself as it draws: markers alone, or lines
+// with or without markers (no arrows).
+bool marks_own_damage(const layer_content& item) {
     const auto* l = std::get_if<line_layer>(&item);
-    return l && !l->line && l->marker != marker_kind::none && l->arrows_per_line == 0;
+    return l && l->arrows_per_line == 0 && (l->line || l->marker != marker_kind::none);
 }
 
 // The smallest rectangle holding `r` and `s` (an empty `r`, w = 0, holds nothing).
@@ -226,8 +283,10 @@ void draw_layers(cairo_t* cr, const panel& p, const transform& tr, bool moving, 
     for (const layer& l : p.layers) {
         if (l.moving != moving) continue;
         throw_if_interrupted();
-        if (damage && markers_only(l.content)) {
-            draw_layer(cr, tr, std::get<line_layer>(l.content), st, damage);
+        // Moving lines and markers the same way whether a frame is drawn whole or over its
+        // cached background, so that both give the same bytes.
+        if (moving && marks_own_damage(l.content)) {
+            draw_layer(cr, tr, std::get<line_layer>(l.content), st, damage, true);
             continue;
         }
         draw_content(cr, tr, l.content, st);

@@ -1,5 +1,7 @@
 #include "render/raster_squares.hpp"
 
+#include "render/pixel_over.hpp"
+
 // SSE2 is x86-64's baseline; elsewhere (aarch64, ...) small squares take the general path, which
 // gives the same bytes.
 #if defined(__SSE2__)
@@ -14,14 +16,6 @@
 namespace kyvadlo::render {
 
 namespace {
-
-// Two 8-bit channels in the low bytes of 16-bit lanes (mask 0x00FF00FF) blended: d keep + s a,
-// divided by 255 rounded to nearest, lane by lane. With a + keep = 255 a lane holds at most
-// 255 * 255 + 128 + 254 < 2^16: nothing carries into the next.
-inline std::uint32_t blend2(std::uint32_t d, std::uint32_t s, std::uint32_t a, std::uint32_t keep) {
-    const std::uint32_t t = d * keep + s * a + 0x00800080u;
-    return ((t + ((t >> 8) & 0x00FF00FFu)) >> 8) & 0x00FF00FFu;
-}
 
 // The length of [a0, a1) within the pixel [i, i + 1).
 inline double overlap(double a0, double a1, int i) { return std::max(0.0, std::min(a1, i + 1.0) - std::max(a0, double(i))); }
@@ -80,17 +74,9 @@ inline void small_square(std::uint8_t* px, int stride, int i0, int j0, double x0
 // `simd`: small squares through small_square where the build has it.
 bool draw_squares(cairo_t* cr, const std::vector<point>& centres, double size, color c, const rect& clip, tile_damage* damage,
                   bool simd) {
-    cairo_surface_t* s = cairo_get_group_target(cr);
-    if (s != cairo_get_target(cr) || cairo_surface_get_type(s) != CAIRO_SURFACE_TYPE_IMAGE ||
-        cairo_image_surface_get_format(s) != CAIRO_FORMAT_ARGB32)
-        return false;
-    double ox = 0, oy = 0, sx = 1, sy = 1;
-    cairo_surface_get_device_offset(s, &ox, &oy);
-    cairo_surface_get_device_scale(s, &sx, &sy);
     cairo_matrix_t m;
-    cairo_get_matrix(cr, &m);
-    if (ox != 0 || oy != 0 || sx != 1 || sy != 1 || m.xy != 0 || m.yx != 0 || !(m.xx > 0) || !(m.yy > 0)) return false;
-    if (cairo_get_operator(cr) != CAIRO_OPERATOR_OVER) return false;
+    cairo_surface_t* s = direct_target(cr, m);
+    if (!s) return false;
 
     const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
     const int stride = cairo_image_surface_get_stride(s);
@@ -102,7 +88,7 @@ bool draw_squares(cairo_t* cr, const std::vector<point>& centres, double size, c
     const std::uint32_t r8 = std::uint32_t(std::lround(255 * std::clamp(c.r, 0.0, 1.0)));
     const std::uint32_t g8 = std::uint32_t(std::lround(255 * std::clamp(c.g, 0.0, 1.0)));
     const std::uint32_t b8 = std::uint32_t(std::lround(255 * std::clamp(c.b, 0.0, 1.0)));
-    const std::uint32_t src_rb = (r8 << 16) | b8, src_ag = (255u << 16) | g8;  // the colour, opaque
+    const lane_color src{(r8 << 16) | b8, (255u << 16) | g8};  // the colour, opaque
 #ifdef KYVADLO_SSE2_SQUARES
     // The same, one 16-bit lane a channel (B, G, R, A in memory order), for two pixels.
     const auto sb = short(b8), sg = short(g8), sr = short(r8), sa = short(255);
@@ -149,8 +135,7 @@ bool draw_squares(cairo_t* cr, const std::vector<point>& centres, double size, c
             for (int i = i0; i < i1; ++i) {
                 const std::uint32_t a = std::uint32_t(cover_x[i - i0] * cy + 0.5);
                 if (a == 0) continue;
-                const std::uint32_t d = row[i], keep = 255 - a;
-                row[i] = blend2(d & 0x00FF00FFu, src_rb, a, keep) | (blend2((d >> 8) & 0x00FF00FFu, src_ag, a, keep) << 8);
+                row[i] = over(row[i], src, a);
             }
         }
     }

@@ -2,6 +2,8 @@
 // and the fall-back to Cairo's own path where they do not apply.
 #include "render/raster_squares.hpp"
 
+#include "image_probe.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cairo-pdf.h>
@@ -12,31 +14,7 @@
 #include <vector>
 
 using namespace kyvadlo;
-
-namespace {
-
-struct image {
-    cairo_surface_t* s;
-    cairo_t* cr;
-    explicit image(int w, int h) : s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h)), cr(cairo_create(s)) {}
-    ~image() {
-        cairo_destroy(cr);
-        cairo_surface_destroy(s);
-    }
-    std::uint32_t at(int x, int y) const {
-        cairo_surface_flush(s);
-        return reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(s) + y * cairo_image_surface_get_stride(s))[x];
-    }
-    // The sum of one channel over the image, in units of full pixels.
-    double sum(int shift) const {
-        double total = 0;
-        for (int y = 0; y < cairo_image_surface_get_height(s); ++y)
-            for (int x = 0; x < cairo_image_surface_get_width(s); ++x) total += double((at(x, y) >> shift) & 255) / 255.0;
-        return total;
-    }
-};
-
-}  // namespace
+using test::image;
 
 TEST_CASE("raster squares: each pixel covered by its exact area, clipped, composited over") {
     image im(20, 20);

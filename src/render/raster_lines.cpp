@@ -1,0 +1,231 @@
+#include "render/raster_lines.hpp"
+
+#include "render/pixel_over.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace kyvadlo::render {
+
+namespace {
+
+// A segment from a to a + d in device pixels, with the pixel rows [j0, j1] its capsule can reach.
+struct segment {
+    double ax, ay, dx, dy;
+    double inv_len2;     // 1 / |d|^2, 0 for a point
+    double x_lo, x_hi;   // its box's columns, widened by the reach
+    double slope = 0;    // -n_y / n_x of its normal n: how far its band's centre moves a row
+    double half_row = 0; // the band's half width along a row, reach / |n_x|; 0: no band bound
+    double nx = 0, ny = 1;  // its unit normal
+    // The pixel's area cut by an edge of its direction (edge_cover), from its normal's larger
+    // and smaller component in magnitude, a >= b: (a + b) / 2, (a - b) / 2, 1 / a, 1 / 2ab.
+    double hi = 0.5, lo = 0.5, inv_a = 1, inv_2ab = 0;
+    double len = 0;                             // |d|
+    bool butt_start = false, butt_end = false;  // cut square across there: a run's end, butt
+    int j0 = 0, j1 = -1;
+};
+
+// The fraction of a pixel on the near side of a straight edge of g's direction s from the
+// pixel's centre (negative: the centre is outside): the area the edge cuts, exactly.
+inline double edge_cover(double s, const segment& g) {
+    if (s <= -g.hi) return 0;
+    if (s >= g.hi) return 1;
+    if (s < -g.lo) return (s + g.hi) * (s + g.hi) * g.inv_2ab;
+    if (s > g.lo) return 1 - (g.hi - s) * (g.hi - s) * g.inv_2ab;
+    return 0.5 + s * g.inv_a;
+}
+
+// The length of [a0, a1) within the pixel [i, i + 1).
+inline double overlap(double a0, double a1, int i) { return std::max(0.0, std::min(a1, i + 1.0) - std::max(a0, double(i))); }
+
+}  // namespace
+
+bool raster_lines(cairo_t* cr, const std::vector<std::vector<point>>& runs, double width, color c, const rect& clip,
+                  tile_damage* damage, line_end ends) {
+    cairo_matrix_t m;
+    cairo_surface_t* s = direct_target(cr, m);
+    // A line's width is the same both ways only on an unstretched page.
+    if (!s || !(std::fabs(m.yy - m.xx) <= 1e-12 * m.xx)) return false;
+
+    const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    const double cx0 = std::max(0.0, m.xx * clip.x + m.x0), cx1 = std::min(double(w), m.xx * (clip.x + clip.w) + m.x0);
+    const double cy0 = std::max(0.0, m.yy * clip.y + m.y0), cy1 = std::min(double(h), m.yy * (clip.y + clip.h) + m.y0);
+    if (!(cx1 > cx0 && cy1 > cy0) || !(width > 0)) return true;
+    const int ci0 = int(std::floor(cx0)), ci1 = int(std::ceil(cx1)), cj0 = int(std::floor(cy0)), cj1 = int(std::ceil(cy1));
+
+    // Past half the width and half a pixel's diagonal no pixel is touched.
+    const double half = 0.5 * width * m.xx, reach = half + 0.7072;
+
+    // Reused from call to call (a frame makes a thousand): the segments, those a row meets, the
+    // columns each reaches in it, and the row's coverage, of which each row clears what it uses.
+    thread_local std::vector<segment> segs;
+    thread_local std::vector<const segment*> active;
+    thread_local std::vector<std::pair<int, int>> spans;
+    thread_local std::vector<float> cover;
+    segs.clear();
+    active.clear();
+    const bool butt = ends == line_end::butt;
+    for (const auto& run : runs)
+        for (std::size_t k = 0; k + 1 < run.size() || (k == 0 && run.size() == 1 && !butt); ++k) {
+            const point p = run[k], q = run.size() == 1 ? run[k] : run[k + 1];
+            const double ax = m.xx * p.x + m.x0, ay = m.yy * p.y + m.y0, bx = m.xx * q.x + m.x0, by = m.yy * q.y + m.y0;
+            if (!(std::isfinite(ax) && std::isfinite(ay) && std::isfinite(bx) && std::isfinite(by))) continue;
+            segment g{ax, ay, bx - ax, by - ay, 0, std::min(ax, bx) - reach, std::max(ax, bx) + reach};
+            const double len2 = g.dx * g.dx + g.dy * g.dy;
+            if (butt && !(len2 > 0)) continue;  // a butt end draws nothing of no length
+            g.butt_start = butt && k == 0;
+            g.butt_end = butt && k + 2 == run.size();
+            if (len2 > 0) {
+                g.inv_len2 = 1 / len2;
+                const double len = std::sqrt(len2), nx = -g.dy / len, ny = g.dx / len;
+                g.len = len;
+                if (std::fabs(nx) > 1e-9) g.slope = -ny / nx, g.half_row = reach / std::fabs(nx);
+                g.nx = nx, g.ny = ny;
+                const double a = std::max(std::fabs(nx), std::fabs(ny)), b = std::min(std::fabs(nx), std::fabs(ny));
+                g.hi = 0.5 * (a + b), g.lo = 0.5 * (a - b), g.inv_a = 1 / a, g.inv_2ab = b > 0 ? 1 / (2 * a * b) : 0;
+            }
+            // Rows whose centres (j + 1/2) lie within the reach of the segment's rows.
+            const double y_lo = std::min(ay, by) - reach, y_hi = std::max(ay, by) + reach;
+            g.j0 = std::max(cj0, int(std::ceil(std::max(-1.0, y_lo - 0.5))));
+            g.j1 = std::min(cj1 - 1, int(std::floor(std::min(double(h), y_hi - 0.5))));
+            if (g.j0 <= g.j1 && g.x_hi > cx0 && g.x_lo < cx1) segs.push_back(g);
+        }
+    if (segs.empty()) return true;
+    std::sort(segs.begin(), segs.end(), [](const segment& a, const segment& b) { return a.j0 < b.j0; });
+
+    const double alpha = 255.0 * std::clamp(c.a, 0.0, 1.0);
+    const auto byte = [](double v) { return std::uint32_t(std::lround(255 * std::clamp(v, 0.0, 1.0))); };
+    const lane_color src{(byte(c.r) << 16) | byte(c.b), (255u << 16) | byte(c.g)};
+
+    cairo_surface_flush(s);
+    std::uint8_t* data = cairo_image_surface_get_data(s);
+    if (cover.size() < std::size_t(ci1 - ci0)) cover.resize(std::size_t(ci1 - ci0));
+    int dx0 = w, dy0 = h, dx1 = 0, dy1 = 0;
+    int band = -1, band_x0 = 0, band_x1 = 0;
+    std::size_t next = 0;
+    for (int j = segs.front().j0; j < cj1; ++j) {
+        if (active.empty()) {
+            if (next == segs.size()) break;
+            j = std::max(j, segs[next].j0);
+        }
+        while (next < segs.size() && segs[next].j0 <= j) active.push_back(&segs[next++]);
+        active.erase(std::remove_if(active.begin(), active.end(), [j](const segment* g) { return g->j1 < j; }), active.end());
+        if (active.empty()) continue;
+        const double yc = j + 0.5;
+        // The columns each segment's capsule can reach in this row: its box, narrowed to the
+        // band around its line where it has one.
+        spans.clear();
+        int u0 = ci1, u1 = ci0 - 1;
+        for (const segment* g : active) {
+            double lo = g->x_lo, hi = g->x_hi;
+            if (g->half_row > 0) {
+                const double centre = g->ax + g->slope * (yc - g->ay);
+                lo = std::max(lo, centre - g->half_row);
+                hi = std::min(hi, centre + g->half_row);
+            }
+            const int i0 = std::max(ci0, int(std::ceil(std::max(double(ci0) - 1, lo - 0.5))));
+            const int i1 = std::min(ci1 - 1, int(std::floor(std::min(double(ci1), hi - 0.5))));
+            spans.emplace_back(i0, i1);
+            if (i0 <= i1) u0 = std::min(u0, i0), u1 = std::max(u1, i1);
+        }
+        if (u0 > u1) continue;
+        float* cov = cover.data() - ci0;
+        std::fill(cov + u0, cov + u1 + 1, 0.0f);
+        for (std::size_t a = 0; a < active.size(); ++a) {
+            const segment& g = *active[a];
+            // Along the row the position t along the segment and the signed distance from its
+            // line change linearly; only past its ends does the distance take a square root.
+            const double py = yc - g.ay, px0 = spans[a].first + 0.5 - g.ax;
+            const double dt = g.dx * g.inv_len2, t0 = px0 * dt + py * g.dy * g.inv_len2;
+            const double s0 = g.nx * px0 + g.ny * py;
+            for (int i = spans[a].first, k = 0; i <= spans[a].second; ++i, ++k) {
+                const double t = t0 + k * dt;
+                // A butt end cuts the band across, a pixel's width soft (by the pixel's distance
+                // along the segment from the end).
+                bool along = t > 0 && t < 1;
+                double cut = 1;
+                if (g.butt_start && t <= 0.5) along = true, cut = std::clamp(0.5 + t * g.len, 0.0, 1.0);
+                if (g.butt_end && t >= 0.5) along = true, cut = std::clamp(0.5 + (1 - t) * g.len, 0.0, 1.0);
+                double d;
+                if (along) {
+                    d = std::fabs(s0 + k * g.nx);
+                } else {
+                    const double ex = px0 + k - (t > 0 ? g.dx : 0), ey = py - (t > 0 ? g.dy : 0);
+                    d = std::sqrt(ex * ex + ey * ey);
+                }
+                if (d >= reach || cut <= 0) continue;
+                // The band of the segment's direction, at the pixel's distance from it: exact
+                // along its length, close at its round ends.
+                const double far_side = -half - d <= -g.hi ? 0.0 : edge_cover(-half - d, g);
+                const float v = float(cut * (edge_cover(half - d, g) - far_side));
+                cov[i] = std::max(cov[i], v);
+            }
+        }
+        const double row_alpha = alpha * overlap(cy0, cy1, j);
+        auto* row = reinterpret_cast<std::uint32_t*>(data + std::size_t(j) * std::size_t(stride));
+        int r0 = w, r1 = -1;
+        for (int i = u0; i <= u1; ++i) {
+            if (cov[i] <= 0) continue;
+            const double edge = (i == ci0 || i == ci1 - 1) ? overlap(cx0, cx1, i) : 1.0;
+            const std::uint32_t a = std::uint32_t(row_alpha * double(cov[i]) * edge + 0.5);
+            if (a == 0) continue;
+            row[i] = over(row[i], src, a);
+            r0 = std::min(r0, i);
+            r1 = i;
+        }
+        if (r1 < r0) continue;
+        // The damage a band of tile rows at a time: the columns its rows changed.
+        if (damage && j / tile_damage::tile != band) {
+            if (band_x1 > band_x0) damage->mark({band_x0, band * tile_damage::tile, band_x1, (band + 1) * tile_damage::tile});
+            band = j / tile_damage::tile, band_x0 = r0, band_x1 = r1 + 1;
+        }
+        band_x0 = std::min(band_x0, r0), band_x1 = std::max(band_x1, r1 + 1);
+        dx0 = std::min(dx0, r0), dx1 = std::max(dx1, r1 + 1), dy0 = std::min(dy0, j), dy1 = j + 1;
+    }
+    if (damage && band_x1 > band_x0) damage->mark({band_x0, band * tile_damage::tile, band_x1, (band + 1) * tile_damage::tile});
+    if (dx1 > dx0 && dy1 > dy0) cairo_surface_mark_dirty_rectangle(s, dx0, dy0, dx1 - dx0, dy1 - dy0);
+    return true;
+}
+
+std::vector<std::vector<point>> dash_pieces(const std::vector<point>& run, const std::vector<double>& dash) {
+    std::vector<std::vector<point>> pieces;
+    double total = 0;
+    for (double d : dash) total += std::max(0.0, d);
+    if (run.size() < 2 || !(total > 0)) return pieces;
+    // Where in the pattern the walk is: dash[at], `left` of it to go, on or off (an odd count
+    // repeats the pattern with on and off swapped, as Cairo does).
+    std::size_t at = 0;
+    double left = std::max(0.0, dash[0]);
+    bool on = true;
+    std::vector<point> piece{run[0]};
+    double piece_len = 0;  // a dash of no length draws nothing
+    for (std::size_t k = 1; k < run.size(); ++k) {
+        const point a = run[k - 1], b = run[k];
+        const double len = std::hypot(b.x - a.x, b.y - a.y);
+        double done = 0;  // of this segment
+        while (len - done > left) {
+            done += left;
+            piece_len += left;
+            const double f = done / len;
+            const point cut{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+            if (on && piece_len > 0) {
+                piece.push_back(cut);
+                pieces.push_back(std::move(piece));
+            }
+            piece.assign(1, cut);
+            piece_len = 0;
+            on = !on;
+            at = (at + 1) % dash.size();
+            left = std::max(0.0, dash[at]);
+        }
+        left -= len - done;
+        piece_len += len - done;
+        if (on) piece.push_back(b);
+    }
+    if (on && piece_len > 0) pieces.push_back(std::move(piece));
+    return pieces;
+}
+
+}  // namespace kyvadlo::render
