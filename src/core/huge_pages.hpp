@@ -1,9 +1,9 @@
-// Large, long-lived buffers (a video frame's image surface, its luma plane) straight from the
-// kernel, in transparent huge pages where it offers them: faulting in a fresh buffer page by
-// 4 KB page costs far more than by 2 MB page, and a 1080p frame's buffers are megabytes. Only
-// sizes within a sixteenth of a whole number of 2 MB pages are mapped so (a 1080p frame's 8.3 MB
-// surface and its 2.07 MB luma plane), so that resident memory grows by little for what is
-// rounded up; the rest come from calloc.
+// Large buffers (a video frame's image surface, its luma plane, a 300 dpi figure's page)
+// straight from the kernel, in transparent huge pages where it offers them: faulting in a fresh
+// buffer 4 KB page by 4 KB page costs far more than by 2 MB page, and such buffers are megabytes.
+// Buffers within a sixteenth of a whole number of 2 MB pages are rounded up to it (a 1080p
+// frame's 2.07 MB luma plane: one page); larger ones have their whole 2 MB pages huge and the
+// rest in 4 KB pages, so that resident memory grows by little; the rest come from calloc.
 #pragma once
 
 #include <cstddef>

@@ -183,7 +183,9 @@ std::string render_to_bytes(format f, const page& p, const std::function<void(ca
                                           p.width_pt * scale, p.height_pt * scale));
         const int w = int(std::lround(p.width_pt * scale));
         const int h = int(std::lround(p.height_pt * scale));
-        surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+        // In huge pages where the kernel gives them: a 300 dpi page's 8 MB faulted in 4 KB
+        // pages as Cairo paints its background cost a fifth of the figure's time.
+        surface = frame_surface(w, h);
         break;
     }
     }

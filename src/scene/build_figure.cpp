@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "scene/overlap_warnings.hpp"
 #include "scene/panels/annotations.hpp"
 #include "scene/page_text.hpp"
 #include "scene/panels/panel_unit.hpp"
@@ -70,7 +69,6 @@ render::figure build_figure(const scene& sc) {
         for (std::size_t i = 0; i < fig.panels.size(); ++i) fig.panels[i].letter = letters[i];
     }
     add_fixed_page(sc, fig);
-    warn_overlaps(sc, fig);
     return fig;
 }
 

@@ -18,7 +18,8 @@ std::string what_is_covered(const render::coverage& c) {
 }
 }  // namespace
 
-void warn_overlaps(const scene& sc, render::figure& fig) {
+std::vector<std::string> overlap_warnings(const scene& sc, const render::figure& fig) {
+    std::vector<std::string> out;
     // The page texts drawn with the figure are the scene's untimed ones, in order.
     std::vector<const text_spec*> texts;
     for (const auto& t : sc.texts)
@@ -26,15 +27,16 @@ void warn_overlaps(const scene& sc, render::figure& fig) {
     for (const auto& o : render::figure_overlaps(fig, sc.style)) {
         if (o.which == render::figure_overlap::what::legend) {
             const panel_spec& p = sc.panels.at(o.index);
-            fig.warnings.push_back(fmt::format("{}: legend: the legend covers {} of [[panel]] {}; give legend = \"best\" (the place "
+            out.push_back(fmt::format("{}: legend: the legend covers {} of [[panel]] {}; give legend = \"best\" (the place "
                                                "that covers the least), another corner, or \"outside-right\"",
                                                p.legend_loc.str(), what_is_covered(o.c), o.index + 1));
         } else if (o.index < texts.size()) {
-            fig.warnings.push_back(fmt::format("{}: [[text]]: the text covers {} (curves, annotations, legends or other texts); move "
+            out.push_back(fmt::format("{}: [[text]]: the text covers {} (curves, annotations, legends or other texts); move "
                                                "its position",
                                                texts[o.index]->loc.str(), what_is_covered(o.c)));
         }
     }
+    return out;
 }
 
 }  // namespace kyvadlo::scene

@@ -5,10 +5,14 @@
 #include "render/figure.hpp"
 #include "scene/scene.hpp"
 
+#include <string>
+#include <vector>
+
 namespace kyvadlo::scene {
 
-// Appends to fig.warnings one warning for each legend or [[text]] of `sc` that covers a curve
-// sample, an annotation, a legend or another text of `fig` (sc's figure, built).
-void warn_overlaps(const scene& sc, render::figure& fig);
+// One warning for each legend or [[text]] of `sc` that covers a curve sample, an annotation, a
+// legend or another text of `fig` (sc's figure, built). It reads the figure only, so that it can
+// run beside the figure's drawing.
+std::vector<std::string> overlap_warnings(const scene& sc, const render::figure& fig);
 
 }  // namespace kyvadlo::scene

@@ -1,5 +1,4 @@
-// Frames' big buffers in huge pages: mapped only where little is rounded up, zeroed, aligned to
-// 2 MB, given back; the image surfaces made of them work like Cairo's own.
+// Big buffers in huge pages: mapped from one 2 MB page up, zeroed, aligned to 2 MB, given back; the image surfaces made of them work like Cairo's own.
 #include "core/huge_pages.hpp"
 #include "render/surface.hpp"
 
@@ -12,13 +11,14 @@
 
 using namespace kyvadlo;
 
-TEST_CASE("huge pages: a 1080p frame's surface and luma plane are mapped so, small or wasteful sizes are calloc's") {
+TEST_CASE("huge pages: a 1080p frame's surface and luma plane and a 300 dpi page are mapped so, small sizes are calloc's") {
     CHECK(huge_pages_worth_it(1920 * 1080 * 4));  // 8.3 MB: 4 pages of 2 MB, 1 % rounded up
-    CHECK(huge_pages_worth_it(1920 * 1080));      // 2.07 MB: one page
+    CHECK(huge_pages_worth_it(1920 * 1080));      // 2.07 MB: one page, 1 % rounded up
+    CHECK(huge_pages_worth_it(1772 * 1063 * 4));  // a 15 x 9 cm figure at 300 dpi: 3 pages and a tail
     CHECK_FALSE(huge_pages_worth_it(960 * 540));  // a chroma plane: 3/4 of a page would be waste
-    CHECK_FALSE(huge_pages_worth_it(2560000));    // 2.56 MB: a page and a quarter
     CHECK_FALSE(huge_pages_worth_it(0));
-    for (const std::size_t bytes : {std::size_t(1920 * 1080 * 4), std::size_t(1920 * 1080), std::size_t(100)}) {
+    for (const std::size_t bytes : {std::size_t(1920 * 1080 * 4), std::size_t(1920 * 1080), std::size_t(1772 * 1063 * 4), std::size_t(2560001),
+                                    std::size_t(100)}) {
         CAPTURE(bytes);
         auto* p = static_cast<std::uint8_t*>(huge_pages_allocate(bytes));
         REQUIRE(p != nullptr);
