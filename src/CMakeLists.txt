@@ -206,7 +206,7 @@ add_library(kyvadlo_cli_sim STATIC
   cli/ready_scenes.cpp)
 target_link_libraries(kyvadlo_cli_sim PUBLIC kyvadlo_sim CLI11::CLI11 PRIVATE kyvadlo_options)
 # Where the ready scenes and styles are found (KYVADLO_DATA overrides it at run time).
-target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(kyvadlo_cli_sim PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KYVADLO_VERSION="${PROJECT_VERSION}")
 
 # The figure commands (render, gallery, explain), without libav, librsvg or poppler; what
 # needs the encoding stage (animations, shards) goes through render_video_stage (render_args.hpp).
@@ -230,7 +230,16 @@ target_compile_definitions(kyvadlo-full PRIVATE KYVADLO_SOURCE_DIR="${PROJECT_SO
 add_executable(kyvadlo-figure cli/main_figure.cpp)
 target_link_libraries(kyvadlo-figure PRIVATE kyvadlo_cli_figure kyvadlo_options)
 
-add_executable(kyvadlo cli/main_lean.cpp)
+# The help, version and explain texts, captured from the two executables above when they are
+# built, which `kyvadlo` prints itself (cli/front_texts.hpp).
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/front_texts.cpp
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/front_texts.sh $<TARGET_FILE:kyvadlo-full> $<TARGET_FILE:kyvadlo-figure>
+          ${CMAKE_CURRENT_BINARY_DIR}/front_texts.cpp
+  DEPENDS kyvadlo-full kyvadlo-figure cli/front_texts.sh
+  COMMENT "Capturing kyvadlo's help and explain texts"
+  VERBATIM)
+add_executable(kyvadlo cli/main_lean.cpp cli/front_text_lookup.cpp ${CMAKE_CURRENT_BINARY_DIR}/front_texts.cpp)
+target_include_directories(kyvadlo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kyvadlo PRIVATE kyvadlo_cli_sim kyvadlo_options)
 # Its own copy of the C++ runtime and of libfmt's compiled part (cli/fmt_compiled.cpp, for the
 # fmt 9 that Debian 12 ships; --as-needed then drops the shared libfmt, which nothing calls).

@@ -9,6 +9,7 @@
 // librsvg and poppler, ~150 shared libraries that take far longer to load before main).
 #include "cli/command_table.hpp"
 #include "cli/commands.hpp"
+#include "cli/front_texts.hpp"
 #include "cli/run.hpp"
 #include "core/interrupt.hpp"
 
@@ -17,6 +18,9 @@ int main(int argc, char** argv) {
     // Held from the first instruction to the handlers of whichever executable does the work
     // (run_cli installs them, here or in the executable exec'd): a signal in between waits.
     kyvadlo::block_interrupts_for_exec();
+    // Help, the version and the scene reference: printed here, as the executables that hold
+    // those commands print them.
+    if (const auto* text = kyvadlo::cli::front_text_for(argc, argv)) return kyvadlo::cli::print_front_text(*text, argv[0]);
     const auto home = kyvadlo::cli::home_of(argc > 1 ? argv[1] : "");
     if (home == kyvadlo::cli::executable::front)
         return kyvadlo::cli::run_cli(argc, argv, [](CLI::App& app) {

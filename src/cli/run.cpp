@@ -27,6 +27,7 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
     install_interrupt_handlers();
     CLI::App app{"kyvadlo: pendulum dynamics, exact where an exact answer exists"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("kyvadlo ") + KYVADLO_VERSION);
     add_commands(app);
     try {
         app.parse(argc, argv);

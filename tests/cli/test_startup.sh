@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Start-up: a figure command loads no library it does not use. `kyvadlo` hands render, gallery,
+# Start-up: a figure command loads no library it does not use; text alone (help, the version,
+# explain) is printed by `kyvadlo` itself, as the executable that runs the command prints it. `kyvadlo` hands render, gallery,
 # list and explain to kyvadlo-figure, which links no libav*, librsvg or poppler; an animation (or
 # merge) is handed on to kyvadlo-full, which loads them. The loaded libraries are read from the
 # dynamic loader's own log (LD_DEBUG=libs, across every exec), so a link that pulls libav back
@@ -43,5 +44,33 @@ commands=$("$(dirname "$k")/kyvadlo-full" --help | sed -n '/^Subcommands:/,$s/^ 
 for cmd in $commands; do
     "$k" "$cmd" --help >/dev/null 2>"$tmp/err" && ok || bad "kyvadlo $cmd --help: $(cat "$tmp/err")"
 done
+
+# Help, the version and explain: `kyvadlo` prints the texts it captured from the executables
+# that run those commands, the same bytes (standard output, error and status) as they print
+# with the same argv[0], and loads no drawing library for them.
+home() { case "$1" in render | gallery | explain) echo "$(dirname "$k")/kyvadlo-figure" ;; *) echo "$(dirname "$k")/kyvadlo-full" ;; esac; }
+topics=$("$k" explain --help | sed -n 's/^ *NAME TEXT *A table or a panel kind: //p' | tr -d ',')
+[ "$(wc -w <<<"$topics")" -ge 25 ] && ok || bad "explain --help lists: $topics"
+lines=("" "--help" "-h" "--version" "explain" "explain --markdown")
+for cmd in $commands; do lines+=("$cmd --help"); done
+for t in $topics; do lines+=("explain $t"); done
+for line in "${lines[@]}"; do
+    read -ra argv <<<"$line"
+    "$k" "${argv[@]}" >"$tmp/front.out" 2>"$tmp/front.err"
+    rf=$?
+    (exec -a "$k" "$(home "${argv[0]:-}")" "${argv[@]}") >"$tmp/home.out" 2>"$tmp/home.err"
+    rh=$?
+    [ "$rf" = "$rh" ] && cmp -s "$tmp/front.out" "$tmp/home.out" && cmp -s "$tmp/front.err" "$tmp/home.err" && ok ||
+        bad "kyvadlo $line: status $rf against $rh; $(diff "$tmp/front.out" "$tmp/home.out" | head -3) $(diff "$tmp/front.err" "$tmp/home.err" | head -3)"
+done
+"$k" --version | grep -Eq '^kyvadlo [0-9]+[.][0-9]+[.][0-9]+$' && ok || bad "kyvadlo --version: $("$k" --version 2>&1)"
+for cmd in "--help" "explain phase-portrait" "explain --markdown" "render --help"; do
+    read -ra argv <<<"$cmd"
+    libs=$(loaded "$k" "${argv[@]}")
+    grep -Eq 'libcairo|libpango|libav' <<<"$libs" && bad "kyvadlo $cmd loads: $(grep -E 'libcairo|libpango|libav' <<<"$libs" | tr '\n' ' ')" || ok
+done
+# What was not captured still reaches its executable: a topic that is not one.
+"$k" explain no-such-kind >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "neither a table nor a panel kind" "$tmp/err" && ok || bad "explain no-such-kind: $(cat "$tmp/err")"
 
 finish "startup"
