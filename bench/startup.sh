@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Start-up of the listing and figure commands through `kyvadlo` (which runs list itself and
-# hands render and explain to kyvadlo-figure) beside kyvadlo-full, and the floor under a figure:
+# Start-up of the listing and figure commands through `kyvadlo` (which runs list itself, prints
+# the help and explain texts itself, and hands render to kyvadlo-figure) beside kyvadlo-full, and the floor under a figure:
 # bench/pango_floor.c, a program that only lays out one glyph with Pango, and the same program
 # returning before it, whose time is the loading of Pango, Cairo and their libraries alone.
 # Libraries: every one initialised, across the exec (LD_DEBUG=libs); times: perf stat -r REPEAT
@@ -31,6 +31,9 @@ echo "| command | libraries | CPU, wall [ms] |"
 echo "|---|---:|---|"
 row() { printf '| `%s` | %s | %s |\n' "$1" "$(libraries "${@:2}")" "$(timed "${@:2}")"; }
 row "kyvadlo list" "$bin/kyvadlo" list
+row "kyvadlo --help" "$bin/kyvadlo" --help
+row "kyvadlo render --help" "$bin/kyvadlo" render --help
+row "kyvadlo-full --help" "$bin/kyvadlo-full" --help
 row "kyvadlo-full list" "$bin/kyvadlo-full" list
 row "kyvadlo explain phase-portrait" "$bin/kyvadlo" explain phase-portrait
 row "kyvadlo render small.toml (a 4 x 3 cm phase portrait, SVG)" "$bin/kyvadlo" render "$tmp/small.toml" -o "$tmp/o" --quiet
