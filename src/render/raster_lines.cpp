@@ -88,8 +88,9 @@ bool raster_lines(cairo_t* cr, const std::vector<std::vector<point>>& runs, doub
             }
             // Rows whose centres (j + 1/2) lie within the reach of the segment's rows.
             const double y_lo = std::min(ay, by) - reach, y_hi = std::max(ay, by) + reach;
-            g.j0 = std::max(cj0, int(std::ceil(std::max(-1.0, y_lo - 0.5))));
-            g.j1 = std::min(cj1 - 1, int(std::floor(std::min(double(h), y_hi - 0.5))));
+            // (Clamped before they become integers: a point far off the page is finite but huge.)
+            g.j0 = std::max(cj0, int(std::ceil(std::clamp(y_lo - 0.5, -1.0, double(h)))));
+            g.j1 = std::min(cj1 - 1, int(std::floor(std::clamp(y_hi - 0.5, -1.0, double(h)))));
             if (g.j0 <= g.j1 && g.x_hi > cx0 && g.x_lo < cx1) segs.push_back(g);
         }
     if (segs.empty()) return true;
@@ -125,14 +126,18 @@ bool raster_lines(cairo_t* cr, const std::vector<std::vector<point>>& runs, doub
                 lo = std::max(lo, centre - g->half_row);
                 hi = std::min(hi, centre + g->half_row);
             }
-            const int i0 = std::max(ci0, int(std::ceil(std::max(double(ci0) - 1, lo - 0.5))));
-            const int i1 = std::min(ci1 - 1, int(std::floor(std::min(double(ci1), hi - 0.5))));
+            if (!(lo <= hi)) {  // none, or not a number for a segment far off the page
+                spans.emplace_back(ci1, ci0 - 1);
+                continue;
+            }
+            const int i0 = std::max(ci0, int(std::ceil(std::clamp(lo - 0.5, double(ci0) - 1, double(ci1)))));
+            const int i1 = std::min(ci1 - 1, int(std::floor(std::clamp(hi - 0.5, double(ci0) - 1, double(ci1)))));
             spans.emplace_back(i0, i1);
             if (i0 <= i1) u0 = std::min(u0, i0), u1 = std::max(u1, i1);
         }
         if (u0 > u1) continue;
-        float* cov = cover.data() - ci0;
-        std::fill(cov + u0, cov + u1 + 1, 0.0f);
+        float* cov = cover.data();  // column i at cov[i - ci0]
+        std::fill(cov + (u0 - ci0), cov + (u1 - ci0) + 1, 0.0f);
         for (std::size_t a = 0; a < active.size(); ++a) {
             const segment& g = *active[a];
             // Along the row the position t along the segment and the signed distance from its
@@ -160,16 +165,16 @@ bool raster_lines(cairo_t* cr, const std::vector<std::vector<point>>& runs, doub
                 // along its length, close at its round ends.
                 const double far_side = -half - d <= -g.hi ? 0.0 : edge_cover(-half - d, g);
                 const float v = float(cut * (edge_cover(half - d, g) - far_side));
-                cov[i] = std::max(cov[i], v);
+                cov[i - ci0] = std::max(cov[i - ci0], v);
             }
         }
         const double row_alpha = alpha * overlap(cy0, cy1, j);
         auto* row = reinterpret_cast<std::uint32_t*>(data + std::size_t(j) * std::size_t(stride));
         int r0 = w, r1 = -1;
         for (int i = u0; i <= u1; ++i) {
-            if (cov[i] <= 0) continue;
+            if (cov[i - ci0] <= 0) continue;
             const double edge = (i == ci0 || i == ci1 - 1) ? overlap(cx0, cx1, i) : 1.0;
-            const std::uint32_t a = std::uint32_t(row_alpha * double(cov[i]) * edge + 0.5);
+            const std::uint32_t a = std::uint32_t(row_alpha * double(cov[i - ci0]) * edge + 0.5);
             if (a == 0) continue;
             row[i] = over(row[i], src, a);
             r0 = std::min(r0, i);

@@ -186,6 +186,13 @@ TEST_CASE("raster lines: dashes as Cairo cuts them, their ends butt") {
     CHECK(worst <= 64);
 }
 
+TEST_CASE("raster lines: points far off the page are clipped, not converted to integers that overflow") {
+    image im(40, 40);
+    REQUIRE(render::raster_lines(im.cr, {{{20, 20}, {1e300, -1e300}}, {{-1e300, 1e300}, {1e300, 1e300}}}, 2, {0, 0, 0, 1}, {0, 0, 40, 40}));
+    CHECK(im.alpha(20, 20) > 0);
+    REQUIRE(render::raster_lines(im.cr, {{{1e300, 1e300}}}, 1e300, {0, 0, 0, 1}, {0, 0, 40, 40}));
+}
+
 TEST_CASE("raster lines: not applied to vector surfaces, rotated or stretched pages, or pushed groups") {
     cairo_surface_t* pdf = cairo_pdf_surface_create_for_stream(nullptr, nullptr, 100, 100);
     cairo_t* cr = cairo_create(pdf);
