@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Start-up of the listing and figure commands through `kyvadlo` (which runs list itself, prints
-# the help and explain texts itself, and hands render to kyvadlo-figure) beside kyvadlo-full, and the floor under a figure:
-# bench/pango_floor.c, a program that only lays out one glyph with Pango, and the same program
-# returning before it, whose time is the loading of Pango, Cairo and their libraries alone.
+# the help and explain texts itself, and hands render to kyvadlo-figure) beside kyvadlo-full,
+# and the floor under a figure: bench/pango_floor.c, a program that only lays out one glyph
+# with Pango, and the same program returning before it, whose time is the loading of Pango,
+# Cairo and their libraries alone.
 # Libraries: every one initialised, across the exec (LD_DEBUG=libs); times: perf stat -r REPEAT
 # (default 20), task-clock (CPU) and wall. Needs perf (Debian's linux-perf) and a C compiler.
 #   bash bench/startup.sh [REPEAT]

@@ -9,7 +9,7 @@ set -euo pipefail
 full=$1 figure=$2 out=$3
 export ASAN_OPTIONS=detect_leaks=0 LSAN_OPTIONS=detect_leaks=0
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap 'rm -rf "$tmp" "$out.new"' EXIT
 
 # The command lines: no command at all, help and the version, each command's help (those that
 # `kyvadlo` hands on; its own print theirs), and every explain text.
@@ -42,7 +42,19 @@ literal() {
         case "${words[0]:-}" in render | gallery | explain) exe=$figure ;; esac
         rc=0
         (exec -a @0@ "$exe" "${words[@]}") >"$tmp/out" 2>"$tmp/err" || rc=$?
-        printf '    {"%s", %s, %s, %d},\n' "$line" "$(literal "$tmp/out")" "$(literal "$tmp/err")" "$rc"
+        # Only what the command itself says: its text (0) or its usage error (2), never a crash,
+        # a loader's or a sanitizer's report.
+        if [ "$rc" != 0 ] && [ "$rc" != 2 ]; then
+            echo "front_texts.sh: '$exe $line' exited with $rc: $(head -c 300 "$tmp/err")" >&2
+            exit 1
+        fi
+        case "$line" in --help | *" --help") [ "$rc" = 0 ] && [ -s "$tmp/out" ] || {
+            echo "front_texts.sh: '$exe $line' printed no help (status $rc)" >&2
+            exit 1
+        } ;; esac
+        out=$(literal "$tmp/out") || exit 1
+        err=$(literal "$tmp/err") || exit 1
+        printf '    {"%s", %s, %s, %d},\n' "$line" "$out" "$err" "$rc"
     done
     echo '};'
     echo

@@ -3,10 +3,12 @@
 // computation with status 1.
 //
 // This executable links only the simulation stage: `period`, `simulate`, `spectrum`,
-// `stability` and `list` run here and start in a few milliseconds. `render`, `gallery` and
-// `explain` are handed, unchanged, to kyvadlo-figure beside this executable (the scene and
-// drawing stages: Cairo, Pango, libpng), every other command line to kyvadlo-full (also libav*,
-// librsvg and poppler, ~150 shared libraries that take far longer to load before main).
+// `stability` and `list` run here and start in a few milliseconds, and so does every command
+// line that only asks for text (help, --version, explain's topics: front_texts.hpp). Other
+// `render`, `gallery` and `explain` lines are handed, unchanged, to kyvadlo-figure beside this
+// executable (the scene and drawing stages: Cairo, Pango, libpng), every other command line to
+// kyvadlo-full (also libav*, librsvg and poppler, ~150 shared libraries that take far longer to
+// load before main).
 #include "cli/command_table.hpp"
 #include "cli/commands.hpp"
 #include "cli/front_texts.hpp"
@@ -20,7 +22,10 @@ int main(int argc, char** argv) {
     kyvadlo::block_interrupts_for_exec();
     // Help, the version and the scene reference: printed here, as the executables that hold
     // those commands print them.
-    if (const auto* text = kyvadlo::cli::front_text_for(argc, argv)) return kyvadlo::cli::print_front_text(*text, argv[0]);
+    if (const auto* text = kyvadlo::cli::front_text_for(argc, argv)) {
+        kyvadlo::unblock_interrupts();
+        return kyvadlo::cli::print_front_text(*text, argv[0]);
+    }
     const auto home = kyvadlo::cli::home_of(argc > 1 ? argv[1] : "");
     if (home == kyvadlo::cli::executable::front)
         return kyvadlo::cli::run_cli(argc, argv, [](CLI::App& app) {

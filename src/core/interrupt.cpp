@@ -61,6 +61,10 @@ void block_interrupts_for_exec() {
     mask_interrupts(SIG_BLOCK);
 }
 
+void unblock_interrupts() {
+    mask_interrupts(SIG_UNBLOCK);
+}
+
 bool interrupt_requested() { return flag.load(std::memory_order_relaxed); }
 
 }  // namespace kyvadlo

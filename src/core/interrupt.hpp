@@ -17,6 +17,9 @@ void install_interrupt_handlers();
 // Blocks SIGINT and SIGTERM, a mask that exec keeps: the executable exec'd then receives a
 // signal sent during its start-up once its handlers are in place, instead of dying of it.
 void block_interrupts_for_exec();
+// Undoes block_interrupts_for_exec where no exec follows and nothing needs cleaning up (the
+// front printing a help text): a signal then ends the process as it would any program.
+void unblock_interrupts();
 bool interrupt_requested();
 inline void throw_if_interrupted() {
     if (interrupt_requested()) throw interrupted();

@@ -45,6 +45,7 @@ rect intersect(const rect& r, const rect& s) {
     return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
 }
 
+// Cairo's clip as a rectangle of user space (the whole surface where none is set).
 rect clip_of(cairo_t* cr) {
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     cairo_clip_extents(cr, &x0, &y0, &x1, &y1);
@@ -52,9 +53,9 @@ rect clip_of(cairo_t* cr) {
 }
 
 // With `damage`, each marker's pixels are marked in it (clipped to the plot). With `direct` (a
-// moving layer), circles on an image surface go straight into its pixels, as discs: a line of
-// one point, as wide as the marker.
-void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage, bool direct) {
+// moving layer's clip), circles on an image surface go straight into its pixels, as discs: a line
+// of one point, as wide as the marker.
+void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage, const rect* direct) {
     if (l.marker == marker_kind::none) return;
     std::vector<point> centres;
     for (const auto& pl : l.lines)
@@ -67,7 +68,7 @@ void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const s
         std::vector<std::vector<point>> discs;
         for (const point& q : centres)
             if (std::isfinite(q.x) && std::isfinite(q.y)) discs.push_back({q});
-        if (raster_lines(cr, discs, l.marker_size_pt, stroke_color(l.s, st), clip_of(cr), damage)) return;
+        if (raster_lines(cr, discs, l.marker_size_pt, stroke_color(l.s, st), *direct, damage)) return;
     }
     set_color(cr, stroke_color(l.s, st));
     const double reach = mark_reach(l, st);
@@ -80,12 +81,12 @@ void draw_markers(cairo_t* cr, const transform& tr, const line_layer& l, const s
 }
 
 // A layer's lines on an image surface straight into its pixels, each polyline (its runs between
-// non-finite points) one stroke, clipped as Cairo's clip is; false where that does not apply (a
-// vector surface).
-bool raster_layer_lines(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage) {
+// non-finite points) one stroke, clipped to `clip` (what Cairo's clip of the panel holds);
+// false where that does not apply (a vector surface).
+bool raster_layer_lines(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, const rect& clip, tile_damage* damage) {
     const std::vector<double> dash = l.s.dash_pt ? *l.s.dash_pt : series_dash(st, l.s.series);
-    const rect clip = clip_of(cr);
     const double width = l.s.width_pt.value_or(st.line_width_pt);
+    const rect within{clip.x - width - 1, clip.y - width - 1, clip.w + 2 * width + 2, clip.h + 2 * width + 2};
     const color c = stroke_color(l.s, st);
     std::vector<std::vector<point>> runs;
     for (const auto& pl : l.lines) {
@@ -101,7 +102,7 @@ bool raster_layer_lines(cairo_t* cr, const transform& tr, const line_layer& l, c
             // Dashes as apply_stroke sets them: restarted at each run, their ends butt.
             std::vector<std::vector<point>> pieces;
             for (const auto& run : runs)
-                for (auto& piece : dash_pieces(run, dash)) pieces.push_back(std::move(piece));
+                for (auto& piece : dash_pieces(run, dash, within)) pieces.push_back(std::move(piece));
             if (!raster_lines(cr, pieces, width, c, clip, damage, line_end::butt)) return false;
             continue;
         }
@@ -110,12 +111,13 @@ bool raster_layer_lines(cairo_t* cr, const transform& tr, const line_layer& l, c
     return true;
 }
 
-// With `direct` (a moving layer: a video frame's), lines, solid or dashed, go straight into an image
-// surface's pixels, marking what they change in `damage`; lines Cairo strokes mark the layer's box.
+// With `direct` (a moving layer's clip: a video frame's), lines, solid or dashed, go straight
+// into an image surface's pixels, marking what they change in `damage`; lines Cairo strokes mark
+// the layer's box.
 void draw_layer(cairo_t* cr, const transform& tr, const line_layer& l, const style& st, tile_damage* damage = nullptr,
-                bool direct = false) {
+                const rect* direct = nullptr) {
     apply_stroke(cr, l.s, st);
-    if (l.line && !(direct && raster_layer_lines(cr, tr, l, st, damage))) {
+    if (l.line && !(direct && raster_layer_lines(cr, tr, l, st, *direct, damage))) {
         for (const auto& pl : l.lines) stroke_polyline(cr, tr, pl);
         if (damage) {
             line_layer lines_alone = l;
@@ -284,9 +286,10 @@ void draw_layers(cairo_t* cr, const panel& p, const transform& tr, bool moving, 
         if (l.moving != moving) continue;
         throw_if_interrupted();
         // Moving lines and markers the same way whether a frame is drawn whole or over its
-        // cached background, so that both give the same bytes.
+        // cached background, so that both give the same bytes; clipped as the panel is.
         if (moving && marks_own_damage(l.content)) {
-            draw_layer(cr, tr, std::get<line_layer>(l.content), st, damage, true);
+            const rect clip = p.axes_shown ? tr.plot : clip_of(cr);
+            draw_layer(cr, tr, std::get<line_layer>(l.content), st, damage, &clip);
             continue;
         }
         draw_content(cr, tr, l.content, st);

@@ -36,6 +36,26 @@ inline double edge_cover(double s, const segment& g) {
     return 0.5 + s * g.inv_a;
 }
 
+// The part [t0, t1] of the segment from a to a + d (t from 0 to 1) inside the box [x0, x1] x
+// [y0, y1] (Liang and Barsky's clipping), or nothing (t0 > t1).
+std::pair<double, double> inside_box(double ax, double ay, double dx, double dy, double x0, double y0, double x1, double y1) {
+    double t0 = 0, t1 = 1;
+    const auto edge = [&](double p, double q) {  // the part where p t <= q
+        if (p == 0) {
+            if (q < 0) t0 = 2, t1 = -1;
+        } else if (const double r = q / p; p < 0) {
+            t0 = std::max(t0, r);
+        } else {
+            t1 = std::min(t1, r);
+        }
+    };
+    edge(-dx, ax - x0);
+    edge(dx, x1 - ax);
+    edge(-dy, ay - y0);
+    edge(dy, y1 - ay);
+    return {t0, t1};
+}
+
 // The length of [a0, a1) within the pixel [i, i + 1).
 inline double overlap(double a0, double a1, int i) { return std::max(0.0, std::min(a1, i + 1.0) - std::max(a0, double(i))); }
 
@@ -67,16 +87,30 @@ bool raster_lines(cairo_t* cr, const std::vector<std::vector<point>>& runs, doub
     segs.clear();
     active.clear();
     const bool butt = ends == line_end::butt;
-    for (const auto& run : runs)
+    // Segments reaching far off the page are cut at a box past it by more than the reach, where
+    // their ends show nothing: a point far off is finite but huge, its square maybe past a
+    // double's range.
+    const double bx0 = -reach - 2, by0 = -reach - 2, bx1 = w + reach + 2, by1 = h + reach + 2;
+    for (const auto& run : runs) {
+        // A run's butt ends are those of its first and last segments of some length.
+        std::size_t first = 0, last = run.size() > 0 ? run.size() - 1 : 0;
+        while (first + 1 < run.size() && run[first].x == run[first + 1].x && run[first].y == run[first + 1].y) ++first;
+        while (last > 0 && run[last].x == run[last - 1].x && run[last].y == run[last - 1].y) --last;
         for (std::size_t k = 0; k + 1 < run.size() || (k == 0 && run.size() == 1 && !butt); ++k) {
             const point p = run[k], q = run.size() == 1 ? run[k] : run[k + 1];
-            const double ax = m.xx * p.x + m.x0, ay = m.yy * p.y + m.y0, bx = m.xx * q.x + m.x0, by = m.yy * q.y + m.y0;
+            double ax = m.xx * p.x + m.x0, ay = m.yy * p.y + m.y0, bx = m.xx * q.x + m.x0, by = m.yy * q.y + m.y0;
             if (!(std::isfinite(ax) && std::isfinite(ay) && std::isfinite(bx) && std::isfinite(by))) continue;
+            if (std::max({ax, bx}) > bx1 || std::min({ax, bx}) < bx0 || std::max({ay, by}) > by1 || std::min({ay, by}) < by0) {
+                const auto [t0, t1] = inside_box(ax, ay, bx - ax, by - ay, bx0, by0, bx1, by1);
+                if (!(t0 <= t1)) continue;
+                const double dx = bx - ax, dy = by - ay;
+                bx = ax + t1 * dx, by = ay + t1 * dy, ax += t0 * dx, ay += t0 * dy;
+            }
             segment g{ax, ay, bx - ax, by - ay, 0, std::min(ax, bx) - reach, std::max(ax, bx) + reach};
             const double len2 = g.dx * g.dx + g.dy * g.dy;
             if (butt && !(len2 > 0)) continue;  // a butt end draws nothing of no length
-            g.butt_start = butt && k == 0;
-            g.butt_end = butt && k + 2 == run.size();
+            g.butt_start = butt && k == first;
+            g.butt_end = butt && k + 1 == last;
             if (len2 > 0) {
                 g.inv_len2 = 1 / len2;
                 const double len = std::sqrt(len2), nx = -g.dy / len, ny = g.dx / len;
@@ -93,6 +127,7 @@ bool raster_lines(cairo_t* cr, const std::vector<std::vector<point>>& runs, doub
             g.j1 = std::min(cj1 - 1, int(std::floor(std::clamp(y_hi - 0.5, -1.0, double(h)))));
             if (g.j0 <= g.j1 && g.x_hi > cx0 && g.x_lo < cx1) segs.push_back(g);
         }
+    }
     if (segs.empty()) return true;
     std::sort(segs.begin(), segs.end(), [](const segment& a, const segment& b) { return a.j0 < b.j0; });
 
@@ -149,10 +184,17 @@ bool raster_lines(cairo_t* cr, const std::vector<std::vector<point>>& runs, doub
                 const double t = t0 + k * dt;
                 // A butt end cuts the band across, a pixel's width soft (by the pixel's distance
                 // along the segment from the end).
+                // A dash under a pixel long is cut at both ends at once.
                 bool along = t > 0 && t < 1;
                 double cut = 1;
-                if (g.butt_start && t <= 0.5) along = true, cut = std::clamp(0.5 + t * g.len, 0.0, 1.0);
-                if (g.butt_end && t >= 0.5) along = true, cut = std::clamp(0.5 + (1 - t) * g.len, 0.0, 1.0);
+                if (g.butt_start && g.butt_end) {
+                    along = true;
+                    cut = std::clamp(std::min(1.0, 0.5 + t * g.len) + std::min(1.0, 0.5 + (1 - t) * g.len) - 1, 0.0, 1.0);
+                } else if (g.butt_start && t <= 0.5) {
+                    along = true, cut = std::clamp(0.5 + t * g.len, 0.0, 1.0);
+                } else if (g.butt_end && t >= 0.5) {
+                    along = true, cut = std::clamp(0.5 + (1 - t) * g.len, 0.0, 1.0);
+                }
                 double d;
                 if (along) {
                     d = std::fabs(s0 + k * g.nx);
@@ -194,42 +236,83 @@ bool raster_lines(cairo_t* cr, const std::vector<std::vector<point>>& runs, doub
     return true;
 }
 
-std::vector<std::vector<point>> dash_pieces(const std::vector<point>& run, const std::vector<double>& dash) {
+std::vector<std::vector<point>> dash_pieces(const std::vector<point>& run, const std::vector<double>& dash, const rect& within) {
     std::vector<std::vector<point>> pieces;
     double total = 0;
     for (double d : dash) total += std::max(0.0, d);
-    if (run.size() < 2 || !(total > 0)) return pieces;
-    // Where in the pattern the walk is: dash[at], `left` of it to go, on or off (an odd count
-    // repeats the pattern with on and off swapped, as Cairo does).
+    if (run.size() < 2 || !(total > 0) || !std::isfinite(total)) return pieces;
+    // An odd count repeats the pattern with on and off swapped, as Cairo does: the whole
+    // pattern comes round after two passes of it.
+    const double cycle = dash.size() % 2 ? 2 * total : total;
+    // Where in the pattern the walk is: dash[at], `left` of it to go, on or off; the piece being
+    // drawn and its length (a dash of no length draws nothing).
     std::size_t at = 0;
     double left = std::max(0.0, dash[0]);
     bool on = true;
     std::vector<point> piece{run[0]};
-    double piece_len = 0;  // a dash of no length draws nothing
+    double piece_len = 0;
+    const auto end_piece = [&](point p) {
+        if (on && piece_len > 0) {
+            if (p.x != piece.back().x || p.y != piece.back().y) piece.push_back(p);
+            pieces.push_back(std::move(piece));
+        }
+        piece.assign(1, p);
+        piece_len = 0;
+    };
+    const auto next_dash = [&] {
+        on = !on;
+        at = (at + 1) % dash.size();
+        left = std::max(0.0, dash[at]);
+    };
     for (std::size_t k = 1; k < run.size(); ++k) {
         const point a = run[k - 1], b = run[k];
         const double len = std::hypot(b.x - a.x, b.y - a.y);
-        double done = 0;  // of this segment
-        while (len - done > left) {
-            done += left;
-            piece_len += left;
-            const double f = done / len;
-            const point cut{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
-            if (on && piece_len > 0) {
-                piece.push_back(cut);
-                pieces.push_back(std::move(piece));
-            }
-            piece.assign(1, cut);
-            piece_len = 0;
-            on = !on;
-            at = (at + 1) % dash.size();
-            left = std::max(0.0, dash[at]);
+        if (!std::isfinite(len)) {  // past a double's range: the run breaks there
+            end_piece(b);
+            continue;
         }
-        left -= len - done;
-        piece_len += len - done;
-        if (on) piece.push_back(b);
+        const auto point_at = [&](double s) {
+            const double f = len > 0 ? s / len : 0;
+            return point{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+        };
+        double done = 0;  // of this segment
+        // Along [done, to]: the pattern's pieces there.
+        const auto walk = [&](double to) {
+            while (to - done > left) {
+                done += left;
+                piece_len += left;
+                end_piece(point_at(done));
+                next_dash();
+            }
+            left -= to - done;
+            piece_len += to - done;
+            done = to;
+        };
+        // Along [done, to], outside `within` and many patterns long: the pattern comes round
+        // there in a few steps, and what it draws there shows nothing.
+        const auto skip = [&](double to) {
+            end_piece(point_at(done));
+            for (double d = std::fmod(to - done, cycle); d > 0;) {
+                if (d <= left) {
+                    left -= d;
+                    break;
+                }
+                d -= left;
+                next_dash();
+            }
+            done = to;
+            piece.assign(1, point_at(to));
+        };
+        const auto [t0, t1] = inside_box(a.x, a.y, b.x - a.x, b.y - a.y, within.x, within.y, within.x + within.w, within.y + within.h);
+        const double s_in = t0 <= t1 ? t0 * len : len, s_out = t0 <= t1 ? t1 * len : len;
+        if (s_in - done > 2 * cycle) skip(s_in);
+        else walk(s_in);
+        walk(s_out);
+        if (len - s_out > 2 * cycle) skip(len);
+        else walk(len);
+        if (on && (b.x != piece.back().x || b.y != piece.back().y)) piece.push_back(b);
     }
-    if (on && piece_len > 0) pieces.push_back(std::move(piece));
+    end_piece(run.back());
     return pieces;
 }
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Start-up: a figure command loads no library it does not use; text alone (help, the version,
-# explain) is printed by `kyvadlo` itself, as the executable that runs the command prints it. `kyvadlo` hands render, gallery,
-# list and explain to kyvadlo-figure, which links no libav*, librsvg or poppler; an animation (or
-# merge) is handed on to kyvadlo-full, which loads them. The loaded libraries are read from the
+# explain) is printed by `kyvadlo` itself, as the executable that runs the command prints it.
+# `kyvadlo` runs list itself and hands render, gallery and explain to kyvadlo-figure, which
+# links no libav*, librsvg or poppler; an animation (or merge) is handed on to kyvadlo-full,
+# which loads them. The loaded libraries are read from the
 # dynamic loader's own log (LD_DEBUG=libs, across every exec), so a link that pulls libav back
 # into the figure path fails here; the animation shows that the log does see libav when it loads.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -52,7 +53,7 @@ home() { case "$1" in render | gallery | explain) echo "$(dirname "$k")/kyvadlo-
 topics=$("$k" explain --help | sed -n 's/^ *NAME TEXT *A table or a panel kind: //p' | tr -d ',')
 [ "$(wc -w <<<"$topics")" -ge 25 ] && ok || bad "explain --help lists: $topics"
 lines=("" "--help" "-h" "--version" "explain" "explain --markdown")
-for cmd in $commands; do lines+=("$cmd --help"); done
+for cmd in $commands; do lines+=("$cmd --help" "$cmd -h"); done
 for t in $topics; do lines+=("explain $t"); done
 for line in "${lines[@]}"; do
     read -ra argv <<<"$line"

@@ -1,4 +1,5 @@
-// Big buffers in huge pages: mapped from one 2 MB page up, zeroed, aligned to 2 MB, given back; the image surfaces made of them work like Cairo's own.
+// Big buffers in huge pages: whole 2 MB pages (and sizes just under them) mapped so, zeroed,
+// aligned to 2 MB, given back; the image surfaces made of them work like Cairo's own.
 #include "core/huge_pages.hpp"
 #include "render/surface.hpp"
 

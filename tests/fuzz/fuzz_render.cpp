@@ -7,6 +7,7 @@
 #include "render/surface.hpp"
 #include "scene/animate.hpp"
 #include "scene/build_figure.hpp"
+#include "scene/overlap_warnings.hpp"
 #include "scene/scene.hpp"
 
 #include <algorithm>
@@ -34,6 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (pngs.size() != 2 || pngs[0].empty()) __builtin_trap();
         } else {
             const auto fig = kyvadlo::scene::build_figure(sc);
+            (void)kyvadlo::scene::overlap_warnings(sc, fig);  // as render_scene runs it, beside the drawing
             const std::string png = kyvadlo::render::render_to_bytes(kyvadlo::render::format::png, {sc.width_pt, sc.height_pt, sc.dpi, sc.title},
                                                                      [&](cairo_t* cr) { kyvadlo::render::draw_figure(cr, fig, sc.style); });
             if (png.empty()) __builtin_trap();

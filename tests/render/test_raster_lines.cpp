@@ -138,19 +138,21 @@ TEST_CASE("raster lines: within a step of Cairo's own stroke") {
 TEST_CASE("raster lines: dashes as Cairo cuts them, their ends butt") {
     // A pattern of 4 on, 2 off along a 20-unit line from x = 0: pieces [0, 4], [6, 10],
     // [12, 16], [18, 20]; restarted for each run; an odd count repeats with on and off swapped.
-    const auto pieces = render::dash_pieces({{0, 0}, {10, 0}, {20, 0}}, {4, 2});
+    const render::rect all{-100, -100, 300, 300};
+    const auto pieces = render::dash_pieces({{0, 0}, {10, 0}, {20, 0}}, {4, 2}, all);
     REQUIRE(pieces.size() == 4);
     CHECK(pieces[1].front().x == doctest::Approx(6));
     CHECK(pieces[1].back().x == doctest::Approx(10));
+    CHECK(pieces[1].size() == 2);  // a dash ending on a corner holds it once
     CHECK(pieces[2].size() == 2);
     CHECK(pieces[3].front().x == doctest::Approx(18));
     CHECK(pieces[3].back().x == doctest::Approx(20));
-    const auto odd = render::dash_pieces({{0, 0}, {12, 0}}, {3});  // 3 on, 3 off
+    const auto odd = render::dash_pieces({{0, 0}, {12, 0}}, {3}, all);  // 3 on, 3 off
     REQUIRE(odd.size() == 2);
     CHECK(odd[1].front().x == doctest::Approx(6));
-    CHECK(render::dash_pieces({{0, 0}, {10, 0}}, {0, 2}).empty());  // dashes of no length
+    CHECK(render::dash_pieces({{0, 0}, {10, 0}}, {0, 2}, all).empty());  // dashes of no length
     // A piece turning a corner keeps its corner.
-    const auto corner = render::dash_pieces({{0, 0}, {3, 0}, {3, 3}}, {5, 1});
+    const auto corner = render::dash_pieces({{0, 0}, {3, 0}, {3, 3}}, {5, 1}, all);
     REQUIRE(corner.size() == 1);  // [0, 5] on, [5, 6] off
     CHECK(corner[0].size() == 3);
     // Butt ends: a dash from x = 10 to 30, 2 wide, covers columns 10..29 fully and nothing
@@ -170,7 +172,7 @@ TEST_CASE("raster lines: dashes as Cairo cuts them, their ends butt") {
     image mine(100, 100), cairo(100, 100);
     const std::vector<render::point> pts{{10, 10}, {60, 30}, {80, 90}};
     const std::vector<double> dash{6, 3};
-    REQUIRE(render::raster_lines(mine.cr, render::dash_pieces(pts, dash), 1.5, {0, 0, 0, 1}, {0, 0, 100, 100}, nullptr,
+    REQUIRE(render::raster_lines(mine.cr, render::dash_pieces(pts, dash, all), 1.5, {0, 0, 0, 1}, {0, 0, 100, 100}, nullptr,
                                  render::line_end::butt));
     cairo_set_line_width(cairo.cr, 1.5);
     cairo_set_line_join(cairo.cr, CAIRO_LINE_JOIN_ROUND);
@@ -184,6 +186,40 @@ TEST_CASE("raster lines: dashes as Cairo cuts them, their ends butt") {
     for (int y = 0; y < 100; ++y)
         for (int x = 0; x < 100; ++x) worst = std::max(worst, std::abs(mine.alpha(x, y) - cairo.alpha(x, y)));
     CHECK(worst <= 64);
+}
+
+TEST_CASE("raster lines: dashes far off the page are counted through, not cut; short and cornered dashes keep their ends") {
+    // A run to 10^17 units away, dashed every 2 units: only the pieces near the box are cut (the
+    // pattern is counted through beyond), in the same places as the whole walk would cut them.
+    const render::rect box{0, 0, 40, 40};
+    const auto far = render::dash_pieces({{10, 10}, {1e17, 10}}, {1, 1}, box);
+    CHECK(far.size() < 40);
+    REQUIRE(!far.empty());
+    CHECK(far.front().front().x == doctest::Approx(10));
+    const auto back = render::dash_pieces({{-1e9, 20}, {20, 20}}, {1.5, 0.5}, box);  // from far off into the box
+    REQUIRE(!back.empty());
+    CHECK(back.size() < 40);
+    const double phase = std::fmod(back.back().front().x + 1e9, 2.0);  // a dash starts every 2 units from -1e9
+    CHECK(std::min(phase, 2 - phase) == doctest::Approx(0).epsilon(1e-6).scale(1));
+    CHECK(render::dash_pieces({{0, 0}, {1e308, 1e308}}, {1, 1}, box).size() < 60);  // its length past a double's range
+    // A dash ending on a corner is square there: nothing of it past x = 10.
+    image cornered(40, 20);
+    REQUIRE(render::raster_lines(cornered.cr, render::dash_pieces({{0, 10}, {10, 10}, {20, 10}}, {4, 2}, box), 2, {0, 0, 0, 1},
+                                 {0, 0, 40, 20}, nullptr, render::line_end::butt));
+    CHECK(cornered.alpha(9, 9) == 255);
+    CHECK(cornered.alpha(10, 9) == 0);
+    // A dash 0.3 pixels long across a pixel's middle covers 0.3 of it, not more.
+    image dot(10, 10);
+    REQUIRE(render::raster_lines(dot.cr, {{{4.35, 5}, {4.65, 5}}}, 2, {0, 0, 0, 1}, {0, 0, 10, 10}, nullptr, render::line_end::butt));
+    CHECK(std::abs(dot.alpha(4, 5) - std::lround(0.3 * 255)) <= 2);
+    CHECK(dot.ink() == doctest::Approx(0.6).epsilon(0.05));
+    // Repeated points at a run's ends keep its butt ends square.
+    image repeated(40, 12);
+    REQUIRE(render::raster_lines(repeated.cr, {{{10, 5}, {10, 5}, {30, 5}, {30, 5}}}, 2, {0, 0, 0, 1}, {0, 0, 40, 12}, nullptr,
+                                 render::line_end::butt));
+    CHECK(repeated.alpha(9, 5) == 0);
+    CHECK(repeated.alpha(30, 5) == 0);
+    CHECK(repeated.ink() == doctest::Approx(40).epsilon(0.01));
 }
 
 TEST_CASE("raster lines: points far off the page are clipped, not converted to integers that overflow") {
