@@ -140,7 +140,7 @@ void add_render_options(CLI::App& sub, render_args& a) {
 
 void add_render_commands(CLI::App& app, const video_part& video) {
     auto a = std::make_shared<render_args>();
-    auto* render = app.add_subcommand("render", "Render scene files (TOML) to SVG, PDF, PNG, PS or EPS");
+    auto* render = app.add_subcommand("render", "Render scene files (TOML): figures to SVG, PDF, PNG, PS or EPS, animations to MP4, WebM, GIF, animated WebP or PNG frames");
     render->add_option("scenes", a->scenes, "Scene files")->required();
     add_render_options(*render, *a);
     render->callback([a, video] {

@@ -52,9 +52,9 @@ literal() {
             echo "front_texts.sh: '$exe $line' printed no help (status $rc)" >&2
             exit 1
         } ;; esac
-        out=$(literal "$tmp/out") || exit 1
-        err=$(literal "$tmp/err") || exit 1
-        printf '    {"%s", %s, %s, %d},\n' "$line" "$out" "$err" "$rc"
+        said=$(literal "$tmp/out") || exit 1
+        complained=$(literal "$tmp/err") || exit 1
+        printf '    {"%s", %s, %s, %d},\n' "$line" "$said" "$complained" "$rc"
     done
     echo '};'
     echo

@@ -30,6 +30,20 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
     app.set_version_flag("--version", std::string("kyvadlo ") + KYVADLO_VERSION);
     add_commands(app);
     try {
+        // A first word that is no command: say so, and what the commands are (CLI11 would only
+        // say that one is required).
+        if (argc > 1 && argv[1][0] != '-') {
+            std::string names;
+            bool known = false;
+            for (const auto* c : app.get_subcommands([](const CLI::App*) { return true; })) {
+                names += (names.empty() ? "" : ", ") + c->get_name();
+                known = known || c->get_name() == argv[1];
+            }
+            if (!known) {
+                fmt::print(stderr, "kyvadlo: error: '{}' is not a command; the commands: {} (see kyvadlo --help)\n", quote_input(argv[1]), names);
+                return 2;
+            }
+        }
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version

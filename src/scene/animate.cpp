@@ -12,6 +12,7 @@
 #include "render/tile_damage.hpp"
 #include "scene/limits.hpp"
 #include "scene/page_text.hpp"
+#include "scene/plan.hpp"
 #include "scene/panels/animation_panel.hpp"
 #include "scene/panels/panel_unit.hpp"
 #include "sim/models.hpp"
@@ -421,6 +422,9 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
     const animation an(sc, capacity + workers, cores());
     const fixed_background background(an);
     rep.warnings = frame(an, 0, frame_part::fixed).warnings;
+    // What --plan warns of (a segment the video never reaches, a text in a hold), said by the
+    // render too.
+    for (const auto& w : plan_of(sc, req.quality).warnings) rep.warnings.push_back(fmt::format("{}: {}", sc.file, w));
 
     std::string format;
     const video::encoder_options eo = encoder_settings(sc, req, format);
@@ -452,13 +456,16 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
             if (done % 10 == 0 || done == total) req.progress(done, total, std::chrono::duration<double>(clock_type::now() - t0).count());
         };
     // A worker's own canvas, drawn over the background; a PNG frame is written by the worker.
+    std::atomic<std::size_t> png_bytes{0};
     const auto make_worker = [&]() -> video::draw_frame {
         auto c = std::make_shared<frame_canvas>(vs.width, vs.height);
         return [&, c](long long k, video::reused_frame& f) {
             background.draw(*c, an, k);
-            if (png)
-                frames->write(fmt::format("frame-{:06d}.png", k), render::encode_png(c->surface));
-            else if (rgba)
+            if (png) {
+                const std::string bytes = render::encode_png(c->surface);
+                png_bytes += bytes.size();
+                frames->write(fmt::format("frame-{:06d}.png", k), bytes);
+            } else if (rgba)
                 to_rgba(*c, f.rgba);
             else
                 fixed_background::convert(*c, f);
@@ -478,7 +485,10 @@ animate_report render_animation(const scene& sc, const animate_request& req) {
         image->finish();
         rep.bytes = std::size_t(image->bytes_written());
     }
-    if (frames) frames->commit();
+    if (frames) {
+        frames->commit();
+        rep.bytes = png_bytes;
+    }
     rep.frames = n;
     rep.workers = used;
     rep.sim_seconds = an.states->seconds();

@@ -13,13 +13,13 @@ namespace kyvadlo::scene {
 
 namespace {
 
-// docs/performance.md, "Video against the encoder's ceiling": the eight teaching scenes at
-// 1920x1080, 60 fps, on the 2-core machine, final (CRF 20, veryfast) 53.0 to 90.4 frames/s, draft
-// (CRF 28, ultrafast) 88.6 to 171.6 frames/s. As megapixels a second, so that they scale with
+// docs/performance.md, "Video against the encoder's ceiling": the nine teaching scenes, whole,
+// at 1920x1080, 60 fps, on the 2-core machine, final (CRF 20, veryfast) 100.1 to 200.6
+// frames/s, draft (CRF 28, ultrafast) 175.4 to 459.7 frames/s. As megapixels a second, so that they scale with
 // the frame's size (drawing, conversion and encoding all go by the pixel).
 constexpr double mpx_1080p = 1920.0 * 1080.0 / 1e6;
-constexpr double final_mpx_low = 53.0 * mpx_1080p, final_mpx_high = 90.4 * mpx_1080p;
-constexpr double draft_mpx_low = 88.6 * mpx_1080p, draft_mpx_high = 171.6 * mpx_1080p;
+constexpr double final_mpx_low = 100.1 * mpx_1080p, final_mpx_high = 200.6 * mpx_1080p;
+constexpr double draft_mpx_low = 175.4 * mpx_1080p, draft_mpx_high = 459.7 * mpx_1080p;
 // docs/performance.md, "Memory": the largest peak of the teaching scenes, 337 MB at 1080p and
 // 1016 MB at 4K (most of it libx264's lookahead, which holds frames): the line through both.
 constexpr double mpx_4k = 3840.0 * 2160.0 / 1e6;

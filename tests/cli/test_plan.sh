@@ -23,7 +23,7 @@ grep -Eq "^estimate: [0-9.]+ to [0-9.]+ s to render on a 2-core machine \(docs/p
 grep -Eq "^ +1.500 - 10.500 +0.000 - 9.000 +1x +\[\[video.segment\]\] 2" "$tmp/plan" && grep -Eq "^ +10.500 - 12.000 +9.000 - 10.500 +1x +after the segments" "$tmp/plan" \
     && ! grep -q "never reached" "$tmp/plan" && ok || bad "--plan with --set video.duration: $(cat "$tmp/plan")"
 # Four times the pixels: four times the time, and more memory.
-est() { sed -n 's/^estimate: \([0-9]*\) to \([0-9]*\) s .* about \([0-9]*\) MB$/\2 \3/p' "$1"; }
+est() { sed -n 's/^estimate: \([0-9.]*\) to \([0-9]*\) s .* about \([0-9]*\) MB$/\2 \3/p' "$1"; }
 "$k" render "$tmp/a.toml" --plan --set video.size=[1920,1080] --set video.duration='"60s"' >"$tmp/p1" 2>&1
 "$k" render "$tmp/a.toml" --plan --set video.size=[3840,2160] --set video.duration='"60s"' >"$tmp/p4" 2>&1
 read -r t1 m1 < <(est "$tmp/p1"); read -r t4 m4 < <(est "$tmp/p4")

@@ -73,5 +73,8 @@ done
 # What was not captured still reaches its executable: a topic that is not one.
 "$k" explain no-such-kind >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "neither a table nor a panel kind" "$tmp/err" && ok || bad "explain no-such-kind: $(cat "$tmp/err")"
+# A first word that is no command says so, and lists the commands.
+"$k" bogus >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "'bogus' is not a command; the commands: period, simulate" "$tmp/err" && ok || bad "kyvadlo bogus: $(cat "$tmp/err")"
 
 finish "startup"

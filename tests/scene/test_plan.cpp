@@ -54,15 +54,15 @@ TEST_CASE("plan: each stretch's video and simulation interval, as the clock maps
 
 TEST_CASE("plan: the estimate scales with pixels and frames from the measured rates and peaks") {
     const auto hd = scene::plan_of(parsed("size = [1920, 1080]\nfps = 60\nduration = \"3s\"\n"), "");
-    // 180 frames at the measured 53.0 to 90.4 frames/s of 1080p.
-    CHECK(hd.estimate.seconds_low == doctest::Approx(180 / 90.4));
-    CHECK(hd.estimate.seconds_high == doctest::Approx(180 / 53.0));
+    // 180 frames at the measured 100.1 to 200.6 frames/s of 1080p.
+    CHECK(hd.estimate.seconds_low == doctest::Approx(180 / 200.6));
+    CHECK(hd.estimate.seconds_high == doctest::Approx(180 / 100.1));
     CHECK(hd.estimate.peak_mb == doctest::Approx(337));  // the largest 1080p peak measured
     const auto uhd = scene::plan_of(parsed("size = [3840, 2160]\nfps = 60\nduration = \"3s\"\n"), "");
     CHECK(uhd.estimate.peak_mb == doctest::Approx(1016));
     CHECK(uhd.estimate.seconds_high == doctest::Approx(4 * hd.estimate.seconds_high));
     const auto draft = scene::plan_of(parsed("size = [1920, 1080]\nfps = 60\nduration = \"3s\"\n"), "draft");
-    CHECK(draft.estimate.seconds_high == doctest::Approx(180 / 88.6));
+    CHECK(draft.estimate.seconds_high == doctest::Approx(180 / 175.4));
     CHECK(hd.estimate.measured_preset);
     CHECK_FALSE(scene::plan_of(parsed("size = [640, 360]\npreset = \"slow\"\n"), "").estimate.measured_preset);
 }
