@@ -1,11 +1,13 @@
 // What the rasterisers that write straight into an image surface (raster_squares,
-// raster_lines) share: the surfaces they may write to, and one colour composited OVER a
-// premultiplied 8-bit ARGB pixel at a weight a of 255 (the colour's alpha times the pixel's
-// coverage), rounded to nearest, as Cairo's own compositing rounds to within one step.
+// raster_lines) share: the surfaces they may write to, how much of a pixel an interval covers,
+// and one colour composited OVER a premultiplied 8-bit ARGB pixel at a weight a of 255 (the
+// colour's alpha times the pixel's coverage), rounded to nearest, as Cairo's own compositing
+// rounds to within one step.
 #pragma once
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <cstdint>
 
 namespace kyvadlo::render {
@@ -26,6 +28,10 @@ inline cairo_surface_t* direct_target(cairo_t* cr, cairo_matrix_t& m) {
     if (cairo_get_operator(cr) != CAIRO_OPERATOR_OVER) return nullptr;
     return s;
 }
+
+// The length of [a0, a1) within the pixel [i, i + 1): how much of a pixel column (or row) a
+// clip or a square's side covers.
+inline double pixel_overlap(double a0, double a1, int i) { return std::max(0.0, std::min(a1, i + 1.0) - std::max(a0, double(i))); }
 
 // Two 8-bit channels in the low bytes of 16-bit lanes (mask 0x00FF00FF) blended: d keep + s a,
 // divided by 255 rounded to nearest, lane by lane. With a + keep = 255 a lane holds at most

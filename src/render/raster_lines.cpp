@@ -56,8 +56,6 @@ std::pair<double, double> inside_box(double ax, double ay, double dx, double dy,
     return {t0, t1};
 }
 
-// The length of [a0, a1) within the pixel [i, i + 1).
-inline double overlap(double a0, double a1, int i) { return std::max(0.0, std::min(a1, i + 1.0) - std::max(a0, double(i))); }
 
 }  // namespace
 
@@ -210,12 +208,12 @@ bool raster_lines(cairo_t* cr, const std::vector<std::vector<point>>& runs, doub
                 cov[i - ci0] = std::max(cov[i - ci0], v);
             }
         }
-        const double row_alpha = alpha * overlap(cy0, cy1, j);
+        const double row_alpha = alpha * pixel_overlap(cy0, cy1, j);
         auto* row = reinterpret_cast<std::uint32_t*>(data + std::size_t(j) * std::size_t(stride));
         int r0 = w, r1 = -1;
         for (int i = u0; i <= u1; ++i) {
             if (cov[i - ci0] <= 0) continue;
-            const double edge = (i == ci0 || i == ci1 - 1) ? overlap(cx0, cx1, i) : 1.0;
+            const double edge = (i == ci0 || i == ci1 - 1) ? pixel_overlap(cx0, cx1, i) : 1.0;
             const std::uint32_t a = std::uint32_t(row_alpha * double(cov[i - ci0]) * edge + 0.5);
             if (a == 0) continue;
             row[i] = over(row[i], src, a);

@@ -17,8 +17,6 @@ namespace kyvadlo::render {
 
 namespace {
 
-// The length of [a0, a1) within the pixel [i, i + 1).
-inline double overlap(double a0, double a1, int i) { return std::max(0.0, std::min(a1, i + 1.0) - std::max(a0, double(i))); }
 
 // floor and ceil of x >= 0 (clipped to the surface) by truncation: floor and ceil are calls into
 // libm on x86-64's baseline, twice a square each.
@@ -41,7 +39,7 @@ constexpr int small = 16;
 inline void small_square(std::uint8_t* px, int stride, int i0, int j0, double x0, double x1, double y0, double y1, double alpha,
                          __m128i src) {
     const __m128d zero_d = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
-    auto overlaps = [&](double a0, double a1, __m128d at) {  // overlap() of the two pixels at `at`
+    auto overlaps = [&](double a0, double a1, __m128d at) {  // pixel_overlap() of the two pixels at `at`
         return _mm_max_pd(zero_d, _mm_sub_pd(_mm_min_pd(_mm_set1_pd(a1), _mm_add_pd(at, one)), _mm_max_pd(_mm_set1_pd(a0), at)));
     };
     const double fi = i0, fj = j0;
@@ -128,9 +126,9 @@ bool draw_squares(cairo_t* cr, const std::vector<point>& centres, double size, c
             wide.resize(std::size_t(i1 - i0));
             cover_x = wide.data();
         }
-        for (int i = i0; i < i1; ++i) cover_x[i - i0] = alpha * overlap(x0, x1, i);
+        for (int i = i0; i < i1; ++i) cover_x[i - i0] = alpha * pixel_overlap(x0, x1, i);
         for (int j = j0; j < j1; ++j) {
-            const double cy = overlap(y0, y1, j);
+            const double cy = pixel_overlap(y0, y1, j);
             auto* row = reinterpret_cast<std::uint32_t*>(data + std::size_t(j) * std::size_t(stride));
             for (int i = i0; i < i1; ++i) {
                 const std::uint32_t a = std::uint32_t(cover_x[i - i0] * cy + 0.5);
